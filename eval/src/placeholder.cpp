@@ -1,0 +1,1 @@
+// eval lands with issue 3.

@@ -1,0 +1,17 @@
+# crowdsight::predictor — the people-as-sensors pipeline. Depends on Eigen and nanoflann only.
+add_library(crowdsight_predictor
+  src/predictor.cpp
+)
+add_library(crowdsight::predictor ALIAS crowdsight_predictor)
+set_target_properties(crowdsight_predictor PROPERTIES EXPORT_NAME predictor OUTPUT_NAME crowdsight_predictor
+                      POSITION_INDEPENDENT_CODE ON)
+target_include_directories(crowdsight_predictor PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(crowdsight_predictor PUBLIC Eigen3::Eigen PRIVATE nanoflann::nanoflann
+                      $<BUILD_INTERFACE:crowdsight_warnings>)
+target_compile_features(crowdsight_predictor PUBLIC cxx_std_20)
+
+install(TARGETS crowdsight_predictor EXPORT crowdsightTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/crowdsight/predictor DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/crowdsight)

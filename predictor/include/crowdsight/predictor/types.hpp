@@ -1,0 +1,61 @@
+// Plain data exchanged with the predictor. World frame: x right, y up, metres; angles in radians,
+// counter-clockwise from +x; times in seconds on the caller's clock.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+namespace crowdsight::predictor {
+
+/// Planar pose of the robot (world frame).
+struct Pose2 {
+  double x = 0.0;    ///< m
+  double y = 0.0;    ///< m
+  double yaw = 0.0;  ///< rad, heading of the LiDAR's zero angle
+};
+
+/// One person reported by the tracker at this frame. Only visible people are reported.
+struct Track {
+  int id = -1;                                         ///< stable across frames while tracked
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();  ///< m, world frame
+  Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  ///< m/s, world frame
+};
+
+/// One planar LiDAR sweep. Ray i has bearing angle_min + i*angle_increment in the robot frame.
+/// A ray that hit nothing reports range_max.
+struct Scan {
+  double angle_min = 0.0;        ///< rad, robot frame
+  double angle_increment = 0.0;  ///< rad
+  double range_max = 3.0;        ///< m
+  std::vector<float> ranges;     ///< m
+};
+
+/// Which noisy model produced an estimate.
+enum class EstimateKind : std::uint8_t { Front = 0, Side = 1 };
+
+/// A single noisy estimate from one person's reaction (paper: "noisy prediction model").
+struct Estimate {
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();    ///< m, world frame
+  Eigen::Matrix2d cov = Eigen::Matrix2d::Identity();  ///< m^2, rotated covariance C_rot
+  double timestamp = 0.0;  ///< s, absolute time at which the region is expected to be occupied
+  double created = 0.0;    ///< s, frame time at which the estimate was made
+  EstimateKind kind = EstimateKind::Front;
+  int source_track = -1;  ///< id of the person whose motion produced it
+};
+
+/// A fused obstacle prediction: the predictor's output.
+struct Prediction {
+  std::uint64_t id = 0;                               ///< stable while the obstacle lives
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();     ///< m, world frame
+  Eigen::Matrix2d cov = Eigen::Matrix2d::Identity();  ///< m^2, symmetric positive definite
+  double timestamp = 0.0;      ///< s, absolute expected-occupancy time
+  double cost = 1.0;           ///< in [0.1, 1]; 1 = occupied now
+  EstimateKind kind = EstimateKind::Front;  ///< kind of the estimate that created it
+  std::vector<int> supporting_tracks;       ///< ids of the people whose motion supports it (sorted)
+  int fused_count = 1;                      ///< number of estimates fused into it
+  double first_seen = 0.0;                  ///< s, time the obstacle was created
+  double last_support = 0.0;                ///< s, time of the last fused estimate
+};
+
+}  // namespace crowdsight::predictor

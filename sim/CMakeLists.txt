@@ -1,0 +1,9 @@
+# crowdsight::sim — Box2D world, reactive walkers, occluding LiDAR, tracker, scenario loading.
+add_library(crowdsight_sim
+  src/scenario_loader.cpp
+  src/atomic_file.cpp
+)
+add_library(crowdsight::sim ALIAS crowdsight_sim)
+target_include_directories(crowdsight_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(crowdsight_sim PUBLIC crowdsight::predictor Eigen3::Eigen
+                      PRIVATE box2d::box2d yaml-cpp crowdsight_warnings)

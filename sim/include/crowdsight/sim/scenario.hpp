@@ -1,0 +1,122 @@
+// A scenario: everything that defines an episode except the seed's random draws.
+// Plain structs with defaults (Box2D's Def style). Loaded from YAML by scenario_loader.hpp only.
+// Units: metres, seconds, radians, m/s. World frame: x right, y up.
+#pragma once
+
+#include <crowdsight/predictor/predictor_def.hpp>
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace crowdsight::sim {
+
+using Vec2 = Eigen::Vector2d;
+
+struct Bounds {
+  Vec2 min{-5.0, -5.0};  ///< m, lower-left corner of the walkable world
+  Vec2 max{5.0, 5.0};    ///< m, upper-right corner
+  bool walls = true;     ///< add static walls along the bounds (they block people, not the LiDAR's range)
+};
+
+enum class ShapeType { Circle, Box, Polygon };
+
+/// One static obstacle. Circle: center+radius. Box: center+half_extents+angle. Polygon: convex
+/// vertices, counter-clockwise (a wall is a thin box; see scenarios/README.md).
+struct ObstacleDef {
+  ShapeType type = ShapeType::Circle;
+  Vec2 center = Vec2::Zero();         ///< m
+  double radius = 0.2;                ///< m (circle)
+  Vec2 half_extents{0.2, 0.2};        ///< m (box)
+  double angle = 0.0;                 ///< rad (box)
+  std::vector<Vec2> vertices;         ///< m, world frame (polygon, 3..8 vertices, convex)
+  int line = 0;                       ///< YAML source line, for messages
+};
+
+/// Random obstacle generator: count in [count_min, count_max], each a circle or a box.
+struct ObstacleGeneratorDef {
+  int count_min = 0;
+  int count_max = 0;
+  double size_min = 0.3;        ///< m, diameter / side length lower bound
+  double size_max = 0.8;        ///< m
+  double box_fraction = 0.5;    ///< probability that a generated obstacle is a box (else circle)
+  double keepout_radius = 1.0;  ///< m, no obstacle closer than this to the robot
+  double margin = 0.3;          ///< m, min gap between generated obstacles and to the bounds
+  int line = 0;
+};
+
+enum class GoalPolicy { RandomGoals, Waypoints };
+
+/// One authored pedestrian.
+struct PersonDef {
+  Vec2 start = Vec2::Zero();          ///< m
+  double radius = 0.2;                ///< m (40 cm footprint as in the paper)
+  double speed = 1.0;                 ///< m/s preferred speed; 0 = stationary occluder
+  GoalPolicy goal_policy = GoalPolicy::RandomGoals;
+  std::vector<Vec2> waypoints;        ///< m, visited in order (Waypoints policy)
+  bool loop = true;                   ///< restart the waypoint list at the end
+  int line = 0;
+};
+
+/// Random pedestrian generator.
+struct CrowdGeneratorDef {
+  int count = 0;                       ///< walking people
+  int stationary_count = 0;            ///< people standing still (occluders)
+  double radius = 0.2;                 ///< m
+  double speed_min = 0.8;              ///< m/s
+  double speed_max = 1.3;              ///< m/s
+  double keepout_radius = 0.8;         ///< m, no person starts closer than this to the robot
+  int line = 0;
+};
+
+/// The reaction-based walking model (see sim/walker.hpp).
+struct WalkerDef {
+  double reaction_distance = 1.0;   ///< m, obstacles/people within this distance in front trigger a swerve
+  double reaction_fov = 2.1;        ///< rad, full angle of the cone in which a walker perceives
+  double repulsion_gain = 2.5;      ///< weight of the repulsion added to the unit goal direction
+  double turn_rate_max = 6.0;       ///< rad/s, max heading change (a sudden but finite turn)
+  double accel_max = 3.0;           ///< m/s^2, max change of speed
+  double goal_tolerance = 0.3;      ///< m, a goal counts as reached within this distance
+  double goal_min_distance = 3.0;   ///< m, random goals are drawn at least this far from the person
+};
+
+struct RobotDef {
+  double x = 0.0, y = 0.0, yaw = 0.0;  ///< m, m, rad
+  double radius = 0.25;                ///< m, the robot body (a static disc: fixed by default)
+};
+
+struct LidarDef {
+  int rays = 360;                  ///< number of rays over fov
+  double fov = 6.283185307179586;  ///< rad (360 deg)
+  double range_max = 3.0;          ///< m
+  double rate_hz = 10.0;           ///< scans per second
+  double noise_sigma = 0.0;        ///< m, Gaussian range noise (0 = exact)
+};
+
+struct TrackerDef {
+  int min_hits = 2;                ///< rays that must hit a person for them to be tracked
+  double position_noise = 0.0;     ///< m, Gaussian noise on reported positions
+  double velocity_noise = 0.0;     ///< m/s, Gaussian noise on reported velocities
+};
+
+struct Scenario {
+  std::string name;                ///< from the file name unless given
+  std::string path;                ///< file the scenario came from ("" if built in code)
+  Bounds bounds;
+  std::vector<ObstacleDef> obstacles;
+  std::vector<ObstacleGeneratorDef> obstacle_generators;
+  std::vector<PersonDef> people;
+  std::vector<CrowdGeneratorDef> crowd_generators;
+  WalkerDef walker;
+  RobotDef robot;
+  LidarDef lidar;
+  TrackerDef tracker;
+  double dt = 0.05;                ///< s, physics step (the LiDAR rate must be a divisor of 1/dt)
+  double duration = 60.0;          ///< s, episode length
+  std::uint64_t seed = 0;          ///< default seed (batch overrides it)
+  predictor::PredictorDef predictor;  ///< the `predictor:` section
+};
+
+}  // namespace crowdsight::sim

@@ -1,0 +1,62 @@
+// The simulated world: static obstacles, reactive pedestrians and a fixed robot in Box2D 2.4.
+// Box2D stays behind this header (pimpl): users of sim/ never include box2d.
+#pragma once
+
+#include <crowdsight/predictor/types.hpp>
+#include <crowdsight/sim/random.hpp>
+#include <crowdsight/sim/scenario.hpp>
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace crowdsight::sim {
+
+/// A static obstacle after random generation: authored and generated ones alike.
+struct Obstacle {
+  int id = 0;            ///< index in World::obstacles()
+  ObstacleDef shape;     ///< polygon vertices are world-frame; boxes keep center/half_extents/angle
+  bool generated = false;
+  bool boundary = false; ///< one of the world's bounding walls
+};
+
+/// Ground-truth state of one person.
+struct PersonState {
+  int id = 0;                      ///< index in World::people(), also the track id
+  Vec2 position = Vec2::Zero();    ///< m
+  Vec2 velocity = Vec2::Zero();    ///< m/s
+  double radius = 0.2;             ///< m
+  double preferred_speed = 1.0;    ///< m/s (0 = stationary)
+  Vec2 goal = Vec2::Zero();        ///< m, current goal
+  bool stationary = false;
+  bool reacting = false;           ///< the walker's repulsion was active this step (ground truth for "swerving")
+  int reacting_to_obstacle = -1;   ///< obstacle id dominating the repulsion, or -1
+  int reacting_to_person = -1;     ///< person id dominating the repulsion, or -1
+};
+
+class World {
+ public:
+  /// Build the world for one seed: draws random obstacles, people and goals from Rng(seed).
+  /// Throws InputError if the random generators cannot place what was asked.
+  World(const Scenario& scenario, std::uint64_t seed);
+  ~World();
+  World(World&&) noexcept;
+  World& operator=(World&&) noexcept;
+
+  /// Advance one physics step of scenario().dt seconds.
+  void step();
+
+  double time() const;
+  std::int64_t step_index() const;
+  const Scenario& scenario() const;
+  std::uint64_t seed() const;
+  const std::vector<Obstacle>& obstacles() const;
+  const std::vector<PersonState>& people() const;
+  predictor::Pose2 robot_pose() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace crowdsight::sim

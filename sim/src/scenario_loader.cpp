@@ -1,0 +1,500 @@
+#include <crowdsight/sim/scenario_loader.hpp>
+
+#include "yaml_reader.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+
+namespace crowdsight::sim {
+
+std::string Diagnostic::str() const {
+  std::string s = file;
+  if (line > 0) s += ":" + std::to_string(line);
+  s += ": ";
+  if (!key.empty()) s += key + ": ";
+  return s + message;
+}
+
+namespace {
+std::string join(const std::vector<Diagnostic>& ds) {
+  std::string s;
+  for (const auto& d : ds) s += (s.empty() ? "" : "\n") + d.str();
+  return s;
+}
+}  // namespace
+
+InputError::InputError(std::vector<Diagnostic> diagnostics)
+    : std::runtime_error(join(diagnostics)), diagnostics_(std::move(diagnostics)) {}
+InputError::InputError(Diagnostic diagnostic) : InputError(std::vector<Diagnostic>{std::move(diagnostic)}) {}
+
+namespace {
+
+using detail::MapReader;
+using detail::Sink;
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+/// A value given either as a number `v` or as a range `[lo, hi]`.
+template <class T>
+bool read_range(MapReader& m, Sink& sink, const std::string& k, T& lo, T& hi) {
+  YAML::Node n = m.child(k);
+  if (!n.IsDefined()) return false;
+  if (n.IsSequence()) {
+    if (n.size() != 2) {
+      sink.error(n, m.key(k), "expected a number or a range [min, max]");
+      return false;
+    }
+    T a{}, b{};
+    if (!(detail::decode(sink, n[0], m.key(k) + "[0]", a) & detail::decode(sink, n[1], m.key(k) + "[1]", b)))
+      return false;
+    if (b < a) {
+      sink.error(n, m.key(k), "range [min, max] has max < min");
+      return false;
+    }
+    lo = a, hi = b;
+    return true;
+  }
+  T v{};
+  if (!detail::decode(sink, n, m.key(k), v)) return false;
+  lo = hi = v;
+  return true;
+}
+
+void read_obstacle(Sink& sink, const YAML::Node& item, const std::string& path, Scenario& s) {
+  MapReader m(sink, item, path);
+  if (!m.ok()) return;
+  if (item.size() != 1) {
+    sink.error(item, path, "expected exactly one of circle, box, polygon, wall, random");
+    return;
+  }
+  const std::string kind = item.begin()->first.Scalar();
+  const std::string kp = m.key(kind);
+  if (kind == "circle") {
+    MapReader c(sink, m.child(kind), kp);
+    ObstacleDef o;
+    o.type = ShapeType::Circle;
+    o.line = c.line();
+    c.require("center", o.center);
+    if (c.require("radius", o.radius) && !(o.radius > 0))
+      sink.error(c.node()["radius"], c.key("radius"), "radius must be > 0, got " + MapReader::fmt(o.radius));
+    c.finish();
+    s.obstacles.push_back(o);
+  } else if (kind == "box") {
+    MapReader c(sink, m.child(kind), kp);
+    ObstacleDef o;
+    o.type = ShapeType::Box;
+    o.line = c.line();
+    c.require("center", o.center);
+    Vec2 size{0.4, 0.4};
+    if (c.require("size", size) && !(size.x() > 0 && size.y() > 0))
+      sink.error(c.node()["size"], c.key("size"), "box sides must be > 0");
+    o.half_extents = size / 2.0;
+    double deg = 0.0;
+    c.get("angle_deg", deg);
+    o.angle = deg * kDeg;
+    c.finish();
+    s.obstacles.push_back(o);
+  } else if (kind == "wall") {
+    // A wall is a thin box from `from` to `to`.
+    MapReader c(sink, m.child(kind), kp);
+    Vec2 a = Vec2::Zero(), b = Vec2::Zero();
+    double thickness = 0.15;
+    const bool ok = c.require("from", a) & c.require("to", b);
+    c.get_in("thickness", thickness, 0.0, 10.0, true);
+    c.finish();
+    if (!ok) return;
+    if ((b - a).norm() < 1e-6) {
+      sink.error(c.node(), kp, "wall has zero length (from == to)");
+      return;
+    }
+    ObstacleDef o;
+    o.type = ShapeType::Box;
+    o.line = c.line();
+    o.center = (a + b) / 2.0;
+    o.half_extents = {(b - a).norm() / 2.0, thickness / 2.0};
+    o.angle = std::atan2(b.y() - a.y(), b.x() - a.x());
+    s.obstacles.push_back(o);
+  } else if (kind == "polygon") {
+    YAML::Node n = m.child(kind);
+    ObstacleDef o;
+    o.type = ShapeType::Polygon;
+    o.line = Sink::line_of(n);
+    if (!detail::decode(sink, n, kp, o.vertices)) return;
+    s.obstacles.push_back(o);
+  } else if (kind == "random") {
+    MapReader c(sink, m.child(kind), kp);
+    ObstacleGeneratorDef g;
+    g.line = c.line();
+    if (!c.has("count")) sink.error(c.node(), c.key("count"), "required key is missing");
+    read_range(c, sink, "count", g.count_min, g.count_max);
+    read_range(c, sink, "size", g.size_min, g.size_max);
+    c.get_in("box_fraction", g.box_fraction, 0.0, 1.0);
+    c.get_in("keepout", g.keepout_radius, 0.0, 1e3);
+    c.get_in("margin", g.margin, 0.0, 1e3);
+    c.finish();
+    if (g.count_min < 0) sink.error(c.node()["count"], c.key("count"), "count must be >= 0");
+    if (!(g.size_min > 0)) sink.error(c.node()["size"], c.key("size"), "size must be > 0");
+    s.obstacle_generators.push_back(g);
+  } else {
+    sink.error(item.begin()->first, kp, "unknown obstacle kind (expected circle, box, polygon, wall or random)");
+  }
+}
+
+void read_person(Sink& sink, const YAML::Node& item, const std::string& path, Scenario& s) {
+  MapReader m(sink, item, path);
+  if (!m.ok()) return;
+  if (m.has("random")) {
+    MapReader c(sink, m.child("random"), m.key("random"));
+    CrowdGeneratorDef g;
+    g.line = c.line();
+    c.get_in("count", g.count, 0, 100000);
+    c.get_in("stationary", g.stationary_count, 0, 100000);
+    c.get_in("radius", g.radius, 0.0, 10.0, true);
+    if (read_range(c, sink, "speed", g.speed_min, g.speed_max) && !(g.speed_min > 0))
+      sink.error(c.node()["speed"], c.key("speed"), "walking speed must be > 0 (use stationary: for standing people)");
+    c.get_in("keepout", g.keepout_radius, 0.0, 1e3);
+    c.finish();
+    m.finish();
+    s.crowd_generators.push_back(g);
+    return;
+  }
+  PersonDef p;
+  p.line = m.line();
+  m.require("start", p.start);
+  m.get_in("radius", p.radius, 0.0, 10.0, true);
+  m.get_in("speed", p.speed, 0.0, 20.0);
+  if (m.has("waypoints")) {
+    p.goal_policy = GoalPolicy::Waypoints;
+    if (m.get("waypoints", p.waypoints) && p.waypoints.empty())
+      sink.error(m.node()["waypoints"], m.key("waypoints"), "waypoint list is empty");
+  }
+  m.get("loop", p.loop);
+  std::string goals;
+  if (m.get("goals", goals)) {
+    if (goals == "random") {
+      if (p.goal_policy == GoalPolicy::Waypoints)
+        sink.error(m.node()["goals"], m.key("goals"), "give either goals: random or waypoints, not both");
+    } else {
+      sink.error(m.node()["goals"], m.key("goals"), "expected 'random' (or give waypoints:), got '" + goals + "'");
+    }
+  }
+  m.finish();
+  s.people.push_back(p);
+}
+
+void read_predictor(Sink& sink, MapReader& m, predictor::PredictorDef& d) {
+  m.get_in("window_s", d.window_s, 0.0, 60.0, true);
+  m.get_in("trigger_mean_turn_rad", d.trigger_mean_turn_rad, 0.0, 3.2);
+  m.get_in("trigger_max_turn_rad", d.trigger_max_turn_rad, 0.0, 3.2);
+  m.get_in("min_speed_mps", d.min_speed_mps, 0.0, 20.0);
+  m.get_in("obstacle_clearance_m", d.obstacle_clearance_m, 0.0, 10.0, true);
+  m.get_in("epsilon", d.epsilon, 0.0, 1.0, true);
+  m.get("enable_front", d.enable_front);
+  m.get("enable_side", d.enable_side);
+  m.get("enable_clearing", d.enable_clearing);
+  m.get_in("sector_count", d.sector_count, 3, 3600);
+  m.get("enable_fusion", d.enable_fusion);
+  m.get_in("gate_radius_m", d.gate_radius_m, 0.0, 100.0, true);
+  m.get_in("c1", d.c1, 1.0, 100.0, true);
+  m.get_in("c2", d.c2, 0.0, 100.0);
+  m.get_in("process_noise", d.process_noise, 0.0, 100.0);
+  m.get("enable_decay", d.enable_decay);
+  m.get_in("retention_s", d.retention_s, 0.0, 1e6);
+  m.get_in("cost_horizon_s", d.cost_horizon_s, 0.0, 1e6, true);
+  m.get_in("cost_min", d.cost_min, 0.0, 1.0);
+  std::string vs;
+  if (m.get("velocity_source", vs)) {
+    if (vs == "current") d.velocity_source = predictor::VelocitySource::Current;
+    else if (vs == "previous") d.velocity_source = predictor::VelocitySource::Previous;
+    else if (vs == "window_mean") d.velocity_source = predictor::VelocitySource::WindowMean;
+    else
+      sink.error(m.node()["velocity_source"], m.key("velocity_source"),
+                 "expected current, previous or window_mean, got '" + vs + "'");
+  }
+  m.finish();
+}
+
+void read_root(Sink& sink, const YAML::Node& root, Scenario& s) {
+  MapReader r(sink, root, "");
+  if (!r.ok()) {
+    if (!root.IsDefined() || root.IsNull()) sink.error(0, "", "file is empty (expected a scenario mapping)");
+    return;
+  }
+  r.get("name", s.name);
+  r.get("seed", s.seed);
+  r.get_in("dt", s.dt, 0.0, 1.0, true);
+  r.get_in("duration", s.duration, 0.0, 1e6, true);
+
+  if (r.has("world")) {
+    MapReader w(sink, r.child("world"), "world");
+    w.require("min", s.bounds.min);
+    w.require("max", s.bounds.max);
+    w.get("walls", s.bounds.walls);
+    w.finish();
+    if (!(s.bounds.max.x() > s.bounds.min.x() && s.bounds.max.y() > s.bounds.min.y()))
+      sink.error(w.node(), "world", "world.max must be greater than world.min in x and y");
+  } else {
+    sink.error(root, "world", "required key is missing");
+  }
+
+  if (YAML::Node obs = r.child("obstacles"); obs.IsDefined() && !obs.IsNull()) {
+    if (!obs.IsSequence()) sink.error(obs, "obstacles", "expected a list");
+    else
+      for (std::size_t i = 0; i < obs.size(); ++i) read_obstacle(sink, obs[i], "obstacles[" + std::to_string(i) + "]", s);
+  }
+  if (YAML::Node ppl = r.child("people"); ppl.IsDefined() && !ppl.IsNull()) {
+    if (!ppl.IsSequence()) sink.error(ppl, "people", "expected a list");
+    else
+      for (std::size_t i = 0; i < ppl.size(); ++i) read_person(sink, ppl[i], "people[" + std::to_string(i) + "]", s);
+  }
+  if (r.has("walker")) {
+    MapReader w(sink, r.child("walker"), "walker");
+    auto& d = s.walker;
+    w.get_in("reaction_distance", d.reaction_distance, 0.0, 100.0, true);
+    double fov_deg = d.reaction_fov / kDeg;
+    if (w.get_in("reaction_fov_deg", fov_deg, 0.0, 360.0, true)) d.reaction_fov = fov_deg * kDeg;
+    w.get_in("repulsion_gain", d.repulsion_gain, 0.0, 1e3);
+    double turn_deg = d.turn_rate_max / kDeg;
+    if (w.get_in("turn_rate_max_deg", turn_deg, 0.0, 1e5, true)) d.turn_rate_max = turn_deg * kDeg;
+    w.get_in("accel_max", d.accel_max, 0.0, 1e3, true);
+    w.get_in("goal_tolerance", d.goal_tolerance, 0.0, 100.0, true);
+    w.get_in("goal_min_distance", d.goal_min_distance, 0.0, 1e3);
+    w.finish();
+  }
+  if (r.has("robot")) {
+    MapReader w(sink, r.child("robot"), "robot");
+    YAML::Node pose = w.child("pose");
+    if (pose.IsDefined()) {
+      if (!pose.IsSequence() || (pose.size() != 2 && pose.size() != 3)) {
+        sink.error(pose, "robot.pose", "expected [x, y] or [x, y, yaw_deg]");
+      } else {
+        double yaw_deg = 0.0;
+        detail::decode(sink, pose[0], "robot.pose[0]", s.robot.x);
+        detail::decode(sink, pose[1], "robot.pose[1]", s.robot.y);
+        if (pose.size() == 3 && detail::decode(sink, pose[2], "robot.pose[2]", yaw_deg)) s.robot.yaw = yaw_deg * kDeg;
+      }
+    }
+    w.get_in("radius", s.robot.radius, 0.0, 10.0, true);
+    w.finish();
+  }
+  if (r.has("lidar")) {
+    MapReader w(sink, r.child("lidar"), "lidar");
+    auto& d = s.lidar;
+    w.get_in("rays", d.rays, 1, 100000);
+    double fov_deg = d.fov / kDeg;
+    if (w.get_in("fov_deg", fov_deg, 0.0, 360.0, true)) d.fov = fov_deg * kDeg;
+    w.get_in("range_max", d.range_max, 0.0, 1e3, true);
+    w.get_in("rate_hz", d.rate_hz, 0.0, 1e4, true);
+    w.get_in("noise_sigma", d.noise_sigma, 0.0, 10.0);
+    w.finish();
+  }
+  if (r.has("tracker")) {
+    MapReader w(sink, r.child("tracker"), "tracker");
+    w.get_in("min_hits", s.tracker.min_hits, 1, 100000);
+    w.get_in("position_noise", s.tracker.position_noise, 0.0, 10.0);
+    w.get_in("velocity_noise", s.tracker.velocity_noise, 0.0, 10.0);
+    w.finish();
+  }
+  if (r.has("predictor")) {
+    MapReader w(sink, r.child("predictor"), "predictor");
+    read_predictor(sink, w, s.predictor);
+  }
+  r.finish();
+}
+
+}  // namespace
+
+// ------------------------------------------------------------------------------------------------
+// Semantic validation
+
+namespace {
+
+bool inside_bounds(const Bounds& b, const Vec2& p, double margin) {
+  return p.x() >= b.min.x() + margin && p.x() <= b.max.x() - margin && p.y() >= b.min.y() + margin &&
+         p.y() <= b.max.y() - margin;
+}
+
+/// Signed distance from p to an authored obstacle (negative inside).
+double obstacle_distance(const ObstacleDef& o, const Vec2& p) {
+  switch (o.type) {
+    case ShapeType::Circle: return (p - o.center).norm() - o.radius;
+    case ShapeType::Box: {
+      const double c = std::cos(-o.angle), s = std::sin(-o.angle);
+      const Vec2 d = p - o.center;
+      const Vec2 l{c * d.x() - s * d.y(), s * d.x() + c * d.y()};
+      const Vec2 q = l.cwiseAbs() - o.half_extents;
+      return q.cwiseMax(0.0).norm() + std::min(std::max(q.x(), q.y()), 0.0);
+    }
+    case ShapeType::Polygon: {
+      double best = 1e300;
+      bool inside = true;
+      const auto& v = o.vertices;
+      for (std::size_t i = 0; i < v.size(); ++i) {
+        const Vec2 a = v[i], b = v[(i + 1) % v.size()];
+        const Vec2 e = b - a;
+        const double t = std::clamp((p - a).dot(e) / std::max(e.squaredNorm(), 1e-12), 0.0, 1.0);
+        best = std::min(best, (p - (a + t * e)).norm());
+        if (e.x() * (p.y() - a.y()) - e.y() * (p.x() - a.x()) < 0) inside = false;
+      }
+      return inside ? -best : best;
+    }
+  }
+  return 1e300;
+}
+
+}  // namespace
+
+std::vector<Diagnostic> validate_scenario(const Scenario& s) {
+  Sink sink(s.path.empty() ? "<scenario>" : s.path);
+  const Bounds& b = s.bounds;
+  const Vec2 robot{s.robot.x, s.robot.y};
+  if (!inside_bounds(b, robot, s.robot.radius)) sink.error(0, "robot.pose", "robot is outside the world bounds");
+  for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
+    const auto& o = s.obstacles[i];
+    const std::string key = "obstacles[" + std::to_string(i) + "]";
+    if (o.type == ShapeType::Polygon) {
+      const auto& v = o.vertices;
+      if (v.size() < 3 || v.size() > 8) {
+        sink.error(o.line, key, "polygon needs 3 to 8 vertices, got " + std::to_string(v.size()));
+        continue;
+      }
+      double area2 = 0.0;
+      bool convex = true;
+      for (std::size_t k = 0; k < v.size(); ++k) {
+        const Vec2 a = v[k], bb = v[(k + 1) % v.size()], c = v[(k + 2) % v.size()];
+        area2 += a.x() * bb.y() - bb.x() * a.y();
+        const Vec2 e1 = bb - a, e2 = c - bb;
+        if (e1.x() * e2.y() - e1.y() * e2.x() < -1e-12) convex = false;
+      }
+      if (area2 < 0) {
+        sink.error(o.line, key, "polygon vertices must be counter-clockwise");
+        continue;
+      }
+      if (area2 < 1e-6) {
+        sink.error(o.line, key, "polygon has (near) zero area");
+        continue;
+      }
+      if (!convex) {
+        sink.error(o.line, key, "polygon must be convex (split it into several)");
+        continue;
+      }
+      for (const auto& p : v)
+        if (!inside_bounds(b, p, -1e-9)) {
+          sink.error(o.line, key, "polygon vertex is outside the world bounds");
+          break;
+        }
+    } else {
+      const double r = o.type == ShapeType::Circle ? o.radius : 0.0;
+      if (!inside_bounds(b, o.center, r - 1e-9))
+        sink.error(o.line, key, "obstacle is outside the world bounds");
+    }
+    if (obstacle_distance(o, robot) < s.robot.radius)
+      sink.error(o.line, key, "the robot is inside (or touching) this obstacle");
+  }
+  for (std::size_t i = 0; i < s.people.size(); ++i) {
+    const auto& p = s.people[i];
+    const std::string key = "people[" + std::to_string(i) + "]";
+    if (!inside_bounds(b, p.start, p.radius)) sink.error(p.line, key + ".start", "person starts outside the world");
+    for (std::size_t j = 0; j < s.obstacles.size(); ++j)
+      if (s.obstacles[j].vertices.size() >= 3 || s.obstacles[j].type != ShapeType::Polygon)
+        if (obstacle_distance(s.obstacles[j], p.start) < p.radius) {
+          sink.error(p.line, key + ".start", "person starts inside obstacles[" + std::to_string(j) + "]");
+          break;
+        }
+    if ((p.start - robot).norm() < p.radius + s.robot.radius)
+      sink.error(p.line, key + ".start", "person starts on top of the robot");
+    for (std::size_t k = 0; k < p.waypoints.size(); ++k)
+      if (!inside_bounds(b, p.waypoints[k], p.radius))
+        sink.error(p.line, key + ".waypoints[" + std::to_string(k) + "]", "waypoint is outside the world");
+  }
+  // Capacity: random people need room. Count disc footprints against free area (hexagonal packing
+  // at 50% is the practical limit for random placement).
+  const double area = (b.max - b.min).prod();
+  double used = 0.0;
+  for (const auto& o : s.obstacles)
+    if (o.type == ShapeType::Circle) used += std::numbers::pi * o.radius * o.radius;
+    else if (o.type == ShapeType::Box) used += 4.0 * o.half_extents.prod();
+  for (const auto& g : s.obstacle_generators) {
+    const double side = g.size_max + 2 * g.margin;
+    used += g.count_max * side * side;
+  }
+  double people_area = 0.0;
+  for (const auto& g : s.crowd_generators) {
+    const int n = g.count + g.stationary_count;
+    people_area += n * std::pow(2.0 * g.radius + 0.1, 2.0);
+    if (g.speed_max > 0 && !(g.speed_min > 0)) sink.error(g.line, "people.random.speed", "speed must be > 0");
+  }
+  for (const auto& p : s.people) people_area += std::pow(2.0 * p.radius + 0.1, 2.0);
+  if (people_area > 0.5 * std::max(area - used, 0.0)) {
+    const int line = s.crowd_generators.empty() ? 0 : s.crowd_generators.front().line;
+    sink.error(line, "people", "more people than fit: they need ~" + MapReader::fmt(people_area) +
+                                   " m^2 but the free area is ~" + MapReader::fmt(std::max(area - used, 0.0)) + " m^2");
+  }
+  for (const auto& g : s.obstacle_generators)
+    if (g.keepout_radius > (b.max - b.min).norm())
+      sink.error(g.line, "obstacles.random.keepout", "keep-out radius is larger than the world");
+  // The LiDAR must fire on a physics step.
+  const double steps = 1.0 / (s.lidar.rate_hz * s.dt);
+  if (std::fabs(steps - std::round(steps)) > 1e-6 || std::round(steps) < 1)
+    sink.error(0, "lidar.rate_hz", "1 / (rate_hz * dt) must be a whole number of physics steps, got " +
+                                       MapReader::fmt(steps));
+  if (s.predictor.trigger_max_turn_rad < s.predictor.trigger_mean_turn_rad)
+    sink.error(0, "predictor.trigger_max_turn_rad", "must be >= predictor.trigger_mean_turn_rad");
+  return std::move(sink.diagnostics());
+}
+
+namespace {
+
+std::vector<Diagnostic> parse_into(const std::string& text, const std::string& file, Scenario& s) {
+  Sink sink(file);
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    sink.error(e.mark.line + 1, "", "YAML syntax error: " + e.msg);
+    return std::move(sink.diagnostics());
+  }
+  s.path = file;
+  read_root(sink, root, s);
+  if (s.name.empty()) s.name = std::filesystem::path(file).stem().string();
+  auto ds = std::move(sink.diagnostics());
+  if (ds.empty()) {
+    auto sem = validate_scenario(s);
+    ds.insert(ds.end(), sem.begin(), sem.end());
+  }
+  return ds;
+}
+
+}  // namespace
+
+Scenario parse_scenario(const std::string& yaml_text, const std::string& file) {
+  Scenario s;
+  auto ds = parse_into(yaml_text, file, s);
+  if (!ds.empty()) throw InputError(std::move(ds));
+  return s;
+}
+
+std::vector<Diagnostic> check_scenario_file(const std::string& path, Scenario* out) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    return {{path, 0, "", std::filesystem::exists(path, ec) ? "not a regular file" : "no such file"}};
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return {{path, 0, "", "cannot open file for reading"}};
+  std::stringstream ss;
+  ss << in.rdbuf();
+  Scenario s;
+  auto ds = parse_into(ss.str(), path, s);
+  if (ds.empty() && out) *out = std::move(s);
+  return ds;
+}
+
+Scenario load_scenario(const std::string& path) {
+  Scenario s;
+  auto ds = check_scenario_file(path, &s);
+  if (!ds.empty()) throw InputError(std::move(ds));
+  return s;
+}
+
+}  // namespace crowdsight::sim

@@ -1,0 +1,24 @@
+include(GoogleTest)
+
+# crowdsight_test(NAME SOURCES a.cpp b.cpp LIBS lib...)
+function(crowdsight_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main GTest::gmock crowdsight_warnings)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE
+    CROWDSIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    CROWDSIGHT_BINARY_DIR="${PROJECT_BINARY_DIR}"
+    CROWDSIGHT_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+  if(TARGET crowdsight)
+    target_compile_definitions(${name} PRIVATE CROWDSIGHT_CLI="$<TARGET_FILE:crowdsight>")
+    add_dependencies(${name} crowdsight)
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES LABELS "${T_LABELS}")
+endfunction()
+
+# --- predictor: builds and tests alone (CROWDSIGHT_PREDICTOR_ONLY=ON) ---------------------------
+
+if(NOT CROWDSIGHT_PREDICTOR_ONLY)
+  crowdsight_test(scenario_loader_test SOURCES scenario_loader_test.cpp LIBS crowdsight::sim LABELS sim)
+endif()

@@ -1,0 +1,168 @@
+// Scenario loading: shipped files load, and each kind of mistake is reported with file:line: key.
+#include <crowdsight/sim/scenario_loader.hpp>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <numbers>
+
+using namespace crowdsight::sim;
+using ::testing::HasSubstr;
+
+namespace {
+
+std::vector<Diagnostic> problems(const std::string& yaml) {
+  try {
+    parse_scenario(yaml, "t.yaml");
+  } catch (const InputError& e) {
+    return e.diagnostics();
+  }
+  return {};
+}
+
+const char* kMinimal = "world: {min: [-5, -5], max: [5, 5]}\n";
+
+}  // namespace
+
+TEST(ScenarioLoader, ShippedScenariosLoad) {
+  for (const char* f : {"paper.yaml", "corridor.yaml", "crowd.yaml"}) {
+    const std::string path = std::string(CROWDSIGHT_SOURCE_DIR) + "/scenarios/" + f;
+    const auto ds = check_scenario_file(path);
+    for (const auto& d : ds) ADD_FAILURE() << d.str();
+  }
+}
+
+TEST(ScenarioLoader, PaperScenarioHasThePapersSetup) {
+  const Scenario s = load_scenario(std::string(CROWDSIGHT_SOURCE_DIR) + "/scenarios/paper.yaml");
+  EXPECT_EQ(s.name, "paper");
+  EXPECT_DOUBLE_EQ(s.lidar.range_max, 3.0);
+  EXPECT_EQ(s.lidar.rays, 360);
+  EXPECT_NEAR(s.lidar.fov, 2 * std::numbers::pi, 1e-12);
+  EXPECT_DOUBLE_EQ(s.robot.x, 0.0);
+  ASSERT_EQ(s.crowd_generators.size(), 1u);
+  EXPECT_EQ(s.crowd_generators[0].count, 10);
+  EXPECT_DOUBLE_EQ(s.crowd_generators[0].radius, 0.2);
+  EXPECT_DOUBLE_EQ((s.bounds.max - s.bounds.min).x(), 10.0);
+}
+
+TEST(ScenarioLoader, DefaultsApplyWhenSectionsAreAbsent) {
+  const Scenario s = parse_scenario(kMinimal, "t.yaml");
+  EXPECT_EQ(s.name, "t");
+  EXPECT_DOUBLE_EQ(s.dt, 0.05);
+  EXPECT_DOUBLE_EQ(s.lidar.rate_hz, 10.0);
+  EXPECT_EQ(s.tracker.min_hits, 2);
+}
+
+TEST(ScenarioLoader, ParsesEveryObstacleKind) {
+  const Scenario s = parse_scenario(std::string(kMinimal) + R"(
+obstacles:
+  - circle: {center: [1, 2], radius: 0.3}
+  - box: {center: [-2, 2], size: [1, 0.5], angle_deg: 90}
+  - polygon: [[2, -2], [3, -2], [3, -1]]
+  - wall: {from: [-4, -4], to: [-4, -2], thickness: 0.2}
+  - random: {count: [2, 4], size: [0.3, 0.6], keepout: 1.5}
+)",
+                                    "t.yaml");
+  ASSERT_EQ(s.obstacles.size(), 4u);
+  EXPECT_EQ(s.obstacles[0].type, ShapeType::Circle);
+  EXPECT_DOUBLE_EQ(s.obstacles[0].radius, 0.3);
+  EXPECT_EQ(s.obstacles[0].line, 4);  // line 2 is blank, 3 is "obstacles:"
+  EXPECT_EQ(s.obstacles[1].type, ShapeType::Box);
+  EXPECT_NEAR(s.obstacles[1].angle, std::numbers::pi / 2, 1e-12);
+  EXPECT_DOUBLE_EQ(s.obstacles[1].half_extents.x(), 0.5);
+  EXPECT_EQ(s.obstacles[2].vertices.size(), 3u);
+  // The wall becomes a 2 m x 0.2 m box at its midpoint, rotated to vertical.
+  EXPECT_DOUBLE_EQ(s.obstacles[3].center.y(), -3.0);
+  EXPECT_DOUBLE_EQ(s.obstacles[3].half_extents.x(), 1.0);
+  EXPECT_DOUBLE_EQ(s.obstacles[3].half_extents.y(), 0.1);
+  EXPECT_NEAR(s.obstacles[3].angle, std::numbers::pi / 2, 1e-12);
+  ASSERT_EQ(s.obstacle_generators.size(), 1u);
+  EXPECT_EQ(s.obstacle_generators[0].count_min, 2);
+  EXPECT_EQ(s.obstacle_generators[0].count_max, 4);
+  EXPECT_DOUBLE_EQ(s.obstacle_generators[0].keepout_radius, 1.5);
+}
+
+TEST(ScenarioLoader, ParsesPeopleAndPolicies) {
+  const Scenario s = parse_scenario(std::string(kMinimal) + R"(
+people:
+  - {start: [1, 1], speed: 1.2, goals: random}
+  - {start: [2, 2], waypoints: [[3, 3], [4, 4]], loop: false}
+  - {start: [-2, -2], speed: 0}
+  - random: {count: 3, stationary: 1, speed: [0.5, 1.0]}
+)",
+                                    "t.yaml");
+  ASSERT_EQ(s.people.size(), 3u);
+  EXPECT_EQ(s.people[0].goal_policy, GoalPolicy::RandomGoals);
+  EXPECT_EQ(s.people[1].goal_policy, GoalPolicy::Waypoints);
+  EXPECT_FALSE(s.people[1].loop);
+  EXPECT_DOUBLE_EQ(s.people[2].speed, 0.0);
+  ASSERT_EQ(s.crowd_generators.size(), 1u);
+  EXPECT_EQ(s.crowd_generators[0].stationary_count, 1);
+  EXPECT_DOUBLE_EQ(s.crowd_generators[0].speed_max, 1.0);
+}
+
+TEST(ScenarioLoader, UnknownKeyNamesFileLineAndKeyWithSuggestion) {
+  const auto ds = problems(std::string(kMinimal) + "lidar:\n  rays: 360\n  rnage_max: 3\n");
+  ASSERT_EQ(ds.size(), 1u);
+  EXPECT_EQ(ds[0].file, "t.yaml");
+  EXPECT_EQ(ds[0].line, 4);
+  EXPECT_EQ(ds[0].key, "lidar.rnage_max");
+  EXPECT_THAT(ds[0].message, HasSubstr("unknown key"));
+  EXPECT_THAT(ds[0].message, HasSubstr("range_max"));
+  EXPECT_EQ(ds[0].str(), "t.yaml:4: lidar.rnage_max: " + ds[0].message);
+}
+
+TEST(ScenarioLoader, WrongTypeIsReported) {
+  const auto ds = problems(std::string(kMinimal) + "lidar: {rays: many}\n");
+  ASSERT_EQ(ds.size(), 1u);
+  EXPECT_EQ(ds[0].key, "lidar.rays");
+  EXPECT_EQ(ds[0].line, 2);
+  EXPECT_THAT(ds[0].message, HasSubstr("integer"));
+}
+
+TEST(ScenarioLoader, NonFiniteNumbersAreRejected) {
+  const auto ds = problems(std::string(kMinimal) + "dt: .nan\nduration: .inf\n");
+  ASSERT_EQ(ds.size(), 2u);
+  EXPECT_EQ(ds[0].key, "dt");
+  EXPECT_EQ(ds[1].key, "duration");
+  EXPECT_THAT(ds[0].message, HasSubstr("finite"));
+}
+
+TEST(ScenarioLoader, SyntaxErrorHasALine) {
+  const auto ds = problems("world: {min: [-5, -5], max: [5, 5]\nlidar: [\n");
+  ASSERT_EQ(ds.size(), 1u);
+  EXPECT_GT(ds[0].line, 0);
+  EXPECT_THAT(ds[0].message, HasSubstr("syntax"));
+}
+
+TEST(ScenarioLoader, ReportsAllProblemsInOnePass) {
+  const auto ds = problems(std::string(kMinimal) +
+                           "lidar: {rays: 0, range_max: -1}\nrobot: {radius: abc}\nbogus: 1\n");
+  EXPECT_EQ(ds.size(), 4u);
+}
+
+TEST(ScenarioLoader, GeometryProblems) {
+  auto ds = problems(std::string(kMinimal) + "obstacles:\n  - circle: {center: [9, 9], radius: 0.3}\n");
+  ASSERT_EQ(ds.size(), 1u);
+  EXPECT_THAT(ds[0].message, HasSubstr("outside"));
+  EXPECT_EQ(ds[0].line, 3);
+
+  ds = problems(std::string(kMinimal) + "obstacles:\n  - circle: {center: [0.1, 0], radius: 0.5}\n");
+  ASSERT_EQ(ds.size(), 1u);
+  EXPECT_THAT(ds[0].message, HasSubstr("robot is inside"));
+
+  ds = problems(std::string(kMinimal) + "obstacles:\n  - polygon: []\n");
+  ASSERT_EQ(ds.size(), 1u);
+  EXPECT_THAT(ds[0].message, HasSubstr("3 to 8 vertices"));
+
+  ds = problems(std::string(kMinimal) + "people:\n  - random: {count: 2000}\n");
+  ASSERT_EQ(ds.size(), 1u);
+  EXPECT_THAT(ds[0].message, HasSubstr("more people than fit"));
+}
+
+TEST(ScenarioLoader, MissingFileIsReported) {
+  const auto ds = check_scenario_file("/nonexistent/x.yaml");
+  ASSERT_EQ(ds.size(), 1u);
+  EXPECT_EQ(ds[0].file, "/nonexistent/x.yaml");
+  EXPECT_THAT(ds[0].message, HasSubstr("no such file"));
+}

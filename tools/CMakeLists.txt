@@ -1,0 +1,12 @@
+# The crowdsight CLI: one file per verb, registered in main.cpp.
+add_executable(crowdsight
+  crowdsight/main.cpp
+  crowdsight/cmd_validate.cpp
+)
+target_include_directories(crowdsight PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/crowdsight)
+target_link_libraries(crowdsight PRIVATE crowdsight::eval crowdsight::sim crowdsight::predictor CLI11::CLI11
+                      crowdsight_warnings)
+
+if(CROWDSIGHT_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_sim.cpp AND FALSE)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,7 @@
+# crowdsight-bench: Google Benchmark figures quoted in the README.
+find_package(benchmark REQUIRED)
+add_executable(crowdsight-bench
+  bench_sim.cpp
+)
+target_link_libraries(crowdsight-bench PRIVATE crowdsight::sim crowdsight::predictor benchmark::benchmark_main
+                      crowdsight_warnings)

@@ -1,0 +1,33 @@
+// crowdsight validate FILE...: report every problem in each scenario, exit 2 if any.
+#include "commands.hpp"
+
+#include <crowdsight/sim/scenario_loader.hpp>
+
+#include <iostream>
+#include <memory>
+
+namespace crowdsight::cli {
+
+void add_validate(CLI::App& app) {
+  auto files = std::make_shared<std::vector<std::string>>();
+  auto* cmd = app.add_subcommand("validate", "Check scenario files; print every problem as file:line: key: message");
+  cmd->add_option("FILE", *files, "Scenario YAML file(s)")->required();
+  cmd->callback([files] {
+    std::size_t problems = 0;
+    for (const auto& f : *files) {
+      sim::Scenario s;
+      const auto ds = sim::check_scenario_file(f, &s);
+      for (const auto& d : ds) std::cerr << d.str() << "\n";
+      problems += ds.size();
+      if (ds.empty())
+        std::cout << f << ": ok (" << s.obstacles.size() << " authored obstacles, " << s.people.size()
+                  << " authored people, " << s.duration << " s)\n";
+    }
+    if (problems) {
+      std::cerr << problems << " problem" << (problems == 1 ? "" : "s") << " found\n";
+      throw CLI::RuntimeError(kBadInput);
+    }
+  });
+}
+
+}  // namespace crowdsight::cli

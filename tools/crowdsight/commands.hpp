@@ -1,0 +1,14 @@
+// Each CLI verb lives in its own cmd_<verb>.cpp and registers itself here.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace crowdsight::cli {
+
+/// Exit codes shared by every verb.
+enum Exit : int { kOk = 0, kFailure = 1, kBadInput = 2 };
+
+void add_validate(CLI::App& app);
+void add_run(CLI::App& app);
+
+}  // namespace crowdsight::cli

@@ -1,0 +1,35 @@
+// crowdsight — people-as-sensors occlusion prediction: simulate, predict, evaluate, report.
+#include "commands.hpp"
+
+#include <crowdsight/sim/diagnostics.hpp>
+
+#include <iostream>
+
+int main(int argc, char** argv) {
+  using namespace crowdsight;
+  CLI::App app{"crowdsight: predict obstacles hidden from a robot's LiDAR by watching people swerve"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("crowdsight 0.1.0"));
+  cli::add_validate(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::RuntimeError& e) {  // a verb's own failure, already reported
+    return e.get_exit_code();
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return cli::kBadInput;
+  } catch (const sim::InputError& e) {
+    std::cerr << e.what() << "\n";
+    return cli::kBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "crowdsight: error: " << e.what() << "\n";
+    return cli::kFailure;
+  }
+  return cli::kOk;
+}
