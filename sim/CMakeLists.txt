@@ -2,6 +2,11 @@
 add_library(crowdsight_sim
   src/scenario_loader.cpp
   src/atomic_file.cpp
+  src/world.cpp
+  src/walker.cpp
+  src/lidar.cpp
+  src/tracker.cpp
+  src/episode.cpp
 )
 add_library(crowdsight::sim ALIAS crowdsight_sim)
 target_include_directories(crowdsight_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -2,6 +2,7 @@
 add_executable(crowdsight
   crowdsight/main.cpp
   crowdsight/cmd_validate.cpp
+  crowdsight/cmd_run.cpp
 )
 target_include_directories(crowdsight PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/crowdsight)
 target_link_libraries(crowdsight PRIVATE crowdsight::eval crowdsight::sim crowdsight::predictor CLI11::CLI11

@@ -18,6 +18,9 @@ struct Obstacle {
   ObstacleDef shape;     ///< polygon vertices are world-frame; boxes keep center/half_extents/angle
   bool generated = false;
   bool boundary = false; ///< one of the world's bounding walls
+  std::vector<Vec2> outline;  ///< m, world-frame corners counter-clockwise (box, polygon); empty for circles
+  Vec2 bound_center = Vec2::Zero();  ///< m, centre of a circle enclosing the obstacle
+  double bound_radius = 0.0;         ///< m, radius of that circle
 };
 
 /// Ground-truth state of one person.

@@ -1,0 +1,52 @@
+// The reaction-based walking model (private to sim/). People head straight for their goal and do
+// not plan; what they perceive within WalkerDef::reaction_distance inside the forward cone
+// WalkerDef::reaction_fov pushes them away:
+//
+//   w_k   = (1 - d_k / R)^kRepulsionExponent        d_k: distance from the walker's centre to the
+//                                                    nearest surface point s_k, R: reaction_distance
+//   rep   = sum_k w_k * (n_k + a_k * l_k)            n_k: unit vector from s_k to the walker
+//                                                    a_k = max(0, -n_k . heading): how head-on it is
+//                                                    l_k: unit lateral, away from the side s_k is on
+//                                                    (exactly ahead: keep the previous side, else right)
+//   dir   = normalize(goal_dir + repulsion_gain * rep)
+//
+// The heading turns towards dir by at most turn_rate_max * dt, the speed towards the preferred
+// speed (scaled down while the turn still needed is large) by at most accel_max * dt.
+#pragma once
+
+#include <crowdsight/sim/scenario.hpp>
+
+#include <vector>
+
+namespace crowdsight::sim::detail {
+
+/// Exponent p of the repulsion weight (1 - d/R)^p (1 = linear; larger = later, sharper swerves).
+inline constexpr double kRepulsionExponent = 1.0;
+/// Lowest fraction of the preferred speed kept while turning sharply.
+inline constexpr double kMinTurnSpeedFraction = 0.4;
+
+/// Something a walker perceives this step.
+struct Percept {
+  Vec2 surface = Vec2::Zero();  ///< m, nearest surface point of the perceived body
+  int obstacle = -1;            ///< obstacle id (or -1)
+  int person = -1;              ///< person id (or -1); both -1 = the robot
+};
+
+struct WalkerState {
+  double heading = 0.0;  ///< rad
+  double speed = 0.0;    ///< m/s
+  int side = 0;          ///< lateral side of the last head-on swerve: +1 left, -1 right, 0 none yet
+};
+
+struct WalkerOutput {
+  bool reacting = false;
+  int reacting_to_obstacle = -1;
+  int reacting_to_person = -1;
+};
+
+/// One step of the model: updates `state` (heading, speed) from the walker's position, goal,
+/// preferred speed and what it perceives.
+WalkerOutput walker_step(const WalkerDef& def, double dt, const Vec2& position, const Vec2& goal,
+                         double preferred_speed, const std::vector<Percept>& percepts, WalkerState& state);
+
+}  // namespace crowdsight::sim::detail

@@ -1,0 +1,457 @@
+// The Box2D world: static obstacles, dynamic walker discs, static standing people and robot.
+#include <crowdsight/sim/diagnostics.hpp>
+#include <crowdsight/sim/world.hpp>
+
+#include "geometry.hpp"
+#include "walker.hpp"
+
+#include <box2d/box2d.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace crowdsight::sim {
+
+namespace {
+
+using detail::Percept;
+using detail::WalkerState;
+
+// Fixture tags: kind in the high bits, id in the low 32 bits.
+constexpr std::uintptr_t kTagObstacle = 1, kTagPerson = 2, kTagRobot = 3;
+std::uintptr_t tag(std::uintptr_t kind, int id) {
+  return (kind << 32) | static_cast<std::uint32_t>(id);
+}
+std::uintptr_t tag_kind(std::uintptr_t t) {
+  return t >> 32;
+}
+int tag_id(std::uintptr_t t) {
+  return static_cast<int>(t & 0xffffffffu);
+}
+
+constexpr int kVelocityIterations = 6;
+constexpr int kPositionIterations = 2;
+constexpr double kWallThickness = 0.5;    // m, boundary walls lie just outside the bounds
+constexpr int kPlacementTries = 2000;     // rejection-sampling attempts per placed object
+constexpr double kStartClearance = 0.05;  // m, free gap around a person's random start
+constexpr double kGoalClearance = 0.25;   // m, free gap around a random goal
+constexpr double kStuckTime = 4.0;        // s without progress before a random goal is re-drawn
+constexpr double kProgress = 0.3;         // m, what counts as progress towards the goal
+
+b2Vec2 b2v(const Vec2& v) {
+  return {static_cast<float>(v.x()), static_cast<float>(v.y())};
+}
+
+struct Walker {
+  WalkerState state;
+  GoalPolicy policy = GoalPolicy::RandomGoals;
+  std::vector<Vec2> waypoints;
+  bool loop = true;
+  std::size_t next_waypoint = 0;
+  bool finished = false;  // stop-at-end waypoint list done
+  double best_dist = 1e300;
+  double stuck_time = 0.0;
+};
+
+class QueryCollector : public b2QueryCallback {
+ public:
+  std::vector<std::uintptr_t> tags;
+  bool ReportFixture(b2Fixture* f) override {
+    tags.push_back(f->GetUserData().pointer);
+    return true;
+  }
+};
+
+}  // namespace
+
+struct World::Impl {
+  Scenario scenario;
+  std::uint64_t seed = 0;
+  Rng rng;
+  b2World world{b2Vec2(0.0f, 0.0f)};
+  std::vector<Obstacle> obstacles;
+  std::vector<PersonState> people;
+  std::vector<b2Body*> bodies;
+  std::vector<Walker> walkers;
+  b2Body* robot = nullptr;
+  std::int64_t step = 0;
+  QueryCollector query;
+  std::vector<Percept> percepts;
+  std::vector<PersonState> snapshot;
+
+  Vec2 robot_pos() const { return {scenario.robot.x, scenario.robot.y}; }
+  std::string file() const { return scenario.path.empty() ? "<scenario>" : scenario.path; }
+
+  void add_obstacle(ObstacleDef def, bool generated, bool boundary) {
+    Obstacle o;
+    o.id = static_cast<int>(obstacles.size());
+    o.shape = std::move(def);
+    o.generated = generated;
+    o.boundary = boundary;
+    o.outline = detail::outline_of(o.shape);
+    detail::bounding_circle(o.shape, o.outline, o.bound_center, o.bound_radius);
+    obstacles.push_back(std::move(o));
+  }
+
+  void create_obstacle_body(const Obstacle& o) {
+    b2BodyDef bd;
+    bd.type = b2_staticBody;
+    b2Body* body = world.CreateBody(&bd);
+    b2FixtureDef fd;
+    fd.friction = 0.0f;
+    fd.userData.pointer = tag(kTagObstacle, o.id);
+    if (o.shape.type == ShapeType::Circle) {
+      b2CircleShape c;
+      c.m_p = b2v(o.shape.center);
+      c.m_radius = static_cast<float>(o.shape.radius);
+      fd.shape = &c;
+      body->CreateFixture(&fd);
+    } else {
+      b2Vec2 v[b2_maxPolygonVertices];
+      const int n = std::min<int>(static_cast<int>(o.outline.size()), b2_maxPolygonVertices);
+      for (int i = 0; i < n; ++i) v[i] = b2v(o.outline[static_cast<std::size_t>(i)]);
+      b2PolygonShape p;
+      p.Set(v, n);
+      fd.shape = &p;
+      body->CreateFixture(&fd);
+    }
+  }
+
+  /// Free for a disc of radius r at p: inside the bounds, clear of obstacles and placed people.
+  bool free_point(const Vec2& p, double r, double clearance, std::size_t people_count) const {
+    const Bounds& b = scenario.bounds;
+    const double m = r + clearance;
+    if (p.x() < b.min.x() + m || p.x() > b.max.x() - m || p.y() < b.min.y() + m || p.y() > b.max.y() - m)
+      return false;
+    if ((p - robot_pos()).norm() < scenario.robot.radius + m) return false;
+    for (const auto& o : obstacles) {
+      if ((p - o.bound_center).norm() > o.bound_radius + m) continue;
+      if (detail::surface_distance(o.shape, o.outline, p) < m) return false;
+    }
+    for (std::size_t j = 0; j < people_count; ++j)
+      if ((p - people[j].position).norm() < r + people[j].radius + clearance) return false;
+    return true;
+  }
+
+  Vec2 random_point(double r) {
+    const Bounds& b = scenario.bounds;
+    return {rng.uniform(b.min.x() + r, b.max.x() - r), rng.uniform(b.min.y() + r, b.max.y() - r)};
+  }
+
+  void generate_obstacles() {
+    const Bounds& b = scenario.bounds;
+    for (const auto& g : scenario.obstacle_generators) {
+      const auto count = rng.uniform_int(g.count_min, g.count_max);
+      for (std::int64_t k = 0; k < count; ++k) {
+        bool placed = false;
+        for (int t = 0; t < kPlacementTries && !placed; ++t) {
+          ObstacleDef d;
+          d.line = g.line;
+          double br;
+          if (rng.uniform() < g.box_fraction) {
+            d.type = ShapeType::Box;
+            d.half_extents = {0.5 * rng.uniform(g.size_min, g.size_max),
+                              0.5 * rng.uniform(g.size_min, g.size_max)};
+            d.angle = rng.uniform(-std::numbers::pi, std::numbers::pi);
+            br = d.half_extents.norm();
+          } else {
+            d.type = ShapeType::Circle;
+            d.radius = 0.5 * rng.uniform(g.size_min, g.size_max);
+            br = d.radius;
+          }
+          const double m = br + g.margin;
+          if (b.max.x() - b.min.x() <= 2 * m || b.max.y() - b.min.y() <= 2 * m) break;
+          d.center = {rng.uniform(b.min.x() + m, b.max.x() - m), rng.uniform(b.min.y() + m, b.max.y() - m)};
+          if ((d.center - robot_pos()).norm() < g.keepout_radius + br) continue;
+          bool ok = true;
+          for (const auto& o : obstacles)
+            if ((d.center - o.bound_center).norm() < br + o.bound_radius + g.margin) {
+              ok = false;
+              break;
+            }
+          if (!ok) continue;
+          add_obstacle(std::move(d), true, false);
+          placed = true;
+        }
+        if (!placed)
+          throw InputError(Diagnostic{file(), g.line, "obstacles.random",
+                                      "could not place generated obstacle " + std::to_string(k + 1) + " of " +
+                                          std::to_string(count) + " after " +
+                                          std::to_string(kPlacementTries) +
+                                          " tries (too many, too large, or margin/keep-out too big)"});
+      }
+    }
+  }
+
+  void add_walls() {
+    const Bounds& b = scenario.bounds;
+    const Vec2 c = 0.5 * (b.min + b.max);
+    const Vec2 half = 0.5 * (b.max - b.min);
+    const double t = 0.5 * kWallThickness;
+    auto wall = [&](Vec2 center, Vec2 he) {
+      ObstacleDef d;
+      d.type = ShapeType::Box;
+      d.center = center;
+      d.half_extents = he;
+      add_obstacle(std::move(d), false, true);
+    };
+    wall({c.x(), b.min.y() - t}, {half.x() + 2 * t, t});  // bottom
+    wall({c.x(), b.max.y() + t}, {half.x() + 2 * t, t});  // top
+    wall({b.min.x() - t, c.y()}, {t, half.y()});          // left
+    wall({b.max.x() + t, c.y()}, {t, half.y()});          // right
+  }
+
+  void add_person(const Vec2& start, double radius, double speed, GoalPolicy policy,
+                  std::vector<Vec2> waypoints, bool loop) {
+    PersonState p;
+    p.id = static_cast<int>(people.size());
+    p.position = start;
+    p.radius = radius;
+    p.preferred_speed = speed;
+    p.stationary = !(speed > 0.0);
+    p.goal = start;
+    people.push_back(p);
+    Walker w;
+    w.policy = policy;
+    w.waypoints = std::move(waypoints);
+    w.loop = loop;
+    if (w.policy == GoalPolicy::Waypoints && w.waypoints.empty()) w.policy = GoalPolicy::RandomGoals;
+    walkers.push_back(std::move(w));
+  }
+
+  void generate_people() {
+    for (const auto& d : scenario.people)
+      add_person(d.start, d.radius, d.speed, d.goal_policy, d.waypoints, d.loop);
+    for (const auto& g : scenario.crowd_generators) {
+      const int total = g.count + g.stationary_count;
+      for (int k = 0; k < total; ++k) {
+        const bool standing = k >= g.count;
+        bool placed = false;
+        for (int t = 0; t < kPlacementTries && !placed; ++t) {
+          const Vec2 p = random_point(g.radius + kStartClearance);
+          if ((p - robot_pos()).norm() < std::max(g.keepout_radius, scenario.robot.radius + g.radius))
+            continue;
+          if (!free_point(p, g.radius, kStartClearance, people.size())) continue;
+          const double speed = standing ? 0.0 : rng.uniform(g.speed_min, g.speed_max);
+          add_person(p, g.radius, speed, GoalPolicy::RandomGoals, {}, true);
+          placed = true;
+        }
+        if (!placed)
+          throw InputError(Diagnostic{file(), g.line, "people.random",
+                                      "could not place person " + std::to_string(k + 1) + " of " +
+                                          std::to_string(total) + " after " +
+                                          std::to_string(kPlacementTries) + " tries (the room is too full)"});
+      }
+    }
+  }
+
+  /// A free random goal at least goal_min_distance from the person (relaxed if none is found).
+  Vec2 draw_goal(const PersonState& p) {
+    const double min_d = scenario.walker.goal_min_distance;
+    Vec2 fallback = p.position;
+    bool have_fallback = false;
+    for (int t = 0; t < 200; ++t) {
+      const Vec2 q = random_point(p.radius + kGoalClearance);
+      if (!free_point(q, p.radius, kGoalClearance, 0)) continue;
+      if ((q - p.position).norm() >= min_d) return q;
+      if (!have_fallback) fallback = q, have_fallback = true;
+    }
+    return fallback;
+  }
+
+  void set_goal(std::size_t i, const Vec2& g) {
+    people[i].goal = g;
+    walkers[i].best_dist = (g - people[i].position).norm();
+    walkers[i].stuck_time = 0.0;
+  }
+
+  void next_goal(std::size_t i) {
+    Walker& w = walkers[i];
+    if (w.policy == GoalPolicy::RandomGoals) {
+      set_goal(i, draw_goal(people[i]));
+      return;
+    }
+    if (w.next_waypoint >= w.waypoints.size()) {
+      if (!w.loop) {
+        w.finished = true;
+        return;
+      }
+      w.next_waypoint = 0;
+    }
+    set_goal(i, w.waypoints[w.next_waypoint++]);
+  }
+
+  void create_people_bodies() {
+    for (std::size_t i = 0; i < people.size(); ++i) {
+      const PersonState& p = people[i];
+      b2BodyDef bd;
+      bd.type = p.stationary ? b2_staticBody : b2_dynamicBody;
+      bd.position = b2v(p.position);
+      bd.fixedRotation = true;
+      bd.allowSleep = false;
+      b2Body* body = world.CreateBody(&bd);
+      b2CircleShape c;
+      c.m_radius = static_cast<float>(p.radius);
+      b2FixtureDef fd;
+      fd.shape = &c;
+      fd.density = 80.0f;  // kg/m^2: ~10 kg over a 0.2 m disc; only the mass ratios matter
+      fd.friction = 0.0f;
+      fd.restitution = 0.0f;
+      fd.userData.pointer = tag(kTagPerson, p.id);
+      body->CreateFixture(&fd);
+      bodies.push_back(body);
+    }
+  }
+
+  void create_robot() {
+    b2BodyDef bd;
+    bd.type = b2_staticBody;
+    bd.position = b2v(robot_pos());
+    robot = world.CreateBody(&bd);
+    b2CircleShape c;
+    c.m_radius = static_cast<float>(scenario.robot.radius);
+    b2FixtureDef fd;
+    fd.shape = &c;
+    fd.userData.pointer = tag(kTagRobot, 0);
+    robot->CreateFixture(&fd);
+  }
+
+  void build() {
+    for (const auto& d : scenario.obstacles) add_obstacle(d, false, false);
+    generate_obstacles();
+    if (scenario.bounds.walls) add_walls();
+    for (const auto& o : obstacles) create_obstacle_body(o);
+    generate_people();
+    for (std::size_t i = 0; i < people.size(); ++i) {
+      if (people[i].stationary) continue;
+      next_goal(i);
+      const Vec2 d = people[i].goal - people[i].position;
+      walkers[i].state.heading = d.squaredNorm() > 0 ? std::atan2(d.y(), d.x()) : 0.0;
+    }
+    create_people_bodies();
+    create_robot();
+  }
+
+  void perceive(std::size_t i) {
+    const PersonState& me = snapshot[i];
+    const float reach = static_cast<float>(scenario.walker.reaction_distance);
+    b2AABB box;
+    box.lowerBound = b2v(me.position) - b2Vec2(reach, reach);
+    box.upperBound = b2v(me.position) + b2Vec2(reach, reach);
+    query.tags.clear();
+    world.QueryAABB(&query, box);
+    percepts.clear();
+    for (const std::uintptr_t t : query.tags) {
+      const int id = tag_id(t);
+      Percept pc;
+      switch (tag_kind(t)) {
+        case kTagPerson: {
+          if (id == me.id) continue;
+          const PersonState& o = snapshot[static_cast<std::size_t>(id)];
+          const Vec2 d = me.position - o.position;
+          const double n = d.norm();
+          if (n < 1e-9) continue;
+          pc.surface = o.position + d * (o.radius / n);
+          pc.person = id;
+          break;
+        }
+        case kTagObstacle: {
+          const Obstacle& o = obstacles[static_cast<std::size_t>(id)];
+          detail::surface_distance(o.shape, o.outline, me.position, &pc.surface);
+          pc.obstacle = id;
+          break;
+        }
+        case kTagRobot: {
+          const Vec2 d = me.position - robot_pos();
+          const double n = d.norm();
+          if (n < 1e-9) continue;
+          pc.surface = robot_pos() + d * (scenario.robot.radius / n);
+          break;
+        }
+        default:
+          continue;
+      }
+      percepts.push_back(pc);
+    }
+  }
+
+  void step_once() {
+    const double dt = scenario.dt;
+    snapshot = people;
+    for (std::size_t i = 0; i < people.size(); ++i) {
+      PersonState& p = people[i];
+      if (p.stationary) continue;
+      Walker& w = walkers[i];
+      const double dist = (p.goal - p.position).norm();
+      if (!w.finished && dist < scenario.walker.goal_tolerance) next_goal(i);
+      perceive(i);
+      const double speed = w.finished ? 0.0 : p.preferred_speed;
+      const auto r = detail::walker_step(scenario.walker, dt, p.position, p.goal, speed, percepts, w.state);
+      p.reacting = r.reacting;
+      p.reacting_to_obstacle = r.reacting_to_obstacle;
+      p.reacting_to_person = r.reacting_to_person;
+      const Vec2 v = w.state.speed * Vec2(std::cos(w.state.heading), std::sin(w.state.heading));
+      bodies[i]->SetLinearVelocity(b2v(v));
+    }
+    world.Step(static_cast<float>(dt), kVelocityIterations, kPositionIterations);
+    ++step;
+    for (std::size_t i = 0; i < people.size(); ++i) {
+      PersonState& p = people[i];
+      if (p.stationary) continue;
+      const b2Vec2 x = bodies[i]->GetPosition();
+      const b2Vec2 v = bodies[i]->GetLinearVelocity();
+      p.position = {x.x, x.y};
+      p.velocity = {v.x, v.y};
+      Walker& w = walkers[i];
+      if (w.finished) continue;
+      const double dist = (p.goal - p.position).norm();
+      if (dist < w.best_dist - kProgress) {
+        w.best_dist = dist;
+        w.stuck_time = 0.0;
+      } else if ((w.stuck_time += dt) > kStuckTime) {
+        if (w.policy == GoalPolicy::RandomGoals)
+          set_goal(i, draw_goal(p));
+        else
+          w.best_dist = dist, w.stuck_time = 0.0;
+      }
+    }
+  }
+};
+
+World::World(const Scenario& scenario, std::uint64_t seed) : impl_(std::make_unique<Impl>()) {
+  impl_->scenario = scenario;
+  impl_->seed = seed;
+  impl_->rng = Rng::stream(seed, 0);
+  impl_->build();
+}
+World::~World() = default;
+World::World(World&&) noexcept = default;
+World& World::operator=(World&&) noexcept = default;
+
+void World::step() {
+  impl_->step_once();
+}
+double World::time() const {
+  return static_cast<double>(impl_->step) * impl_->scenario.dt;
+}
+std::int64_t World::step_index() const {
+  return impl_->step;
+}
+const Scenario& World::scenario() const {
+  return impl_->scenario;
+}
+std::uint64_t World::seed() const {
+  return impl_->seed;
+}
+const std::vector<Obstacle>& World::obstacles() const {
+  return impl_->obstacles;
+}
+const std::vector<PersonState>& World::people() const {
+  return impl_->people;
+}
+predictor::Pose2 World::robot_pose() const {
+  return {impl_->scenario.robot.x, impl_->scenario.robot.y, impl_->scenario.robot.yaw};
+}
+
+}  // namespace crowdsight::sim

@@ -1,0 +1,156 @@
+// crowdsight run FILE --seed N --out DIR [--duration S]: simulate one episode and write it as CSV.
+//
+//   people.csv         frame,time,id,x,y,vx,vy,radius,stationary,visible,hits,reacting   (ground truth)
+//   scans.csv          frame,time,robot_x,robot_y,robot_yaw,angle_min,angle_increment,r0..rN-1
+//   tracks.csv         frame,time,id,x,y,vx,vy                  (what the robot's tracker reports)
+//   obstacles.csv      id,type,boundary,cx,cy,radius,hx,hy,angle,vertices   (vertices "x y;x y;...")
+//   obstacle_seen.csv  frame,time,id,seen                       (one row per obstacle per frame)
+//   trajectories.txt   ETH/UCY text form "frame id x y", every person, every frame
+#include "commands.hpp"
+
+#include <crowdsight/sim/atomic_file.hpp>
+#include <crowdsight/sim/episode.hpp>
+#include <crowdsight/sim/scenario_loader.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+
+namespace crowdsight::cli {
+
+namespace {
+
+struct RunOptions {
+  std::string file;
+  std::uint64_t seed = 0;
+  bool seed_given = false;
+  std::string out;
+  std::optional<double> duration;
+};
+
+/// Fixed-format number (C locale, no stream state involved).
+std::string num(double v, int digits = 4) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+const char* type_name(sim::ShapeType t) {
+  switch (t) {
+    case sim::ShapeType::Circle:
+      return "circle";
+    case sim::ShapeType::Box:
+      return "box";
+    case sim::ShapeType::Polygon:
+      return "polygon";
+  }
+  return "?";
+}
+
+void write_obstacles(const std::string& path, const sim::World& world) {
+  sim::AtomicFile f(path);
+  auto& o = f.stream();
+  o << "id,type,boundary,cx,cy,radius,hx,hy,angle,vertices\n";
+  for (const auto& ob : world.obstacles()) {
+    const auto& s = ob.shape;
+    std::string verts;
+    for (const auto& v : ob.outline) verts += (verts.empty() ? "" : ";") + num(v.x()) + " " + num(v.y());
+    const sim::Vec2 c = s.type == sim::ShapeType::Polygon ? ob.bound_center : s.center;
+    o << ob.id << ',' << type_name(s.type) << ',' << (ob.boundary ? 1 : 0) << ',' << num(c.x()) << ','
+      << num(c.y()) << ',' << num(s.type == sim::ShapeType::Circle ? s.radius : 0.0) << ','
+      << num(s.type == sim::ShapeType::Box ? s.half_extents.x() : 0.0) << ','
+      << num(s.type == sim::ShapeType::Box ? s.half_extents.y() : 0.0) << ','
+      << num(s.type == sim::ShapeType::Box ? s.angle : 0.0, 6) << ',' << verts << '\n';
+  }
+  f.commit();
+}
+
+int run(const RunOptions& opt) {
+  sim::Scenario scenario = sim::load_scenario(opt.file);
+  if (opt.duration) scenario.duration = *opt.duration;
+  const std::uint64_t seed = opt.seed_given ? opt.seed : scenario.seed;
+  std::filesystem::create_directories(opt.out);
+  const std::string dir = opt.out + "/";
+
+  const auto t0 = std::chrono::steady_clock::now();
+  sim::Episode episode(scenario, seed);
+  write_obstacles(dir + "obstacles.csv", episode.world());
+
+  sim::AtomicFile people(dir + "people.csv"), scans(dir + "scans.csv"), tracks(dir + "tracks.csv"),
+      seen(dir + "obstacle_seen.csv"), traj(dir + "trajectories.txt");
+  people.stream() << "frame,time,id,x,y,vx,vy,radius,stationary,visible,hits,reacting\n";
+  scans.stream() << "frame,time,robot_x,robot_y,robot_yaw,angle_min,angle_increment";
+  for (int i = 0; i < scenario.lidar.rays; ++i) scans.stream() << ",r" << i;
+  scans.stream() << '\n';
+  tracks.stream() << "frame,time,id,x,y,vx,vy\n";
+  seen.stream() << "frame,time,id,seen\n";
+
+  sim::Frame fr;
+  std::int64_t frames = 0, visible = 0, person_samples = 0, reacting = 0;
+  while (episode.next(fr)) {
+    const std::string head = std::to_string(fr.index) + ',' + num(fr.time, 3) + ',';
+    for (std::size_t i = 0; i < fr.people.size(); ++i) {
+      const auto& p = fr.people[i];
+      people.stream() << head << p.id << ',' << num(p.position.x()) << ',' << num(p.position.y()) << ','
+                      << num(p.velocity.x()) << ',' << num(p.velocity.y()) << ',' << num(p.radius, 3) << ','
+                      << (p.stationary ? 1 : 0) << ',' << (fr.person_visible[i] ? 1 : 0) << ','
+                      << fr.person_hits[i] << ',' << (p.reacting ? 1 : 0) << '\n';
+      traj.stream() << fr.index << ' ' << p.id << ' ' << num(p.position.x()) << ' ' << num(p.position.y())
+                    << '\n';
+      visible += fr.person_visible[i] ? 1 : 0;
+      reacting += p.reacting ? 1 : 0;
+      ++person_samples;
+    }
+    auto& s = scans.stream();
+    s << head << num(fr.robot.x) << ',' << num(fr.robot.y) << ',' << num(fr.robot.yaw, 6) << ','
+      << num(fr.lidar.scan.angle_min, 6) << ',' << num(fr.lidar.scan.angle_increment, 8);
+    for (float r : fr.lidar.scan.ranges) s << ',' << num(r, 3);
+    s << '\n';
+    for (const auto& t : fr.tracks)
+      tracks.stream() << head << t.id << ',' << num(t.position.x()) << ',' << num(t.position.y()) << ','
+                      << num(t.velocity.x()) << ',' << num(t.velocity.y()) << '\n';
+    for (std::size_t k = 0; k < fr.obstacle_seen.size(); ++k)
+      seen.stream() << head << k << ',' << (fr.obstacle_seen[k] ? 1 : 0) << '\n';
+    ++frames;
+  }
+  people.commit();
+  scans.commit();
+  tracks.commit();
+  seen.commit();
+  traj.commit();
+
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double share =
+      person_samples ? 100.0 * static_cast<double>(visible) / static_cast<double>(person_samples) : 0.0;
+  const double react =
+      person_samples ? 100.0 * static_cast<double>(reacting) / static_cast<double>(person_samples) : 0.0;
+  std::cerr << "crowdsight run: " << scenario.name << " seed " << seed << ": " << frames << " frames, "
+            << episode.world().people().size() << " people, " << episode.world().obstacles().size()
+            << " obstacles; visible " << num(share, 1) << "% of person-frames, reacting " << num(react, 1)
+            << "%; " << num(secs, 2) << " s -> " << opt.out << "\n";
+  return kOk;
+}
+
+}  // namespace
+
+void add_run(CLI::App& app) {
+  auto opt = std::make_shared<RunOptions>();
+  auto* cmd =
+      app.add_subcommand("run", "Simulate one episode and write people, scans, tracks and obstacles as CSV");
+  cmd->add_option("FILE", opt->file, "Scenario YAML file")->required();
+  cmd->add_option("--seed", opt->seed, "Seed of the random layout, goals and noise (default: the scenario's)")
+      ->each([opt](const std::string&) { opt->seed_given = true; });
+  cmd->add_option("--out", opt->out, "Output directory (created if missing)")->required();
+  cmd->add_option("--duration", opt->duration, "Episode length in seconds (default: the scenario's)")
+      ->check(CLI::PositiveNumber);
+  cmd->callback([opt] {
+    const int rc = run(*opt);
+    if (rc != kOk) throw CLI::RuntimeError(rc);
+  });
+}
+
+}  // namespace crowdsight::cli
