@@ -1,6 +1,7 @@
 # crowdsight::eval — ground truth scoring, batch experiments, reports (OpenCV rendering).
 add_library(crowdsight_eval
   src/placeholder.cpp
+  src/dataset_map.cpp
 )
 add_library(crowdsight::eval ALIAS crowdsight_eval)
 target_include_directories(crowdsight_eval PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

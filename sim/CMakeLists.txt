@@ -2,6 +2,7 @@
 add_library(crowdsight_sim
   src/scenario_loader.cpp
   src/atomic_file.cpp
+  src/dataset.cpp
   src/world.cpp
   src/walker.cpp
   src/lidar.cpp

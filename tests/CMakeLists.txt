@@ -21,4 +21,5 @@ endfunction()
 
 if(NOT CROWDSIGHT_PREDICTOR_ONLY)
   crowdsight_test(scenario_loader_test SOURCES scenario_loader_test.cpp LIBS crowdsight::sim LABELS sim)
+  crowdsight_test(bad_scenarios_test SOURCES bad_scenarios_test.cpp LABELS reliability)
 endif()

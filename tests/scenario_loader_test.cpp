@@ -166,3 +166,51 @@ TEST(ScenarioLoader, MissingFileIsReported) {
   EXPECT_EQ(ds[0].file, "/nonexistent/x.yaml");
   EXPECT_THAT(ds[0].message, HasSubstr("no such file"));
 }
+
+// --- reliability (issue 6): gaps found while building tests/bad_scenarios/ -----------------------
+
+TEST(ScenarioLoader, DuplicateKeysAreRejectedWithBothLines) {
+  // yaml-cpp keeps both entries and lookups see only the first: the second would be silently ignored.
+  const auto ds = problems(std::string(kMinimal) + "lidar:\n  rays: 360\n  rays: 0\n");
+  ASSERT_EQ(ds.size(), 1u);
+  EXPECT_EQ(ds[0].line, 4);
+  EXPECT_EQ(ds[0].key, "lidar.rays");
+  EXPECT_THAT(ds[0].message, HasSubstr("first given on line 3"));
+}
+
+TEST(ScenarioLoader, HugeGeneratorCountIsRejected) {
+  auto ds = problems(std::string(kMinimal) + "obstacles:\n  - random: {count: [1, 900000000]}\n");
+  ASSERT_EQ(ds.size(), 1u);
+  EXPECT_EQ(ds[0].key, "obstacles[0].random.count");
+  EXPECT_EQ(ds[0].line, 3);
+  ds = problems(std::string(kMinimal) + "obstacles:\n  - random: {count: 10000, size: 0.01, margin: 0}\n");
+  EXPECT_TRUE(ds.empty()) << ds[0].str();
+}
+
+TEST(ScenarioLoader, CrossSectionChecksCarryALine) {
+  auto ds = problems(std::string(kMinimal) + "dt: 0.05\nlidar:\n  rays: 10\n  rate_hz: 7.5\n");
+  ASSERT_EQ(ds.size(), 1u);
+  EXPECT_EQ(ds[0].key, "lidar.rate_hz");
+  EXPECT_EQ(ds[0].line, 5);
+  ds = problems(std::string(kMinimal) + "dt: 0.3\n");  // default 10 Hz LiDAR: the line of dt
+  ASSERT_EQ(ds.size(), 1u);
+  EXPECT_EQ(ds[0].line, 2);
+  ds = problems(std::string(kMinimal) + "robot:\n  radius: 0.3\n  pose: [9, 0]\n");
+  ASSERT_EQ(ds.size(), 1u);
+  EXPECT_EQ(ds[0].key, "robot.pose");
+  EXPECT_EQ(ds[0].line, 4);
+  // Built in code: no line.
+  Scenario s;
+  s.robot.x = 99;
+  const auto v = validate_scenario(s);
+  ASSERT_EQ(v.size(), 1u);
+  EXPECT_EQ(v[0].line, 0);
+}
+
+TEST(ScenarioLoader, ProblemsAreReportedInFileOrder) {
+  const auto ds = problems("lidar: {rays: 0}\nduration: x\nworld: {min: [-5, -5], max: [5, 5], extra: 1}\n");
+  ASSERT_EQ(ds.size(), 3u);
+  EXPECT_EQ(ds[0].line, 1);
+  EXPECT_EQ(ds[1].line, 2);
+  EXPECT_EQ(ds[2].line, 3);
+}

@@ -2,6 +2,7 @@
 
 #include "yaml_reader.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -35,6 +36,7 @@ namespace {
 using detail::MapReader;
 using detail::Sink;
 constexpr double kDeg = std::numbers::pi / 180.0;
+constexpr int kMaxGenerated = 10000;  ///< random obstacles per generator (placement is O(n^2))
 
 /// A value given either as a number `v` or as a range `[lo, hi]`.
 template <class T>
@@ -135,6 +137,8 @@ void read_obstacle(Sink& sink, const YAML::Node& item, const std::string& path, 
     c.get_in("margin", g.margin, 0.0, 1e3);
     c.finish();
     if (g.count_min < 0) sink.error(c.node()["count"], c.key("count"), "count must be >= 0");
+    else if (g.count_max > kMaxGenerated)
+      sink.error(c.node()["count"], c.key("count"), "count must be <= " + std::to_string(kMaxGenerated));
     if (!(g.size_min > 0)) sink.error(c.node()["size"], c.key("size"), "size must be > 0");
     s.obstacle_generators.push_back(g);
   } else {
@@ -346,11 +350,48 @@ double obstacle_distance(const ObstacleDef& o, const Vec2& p) {
 
 }  // namespace
 
-std::vector<Diagnostic> validate_scenario(const Scenario& s) {
+namespace {
+
+/// Source lines of keys whose checks span several sections (0 = scenario built in code).
+struct SourceLines {
+  int robot_pose = 0;
+  int lidar_rate = 0;
+  int predictor = 0;
+};
+
+/// Line of root[k0][k1], else of root[k0], else `fallback`; const lookups only (no node insertion).
+int line_at(const YAML::Node& root, const char* k0, const char* k1, int fallback = 0) {
+  if (!root.IsMap()) return fallback;
+  const YAML::Node a = root[k0];
+  if (!a.IsDefined()) return fallback;
+  if (a.IsMap()) {
+    const YAML::Node b = a[k1];
+    if (b.IsDefined()) return Sink::line_of(b);
+  }
+  return Sink::line_of(a);
+}
+
+SourceLines source_lines(const YAML::Node& root) {
+  SourceLines l;
+  l.robot_pose = line_at(root, "robot", "pose");
+  l.lidar_rate = line_at(root, "lidar", "rate_hz", line_at(root, "dt", ""));
+  l.predictor = line_at(root, "predictor", "trigger_max_turn_rad");
+  return l;
+}
+
+std::vector<Diagnostic> validate_with_lines(const Scenario& s, const SourceLines& lines);
+
+}  // namespace
+
+std::vector<Diagnostic> validate_scenario(const Scenario& s) { return validate_with_lines(s, {}); }
+
+namespace {
+
+std::vector<Diagnostic> validate_with_lines(const Scenario& s, const SourceLines& lines) {
   Sink sink(s.path.empty() ? "<scenario>" : s.path);
   const Bounds& b = s.bounds;
   const Vec2 robot{s.robot.x, s.robot.y};
-  if (!inside_bounds(b, robot, s.robot.radius)) sink.error(0, "robot.pose", "robot is outside the world bounds");
+  if (!inside_bounds(b, robot, s.robot.radius)) sink.error(lines.robot_pose, "robot.pose", "robot is outside the world bounds");
   for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
     const auto& o = s.obstacles[i];
     const std::string key = "obstacles[" + std::to_string(i) + "]";
@@ -438,14 +479,12 @@ std::vector<Diagnostic> validate_scenario(const Scenario& s) {
   // The LiDAR must fire on a physics step.
   const double steps = 1.0 / (s.lidar.rate_hz * s.dt);
   if (std::fabs(steps - std::round(steps)) > 1e-6 || std::round(steps) < 1)
-    sink.error(0, "lidar.rate_hz", "1 / (rate_hz * dt) must be a whole number of physics steps, got " +
+    sink.error(lines.lidar_rate, "lidar.rate_hz", "1 / (rate_hz * dt) must be a whole number of physics steps, got " +
                                        MapReader::fmt(steps));
   if (s.predictor.trigger_max_turn_rad < s.predictor.trigger_mean_turn_rad)
-    sink.error(0, "predictor.trigger_max_turn_rad", "must be >= predictor.trigger_mean_turn_rad");
+    sink.error(lines.predictor, "predictor.trigger_max_turn_rad", "must be >= predictor.trigger_mean_turn_rad");
   return std::move(sink.diagnostics());
 }
-
-namespace {
 
 std::vector<Diagnostic> parse_into(const std::string& text, const std::string& file, Scenario& s) {
   Sink sink(file);
@@ -461,9 +500,11 @@ std::vector<Diagnostic> parse_into(const std::string& text, const std::string& f
   if (s.name.empty()) s.name = std::filesystem::path(file).stem().string();
   auto ds = std::move(sink.diagnostics());
   if (ds.empty()) {
-    auto sem = validate_scenario(s);
+    auto sem = validate_with_lines(s, source_lines(root));
     ds.insert(ds.end(), sem.begin(), sem.end());
   }
+  // Report in file order (sections are read in a fixed order, not the file's).
+  std::stable_sort(ds.begin(), ds.end(), [](const Diagnostic& a, const Diagnostic& b) { return a.line < b.line; });
   return ds;
 }
 

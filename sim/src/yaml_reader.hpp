@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 #include <cmath>
+#include <map>
 #include <set>
 #include <string>
 #include <vector>
@@ -143,6 +144,7 @@ class MapReader {
     ok_ = node_.IsMap();
     if (!ok_ && node_.IsDefined() && !node_.IsNull())
       sink_.error(node_, path_.empty() ? "(top level)" : path_, std::string("expected a mapping, got ") + kind_name(node_));
+    if (ok_) report_duplicates();
   }
   bool ok() const { return ok_; }
   const YAML::Node& node() const { return node_; }
@@ -215,6 +217,17 @@ class MapReader {
   }
 
  private:
+  /// yaml-cpp keeps both entries of `{a: 1, a: 2}` and lookups see only the first: reject them.
+  void report_duplicates() {
+    std::map<std::string, int> first_line;
+    for (auto it = node_.begin(); it != node_.end(); ++it) {
+      if (!it->first.IsScalar()) continue;
+      const auto [pos, fresh] = first_line.emplace(it->first.Scalar(), Sink::line_of(it->first));
+      if (!fresh)
+        sink_.error(it->first, key(it->first.Scalar()),
+                    "duplicate key (first given on line " + std::to_string(pos->second) + ")");
+    }
+  }
   std::string suggest(const std::string& k) const {
     // Closest used key by edit distance, to catch typos like `radious`.
     std::string best;

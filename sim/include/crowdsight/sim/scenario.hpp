@@ -101,6 +101,41 @@ struct TrackerDef {
   double velocity_noise = 0.0;     ///< m/s, Gaussian noise on reported velocities
 };
 
+/// One sample of a recorded (real) pedestrian track.
+struct TrackSample {
+  double t = 0.0;                    ///< s, on the scenario clock (recording time minus DatasetDef::start)
+  Vec2 position = Vec2::Zero();      ///< m, world frame
+  Vec2 velocity = Vec2::Zero();      ///< m/s (from the file, or finite differences; see dataset.hpp)
+};
+
+/// A recorded person: replayed kinematically (not by the walker model). Samples sorted by t.
+struct RecordedTrack {
+  int id = 0;                        ///< id in the source file (the person's id in the World is its index)
+  double radius = 0.2;               ///< m, disc radius used for LiDAR and contact
+  std::vector<TrackSample> samples;
+};
+
+enum class DatasetFormat { None, Ewap, Csv };
+
+/// The `dataset:` section: replay recorded people instead of (or besides) simulated ones.
+/// Loaded into Scenario::recorded / obstacles by sim::load_dataset (dataset.hpp); the map image of
+/// an ewap dataset is decoded by eval::resolve_dataset (OpenCV), so sim/ stays free of image codecs.
+struct DatasetDef {
+  DatasetFormat format = DatasetFormat::None;
+  std::string path;                  ///< ewap: the sequence directory; csv: the tracks file `t,id,x,y[,vx,vy]`
+  std::string map;                   ///< ewap: obstacle image (default path/map.png; "none" = no map)
+  double frame_rate = 15.0;          ///< Hz, ewap: t = frame / frame_rate (seq_eth: 15, 6 frames per 0.4 s step)
+  double start = -1.0;               ///< s, recording time that becomes t = 0 (< 0: the first sample)
+  double person_radius = 0.2;        ///< m, disc radius of replayed people
+  int map_threshold = 127;           ///< pixels > threshold are obstacles
+  int map_block_px = 2;              ///< map cells of block_px x block_px pixels are merged into boxes
+  bool label_reactions = true;       ///< derive PersonState.reacting for replayed people (World; see eval/README.md)
+  bool auto_bounds = false;          ///< no `world:` given: bounds from the data (+1 m), no walls
+  bool whole_recording = false;      ///< no `duration:` given: play the whole recording
+  bool resolved = false;             ///< tracks and map have been loaded into the scenario
+  int line = 0;
+};
+
 struct Scenario {
   std::string name;                ///< from the file name unless given
   std::string path;                ///< file the scenario came from ("" if built in code)
@@ -117,6 +152,8 @@ struct Scenario {
   double duration = 60.0;          ///< s, episode length
   std::uint64_t seed = 0;          ///< default seed (batch overrides it)
   predictor::PredictorDef predictor;  ///< the `predictor:` section
+  DatasetDef dataset;                 ///< the `dataset:` section (format None = pure simulation)
+  std::vector<RecordedTrack> recorded;  ///< replayed people, ids after the simulated ones (World)
 };
 
 }  // namespace crowdsight::sim

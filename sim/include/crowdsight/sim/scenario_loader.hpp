@@ -20,6 +20,10 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& file);
 /// `out` receives the scenario when the returned list is empty.
 std::vector<Diagnostic> check_scenario_file(const std::string& path, Scenario* out = nullptr);
 
+/// Read only the `predictor:` mapping of a YAML file (a scenario or a parameter file holding just
+/// that section), with the same checks as in a scenario. Throws InputError.
+predictor::PredictorDef load_predictor_params(const std::string& path);
+
 /// Semantic checks on an already-built scenario (also used for scenarios built in code).
 std::vector<Diagnostic> validate_scenario(const Scenario& scenario);
 

@@ -1,0 +1,91 @@
+// Recorded pedestrian datasets: the BIWI "ewap" format (obsmat.txt, H.txt, map.png) and plain CSV
+// tracks. Parsing lives here; decoding the map image is left to the caller (eval/ uses OpenCV) and
+// handed in as a GrayImage, so sim/ needs no image codec.
+//
+// ewap conventions (verified on seq_eth, see eval/README.md "Replaying real pedestrians"):
+//   obsmat.txt  rows `frame id pos_x pos_z pos_y v_x v_z v_y` (metres, m/s; z unused), t = frame / fps
+//   H.txt       3x3, image -> world: [x, y, w]^T = H [row, col, 1]^T, then divide by w
+//   map.png     8-bit gray, value > threshold = obstacle
+#pragma once
+
+#include <crowdsight/sim/scenario.hpp>
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace crowdsight::sim {
+
+/// Image <-> world homography in the ewap convention (image point = (row, col)).
+class Homography {
+ public:
+  Homography();
+  /// `image_to_world` maps [row, col, 1] to homogeneous world coordinates. Throws std::invalid_argument
+  /// if it is singular.
+  explicit Homography(const Eigen::Matrix3d& image_to_world);
+
+  Vec2 to_world(double row, double col) const;  ///< m
+  Vec2 to_image(const Vec2& world) const;       ///< (row, col), pixels
+  const Eigen::Matrix3d& matrix() const { return h_; }
+
+ private:
+  Eigen::Matrix3d h_, inv_;
+};
+
+/// Read a 3x3 whitespace-separated matrix. Throws InputError naming file:line.
+Homography read_homography(const std::string& path);
+
+/// Read an ewap obsmat.txt: one sample per row, grouped per id, sorted by time (t = frame / frame_rate).
+/// Velocities come from the file. Throws InputError naming file:line for malformed rows.
+std::vector<RecordedTrack> read_ewap_obsmat(const std::string& path, double frame_rate = 15.0);
+
+/// Read a CSV of tracks with a header naming the columns `t,id,x,y` and optionally `vx,vy` (any order;
+/// extra columns are ignored). Missing velocities are filled by fill_velocities(). Throws InputError.
+std::vector<RecordedTrack> read_tracks_csv(const std::string& path);
+
+/// Velocities by finite differences: central inside a track, one-sided at its ends, zero for a
+/// single-sample track.
+void fill_velocities(RecordedTrack& track);
+
+/// Position and velocity of a track at time t, linearly interpolated between samples (velocity
+/// interpolated too). Returns false before the first or after the last sample.
+bool sample_track(const RecordedTrack& track, double t, Vec2& position, Vec2& velocity);
+
+/// An 8-bit gray image, row-major (pixel (row, col) at pixels[row * cols + col]).
+struct GrayImage {
+  int rows = 0;
+  int cols = 0;
+  std::vector<std::uint8_t> pixels;
+};
+
+/// How an obstacle image becomes static geometry.
+struct MapImportDef {
+  int threshold = 127;  ///< pixels with value > threshold are obstacles
+  int block_px = 2;     ///< occupancy is taken per block of block_px x block_px pixels (any pixel set)
+};
+
+/// An axis-aligned rectangle of image pixels: rows [row, row + rows), cols [col, col + cols).
+struct PixelRect {
+  int row = 0, col = 0, rows = 0, cols = 0;
+};
+
+/// Occupied blocks merged into rectangles: horizontal runs per block row, extended downwards while
+/// the next block row has the identical run. Every occupied pixel is covered; no free block is.
+std::vector<PixelRect> merge_occupied(const GrayImage& image, const MapImportDef& def = {});
+
+/// Each merged rectangle mapped through H to a convex quadrilateral (polygon ObstacleDef, CCW).
+/// Pixel centres sit at integer (row, col), so a rectangle spans [row - 0.5, row + rows - 0.5].
+std::vector<ObstacleDef> obstacles_from_image(const GrayImage& image, const Homography& h,
+                                              const MapImportDef& def = {});
+
+/// The map image an ewap dataset uses: DatasetDef::map, else path/map.png; "" for csv or map: none.
+std::string dataset_map_path(const DatasetDef& def);
+
+/// Load the scenario's dataset: recorded tracks (shifted so DatasetDef::start is t = 0, with the
+/// person radius), obstacles from `map` (may be null: no map) appended to scenario.obstacles, the
+/// bounds (auto_bounds) and the duration (whole_recording). Re-validates the scenario (e.g. a robot
+/// pose inside the map's walls) and throws InputError listing the problems. Sets dataset.resolved.
+void load_dataset(Scenario& scenario, const GrayImage* map);
+
+}  // namespace crowdsight::sim

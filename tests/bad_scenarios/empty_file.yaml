@@ -1,0 +1,2 @@
+# expect: file is empty
+# Only comments: YAML reads this as an empty document.

@@ -1,0 +1,2 @@
+# expect: 2: world.max: required key is missing
+world: {min: [-5, -5]}
