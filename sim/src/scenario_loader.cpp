@@ -220,6 +220,38 @@ void read_predictor(Sink& sink, MapReader& m, predictor::PredictorDef& d) {
   m.finish();
 }
 
+/// `dataset: {format: ewap|csv, path: ..., ...}` (issue 5); relative paths are relative to the scenario file.
+void read_dataset(Sink& sink, MapReader& root, Scenario& s) {
+  MapReader m(sink, root.child("dataset"), "dataset");
+  if (!m.ok()) return;
+  DatasetDef& d = s.dataset;
+  d.line = m.line();
+  d.whole_recording = !root.has("duration");
+  std::string format;
+  if (m.require("format", format)) {
+    if (format == "ewap") d.format = DatasetFormat::Ewap;
+    else if (format == "csv") d.format = DatasetFormat::Csv;
+    else sink.error(m.node()["format"], m.key("format"), "expected ewap or csv, got '" + format + "'");
+  }
+  const auto dir = std::filesystem::path(sink.file()).parent_path();
+  auto resolve = [&](std::string& p) {
+    if (!p.empty() && p != "none" && std::filesystem::path(p).is_relative()) p = (dir / p).lexically_normal().string();
+  };
+  if (m.require("path", d.path)) resolve(d.path);
+  if (m.get("map", d.map)) {
+    resolve(d.map);
+    if (d.format == DatasetFormat::Csv)
+      sink.error(m.node()["map"], m.key("map"), "map: is for ewap datasets; list a csv dataset's obstacles under obstacles:");
+  }
+  m.get_in("frame_rate", d.frame_rate, 0.0, 1e6, true);
+  m.get_in("start", d.start, 0.0, 1e9);
+  m.get_in("person_radius", d.person_radius, 0.0, 10.0, true);
+  m.get_in("map_threshold", d.map_threshold, 0, 254);
+  m.get_in("map_block_px", d.map_block_px, 1, 1000);
+  m.get("label_reactions", d.label_reactions);
+  m.finish();
+}
+
 void read_root(Sink& sink, const YAML::Node& root, Scenario& s) {
   MapReader r(sink, root, "");
   if (!r.ok()) {
@@ -239,9 +271,15 @@ void read_root(Sink& sink, const YAML::Node& root, Scenario& s) {
     w.finish();
     if (!(s.bounds.max.x() > s.bounds.min.x() && s.bounds.max.y() > s.bounds.min.y()))
       sink.error(w.node(), "world", "world.max must be greater than world.min in x and y");
+  } else if (r.has("dataset")) {
+    s.dataset.auto_bounds = true;  // bounds from the data, set by load_dataset (dataset.hpp)
+    s.bounds.min = {-1e5, -1e5};
+    s.bounds.max = {1e5, 1e5};
+    s.bounds.walls = false;
   } else {
     sink.error(root, "world", "required key is missing");
   }
+  if (r.has("dataset")) read_dataset(sink, r, s);
 
   if (YAML::Node obs = r.child("obstacles"); obs.IsDefined() && !obs.IsNull()) {
     if (!obs.IsSequence()) sink.error(obs, "obstacles", "expected a list");
@@ -529,6 +567,34 @@ std::vector<Diagnostic> check_scenario_file(const std::string& path, Scenario* o
   auto ds = parse_into(ss.str(), path, s);
   if (ds.empty() && out) *out = std::move(s);
   return ds;
+}
+
+predictor::PredictorDef load_predictor_params(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw InputError(Diagnostic{path, 0, "", std::filesystem::exists(path, ec) ? "not a regular file" : "no such file"});
+  Sink sink(path);
+  predictor::PredictorDef d;
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::ParserException& e) {
+    throw InputError(Diagnostic{path, e.mark.line + 1, "", "YAML syntax error: " + e.msg});
+  } catch (const YAML::BadFile&) {
+    throw InputError(Diagnostic{path, 0, "", "cannot open file for reading"});
+  }
+  MapReader r(sink, root, "");
+  if (!r.ok()) sink.error(0, "", "expected a mapping with a predictor: section");
+  else if (!r.has("predictor")) sink.error(root, "predictor", "required key is missing");
+  else {
+    MapReader w(sink, r.child("predictor"), "predictor");
+    read_predictor(sink, w, d);
+    if (!r.has("world") && !r.has("dataset")) r.finish();  // a parameter file: nothing but predictor:
+    if (d.trigger_max_turn_rad < d.trigger_mean_turn_rad)
+      sink.error(0, "predictor.trigger_max_turn_rad", "must be >= predictor.trigger_mean_turn_rad");
+  }
+  if (!sink.diagnostics().empty()) throw InputError(std::move(sink.diagnostics()));
+  return d;
 }
 
 Scenario load_scenario(const std::string& path) {
