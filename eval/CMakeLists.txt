@@ -7,3 +7,15 @@ add_library(crowdsight::eval ALIAS crowdsight_eval)
 target_include_directories(crowdsight_eval PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(crowdsight_eval PUBLIC crowdsight::sim crowdsight::predictor
                       PRIVATE ${OpenCV_LIBS} TBB::tbb crowdsight_warnings)
+
+# Episode rendering, plots and the HTML report (OpenCV). A library of its own so it builds and is
+# tested without the scoring code; crowdsight::eval re-exports it.
+add_library(crowdsight_eval_render STATIC
+  src/render_draw.cpp
+  src/render_frame.cpp
+  src/render_video.cpp
+)
+target_include_directories(crowdsight_eval_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(crowdsight_eval_render PUBLIC crowdsight::sim crowdsight::predictor
+                      PRIVATE ${OpenCV_LIBS} crowdsight_warnings)
+target_link_libraries(crowdsight_eval PUBLIC crowdsight_eval_render)

@@ -22,4 +22,6 @@ endfunction()
 if(NOT CROWDSIGHT_PREDICTOR_ONLY)
   crowdsight_test(scenario_loader_test SOURCES scenario_loader_test.cpp LIBS crowdsight::sim LABELS sim)
   crowdsight_test(bad_scenarios_test SOURCES bad_scenarios_test.cpp LABELS reliability)
+  crowdsight_test(report_render_test SOURCES report_render_test.cpp
+                  LIBS crowdsight_eval_render crowdsight::sim ${OpenCV_LIBS} LABELS report)
 endif()
