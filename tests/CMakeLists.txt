@@ -21,6 +21,9 @@ endfunction()
 
 if(NOT CROWDSIGHT_PREDICTOR_ONLY)
   crowdsight_test(scenario_loader_test SOURCES scenario_loader_test.cpp LIBS crowdsight::sim LABELS sim)
+  crowdsight_test(eval_classify_test SOURCES eval_classify_test.cpp LIBS crowdsight_eval_score LABELS eval)
+  crowdsight_test(eval_metrics_test SOURCES eval_metrics_test.cpp LIBS crowdsight_eval_score LABELS eval)
+  crowdsight_test(eval_hashing_test SOURCES eval_hashing_test.cpp LIBS crowdsight_eval_score LABELS eval)
   crowdsight_test(bad_scenarios_test SOURCES bad_scenarios_test.cpp LABELS reliability)
   crowdsight_test(report_render_test SOURCES report_render_test.cpp
                   LIBS crowdsight_eval_render crowdsight::sim ${OpenCV_LIBS} LABELS report)

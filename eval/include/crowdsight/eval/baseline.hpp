@@ -1,0 +1,38 @@
+// The LiDAR-only baseline: a memory grid of what the robot's own LiDAR has seen occupied, cleared
+// by later rays passing through. See eval/README.md section 6.
+#pragma once
+
+#include <crowdsight/predictor/types.hpp>
+#include <crowdsight/sim/scenario.hpp>
+
+#include <cstdint>
+#include <vector>
+
+namespace crowdsight::eval {
+
+struct LidarMemoryDef {
+  double cell = 0.2;         ///< m, grid cell size
+  double free_margin = 0.1;  ///< m, a ray clears cells up to this distance before its endpoint
+};
+
+class LidarMemoryBaseline {
+ public:
+  LidarMemoryBaseline(const sim::Bounds& bounds, double range_max, const LidarMemoryDef& def = {});
+  /// Integrate one scan and return the remembered occupied cells within range_max of the robot.
+  const std::vector<predictor::Prediction>& update(double time, const predictor::Pose2& robot,
+                                                   const predictor::Scan& scan);
+
+ private:
+  int cell_index(double x, double y) const;  ///< -1 outside the grid
+  LidarMemoryDef def_;
+  double range_max_;
+  double x0_, y0_;
+  int nx_, ny_;
+  std::vector<std::uint64_t> id_;  ///< 0 = free, else the id given when the cell became occupied
+  std::vector<double> since_;      ///< s, time the cell became occupied
+  std::vector<int> occupied_;      ///< indices of occupied cells (unordered)
+  std::uint64_t next_id_ = 1;
+  std::vector<predictor::Prediction> out_;
+};
+
+}  // namespace crowdsight::eval

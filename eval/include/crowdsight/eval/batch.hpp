@@ -1,0 +1,116 @@
+// Batch evaluation: every predictor variant on the same simulated frames, one seed at a time,
+// per-seed result files, resumable runs, shards and their merge. See eval/README.md sections 1, 7, 8.
+#pragma once
+
+#include <crowdsight/eval/metrics.hpp>
+#include <crowdsight/predictor/predictor_def.hpp>
+#include <crowdsight/sim/scenario.hpp>
+
+#include <cstdint>
+#include <iosfwd>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace crowdsight::eval {
+
+/// Version of the per-seed file format and of the protocol; part of the config hash.
+inline constexpr int kSeedFormatVersion = 1;
+
+/// One predictor configuration evaluated in the batch (or the LiDAR-only baseline).
+struct Variant {
+  std::string name;
+  bool lidar_only = false;
+  predictor::PredictorDef def;
+};
+
+/// full, [no_clearing, no_fusion, no_decay, front_only, side_only,] lidar_only.
+std::vector<Variant> make_variants(const predictor::PredictorDef& base, bool ablations);
+
+/// One scored prediction of the first variant (a predictions.csv row).
+struct Record {
+  Sampling sampling = Sampling::First;
+  double time = 0, x = 0, y = 0, distance = 0;
+  int band = 0;
+  PredClass cls = PredClass::Incorrect;
+  double error = 0, cost = 0, timestamp = 0;
+  predictor::EstimateKind kind = predictor::EstimateKind::Front;
+  int source_track = -1;
+  std::uint64_t pred_id = 0;
+  int fused_count = 0;
+  EntityRef entity;
+};
+
+struct SeedResult {
+  std::uint64_t seed = 0;
+  std::int64_t frames = 0;
+  std::vector<std::string> variants;
+  std::vector<VariantStats> stats;  ///< per variant
+  std::vector<Record> records;      ///< of variants[0], in frame order
+};
+
+/// Scores the frames of one episode for every variant. add_frame() runs the variants' predictors;
+/// score() takes predictions made elsewhere (tests, scripted episodes).
+class SeedEvaluator {
+ public:
+  SeedEvaluator(const sim::Scenario& scenario, std::span<const sim::Obstacle> obstacles,
+                std::vector<Variant> variants, const EvalDef& def, std::uint64_t seed);
+  ~SeedEvaluator();
+  void add_frame(const sim::Frame& frame);
+  void score(std::size_t variant, const sim::Frame& frame,
+             std::span<const predictor::Prediction> predictions);
+  SeedResult finish();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Simulate seed `seed` of `scenario` once and evaluate every variant on its frames.
+SeedResult evaluate_seed(const sim::Scenario& scenario, std::uint64_t seed,
+                         const std::vector<Variant>& variants, const EvalDef& def);
+
+/// The seed file's text (deterministic bytes; ends with a checksum line).
+std::string serialize_seed(const SeedResult& r, const std::string& config_hash, const EvalDef& def);
+/// Parse a seed file; nullopt if it is truncated, corrupt, of another format/config or another seed.
+std::optional<SeedResult> parse_seed(const std::string& text, const std::string& config_hash,
+                                     std::uint64_t seed, const EvalDef& def);
+
+struct BatchOptions {
+  std::string scenario_path;
+  std::uint64_t first_seed = 0;
+  std::int64_t seeds = 80;
+  int jobs = 0;     ///< 0 = all cores
+  int shard_k = 0;  ///< this shard, 0 <= k < n
+  int shard_n = 1;
+  bool ablations = true;
+  std::string out_dir;  ///< "" = out/<scenario name>
+  EvalDef eval;
+  std::string command_line;
+  bool progress = true;
+};
+
+struct BatchReport {
+  std::int64_t seeds_run = 0, seeds_reused = 0;
+  double wall_s = 0.0;
+  std::string out_dir, result_hash;
+};
+
+/// Hash of everything that determines a seed file's content except the seed (README section 8).
+std::string config_hash(const std::string& scenario_bytes, const std::vector<Variant>& variants,
+                        const EvalDef& def);
+
+/// Run (or resume) a batch and write every output. Throws sim::InputError for bad input,
+/// including a changed configuration on an existing --out.
+BatchReport run_batch(const BatchOptions& options, std::ostream& log);
+
+/// Combine shard directories into `out` exactly as one run would have written it.
+BatchReport merge_batches(const std::vector<std::string>& dirs, const std::string& out,
+                          const std::string& command_line, std::ostream& log);
+
+/// Seeds [first, first+count) that belong to shard k of n.
+std::vector<std::uint64_t> shard_seeds(std::uint64_t first, std::int64_t count, int k, int n);
+
+}  // namespace crowdsight::eval

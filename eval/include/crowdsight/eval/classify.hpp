@@ -1,0 +1,39 @@
+// Scoring one prediction against the ground truth of one frame: error, class, distance band.
+// See eval/README.md section 3.
+#pragma once
+
+#include <crowdsight/eval/ground_truth.hpp>
+#include <crowdsight/predictor/types.hpp>
+
+#include <array>
+#include <string_view>
+
+namespace crowdsight::eval {
+
+enum class PredClass : std::uint8_t { Agent = 0, Obstacle = 1, Incorrect = 2, Unseen = 3 };
+inline constexpr int kClassCount = 4;
+inline constexpr std::array<std::string_view, kClassCount> kClassNames{"agent", "obstacle", "incorrect",
+                                                                       "unseen"};
+
+/// Number of in-range bands (max_range / band_width); band index == band_count() means beyond range.
+int band_count(const EvalDef& def);
+/// Band index of a distance from the robot: floor(d / width) for d < max_range, the last band for
+/// d == max_range, band_count(def) ("beyond") for d > max_range.
+int band_of(double distance, const EvalDef& def);
+/// "0.0-0.5" ... or ">3.0".
+std::string band_label(int band, const EvalDef& def);
+
+struct Score {
+  PredClass cls = PredClass::Incorrect;
+  double error = 0.0;     ///< m, to the nearest entity's surface
+  double distance = 0.0;  ///< m, from the robot
+  int band = 0;
+  EntityRef entity;   ///< nearest entity
+  bool self = false;  ///< Obstacle because the nearest entity is one of its own supporting tracks
+};
+
+/// Classify a prediction at `frame` (rules in README section 3).
+Score score_prediction(const sim::Frame& frame, std::span<const sim::Obstacle> obstacles,
+                       const predictor::Prediction& prediction, const EvalDef& def);
+
+}  // namespace crowdsight::eval

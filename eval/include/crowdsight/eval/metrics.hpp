@@ -1,0 +1,82 @@
+// Aggregable statistics of one predictor variant: the per-band class table for both sampling
+// modes, hidden-entity recall and lead times. See eval/README.md sections 2-4.
+#pragma once
+
+#include <crowdsight/eval/classify.hpp>
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <vector>
+
+namespace crowdsight::eval {
+
+/// When a prediction is scored: once per fused obstacle at first confirmation, or every frame.
+enum class Sampling : std::uint8_t { First = 0, Frame = 1 };
+inline constexpr std::array<std::string_view, 2> kSamplingNames{"first", "frame"};
+
+/// Class counts per band; the last row (index band_count) holds predictions beyond range.
+struct TableCounts {
+  std::vector<std::array<std::int64_t, kClassCount>> counts;  ///< [band][class]
+  std::array<double, kClassCount> error_sum{};                ///< m, in-range predictions only
+  std::int64_t self = 0;  ///< in-range Obstacle predictions whose entity is one of their own tracks
+
+  explicit TableCounts(int bands = 6) : counts(static_cast<std::size_t>(bands) + 1) {}
+  int bands() const { return static_cast<int>(counts.size()) - 1; }
+  void add(const Score& s);
+  void merge(const TableCounts& o);
+  std::int64_t band_total(int band) const;
+  std::int64_t in_range() const;  ///< all in-range predictions
+  std::int64_t beyond() const { return band_total(bands()); }
+  std::int64_t in_range_class(PredClass c) const;
+  /// 100 * count / band total; nullopt for an empty band.
+  std::optional<double> pct(int band, PredClass c) const;
+  std::optional<double> overall_pct(PredClass c) const;
+  std::optional<double> mean_error(PredClass c) const;
+};
+
+struct RecallStats {
+  std::int64_t eligible = 0;       ///< hidden intervals during which a tracked person reacted to the entity
+  std::int64_t recalled = 0;       ///< ... with a prediction within correct_radius before sight
+  std::int64_t censored = 0;       ///< recalled intervals never sighted (left range / episode ended)
+  std::vector<double> lead_times;  ///< s, one per recalled sighted interval
+  void merge(const RecallStats& o);
+  std::optional<double> recall() const;
+};
+
+struct VariantStats {
+  std::array<TableCounts, 2> table;  ///< [Sampling]
+  RecallStats recall;
+  explicit VariantStats(int bands = 6) : table{TableCounts(bands), TableCounts(bands)} {}
+  void merge(const VariantStats& o);
+};
+
+/// Quantile (linear interpolation between order statistics, q in [0,1]) of unsorted values.
+std::optional<double> quantile(std::vector<double> values, double q);
+
+/// Streams the frames of one episode and the predictions of one variant, and finds the hidden
+/// intervals, their eligibility, recall and lead time (README section 4).
+class HiddenRecallTracker {
+ public:
+  HiddenRecallTracker(std::span<const sim::Obstacle> obstacles, const EvalDef& def);
+  /// Call once per frame, in order, with the variant's predictions output at that frame.
+  void observe(const sim::Frame& frame, std::span<const predictor::Prediction> predictions);
+  /// Close the intervals still open (censored). Call once after the last frame.
+  void finish();
+  const RecallStats& stats() const { return stats_; }
+
+ private:
+  struct Interval {
+    bool open = false, eligible = false, predicted = false;
+    double t_first = 0.0;
+  };
+  void step(Interval& iv, EntityRef e, const sim::Frame& frame, std::span<const predictor::Prediction> preds);
+  void close(Interval& iv, bool sighted, double time);
+  std::vector<sim::Obstacle> obstacles_;
+  EvalDef def_;
+  std::vector<Interval> obstacle_iv_, person_iv_;
+  RecallStats stats_;
+};
+
+}  // namespace crowdsight::eval

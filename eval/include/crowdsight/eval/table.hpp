@@ -1,0 +1,29 @@
+// table.md (the paper's Table 1 layout, ours beside the paper's) and ablations.md.
+#pragma once
+
+#include <crowdsight/eval/summary.hpp>
+
+#include <array>
+#include <string>
+
+namespace crowdsight::eval {
+
+/// The paper's Table 1 (Agent, Obstacle, Incorrect, Unseen %, bands 0-0.5 ... 2.5-3.0 m).
+inline constexpr std::array<std::array<double, kClassCount>, 6> kPaperTable{{
+    {0.0, 33.33, 0.0, 66.67},
+    {3.03, 83.33, 12.12, 1.52},
+    {22.47, 32.58, 0.0, 44.94},
+    {18.56, 35.33, 1.20, 44.91},
+    {16.46, 17.09, 11.71, 54.75},
+    {21.43, 5.0, 10.0, 63.57},
+}};
+inline constexpr int kPaperPredictions = 1780;
+
+/// Markdown table of one variant and sampling mode; with `paper` the paper's value and the
+/// difference follow each of ours.
+std::string band_table_markdown(const TableCounts& t, const EvalDef& def, bool paper);
+
+std::string table_markdown(const Aggregate& a, const RunInfo& info);
+std::string ablations_markdown(const Aggregate& a, const RunInfo& info);
+
+}  // namespace crowdsight::eval

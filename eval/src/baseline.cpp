@@ -1,0 +1,77 @@
+#include <crowdsight/eval/baseline.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace crowdsight::eval {
+
+LidarMemoryBaseline::LidarMemoryBaseline(const sim::Bounds& bounds, double range_max,
+                                         const LidarMemoryDef& def)
+    : def_(def), range_max_(range_max) {
+  const double pad = 1.0;
+  x0_ = bounds.min.x() - pad;
+  y0_ = bounds.min.y() - pad;
+  nx_ = static_cast<int>(std::ceil((bounds.max.x() - bounds.min.x() + 2 * pad) / def_.cell));
+  ny_ = static_cast<int>(std::ceil((bounds.max.y() - bounds.min.y() + 2 * pad) / def_.cell));
+  id_.assign(static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_), 0);
+  since_.assign(id_.size(), 0.0);
+}
+
+int LidarMemoryBaseline::cell_index(double x, double y) const {
+  const int i = static_cast<int>(std::floor((x - x0_) / def_.cell));
+  const int j = static_cast<int>(std::floor((y - y0_) / def_.cell));
+  if (i < 0 || j < 0 || i >= nx_ || j >= ny_) return -1;
+  return j * nx_ + i;
+}
+
+const std::vector<predictor::Prediction>& LidarMemoryBaseline::update(double time,
+                                                                      const predictor::Pose2& robot,
+                                                                      const predictor::Scan& scan) {
+  const std::size_t n = scan.ranges.size();
+  // Clear along every ray first, then mark every endpoint, so one ray cannot erase another's hit.
+  for (std::size_t k = 0; k < n; ++k) {
+    const double r = scan.ranges[k];
+    if (!std::isfinite(r)) continue;
+    const double a = robot.yaw + scan.angle_min + static_cast<double>(k) * scan.angle_increment;
+    const double c = std::cos(a), s = std::sin(a);
+    const double free_to = r < scan.range_max ? r - def_.free_margin : r;
+    for (double t = 0.5 * def_.cell; t < free_to; t += 0.5 * def_.cell) {
+      const int idx = cell_index(robot.x + t * c, robot.y + t * s);
+      if (idx >= 0) id_[static_cast<std::size_t>(idx)] = 0;
+    }
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    const double r = scan.ranges[k];
+    if (!std::isfinite(r) || r >= scan.range_max) continue;
+    const double a = robot.yaw + scan.angle_min + static_cast<double>(k) * scan.angle_increment;
+    const int idx = cell_index(robot.x + r * std::cos(a), robot.y + r * std::sin(a));
+    if (idx >= 0 && id_[static_cast<std::size_t>(idx)] == 0) {
+      id_[static_cast<std::size_t>(idx)] = next_id_++;
+      since_[static_cast<std::size_t>(idx)] = time;
+    }
+  }
+  out_.clear();
+  const int i0 = std::max(0, static_cast<int>(std::floor((robot.x - range_max_ - x0_) / def_.cell)));
+  const int i1 = std::min(nx_ - 1, static_cast<int>(std::floor((robot.x + range_max_ - x0_) / def_.cell)));
+  const int j0 = std::max(0, static_cast<int>(std::floor((robot.y - range_max_ - y0_) / def_.cell)));
+  const int j1 = std::min(ny_ - 1, static_cast<int>(std::floor((robot.y + range_max_ - y0_) / def_.cell)));
+  for (int j = j0; j <= j1; ++j)
+    for (int i = i0; i <= i1; ++i) {
+      const auto idx = static_cast<std::size_t>(j * nx_ + i);
+      if (id_[idx] == 0) continue;
+      const Eigen::Vector2d c{x0_ + (i + 0.5) * def_.cell, y0_ + (j + 0.5) * def_.cell};
+      if ((c - Eigen::Vector2d(robot.x, robot.y)).norm() > range_max_) continue;
+      predictor::Prediction p;
+      p.id = id_[idx];
+      p.mean = c;
+      p.cov = Eigen::Matrix2d::Identity() * (def_.cell * def_.cell / 12.0);
+      p.timestamp = time;
+      p.cost = 1.0;
+      p.first_seen = since_[idx];
+      p.last_support = time;
+      out_.push_back(std::move(p));
+    }
+  return out_;
+}
+
+}  // namespace crowdsight::eval

@@ -1,0 +1,477 @@
+// crowdsight batch / merge: per-seed files under DIR/seeds, resume, shards, outputs.
+#include <crowdsight/eval/batch.hpp>
+#include <crowdsight/eval/hashing.hpp>
+#include <crowdsight/eval/summary.hpp>
+#include <crowdsight/eval/table.hpp>
+#include <crowdsight/sim/atomic_file.hpp>
+#include <crowdsight/sim/diagnostics.hpp>
+#include <crowdsight/sim/scenario_loader.hpp>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <signal.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cinttypes>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <ostream>
+#include <sstream>
+
+namespace crowdsight::eval {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+std::vector<std::uint64_t> shard_seeds(std::uint64_t first, std::int64_t count, int k, int n) {
+  std::vector<std::uint64_t> out;
+  for (std::int64_t i = 0; i < count; ++i)
+    if (i % n == k) out.push_back(first + static_cast<std::uint64_t>(i));
+  return out;
+}
+
+namespace {
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  if (!in) return {};
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+fs::path seed_file(const fs::path& dir, std::uint64_t seed) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "seed_%08" PRIu64 ".txt", seed);
+  return dir / "seeds" / buf;
+}
+
+std::string eval_string(const EvalDef& d) {
+  char buf[160];
+  std::snprintf(buf, sizeof buf,
+                "person_radius=%.9g correct_radius=%.9g band_width=%.9g max_range=%.9g boundary=%d",
+                d.person_radius, d.correct_radius, d.band_width, d.max_range, d.include_boundary ? 1 : 0);
+  return buf;
+}
+
+std::string variants_string(const std::vector<Variant>& vs) {
+  std::string s;
+  for (const auto& v : vs) s += (s.empty() ? "" : ",") + v.name;
+  return s;
+}
+
+struct Manifest {
+  int format = kSeedFormatVersion;
+  std::string config_hash, scenario_path, scenario_name, scenario_hash, variants, eval;
+  std::uint64_t first_seed = 0;
+  std::int64_t seeds = 0;
+  int shard_k = 0, shard_n = 1;
+};
+
+std::string manifest_json(const Manifest& m) {
+  std::string s = "{\n";
+  s += "  \"format\": " + std::to_string(m.format) + ",\n";
+  s += "  \"config_hash\": " + json_string(m.config_hash) + ",\n";
+  s += "  \"scenario\": " + json_string(m.scenario_path) + ",\n";
+  s += "  \"scenario_name\": " + json_string(m.scenario_name) + ",\n";
+  s += "  \"scenario_hash\": " + json_string(m.scenario_hash) + ",\n";
+  s += "  \"variants\": " + json_string(m.variants) + ",\n";
+  s += "  \"eval\": " + json_string(m.eval) + ",\n";
+  s += "  \"first_seed\": " + std::to_string(m.first_seed) + ",\n";
+  s += "  \"seeds\": " + std::to_string(m.seeds) + ",\n";
+  s += "  \"shard\": \"" + std::to_string(m.shard_k) + "/" + std::to_string(m.shard_n) + "\"\n";
+  return s + "}\n";
+}
+
+// Minimal reader for the manifest we write ourselves: "key": "string" or "key": number.
+std::optional<std::string> json_field(const std::string& text, const std::string& key) {
+  const std::string k = "\"" + key + "\": ";
+  const auto p = text.find(k);
+  if (p == std::string::npos) return std::nullopt;
+  std::size_t i = p + k.size();
+  if (i < text.size() && text[i] == '"') {
+    std::string out;
+    for (++i; i < text.size() && text[i] != '"'; ++i) {
+      if (text[i] == '\\' && i + 1 < text.size()) ++i;
+      out += text[i];
+    }
+    if (i >= text.size()) return std::nullopt;
+    return out;
+  }
+  const auto e = text.find_first_of(",\n}", i);
+  if (e == std::string::npos) return std::nullopt;
+  return text.substr(i, e - i);
+}
+
+std::optional<Manifest> read_manifest(const fs::path& dir) {
+  const std::string t = read_text(dir / "manifest.json");
+  if (t.empty()) return std::nullopt;
+  Manifest m;
+  try {
+    auto get = [&](const char* k) {
+      auto v = json_field(t, k);
+      if (!v) throw std::runtime_error(k);
+      return *v;
+    };
+    m.format = std::stoi(get("format"));
+    m.config_hash = get("config_hash");
+    m.scenario_path = get("scenario");
+    m.scenario_name = get("scenario_name");
+    m.scenario_hash = get("scenario_hash");
+    m.variants = get("variants");
+    m.eval = get("eval");
+    m.first_seed = std::stoull(get("first_seed"));
+    m.seeds = std::stoll(get("seeds"));
+    const std::string sh = get("shard");
+    const auto slash = sh.find('/');
+    if (slash == std::string::npos) throw std::runtime_error("shard");
+    m.shard_k = std::stoi(sh.substr(0, slash));
+    m.shard_n = std::stoi(sh.substr(slash + 1));
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+  return m;
+}
+
+sim::InputError input_error(const std::string& file, const std::string& key, const std::string& message) {
+  return sim::InputError(sim::Diagnostic{file, 0, key, message});
+}
+
+/// Seed files left as path.tmp.<pid> by a killed process whose pid is gone.
+void remove_stale_temporaries(const fs::path& seeds_dir) {
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(seeds_dir, ec)) {
+    const std::string name = e.path().filename().string();
+    const auto p = name.find(".tmp.");
+    if (p == std::string::npos) continue;
+    const long pid = std::atol(name.c_str() + p + 5);
+    if (pid > 0 && pid != static_cast<long>(::getpid()) && ::kill(static_cast<pid_t>(pid), 0) != 0 &&
+        errno == ESRCH)
+      fs::remove(e.path(), ec);
+  }
+}
+
+class Progress {
+ public:
+  Progress(std::ostream& log, std::int64_t total, bool enabled)
+      : log_(log),
+        total_(total),
+        enabled_(enabled && total > 0),
+        tty_(::isatty(2) == 1),
+        start_(Clock::now()) {}
+  void tick() {
+    const std::int64_t done = ++done_;
+    if (!enabled_) return;
+    std::lock_guard lock(mu_);
+    const double el = std::chrono::duration<double>(Clock::now() - start_).count();
+    const double eta = el / static_cast<double>(done) * static_cast<double>(total_ - done);
+    const std::int64_t step = done * 20 / total_;
+    if (!tty_ && step == last_step_ && done != total_) return;
+    last_step_ = step;
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "[batch] %" PRId64 "/%" PRId64 " seeds  %.1f s elapsed  ETA %.1f s", done,
+                  total_, el, eta);
+    if (tty_)
+      log_ << "\r" << buf << "   " << (done == total_ ? "\n" : "") << std::flush;
+    else
+      log_ << buf << "\n" << std::flush;
+  }
+
+ private:
+  std::ostream& log_;
+  std::int64_t total_;
+  bool enabled_, tty_;
+  Clock::time_point start_;
+  std::atomic<std::int64_t> done_{0};
+  std::int64_t last_step_ = -1;
+  std::mutex mu_;
+};
+
+std::string fmt_csv(const char* fmt, auto... args) {
+  char buf[512];
+  const int n = std::snprintf(buf, sizeof buf, fmt, args...);
+  return std::string(buf, static_cast<std::size_t>(std::clamp(n, 0, static_cast<int>(sizeof buf) - 1)));
+}
+
+std::string entity_label(EntityRef e) {
+  if (e.kind == EntityKind::Obstacle) return "o" + std::to_string(e.id);
+  if (e.kind == EntityKind::Person) return "p" + std::to_string(e.id);
+  return "-";
+}
+
+/// Aggregate the seed files of `seeds` (all valid) and write every output of DIR.
+Aggregate write_outputs(const fs::path& dir, const std::vector<std::uint64_t>& seeds, RunInfo info) {
+  const EvalDef& def = info.eval;
+  Aggregate agg;
+  Sha256 sha;
+  sim::AtomicFile pred((dir / "predictions.csv").string());
+  sim::AtomicFile scatter((dir / "scatter.csv").string());
+  pred.stream()
+      << "seed,time,x,y,distance,band,class,error,cost,timestamp,kind,source_track,sampling,pred_id,"
+         "fused_count,entity\n";
+  scatter.stream() << "error,cost,class\n";
+  std::vector<std::string> labels;
+  for (int b = 0; b <= band_count(def); ++b) labels.push_back(band_label(b, def));
+  for (const auto seed : seeds) {
+    const std::string text = read_text(seed_file(dir, seed));
+    const auto r = parse_seed(text, info.config_hash, seed, def);
+    if (!r) throw std::runtime_error("seed file became invalid: " + seed_file(dir, seed).string());
+    sha.update(text);
+    agg.add_seed(*r, def);
+    std::string rows, srows;
+    for (const auto& x : r->records) {
+      rows += fmt_csv("%" PRIu64 ",%.9g,%.9g,%.9g,%.9g,%s,%s,%.9g,%.9g,%.9g,%s,%d,%s,%" PRIu64 ",%d,%s\n",
+                      seed, x.time, x.x, x.y, x.distance, labels[static_cast<std::size_t>(x.band)].c_str(),
+                      kClassNames[static_cast<std::size_t>(x.cls)].data(), x.error, x.cost, x.timestamp,
+                      x.kind == predictor::EstimateKind::Front ? "front" : "side", x.source_track,
+                      kSamplingNames[static_cast<std::size_t>(x.sampling)].data(), x.pred_id, x.fused_count,
+                      entity_label(x.entity).c_str());
+      if (x.sampling == Sampling::First && x.band < band_count(def))
+        srows +=
+            fmt_csv("%.9g,%.9g,%s\n", x.error, x.cost, kClassNames[static_cast<std::size_t>(x.cls)].data());
+    }
+    pred.stream() << rows;
+    scatter.stream() << srows;
+  }
+  agg.result_hash = sha.hex_digest();
+  pred.commit();
+  scatter.commit();
+
+  std::string bins = "sampling,class,cost_min,cost_max,count,mean_error_m\n";
+  for (int m = 0; m < 2; ++m)
+    for (int c = 0; c < kClassCount; ++c)
+      for (int b = 0; b < kCostBins; ++b) {
+        const auto n = agg.bin_count[m][c][b];
+        bins += fmt_csv("%s,%s,%.1f,%.1f,%" PRId64 ",", kSamplingNames[m].data(), kClassNames[c].data(),
+                        b * 0.1, (b + 1) * 0.1, n);
+        if (n > 0) bins += fmt_csv("%.6f", agg.bin_error[m][c][b] / static_cast<double>(n));
+        bins += "\n";
+      }
+  sim::write_file_atomic((dir / "cost_bins.csv").string(), bins);
+  sim::write_file_atomic((dir / "table.md").string(), table_markdown(agg, info));
+  sim::write_file_atomic((dir / "ablations.md").string(), ablations_markdown(agg, info));
+  sim::write_file_atomic((dir / "summary.json").string(), summary_json(agg, info));
+  return agg;
+}
+
+void print_headline(std::ostream& log, const Aggregate& a) {
+  if (a.stats.empty()) return;
+  const auto& t = a.stats[0].table[0];
+  const auto& r = a.stats[0].recall;
+  char buf[256];
+  std::snprintf(buf, sizeof buf,
+                "[batch] %" PRId64
+                " predictions within %.1f m (first confirmation), incorrect %.1f %%, unseen %.1f %%, "
+                "hidden recall %.3f (%" PRId64 "/%" PRId64 "), lead time median %.2f s\n",
+                t.in_range(), 3.0, t.overall_pct(PredClass::Incorrect).value_or(0.0),
+                t.overall_pct(PredClass::Unseen).value_or(0.0), r.recall().value_or(0.0), r.recalled,
+                r.eligible, quantile(r.lead_times, 0.5).value_or(0.0));
+  log << buf << "[batch] result_hash " << a.result_hash << "\n";
+}
+
+}  // namespace
+
+std::string config_hash(const std::string& scenario_bytes, const std::vector<Variant>& variants,
+                        const EvalDef& def) {
+  std::string key = "crowdsight-eval " + std::to_string(kSeedFormatVersion) + "\n";
+  key += "scenario " + hex64(fnv1a64(scenario_bytes)) + "\n";
+  key += "variants " + variants_string(variants) + "\n";
+  key += "eval " + eval_string(def) + "\n";
+  return hex64(fnv1a64(key));
+}
+
+BatchReport run_batch(const BatchOptions& o, std::ostream& log) {
+  const auto t0 = Clock::now();
+  if (o.seeds < 1) throw input_error("--seeds", "seeds", "must be >= 1");
+  if (o.shard_n < 1 || o.shard_k < 0 || o.shard_k >= o.shard_n)
+    throw input_error("--shard", "shard", "must be k/N with 0 <= k < N");
+  if (o.jobs < 0) throw input_error("--jobs", "jobs", "must be >= 0 (0 = all cores)");
+  const sim::Scenario scenario = sim::load_scenario(o.scenario_path);
+  const std::string bytes = read_text(o.scenario_path);
+  const auto variants = make_variants(scenario.predictor, o.ablations);
+  const std::string cfg = config_hash(bytes, variants, o.eval);
+  const fs::path dir = o.out_dir.empty() ? fs::path("out") / scenario.name : fs::path(o.out_dir);
+
+  Manifest man;
+  man.config_hash = cfg;
+  man.scenario_path = o.scenario_path;
+  man.scenario_name = scenario.name;
+  man.scenario_hash = hex64(fnv1a64(bytes));
+  man.variants = variants_string(variants);
+  man.eval = eval_string(o.eval);
+  man.first_seed = o.first_seed;
+  man.seeds = o.seeds;
+  man.shard_k = o.shard_k;
+  man.shard_n = o.shard_n;
+  if (fs::exists(dir / "manifest.json")) {
+    const auto old = read_manifest(dir);
+    if (!old)
+      throw input_error((dir / "manifest.json").string(), "manifest",
+                        "unreadable; not a crowdsight batch directory? use another --out or delete it");
+    if (old->config_hash != cfg) {
+      std::string what;
+      if (old->format != man.format)
+        what += " format version " + std::to_string(old->format) + " -> " + std::to_string(man.format) + ";";
+      if (old->scenario_hash != man.scenario_hash)
+        what += " scenario file content (" + old->scenario_path + " -> " + o.scenario_path + ");";
+      if (old->variants != man.variants)
+        what += " variants (" + old->variants + " -> " + man.variants + ", --ablations/--no-ablations);";
+      if (old->eval != man.eval) what += " evaluation settings (" + old->eval + " -> " + man.eval + ");";
+      throw input_error((dir / "manifest.json").string(), "config_hash",
+                        "this directory holds results of a different configuration:" + what +
+                            " refusing to mix them; use another --out or delete the directory");
+    }
+  }
+  fs::create_directories(dir / "seeds");
+  sim::write_file_atomic((dir / "manifest.json").string(), manifest_json(man));
+  remove_stale_temporaries(dir / "seeds");
+
+  const auto seeds = shard_seeds(o.first_seed, o.seeds, o.shard_k, o.shard_n);
+  std::vector<std::uint64_t> todo;
+  for (const auto s : seeds) {
+    const auto p = seed_file(dir, s);
+    if (fs::exists(p) && parse_seed(read_text(p), cfg, s, o.eval)) continue;
+    todo.push_back(s);
+  }
+  BatchReport rep;
+  rep.out_dir = dir.string();
+  rep.seeds_reused = static_cast<std::int64_t>(seeds.size() - todo.size());
+  rep.seeds_run = static_cast<std::int64_t>(todo.size());
+  if (rep.seeds_reused > 0)
+    log << "[batch] " << dir.string() << ": " << rep.seeds_reused << " seed(s) already done, " << todo.size()
+        << " to run\n";
+
+  const int jobs = o.jobs > 0 ? o.jobs : tbb::info::default_concurrency();
+  Progress progress(log, static_cast<std::int64_t>(todo.size()), o.progress);
+  tbb::task_arena arena(jobs);
+  arena.execute([&] {
+    tbb::parallel_for(
+        tbb::blocked_range<std::size_t>(0, todo.size(), 1),
+        [&](const tbb::blocked_range<std::size_t>& r) {
+          for (std::size_t i = r.begin(); i != r.end(); ++i) {
+            const SeedResult res = evaluate_seed(scenario, todo[i], variants, o.eval);
+            sim::write_file_atomic(seed_file(dir, todo[i]).string(), serialize_seed(res, cfg, o.eval));
+            progress.tick();
+          }
+        },
+        tbb::simple_partitioner());
+  });
+
+  RunInfo info;
+  info.scenario_path = o.scenario_path;
+  info.scenario_name = scenario.name;
+  info.config_hash = cfg;
+  info.first_seed = o.first_seed;
+  info.seeds = o.seeds;
+  info.shard_k = o.shard_k;
+  info.shard_n = o.shard_n;
+  info.eval = o.eval;
+  info.jobs = jobs;
+  info.command_line = o.command_line;
+  info.seeds_run = rep.seeds_run;
+  info.seeds_reused = rep.seeds_reused;
+  info.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  const Aggregate agg = write_outputs(dir, seeds, info);
+  rep.result_hash = agg.result_hash;
+  rep.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  print_headline(log, agg);
+  char buf[200];
+  std::snprintf(buf, sizeof buf,
+                "[batch] %zu seeds (%" PRId64 " run, %" PRId64 " reused) in %.2f s wall -> %s\n",
+                seeds.size(), rep.seeds_run, rep.seeds_reused, rep.wall_s, dir.string().c_str());
+  log << buf;
+  return rep;
+}
+
+BatchReport merge_batches(const std::vector<std::string>& dirs, const std::string& out,
+                          const std::string& command_line, std::ostream& log) {
+  const auto t0 = Clock::now();
+  if (dirs.empty()) throw input_error("merge", "DIR", "no input directories");
+  std::vector<Manifest> mans;
+  for (const auto& d : dirs) {
+    const auto m = read_manifest(d);
+    if (!m) throw input_error((fs::path(d) / "manifest.json").string(), "manifest", "missing or unreadable");
+    if (!mans.empty()) {
+      const auto& a = mans.front();
+      if (m->config_hash != a.config_hash)
+        throw input_error((fs::path(d) / "manifest.json").string(), "config_hash",
+                          "differs from " + dirs.front() + " (" + m->config_hash + " vs " + a.config_hash +
+                              "): shards of different configurations cannot be merged");
+      if (m->first_seed != a.first_seed || m->seeds != a.seeds)
+        throw input_error((fs::path(d) / "manifest.json").string(), "seeds",
+                          "seed range differs from " + dirs.front());
+    }
+    mans.push_back(*m);
+  }
+  Manifest man = mans.front();
+  man.shard_k = 0;
+  man.shard_n = 1;
+  const fs::path od(out);
+  if (fs::exists(od / "manifest.json")) {
+    const auto old = read_manifest(od);
+    if (!old || old->config_hash != man.config_hash)
+      throw input_error((od / "manifest.json").string(), "config_hash",
+                        "the output directory holds results of a different configuration");
+  }
+  EvalDef def;  // the CLI has no evaluation-settings flags: the manifest's must be the defaults
+  if (man.eval != eval_string(def))
+    throw input_error((fs::path(dirs.front()) / "manifest.json").string(), "eval",
+                      "unsupported evaluation settings " + man.eval);
+  fs::create_directories(od / "seeds");
+  const auto seeds = shard_seeds(man.first_seed, man.seeds, 0, 1);
+  std::vector<std::uint64_t> missing;
+  for (const auto s : seeds) {
+    const auto target = seed_file(od, s);
+    bool have = false;
+    for (const auto& d : dirs) {
+      const auto p = seed_file(d, s);
+      std::error_code ec;
+      if (!fs::exists(p)) continue;
+      const std::string text = read_text(p);
+      if (!parse_seed(text, man.config_hash, s, def)) continue;
+      if (!fs::equivalent(p, target, ec)) sim::write_file_atomic(target.string(), text);
+      have = true;
+      break;
+    }
+    if (!have) missing.push_back(s);
+  }
+  if (!missing.empty()) {
+    std::string list;
+    for (std::size_t i = 0; i < missing.size() && i < 10; ++i) list += " " + std::to_string(missing[i]);
+    throw input_error("merge", "seeds",
+                      std::to_string(missing.size()) + " seed(s) of " + std::to_string(man.first_seed) +
+                          ".." + std::to_string(man.first_seed + static_cast<std::uint64_t>(man.seeds) - 1) +
+                          " are in none of the inputs:" + list + (missing.size() > 10 ? " ..." : ""));
+  }
+  sim::write_file_atomic((od / "manifest.json").string(), manifest_json(man));
+  RunInfo info;
+  info.scenario_path = man.scenario_path;
+  info.scenario_name = man.scenario_name;
+  info.config_hash = man.config_hash;
+  info.first_seed = man.first_seed;
+  info.seeds = man.seeds;
+  info.eval = def;
+  info.command_line = command_line;
+  info.seeds_reused = static_cast<std::int64_t>(seeds.size());
+  info.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  BatchReport rep;
+  rep.out_dir = out;
+  rep.seeds_reused = info.seeds_reused;
+  const Aggregate agg = write_outputs(od, seeds, info);
+  rep.result_hash = agg.result_hash;
+  rep.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  print_headline(log, agg);
+  char buf[200];
+  std::snprintf(buf, sizeof buf, "[merge] %zu seeds from %zu director%s in %.2f s wall -> %s\n", seeds.size(),
+                dirs.size(), dirs.size() == 1 ? "y" : "ies", rep.wall_s, out.c_str());
+  log << buf;
+  return rep;
+}
+
+}  // namespace crowdsight::eval

@@ -1,0 +1,54 @@
+#include <crowdsight/eval/classify.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace crowdsight::eval {
+
+int band_count(const EvalDef& def) {
+  return static_cast<int>(std::lround(def.max_range / def.band_width));
+}
+
+int band_of(double distance, const EvalDef& def) {
+  const int n = band_count(def);
+  if (!(distance <= def.max_range)) return n;  // beyond (or NaN)
+  const int k = static_cast<int>(std::floor(distance / def.band_width));
+  return std::clamp(k, 0, n - 1);
+}
+
+std::string band_label(int band, const EvalDef& def) {
+  char buf[48];
+  if (band >= band_count(def))
+    std::snprintf(buf, sizeof buf, ">%.1f", def.max_range);
+  else
+    std::snprintf(buf, sizeof buf, "%.1f-%.1f", band * def.band_width, (band + 1) * def.band_width);
+  return buf;
+}
+
+Score score_prediction(const sim::Frame& frame, std::span<const sim::Obstacle> obstacles,
+                       const predictor::Prediction& prediction, const EvalDef& def) {
+  Score s;
+  const Vec2 robot{frame.robot.x, frame.robot.y};
+  s.distance = (prediction.mean - robot).norm();
+  s.band = band_of(s.distance, def);
+  const NearestEntity n = nearest_entity(frame, obstacles, prediction.mean, def);
+  s.entity = n.entity;
+  s.error = n.distance;
+  if (n.entity.kind == EntityKind::None || !(n.distance <= def.correct_radius)) {
+    s.cls = PredClass::Incorrect;
+  } else if (entity_hidden(frame, n.entity)) {
+    s.cls = PredClass::Unseen;
+  } else if (n.entity.kind == EntityKind::Person) {
+    const auto& st = prediction.supporting_tracks;
+    const bool own = std::find(st.begin(), st.end(), n.entity.id) != st.end();
+    s.cls = own ? PredClass::Obstacle : PredClass::Agent;
+    s.self = own;
+  } else {
+    s.cls = PredClass::Obstacle;
+  }
+  if (n.entity.kind == EntityKind::None) s.error = 1e300;
+  return s;
+}
+
+}  // namespace crowdsight::eval

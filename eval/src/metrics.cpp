@@ -1,0 +1,157 @@
+#include <crowdsight/eval/metrics.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace crowdsight::eval {
+
+void TableCounts::add(const Score& s) {
+  const auto b = static_cast<std::size_t>(std::clamp(s.band, 0, bands()));
+  ++counts[b][static_cast<std::size_t>(s.cls)];
+  if (s.band < bands()) {
+    error_sum[static_cast<std::size_t>(s.cls)] += s.error;
+    if (s.self) ++self;
+  }
+}
+
+void TableCounts::merge(const TableCounts& o) {
+  for (std::size_t b = 0; b < counts.size() && b < o.counts.size(); ++b)
+    for (int c = 0; c < kClassCount; ++c) counts[b][c] += o.counts[b][c];
+  for (int c = 0; c < kClassCount; ++c) error_sum[c] += o.error_sum[c];
+  self += o.self;
+}
+
+std::int64_t TableCounts::band_total(int band) const {
+  std::int64_t n = 0;
+  for (auto v : counts[static_cast<std::size_t>(band)]) n += v;
+  return n;
+}
+
+std::int64_t TableCounts::in_range() const {
+  std::int64_t n = 0;
+  for (int b = 0; b < bands(); ++b) n += band_total(b);
+  return n;
+}
+
+std::int64_t TableCounts::in_range_class(PredClass c) const {
+  std::int64_t n = 0;
+  for (int b = 0; b < bands(); ++b) n += counts[static_cast<std::size_t>(b)][static_cast<std::size_t>(c)];
+  return n;
+}
+
+std::optional<double> TableCounts::pct(int band, PredClass c) const {
+  const auto n = band_total(band);
+  if (n == 0) return std::nullopt;
+  return 100.0 * static_cast<double>(counts[static_cast<std::size_t>(band)][static_cast<std::size_t>(c)]) /
+         static_cast<double>(n);
+}
+
+std::optional<double> TableCounts::overall_pct(PredClass c) const {
+  const auto n = in_range();
+  if (n == 0) return std::nullopt;
+  return 100.0 * static_cast<double>(in_range_class(c)) / static_cast<double>(n);
+}
+
+std::optional<double> TableCounts::mean_error(PredClass c) const {
+  const auto n = in_range_class(c);
+  if (n == 0) return std::nullopt;
+  return error_sum[static_cast<std::size_t>(c)] / static_cast<double>(n);
+}
+
+void RecallStats::merge(const RecallStats& o) {
+  eligible += o.eligible;
+  recalled += o.recalled;
+  censored += o.censored;
+  lead_times.insert(lead_times.end(), o.lead_times.begin(), o.lead_times.end());
+}
+
+std::optional<double> RecallStats::recall() const {
+  if (eligible == 0) return std::nullopt;
+  return static_cast<double>(recalled) / static_cast<double>(eligible);
+}
+
+void VariantStats::merge(const VariantStats& o) {
+  table[0].merge(o.table[0]);
+  table[1].merge(o.table[1]);
+  recall.merge(o.recall);
+}
+
+std::optional<double> quantile(std::vector<double> v, double q) {
+  if (v.empty()) return std::nullopt;
+  std::sort(v.begin(), v.end());
+  const double pos = std::clamp(q, 0.0, 1.0) * static_cast<double>(v.size() - 1);
+  const auto lo = static_cast<std::size_t>(std::floor(pos));
+  const auto hi = std::min(lo + 1, v.size() - 1);
+  return v[lo] + (pos - static_cast<double>(lo)) * (v[hi] - v[lo]);
+}
+
+HiddenRecallTracker::HiddenRecallTracker(std::span<const sim::Obstacle> obstacles, const EvalDef& def)
+    : obstacles_(obstacles.begin(), obstacles.end()), def_(def), obstacle_iv_(obstacles.size()) {}
+
+void HiddenRecallTracker::close(Interval& iv, bool sighted, double time) {
+  if (iv.eligible) {
+    ++stats_.eligible;
+    if (iv.predicted) {
+      ++stats_.recalled;
+      if (sighted)
+        stats_.lead_times.push_back(time - iv.t_first);
+      else
+        ++stats_.censored;
+    }
+  }
+  iv = Interval{};
+}
+
+void HiddenRecallTracker::step(Interval& iv, EntityRef e, const sim::Frame& frame,
+                               std::span<const predictor::Prediction> preds) {
+  const Vec2 robot{frame.robot.x, frame.robot.y};
+  const bool hidden = entity_hidden(frame, e);
+  const bool in_range = distance_to_entity(frame, obstacles_, e, robot, def_) <= def_.max_range;
+  if (!(hidden && in_range)) {
+    if (iv.open) close(iv, !hidden, frame.time);
+    return;
+  }
+  iv.open = true;
+  if (!iv.eligible) {
+    for (std::size_t p = 0; p < frame.people.size(); ++p) {
+      if (static_cast<int>(p) == e.id && e.kind == EntityKind::Person) continue;
+      if (p >= frame.person_visible.size() || !frame.person_visible[p]) continue;
+      const auto& ps = frame.people[p];
+      if (!ps.reacting) continue;
+      const int target = e.kind == EntityKind::Obstacle ? ps.reacting_to_obstacle : ps.reacting_to_person;
+      if (target == e.id) {
+        iv.eligible = true;
+        break;
+      }
+    }
+  }
+  if (!iv.predicted) {
+    for (const auto& pr : preds) {
+      if (distance_to_entity(frame, obstacles_, e, pr.mean, def_) <= def_.correct_radius) {
+        iv.predicted = true;
+        iv.t_first = frame.time;
+        break;
+      }
+    }
+  }
+}
+
+void HiddenRecallTracker::observe(const sim::Frame& frame,
+                                  std::span<const predictor::Prediction> predictions) {
+  if (person_iv_.size() < frame.people.size()) person_iv_.resize(frame.people.size());
+  for (std::size_t i = 0; i < obstacle_iv_.size(); ++i) {
+    if (!is_scored_obstacle(obstacles_[i], def_)) continue;
+    step(obstacle_iv_[i], {EntityKind::Obstacle, static_cast<int>(i)}, frame, predictions);
+  }
+  for (std::size_t i = 0; i < frame.people.size(); ++i)
+    step(person_iv_[i], {EntityKind::Person, static_cast<int>(i)}, frame, predictions);
+}
+
+void HiddenRecallTracker::finish() {
+  for (auto& iv : obstacle_iv_)
+    if (iv.open) close(iv, false, 0.0);
+  for (auto& iv : person_iv_)
+    if (iv.open) close(iv, false, 0.0);
+}
+
+}  // namespace crowdsight::eval

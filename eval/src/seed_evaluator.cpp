@@ -1,0 +1,268 @@
+// Per-seed evaluation: all variants on the same frames, and the seed file format.
+#include <crowdsight/eval/baseline.hpp>
+#include <crowdsight/eval/batch.hpp>
+#include <crowdsight/eval/hashing.hpp>
+#include <crowdsight/predictor/predictor.hpp>
+#include <crowdsight/sim/episode.hpp>
+
+#include <cinttypes>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+#include <unordered_set>
+
+namespace crowdsight::eval {
+
+std::vector<Variant> make_variants(const predictor::PredictorDef& base, bool ablations) {
+  std::vector<Variant> v;
+  v.push_back({"full", false, base});
+  if (ablations) {
+    auto add = [&](const char* name, auto&& change) {
+      Variant x{name, false, base};
+      change(x.def);
+      v.push_back(std::move(x));
+    };
+    add("no_clearing", [](predictor::PredictorDef& d) { d.enable_clearing = false; });
+    add("no_fusion", [](predictor::PredictorDef& d) { d.enable_fusion = false; });
+    add("no_decay", [](predictor::PredictorDef& d) { d.enable_decay = false; });
+    add("front_only", [](predictor::PredictorDef& d) { d.enable_side = false; });
+    add("side_only", [](predictor::PredictorDef& d) { d.enable_front = false; });
+  }
+  v.push_back({"lidar_only", true, base});
+  return v;
+}
+
+namespace {
+/// Seed files must parse back: non-finite values (a broken prediction) are stored as +-1e300.
+double finite(double v) {
+  return std::isfinite(v) ? v : (v < 0 ? -1e300 : 1e300);
+}
+}  // namespace
+
+struct SeedEvaluator::Impl {
+  EvalDef def;
+  std::vector<sim::Obstacle> obstacles;
+  std::vector<Variant> variants;
+  std::vector<predictor::Predictor> predictors;  // one per non-baseline variant (empty slot for baseline)
+  std::vector<std::unique_ptr<LidarMemoryBaseline>> baselines;
+  std::vector<HiddenRecallTracker> recall;
+  std::vector<std::unordered_set<std::uint64_t>> seen_ids;
+  SeedResult result;
+};
+
+SeedEvaluator::SeedEvaluator(const sim::Scenario& scenario, std::span<const sim::Obstacle> obstacles,
+                             std::vector<Variant> variants, const EvalDef& def, std::uint64_t seed)
+    : impl_(std::make_unique<Impl>()) {
+  auto& m = *impl_;
+  m.def = def;
+  m.obstacles.assign(obstacles.begin(), obstacles.end());
+  m.variants = std::move(variants);
+  m.result.seed = seed;
+  for (const auto& v : m.variants) {
+    m.predictors.emplace_back(v.def);
+    m.baselines.push_back(
+        v.lidar_only ? std::make_unique<LidarMemoryBaseline>(scenario.bounds, scenario.lidar.range_max)
+                     : nullptr);
+    m.recall.emplace_back(m.obstacles, def);
+    m.seen_ids.emplace_back();
+    m.result.variants.push_back(v.name);
+    m.result.stats.emplace_back(band_count(def));
+  }
+}
+
+SeedEvaluator::~SeedEvaluator() = default;
+
+void SeedEvaluator::add_frame(const sim::Frame& frame) {
+  auto& m = *impl_;
+  ++m.result.frames;
+  for (std::size_t v = 0; v < m.variants.size(); ++v) {
+    if (m.baselines[v]) {
+      score(v, frame, m.baselines[v]->update(frame.time, frame.robot, frame.lidar.scan));
+    } else {
+      score(v, frame, m.predictors[v].update(frame.time, frame.robot, frame.tracks, frame.lidar.scan));
+    }
+  }
+}
+
+void SeedEvaluator::score(std::size_t v, const sim::Frame& frame,
+                          std::span<const predictor::Prediction> preds) {
+  auto& m = *impl_;
+  auto& stats = m.result.stats[v];
+  for (const auto& p : preds) {
+    const Score s = score_prediction(frame, m.obstacles, p, m.def);
+    const bool first = m.seen_ids[v].insert(p.id).second;
+    stats.table[static_cast<int>(Sampling::Frame)].add(s);
+    if (first) stats.table[static_cast<int>(Sampling::First)].add(s);
+    if (v != 0) continue;
+    Record r;
+    r.time = frame.time;
+    r.x = finite(p.mean.x());
+    r.y = finite(p.mean.y());
+    r.distance = finite(s.distance);
+    r.band = s.band;
+    r.cls = s.cls;
+    r.error = finite(s.error);
+    r.cost = finite(p.cost);
+    r.timestamp = finite(p.timestamp);
+    r.kind = p.kind;
+    r.source_track = p.supporting_tracks.empty() ? -1 : p.supporting_tracks.front();
+    r.pred_id = p.id;
+    r.fused_count = p.fused_count;
+    r.entity = s.entity;
+    if (first) {
+      r.sampling = Sampling::First;
+      m.result.records.push_back(r);
+    }
+    r.sampling = Sampling::Frame;
+    m.result.records.push_back(r);
+  }
+  m.recall[v].observe(frame, preds);
+}
+
+SeedResult SeedEvaluator::finish() {
+  auto& m = *impl_;
+  for (std::size_t v = 0; v < m.variants.size(); ++v) {
+    m.recall[v].finish();
+    m.result.stats[v].recall = m.recall[v].stats();
+  }
+  return std::move(m.result);
+}
+
+SeedResult evaluate_seed(const sim::Scenario& scenario, std::uint64_t seed,
+                         const std::vector<Variant>& variants, const EvalDef& def) {
+  sim::Episode episode(scenario, seed);
+  SeedEvaluator ev(scenario, episode.world().obstacles(), variants, def, seed);
+  sim::Frame frame;
+  while (episode.next(frame)) ev.add_frame(frame);
+  return ev.finish();
+}
+
+// ---- seed file -----------------------------------------------------------------------------
+
+namespace {
+
+void appendf(std::string& s, const char* fmt, auto... args) {
+  char buf[512];
+  const int n = std::snprintf(buf, sizeof buf, fmt, args...);
+  if (n > 0) s.append(buf, static_cast<std::size_t>(std::min(n, static_cast<int>(sizeof buf) - 1)));
+}
+
+std::string entity_str(EntityRef e) {
+  if (e.kind == EntityKind::Obstacle) return "o" + std::to_string(e.id);
+  if (e.kind == EntityKind::Person) return "p" + std::to_string(e.id);
+  return "-";
+}
+
+std::optional<EntityRef> parse_entity(const std::string& s) {
+  if (s == "-") return EntityRef{};
+  if (s.size() < 2 || (s[0] != 'o' && s[0] != 'p')) return std::nullopt;
+  try {
+    return EntityRef{s[0] == 'o' ? EntityKind::Obstacle : EntityKind::Person, std::stoi(s.substr(1))};
+  } catch (...) {
+    return std::nullopt;
+  }
+}
+
+}  // namespace
+
+std::string serialize_seed(const SeedResult& r, const std::string& cfg, const EvalDef& def) {
+  std::string s;
+  appendf(s, "crowdsight-seed %d\nconfig %s\nseed %" PRIu64 "\nframes %" PRId64 "\nvariants %zu\n",
+          kSeedFormatVersion, cfg.c_str(), r.seed, r.frames, r.variants.size());
+  const int nb = band_count(def);
+  for (std::size_t v = 0; v < r.variants.size(); ++v) {
+    const auto& st = r.stats[v];
+    appendf(s, "variant %s\n", r.variants[v].c_str());
+    for (int m = 0; m < 2; ++m) {
+      const auto& t = st.table[static_cast<std::size_t>(m)];
+      for (int b = 0; b <= nb; ++b) {
+        const auto& c = t.counts[static_cast<std::size_t>(b)];
+        appendf(s, "t %d %d %" PRId64 " %" PRId64 " %" PRId64 " %" PRId64 "\n", m, b, c[0], c[1], c[2], c[3]);
+      }
+      appendf(s, "e %d %.17g %.17g %.17g %.17g %" PRId64 "\n", m, t.error_sum[0], t.error_sum[1],
+              t.error_sum[2], t.error_sum[3], t.self);
+    }
+    appendf(s, "r %" PRId64 " %" PRId64 " %" PRId64 " %zu\n", st.recall.eligible, st.recall.recalled,
+            st.recall.censored, st.recall.lead_times.size());
+    for (double l : st.recall.lead_times) appendf(s, "l %.9g\n", l);
+  }
+  appendf(s, "records %zu\n", r.records.size());
+  for (const auto& x : r.records)
+    appendf(s, "%d %.9g %.9g %.9g %.9g %d %d %.9g %.9g %.9g %d %d %" PRIu64 " %d %s\n",
+            static_cast<int>(x.sampling), x.time, x.x, x.y, x.distance, x.band, static_cast<int>(x.cls),
+            x.error, x.cost, x.timestamp, static_cast<int>(x.kind), x.source_track, x.pred_id, x.fused_count,
+            entity_str(x.entity).c_str());
+  appendf(s, "end %s\n", hex64(fnv1a64(s)).c_str());
+  return s;
+}
+
+std::optional<SeedResult> parse_seed(const std::string& text, const std::string& cfg, std::uint64_t seed,
+                                     const EvalDef& def) {
+  // Checksum first: the last line is "end <fnv1a64 of everything before it>".
+  const auto pos = text.rfind("end ");
+  if (pos == std::string::npos || text.size() < pos + 4 + 16 + 1 || text.back() != '\n') return std::nullopt;
+  if (pos > 0 && text[pos - 1] != '\n') return std::nullopt;
+  if (text.substr(pos + 4, 16) != hex64(fnv1a64(std::string_view(text).substr(0, pos)))) return std::nullopt;
+  std::istringstream in(text.substr(0, pos));
+  std::string word;
+  int version = 0;
+  std::string file_cfg;
+  SeedResult r;
+  std::size_t nv = 0;
+  if (!(in >> word >> version) || word != "crowdsight-seed" || version != kSeedFormatVersion)
+    return std::nullopt;
+  if (!(in >> word >> file_cfg) || word != "config" || file_cfg != cfg) return std::nullopt;
+  if (!(in >> word >> r.seed) || word != "seed" || r.seed != seed) return std::nullopt;
+  if (!(in >> word >> r.frames) || word != "frames") return std::nullopt;
+  if (!(in >> word >> nv) || word != "variants" || nv > 64) return std::nullopt;
+  const int nb = band_count(def);
+  for (std::size_t v = 0; v < nv; ++v) {
+    std::string name;
+    if (!(in >> word >> name) || word != "variant") return std::nullopt;
+    VariantStats st(nb);
+    for (int m = 0; m < 2; ++m) {
+      auto& t = st.table[static_cast<std::size_t>(m)];
+      for (int b = 0; b <= nb; ++b) {
+        int mm = 0, bb = 0;
+        auto& c = t.counts[static_cast<std::size_t>(b)];
+        if (!(in >> word >> mm >> bb >> c[0] >> c[1] >> c[2] >> c[3]) || word != "t" || mm != m || bb != b)
+          return std::nullopt;
+      }
+      int mm = 0;
+      if (!(in >> word >> mm >> t.error_sum[0] >> t.error_sum[1] >> t.error_sum[2] >> t.error_sum[3] >>
+            t.self) ||
+          word != "e" || mm != m)
+        return std::nullopt;
+    }
+    std::size_t nl = 0;
+    if (!(in >> word >> st.recall.eligible >> st.recall.recalled >> st.recall.censored >> nl) || word != "r")
+      return std::nullopt;
+    st.recall.lead_times.resize(nl);
+    for (auto& l : st.recall.lead_times)
+      if (!(in >> word >> l) || word != "l") return std::nullopt;
+    r.variants.push_back(name);
+    r.stats.push_back(std::move(st));
+  }
+  std::size_t nr = 0;
+  if (!(in >> word >> nr) || word != "records") return std::nullopt;
+  r.records.resize(nr);
+  for (auto& x : r.records) {
+    int sampling = 0, cls = 0, kind = 0;
+    std::string ent;
+    if (!(in >> sampling >> x.time >> x.x >> x.y >> x.distance >> x.band >> cls >> x.error >> x.cost >>
+          x.timestamp >> kind >> x.source_track >> x.pred_id >> x.fused_count >> ent))
+      return std::nullopt;
+    if (sampling < 0 || sampling > 1 || cls < 0 || cls >= kClassCount || x.band < 0 || x.band > nb)
+      return std::nullopt;
+    x.sampling = static_cast<Sampling>(sampling);
+    x.cls = static_cast<PredClass>(cls);
+    x.kind = static_cast<predictor::EstimateKind>(kind);
+    const auto e = parse_entity(ent);
+    if (!e) return std::nullopt;
+    x.entity = *e;
+  }
+  if (in >> word) return std::nullopt;  // trailing garbage
+  return r;
+}
+
+}  // namespace crowdsight::eval

@@ -1,0 +1,148 @@
+// Hidden recall and lead time on a scripted episode; sampling modes; percentages; quantiles.
+#include <crowdsight/eval/batch.hpp>
+#include <crowdsight/eval/metrics.hpp>
+
+#include <gtest/gtest.h>
+
+using namespace crowdsight;
+using eval::PredClass;
+
+namespace {
+
+struct Script {
+  std::vector<sim::Obstacle> obstacles;
+  Script() {
+    sim::Obstacle o;
+    o.id = 0;
+    o.shape.center = {2.0, 0.0};
+    o.shape.radius = 0.3;  // surface 1.7 m from the robot: in range
+    obstacles.push_back(o);
+  }
+  // Person 0: the visible reactor at (1,1). Person 1: at (0,-2) (in range). Person 2: far away (5,5).
+  sim::Frame frame(double t, bool obstacle_seen, bool p1_visible, int reacts_to_obstacle,
+                   int reacts_to_person, bool reactor_visible = true) const {
+    sim::Frame f;
+    f.time = t;
+    f.people.resize(3);
+    f.people[0].position = {1.0, 1.0};
+    f.people[1].position = {0.0, -2.0};
+    f.people[2].position = {5.0, 5.0};
+    f.people[0].reacting = reacts_to_obstacle >= 0 || reacts_to_person >= 0;
+    f.people[0].reacting_to_obstacle = reacts_to_obstacle;
+    f.people[0].reacting_to_person = reacts_to_person;
+    f.person_visible = {reactor_visible, p1_visible, false};
+    f.obstacle_seen = {obstacle_seen};
+    return f;
+  }
+};
+
+predictor::Prediction at(double x, double y, std::uint64_t id = 1) {
+  predictor::Prediction p;
+  p.id = id;
+  p.mean = {x, y};
+  p.supporting_tracks = {0};
+  return p;
+}
+
+}  // namespace
+
+TEST(EvalHiddenRecall, ScriptedEpisode) {
+  Script s;
+  eval::HiddenRecallTracker tr(s.obstacles, {});
+  const std::vector<predictor::Prediction> none;
+  const std::vector<predictor::Prediction> near_obstacle{at(1.6, 0.0)};       // 0.1 m from its surface
+  const std::vector<predictor::Prediction> far_from_obstacle{at(1.0, -1.0)};  // 0.41+ m away
+  const std::vector<predictor::Prediction> near_p1{at(0.0, -1.5)};            // 0.3 m from person 1's disc
+  // Interval 1 of the obstacle: reacted to at 0.1, predicted at 0.2, seen at 0.5 -> lead 0.3 s.
+  tr.observe(s.frame(0.0, true, true, -1, -1), none);
+  tr.observe(s.frame(0.1, false, true, 0, -1), none);
+  tr.observe(s.frame(0.2, false, true, -1, -1), near_obstacle);
+  tr.observe(s.frame(0.3, false, true, -1, -1), none);
+  tr.observe(s.frame(0.5, true, true, -1, -1), none);
+  // Interval 2: predicted but nobody reacted -> not eligible.
+  tr.observe(s.frame(0.6, false, true, -1, -1), near_obstacle);
+  // A reaction by a person the robot does not see does not make it eligible either.
+  tr.observe(s.frame(0.7, false, true, 0, -1, /*reactor_visible=*/false), none);
+  tr.observe(s.frame(0.8, true, true, -1, -1), none);
+  // Interval 3: reacted to, only a wrong prediction -> eligible, not recalled.
+  tr.observe(s.frame(0.9, false, true, 0, -1), far_from_obstacle);
+  tr.observe(s.frame(1.0, true, true, -1, -1), none);
+  // Person 1 hidden from 1.1 on, reacted to, predicted, never seen again -> recalled but censored.
+  // Person 2 (5,5) is out of range: reacting to it never counts.
+  tr.observe(s.frame(1.1, true, false, -1, 1), near_p1);
+  tr.observe(s.frame(1.2, true, false, -1, 2), none);
+  tr.finish();
+  const auto& st = tr.stats();
+  EXPECT_EQ(st.eligible, 3);
+  EXPECT_EQ(st.recalled, 2);
+  EXPECT_EQ(st.censored, 1);
+  ASSERT_EQ(st.lead_times.size(), 1u);
+  EXPECT_NEAR(st.lead_times[0], 0.3, 1e-12);
+  EXPECT_NEAR(*st.recall(), 2.0 / 3.0, 1e-12);
+}
+
+TEST(EvalHiddenRecall, NothingEligibleGivesNoRecall) {
+  Script s;
+  eval::HiddenRecallTracker tr(s.obstacles, {});
+  tr.observe(s.frame(0.0, true, true, -1, -1), {});
+  tr.finish();
+  EXPECT_FALSE(tr.stats().recall().has_value());
+}
+
+TEST(EvalSampling, FirstConfirmationCountsEachObstacleOnce) {
+  Script s;
+  sim::Scenario sc;
+  auto variants = eval::make_variants({}, false);
+  ASSERT_EQ(variants.size(), 2u);
+  EXPECT_EQ(variants[0].name, "full");
+  EXPECT_EQ(variants[1].name, "lidar_only");
+  eval::SeedEvaluator ev(sc, s.obstacles, variants, {}, 7);
+  const std::vector<predictor::Prediction> a{at(1.6, 0.0, 11)};
+  const std::vector<predictor::Prediction> ab{at(1.6, 0.0, 11), at(4.0, 0.0, 12)};
+  ev.score(0, s.frame(0.0, false, true, -1, -1), a);
+  ev.score(0, s.frame(0.1, true, true, -1, -1), ab);
+  ev.score(0, s.frame(0.2, true, true, -1, -1), ab);
+  const auto r = ev.finish();
+  EXPECT_EQ(r.seed, 7u);
+  const auto& first = r.stats[0].table[0];
+  const auto& frame = r.stats[0].table[1];
+  EXPECT_EQ(first.in_range(), 1);  // id 11 once, first seen while hidden -> Unseen
+  EXPECT_EQ(first.counts[3][static_cast<int>(PredClass::Unseen)], 1);
+  EXPECT_EQ(first.beyond(), 1);  // id 12 at 4 m
+  EXPECT_EQ(frame.in_range(), 3);
+  EXPECT_EQ(frame.counts[3][static_cast<int>(PredClass::Obstacle)], 2);
+  EXPECT_EQ(frame.beyond(), 2);
+  EXPECT_EQ(r.records.size(), 2u + 5u);
+  EXPECT_NEAR(*frame.pct(3, PredClass::Unseen) + *frame.pct(3, PredClass::Obstacle), 100.0, 1e-12);
+  EXPECT_FALSE(frame.pct(0, PredClass::Agent).has_value());
+}
+
+TEST(EvalSeedFile, RoundTripAndRejectsDamage) {
+  Script s;
+  sim::Scenario sc;
+  eval::SeedEvaluator ev(sc, s.obstacles, eval::make_variants({}, true), {}, 3);
+  ev.score(0, s.frame(0.1, false, true, 0, -1), std::vector{at(1.6, 0.0, 5)});
+  ev.score(0, s.frame(0.2, true, true, -1, -1), std::vector{at(1.6, 0.0, 5)});
+  const auto r = ev.finish();
+  const std::string text = eval::serialize_seed(r, "cfg1", {});
+  const auto back = eval::parse_seed(text, "cfg1", 3, {});
+  ASSERT_TRUE(back.has_value());
+  EXPECT_EQ(eval::serialize_seed(*back, "cfg1", {}), text);  // byte-identical
+  EXPECT_EQ(back->variants.size(), 7u);
+  EXPECT_EQ(back->stats[0].recall.lead_times.size(), 1u);
+  EXPECT_FALSE(eval::parse_seed(text, "cfg2", 3, {}));                             // other config
+  EXPECT_FALSE(eval::parse_seed(text, "cfg1", 4, {}));                             // other seed
+  EXPECT_FALSE(eval::parse_seed(text.substr(0, text.size() / 2), "cfg1", 3, {}));  // truncated
+  std::string flipped = text;
+  flipped[text.size() / 3] = flipped[text.size() / 3] == '1' ? '2' : '1';
+  EXPECT_FALSE(eval::parse_seed(flipped, "cfg1", 3, {}));  // checksum
+  EXPECT_FALSE(eval::parse_seed("", "cfg1", 3, {}));
+}
+
+TEST(EvalMetrics, Quantiles) {
+  EXPECT_FALSE(eval::quantile({}, 0.5).has_value());
+  EXPECT_DOUBLE_EQ(*eval::quantile({3.0, 1.0, 2.0}, 0.5), 2.0);
+  EXPECT_DOUBLE_EQ(*eval::quantile({1.0, 2.0, 3.0, 4.0}, 0.5), 2.5);
+  EXPECT_DOUBLE_EQ(*eval::quantile({1.0, 2.0, 3.0, 4.0}, 0.0), 1.0);
+  EXPECT_DOUBLE_EQ(*eval::quantile({1.0, 2.0, 3.0, 4.0}, 1.0), 4.0);
+}
