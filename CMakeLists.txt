@@ -15,6 +15,7 @@ option(CROWDSIGHT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(CROWDSIGHT_BUILD_BENCH "Build crowdsight-bench (Google Benchmark)" ON)
 option(CROWDSIGHT_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(CROWDSIGHT_WERROR "Treat warnings as errors" OFF)
+option(CROWDSIGHT_FUZZ "Build the libFuzzer targets in tests/fuzz (clang only; instruments sim/predictor)" OFF)
 
 # Warnings apply to our targets only (not to imported ones).
 add_library(crowdsight_warnings INTERFACE)

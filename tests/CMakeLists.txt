@@ -28,3 +28,7 @@ if(NOT CROWDSIGHT_PREDICTOR_ONLY)
   crowdsight_test(report_render_test SOURCES report_render_test.cpp
                   LIBS crowdsight_eval_render crowdsight::sim ${OpenCV_LIBS} LABELS report)
 endif()
+
+if(CROWDSIGHT_FUZZ)
+  add_subdirectory(fuzz)  # libFuzzer targets, see tools/fuzz
+endif()

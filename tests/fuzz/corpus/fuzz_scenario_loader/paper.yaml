@@ -1,0 +1,25 @@
+# The paper's reaction-based setup (Results & Evaluation): a ~10 x 10 m room with random static
+# obstacles and ~10 people walking to random goals, the robot fixed at the centre with a 360-ray,
+# 3 m LiDAR. Every seed draws a new layout; `crowdsight batch` runs seeds 0..79.
+name: paper
+seed: 0
+dt: 0.05          # s, physics step
+duration: 60      # s per seed
+world:
+  min: [-5, -5]
+  max: [5, 5]
+  walls: true
+obstacles:
+  - random: {count: [5, 9], size: [0.4, 1.0], box_fraction: 0.5, keepout: 0.9, margin: 0.5}
+people:
+  - random: {count: 10, radius: 0.2, speed: [0.8, 1.3], keepout: 0.8}
+robot:
+  pose: [0, 0, 0]  # x, y (m), yaw (deg)
+  radius: 0.25
+lidar:
+  rays: 360
+  fov_deg: 360
+  range_max: 3.0
+  rate_hz: 10
+tracker:
+  min_hits: 2
