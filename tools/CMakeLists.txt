@@ -3,11 +3,15 @@ add_executable(crowdsight
   crowdsight/main.cpp
   crowdsight/cmd_validate.cpp
   crowdsight/cmd_run.cpp
+  crowdsight/cmd_predict.cpp
+  crowdsight/cmd_batch.cpp
+  crowdsight/cmd_merge.cpp
+  crowdsight/cmd_report.cpp
 )
 target_include_directories(crowdsight PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/crowdsight)
 target_link_libraries(crowdsight PRIVATE crowdsight::eval crowdsight::sim crowdsight::predictor CLI11::CLI11
                       crowdsight_warnings)
 
-if(CROWDSIGHT_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_sim.cpp AND FALSE)
+if(CROWDSIGHT_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_sim.cpp)
   add_subdirectory(bench)
 endif()

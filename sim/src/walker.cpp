@@ -7,12 +7,21 @@
 
 namespace crowdsight::sim::detail {
 
-WalkerOutput walker_step(const WalkerDef& def, double dt, const Vec2& position, const Vec2& goal,
+WalkerModel::WalkerModel(const WalkerDef& d, double step)
+    : def(d),
+      dt(step),
+      cos_half_fov(std::cos(0.5 * d.reaction_fov)),
+      sin_half_fov(std::sin(0.5 * d.reaction_fov)),
+      cos_turn(std::cos(std::min(d.turn_rate_max * step, 3.14159265358979323846))),
+      sin_turn(std::sin(std::min(d.turn_rate_max * step, 3.14159265358979323846))) {}
+
+WalkerOutput walker_step(const WalkerModel& model, const Vec2& position, const Vec2& goal,
                          double preferred_speed, const std::vector<Percept>& percepts, WalkerState& state) {
+  const WalkerDef& def = model.def;
   WalkerOutput out;
-  const Vec2 h{std::cos(state.heading), std::sin(state.heading)};
+  const Vec2 h = state.heading;
   const Vec2 left{-h.y(), h.x()};
-  const double cos_half_fov = std::cos(0.5 * def.reaction_fov);
+  const double cos_half_fov = model.cos_half_fov;
   const double R = def.reaction_distance;
 
   Vec2 goal_dir = goal - position;
@@ -27,7 +36,8 @@ WalkerOutput walker_step(const WalkerDef& def, double dt, const Vec2& position, 
     if (d >= R || d < 1e-9) continue;
     const Vec2 u = to / d;  // towards the surface
     if (u.dot(h) < cos_half_fov) continue;
-    const double w = std::pow(1.0 - d / R, kRepulsionExponent);
+    const double x = 1.0 - d / R;
+    const double w = kRepulsionExponent == 1.0 ? x : std::pow(x, kRepulsionExponent);
     const double ahead = u.dot(h);  // a_k (n = -u)
     const double cross = h.x() * u.y() - h.y() * u.x();
     int side;
@@ -50,14 +60,22 @@ WalkerOutput walker_step(const WalkerDef& def, double dt, const Vec2& position, 
   const double n = dir.norm();
   dir = n > 1e-9 ? Vec2(dir / n) : h;
 
-  const double want = wrap_angle(std::atan2(dir.y(), dir.x()) - state.heading);
-  const double max_turn = def.turn_rate_max * dt;
-  state.heading = wrap_angle(state.heading + std::clamp(want, -max_turn, max_turn));
-
-  const double turn_left = std::fabs(want) - std::min(std::fabs(want), max_turn);
-  const double fraction = std::max(kMinTurnSpeedFraction, std::cos(std::min(turn_left, 1.5)));
+  // Turn towards dir by at most turn_rate_max * dt (rotations by dot/cross, no angles).
+  const double cm = model.cos_turn, sm = model.sin_turn;
+  const double c = std::clamp(h.dot(dir), -1.0, 1.0);
+  const double sn = h.x() * dir.y() - h.y() * dir.x();
+  double c_left;  // cosine of the turn still needed after this step
+  if (c >= cm) {
+    state.heading = dir;
+    c_left = 1.0;
+  } else {
+    const double sgn = sn >= 0 ? 1.0 : -1.0;
+    state.heading = Vec2(cm * h.x() - sgn * sm * h.y(), sgn * sm * h.x() + cm * h.y()).normalized();
+    c_left = c * cm + std::fabs(sn) * sm;  // cos(angle - max_turn)
+  }
+  const double fraction = std::max(kMinTurnSpeedFraction, c_left);
   const double target = preferred_speed * fraction;
-  const double max_dv = def.accel_max * dt;
+  const double max_dv = def.accel_max * model.dt;
   state.speed += std::clamp(target - state.speed, -max_dv, max_dv);
   if (state.speed < 0) state.speed = 0;
   return out;

@@ -33,9 +33,9 @@ struct Percept {
 };
 
 struct WalkerState {
-  double heading = 0.0;  ///< rad
-  double speed = 0.0;    ///< m/s
-  int side = 0;          ///< lateral side of the last head-on swerve: +1 left, -1 right, 0 none yet
+  Vec2 heading{1.0, 0.0};  ///< unit vector (kept as a vector: no trigonometry per step)
+  double speed = 0.0;      ///< m/s
+  int side = 0;            ///< lateral side of the last head-on swerve: +1 left, -1 right, 0 none yet
 };
 
 struct WalkerOutput {
@@ -44,9 +44,21 @@ struct WalkerOutput {
   int reacting_to_person = -1;
 };
 
+/// Per-scenario constants of the model (trigonometry done once).
+struct WalkerModel {
+  WalkerModel() = default;
+  WalkerModel(const WalkerDef& def, double dt);
+  WalkerDef def;
+  double dt = 0.05;         ///< s
+  double cos_half_fov = 0;  ///< cos(reaction_fov / 2)
+  double sin_half_fov = 0;
+  double cos_turn = 1;  ///< cos(turn_rate_max * dt)
+  double sin_turn = 0;
+};
+
 /// One step of the model: updates `state` (heading, speed) from the walker's position, goal,
 /// preferred speed and what it perceives.
-WalkerOutput walker_step(const WalkerDef& def, double dt, const Vec2& position, const Vec2& goal,
+WalkerOutput walker_step(const WalkerModel& model, const Vec2& position, const Vec2& goal,
                          double preferred_speed, const std::vector<Percept>& percepts, WalkerState& state);
 
 }  // namespace crowdsight::sim::detail

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <string>
 
 namespace crowdsight::sim {
@@ -30,8 +31,8 @@ int tag_id(std::uintptr_t t) {
   return static_cast<int>(t & 0xffffffffu);
 }
 
-constexpr int kVelocityIterations = 6;
-constexpr int kPositionIterations = 2;
+constexpr int kVelocityIterations = 4;
+constexpr int kPositionIterations = 1;
 constexpr double kWallThickness = 0.5;    // m, boundary walls lie just outside the bounds
 constexpr int kPlacementTries = 2000;     // rejection-sampling attempts per placed object
 constexpr double kStartClearance = 0.05;  // m, free gap around a person's random start
@@ -54,13 +55,81 @@ struct Walker {
   double stuck_time = 0.0;
 };
 
-class QueryCollector : public b2QueryCallback {
+/// Uniform grid for perception queries (faster than b2World::QueryAABB on the dynamic tree here:
+/// people are re-binned by a counting sort each step, static obstacles are binned once by extent).
+/// Results come out in a fixed order (cell by cell, then by id): deterministic.
+class PerceptionGrid {
  public:
-  std::vector<std::uintptr_t> tags;
-  bool ReportFixture(b2Fixture* f) override {
-    tags.push_back(f->GetUserData().pointer);
-    return true;
+  void init(const Vec2& lo, const Vec2& hi, double cell) {
+    origin_ = lo;
+    cell_ = cell;
+    nx_ = std::max(1, static_cast<int>(std::ceil((hi.x() - lo.x()) / cell)));
+    ny_ = std::max(1, static_cast<int>(std::ceil((hi.y() - lo.y()) / cell)));
+    static_.assign(static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_), {});
+    start_.assign(static_.size() + 1, 0);
   }
+  void add_static(int obstacle, const Vec2& lo, const Vec2& hi) {
+    int x0, y0, x1, y1;
+    range(lo, hi, x0, y0, x1, y1);
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x) static_[index(x, y)].push_back(obstacle);
+    if (static_cast<std::size_t>(obstacle) >= stamp_.size())
+      stamp_.resize(static_cast<std::size_t>(obstacle) + 1, 0);
+  }
+  void set_people(const std::vector<PersonState>& people) {
+    std::fill(start_.begin(), start_.end(), 0);
+    cell_of_.resize(people.size());
+    for (std::size_t i = 0; i < people.size(); ++i) {
+      const std::size_t c = cell_index(people[i].position);
+      cell_of_[i] = c;
+      ++start_[c + 1];
+    }
+    for (std::size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
+    items_.resize(people.size());
+    fill_ = start_;
+    for (std::size_t i = 0; i < people.size(); ++i) items_[fill_[cell_of_[i]]++] = static_cast<int>(i);
+  }
+  /// Tags of the people whose centre lies in [lo - pad, hi + pad] cells and the obstacles binned
+  /// into the cells of [lo, hi].
+  void query(const Vec2& lo, const Vec2& hi, double pad, std::vector<std::uintptr_t>& out) {
+    int x0, y0, x1, y1;
+    range(lo - Vec2(pad, pad), hi + Vec2(pad, pad), x0, y0, x1, y1);
+    ++query_;
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x) {
+        const std::size_t c = index(x, y);
+        for (std::size_t k = start_[c]; k < start_[c + 1]; ++k) out.push_back(tag(kTagPerson, items_[k]));
+        for (const int o : static_[c]) {
+          auto& st = stamp_[static_cast<std::size_t>(o)];
+          if (st == query_) continue;
+          st = query_;
+          out.push_back(tag(kTagObstacle, o));
+        }
+      }
+  }
+
+ private:
+  std::size_t index(int x, int y) const {
+    return static_cast<std::size_t>(y) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(x);
+  }
+  int cx(double v) const {
+    return std::clamp(static_cast<int>(std::floor((v - origin_.x()) / cell_)), 0, nx_ - 1);
+  }
+  int cy(double v) const {
+    return std::clamp(static_cast<int>(std::floor((v - origin_.y()) / cell_)), 0, ny_ - 1);
+  }
+  std::size_t cell_index(const Vec2& p) const { return index(cx(p.x()), cy(p.y())); }
+  void range(const Vec2& lo, const Vec2& hi, int& x0, int& y0, int& x1, int& y1) const {
+    x0 = cx(lo.x()), y0 = cy(lo.y()), x1 = cx(hi.x()), y1 = cy(hi.y());
+  }
+  Vec2 origin_ = Vec2::Zero();
+  double cell_ = 1.0;
+  int nx_ = 1, ny_ = 1;
+  std::vector<std::vector<int>> static_;
+  std::vector<std::size_t> start_, fill_, cell_of_;
+  std::vector<int> items_;
+  std::vector<std::uint64_t> stamp_;
+  std::uint64_t query_ = 0;
 };
 
 }  // namespace
@@ -76,9 +145,14 @@ struct World::Impl {
   std::vector<Walker> walkers;
   b2Body* robot = nullptr;
   std::int64_t step = 0;
-  QueryCollector query;
+  struct {
+    std::vector<std::uintptr_t> tags;
+  } query;
   std::vector<Percept> percepts;
   std::vector<PersonState> snapshot;
+  detail::WalkerModel model;
+  PerceptionGrid grid;
+  double max_person_radius = 0.0;
 
   Vec2 robot_pos() const { return {scenario.robot.x, scenario.robot.y}; }
   std::string file() const { return scenario.path.empty() ? "<scenario>" : scenario.path; }
@@ -318,6 +392,10 @@ struct World::Impl {
   }
 
   void build() {
+    // People move ~0.07 m per step against >= 0.2 m radii and thick walls: no tunnelling, so the
+    // continuous-collision pass (SolveTOI) is wasted work.
+    world.SetContinuousPhysics(false);
+    model = detail::WalkerModel(scenario.walker, scenario.dt);
     for (const auto& d : scenario.obstacles) add_obstacle(d, false, false);
     generate_obstacles();
     if (scenario.bounds.walls) add_walls();
@@ -327,20 +405,56 @@ struct World::Impl {
       if (people[i].stationary) continue;
       next_goal(i);
       const Vec2 d = people[i].goal - people[i].position;
-      walkers[i].state.heading = d.squaredNorm() > 0 ? std::atan2(d.y(), d.x()) : 0.0;
+      walkers[i].state.heading = d.squaredNorm() > 0 ? Vec2(d.normalized()) : Vec2(1.0, 0.0);
     }
     create_people_bodies();
     create_robot();
+    // Perception grid over the bounds (+ the walls), cells of about the reaction distance.
+    const Vec2 pad(kWallThickness + 0.1, kWallThickness + 0.1);
+    grid.init(scenario.bounds.min - pad, scenario.bounds.max + pad,
+              std::max(0.5, scenario.walker.reaction_distance));
+    for (const auto& o : obstacles) {
+      Vec2 lo = o.bound_center - Vec2(o.bound_radius, o.bound_radius),
+           hi = o.bound_center + Vec2(o.bound_radius, o.bound_radius);
+      if (!o.outline.empty()) {
+        lo = hi = o.outline.front();
+        for (const auto& v : o.outline) lo = lo.cwiseMin(v), hi = hi.cwiseMax(v);
+      }
+      grid.add_static(o.id, lo, hi);
+    }
+    for (const auto& p : people) max_person_radius = std::max(max_person_radius, p.radius);
   }
 
   void perceive(std::size_t i) {
     const PersonState& me = snapshot[i];
-    const float reach = static_cast<float>(scenario.walker.reaction_distance);
-    b2AABB box;
-    box.lowerBound = b2v(me.position) - b2Vec2(reach, reach);
-    box.upperBound = b2v(me.position) + b2Vec2(reach, reach);
+    // AABB of the perception sector (radius R, half-angle fov/2 around the heading): whatever has
+    // its nearest surface point inside the sector overlaps it, so this query misses nothing.
+    const double R = scenario.walker.reaction_distance;
+    const double half = 0.5 * scenario.walker.reaction_fov;
+    const Vec2 h = walkers[i].state.heading;
+    Vec2 lo = me.position, hi = me.position;
+    auto include = [&](const Vec2& u) {
+      const Vec2 q = me.position + R * u;
+      lo = lo.cwiseMin(q);
+      hi = hi.cwiseMax(q);
+    };
+    if (half >= 0.5 * std::numbers::pi) {
+      lo -= Vec2(R, R);
+      hi += Vec2(R, R);
+    } else {
+      const double c = model.cos_half_fov, s = model.sin_half_fov;
+      include(Vec2(c * h.x() - s * h.y(), s * h.x() + c * h.y()));
+      include(Vec2(c * h.x() + s * h.y(), -s * h.x() + c * h.y()));
+      // An axis direction inside the cone extends the box to the full radius along it.
+      if (h.x() >= c) include(Vec2(1, 0));
+      if (-h.x() >= c) include(Vec2(-1, 0));
+      if (h.y() >= c) include(Vec2(0, 1));
+      if (-h.y() >= c) include(Vec2(0, -1));
+    }
     query.tags.clear();
-    world.QueryAABB(&query, box);
+    grid.query(lo, hi, max_person_radius, query.tags);
+    if ((robot_pos() - me.position).norm() < R + scenario.robot.radius)
+      query.tags.push_back(tag(kTagRobot, 0));
     percepts.clear();
     for (const std::uintptr_t t : query.tags) {
       const int id = tag_id(t);
@@ -350,14 +464,17 @@ struct World::Impl {
           if (id == me.id) continue;
           const PersonState& o = snapshot[static_cast<std::size_t>(id)];
           const Vec2 d = me.position - o.position;
-          const double n = d.norm();
-          if (n < 1e-9) continue;
+          const double n2 = d.squaredNorm();
+          if (n2 < 1e-18 || n2 > (R + o.radius) * (R + o.radius)) continue;
+          const double n = std::sqrt(n2);
           pc.surface = o.position + d * (o.radius / n);
           pc.person = id;
           break;
         }
         case kTagObstacle: {
           const Obstacle& o = obstacles[static_cast<std::size_t>(id)];
+          if ((o.bound_center - me.position).squaredNorm() > (R + o.bound_radius) * (R + o.bound_radius))
+            continue;
           detail::surface_distance(o.shape, o.outline, me.position, &pc.surface);
           pc.obstacle = id;
           break;
@@ -379,6 +496,7 @@ struct World::Impl {
   void step_once() {
     const double dt = scenario.dt;
     snapshot = people;
+    grid.set_people(snapshot);
     for (std::size_t i = 0; i < people.size(); ++i) {
       PersonState& p = people[i];
       if (p.stationary) continue;
@@ -387,11 +505,11 @@ struct World::Impl {
       if (!w.finished && dist < scenario.walker.goal_tolerance) next_goal(i);
       perceive(i);
       const double speed = w.finished ? 0.0 : p.preferred_speed;
-      const auto r = detail::walker_step(scenario.walker, dt, p.position, p.goal, speed, percepts, w.state);
+      const auto r = detail::walker_step(model, p.position, p.goal, speed, percepts, w.state);
       p.reacting = r.reacting;
       p.reacting_to_obstacle = r.reacting_to_obstacle;
       p.reacting_to_person = r.reacting_to_person;
-      const Vec2 v = w.state.speed * Vec2(std::cos(w.state.heading), std::sin(w.state.heading));
+      const Vec2 v = w.state.speed * w.state.heading;
       bodies[i]->SetLinearVelocity(b2v(v));
     }
     world.Step(static_cast<float>(dt), kVelocityIterations, kPositionIterations);

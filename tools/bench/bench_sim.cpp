@@ -1,0 +1,61 @@
+// Simulator figures quoted in the README:
+//   BM_SimStep/<N>   one physics + walker step of N people in a 20 x 20 m room with 20 static boxes,
+//                    random goals, preferred speed 1.3 m/s, dt 0.05 s; items_per_second = agent-steps/s.
+//   BM_LidarScan/<N> one 360-ray, 3 m scan from the room centre in the same world.
+#include <crowdsight/sim/lidar.hpp>
+#include <crowdsight/sim/world.hpp>
+
+#include <benchmark/benchmark.h>
+
+namespace {
+
+using namespace crowdsight;
+
+sim::Scenario bench_room(int people) {
+  sim::Scenario s;
+  s.name = "bench_room";
+  s.bounds.min = {-10.0, -10.0};
+  s.bounds.max = {10.0, 10.0};
+  s.bounds.walls = true;
+  sim::ObstacleGeneratorDef boxes;
+  boxes.count_min = boxes.count_max = 20;
+  boxes.box_fraction = 1.0;
+  boxes.size_min = 0.4;
+  boxes.size_max = 1.0;
+  boxes.keepout_radius = 1.0;
+  boxes.margin = 0.5;
+  s.obstacle_generators.push_back(boxes);
+  sim::CrowdGeneratorDef crowd;
+  crowd.count = people;
+  crowd.speed_min = crowd.speed_max = 1.3;
+  crowd.keepout_radius = 0.5;
+  s.crowd_generators.push_back(crowd);
+  s.dt = 0.05;
+  return s;
+}
+
+void BM_SimStep(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  sim::World world(bench_room(n), 1);
+  for (int i = 0; i < 20; ++i) world.step();  // past the start-up transient
+  for (auto _ : state) world.step();
+  state.SetItemsProcessed(state.iterations() * n);
+}
+BENCHMARK(BM_SimStep)->Arg(10)->Arg(100)->Arg(1000)->Unit(benchmark::kMicrosecond);
+
+void BM_LidarScan(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  sim::World world(bench_room(n), 1);
+  for (int i = 0; i < 20; ++i) world.step();
+  sim::LidarDef lidar;  // 360 rays over 360 deg, 3 m
+  sim::Rng noise(7);
+  sim::LidarScan scan;
+  for (auto _ : state) {
+    sim::cast_scan(world, lidar, noise, scan);
+    benchmark::DoNotOptimize(scan.scan.ranges.data());
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_LidarScan)->Arg(10)->Arg(100)->Arg(1000)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
