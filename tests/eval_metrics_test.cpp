@@ -17,6 +17,9 @@ struct Script {
     o.shape.center = {2.0, 0.0};
     o.shape.radius = 0.3;  // surface 1.7 m from the robot: in range
     obstacles.push_back(o);
+    o.id = 1;
+    o.shape.center = {-2.0, 0.0};  // a second one, never seen
+    obstacles.push_back(o);
   }
   // Person 0: the visible reactor at (1,1). Person 1: at (0,-2) (in range). Person 2: far away (5,5).
   sim::Frame frame(double t, bool obstacle_seen, bool p1_visible, int reacts_to_obstacle,
@@ -31,7 +34,7 @@ struct Script {
     f.people[0].reacting_to_obstacle = reacts_to_obstacle;
     f.people[0].reacting_to_person = reacts_to_person;
     f.person_visible = {reactor_visible, p1_visible, false};
-    f.obstacle_seen = {obstacle_seen};
+    f.obstacle_seen = {obstacle_seen, false};
     return f;
   }
 };
@@ -50,22 +53,23 @@ TEST(EvalHiddenRecall, ScriptedEpisode) {
   Script s;
   eval::HiddenRecallTracker tr(s.obstacles, {});
   const std::vector<predictor::Prediction> none;
-  const std::vector<predictor::Prediction> near_obstacle{at(1.6, 0.0)};       // 0.1 m from its surface
-  const std::vector<predictor::Prediction> far_from_obstacle{at(1.0, -1.0)};  // 0.41+ m away
-  const std::vector<predictor::Prediction> near_p1{at(0.0, -1.5)};            // 0.3 m from person 1's disc
-  // Interval 1 of the obstacle: reacted to at 0.1, predicted at 0.2, seen at 0.5 -> lead 0.3 s.
-  tr.observe(s.frame(0.0, true, true, -1, -1), none);
+  const std::vector<predictor::Prediction> near_obstacle{at(1.6, 0.0)};        // 0.1 m from its surface
+  const std::vector<predictor::Prediction> far_from_obstacle{at(-1.0, -1.0)};  // 0.41+ m from obstacle 1
+  const std::vector<predictor::Prediction> near_p1{at(0.0, -1.5)};             // 0.3 m from person 1's disc
+  // Obstacle 0 hidden from the start: reacted to at 0.1, predicted at 0.2, first seen at 0.5 -> lead 0.3 s.
+  tr.observe(s.frame(0.0, false, true, -1, -1), none);
   tr.observe(s.frame(0.1, false, true, 0, -1), none);
   tr.observe(s.frame(0.2, false, true, -1, -1), near_obstacle);
   tr.observe(s.frame(0.3, false, true, -1, -1), none);
   tr.observe(s.frame(0.5, true, true, -1, -1), none);
-  // Interval 2: predicted but nobody reacted -> not eligible.
-  tr.observe(s.frame(0.6, false, true, -1, -1), near_obstacle);
-  // A reaction by a person the robot does not see does not make it eligible either.
-  tr.observe(s.frame(0.7, false, true, 0, -1, /*reactor_visible=*/false), none);
+  // Once seen, a static obstacle is known: hiding it again, reacting to it and predicting it count for
+  // nothing.
+  tr.observe(s.frame(0.6, false, true, 0, -1), near_obstacle);
   tr.observe(s.frame(0.8, true, true, -1, -1), none);
-  // Interval 3: reacted to, only a wrong prediction -> eligible, not recalled.
-  tr.observe(s.frame(0.9, false, true, 0, -1), far_from_obstacle);
+  // Obstacle 1 (never seen): a reaction by a person the robot does not see does not make it eligible ...
+  tr.observe(s.frame(0.85, true, true, 1, -1, /*reactor_visible=*/false), none);
+  // ... a visible one does; only a wrong prediction -> eligible, not recalled.
+  tr.observe(s.frame(0.9, true, true, 1, -1), far_from_obstacle);
   tr.observe(s.frame(1.0, true, true, -1, -1), none);
   // Person 1 hidden from 1.1 on, reacted to, predicted, never seen again -> recalled but censored.
   // Person 2 (5,5) is out of range: reacting to it never counts.

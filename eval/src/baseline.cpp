@@ -28,12 +28,23 @@ const std::vector<predictor::Prediction>& LidarMemoryBaseline::update(double tim
                                                                       const predictor::Pose2& robot,
                                                                       const predictor::Scan& scan) {
   const std::size_t n = scan.ranges.size();
+  const double a0 = robot.yaw + scan.angle_min;
+  if (cos_.size() != n || cached_angle_ != a0 || cached_inc_ != scan.angle_increment) {
+    cos_.resize(n);
+    sin_.resize(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      const double a = a0 + static_cast<double>(k) * scan.angle_increment;
+      cos_[k] = std::cos(a);
+      sin_[k] = std::sin(a);
+    }
+    cached_angle_ = a0;
+    cached_inc_ = scan.angle_increment;
+  }
   // Clear along every ray first, then mark every endpoint, so one ray cannot erase another's hit.
   for (std::size_t k = 0; k < n; ++k) {
     const double r = scan.ranges[k];
     if (!std::isfinite(r)) continue;
-    const double a = robot.yaw + scan.angle_min + static_cast<double>(k) * scan.angle_increment;
-    const double c = std::cos(a), s = std::sin(a);
+    const double c = cos_[k], s = sin_[k];
     const double free_to = r < scan.range_max ? r - def_.free_margin : r;
     for (double t = 0.5 * def_.cell; t < free_to; t += 0.5 * def_.cell) {
       const int idx = cell_index(robot.x + t * c, robot.y + t * s);
@@ -43,8 +54,7 @@ const std::vector<predictor::Prediction>& LidarMemoryBaseline::update(double tim
   for (std::size_t k = 0; k < n; ++k) {
     const double r = scan.ranges[k];
     if (!std::isfinite(r) || r >= scan.range_max) continue;
-    const double a = robot.yaw + scan.angle_min + static_cast<double>(k) * scan.angle_increment;
-    const int idx = cell_index(robot.x + r * std::cos(a), robot.y + r * std::sin(a));
+    const int idx = cell_index(robot.x + r * cos_[k], robot.y + r * sin_[k]);
     if (idx >= 0 && id_[static_cast<std::size_t>(idx)] == 0) {
       id_[static_cast<std::size_t>(idx)] = next_id_++;
       since_[static_cast<std::size_t>(idx)] = time;

@@ -99,14 +99,18 @@ void HiddenRecallTracker::close(Interval& iv, bool sighted, double time) {
         ++stats_.censored;
     }
   }
+  const bool seen = iv.ever_seen || sighted;
   iv = Interval{};
+  iv.ever_seen = seen;
 }
 
 void HiddenRecallTracker::step(Interval& iv, EntityRef e, const sim::Frame& frame,
                                std::span<const predictor::Prediction> preds) {
   const Vec2 robot{frame.robot.x, frame.robot.y};
   const bool hidden = entity_hidden(frame, e);
+  if (e.kind == EntityKind::Obstacle && iv.ever_seen) return;  // static: once seen, known
   const bool in_range = distance_to_entity(frame, obstacles_, e, robot, def_) <= def_.max_range;
+  if (!hidden && e.kind == EntityKind::Obstacle) iv.ever_seen = true;
   if (!(hidden && in_range)) {
     if (iv.open) close(iv, !hidden, frame.time);
     return;

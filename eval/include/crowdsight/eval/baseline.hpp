@@ -30,7 +30,8 @@ class LidarMemoryBaseline {
   int nx_, ny_;
   std::vector<std::uint64_t> id_;  ///< 0 = free, else the id given when the cell became occupied
   std::vector<double> since_;      ///< s, time the cell became occupied
-  std::vector<int> occupied_;      ///< indices of occupied cells (unordered)
+  std::vector<double> cos_, sin_;  ///< per-ray direction cache
+  double cached_angle_ = 0.0, cached_inc_ = 0.0;
   std::uint64_t next_id_ = 1;
   std::vector<predictor::Prediction> out_;
 };

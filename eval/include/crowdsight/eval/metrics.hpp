@@ -69,6 +69,7 @@ class HiddenRecallTracker {
  private:
   struct Interval {
     bool open = false, eligible = false, predicted = false;
+    bool ever_seen = false;  ///< obstacles: sighted once -> no more intervals (known to a map)
     double t_first = 0.0;
   };
   void step(Interval& iv, EntityRef e, const sim::Frame& frame, std::span<const predictor::Prediction> preds);

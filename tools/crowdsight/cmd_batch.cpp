@@ -1,0 +1,54 @@
+// crowdsight batch FILE --seeds N: every predictor variant over N seeds, table + CSVs in --out.
+#include "commands.hpp"
+
+#include <crowdsight/eval/batch.hpp>
+#include <crowdsight/sim/diagnostics.hpp>
+
+#include <iostream>
+#include <memory>
+
+namespace crowdsight::cli {
+
+namespace {
+std::string joined_command(int argc, char** argv) {
+  std::string s;
+  for (int i = 0; i < argc; ++i) s += (i ? " " : "") + std::string(argv[i]);
+  return s;
+}
+}  // namespace
+
+void add_batch(CLI::App& app, int argc, char** argv) {
+  auto o = std::make_shared<eval::BatchOptions>();
+  auto shard = std::make_shared<std::string>();
+  auto* cmd =
+      app.add_subcommand("batch", "Evaluate the predictor (and its ablations) over many seeds of a scenario");
+  cmd->add_option("FILE", o->scenario_path, "Scenario YAML file")->required();
+  cmd->add_option("--seeds", o->seeds, "Number of seeds")->capture_default_str();
+  cmd->add_option("--first-seed", o->first_seed, "First seed")->capture_default_str();
+  cmd->add_option("--jobs,-j", o->jobs, "Parallel seeds (0 = all cores); results do not depend on it")
+      ->capture_default_str();
+  cmd->add_option("--shard", *shard, "k/N: run only the seeds first+i with i mod N == k (0 <= k < N)");
+  cmd->add_flag("--ablations,!--no-ablations", o->ablations,
+                "Also run no_clearing/no_fusion/no_decay/front_only/side_only (default on)");
+  cmd->add_option("--out,-o", o->out_dir, "Output directory (default out/<scenario name>)");
+  cmd->add_flag("--no-progress{false}", o->progress, "Do not print the progress line");
+  const std::string command = joined_command(argc, argv);
+  cmd->callback([o, shard, command] {
+    if (!shard->empty()) {
+      const auto slash = shard->find('/');
+      try {
+        if (slash == std::string::npos) throw std::invalid_argument("no /");
+        std::size_t a = 0, b = 0;
+        o->shard_k = std::stoi(shard->substr(0, slash), &a);
+        o->shard_n = std::stoi(shard->substr(slash + 1), &b);
+        if (a != slash || b != shard->size() - slash - 1) throw std::invalid_argument("junk");
+      } catch (const std::exception&) {
+        throw sim::InputError(sim::Diagnostic{"--shard", 0, "shard", "expected k/N, got '" + *shard + "'"});
+      }
+    }
+    o->command_line = command;
+    eval::run_batch(*o, std::cerr);
+  });
+}
+
+}  // namespace crowdsight::cli
