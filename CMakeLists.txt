@@ -57,7 +57,8 @@ if(CROWDSIGHT_BUILD_TESTS)
 endif()
 
 # --- packaging: find_package(crowdsight) + crowdsight::predictor -------------------------------
-install(EXPORT crowdsightTargets NAMESPACE crowdsight:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/crowdsight)
+install(EXPORT crowdsightTargets NAMESPACE crowdsight:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/crowdsight
+        COMPONENT crowdsight_predictor)
 configure_package_config_file(predictor/cmake/crowdsightConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/crowdsightConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/crowdsight)
@@ -65,4 +66,4 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/crowdsightConfigVer
   COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/crowdsightConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/crowdsightConfigVersion.cmake
-        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/crowdsight)
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/crowdsight COMPONENT crowdsight_predictor)

@@ -1,5 +1,12 @@
 # crowdsight::predictor — the people-as-sensors pipeline. Depends on Eigen and nanoflann only.
 add_library(crowdsight_predictor
+  src/track_window.cpp
+  src/noisy_estimates.cpp
+  src/gaussian_shape.cpp
+  src/sector_clearing.cpp
+  src/kalman_fusion.cpp
+  src/cost.cpp
+  src/costmap.cpp
   src/predictor.cpp
 )
 add_library(crowdsight::predictor ALIAS crowdsight_predictor)
@@ -13,5 +20,7 @@ target_link_libraries(crowdsight_predictor PUBLIC Eigen3::Eigen PRIVATE nanoflan
 target_compile_features(crowdsight_predictor PUBLIC cxx_std_20)
 
 install(TARGETS crowdsight_predictor EXPORT crowdsightTargets
-        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY include/crowdsight/predictor DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/crowdsight)
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT crowdsight_predictor
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT crowdsight_predictor)
+install(DIRECTORY include/crowdsight/predictor DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/crowdsight
+        COMPONENT crowdsight_predictor)

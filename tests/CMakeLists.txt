@@ -18,6 +18,29 @@ function(crowdsight_test name)
 endfunction()
 
 # --- predictor: builds and tests alone (CROWDSIGHT_PREDICTOR_ONLY=ON) ---------------------------
+foreach(stage window estimates clearing fusion cost pipeline)
+  crowdsight_test(predictor_${stage}_test SOURCES predictor_${stage}_test.cpp LIBS crowdsight::predictor
+                  LABELS predictor)
+endforeach()
+# predictor/README.md's example must compile and run: extract the block between the example markers.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/predictor/README.md)
+file(READ ${PROJECT_SOURCE_DIR}/predictor/README.md _readme)
+string(REGEX MATCH "<!-- example:begin[^\n]*\n```cpp\n(.*)```\n<!-- example:end -->" _match "${_readme}")
+if(NOT CMAKE_MATCH_1)
+  message(FATAL_ERROR "predictor/README.md: example block between <!-- example:begin/end --> not found")
+endif()
+file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/predictor_readme_example.cpp CONTENT "${CMAKE_MATCH_1}")
+add_executable(predictor_readme_example ${CMAKE_CURRENT_BINARY_DIR}/predictor_readme_example.cpp)
+target_link_libraries(predictor_readme_example PRIVATE crowdsight::predictor crowdsight_warnings)
+add_test(NAME predictor_readme_example COMMAND predictor_readme_example)
+set_tests_properties(predictor_readme_example PROPERTIES LABELS predictor)
+# Packaging: install the predictor component, then configure + build + run tests/consumer against it.
+add_test(NAME predictor_install_consumer
+         COMMAND ${CMAKE_COMMAND} -DBINARY_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer -DGENERATOR=${CMAKE_GENERATOR}
+                 -DCXX=${CMAKE_CXX_COMPILER} -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
+set_tests_properties(predictor_install_consumer PROPERTIES LABELS predictor TIMEOUT 300)
+
 
 if(NOT CROWDSIGHT_PREDICTOR_ONLY)
   crowdsight_test(scenario_loader_test SOURCES scenario_loader_test.cpp LIBS crowdsight::sim LABELS sim)

@@ -12,9 +12,14 @@ namespace crowdsight::predictor {
 
 /// Per-frame diagnostics, for evaluation and rendering.
 struct FrameDiagnostics {
-  std::vector<Estimate> raw;      ///< estimates produced this frame, before clearing
-  std::vector<Estimate> kept;     ///< estimates that survived clearing this frame
-  std::vector<int> skipped_tracks;  ///< ids of tracks rejected as invalid this frame
+  std::vector<Estimate> raw;        ///< estimates produced this frame, before clearing
+  std::vector<Estimate> kept;       ///< estimates that survived clearing this frame
+  std::vector<int> skipped_tracks;  ///< ids of tracks rejected as invalid this frame (sorted, unique)
+  bool frame_rejected = false;  ///< whole frame ignored (time not after the previous frame, or not finite;
+                                ///< robot pose not finite): state untouched
+  bool scan_rejected = false;   ///< scan unusable for clearing (empty, bad geometry, wrong size): this
+                                ///< frame's estimates were all dropped (clearing cannot validate them)
+  int triggered_tracks = 0;     ///< tracks whose trigger fired this frame
 };
 
 class Predictor {
@@ -32,6 +37,8 @@ class Predictor {
   const std::vector<Prediction>& predictions() const;
   const FrameDiagnostics& diagnostics() const;
   const PredictorDef& def() const;
+  /// Per-track trajectory histories currently held (ids not seen for window_s are dropped).
+  std::size_t tracked_count() const;
   void reset();
 
  private:

@@ -36,7 +36,7 @@ enum class EstimateKind : std::uint8_t { Front = 0, Side = 1 };
 
 /// A single noisy estimate from one person's reaction (paper: "noisy prediction model").
 struct Estimate {
-  Eigen::Vector2d mean = Eigen::Vector2d::Zero();    ///< m, world frame
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();     ///< m, world frame
   Eigen::Matrix2d cov = Eigen::Matrix2d::Identity();  ///< m^2, rotated covariance C_rot
   double timestamp = 0.0;  ///< s, absolute time at which the region is expected to be occupied
   double created = 0.0;    ///< s, frame time at which the estimate was made
@@ -46,16 +46,19 @@ struct Estimate {
 
 /// A fused obstacle prediction: the predictor's output.
 struct Prediction {
-  std::uint64_t id = 0;                               ///< stable while the obstacle lives
-  Eigen::Vector2d mean = Eigen::Vector2d::Zero();     ///< m, world frame
-  Eigen::Matrix2d cov = Eigen::Matrix2d::Identity();  ///< m^2, symmetric positive definite
-  double timestamp = 0.0;      ///< s, absolute expected-occupancy time
-  double cost = 1.0;           ///< in [0.1, 1]; 1 = occupied now
-  EstimateKind kind = EstimateKind::Front;  ///< kind of the estimate that created it
-  std::vector<int> supporting_tracks;       ///< ids of the people whose motion supports it (sorted)
-  int fused_count = 1;                      ///< number of estimates fused into it
-  double first_seen = 0.0;                  ///< s, time the obstacle was created
-  double last_support = 0.0;                ///< s, time of the last fused estimate
+  std::uint64_t id = 0;                            ///< stable while the obstacle lives
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();  ///< m, world frame
+  Eigen::Matrix2d cov =
+      Eigen::Matrix2d::Identity();  ///< m^2, symmetric positive definite (filter uncertainty
+                                    ///< of the mean: the position block of the Kalman P)
+  Eigen::Matrix2d shape = Eigen::Matrix2d::Identity();  ///< m^2, fused Gaussian shape (state terms cxx..cyy)
+  double timestamp = 0.0;                               ///< s, absolute expected-occupancy time
+  double cost = 1.0;                                    ///< in [0.1, 1]; 1 = occupied now
+  EstimateKind kind = EstimateKind::Front;              ///< kind of the estimate that created it
+  std::vector<int> supporting_tracks;  ///< ids of the people whose motion supports it (sorted)
+  int fused_count = 1;                 ///< number of estimates fused into it
+  double first_seen = 0.0;             ///< s, time the obstacle was created
+  double last_support = 0.0;           ///< s, time of the last fused estimate
 };
 
 }  // namespace crowdsight::predictor

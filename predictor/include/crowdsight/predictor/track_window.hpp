@@ -1,0 +1,89 @@
+// Stage 1 — window & trigger: per-track 1 s trajectory windows, turning angles, and the trigger that
+// fires the noisy model (paper: "thresholding ... the average turning angle and the maximum turning
+// angle, both derived from dynamic windows that observe 1-second segments").
+#pragma once
+
+#include <crowdsight/predictor/predictor_def.hpp>
+#include <crowdsight/predictor/types.hpp>
+
+#include <Eigen/Core>
+#include <span>
+#include <unordered_map>
+#include <vector>
+
+namespace crowdsight::predictor {
+
+/// Signed angle (rad, in (-pi, pi]) that rotates v_prev onto v_cur: atan2(cross, dot).
+/// Positive = counter-clockwise (left) turn. 0 if either vector is zero.
+double turning_angle(const Eigen::Vector2d& v_prev, const Eigen::Vector2d& v_cur);
+
+/// One tracker report kept in a window.
+struct TrackSample {
+  double time = 0.0;                                   ///< s
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();  ///< m
+  Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  ///< m/s
+  double turn = 0.0;  ///< rad, signed turning angle from the previous sample's velocity (0 for the first)
+};
+
+/// Summary of one window (the trigger's inputs).
+struct WindowStats {
+  int steps = 0;               ///< number of turning angles inside the window (samples - 1)
+  double mean_abs_turn = 0.0;  ///< rad/step, mean |turning angle| ("average turning angle")
+  double max_abs_turn = 0.0;   ///< rad/step, max |turning angle|
+  double net_turn = 0.0;       ///< rad, sum of signed turning angles (heading change over the window)
+  double avg_speed = 0.0;      ///< m/s, mean |velocity| over the window's samples
+  Eigen::Vector2d mean_velocity = Eigen::Vector2d::Zero();  ///< m/s, mean velocity vector
+};
+
+/// The trajectory of one person over the last `window_s` seconds.
+class TrackWindow {
+ public:
+  /// Appends a sample (time must be later than the last one; the caller guarantees it).
+  /// If the gap to the previous sample exceeds max_gap_s, the history restarts at this sample
+  /// (a turning angle across a tracking gap would be meaningless).
+  void push(double time, const Eigen::Vector2d& position, const Eigen::Vector2d& velocity, double max_gap_s);
+  /// Drops samples older than now - window_s (a sample exactly window_s old is kept).
+  void prune(double now, double window_s);
+  std::span<const TrackSample> samples() const { return samples_; }
+  bool empty() const { return samples_.empty(); }
+  double last_time() const { return samples_.empty() ? 0.0 : samples_.back().time; }
+  WindowStats stats() const;
+
+ private:
+  std::vector<TrackSample> samples_;
+};
+
+/// Paper's trigger: mean |turn| > trigger_mean_turn_rad AND max |turn| > trigger_max_turn_rad, with at
+/// least 2 turning steps in the window, the window's average speed >= min_speed_mps and the current
+/// speed >= min_speed_mps (a person standing still and shuffling is not a reaction).
+bool trigger_fires(const WindowStats& stats, double current_speed, const PredictorDef& def);
+
+/// True if every coordinate of the track is finite.
+bool track_is_finite(const Track& t);
+
+/// A track accepted this frame and its updated window.
+struct WindowedTrack {
+  const Track* track = nullptr;
+  const TrackWindow* window = nullptr;
+};
+
+/// All per-track windows, keyed by track id. Memory is bounded: a history not refreshed for longer
+/// than window_s is dropped, and every window holds at most window_s of samples.
+class TrackHistories {
+ public:
+  /// Feeds one frame. Tracks with non-finite position/velocity, and every track whose id occurs more
+  /// than once in the frame, are skipped (their ids are appended to `skipped`, once each, sorted) and do
+  /// not touch their history. Returns, for each accepted track (input order), its updated window.
+  const std::vector<WindowedTrack>& update(double time, std::span<const Track> tracks,
+                                           const PredictorDef& def, std::vector<int>& skipped);
+  const TrackWindow* find(int id) const;
+  std::size_t size() const { return windows_.size(); }
+  void clear() { windows_.clear(); }
+
+ private:
+  std::unordered_map<int, TrackWindow> windows_;
+  std::vector<WindowedTrack> updated_;
+  std::vector<int> ids_scratch_;
+};
+
+}  // namespace crowdsight::predictor

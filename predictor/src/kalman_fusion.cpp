@@ -1,0 +1,237 @@
+#include <crowdsight/predictor/cost.hpp>
+#include <crowdsight/predictor/kalman_fusion.hpp>
+
+#include <Eigen/Cholesky>
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <nanoflann.hpp>
+
+namespace crowdsight::predictor {
+
+double timestamp_scale(double dt, double c1, double c2) {
+  return c1 - std::exp(-c2 * dt * dt);
+}
+
+FusionState measurement_of(const Estimate& e) {
+  FusionState z;
+  z << e.timestamp, e.cov(0, 0), e.cov(0, 1), e.cov(1, 0), e.cov(1, 1), e.mean.x(), e.mean.y();
+  return z;
+}
+
+FusionCov measurement_noise(const Estimate& e, double now, const PredictorDef& def) {
+  const double scale = timestamp_scale(e.timestamp - now, def.c1, def.c2);
+  FusionCov r = FusionCov::Zero();
+  r(0, 0) = def.measurement_time_var_s2;
+  for (int i = 1; i <= 4; ++i) r(i, i) = def.measurement_shape_var;
+  r.block<2, 2>(5, 5) = e.cov;
+  return scale * r;
+}
+
+FusionCov process_noise(const FusionState& x, double now, double frame_dt, const PredictorDef& def) {
+  const double scale = timestamp_scale(std::max(x(0) - now, 0.0), def.c1, def.c2);
+  return (def.process_noise * frame_dt * scale) * FusionCov::Identity();
+}
+
+bool kalman_correct(FusionState& x, FusionCov& p, const FusionState& z, const FusionCov& r) {
+  const FusionCov s = p + r;
+  const Eigen::LLT<FusionCov> llt(s);
+  if (llt.info() != Eigen::Success) return false;
+  const FusionCov k = llt.solve(p).transpose();  // K = P S^-1 (P, S symmetric)
+  const FusionState xn = x + k * (z - x);
+  const FusionCov ik = FusionCov::Identity() - k;
+  FusionCov pn = ik * p * ik.transpose() + k * r * k.transpose();  // Joseph form
+  pn = (0.5 * (pn + pn.transpose())).eval();  // eval: pn.transpose() aliases pn
+  if (!xn.allFinite() || !pn.allFinite()) return false;
+  x = xn;
+  p = pn;
+  return true;
+}
+
+// --- KD-tree ----------------------------------------------------------------------------------------
+namespace {
+struct Cloud {
+  std::span<const Eigen::Vector2d> pts;
+  std::size_t kdtree_get_point_count() const { return pts.size(); }
+  double kdtree_get_pt(std::size_t i, std::size_t d) const { return pts[i][static_cast<Eigen::Index>(d)]; }
+  template <class B>
+  bool kdtree_get_bbox(B&) const {
+    return false;
+  }
+};
+using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, Cloud>, Cloud, 2, int>;
+}  // namespace
+
+struct PointIndex::Impl {
+  Cloud cloud;
+  std::unique_ptr<Tree> tree;
+  mutable std::vector<std::pair<int, double>> hits;
+};
+
+PointIndex::PointIndex() : impl_(new Impl) {}
+PointIndex::~PointIndex() {
+  delete impl_;
+}
+
+void PointIndex::build(std::span<const Eigen::Vector2d> points) {
+  impl_->cloud.pts = points;
+  impl_->tree.reset();
+  if (points.empty()) return;
+  impl_->tree = std::make_unique<Tree>(2, impl_->cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10));
+  impl_->tree->buildIndex();
+}
+
+int PointIndex::nearest_within(const Eigen::Vector2d& q, double radius) const {
+  if (!impl_->tree) return -1;
+  int idx = -1;
+  double d2 = 0.0;
+  nanoflann::KNNResultSet<double, int> rs(1);
+  rs.init(&idx, &d2);
+  impl_->tree->findNeighbors(rs, q.data(), nanoflann::SearchParams());
+  if (rs.size() == 0 || d2 > radius * radius) return -1;
+  return idx;
+}
+
+void PointIndex::within(const Eigen::Vector2d& q, double radius, std::vector<int>& out) const {
+  out.clear();
+  if (!impl_->tree) return;
+  nanoflann::SearchParams params;
+  params.sorted = true;
+  // nanoflann 1.4: the radius argument is the SQUARED distance for the L2 metrics.
+  impl_->tree->radiusSearch(q.data(), radius * radius, impl_->hits, params);
+  for (const auto& h : impl_->hits) out.push_back(h.first);
+}
+
+// --- Fusion -----------------------------------------------------------------------------------------
+void Fusion::clear() {
+  predictions_.clear();
+  states_.clear();
+  covs_.clear();
+  next_id_ = 1;
+}
+
+void Fusion::predict(double now, double frame_dt, const PredictorDef& def) {
+  if (frame_dt <= 0.0) return;
+  for (std::size_t i = 0; i < states_.size(); ++i) {
+    covs_[i] += process_noise(states_[i], now, frame_dt, def);
+    sync(i);
+  }
+}
+
+void Fusion::sync(std::size_t i) {
+  Prediction& p = predictions_[i];
+  const FusionState& x = states_[i];
+  p.timestamp = x(0);
+  p.mean = x.segment<2>(5);
+  p.cov = covs_[i].block<2, 2>(5, 5);
+  Eigen::Matrix2d sh;
+  sh << x(1), 0.5 * (x(2) + x(3)), 0.5 * (x(2) + x(3)), x(4);
+  p.shape = sh;
+}
+
+void Fusion::create(const Estimate& e, double now, const PredictorDef& def) {
+  Prediction p;
+  p.id = next_id_++;
+  p.kind = e.kind;
+  p.supporting_tracks = {e.source_track};
+  p.fused_count = 1;
+  p.first_seen = now;
+  p.last_support = now;
+  predictions_.push_back(std::move(p));
+  states_.push_back(measurement_of(e));
+  covs_.push_back(measurement_noise(e, now, def));
+  sync(predictions_.size() - 1);
+}
+
+void Fusion::fuse_into(std::size_t i, const Estimate& e, double now, const PredictorDef& def) {
+  if (!kalman_correct(states_[i], covs_[i], measurement_of(e), measurement_noise(e, now, def))) return;
+  Prediction& p = predictions_[i];
+  auto it = std::lower_bound(p.supporting_tracks.begin(), p.supporting_tracks.end(), e.source_track);
+  if (it == p.supporting_tracks.end() || *it != e.source_track)
+    p.supporting_tracks.insert(it, e.source_track);
+  ++p.fused_count;
+  p.last_support = now;
+  sync(i);
+}
+
+void Fusion::correct(std::span<const Estimate> kept, double now, const PredictorDef& def) {
+  if (!def.enable_fusion) {
+    for (const Estimate& e : kept) create(e, now, def);
+    return;
+  }
+  // 1. Gate against the existing obstacles (means at the start of the frame).
+  const std::size_t existing = predictions_.size();
+  points_.clear();
+  for (std::size_t i = 0; i < existing; ++i) points_.push_back(predictions_[i].mean);
+  index_.build(points_);
+  unmatched_.clear();
+  for (const Estimate& e : kept) {
+    const int j = index_.nearest_within(e.mean, def.gate_radius_m);
+    if (j >= 0)
+      fuse_into(static_cast<std::size_t>(j), e, now, def);
+    else
+      unmatched_.push_back(&e);
+  }
+  // 2. Cluster the unmatched estimates: each not-yet-used one seeds a new obstacle and absorbs the unused
+  //    estimates within the gate of it.
+  if (unmatched_.empty()) return;
+  points_.clear();
+  for (const Estimate* e : unmatched_) points_.push_back(e->mean);
+  index_.build(points_);
+  std::vector<char> used(unmatched_.size(), 0);
+  for (std::size_t i = 0; i < unmatched_.size(); ++i) {
+    if (used[i]) continue;
+    used[i] = 1;
+    create(*unmatched_[i], now, def);
+    const std::size_t o = predictions_.size() - 1;
+    index_.within(unmatched_[i]->mean, def.gate_radius_m, scratch_);
+    for (int k : scratch_) {
+      if (used[static_cast<std::size_t>(k)]) continue;
+      used[static_cast<std::size_t>(k)] = 1;
+      fuse_into(o, *unmatched_[static_cast<std::size_t>(k)], now, def);
+    }
+  }
+  index_.build({});  // the index must not outlive points_' contents
+}
+
+void Fusion::erase_if_flagged(const std::vector<char>& drop) {
+  std::size_t w = 0;
+  for (std::size_t r = 0; r < predictions_.size(); ++r) {
+    if (drop[r]) continue;
+    if (w != r) {
+      predictions_[w] = std::move(predictions_[r]);
+      states_[w] = states_[r];
+      covs_[w] = covs_[r];
+    }
+    ++w;
+  }
+  predictions_.resize(w);
+  states_.resize(w);
+  covs_.resize(w);
+}
+
+void Fusion::decay(double now, const PredictorDef& def) {
+  std::vector<char> drop(predictions_.size(), 0);
+  bool any = false;
+  for (std::size_t i = 0; i < predictions_.size(); ++i)
+    if (is_expired(predictions_[i], now, def)) {
+      drop[i] = 1;
+      any = true;
+    }
+  const auto cap = static_cast<std::size_t>(std::max(def.max_predictions, 0));
+  std::size_t alive = static_cast<std::size_t>(std::count(drop.begin(), drop.end(), 0));
+  if (alive > cap) {
+    std::vector<std::size_t> order;
+    for (std::size_t i = 0; i < predictions_.size(); ++i)
+      if (!drop[i]) order.push_back(i);
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      return predictions_[a].last_support < predictions_[b].last_support;
+    });
+    for (std::size_t k = 0; k < alive - cap; ++k) drop[order[k]] = 1;
+    any = true;
+  }
+  if (any) erase_if_flagged(drop);
+  for (Prediction& p : predictions_) p.cost = occupancy_cost(p.timestamp, now, def);
+}
+
+}  // namespace crowdsight::predictor

@@ -1,0 +1,189 @@
+// Stage 5: Kalman fusion (scaler, correction, KD-tree gating, new obstacles, SPD property).
+#include <crowdsight/predictor/kalman_fusion.hpp>
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+
+using namespace crowdsight::predictor;
+using Eigen::Vector2d;
+
+namespace {
+
+Estimate side_estimate(Vector2d mean, double now, int track, double s = 0.3) {
+  Estimate e;
+  e.kind = EstimateKind::Side;
+  e.mean = mean;
+  e.cov << s, s / 2, s / 2, s;
+  e.timestamp = now;
+  e.created = now;
+  e.source_track = track;
+  return e;
+}
+
+double min_eig(const Eigen::MatrixXd& m) {
+  return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(m).eigenvalues().minCoeff();
+}
+
+// Deterministic pseudo-random numbers in [-1, 1) without std distributions (tests must not depend on the
+// standard library's generators).
+double wobble(int i) {
+  return std::fmod(std::sin(i * 12.9898 + 78.233) * 43758.5453, 1.0);
+}
+
+}  // namespace
+
+TEST(Fusion, TimestampScaleValues) {
+  EXPECT_NEAR(timestamp_scale(0.0, 1.1, 0.3), 0.1, 1e-12);
+  EXPECT_NEAR(timestamp_scale(1.0, 1.1, 0.3), 1.1 - std::exp(-0.3), 1e-12);  // 0.35918
+  EXPECT_NEAR(timestamp_scale(2.0, 1.1, 0.3), 0.7988057880877979, 1e-12);
+  EXPECT_NEAR(timestamp_scale(-2.0, 1.1, 0.3), 0.7988057880877979, 1e-12);
+  EXPECT_NEAR(timestamp_scale(100.0, 1.1, 0.3), 1.1, 1e-12);
+}
+
+TEST(Fusion, MeasurementAndProcessNoise) {
+  PredictorDef def;
+  Estimate e = side_estimate({1, 2}, 5.0, 1);
+  e.timestamp = 6.0;  // dt = 1 s -> scale 0.35918
+  const FusionState z = measurement_of(e);
+  EXPECT_DOUBLE_EQ(z(0), 6.0);
+  EXPECT_DOUBLE_EQ(z(2), 0.15);
+  EXPECT_DOUBLE_EQ(z(5), 1.0);
+  EXPECT_DOUBLE_EQ(z(6), 2.0);
+  const FusionCov r = measurement_noise(e, 5.0, def);
+  const double s = 1.1 - std::exp(-0.3);
+  EXPECT_NEAR(r(0, 0), s * 0.25, 1e-12);
+  EXPECT_NEAR(r(1, 1), s * 0.01, 1e-12);
+  EXPECT_NEAR(r(5, 5), s * 0.3, 1e-12);
+  EXPECT_NEAR(r(5, 6), s * 0.15, 1e-12);
+  EXPECT_NEAR(r(0, 5), 0.0, 1e-15);
+  // Q = q * frame_dt * scale(max(ts - now, 0)) * I: ts 2 s ahead, 0.1 s frame.
+  FusionState x = z;
+  x(0) = 7.0;
+  const FusionCov q = process_noise(x, 5.0, 0.1, def);
+  EXPECT_NEAR(q(3, 3), 0.01 * 0.1 * 0.7988057880877979, 1e-12);
+  x(0) = 1.0;  // long past: clamp dt at 0 -> scale 0.1
+  EXPECT_NEAR(process_noise(x, 5.0, 0.1, def)(6, 6), 0.01 * 0.1 * 0.1, 1e-12);
+}
+
+TEST(Fusion, KalmanCorrectWorkedExample) {
+  FusionState x = FusionState::Zero(), z = FusionState::Ones();
+  FusionCov p = FusionCov::Identity(), r = 3.0 * FusionCov::Identity();
+  ASSERT_TRUE(kalman_correct(x, p, z, r));
+  // K = P (P + R)^-1 = 1/4: x = 0.25, P = (1 - 1/4) * 1 = 0.75.
+  for (int i = 0; i < 7; ++i) {
+    EXPECT_NEAR(x(i), 0.25, 1e-12);
+    EXPECT_NEAR(p(i, i), 0.75, 1e-12);
+  }
+  FusionCov bad = -FusionCov::Identity() * 10;
+  const FusionState before = x;
+  EXPECT_FALSE(kalman_correct(x, p, z, bad));  // P + R not positive definite: untouched
+  EXPECT_EQ(x, before);
+}
+
+TEST(Fusion, PointIndexMatchesBruteForce) {
+  std::vector<Vector2d> pts;
+  for (int i = 0; i < 200; ++i) pts.emplace_back(5 * wobble(i), 5 * wobble(i + 1000));
+  PointIndex idx;
+  idx.build(pts);
+  std::vector<int> hits;
+  for (int q = 0; q < 50; ++q) {
+    const Vector2d c(5 * wobble(q + 5000), 5 * wobble(q + 7000));
+    int best = -1;
+    double bd = 1e9;
+    std::size_t inside = 0;
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      const double d = (pts[i] - c).norm();
+      if (d <= 1.0) ++inside;
+      if (d <= 1.0 && d < bd) bd = d, best = static_cast<int>(i);
+    }
+    EXPECT_EQ(idx.nearest_within(c, 1.0), best);
+    idx.within(c, 1.0, hits);  // radius is metres: the squared-radius API of nanoflann 1.4 is hidden
+    EXPECT_EQ(hits.size(), inside);
+  }
+  idx.build({});
+  EXPECT_EQ(idx.nearest_within({0, 0}, 10.0), -1);
+}
+
+TEST(Fusion, AgreeingEstimatesShrinkTheTrace) {
+  PredictorDef def;
+  Fusion f;
+  std::vector<Estimate> e = {side_estimate({1, 1}, 0.0, 4)};
+  f.correct(e, 0.0, def);
+  ASSERT_EQ(f.predictions().size(), 1u);
+  const double tr1 = f.predictions()[0].cov.trace();
+  EXPECT_NEAR(tr1, 0.1 * 0.6, 1e-12);  // P_pos = scale(0) * C, trace 0.1 * (0.3 + 0.3)
+  e = {side_estimate({1.1, 1}, 0.1, 2)};
+  f.predict(0.1, 0.1, def);
+  f.correct(e, 0.1, def);
+  ASSERT_EQ(f.predictions().size(), 1u);
+  const Prediction& p = f.predictions()[0];
+  EXPECT_LT(p.cov.trace(), tr1);
+  // P, R share eigenvectors (P = 0.1 C + 1e-4 I, R = 0.1 C; eigenvalues of 0.1 C: 0.045, 0.015):
+  // P+ = P R / (P + R) per eigenvalue = 0.0451*0.045/0.0901 + 0.0151*0.015/0.0301 = 0.030050.
+  EXPECT_NEAR(p.cov.trace(), 0.0451 * 0.045 / 0.0901 + 0.0151 * 0.015 / 0.0301, 1e-9);
+  EXPECT_NEAR(p.mean.x(), 1.05, 1e-3);  // equal weights
+  EXPECT_EQ(p.fused_count, 2);
+  EXPECT_EQ(p.supporting_tracks, (std::vector<int>{2, 4}));
+  EXPECT_EQ(p.id, 1u);
+  EXPECT_EQ(p.kind, EstimateKind::Side);
+}
+
+TEST(Fusion, GatingNewObstaclesAndStableIds) {
+  PredictorDef def;  // gate 1 m
+  Fusion f;
+  std::vector<Estimate> e = {side_estimate({0, 0}, 0.0, 1), side_estimate({5, 0}, 0.0, 2),
+                             side_estimate({0.5, 0}, 0.0, 3)};  // third clusters with the first
+  f.correct(e, 0.0, def);
+  ASSERT_EQ(f.predictions().size(), 2u);
+  EXPECT_EQ(f.predictions()[0].id, 1u);
+  EXPECT_EQ(f.predictions()[0].fused_count, 2);
+  EXPECT_EQ(f.predictions()[1].id, 2u);
+  e = {side_estimate({5.8, 0}, 1.0, 9), side_estimate({10, 0}, 1.0, 9)};
+  f.correct(e, 1.0, def);
+  ASSERT_EQ(f.predictions().size(), 3u);
+  EXPECT_EQ(f.predictions()[1].fused_count, 2);  // 0.8 m from obstacle 2: gated in
+  EXPECT_EQ(f.predictions()[2].id, 3u);          // 10 m: new obstacle, next id
+  // Fusion disabled: every estimate is its own prediction.
+  def.enable_fusion = false;
+  Fusion g;
+  g.correct(e, 1.0, def);
+  g.correct(e, 1.1, def);
+  EXPECT_EQ(g.predictions().size(), 4u);
+}
+
+TEST(Fusion, CovariancesStaySymmetricPositiveDefinite) {
+  PredictorDef def;
+  Fusion f;
+  for (int frame = 0; frame < 300; ++frame) {
+    const double now = 0.1 * frame;
+    f.predict(now, 0.1, def);
+    std::vector<Estimate> e;
+    for (int k = 0; k < 6; ++k) {
+      const int i = frame * 6 + k;
+      Estimate x = side_estimate({2 * wobble(i), 2 * wobble(i + 99991)}, now, k,
+                                 0.05 + 0.3 * std::fabs(wobble(i + 3)));
+      if (k % 2) {
+        x.kind = EstimateKind::Front;
+        x.timestamp = now + 3 * std::fabs(wobble(i + 5));
+        const double a = 3.1 * wobble(i + 7);
+        Eigen::Matrix2d rot;
+        rot << std::cos(a), -std::sin(a), std::sin(a), std::cos(a);
+        x.cov = rot * x.cov * rot.transpose();
+      }
+      e.push_back(x);
+    }
+    f.correct(e, now, def);
+    f.decay(now, def);
+    for (std::size_t j = 0; j < f.predictions().size(); ++j) {
+      const FusionCov& p = f.covariances()[j];
+      ASSERT_LT((p - p.transpose()).cwiseAbs().maxCoeff(), 1e-12);
+      ASSERT_GT(min_eig(p), 0.0) << "frame " << frame;
+      const Prediction& pr = f.predictions()[j];
+      ASSERT_GT(min_eig(pr.cov), 0.0);
+      ASSERT_DOUBLE_EQ(pr.cov(0, 1), pr.cov(1, 0));
+    }
+  }
+  EXPECT_FALSE(f.predictions().empty());
+}
