@@ -2,6 +2,7 @@
 add_library(crowdsight_eval
   src/placeholder.cpp
   src/dataset_map.cpp
+  src/offline_logs.cpp
 )
 add_library(crowdsight::eval ALIAS crowdsight_eval)
 target_include_directories(crowdsight_eval PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

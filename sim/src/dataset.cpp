@@ -171,6 +171,7 @@ std::vector<RecordedTrack> read_tracks_csv(const std::string& path) {
     for (std::size_t i = 0; i < names.size(); ++i) col[names[i]] = i;
     break;
   }
+  if (!col.count("t") && col.count("time")) col["t"] = col["time"];  // `crowdsight run` writes time
   for (const char* need : {"t", "id", "x", "y"})
     if (!col.count(need))
       throw InputError(Diagnostic{

@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("crowdsight 0.1.0"));
   cli::add_validate(app);
   cli::add_run(app);
+  cli::add_predict(app);
   cli::add_batch(app, argc, argv);
   cli::add_merge(app, argc, argv);
   try {

@@ -41,7 +41,7 @@ Homography read_homography(const std::string& path);
 std::vector<RecordedTrack> read_ewap_obsmat(const std::string& path, double frame_rate = 15.0);
 
 /// Read a CSV of tracks with a header naming the columns `t,id,x,y` and optionally `vx,vy` (any order;
-/// extra columns are ignored). Missing velocities are filled by fill_velocities(). Throws InputError.
+/// extra columns are ignored; `time` is accepted for `t`, so `crowdsight run`'s tracks.csv reads). Missing velocities are filled by fill_velocities(). Throws InputError.
 std::vector<RecordedTrack> read_tracks_csv(const std::string& path);
 
 /// Velocities by finite differences: central inside a track, one-sided at its ends, zero for a

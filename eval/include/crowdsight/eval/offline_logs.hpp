@@ -1,0 +1,64 @@
+// Offline robot logs: people tracks and LiDAR scans recorded on a real robot, fed to the predictor
+// frame by frame (`crowdsight predict`). Schemas (CSV, one header line, `#` lines ignored):
+//
+//   tracks.csv  t,id,x,y[,vx,vy]   world frame, metres, m/s; any column order, extra columns ignored
+//               (`time` is accepted for `t`). Without vx,vy velocities are finite differences per id.
+//   scans.csv   t,robot_x,robot_y,robot_yaw,angle_min,angle_increment,r0,r1,...   (radians, metres)
+//               ranges r<i> in ray order; an empty, non-finite, <= 0 or >= range_max value is "no
+//               return" and becomes range_max. Optional column range_max (per scan).
+//
+// Frames are the scans: a scan at time t gets, for every track id, its last sample in
+// (t_previous_scan, t] (+1e-6 s tolerance). Samples after the last scan are unused.
+#pragma once
+
+#include <crowdsight/predictor/costmap.hpp>
+#include <crowdsight/predictor/predictor_def.hpp>
+#include <crowdsight/predictor/types.hpp>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace crowdsight::eval {
+
+struct OfflineFrame {
+  std::int64_t index = 0;  ///< scan number, from 0, in time order
+  double time = 0.0;       ///< s
+  predictor::Pose2 robot;
+  predictor::Scan scan;
+  std::vector<predictor::Track> tracks;  ///< sorted by id
+};
+
+/// Read the two CSVs into frames. `range_max` <= 0: per-scan column, else the largest finite range
+/// in the file. Throws sim::InputError naming file:line.
+std::vector<OfflineFrame> read_offline_logs(const std::string& tracks_csv, const std::string& scans_csv,
+                                            double range_max = 0.0);
+
+struct OfflineRunDef {
+  double costmap_rate_hz = 1.0;   ///< Hz, costmaps written at most this often (0 = none)
+  double costmap_size_m = 10.0;   ///< m, side of the square costmap centred on the robot
+  predictor::CostmapDef costmap;  ///< resolution, cutoff, lethal value (size/origin set per frame)
+};
+
+struct OfflineRunSummary {
+  std::int64_t frames = 0;
+  std::int64_t prediction_rows = 0;
+  std::int64_t costmaps = 0;
+  double seconds = 0.0;  ///< wall time of the predictor loop
+};
+
+/// predictions.csv header (one row per prediction per frame):
+/// frame,time,robot_x,robot_y,id,x,y,cov_xx,cov_xy,cov_yy,timestamp,cost,kind,fused_count,first_seen,last_support,supporting_tracks
+/// (supporting_tracks: ids joined by ';'). Costmaps: DIR/costmaps/costmap_<frame>.{pgm,yaml} (ROS
+/// map_server, nav2 cost bytes) and DIR/costmaps.csv `frame,time,file`.
+extern const char* const kOfflinePredictionsHeader;
+
+/// One predictions.csv row per prediction (no trailing newline handling needed: each ends in '\n').
+std::string format_prediction_rows(const OfflineFrame& frame,
+                                   const std::vector<predictor::Prediction>& preds);
+
+/// Run the predictor over the frames and write DIR/predictions.csv and the costmaps.
+OfflineRunSummary run_offline(const std::vector<OfflineFrame>& frames, const predictor::PredictorDef& def,
+                              const OfflineRunDef& run, const std::string& out_dir);
+
+}  // namespace crowdsight::eval

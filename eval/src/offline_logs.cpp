@@ -1,0 +1,247 @@
+#include <crowdsight/eval/offline_logs.hpp>
+#include <crowdsight/predictor/predictor.hpp>
+#include <crowdsight/sim/atomic_file.hpp>
+#include <crowdsight/sim/dataset.hpp>
+#include <crowdsight/sim/diagnostics.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+namespace crowdsight::eval {
+
+const char* const kOfflinePredictionsHeader =
+    "frame,time,robot_x,robot_y,id,x,y,cov_xx,cov_xy,cov_yy,timestamp,cost,kind,fused_count,first_seen,"
+    "last_support,supporting_tracks";
+
+namespace {
+
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t\r\n");
+  if (b == std::string::npos) return "";
+  return s.substr(b, s.find_last_not_of(" \t\r\n") - b + 1);
+}
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cur;
+  std::istringstream ss(line);
+  while (std::getline(ss, cur, ',')) out.push_back(trim(cur));
+  if (!line.empty() && line.back() == ',') out.emplace_back();
+  return out;
+}
+
+bool to_double(const std::string& s, double& v) {
+  if (s.empty()) return false;
+  char* end = nullptr;
+  v = std::strtod(s.c_str(), &end);
+  return end == s.c_str() + s.size();
+}
+
+struct RawScan {
+  double t = 0.0;
+  predictor::Pose2 robot;
+  double angle_min = 0.0, angle_increment = 0.0, range_max = 0.0;
+  std::vector<double> ranges;  ///< NaN = no return
+  int line = 0;
+};
+
+std::vector<RawScan> read_scans(const std::string& path, double& file_max) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw sim::InputError(sim::Diagnostic{path, 0, "",
+                                          "no such file (scans CSV t,robot_x,robot_y,robot_yaw,"
+                                          "angle_min,angle_increment,r0,r1,...)"});
+  std::ifstream in(path);
+  std::string line;
+  int lineno = 0;
+  std::map<std::string, std::size_t> col;
+  std::vector<std::size_t> ray_cols;
+  while (std::getline(in, line)) {
+    ++lineno;
+    const std::string t = trim(line);
+    if (t.empty() || t[0] == '#') continue;
+    const auto names = split(t);
+    std::vector<std::pair<long, std::size_t>> rays;
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      col[names[i]] = i;
+      const auto& n = names[i];
+      if (n.size() > 1 && n[0] == 'r' && n.find_first_not_of("0123456789", 1) == std::string::npos)
+        rays.emplace_back(std::stol(n.substr(1)), i);
+    }
+    std::sort(rays.begin(), rays.end());
+    for (std::size_t k = 0; k < rays.size(); ++k) {
+      if (rays[k].first != static_cast<long>(k))
+        throw sim::InputError(sim::Diagnostic{path, lineno, "r" + std::to_string(k),
+                                              "ray columns must be r0, r1, ... without gaps"});
+      ray_cols.push_back(rays[k].second);
+    }
+    break;
+  }
+  if (!col.count("t") && col.count("time")) col["t"] = col["time"];
+  for (const char* need : {"t", "robot_x", "robot_y", "robot_yaw", "angle_min", "angle_increment"})
+    if (!col.count(need))
+      throw sim::InputError(sim::Diagnostic{path, lineno, "",
+                                            std::string("header lacks column '") + need +
+                                                "' (expected t,robot_x,robot_y,robot_yaw,angle_min,"
+                                                "angle_increment,r0,r1,...)"});
+  if (ray_cols.empty())
+    throw sim::InputError(sim::Diagnostic{path, lineno, "", "header has no ray columns r0, r1, ..."});
+  const bool has_max = col.count("range_max") > 0;
+  std::vector<RawScan> out;
+  file_max = 0.0;
+  while (std::getline(in, line)) {
+    ++lineno;
+    const std::string t = trim(line);
+    if (t.empty() || t[0] == '#') continue;
+    const auto f = split(t);
+    auto num = [&](const char* name) {
+      const std::size_t c = col[name];
+      double v = 0;
+      if (c >= f.size() || !to_double(f[c], v) || !std::isfinite(v))
+        throw sim::InputError(
+            sim::Diagnostic{path, lineno, name,
+                            "expected a finite number, got '" + (c < f.size() ? f[c] : std::string()) + "'"});
+      return v;
+    };
+    RawScan s;
+    s.line = lineno;
+    s.t = num("t");
+    s.robot = {num("robot_x"), num("robot_y"), num("robot_yaw")};
+    s.angle_min = num("angle_min");
+    s.angle_increment = num("angle_increment");
+    if (has_max) {
+      s.range_max = num("range_max");
+      if (!(s.range_max > 0))
+        throw sim::InputError(sim::Diagnostic{path, lineno, "range_max", "must be > 0"});
+    }
+    for (std::size_t k = 0; k < ray_cols.size(); ++k) {
+      const std::size_t c = ray_cols[k];
+      double v = std::nan("");
+      if (c < f.size() && !f[c].empty()) {
+        if (!to_double(f[c], v) && f[c] != "inf" && f[c] != "nan")
+          throw sim::InputError(
+              sim::Diagnostic{path, lineno, "r" + std::to_string(k), "not a number: '" + f[c] + "'"});
+        if (!std::isfinite(v) || v <= 0) v = std::nan("");
+      }
+      if (std::isfinite(v)) file_max = std::max(file_max, v);
+      s.ranges.push_back(v);
+    }
+    out.push_back(std::move(s));
+  }
+  std::stable_sort(out.begin(), out.end(), [](const RawScan& a, const RawScan& b) { return a.t < b.t; });
+  for (std::size_t i = 1; i < out.size(); ++i)
+    if (out[i].t == out[i - 1].t)
+      throw sim::InputError(sim::Diagnostic{path, out[i].line, "t", "two scans at the same time"});
+  if (out.empty()) throw sim::InputError(sim::Diagnostic{path, 0, "", "no scans in the file"});
+  return out;
+}
+
+std::string g(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.9g", v);
+  return buf;
+}
+
+}  // namespace
+
+std::vector<OfflineFrame> read_offline_logs(const std::string& tracks_csv, const std::string& scans_csv,
+                                            double range_max) {
+  double file_max = 0.0;
+  const auto raw = read_scans(scans_csv, file_max);
+  const auto tracks = sim::read_tracks_csv(tracks_csv);
+  std::vector<OfflineFrame> frames(raw.size());
+  for (std::size_t i = 0; i < raw.size(); ++i) {
+    auto& f = frames[i];
+    f.index = static_cast<std::int64_t>(i);
+    f.time = raw[i].t;
+    f.robot = raw[i].robot;
+    f.scan.angle_min = raw[i].angle_min;
+    f.scan.angle_increment = raw[i].angle_increment;
+    double rmax = range_max > 0 ? range_max : (raw[i].range_max > 0 ? raw[i].range_max : file_max);
+    if (!(rmax > 0)) rmax = 1.0;
+    f.scan.range_max = rmax;
+    f.scan.ranges.reserve(raw[i].ranges.size());
+    for (double v : raw[i].ranges)
+      f.scan.ranges.push_back(static_cast<float>(std::isfinite(v) && v < rmax ? v : rmax));
+  }
+  constexpr double kTol = 1e-6;
+  for (const auto& tr : tracks) {  // tracks are in id order, so each frame's tracks end up sorted by id
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+      const double lo = i == 0 ? -1e300 : frames[i - 1].time + kTol, hi = frames[i].time + kTol;
+      while (k < tr.samples.size() && tr.samples[k].t < lo) ++k;
+      std::size_t last = tr.samples.size();
+      while (k < tr.samples.size() && tr.samples[k].t < hi) last = k++;
+      if (last == tr.samples.size()) continue;
+      predictor::Track t;
+      t.id = tr.id;
+      t.position = tr.samples[last].position;
+      t.velocity = tr.samples[last].velocity;
+      frames[i].tracks.push_back(t);
+    }
+  }
+  return frames;
+}
+
+std::string format_prediction_rows(const OfflineFrame& frame,
+                                   const std::vector<predictor::Prediction>& preds) {
+  std::string out;
+  for (const auto& p : preds) {
+    std::string sup;
+    for (int id : p.supporting_tracks) sup += (sup.empty() ? "" : ";") + std::to_string(id);
+    out += std::to_string(frame.index) + ',' + g(frame.time) + ',' + g(frame.robot.x) + ',' +
+           g(frame.robot.y) + ',' + std::to_string(p.id) + ',' + g(p.mean.x()) + ',' + g(p.mean.y()) + ',' +
+           g(p.cov(0, 0)) + ',' + g(p.cov(0, 1)) + ',' + g(p.cov(1, 1)) + ',' + g(p.timestamp) + ',' +
+           g(p.cost) + ',' + (p.kind == predictor::EstimateKind::Front ? "front" : "side") + ',' +
+           std::to_string(p.fused_count) + ',' + g(p.first_seen) + ',' + g(p.last_support) + ',' + sup + '\n';
+  }
+  return out;
+}
+
+OfflineRunSummary run_offline(const std::vector<OfflineFrame>& frames, const predictor::PredictorDef& def,
+                              const OfflineRunDef& run, const std::string& out_dir) {
+  namespace fs = std::filesystem;
+  fs::create_directories(out_dir);
+  const bool maps = run.costmap_rate_hz > 0;
+  if (maps) fs::create_directories(fs::path(out_dir) / "costmaps");
+  OfflineRunSummary sum;
+  predictor::Predictor pred(def);
+  sim::AtomicFile csv((fs::path(out_dir) / "predictions.csv").string());
+  csv.stream() << kOfflinePredictionsHeader << '\n';
+  std::string index = "frame,time,file\n";
+  double next_map = -1e300;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (const auto& f : frames) {
+    const auto& p = pred.update(f.time, f.robot, f.tracks, f.scan);
+    const std::string rows = format_prediction_rows(f, p);
+    csv.stream() << rows;
+    sum.prediction_rows += static_cast<std::int64_t>(p.size());
+    ++sum.frames;
+    if (maps && f.time + 1e-9 >= next_map) {
+      next_map = (next_map < -1e299 ? f.time : next_map) + 1.0 / run.costmap_rate_hz;
+      if (next_map <= f.time) next_map = f.time + 1.0 / run.costmap_rate_hz;  // a gap in the log
+      predictor::CostmapDef cd = run.costmap;
+      cd.width = cd.height = std::max(1, static_cast<int>(std::lround(run.costmap_size_m / cd.resolution)));
+      cd.origin_x = f.robot.x - 0.5 * cd.width * cd.resolution;
+      cd.origin_y = f.robot.y - 0.5 * cd.height * cd.resolution;
+      char name[64];
+      std::snprintf(name, sizeof name, "costmap_%06lld", static_cast<long long>(f.index));
+      predictor::write_map_server(predictor::rasterize(p, cd),
+                                  (fs::path(out_dir) / "costmaps" / name).string());
+      index += std::to_string(f.index) + ',' + g(f.time) + ",costmaps/" + name + ".yaml\n";
+      ++sum.costmaps;
+    }
+  }
+  sum.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  csv.commit();
+  if (maps) sim::write_file_atomic((fs::path(out_dir) / "costmaps.csv").string(), index);
+  return sum;
+}
+
+}  // namespace crowdsight::eval
