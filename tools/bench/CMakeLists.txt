@@ -2,6 +2,7 @@
 find_package(benchmark REQUIRED)
 add_executable(crowdsight-bench
   bench_sim.cpp
+  bench_predictor.cpp
 )
 target_link_libraries(crowdsight-bench PRIVATE crowdsight::sim crowdsight::predictor benchmark::benchmark_main
                       crowdsight_warnings)

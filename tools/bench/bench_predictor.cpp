@@ -1,0 +1,97 @@
+// BM_PredictorFrame/<P>: one Predictor::update with P tracked people (1 s histories, a quarter of them
+// circling tightly so their trigger keeps firing, the rest walking straight), a 360-ray scan with a few
+// occluders, in steady state (fused obstacles present). Targets (issue 7): <= 50 us at P = 20, <= 1 ms at
+// P = 500, linear in P. Track generation is inside the timed loop (2 trig calls per circling person).
+#include <crowdsight/predictor/predictor.hpp>
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+namespace {
+
+namespace cp = crowdsight::predictor;
+constexpr double kPi = std::numbers::pi;
+constexpr double kDt = 0.1;  // 10 Hz frames
+
+struct Crowd {
+  int people = 0;
+  std::vector<cp::Track> tracks;
+
+  explicit Crowd(int p) : people(p), tracks(static_cast<std::size_t>(p)) {}
+
+  // Person i: every 4th circles (radius 0.64 m at 1 m/s: 0.157 rad per frame), the others walk straight
+  // lines that wrap inside a 12 x 12 m box around the robot. Positions are deterministic functions of t.
+  void at(double t) {
+    for (int i = 0; i < people; ++i) {
+      cp::Track& tr = tracks[static_cast<std::size_t>(i)];
+      tr.id = i;
+      const double a0 = 2.399963 * i;  // golden-angle spread
+      const double r0 = 0.5 + 5.0 * std::fmod(0.618034 * i, 1.0);
+      const Eigen::Vector2d base(r0 * std::cos(a0), r0 * std::sin(a0));
+      if (i % 4 == 0) {
+        const double radius = 2.0 / kPi * 1.0;  // period 4 s
+        const double ph = a0 + t / radius;
+        tr.position = base + radius * Eigen::Vector2d(std::cos(ph), std::sin(ph));
+        tr.velocity = Eigen::Vector2d(-std::sin(ph), std::cos(ph));
+      } else {
+        const Eigen::Vector2d v(std::cos(a0 + 1.0), std::sin(a0 + 1.0));
+        Eigen::Vector2d p = base + 1.1 * t * v;
+        for (int k = 0; k < 2; ++k) p[k] = std::fmod(std::fmod(p[k] + 6.0, 12.0) + 12.0, 12.0) - 6.0;
+        tr.position = p;
+        tr.velocity = 1.1 * v;
+      }
+    }
+  }
+};
+
+cp::Scan make_scan() {
+  cp::Scan s;
+  s.angle_increment = 2.0 * kPi / 360;
+  s.angle_min = 0.5 * s.angle_increment;
+  s.range_max = 3.0;
+  s.ranges.assign(360, 3.0f);
+  for (int i = 0; i < 360; ++i) {
+    if ((i / 30) % 3 == 0) s.ranges[static_cast<std::size_t>(i)] = 1.0f + 0.01f * static_cast<float>(i % 30);
+  }
+  return s;
+}
+
+void BM_PredictorFrame(benchmark::State& state) {
+  const int people = static_cast<int>(state.range(0));
+  Crowd crowd(people);
+  const cp::Scan scan = make_scan();
+  const cp::Pose2 robot{};
+  cp::Predictor predictor;
+  double t = 0.0;
+  for (int warm = 0; warm < 50; ++warm, t += kDt) {  // 5 s: windows full, obstacles fused and expiring
+    crowd.at(t);
+    predictor.update(t, robot, crowd.tracks, scan);
+  }
+  double predictions = 0.0, raw = 0.0, frames = 0.0;
+  for (auto _ : state) {
+    crowd.at(t);
+    const auto& out = predictor.update(t, robot, crowd.tracks, scan);
+    benchmark::DoNotOptimize(out.data());
+    predictions += static_cast<double>(out.size());
+    raw += static_cast<double>(predictor.diagnostics().raw.size());
+    frames += 1.0;
+    t += kDt;
+  }
+  state.counters["predictions"] = predictions / frames;
+  state.counters["estimates"] = raw / frames;
+  state.SetComplexityN(people);
+}
+
+}  // namespace
+
+BENCHMARK(BM_PredictorFrame)
+    ->Arg(5)
+    ->Arg(20)
+    ->Arg(50)
+    ->Arg(200)
+    ->Arg(500)
+    ->Unit(benchmark::kMicrosecond)
+    ->Complexity(benchmark::oN);
