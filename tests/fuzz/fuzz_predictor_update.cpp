@@ -98,6 +98,22 @@ PredictorDef make_def(FuzzedDataProvider& in) {
   return d;
 }
 
+/// FUZZ_TRACE=1 prints every decoded call, to turn a crash file into a unit test.
+const bool kTrace = std::getenv("FUZZ_TRACE") != nullptr;
+
+void trace(double t, const Pose2& robot, const std::vector<Track>& tracks, const Scan& scan) {
+  if (!kTrace) return;
+  std::fprintf(
+      stderr, "update t=%.17g robot=(%.17g, %.17g, %.17g) scan: %zu rays min=%.17g inc=%.17g max=%.17g\n", t,
+      robot.x, robot.y, robot.yaw, scan.ranges.size(), scan.angle_min, scan.angle_increment, scan.range_max);
+  for (std::size_t i = 0; i < scan.ranges.size(); ++i)
+    if (scan.ranges[i] != static_cast<float>(scan.range_max))
+      std::fprintf(stderr, "  ray[%zu]=%.9g\n", i, scan.ranges[i]);
+  for (const auto& tr : tracks)
+    std::fprintf(stderr, "  track id=%d p=(%.17g, %.17g) v=(%.17g, %.17g)\n", tr.id, tr.position.x(),
+                 tr.position.y(), tr.velocity.x(), tr.velocity.y());
+}
+
 bool finite(const Eigen::Vector2d& v) {
   return std::isfinite(v.x()) && std::isfinite(v.y());
 }
@@ -117,7 +133,18 @@ void check(const std::vector<Prediction>& ps) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   FuzzedDataProvider in(data, size);
-  Predictor predictor(make_def(in));
+  const PredictorDef def = make_def(in);
+  if (kTrace)
+    std::fprintf(
+        stderr,
+        "def window=%.17g mean_turn=%.17g max_turn=%.17g min_speed=%.17g eps=%.17g vsrc=%d front=%d side=%d "
+        "clearing=%d sectors=%d fusion=%d gate=%.17g c1=%.17g c2=%.17g q=%.17g decay=%d retention=%.17g "
+        "horizon=%.17g cost_min=%.17g\n",
+        def.window_s, def.trigger_mean_turn_rad, def.trigger_max_turn_rad, def.min_speed_mps, def.epsilon,
+        static_cast<int>(def.velocity_source), def.enable_front, def.enable_side, def.enable_clearing,
+        def.sector_count, def.enable_fusion, def.gate_radius_m, def.c1, def.c2, def.process_noise,
+        def.enable_decay, def.retention_s, def.cost_horizon_s, def.cost_min);
+  Predictor predictor(def);
   double t = 0.0;
   // Persistent people so that trajectories are coherent enough to reach the trigger and fusion.
   std::vector<Track> people(in.ConsumeIntegralInRange<int>(0, 12));
@@ -202,7 +229,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       for (std::size_t i = 0; i < n; ++i) scan.ranges[(a + i) % rays] = r;
     }
 
+    trace(t, robot, tracks, scan);
     const auto& out = predictor.update(t, robot, tracks, scan);
+    if (kTrace)
+      for (const auto& p : out)
+        std::fprintf(
+            stderr, "  -> prediction id=%llu mean=(%.17g, %.17g) cov=[%.17g %.17g; %.17g %.17g] cost=%.17g\n",
+            static_cast<unsigned long long>(p.id), p.mean.x(), p.mean.y(), p.cov(0, 0), p.cov(0, 1),
+            p.cov(1, 0), p.cov(1, 1), p.cost);
     check(out);
     if (&out != &predictor.predictions() && out.size() != predictor.predictions().size())
       fail("update() and predictions() disagree");
