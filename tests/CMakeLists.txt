@@ -44,6 +44,9 @@ set_tests_properties(predictor_install_consumer PROPERTIES LABELS predictor TIME
 
 if(NOT CROWDSIGHT_PREDICTOR_ONLY)
   crowdsight_test(scenario_loader_test SOURCES scenario_loader_test.cpp LIBS crowdsight::sim LABELS sim)
+  crowdsight_test(sim_world_test SOURCES sim_world_test.cpp LIBS crowdsight::sim LABELS sim)
+  crowdsight_test(sim_lidar_test SOURCES sim_lidar_test.cpp LIBS crowdsight::sim LABELS sim)
+  crowdsight_test(sim_run_cli_test SOURCES sim_run_cli_test.cpp LIBS crowdsight::sim LABELS sim)
   crowdsight_test(eval_classify_test SOURCES eval_classify_test.cpp LIBS crowdsight_eval_score LABELS eval)
   crowdsight_test(eval_metrics_test SOURCES eval_metrics_test.cpp LIBS crowdsight_eval_score LABELS eval)
   crowdsight_test(eval_hashing_test SOURCES eval_hashing_test.cpp LIBS crowdsight_eval_score LABELS eval)

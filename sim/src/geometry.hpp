@@ -48,6 +48,7 @@ inline double surface_distance(const ObstacleDef& o, const std::vector<Vec2>& ou
       *nearest = n > 1e-12 ? Vec2(o.center + d * (o.radius / n)) : Vec2(o.center + Vec2(o.radius, 0));
     return n - o.radius;
   }
+  if (nearest) *nearest = o.center;
   double best = 1e300;
   bool inside = true;
   const std::size_t n = outline.size();

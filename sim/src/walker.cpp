@@ -15,7 +15,7 @@ WalkerModel::WalkerModel(const WalkerDef& d, double step)
       cos_turn(std::cos(std::min(d.turn_rate_max * step, 3.14159265358979323846))),
       sin_turn(std::sin(std::min(d.turn_rate_max * step, 3.14159265358979323846))) {}
 
-WalkerOutput walker_step(const WalkerModel& model, const Vec2& position, const Vec2& goal,
+WalkerOutput walker_step(const WalkerModel& model, const Vec2& position, double radius, const Vec2& goal,
                          double preferred_speed, const std::vector<Percept>& percepts, WalkerState& state) {
   const WalkerDef& def = model.def;
   WalkerOutput out;
@@ -57,8 +57,18 @@ WalkerOutput walker_step(const WalkerModel& model, const Vec2& position, const V
   if (!out.reacting) state.side = 0;
 
   Vec2 dir = goal_dir + def.repulsion_gain * rep;
-  const double n = dir.norm();
+  double n = dir.norm();
   dir = n > 1e-9 ? Vec2(dir / n) : h;
+  for (const Percept& p : percepts) {
+    const Vec2 to = p.surface - position;
+    const double d = to.norm();
+    if (d - radius >= kContactMargin || d < 1e-9) continue;
+    const Vec2 u = to / d;
+    const double into = dir.dot(u);
+    if (into > 0) dir -= into * u;
+  }
+  n = dir.norm();
+  dir = n > 1e-6 ? Vec2(dir / n) : h;
 
   // Turn towards dir by at most turn_rate_max * dt (rotations by dot/cross, no angles).
   const double cm = model.cos_turn, sm = model.sin_turn;

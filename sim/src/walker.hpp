@@ -8,7 +8,8 @@
 //                                                    a_k = max(0, -n_k . heading): how head-on it is
 //                                                    l_k: unit lateral, away from the side s_k is on
 //                                                    (exactly ahead: keep the previous side, else right)
-//   dir   = normalize(goal_dir + repulsion_gain * rep)
+//   dir   = normalize(goal_dir + repulsion_gain * rep), minus its component into anything closer
+//           than kContactMargin (gap), whatever its bearing
 //
 // The heading turns towards dir by at most turn_rate_max * dt, the speed towards the preferred
 // speed (scaled down while the turn still needed is large) by at most accel_max * dt.
@@ -22,6 +23,9 @@ namespace crowdsight::sim::detail {
 
 /// Exponent p of the repulsion weight (1 - d/R)^p (1 = linear; larger = later, sharper swerves).
 inline constexpr double kRepulsionExponent = 1.0;
+/// Gap (m) below which a walker stops moving into anything it touches, in or out of its cone: it
+/// slides along instead (what keeps the swerve from grazing the obstacle it passes).
+inline constexpr double kContactMargin = 0.12;
 /// Lowest fraction of the preferred speed kept while turning sharply.
 inline constexpr double kMinTurnSpeedFraction = 0.4;
 
@@ -58,7 +62,7 @@ struct WalkerModel {
 
 /// One step of the model: updates `state` (heading, speed) from the walker's position, goal,
 /// preferred speed and what it perceives.
-WalkerOutput walker_step(const WalkerModel& model, const Vec2& position, const Vec2& goal,
+WalkerOutput walker_step(const WalkerModel& model, const Vec2& position, double radius, const Vec2& goal,
                          double preferred_speed, const std::vector<Percept>& percepts, WalkerState& state);
 
 }  // namespace crowdsight::sim::detail

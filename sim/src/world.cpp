@@ -451,6 +451,9 @@ struct World::Impl {
       if (h.y() >= c) include(Vec2(0, 1));
       if (-h.y() >= c) include(Vec2(0, -1));
     }
+    const Vec2 margin(max_person_radius + detail::kContactMargin, max_person_radius + detail::kContactMargin);
+    lo -= margin;
+    hi += margin;
     query.tags.clear();
     grid.query(lo, hi, max_person_radius, query.tags);
     if ((robot_pos() - me.position).norm() < R + scenario.robot.radius)
@@ -505,7 +508,7 @@ struct World::Impl {
       if (!w.finished && dist < scenario.walker.goal_tolerance) next_goal(i);
       perceive(i);
       const double speed = w.finished ? 0.0 : p.preferred_speed;
-      const auto r = detail::walker_step(model, p.position, p.goal, speed, percepts, w.state);
+      const auto r = detail::walker_step(model, p.position, p.radius, p.goal, speed, percepts, w.state);
       p.reacting = r.reacting;
       p.reacting_to_obstacle = r.reacting_to_obstacle;
       p.reacting_to_person = r.reacting_to_person;
