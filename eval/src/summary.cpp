@@ -150,6 +150,8 @@ std::string summary_json(const Aggregate& a, const RunInfo& info) {
   s += "  \"bands\": " + bands_json(head, def, "    ") + ",\n";
   s += "  \"incorrect_pct\": " + num(head.overall_pct(PredClass::Incorrect), 2) + ",\n";
   s += "  \"mean_error_m\": " + mean_errors_json(head) + ",\n";
+  s += "  \"unseen_pct\": " + num(head.overall_pct(PredClass::Unseen), 2) + ",\n";
+  s += "  \"mean_error_unseen_m\": " + num(head.mean_error(PredClass::Unseen)) + ",\n";
   s += "  \"hidden_recall\": " + num(rec.recall()) + ",\n";
   s += "  \"hidden\": {\"eligible\": " + num(rec.eligible) + ", \"recalled\": " + num(rec.recalled) + "},\n";
   s += "  \"lead_time_s_median\": " + num(quantile(rec.lead_times, 0.5), 3) + ",\n";
