@@ -451,9 +451,10 @@ struct World::Impl {
       if (h.y() >= c) include(Vec2(0, 1));
       if (-h.y() >= c) include(Vec2(0, -1));
     }
-    const Vec2 margin(max_person_radius + detail::kContactMargin, max_person_radius + detail::kContactMargin);
-    lo -= margin;
-    hi += margin;
+    // ... plus the walker's contact neighbourhood in every direction (see kContactMargin).
+    const double m = me.radius + detail::kContactMargin;
+    lo = lo.cwiseMin(me.position - Vec2(m, m));
+    hi = hi.cwiseMax(me.position + Vec2(m, m));
     query.tags.clear();
     grid.query(lo, hi, max_person_radius, query.tags);
     if ((robot_pos() - me.position).norm() < R + scenario.robot.radius)
