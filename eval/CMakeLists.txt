@@ -3,6 +3,7 @@ add_library(crowdsight_eval
   src/placeholder.cpp
   src/dataset_map.cpp
   src/offline_logs.cpp
+  src/replay.cpp
 )
 add_library(crowdsight::eval ALIAS crowdsight_eval)
 target_include_directories(crowdsight_eval PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -15,6 +16,10 @@ add_library(crowdsight_eval_render STATIC
   src/render_draw.cpp
   src/render_frame.cpp
   src/render_video.cpp
+  src/render_data.cpp
+  src/plot.cpp
+  src/plot_batch.cpp
+  src/html_report.cpp
 )
 target_include_directories(crowdsight_eval_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(crowdsight_eval_render PUBLIC crowdsight::sim crowdsight::predictor

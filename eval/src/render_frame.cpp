@@ -122,6 +122,13 @@ struct FrameRenderer::Impl {
     view.y1 = cy + map_h / (2.0 * k);
   }
 
+  void remember(const sim::Frame& f) {
+    for (const auto& p : f.people) {
+      auto& tr = trails[p.id];
+      tr.push_back(p.position);
+      while (static_cast<int>(tr.size()) > std::max(1, def.trail_frames + 1)) tr.pop_front();
+    }
+  }
   cv::Mat render_map(const sim::Frame& f, std::span<const predictor::Prediction> preds,
                      const predictor::FrameDiagnostics* diag, int map_w, int map_h);
   void draw_costmap(cv::Mat& m, std::span<const predictor::Prediction> preds) const;
@@ -242,10 +249,9 @@ cv::Mat FrameRenderer::Impl::render_map(const sim::Frame& f, std::span<const pre
   }
 
   // Trails.
+  remember(f);
   for (const auto& p : f.people) {
-    auto& tr = trails[p.id];
-    tr.push_back(p.position);
-    while (static_cast<int>(tr.size()) > std::max(1, def.trail_frames + 1)) tr.pop_front();
+    const auto& tr = trails[p.id];
     const cv::Scalar col = bgr(p.stationary ? pal.stationary : pal.person);
     for (std::size_t i = 1; i < tr.size(); ++i) {
       const double age = static_cast<double>(tr.size() - 1 - i) / std::max<std::size_t>(1, tr.size() - 1);
@@ -328,7 +334,7 @@ cv::Mat FrameRenderer::Impl::render_map(const sim::Frame& f, std::span<const pre
       for (int id : p.supporting_tracks)
         if (id >= 0 && static_cast<std::size_t>(id) < f.people.size())
           draw::dashed(m, {v.px(p.mean), v.px(f.people[static_cast<std::size_t>(id)].position)}, false,
-                       draw::mix(draw::cost_colour(cost_t(p.cost)), kWhite, 0.35), 1, 3, 4);
+                       draw::mix(draw::cost_colour(cost_t(p.cost)), kWhite, 0.55), 1, 2, 5);
   for (std::size_t idx : order) {
     const auto& p = preds[idx];
     const cv::Scalar col = draw::cost_colour(cost_t(p.cost));
@@ -338,12 +344,14 @@ cv::Mat FrameRenderer::Impl::render_map(const sim::Frame& f, std::span<const pre
     for (double nsig : {2.0, 1.0}) {
       const auto pts = draw::ellipse_points(c, std::max(1.5, nsig * ax.a * v.k),
                                             std::max(1.5, nsig * ax.b * v.k), -ax.angle, 90);
-      draw::blend_poly(m, pts, col, nsig > 1.5 ? 0.10 : 0.24);
-      const int th = nsig > 1.5 ? 1 : 2;
+      // 2 sigma: a thin outline only, so overlapping predictions stay readable; 1 sigma: filled.
+      const bool outer = nsig > 1.5;
+      if (!outer) draw::blend_poly(m, pts, col, 0.22);
+      const cv::Scalar lc = outer ? draw::mix(col, kWhite, 0.25) : col;
       if (side)
-        draw::dashed(m, pts, true, col, th + 1, 9, 6);
+        draw::dashed(m, pts, true, lc, outer ? 1 : 3, outer ? 6 : 10, outer ? 6 : 6);
       else
-        draw::polyline(m, pts, true, col, th + 1);
+        draw::polyline(m, pts, true, lc, outer ? 1 : 3);
     }
     if (side) {
       draw::fill_poly(m, diamond(c, 8.5), kWhite);
@@ -501,11 +509,13 @@ void FrameRenderer::Impl::draw_panel(cv::Mat& canvas, int x0, const sim::Frame& 
         const bool side = items[i].kind == 10;
         for (double s : {2.0, 1.0}) {
           const auto pts = draw::ellipse_points(c, 9.0 * s, 5.0 * s, -0.4, 60);
-          draw::blend_poly(canvas, pts, mid, s > 1.5 ? 0.10 : 0.24);
+          const bool outer = s > 1.5;
+          if (!outer) draw::blend_poly(canvas, pts, mid, 0.22);
+          const cv::Scalar lc = outer ? draw::mix(mid, kWhite, 0.25) : mid;
           if (side)
-            draw::dashed(canvas, pts, true, mid, 2, 7, 5);
+            draw::dashed(canvas, pts, true, lc, outer ? 1 : 2, outer ? 5 : 7, 5);
           else
-            draw::polyline(canvas, pts, true, mid, 2);
+            draw::polyline(canvas, pts, true, lc, outer ? 1 : 2);
         }
         if (side)
           draw::fill_poly(canvas, diamond(c, 5.5), mid);
@@ -591,6 +601,9 @@ std::array<double, 2> FrameRenderer::to_pixel(double x, double y) const {
 }
 double FrameRenderer::pixels_per_metre() const {
   return impl_->view.k;
+}
+void FrameRenderer::remember(const sim::Frame& frame) {
+  impl_->remember(frame);
 }
 void FrameRenderer::clear_trails() {
   impl_->trails.clear();

@@ -11,8 +11,10 @@ enum Exit : int { kOk = 0, kFailure = 1, kBadInput = 2 };
 void add_validate(CLI::App& app);
 void add_run(CLI::App& app);
 void add_predict(CLI::App& app);
+void add_replay(CLI::App& app, int argc, char** argv);
 /// batch and merge record their command line in summary.json.
 void add_batch(CLI::App& app, int argc, char** argv);
 void add_merge(CLI::App& app, int argc, char** argv);
+void add_report(CLI::App& app);
 
 }  // namespace crowdsight::cli

@@ -13,8 +13,10 @@ int main(int argc, char** argv) {
   cli::add_validate(app);
   cli::add_run(app);
   cli::add_predict(app);
+  cli::add_replay(app, argc, argv);
   cli::add_batch(app, argc, argv);
   cli::add_merge(app, argc, argv);
+  cli::add_report(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

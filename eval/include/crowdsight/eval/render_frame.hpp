@@ -51,9 +51,10 @@ struct RenderDef {
   bool show_rays = false;           ///< draw every ray (slower, busier)
   bool show_hits = true;            ///< dots where rays end on an obstacle or a person
   bool show_costmap = false;        ///< translucent layer: max over predictions of cost x Gaussian
-  bool ellipse_from_shape =
-      true;  ///< ellipses/costmap from Prediction::shape (the fused Gaussian region, the
-             ///< paper's patches); false = Prediction::cov (uncertainty of the mean)
+  /// Ellipses and costmap from Prediction::shape (the paper's fused Gaussian patch, ~0.5 m sigma) when
+  /// true; from Prediction::cov (what predictor::rasterize uses: where the obstacle is believed to be) when
+  /// false.
+  bool ellipse_from_shape = false;
   double costmap_resolution_m = 0.04;  ///< m per costmap cell
   bool show_estimates = true;          ///< this frame's raw estimates (needs diagnostics): + kept, x cleared
   bool show_support = true;            ///< thin line from each prediction to the people supporting it
@@ -84,6 +85,9 @@ class FrameRenderer {
   /// Draw `frame` with the predictor's output. `diagnostics` may be null (no raw estimates drawn).
   Image render(const sim::Frame& frame, std::span<const predictor::Prediction> predictions,
                const predictor::FrameDiagnostics* diagnostics = nullptr);
+
+  /// Update the trails with `frame` without drawing (for skipping ahead cheaply).
+  void remember(const sim::Frame& frame);
 
   /// Pixel (x right, y down) of a world point (m) in the last rendered view.
   std::array<double, 2> to_pixel(double x, double y) const;

@@ -1,0 +1,392 @@
+// DIR/report.html: one self-contained page (images as base64 data URIs) with the scenario, our table
+// beside the paper's, the plots, a sample frame sequence t-dt, t, t+dt, the ablations, the run time
+// and the command that reproduces the batch.
+#include <crowdsight/eval/render_frame.hpp>
+#include <crowdsight/eval/render_report.hpp>
+#include <crowdsight/predictor/predictor.hpp>
+#include <crowdsight/sim/atomic_file.hpp>
+#include <crowdsight/sim/episode.hpp>
+#include <crowdsight/sim/scenario_loader.hpp>
+
+#include "render_data.hpp"
+#include "render_draw.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <optional>
+#include <sstream>
+
+namespace crowdsight::eval {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string base64(const std::string& in) {
+  static const char* k = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((in.size() + 2) / 3 * 4);
+  std::size_t i = 0;
+  for (; i + 2 < in.size(); i += 3) {
+    const unsigned v = (static_cast<unsigned char>(in[i]) << 16) |
+                       (static_cast<unsigned char>(in[i + 1]) << 8) | static_cast<unsigned char>(in[i + 2]);
+    out += k[(v >> 18) & 63];
+    out += k[(v >> 12) & 63];
+    out += k[(v >> 6) & 63];
+    out += k[v & 63];
+  }
+  if (i + 1 == in.size()) {
+    const unsigned v = static_cast<unsigned char>(in[i]) << 16;
+    out += k[(v >> 18) & 63];
+    out += k[(v >> 12) & 63];
+    out += "==";
+  } else if (i + 2 == in.size()) {
+    const unsigned v =
+        (static_cast<unsigned char>(in[i]) << 16) | (static_cast<unsigned char>(in[i + 1]) << 8);
+    out += k[(v >> 18) & 63];
+    out += k[(v >> 12) & 63];
+    out += k[(v >> 6) & 63];
+    out += '=';
+  }
+  return out;
+}
+
+std::string esc(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    switch (c) {
+      case '&':
+        o += "&amp;";
+        break;
+      case '<':
+        o += "&lt;";
+        break;
+      case '>':
+        o += "&gt;";
+        break;
+      case '"':
+        o += "&quot;";
+        break;
+      default:
+        o += c;
+    }
+  }
+  return o;
+}
+
+std::string img_tag(const std::string& png_bytes, const std::string& alt, const std::string& cls = "") {
+  return "<img" + (cls.empty() ? std::string() : " class=\"" + cls + "\"") + " alt=\"" + esc(alt) +
+         "\" src=\"data:image/png;base64," + base64(png_bytes) + "\">";
+}
+
+std::string num_or_dash(std::optional<double> v, int decimals, const std::string& unit = "") {
+  return v ? draw::fmt(*v, decimals) + unit : std::string("&ndash;");
+}
+
+struct Sample {
+  std::uint64_t seed = 0;
+  double t = 0;
+  std::vector<std::string> pngs;  // t-dt, t, t+dt
+  std::vector<double> times;
+  std::string overview;  // t = 0, whole world
+  std::string note;
+};
+
+/// The first unseen-class prediction of the batch far enough from the episode's ends, or nullopt.
+std::optional<std::pair<std::uint64_t, double>> pick_moment(const fs::path& dir, double dt, double duration) {
+  if (!fs::exists(dir / "predictions.csv")) return std::nullopt;
+  const auto csv = data::read_csv((dir / "predictions.csv").string());
+  const int cs = csv.col("seed"), ct = csv.col("time"), ck = csv.col("class"), cm = csv.col("sampling");
+  if (cs < 0 || ct < 0 || ck < 0) return std::nullopt;
+  for (std::size_t r = 0; r < csv.rows.size(); ++r) {
+    if (csv.str(r, ck) != "unseen") continue;
+    if (cm >= 0 && csv.str(r, cm) != "first") continue;
+    const auto t = csv.num(r, ct), s = csv.num(r, cs);
+    if (t && s && *t >= dt && *t + dt <= duration - 0.05)
+      return std::make_pair(static_cast<std::uint64_t>(*s), *t);
+  }
+  return std::nullopt;
+}
+
+Sample render_sample(const sim::Scenario& scenario, std::uint64_t seed, double t, const ReportDef& def) {
+  Sample out;
+  out.seed = seed;
+  out.t = t;
+  const double want[3] = {t - def.sample_dt_s, t, t + def.sample_dt_s};
+  sim::Episode ep(scenario, seed);
+  predictor::Predictor pred(scenario.predictor);
+  RenderDef rd;
+  rd.view_half_size_m = def.sample_view_m;
+  rd.title = "crowdsight: " + scenario.name;
+  rd.subtitle = "seed " + std::to_string(seed) + "  (sample for the report)";
+  FrameRenderer r(scenario, ep.world().obstacles(), rd);
+  RenderDef od;
+  od.title = rd.title;
+  od.subtitle = "seed " + std::to_string(seed) + ": the world at t = 0";
+  FrameRenderer overview(scenario, ep.world().obstacles(), od);
+  sim::Frame f;
+  std::size_t next = 0;
+  const double half_frame = 0.5 / std::max(1e-6, scenario.lidar.rate_hz);
+  while (next < 3 && ep.next(f)) {
+    const auto& p = pred.update(f.time, f.robot, f.tracks, f.lidar.scan);
+    if (f.index == 0) {
+      const auto img = overview.render(f, p, &pred.diagnostics());
+      const auto png = encode_png(img);
+      out.overview.assign(png.begin(), png.end());
+    }
+    if (std::abs(f.time - want[next]) <= half_frame) {
+      const auto img = r.render(f, p, &pred.diagnostics());
+      const auto png = encode_png(img);
+      out.pngs.emplace_back(png.begin(), png.end());
+      out.times.push_back(f.time);
+      ++next;
+    } else {
+      r.remember(f);
+    }
+  }
+  return out;
+}
+
+std::string table_html(const data::Json& s) {
+  const data::Json* bands = s.get("bands");
+  std::ostringstream h;
+  h << "<table class=\"bands\"><thead><tr><th rowspan=\"2\">Distance (m)</th><th rowspan=\"2\">n</th>"
+       "<th colspan=\"4\">Ours (%)</th><th colspan=\"4\">Paper Table 1 (%)</th><th colspan=\"4\">Ours "
+       "&minus; paper "
+       "(points)</th></tr><tr>";
+  for (int k = 0; k < 3; ++k) h << "<th>Agent</th><th>Obstacle</th><th>Incorrect</th><th>Unseen</th>";
+  h << "</tr></thead><tbody>\n";
+  const auto& paper = paper_table1();
+  const std::size_t n =
+      std::max(paper.size(), bands && bands->type == data::Json::Type::Array ? bands->arr.size() : 0);
+  const char* keys[4] = {"agent_pct", "obstacle_pct", "incorrect_pct", "unseen_pct"};
+  for (std::size_t b = 0; b < n; ++b) {
+    const data::Json* j = bands && b < bands->arr.size() ? &bands->arr[b] : nullptr;
+    const double lo = j ? j->number("min_m").value_or(0.5 * b) : paper[b].min_m;
+    const double hi = j ? j->number("max_m").value_or(0.5 * b + 0.5) : paper[b].max_m;
+    h << "<tr><td>" << draw::fmt(lo, 1) << "&ndash;" << draw::fmt(hi, 1) << "</td><td>"
+      << (j ? num_or_dash(j->number("count"), 0) : "&ndash;") << "</td>";
+    std::optional<double> ours[4], theirs[4];
+    for (int k = 0; k < 4; ++k) {
+      if (j) ours[k] = j->number(keys[k]);
+      if (b < paper.size()) {
+        const double v[4] = {paper[b].agent, paper[b].obstacle, paper[b].incorrect, paper[b].unseen};
+        theirs[k] = v[k];
+      }
+    }
+    for (int k = 0; k < 4; ++k) h << "<td>" << num_or_dash(ours[k], 1) << "</td>";
+    for (int k = 0; k < 4; ++k) h << "<td class=\"paper\">" << num_or_dash(theirs[k], 2) << "</td>";
+    for (int k = 0; k < 4; ++k) {
+      if (ours[k] && theirs[k]) {
+        const double d = *ours[k] - *theirs[k];
+        h << "<td class=\"" << (d >= 0 ? "pos" : "neg") << "\">" << (d >= 0 ? "+" : "") << draw::fmt(d, 1)
+          << "</td>";
+      } else {
+        h << "<td>&ndash;</td>";
+      }
+    }
+    h << "</tr>\n";
+  }
+  h << "</tbody></table>\n";
+  return h.str();
+}
+
+std::string ablation_html(const data::Json& s) {
+  const data::Json* ab = s.get("ablations");
+  if (!ab || !ab->is_object() || ab->obj.empty()) return "<p>No ablations in this batch.</p>\n";
+  std::ostringstream h;
+  h << "<table class=\"abl\"><thead><tr><th>Variant</th><th>Predictions</th><th>Incorrect (%)</th><th>Unseen "
+       "(%)</th>"
+       "<th>Hidden recall</th><th>Lead time median (s)</th><th>Mean error unseen "
+       "(m)</th></tr></thead><tbody>\n";
+  for (const auto& [name, j] : ab->obj) {
+    const data::Json* me = j.get("mean_error_m");
+    h << "<tr><td>" << esc(name) << "</td><td>" << num_or_dash(j.number("predictions"), 0) << "</td><td>"
+      << num_or_dash(j.number("incorrect_pct"), 2) << "</td><td>" << num_or_dash(j.number("unseen_pct"), 2)
+      << "</td><td>" << num_or_dash(j.number("hidden_recall"), 3) << "</td><td>"
+      << num_or_dash(j.number("lead_time_s_median"), 2) << "</td><td>"
+      << (me ? num_or_dash(me->number("unseen"), 3) : "&ndash;") << "</td></tr>\n";
+  }
+  h << "</tbody></table>\n";
+  return h.str();
+}
+
+const char* kStyle = R"(
+body{font-family:-apple-system,"Segoe UI",Roboto,"DejaVu Sans",Arial,sans-serif;margin:0;background:#f4f5f7;color:#1e2126}
+main{max-width:1400px;margin:0 auto;padding:24px 32px 64px;background:#fff}
+h1{font-size:28px;margin:8px 0 4px}h2{font-size:21px;margin:36px 0 10px;border-bottom:1px solid #dde1e6;padding-bottom:6px}
+p.lead{color:#5b626d;margin-top:0}
+table{border-collapse:collapse;margin:10px 0;font-size:14px}
+th,td{border:1px solid #d5d9df;padding:5px 9px;text-align:right}th{background:#eef0f3;text-align:center}
+td:first-child{text-align:left}td.paper{color:#5b626d;background:#fafbfc}td.pos{color:#1a7f37}td.neg{color:#b42318}
+img{max-width:100%;height:auto;border:1px solid #e3e6ea;display:block;margin:8px 0}
+.grid2{display:grid;grid-template-columns:1fr 1fr;gap:12px}
+.kv td:first-child{color:#5b626d}
+pre{background:#f6f8fa;border:1px solid #e3e6ea;padding:10px;overflow:auto;font-size:13px}
+figure{margin:0}figcaption{color:#5b626d;font-size:14px;margin-bottom:14px}
+)";
+
+}  // namespace
+
+std::string write_report(const std::string& dir_s, const ReportDef& def) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const fs::path dir(dir_s);
+  const auto plots = write_batch_plots(dir_s, def.plots);
+  data::Json s;
+  if (fs::exists(dir / "summary.json"))
+    s = data::parse_json(data::read_text((dir / "summary.json").string()));
+  const std::string scenario_field = s.string("scenario");
+  const data::Json* run = s.get("run");
+
+  // Sample frames: find the scenario file, pick a moment, simulate that seed again.
+  Sample sample;
+  std::string scenario_text, scenario_used;
+  std::optional<sim::Scenario> scenario;
+  {
+    std::vector<fs::path> candidates;
+    if (!def.scenario_path.empty()) candidates.push_back(def.scenario_path);
+    if (!scenario_field.empty()) {
+      candidates.push_back(scenario_field);
+      candidates.push_back(dir / scenario_field);
+      candidates.push_back(dir.parent_path() / scenario_field);
+    }
+    for (const auto& c : candidates)
+      if (!c.empty() && fs::is_regular_file(c)) {
+        scenario_used = c.string();
+        break;
+      }
+    if (!scenario_used.empty()) {
+      scenario = sim::load_scenario(scenario_used);
+      scenario_text = data::read_text(scenario_used);
+    }
+  }
+  if (def.sample_frames && scenario) {
+    const auto moment = pick_moment(dir, def.sample_dt_s, scenario->duration);
+    const std::uint64_t seed =
+        moment ? moment->first : static_cast<std::uint64_t>(s.number("first_seed").value_or(0));
+    const double t = moment ? moment->second : std::min(scenario->duration / 2, 10.0);
+    sample = render_sample(*scenario, seed, t, def);
+    if (!moment) sample.note = "No unseen-class prediction in predictions.csv; showing an arbitrary moment.";
+  } else if (def.sample_frames) {
+    sample.note = "Scenario file not found (" +
+                  (scenario_field.empty() ? std::string("no scenario in summary.json") : scenario_field) +
+                  "); pass --scenario to draw sample frames.";
+  }
+  if (!sample.pngs.empty()) {
+    fs::create_directories(dir / "frames_sample");
+    const char* names[3] = {"t_minus_dt.png", "t.png", "t_plus_dt.png"};
+    for (std::size_t i = 0; i < sample.pngs.size(); ++i)
+      sim::write_file_atomic((dir / "frames_sample" / names[i]).string(), sample.pngs[i]);
+  }
+
+  std::string command = def.command;
+  if (command.empty() && run) command = run->string("command");
+  if (command.empty())
+    command = "crowdsight batch " + (scenario_field.empty() ? std::string("SCENARIO.yaml") : scenario_field) +
+              " --seeds " + num_or_dash(s.number("seeds"), 0) + " --first-seed " +
+              num_or_dash(s.number("first_seed"), 0) + " --out " + dir_s;
+
+  std::ostringstream h;
+  const std::string name = s.string("scenario_name", scenario ? scenario->name : "batch");
+  h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>crowdsight report: "
+    << esc(name)
+    << "</title>\n<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n<style>" << kStyle
+    << "</style></head>\n<body><main>\n";
+  h << "<h1>crowdsight report: " << esc(name)
+    << "</h1>\n<p class=\"lead\">People as sensors: obstacles hidden from the "
+       "robot's LiDAR predicted from how visible people swerve. "
+    << num_or_dash(s.number("seeds"), 0) << " seeds from " << num_or_dash(s.number("first_seed"), 0) << ", "
+    << num_or_dash(s.number("predictions"), 0)
+    << " scored predictions (first confirmation, within 3 m).</p>\n";
+
+  // Headline numbers.
+  const data::Json* me = s.get("mean_error_m");
+  h << "<table class=\"kv\"><tbody>\n";
+  h << "<tr><td>Incorrect predictions (error &gt; 0.4 m)</td><td>"
+    << num_or_dash(s.number("incorrect_pct"), 2, " %") << "</td></tr>\n";
+  if (me)
+    h << "<tr><td>Mean error: agent / obstacle / unseen</td><td>" << num_or_dash(me->number("agent"), 3)
+      << " / " << num_or_dash(me->number("obstacle"), 3) << " / " << num_or_dash(me->number("unseen"), 3)
+      << " m</td></tr>\n";
+  h << "<tr><td>Hidden recall (hidden entities predicted within 0.4 m before the LiDAR saw them)</td><td>"
+    << num_or_dash(s.number("hidden_recall"), 3) << "</td></tr>\n";
+  h << "<tr><td>Lead time, median</td><td>" << num_or_dash(s.number("lead_time_s_median"), 2, " s")
+    << "</td></tr>\n";
+  h << "<tr><td>Frames simulated</td><td>" << num_or_dash(s.number("frames"), 0) << "</td></tr>\n";
+  h << "</tbody></table>\n";
+
+  // Scenario.
+  h << "<h2>Scenario</h2>\n<p>" << esc(scenario_field.empty() ? scenario_used : scenario_field) << "</p>\n";
+  if (!sample.overview.empty())
+    h << "<figure>" << img_tag(sample.overview, "scenario overview") << "<figcaption>Seed " << sample.seed
+      << " at t = 0: static obstacles (solid = seen by the LiDAR, hatched = hidden), people, the robot and "
+         "its "
+         "visible region.</figcaption></figure>\n";
+  if (!scenario_text.empty())
+    h << "<details><summary>Scenario file</summary><pre>" << esc(scenario_text) << "</pre></details>\n";
+
+  // Table.
+  h << "<h2>Predictions by distance band, beside the paper's Table 1</h2>\n" << table_html(s);
+  h << "<p>Classes (eval/README.md): <b>Incorrect</b> error &gt; 0.4 m; else <b>Unseen</b> the nearest "
+       "entity is "
+       "hidden from the LiDAR (a true occlusion prediction); else <b>Agent</b> a visible person other than "
+       "the "
+       "source; else <b>Obstacle</b>.</p>\n";
+
+  // Plots.
+  h << "<h2>Plots</h2>\n";
+  const std::vector<std::pair<std::string, std::string>> captions = {
+      {"scatter.png",
+       "Prediction error vs cost, coloured by class, with the 0.4 m margin (the paper's left panel)."},
+      {"cost_bins.png", "Mean error per cost bin and class (the paper's right panel)."},
+      {"bands.png", "The band table as stacked bars, ours beside the paper's."},
+      {"lead_time.png", "How long before first sight hidden entities were predicted."},
+      {"ablations.png", "Incorrect share and hidden recall per predictor variant."}};
+  for (const auto& [file, cap] : captions) {
+    const fs::path p = dir / "plots" / file;
+    if (!fs::exists(p)) continue;
+    h << "<figure>" << img_tag(data::read_text(p.string()), file) << "<figcaption>" << esc(cap)
+      << "</figcaption></figure>\n";
+  }
+
+  // Sample sequence.
+  h << "<h2>Sample frames: t &minus; &delta;t, t, t + &delta;t</h2>\n";
+  if (!sample.pngs.empty()) {
+    h << "<p>Seed " << sample.seed << ", t = " << draw::fmt(sample.t, 2)
+      << " s (the first prediction of a hidden "
+      << "entity in the batch), &delta;t = " << draw::fmt(def.sample_dt_s, 2)
+      << " s. Ellipses are the 1&sigma; and "
+      << "2&sigma; regions of the fused predictions, coloured by cost; solid = front estimate, dashed = "
+         "side.</p>\n";
+    const char* labels[3] = {"t − δt", "t", "t + δt"};
+    for (std::size_t i = 0; i < sample.pngs.size(); ++i)
+      h << "<figure>" << img_tag(sample.pngs[i], labels[i]) << "<figcaption>" << labels[i] << " = "
+        << draw::fmt(sample.times[i], 2) << " s</figcaption></figure>\n";
+  }
+  if (!sample.note.empty()) h << "<p>" << esc(sample.note) << "</p>\n";
+
+  // Ablations.
+  h << "<h2>Ablations</h2>\n" << ablation_html(s);
+
+  // Run.
+  const double report_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  h << "<h2>Run</h2>\n<table class=\"kv\"><tbody>\n";
+  if (run) {
+    h << "<tr><td>Batch wall time</td><td>" << num_or_dash(run->number("wall_time_s"), 1, " s")
+      << "</td></tr>\n";
+    h << "<tr><td>Jobs</td><td>" << num_or_dash(run->number("jobs"), 0) << "</td></tr>\n";
+    h << "<tr><td>Seeds run / reused</td><td>" << num_or_dash(run->number("seeds_run"), 0) << " / "
+      << num_or_dash(run->number("seeds_reused"), 0) << "</td></tr>\n";
+  }
+  h << "<tr><td>Report drawn in</td><td>" << draw::fmt(report_s, 1) << " s</td></tr>\n";
+  h << "<tr><td>result_hash</td><td><code>" << esc(s.string("result_hash", "-")) << "</code></td></tr>\n";
+  h << "</tbody></table>\n<p>Reproduce:</p>\n<pre>" << esc(command) << "\ncrowdsight report " << esc(dir_s)
+    << "</pre>\n";
+  h << "</main></body></html>\n";
+  const std::string path = (dir / "report.html").string();
+  sim::write_file_atomic(path, h.str());
+  return path;
+}
+
+}  // namespace crowdsight::eval
