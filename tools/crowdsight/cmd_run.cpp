@@ -8,6 +8,7 @@
 //   trajectories.txt   ETH/UCY text form "frame id x y", every person, every frame
 #include "commands.hpp"
 
+#include <crowdsight/eval/render_video.hpp>
 #include <crowdsight/sim/atomic_file.hpp>
 #include <crowdsight/sim/episode.hpp>
 #include <crowdsight/sim/scenario_loader.hpp>
@@ -30,6 +31,7 @@ struct RunOptions {
   bool seed_given = false;
   std::string out;
   std::optional<double> duration;
+  bool video = false, frames = false, costmap = false;  // rendering (eval/render_video.hpp)
 };
 
 /// Fixed-format number (C locale, no stream state involved).
@@ -89,6 +91,17 @@ int run(const RunOptions& opt) {
   tracks.stream() << "frame,time,id,x,y,vx,vy\n";
   seen.stream() << "frame,time,id,seen\n";
 
+  std::optional<eval::EpisodeRecorder> recorder;  // --video / --frames
+  if (opt.video || opt.frames) {
+    eval::RecordDef rd;
+    rd.out_dir = opt.out;
+    rd.video = opt.video;
+    rd.frames = opt.frames;
+    rd.render.show_costmap = opt.costmap;
+    rd.render.title = "crowdsight: " + scenario.name;
+    rd.render.subtitle = "seed " + std::to_string(seed);
+    recorder.emplace(scenario, episode.world().obstacles(), rd);
+  }
   sim::Frame fr;
   std::int64_t frames = 0, visible = 0, person_samples = 0, reacting = 0;
   while (episode.next(fr)) {
@@ -115,6 +128,7 @@ int run(const RunOptions& opt) {
                       << num(t.velocity.x()) << ',' << num(t.velocity.y()) << '\n';
     for (std::size_t k = 0; k < fr.obstacle_seen.size(); ++k)
       seen.stream() << head << k << ',' << (fr.obstacle_seen[k] ? 1 : 0) << '\n';
+    if (recorder) recorder->add(fr);
     ++frames;
   }
   people.commit();
@@ -122,6 +136,12 @@ int run(const RunOptions& opt) {
   tracks.commit();
   seen.commit();
   traj.commit();
+  if (recorder) {
+    recorder->finish();
+    if (!recorder->message().empty()) std::cerr << "crowdsight run: " << recorder->message() << "\n";
+    if (!recorder->video_path().empty()) std::cerr << "crowdsight run: video " << recorder->video_path() << "\n";
+    if (opt.frames) std::cerr << "crowdsight run: frames " << opt.out << "/frames/frame_*.png\n";
+  }
 
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double share =
@@ -147,6 +167,9 @@ void add_run(CLI::App& app) {
   cmd->add_option("--out", opt->out, "Output directory (created if missing)")->required();
   cmd->add_option("--duration", opt->duration, "Episode length in seconds (default: the scenario's)")
       ->check(CLI::PositiveNumber);
+  cmd->add_flag("--video", opt->video, "Also write DIR/episode.mp4 (H.264 avc1; MJPG episode.avi if unavailable)");
+  cmd->add_flag("--frames", opt->frames, "Also write every frame as DIR/frames/frame_NNNNNN.png (1920x1080)");
+  cmd->add_flag("--costmap", opt->costmap, "Draw the predictions' costmap as a translucent layer in video/frames");
   cmd->callback([opt] {
     const int rc = run(*opt);
     if (rc != kOk) throw CLI::RuntimeError(rc);
