@@ -2,6 +2,7 @@
 #include "commands.hpp"
 
 #include <crowdsight/eval/batch.hpp>
+#include <crowdsight/eval/render_report.hpp>
 #include <crowdsight/sim/diagnostics.hpp>
 
 #include <iostream>
@@ -47,7 +48,10 @@ void add_batch(CLI::App& app, int argc, char** argv) {
       }
     }
     o->command_line = command;
-    eval::run_batch(*o, std::cerr);
+    const auto done = eval::run_batch(*o, std::cerr);
+    eval::ReportDef report;  // plots + report.html (eval/render_report.hpp)
+    report.scenario_path = o->scenario_path;
+    std::cerr << "[batch] report " << eval::write_report(done.out_dir, report) << "\n";
   });
 }
 
