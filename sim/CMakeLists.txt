@@ -3,6 +3,8 @@ add_library(crowdsight_sim
   src/scenario_loader.cpp
   src/atomic_file.cpp
   src/dataset.cpp
+  src/replay.cpp
+  src/png_gray.cpp
   src/world.cpp
   src/walker.cpp
   src/lidar.cpp
@@ -11,5 +13,6 @@ add_library(crowdsight_sim
 )
 add_library(crowdsight::sim ALIAS crowdsight_sim)
 target_include_directories(crowdsight_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+find_package(ZLIB REQUIRED)  # map.png of recorded datasets (src/png_gray.cpp)
 target_link_libraries(crowdsight_sim PUBLIC crowdsight::predictor Eigen3::Eigen
-                      PRIVATE box2d::box2d yaml-cpp crowdsight_warnings)
+                      PRIVATE box2d::box2d yaml-cpp ZLIB::ZLIB crowdsight_warnings)

@@ -55,6 +55,7 @@ if(NOT CROWDSIGHT_PREDICTOR_ONLY)
   crowdsight_test(bad_scenarios_test SOURCES bad_scenarios_test.cpp LABELS reliability)
   crowdsight_test(dataset_test SOURCES dataset_test.cpp LIBS crowdsight::eval crowdsight::sim ${OpenCV_LIBS} LABELS sim)
   crowdsight_test(offline_logs_test SOURCES offline_logs_test.cpp LIBS crowdsight::eval crowdsight::sim LABELS eval)
+  crowdsight_test(replay_test SOURCES replay_test.cpp LIBS crowdsight::sim crowdsight::predictor ${OpenCV_LIBS} LABELS sim)
   crowdsight_test(report_render_test SOURCES report_render_test.cpp
                   LIBS crowdsight_eval_render crowdsight::sim ${OpenCV_LIBS} LABELS report)
   crowdsight_test(report_plots_test SOURCES report_plots_test.cpp

@@ -179,6 +179,38 @@ TEST(MapImport, KnownPixelLandsAtItsWorldPoint) {
   EXPECT_NEAR(p.y(), 5.25 / 1.029, 1e-12);
 }
 
+TEST(MapImport, ZlibPngReaderMatchesOpenCv) {
+  const auto dir = make_ewap("png");
+  cv::Mat colour(37, 53, CV_8UC3, cv::Scalar(0, 0, 0));  // every filter type shows up on noise
+  cv::randu(colour, cv::Scalar::all(0), cv::Scalar::all(256));
+  cv::imwrite((dir / "colour.png").string(), colour);
+  for (const fs::path& p : {dir / "map.png", dir / "colour.png"}) {
+    const auto a = sim::read_png_gray(p.string());
+    ASSERT_EQ(a.rows, p.filename() == "map.png" ? 200 : 37);
+    cv::Mat m = cv::imread(p.string(), cv::IMREAD_UNCHANGED);
+    if (m.channels() == 3) {  // the reader takes the max channel
+      std::vector<cv::Mat> ch;
+      cv::split(m, ch);
+      m = cv::max(cv::max(ch[0], ch[1]), ch[2]);
+    }
+    ASSERT_EQ(a.cols, m.cols);
+    for (int r = 0; r < m.rows; ++r)
+      for (int c = 0; c < m.cols; ++c)
+        ASSERT_EQ(a.pixels[static_cast<std::size_t>(r) * a.cols + c], m.at<std::uint8_t>(r, c))
+            << p << " " << r << "," << c;
+  }
+  std::ofstream(dir / "fake.png") << "not a png";
+  EXPECT_THROW(sim::read_png_gray((dir / "fake.png").string()), sim::InputError);
+  const std::string eth = std::string(CROWDSIGHT_SHARED_DIR) + "/data/real/eth/map.png";
+  if (fs::exists(eth)) {
+    const auto a = sim::read_png_gray(eth);
+    const auto b = eval::read_gray_image(eth);
+    EXPECT_EQ(a.rows, 480);
+    EXPECT_EQ(a.cols, 640);
+    EXPECT_EQ(a.pixels, b.pixels);
+  }
+}
+
 TEST(CsvTracks, FiniteDifferenceVelocitiesAndInterpolation) {
   const fs::path dir = fs::temp_directory_path() / "crowdsight_dataset_test_csv";
   fs::create_directories(dir);
@@ -221,9 +253,9 @@ TEST(DatasetScenario, EwapSectionLoadsTracksMapBoundsAndDuration) {
   EXPECT_EQ(s.dataset.format, sim::DatasetFormat::Ewap);
   EXPECT_TRUE(s.dataset.auto_bounds);
   EXPECT_TRUE(s.dataset.whole_recording);
-  EXPECT_FALSE(s.dataset.resolved);
+  EXPECT_TRUE(s.dataset.resolved);  // the loader loads the dataset
   EXPECT_TRUE(fs::equivalent(s.dataset.path, dir));
-  eval::resolve_dataset(s);
+  eval::resolve_dataset(s);  // no-op once resolved
   EXPECT_TRUE(s.dataset.resolved);
   ASSERT_EQ(s.recorded.size(), 2u);
   EXPECT_NEAR(s.recorded[1].samples.front().t, 0.0, 1e-12);  // starts at the first sample (t = 4 s)
@@ -238,8 +270,7 @@ TEST(DatasetScenario, EwapSectionLoadsTracksMapBoundsAndDuration) {
   const Vec2 wall = sim::Homography(test_h()).to_world(95, 100);
   write(dir / "inside.yaml", "dataset: {format: ewap, path: ., map_block_px: 1}\nrobot: {pose: [" +
                                  std::to_string(wall.x()) + ", " + std::to_string(wall.y()) + "]}\n");
-  sim::Scenario bad = sim::load_scenario((dir / "inside.yaml").string());
-  EXPECT_THROW(eval::resolve_dataset(bad), sim::InputError);
+  EXPECT_THROW(sim::load_scenario((dir / "inside.yaml").string()), sim::InputError);
 
   write(dir / "typo.yaml", "dataset: {format: ewap, path: ., mapp: x.png}\n");
   try {
@@ -251,8 +282,10 @@ TEST(DatasetScenario, EwapSectionLoadsTracksMapBoundsAndDuration) {
         << e.what();
   }
   write(dir / "nodir.yaml", "dataset: {format: ewap, path: missing}\n");
-  sim::Scenario nd = sim::load_scenario((dir / "nodir.yaml").string());
-  EXPECT_THROW(eval::resolve_dataset(nd), sim::InputError);
+  const auto nd = sim::check_scenario_file((dir / "nodir.yaml").string());
+  ASSERT_EQ(nd.size(), 1u);
+  EXPECT_NE(nd[0].str().find("nodir.yaml:1: dataset.path: ewap dataset directory"), std::string::npos)
+      << nd[0].str();
 }
 
 TEST(DatasetScenario, CsvSectionWithObstaclesInTheYaml) {

@@ -4,6 +4,7 @@ add_executable(crowdsight
   crowdsight/cmd_validate.cpp
   crowdsight/cmd_run.cpp
   crowdsight/cmd_predict.cpp
+  crowdsight/cmd_replay.cpp
   crowdsight/cmd_batch.cpp
   crowdsight/cmd_merge.cpp
   crowdsight/cmd_report.cpp

@@ -26,15 +26,7 @@ sim::GrayImage read_gray_image(const std::string& path) {
 }
 
 void resolve_dataset(sim::Scenario& s) {
-  if (s.dataset.format == sim::DatasetFormat::None || s.dataset.resolved) return;
-  const std::string map_path = sim::dataset_map_path(s.dataset);
-  std::error_code ec;
-  if (map_path.empty() || (s.dataset.map.empty() && !std::filesystem::exists(map_path, ec))) {
-    sim::load_dataset(s, nullptr);
-    return;
-  }
-  const sim::GrayImage img = read_gray_image(map_path);
-  sim::load_dataset(s, &img);
+  sim::load_dataset(s);
 }
 
 sim::Scenario load_scenario_resolved(const std::string& path) {

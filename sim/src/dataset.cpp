@@ -383,4 +383,16 @@ void load_dataset(Scenario& s, const GrayImage* map) {
   if (!ds.empty()) throw InputError(std::move(ds));
 }
 
+void load_dataset(Scenario& s) {
+  if (s.dataset.format == DatasetFormat::None || s.dataset.resolved) return;
+  const std::string map_path = dataset_map_path(s.dataset);
+  std::error_code ec;
+  if (map_path.empty() || (s.dataset.map.empty() && !std::filesystem::exists(map_path, ec))) {
+    load_dataset(s, nullptr);
+    return;
+  }
+  const GrayImage img = read_png_gray(map_path);
+  load_dataset(s, &img);
+}
+
 }  // namespace crowdsight::sim

@@ -1,4 +1,5 @@
 #include <crowdsight/sim/scenario_loader.hpp>
+#include <crowdsight/sim/dataset.hpp>
 
 #include "yaml_reader.hpp"
 
@@ -265,6 +266,8 @@ void read_dataset(Sink& sink, MapReader& root, Scenario& s) {
   m.get_in("map_threshold", d.map_threshold, 0, 254);
   m.get_in("map_block_px", d.map_block_px, 1, 1000);
   m.get("label_reactions", d.label_reactions);
+  m.get_in("reaction_turn_rate", d.reaction_turn_rate, 0.0, 100.0);
+  m.get_in("reaction_distance", d.reaction_distance, 0.0, 100.0, true);
   m.finish();
 }
 
@@ -559,6 +562,13 @@ std::vector<Diagnostic> parse_into(const std::string& text, const std::string& f
   }
   // Report in file order (sections are read in a fixed order, not the file's).
   std::stable_sort(ds.begin(), ds.end(), [](const Diagnostic& a, const Diagnostic& b) { return a.line < b.line; });
+  if (ds.empty() && s.dataset.format != DatasetFormat::None) {  // recorded people + map (dataset.hpp)
+    try {
+      load_dataset(s);
+    } catch (const InputError& e) {
+      ds = e.diagnostics();
+    }
+  }
   return ds;
 }
 

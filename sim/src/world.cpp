@@ -3,6 +3,7 @@
 #include <crowdsight/sim/world.hpp>
 
 #include "geometry.hpp"
+#include "replay.hpp"
 #include "walker.hpp"
 
 #include <box2d/box2d.h>
@@ -153,6 +154,9 @@ struct World::Impl {
   detail::WalkerModel model;
   PerceptionGrid grid;
   double max_person_radius = 0.0;
+  // --- replayed people (issue 5): ids [n_simulated, people.size()), kinematic, not walkers ---
+  detail::Replay replay;
+  std::size_t n_simulated = 0;
 
   Vec2 robot_pos() const { return {scenario.robot.x, scenario.robot.y}; }
   std::string file() const { return scenario.path.empty() ? "<scenario>" : scenario.path; }
@@ -360,7 +364,7 @@ struct World::Impl {
     for (std::size_t i = 0; i < people.size(); ++i) {
       const PersonState& p = people[i];
       b2BodyDef bd;
-      bd.type = p.stationary ? b2_staticBody : b2_dynamicBody;
+      bd.type = i >= n_simulated ? b2_kinematicBody : p.stationary ? b2_staticBody : b2_dynamicBody;
       bd.position = b2v(p.position);
       bd.fixedRotation = true;
       bd.allowSleep = false;
@@ -407,8 +411,15 @@ struct World::Impl {
       const Vec2 d = people[i].goal - people[i].position;
       walkers[i].state.heading = d.squaredNorm() > 0 ? Vec2(d.normalized()) : Vec2(1.0, 0.0);
     }
+    n_simulated = people.size();  // replayed people come after the simulated ones
+    replay.init(scenario, n_simulated);
+    for (const PersonState& p : replay.initial_states()) {
+      people.push_back(p);
+      walkers.emplace_back();  // unused: keeps walkers parallel to people
+    }
     create_people_bodies();
     create_robot();
+    sync_replay(0.0);
     // Perception grid over the bounds (+ the walls), cells of about the reaction distance.
     const Vec2 pad(kWallThickness + 0.1, kWallThickness + 0.1);
     grid.init(scenario.bounds.min - pad, scenario.bounds.max + pad,
@@ -497,11 +508,30 @@ struct World::Impl {
     }
   }
 
+  /// Replayed people to their recorded state at time t; their bodies follow (absent: disabled).
+  void sync_replay(double t) {
+    if (!replay.size()) return;
+    replay.update(t, people, obstacles);
+    for (std::size_t i = n_simulated; i < people.size(); ++i) {
+      bodies[i]->SetTransform(b2v(people[i].position), 0.0f);
+      bodies[i]->SetLinearVelocity(b2v(people[i].velocity));
+      bodies[i]->SetEnabled(people[i].present);
+    }
+  }
+
   void step_once() {
     const double dt = scenario.dt;
     snapshot = people;
     grid.set_people(snapshot);
-    for (std::size_t i = 0; i < people.size(); ++i) {
+    for (std::size_t k = 0; k < replay.size(); ++k) {  // kinematic: reach the next sample point
+      const std::size_t i = n_simulated + k;
+      if (people[i].present) {
+        bool next_present = false;
+        const Vec2 next = replay.position_at(k, static_cast<double>(step + 1) * dt, &next_present);
+        if (next_present) bodies[i]->SetLinearVelocity(b2v((next - people[i].position) / dt));
+      }
+    }
+    for (std::size_t i = 0; i < n_simulated; ++i) {
       PersonState& p = people[i];
       if (p.stationary) continue;
       Walker& w = walkers[i];
@@ -518,7 +548,8 @@ struct World::Impl {
     }
     world.Step(static_cast<float>(dt), kVelocityIterations, kPositionIterations);
     ++step;
-    for (std::size_t i = 0; i < people.size(); ++i) {
+    sync_replay(static_cast<double>(step) * dt);
+    for (std::size_t i = 0; i < n_simulated; ++i) {
       PersonState& p = people[i];
       if (p.stationary) continue;
       const b2Vec2 x = bodies[i]->GetPosition();
@@ -542,6 +573,10 @@ struct World::Impl {
 };
 
 World::World(const Scenario& scenario, std::uint64_t seed) : impl_(std::make_unique<Impl>()) {
+  if (scenario.dataset.format != DatasetFormat::None && !scenario.dataset.resolved)
+    throw InputError(Diagnostic{scenario.path.empty() ? "<scenario>" : scenario.path, scenario.dataset.line,
+                                "dataset", "the dataset is not loaded: call sim::load_dataset (sim::load_scenario "
+                                           "does) on the scenario first"});
   impl_->scenario = scenario;
   impl_->seed = seed;
   impl_->rng = Rng::stream(seed, 0);

@@ -1,6 +1,7 @@
 // Recorded pedestrian datasets: the BIWI "ewap" format (obsmat.txt, H.txt, map.png) and plain CSV
-// tracks. Parsing lives here; decoding the map image is left to the caller (eval/ uses OpenCV) and
-// handed in as a GrayImage, so sim/ needs no image codec.
+// tracks. load_scenario() resolves a scenario's `dataset:` through load_dataset(), so every verb
+// (validate, run, batch, replay) sees the recorded people and the map; the PNG map is decoded with
+// zlib (read_png_gray), no image library.
 //
 // ewap conventions (verified on seq_eth, see eval/README.md "Replaying real pedestrians"):
 //   obsmat.txt  rows `frame id pos_x pos_z pos_y v_x v_z v_y` (metres, m/s; z unused), t = frame / fps
@@ -41,7 +42,8 @@ Homography read_homography(const std::string& path);
 std::vector<RecordedTrack> read_ewap_obsmat(const std::string& path, double frame_rate = 15.0);
 
 /// Read a CSV of tracks with a header naming the columns `t,id,x,y` and optionally `vx,vy` (any order;
-/// extra columns are ignored; `time` is accepted for `t`, so `crowdsight run`'s tracks.csv reads). Missing velocities are filled by fill_velocities(). Throws InputError.
+/// extra columns are ignored; `time` is accepted for `t`, so `crowdsight run`'s tracks.csv reads). Missing
+/// velocities are filled by fill_velocities(). Throws InputError.
 std::vector<RecordedTrack> read_tracks_csv(const std::string& path);
 
 /// Velocities by finite differences: central inside a track, one-sided at its ends, zero for a
@@ -58,6 +60,10 @@ struct GrayImage {
   int cols = 0;
   std::vector<std::uint8_t> pixels;
 };
+
+/// Decode a PNG (non-interlaced, 8-bit gray / gray+alpha / RGB / RGBA; colour -> max channel) with
+/// zlib. Throws InputError naming the file.
+GrayImage read_png_gray(const std::string& path);
 
 /// How an obstacle image becomes static geometry.
 struct MapImportDef {
@@ -87,5 +93,9 @@ std::string dataset_map_path(const DatasetDef& def);
 /// bounds (auto_bounds) and the duration (whole_recording). Re-validates the scenario (e.g. a robot
 /// pose inside the map's walls) and throws InputError listing the problems. Sets dataset.resolved.
 void load_dataset(Scenario& scenario, const GrayImage* map);
+
+/// load_dataset with the ewap map decoded by read_png_gray: map.png when present (an explicit
+/// DatasetDef::map must exist). load_scenario() calls this.
+void load_dataset(Scenario& scenario);
 
 }  // namespace crowdsight::sim

@@ -129,6 +129,8 @@ struct DatasetDef {
   double person_radius = 0.2;        ///< m, disc radius of replayed people
   int map_threshold = 127;           ///< pixels > threshold are obstacles
   int map_block_px = 2;              ///< map cells of block_px x block_px pixels are merged into boxes
+  double reaction_turn_rate = 0.5;   ///< rad/s, replayed turning above this near something counts as reacting
+  double reaction_distance = 2.0;    ///< m, ... "near": a surface this close inside walker.reaction_fov ahead
   bool label_reactions = true;       ///< derive PersonState.reacting for replayed people (World; see eval/README.md)
   bool auto_bounds = false;          ///< no `world:` given: bounds from the data (+1 m), no walls
   bool whole_recording = false;      ///< no `duration:` given: play the whole recording

@@ -35,6 +35,7 @@ struct PersonState {
   bool reacting = false;           ///< the walker's repulsion was active this step (ground truth for "swerving")
   int reacting_to_obstacle = -1;   ///< obstacle id dominating the repulsion, or -1
   int reacting_to_person = -1;     ///< person id dominating the repulsion, or -1
+  bool present = true;             ///< false: a replayed person outside their recording (parked far away)
 };
 
 class World {

@@ -1,0 +1,136 @@
+// Replaying recorded people: kinematic discs on their tracks, the map as static bodies, the robot's
+// LiDAR/tracker as in simulation, and `crowdsight replay` end to end (synthetic data; ETH if present).
+#include <crowdsight/predictor/predictor.hpp>
+#include <crowdsight/sim/dataset.hpp>
+#include <crowdsight/sim/episode.hpp>
+#include <crowdsight/sim/scenario_loader.hpp>
+
+#include <gtest/gtest.h>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace fs = std::filesystem;
+using namespace crowdsight;
+using sim::Vec2;
+
+namespace {
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+/// World x = 0.05 col - 5, y = 5 - 0.05 row; a wall at x in [3, 3.2], y in [-1, 1]. Eight people walk
+/// along +x at y = 0 towards it, one every 2 s, and swerve up around it (a curve from x = 1.6).
+fs::path make_dataset() {
+  const fs::path dir = fs::temp_directory_path() / "crowdsight_replay_test_ewap";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  cv::Mat map(200, 200, CV_8UC1, cv::Scalar(0));
+  map(cv::Rect(160, 80, 4, 40)).setTo(255);  // cols 160..163, rows 80..119
+  cv::imwrite((dir / "map.png").string(), map);
+  std::ofstream(dir / "H.txt") << "0 0.05 -5\n-0.05 0 5\n0 0 1\n";
+  std::ofstream ob(dir / "obsmat.txt");
+  auto y_of = [](double x) {
+    return x < 1.6 ? 0.0 : std::min(1.6, 0.9 * (x - 1.6) + 0.5 * (x - 1.6) * (x - 1.6));
+  };
+  for (int person = 0; person < 8; ++person)
+    for (int k = 0; k <= 14; ++k) {
+      const double t = 2.0 * person + 0.4 * k;  // 15 fps: frame = 15 t
+      const double x = 0.2 + 0.5 * k;
+      // ewap velocities are central differences over +-0.4 s
+      const double vx = 0.5 / 0.4, vy = (y_of(x + 0.5) - y_of(x - 0.5)) / 0.8;
+      ob << std::lround(15 * t) << ' ' << person + 1 << ' ' << x << " 0 " << y_of(x) << ' ' << vx << " 0 "
+         << vy << '\n';
+    }
+  ob.close();
+  std::ofstream(dir / "replay.yaml") << "dataset: {format: ewap, path: ., map_block_px: 1}\n"
+                                        "robot: {pose: [0.5, -2.0, 90]}\n";
+  return dir;
+}
+
+}  // namespace
+
+TEST(Replay, RecordedPeopleFollowTheirTracksAndTheMapIsStatic) {
+  const auto dir = make_dataset();
+  const sim::Scenario s = sim::load_scenario((dir / "replay.yaml").string());
+  ASSERT_EQ(s.recorded.size(), 8u);
+  ASSERT_EQ(s.obstacles.size(), 1u);
+  EXPECT_NEAR(s.duration, 2.0 * 7 + 0.4 * 14, 1e-9);
+  sim::Episode ep(s, 0);
+  ASSERT_EQ(ep.world().people().size(), 8u);
+  predictor::Predictor pred(s.predictor);
+  sim::Frame f;
+  int frames = 0, tracked = 0, wall_seen = 0, near_wall = 0, labelled = 0;
+  while (ep.next(f)) {
+    ++frames;
+    for (std::size_t i = 0; i < f.people.size(); ++i) {
+      Vec2 pos, vel;
+      const bool in = sim::sample_track(s.recorded[i], f.time, pos, vel);
+      ASSERT_EQ(f.people[i].present, in) << "person " << i << " t " << f.time;
+      if (in) {
+        EXPECT_NEAR((f.people[i].position - pos).norm(), 0.0, 1e-9);
+      } else {
+        EXPECT_EQ(f.person_hits[i], 0);  // absent people are never hit
+      }
+      labelled += f.people[i].reacting && f.people[i].reacting_to_obstacle == 0;
+    }
+    tracked += static_cast<int>(f.tracks.size());
+    wall_seen += f.obstacle_seen[0];
+    for (const auto& p : pred.update(f.time, f.robot, f.tracks, f.lidar.scan)) {
+      const Vec2 c(3.1, std::clamp(p.mean.y(), -1.0, 1.0));
+      near_wall += std::fabs(p.mean.x() - 3.1) < 0.9 && (p.mean - c).norm() < 0.9;
+    }
+  }
+  EXPECT_EQ(frames, static_cast<int>(std::ceil(s.duration / 0.1 - 1e-9)));
+  EXPECT_GT(tracked, 100);
+  EXPECT_GT(wall_seen, 0);
+  EXPECT_GT(labelled, 0) << "swerving next to the wall should be labelled as reacting to it";
+  EXPECT_GT(near_wall, 0) << "people swerving around the wall should produce predictions near it";
+}
+
+TEST(Replay, CliWritesBatchOutputsPerPose) {
+  const auto dir = make_dataset();
+  const fs::path out = dir / "out";
+  const std::string cmd = std::string(CROWDSIGHT_CLI) + " replay " + dir.string() +
+                          " --robot 0.5,-2,90 --robot 1,2.5 --no-ablations --out " + out.string() + " > " +
+                          (dir / "log.txt").string() + " 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << read(dir / "log.txt");
+  for (const char* f : {"summary.json", "table.md", "ablations.md", "predictions.csv", "scatter.csv",
+                        "cost_bins.csv", "poses.csv", "poses/pose_0/table.md", "poses/pose_1/summary.json"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  const std::string poses = read(out / "poses.csv");
+  EXPECT_EQ(std::count(poses.begin(), poses.end(), '\n'), 3) << poses;
+  EXPECT_NE(poses.find("1,1.000,2.500,0.0,"), std::string::npos) << poses;
+  // A pose inside the wall is bad input.
+  const std::string bad = std::string(CROWDSIGHT_CLI) + " replay " + dir.string() + " --robot 3.1,0 --out " +
+                          (dir / "bad").string() + " > " + (dir / "log2.txt").string() + " 2>&1";
+  EXPECT_EQ(WEXITSTATUS(std::system(bad.c_str())), 2) << read(dir / "log2.txt");
+}
+
+TEST(Replay, EthIntegration) {
+  const fs::path eth = fs::path(CROWDSIGHT_SHARED_DIR) / "data" / "real" / "eth";
+  if (!fs::exists(eth / "obsmat.txt"))
+    GTEST_SKIP() << "ETH walking-pedestrians data not found at " << eth.string() << " (see SOURCE.md there)";
+  const fs::path out = fs::temp_directory_path() / "crowdsight_replay_test_eth";
+  fs::remove_all(out);
+  const std::string cmd = std::string(CROWDSIGHT_CLI) + " replay " + eth.string() + " --duration 60 --out " +
+                          out.string() + " > " + (out.string() + ".log") + " 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << read(out.string() + ".log");
+  const std::string poses = read(out / "poses.csv");
+  EXPECT_EQ(std::count(poses.begin(), poses.end(), '\n'), 4) << poses;  // header + the 3 default poses
+  EXPECT_NE(poses.find(",600,"), std::string::npos) << poses;           // 60 s at 10 Hz
+  const sim::Scenario s =
+      sim::parse_scenario("dataset: {format: ewap, path: " + eth.string() + "}\n", (out / "s.yaml").string());
+  EXPECT_EQ(s.recorded.size(), 360u);
+  EXPECT_GT(s.obstacles.size(), 50u);
+  EXPECT_LT(s.obstacles.size(), 500u);
+}
