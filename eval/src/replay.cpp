@@ -26,9 +26,9 @@ namespace fs = std::filesystem;
 std::vector<ReplayPose> default_eth_poses() {
   constexpr double kDeg = std::numbers::pi / 180.0;
   return {
-      {12.0, 2.5, 90.0 * kDeg},  // door: the building wall and the door frame behind people leaving
-      {7.0, 1.5, 90.0 * kDeg},   // beside the stream: near people hide far ones
-      {1.0, 0.2, 180.0 * kDeg},  // end of the lower planter wall, which people round towards the street
+      {13.2, 4.2, 90.0 * kDeg},   // south of the door: the door frame and people leaving hide each other
+      {12.5, 8.5, 180.0 * kDeg},  // north of the door, against the building wall people walk along
+      {10.0, 3.0, 90.0 * kDeg},   // beside the stream: near people hide far ones (no map nearby)
   };
 }
 
