@@ -42,6 +42,9 @@ add_test(NAME predictor_install_consumer
 set_tests_properties(predictor_install_consumer PROPERTIES LABELS predictor TIMEOUT 300)
 
 
+crowdsight_test(predictor_robustness_test SOURCES predictor_robustness_test.cpp LIBS crowdsight::predictor
+                LABELS reliability)
+
 if(NOT CROWDSIGHT_PREDICTOR_ONLY)
   crowdsight_test(scenario_loader_test SOURCES scenario_loader_test.cpp LIBS crowdsight::sim LABELS sim)
   crowdsight_test(sim_world_test SOURCES sim_world_test.cpp LIBS crowdsight::sim LABELS sim)
@@ -53,6 +56,8 @@ if(NOT CROWDSIGHT_PREDICTOR_ONLY)
   crowdsight_test(eval_batch_test SOURCES eval_batch_test.cpp LABELS eval)
   crowdsight_test(eval_regression_test SOURCES eval_regression_test.cpp LABELS eval)
   crowdsight_test(bad_scenarios_test SOURCES bad_scenarios_test.cpp LABELS reliability)
+  crowdsight_test(bounded_memory_test SOURCES bounded_memory_test.cpp LIBS crowdsight::sim crowdsight::predictor
+                  LABELS reliability)
   crowdsight_test(dataset_test SOURCES dataset_test.cpp LIBS crowdsight::eval crowdsight::sim ${OpenCV_LIBS} LABELS sim)
   crowdsight_test(offline_logs_test SOURCES offline_logs_test.cpp LIBS crowdsight::eval crowdsight::sim LABELS eval)
   crowdsight_test(replay_test SOURCES replay_test.cpp LIBS crowdsight::sim crowdsight::predictor ${OpenCV_LIBS} LABELS sim)

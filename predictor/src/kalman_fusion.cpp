@@ -30,7 +30,10 @@ FusionCov measurement_noise(const Estimate& e, double now, const PredictorDef& d
 
 FusionCov process_noise(const FusionState& x, double now, double frame_dt, const PredictorDef& def) {
   const double scale = timestamp_scale(std::max(x(0) - now, 0.0), def.c1, def.c2);
-  return (def.process_noise * frame_dt * scale) * FusionCov::Identity();
+  // A frame gap counts for at most an hour: a jump to t = 1e308 (or a difference of two huge times) must
+  // not overflow the covariance to inf/NaN (found by tests/fuzz/fuzz_predictor_update).
+  constexpr double kMaxGrowthDt = 3600.0;  // s
+  return (def.process_noise * std::min(frame_dt, kMaxGrowthDt) * scale) * FusionCov::Identity();
 }
 
 bool kalman_correct(FusionState& x, FusionCov& p, const FusionState& z, const FusionCov& r) {

@@ -1,0 +1,152 @@
+// Predictor robustness (issue 6): hostile inputs found by fuzz_predictor_update, as minimal unit tests.
+// The predictor must never crash and its outputs must stay finite whatever the caller feeds it.
+#include <crowdsight/predictor/predictor.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <vector>
+
+using namespace crowdsight::predictor;
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+Scan free_scan(int rays = 360) {
+  Scan s;
+  s.angle_increment = 2.0 * std::numbers::pi / rays;
+  s.angle_min = 0.5 * s.angle_increment;
+  s.range_max = 3.0;
+  s.ranges.assign(static_cast<std::size_t>(rays), 3.0f);
+  return s;
+}
+
+/// A person walking a tight arc (0.25 rad per 0.1 s frame at 1 m/s) far from the robot: the trigger fires.
+Track arc_walker(int frame) {
+  const double turn = 0.25, r = 1.0 / (turn / 0.1);  // radius = speed / yaw rate
+  const double a = turn * frame;
+  Track t;
+  t.id = 1;
+  t.position = {6.0 + r * std::sin(a), 1.0 - r * std::cos(a)};
+  t.velocity = {std::cos(a), std::sin(a)};
+  return t;
+}
+
+PredictorDef no_clearing() {
+  PredictorDef d;
+  d.enable_clearing = false;  // keep the estimates whatever the scan says
+  return d;
+}
+
+/// Feeds `frames` frames of the arc walker at 10 Hz; returns the time of the last frame.
+double warm_up(Predictor& p, int frames) {
+  const Scan scan = free_scan();
+  double t = 0.0;
+  for (int f = 0; f < frames; ++f) {
+    t = 0.1 * f;
+    const Track tr = arc_walker(f);
+    p.update(t, {}, std::span<const Track>(&tr, 1), scan);
+  }
+  return t;
+}
+
+void expect_finite(const std::vector<Prediction>& ps) {
+  for (const auto& p : ps) {
+    EXPECT_TRUE(p.mean.allFinite()) << "prediction " << p.id;
+    EXPECT_TRUE(p.cov.allFinite()) << "prediction " << p.id;
+    EXPECT_TRUE(std::isfinite(p.cost)) << "prediction " << p.id;
+  }
+}
+
+}  // namespace
+
+TEST(PredictorRobustness, ArcWalkerProducesPredictions) {
+  // Precondition of the tests below: the warm-up really creates state.
+  Predictor p(no_clearing());
+  warm_up(p, 20);
+  EXPECT_FALSE(p.predictions().empty());
+}
+
+TEST(PredictorRobustness, HugeTimeJumpWithoutDecayKeepsCovarianceFinite) {
+  // Found by fuzz_predictor_update: with decay off, a jump to t = DBL_MAX grew the process noise
+  // (variance += q * dt) to inf, and the covariance became [inf nan; nan inf].
+  PredictorDef d = no_clearing();
+  d.enable_decay = false;
+  d.process_noise = 5.0;  // q * DBL_MAX overflows (the default 0.01 does not)
+  Predictor p(d);
+  warm_up(p, 20);
+  ASSERT_FALSE(p.predictions().empty());
+  const auto& out = p.update(std::numeric_limits<double>::max(), {}, {}, free_scan());
+  EXPECT_FALSE(p.diagnostics().frame_rejected && out.empty());
+  expect_finite(out);
+}
+
+TEST(PredictorRobustness, HugeTimeJumpWithDecayForgetsEverything) {
+  Predictor p(no_clearing());
+  warm_up(p, 20);
+  ASSERT_FALSE(p.predictions().empty());
+  const auto& out = p.update(1e9, {}, {}, free_scan());
+  expect_finite(out);
+  EXPECT_TRUE(out.empty()) << "predictions outlived retention_s by 1e9 s";
+}
+
+TEST(PredictorRobustness, NonFiniteTimeAndPoseAreRejectedWithoutTouchingState) {
+  Predictor p(no_clearing());
+  const double t = warm_up(p, 20);
+  const std::vector<Prediction> before = p.predictions();
+  const Track tr = arc_walker(20);
+  for (double bad_t : {kNaN, kInf, -kInf, t, t - 1.0}) {
+    p.update(bad_t, {}, std::span<const Track>(&tr, 1), free_scan());
+    EXPECT_TRUE(p.diagnostics().frame_rejected) << bad_t;
+  }
+  for (Pose2 bad : {Pose2{kNaN, 0, 0}, Pose2{0, kInf, 0}, Pose2{0, 0, kNaN}}) {
+    p.update(t + 0.1, bad, std::span<const Track>(&tr, 1), free_scan());
+    EXPECT_TRUE(p.diagnostics().frame_rejected);
+  }
+  ASSERT_EQ(p.predictions().size(), before.size());
+  for (std::size_t i = 0; i < before.size(); ++i) EXPECT_EQ(p.predictions()[i].mean, before[i].mean);
+}
+
+TEST(PredictorRobustness, NonFiniteAndDuplicateTracksAreSkipped) {
+  Predictor p(no_clearing());
+  const double t = warm_up(p, 20);
+  std::vector<Track> tracks(5, arc_walker(20));
+  tracks[0].id = 7, tracks[0].position.x() = kNaN;
+  tracks[1].id = 8, tracks[1].velocity.y() = -kInf;
+  tracks[2].id = 9, tracks[2].position = {1e300, -1e300};
+  tracks[3].id = 3, tracks[4].id = 3;  // duplicate id
+  const auto& out = p.update(t + 0.1, {}, tracks, free_scan());
+  expect_finite(out);
+  const auto& skipped = p.diagnostics().skipped_tracks;
+  for (int id : {3, 7, 8}) EXPECT_NE(std::find(skipped.begin(), skipped.end(), id), skipped.end()) << id;
+}
+
+TEST(PredictorRobustness, BadScansNeverCrashAndKeepOutputFinite) {
+  Predictor p;  // clearing on
+  double t = warm_up(p, 10);
+  std::vector<Scan> scans;
+  scans.push_back(free_scan(0));   // empty
+  scans.push_back(free_scan(17));  // wrong size after 360
+  Scan s = free_scan();
+  s.ranges[3] = static_cast<float>(kNaN), s.ranges[4] = -1.0f,
+  s.ranges[5] = std::numeric_limits<float>::infinity();
+  scans.push_back(s);
+  s = free_scan();
+  s.angle_increment = kNaN;
+  scans.push_back(s);
+  s = free_scan();
+  s.range_max = -kInf;
+  scans.push_back(s);
+  s = free_scan();
+  s.angle_min = 1e300;
+  scans.push_back(s);
+  for (std::size_t i = 0; i < scans.size(); ++i) {
+    t += 0.1;
+    const Track tr = arc_walker(10 + static_cast<int>(i));
+    expect_finite(p.update(t, {}, std::span<const Track>(&tr, 1), scans[i]));
+  }
+}
