@@ -83,6 +83,10 @@ TEST(EvalHiddenRecall, ScriptedEpisode) {
   ASSERT_EQ(st.lead_times.size(), 1u);
   EXPECT_NEAR(st.lead_times[0], 0.3, 1e-12);
   EXPECT_NEAR(*st.recall(), 2.0 / 3.0, 1e-12);
+  EXPECT_EQ(st.eligible_obstacles, 2);
+  EXPECT_EQ(st.recalled_obstacles, 1);
+  EXPECT_NEAR(*st.recall_obstacles(), 0.5, 1e-12);
+  EXPECT_NEAR(*st.recall_people(), 1.0, 1e-12);
 }
 
 TEST(EvalHiddenRecall, NothingEligibleGivesNoRecall) {

@@ -62,12 +62,25 @@ void RecallStats::merge(const RecallStats& o) {
   eligible += o.eligible;
   recalled += o.recalled;
   censored += o.censored;
+  eligible_obstacles += o.eligible_obstacles;
+  recalled_obstacles += o.recalled_obstacles;
   lead_times.insert(lead_times.end(), o.lead_times.begin(), o.lead_times.end());
 }
 
 std::optional<double> RecallStats::recall() const {
   if (eligible == 0) return std::nullopt;
   return static_cast<double>(recalled) / static_cast<double>(eligible);
+}
+
+std::optional<double> RecallStats::recall_obstacles() const {
+  if (eligible_obstacles == 0) return std::nullopt;
+  return static_cast<double>(recalled_obstacles) / static_cast<double>(eligible_obstacles);
+}
+
+std::optional<double> RecallStats::recall_people() const {
+  const auto e = eligible - eligible_obstacles;
+  if (e == 0) return std::nullopt;
+  return static_cast<double>(recalled - recalled_obstacles) / static_cast<double>(e);
 }
 
 void VariantStats::merge(const VariantStats& o) {
@@ -88,11 +101,13 @@ std::optional<double> quantile(std::vector<double> v, double q) {
 HiddenRecallTracker::HiddenRecallTracker(std::span<const sim::Obstacle> obstacles, const EvalDef& def)
     : obstacles_(obstacles.begin(), obstacles.end()), def_(def), obstacle_iv_(obstacles.size()) {}
 
-void HiddenRecallTracker::close(Interval& iv, bool sighted, double time) {
+void HiddenRecallTracker::close(Interval& iv, bool sighted, double time, bool obstacle) {
   if (iv.eligible) {
     ++stats_.eligible;
+    if (obstacle) ++stats_.eligible_obstacles;
     if (iv.predicted) {
       ++stats_.recalled;
+      if (obstacle) ++stats_.recalled_obstacles;
       if (sighted)
         stats_.lead_times.push_back(time - iv.t_first);
       else
@@ -112,7 +127,7 @@ void HiddenRecallTracker::step(Interval& iv, EntityRef e, const sim::Frame& fram
   const bool in_range = distance_to_entity(frame, obstacles_, e, robot, def_) <= def_.max_range;
   if (!hidden && e.kind == EntityKind::Obstacle) iv.ever_seen = true;
   if (!(hidden && in_range)) {
-    if (iv.open) close(iv, !hidden, frame.time);
+    if (iv.open) close(iv, !hidden, frame.time, e.kind == EntityKind::Obstacle);
     return;
   }
   iv.open = true;
@@ -153,9 +168,9 @@ void HiddenRecallTracker::observe(const sim::Frame& frame,
 
 void HiddenRecallTracker::finish() {
   for (auto& iv : obstacle_iv_)
-    if (iv.open) close(iv, false, 0.0);
+    if (iv.open) close(iv, false, 0.0, true);
   for (auto& iv : person_iv_)
-    if (iv.open) close(iv, false, 0.0);
+    if (iv.open) close(iv, false, 0.0, false);
 }
 
 }  // namespace crowdsight::eval

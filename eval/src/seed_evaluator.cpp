@@ -182,8 +182,9 @@ std::string serialize_seed(const SeedResult& r, const std::string& cfg, const Ev
       appendf(s, "e %d %.17g %.17g %.17g %.17g %" PRId64 "\n", m, t.error_sum[0], t.error_sum[1],
               t.error_sum[2], t.error_sum[3], t.self);
     }
-    appendf(s, "r %" PRId64 " %" PRId64 " %" PRId64 " %zu\n", st.recall.eligible, st.recall.recalled,
-            st.recall.censored, st.recall.lead_times.size());
+    appendf(s, "r %" PRId64 " %" PRId64 " %" PRId64 " %" PRId64 " %" PRId64 " %zu\n", st.recall.eligible,
+            st.recall.recalled, st.recall.censored, st.recall.eligible_obstacles,
+            st.recall.recalled_obstacles, st.recall.lead_times.size());
     for (double l : st.recall.lead_times) appendf(s, "l %.9g\n", l);
   }
   appendf(s, "records %zu\n", r.records.size());
@@ -235,7 +236,9 @@ std::optional<SeedResult> parse_seed(const std::string& text, const std::string&
         return std::nullopt;
     }
     std::size_t nl = 0;
-    if (!(in >> word >> st.recall.eligible >> st.recall.recalled >> st.recall.censored >> nl) || word != "r")
+    if (!(in >> word >> st.recall.eligible >> st.recall.recalled >> st.recall.censored >>
+          st.recall.eligible_obstacles >> st.recall.recalled_obstacles >> nl) ||
+        word != "r")
       return std::nullopt;
     st.recall.lead_times.resize(nl);
     for (auto& l : st.recall.lead_times)

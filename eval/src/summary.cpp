@@ -153,7 +153,12 @@ std::string summary_json(const Aggregate& a, const RunInfo& info) {
   s += "  \"unseen_pct\": " + num(head.overall_pct(PredClass::Unseen), 2) + ",\n";
   s += "  \"mean_error_unseen_m\": " + num(head.mean_error(PredClass::Unseen)) + ",\n";
   s += "  \"hidden_recall\": " + num(rec.recall()) + ",\n";
-  s += "  \"hidden\": {\"eligible\": " + num(rec.eligible) + ", \"recalled\": " + num(rec.recalled) + "},\n";
+  s += "  \"hidden_recall_obstacles\": " + num(rec.recall_obstacles()) + ",\n";
+  s += "  \"hidden_recall_people\": " + num(rec.recall_people()) + ",\n";
+  s += "  \"hidden\": {\"eligible\": " + num(rec.eligible) + ", \"recalled\": " + num(rec.recalled) +
+       ", \"eligible_obstacles\": " + num(rec.eligible_obstacles) +
+       ", \"recalled_obstacles\": " + num(rec.recalled_obstacles) + ", \"censored\": " + num(rec.censored) +
+       "},\n";
   s += "  \"lead_time_s_median\": " + num(quantile(rec.lead_times, 0.5), 3) + ",\n";
   s += "  \"lead_time_s\": " + lead_json(rec) + ",\n";
   s += "  \"sampling\": {\n";
@@ -173,6 +178,8 @@ std::string summary_json(const Aggregate& a, const RunInfo& info) {
     s += ", \"unseen_pct\": " + num(st.table[0].overall_pct(PredClass::Unseen), 2);
     s += ", \"hidden_recall\": " + num(st.recall.recall());
     s += ", \"hidden_recalled\": " + num(st.recall.recalled);
+    s += ", \"hidden_recall_obstacles\": " + num(st.recall.recall_obstacles());
+    s += ", \"hidden_recall_people\": " + num(st.recall.recall_people());
     s += ", \"lead_time_s_median\": " + num(quantile(st.recall.lead_times, 0.5), 3);
     s += ", \"mean_error_m\": " + mean_errors_json(st.table[0]) + "}";
   }

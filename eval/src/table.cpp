@@ -87,7 +87,10 @@ std::string table_markdown(const Aggregate& a, const RunInfo& info) {
   s += "## Hidden entities\n\nRecall " + f3(r.recall()) + " (" + std::to_string(r.recalled) + " of " +
        std::to_string(r.eligible) + " hidden intervals a tracked person reacted to); lead time median " +
        f3(quantile(r.lead_times, 0.5)) + " s over " + std::to_string(r.lead_times.size()) + " sighted (" +
-       std::to_string(r.censored) + " recalled but never sighted).\n";
+       std::to_string(r.censored) +
+       " recalled but never sighted). Static obstacles never seen before: " + f3(r.recall_obstacles()) +
+       " (" + std::to_string(r.recalled_obstacles) + " of " + std::to_string(r.eligible_obstacles) +
+       "); people: " + f3(r.recall_people()) + ".\n";
   return s;
 }
 
@@ -96,7 +99,8 @@ std::string ablations_markdown(const Aggregate& a, const RunInfo& info) {
       "# Ablations\n\nSame simulated frames for every variant (eval/README.md section 1). "
       "`first` = once per fused obstacle, `frame` = every frame.\n\n";
   s += "| variant | n first | incorrect % | unseen % | n frame | incorrect % frame | hidden recall | "
-       "recalled / eligible | lead time median (s) |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+       "recalled / eligible | obstacles recall | people recall | lead time median (s) |\n"
+       "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (std::size_t v = 0; v < a.variants.size(); ++v) {
     const auto& st = a.stats[v];
     s += "| " + a.variants[v] + " | " + std::to_string(st.table[0].in_range()) + " | " +
@@ -104,6 +108,7 @@ std::string ablations_markdown(const Aggregate& a, const RunInfo& info) {
          f1(st.table[0].overall_pct(PredClass::Unseen)) + " | " + std::to_string(st.table[1].in_range()) +
          " | " + f1(st.table[1].overall_pct(PredClass::Incorrect)) + " | " + f3(st.recall.recall()) + " | " +
          std::to_string(st.recall.recalled) + " / " + std::to_string(st.recall.eligible) + " | " +
+         f3(st.recall.recall_obstacles()) + " | " + f3(st.recall.recall_people()) + " | " +
          f3(quantile(st.recall.lead_times, 0.5)) + " |\n";
   }
   for (std::size_t v = 0; v < a.variants.size(); ++v) {

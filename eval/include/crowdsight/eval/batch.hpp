@@ -17,7 +17,7 @@
 namespace crowdsight::eval {
 
 /// Version of the per-seed file format and of the protocol; part of the config hash.
-inline constexpr int kSeedFormatVersion = 1;
+inline constexpr int kSeedFormatVersion = 2;
 
 /// One predictor configuration evaluated in the batch (or the LiDAR-only baseline).
 struct Variant {

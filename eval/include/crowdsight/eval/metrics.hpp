@@ -41,8 +41,12 @@ struct RecallStats {
   std::int64_t recalled = 0;       ///< ... with a prediction within correct_radius before sight
   std::int64_t censored = 0;       ///< recalled intervals never sighted (left range / episode ended)
   std::vector<double> lead_times;  ///< s, one per recalled sighted interval
+  std::int64_t eligible_obstacles = 0;  ///< the part of `eligible` that are static obstacles
+  std::int64_t recalled_obstacles = 0;
   void merge(const RecallStats& o);
   std::optional<double> recall() const;
+  std::optional<double> recall_obstacles() const;
+  std::optional<double> recall_people() const;
 };
 
 struct VariantStats {
@@ -73,7 +77,7 @@ class HiddenRecallTracker {
     double t_first = 0.0;
   };
   void step(Interval& iv, EntityRef e, const sim::Frame& frame, std::span<const predictor::Prediction> preds);
-  void close(Interval& iv, bool sighted, double time);
+  void close(Interval& iv, bool sighted, double time, bool obstacle);
   std::vector<sim::Obstacle> obstacles_;
   EvalDef def_;
   std::vector<Interval> obstacle_iv_, person_iv_;
