@@ -11,9 +11,12 @@
 #include "render_data.hpp"
 #include "render_draw.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <optional>
 #include <sstream>
 
@@ -94,17 +97,40 @@ struct Sample {
 };
 
 /// The first unseen-class prediction of the batch far enough from the episode's ends, or nullopt.
+/// predictions.csv holds every per-frame row (tens of MB for 80 seeds): stream it line by line
+/// instead of loading it, so the report stays within the batch's memory budget.
 std::optional<std::pair<std::uint64_t, double>> pick_moment(const fs::path& dir, double dt, double duration) {
-  if (!fs::exists(dir / "predictions.csv")) return std::nullopt;
-  const auto csv = data::read_csv((dir / "predictions.csv").string());
-  const int cs = csv.col("seed"), ct = csv.col("time"), ck = csv.col("class"), cm = csv.col("sampling");
+  std::ifstream in(dir / "predictions.csv");
+  if (!in) return std::nullopt;
+  std::string line;
+  if (!std::getline(in, line)) return std::nullopt;
+  const auto header = data::parse_csv(line).header;
+  auto col = [&](const char* name) {
+    for (std::size_t i = 0; i < header.size(); ++i)
+      if (header[i] == name) return static_cast<int>(i);
+    return -1;
+  };
+  const int cs = col("seed"), ct = col("time"), ck = col("class"), cm = col("sampling");
   if (cs < 0 || ct < 0 || ck < 0) return std::nullopt;
-  for (std::size_t r = 0; r < csv.rows.size(); ++r) {
-    if (csv.str(r, ck) != "unseen") continue;
-    if (cm >= 0 && csv.str(r, cm) != "first") continue;
-    const auto t = csv.num(r, ct), s = csv.num(r, cs);
-    if (t && s && *t >= dt && *t + dt <= duration - 0.05)
-      return std::make_pair(static_cast<std::uint64_t>(*s), *t);
+  std::vector<std::string> cells;
+  while (std::getline(in, line)) {
+    if (line.find("unseen") == std::string::npos) continue;  // cheap pre-filter
+    cells.clear();
+    std::size_t start = 0;
+    while (true) {
+      const std::size_t comma = line.find(',', start);
+      cells.push_back(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+      if (comma == std::string::npos) break;
+      start = comma + 1;
+    }
+    const auto n = static_cast<int>(cells.size());
+    if (std::max({cs, ct, ck, cm}) >= n || cells[ck] != "unseen") continue;
+    if (cm >= 0 && cells[cm] != "first") continue;
+    char* end = nullptr;
+    const double t = std::strtod(cells[ct].c_str(), &end);
+    const double sd = std::strtod(cells[cs].c_str(), nullptr);
+    if (end != cells[ct].c_str() && t >= dt && t + dt <= duration - 0.05 && sd >= 0)
+      return std::make_pair(static_cast<std::uint64_t>(sd), t);
   }
   return std::nullopt;
 }
