@@ -30,6 +30,8 @@ endif()
 if(CROWDSIGHT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # GCC 12's -Wmaybe-uninitialized misfires on libstdc++ (std::regex, std::function) under ASan.
+  target_compile_options(crowdsight_warnings INTERFACE -Wno-maybe-uninitialized)
 endif()
 
 include(GNUInstallDirs)
