@@ -67,6 +67,8 @@ TEST(NoisyEstimates, FormulaValues) {
 
 TEST(NoisyEstimates, WorkedExampleFrontAndSides) {
   PredictorDef def;
+  def.obstacle_clearance_m = 0.5;  // the hand-computed values below use 0.5 m
+  def.max_reaction_range_m = 0.0;  // these check the paper's formulas; the range cap has its own test
   ReactionInput in;
   in.track_id = 5;
   in.now = 10.0;
@@ -102,6 +104,7 @@ TEST(NoisyEstimates, WorkedExampleFrontAndSides) {
 
 TEST(NoisyEstimates, AlphaIsQuadrantCorrect) {
   PredictorDef def;
+  def.max_reaction_range_m = 0.0;  // these check the paper's formulas; the range cap has its own test
   def.enable_side = false;
   ReactionInput in;
   in.position = {0, 0};
@@ -117,6 +120,7 @@ TEST(NoisyEstimates, AlphaIsQuadrantCorrect) {
 
 TEST(NoisyEstimates, AblationFlagsAndNonFiniteGuard) {
   PredictorDef def;
+  def.max_reaction_range_m = 0.0;  // these check the paper's formulas; the range cap has its own test
   ReactionInput in;
   in.position = {0, 0};
   in.prev_position = {-0.1, 0};
@@ -144,6 +148,7 @@ TEST(NoisyEstimates, AblationFlagsAndNonFiniteGuard) {
 
 TEST(NoisyEstimates, ShapesArePositiveDefinite) {
   PredictorDef def;
+  def.max_reaction_range_m = 0.0;  // these check the paper's formulas; the range cap has its own test
   for (int k = 0; k < 36; ++k) {
     const double a = k * kPi / 18;
     ReactionInput in;
@@ -161,4 +166,35 @@ TEST(NoisyEstimates, ShapesArePositiveDefinite) {
       EXPECT_GT(Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(e.cov).eigenvalues().minCoeff(), 0.0);
     }
   }
+}
+
+TEST(NoisyEstimates, ReactionRangeDropsFarFrontAndWideSideEstimates) {
+  // Front distance = 0.4 / (tan(0.2) + 1e-3) = 1.964 m; side radius = 0.1 / (0.2 + 1e-3) = 0.4975 m.
+  PredictorDef def;
+  def.obstacle_clearance_m = 0.4;
+  ReactionInput in;
+  in.position = {0, 0};
+  in.prev_position = {-0.1, 0};
+  in.velocity = in.prev_velocity = in.direction = {1, 0};
+  in.turn = in.step_turn = 0.2;
+  in.avg_speed = 1.0;
+  std::vector<Estimate> out;
+  def.max_reaction_range_m = 0.0;  // off: front + 2 sides
+  noisy_estimates(in, def, out);
+  ASSERT_EQ(out.size(), 3u);
+  EXPECT_NEAR(out[0].mean.x(), 0.4 / (std::tan(0.2) + 1e-3), 1e-9);
+  out.clear();
+  def.max_reaction_range_m = 1.0;  // front 1.97 m > 1 m dropped, sides 0.50 m kept
+  noisy_estimates(in, def, out);
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_EQ(out[0].kind, EstimateKind::Side);
+  EXPECT_NEAR(out[0].mean.norm(), 0.1 / 0.201, 1e-9);
+  out.clear();
+  def.max_reaction_range_m = 0.45;  // side radius 0.4975 m > 0.45 m: everything dropped
+  noisy_estimates(in, def, out);
+  EXPECT_TRUE(out.empty());
+  out.clear();
+  def.max_reaction_range_m = 2.0;  // both within range
+  noisy_estimates(in, def, out);
+  EXPECT_EQ(out.size(), 3u);
 }

@@ -58,7 +58,12 @@ void noisy_estimates(const ReactionInput& in, const PredictorDef& def, std::vect
   const double eps = def.epsilon;
   const double m = gradient_m(in.prev_velocity, in.velocity);
   const Eigen::Matrix2d c = base_covariance(shape_thresh(in.avg_speed, def.shape_floor_m2));
-  if (def.enable_front) {
+  // Ours: a gentle turn puts the implied obstacle (front distance, side radius) far from the person; beyond
+  // the range at which people react to anything it was no reaction (goal seeking, tracking jitter).
+  const auto in_range = [&def](double d) {
+    return def.max_reaction_range_m <= 0.0 || d <= def.max_reaction_range_m;
+  };
+  if (def.enable_front && in_range(front_relative_position(def.obstacle_clearance_m, in.turn, eps))) {
     // Paper: alpha = atan(vy / (vx + eps)). Our reading: atan2(vy, vx), the quadrant-correct heading (the
     // one-argument form would put the estimate behind every person walking towards -x).
     const double alpha = std::atan2(in.direction.y(), in.direction.x());
@@ -72,7 +77,8 @@ void noisy_estimates(const ReactionInput& in, const PredictorDef& def, std::vect
     e.source_track = in.track_id;
     if (finite_estimate(e)) out.push_back(e);
   }
-  if (def.enable_side) {
+  if (def.enable_side &&
+      in_range(std::fabs(side_radius((in.position - in.prev_position).norm(), in.step_turn, eps)))) {
     // Paper, as written: beta = atan(-vx / (vy + eps)) is perpendicular to the velocity (up to sign, which
     // the mirrored pair makes irrelevant); radius = d_S / (turning_angle + eps).
     const double d_s = (in.position - in.prev_position).norm();

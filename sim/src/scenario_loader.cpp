@@ -197,6 +197,7 @@ void read_predictor(Sink& sink, MapReader& m, predictor::PredictorDef& d) {
   m.get_in("max_sample_gap_s", d.max_sample_gap_s, 0.0, 60.0, true);
   m.get_in("obstacle_clearance_m", d.obstacle_clearance_m, 0.0, 10.0, true);
   m.get_in("epsilon", d.epsilon, 0.0, 1.0, true);
+  m.get_in("max_reaction_range_m", d.max_reaction_range_m, 0.0, 100.0);
   m.get_in("shape_floor_m2", d.shape_floor_m2, 0.0, 10.0, true);
   m.get("enable_front", d.enable_front);
   m.get("enable_side", d.enable_side);

@@ -21,18 +21,19 @@ struct PredictorDef {
   double min_speed_mps = 0.15;          ///< m/s, tracks slower than this never fire
   double max_sample_gap_s = 0.5;  ///< s, a longer gap between two samples of a track restarts its window
   // --- 2. noisy estimates ---------------------------------------------------------------------
-  double obstacle_clearance_m = 0.5;  ///< m, social distance kept from the front obstacle
+  double obstacle_clearance_m = 0.4;  ///< m, social distance kept from the front obstacle (tuned)
   double epsilon = 1e-3;              ///< the paper's epsilon in denominators
   VelocitySource velocity_source =
       VelocitySource::WindowStart;                    ///< velocity for alpha (front) and beta (side)
   TurnSource front_turn_source = TurnSource::Window;  ///< turning angle in relative_position
-  bool enable_front = true;                           ///< ablation: front estimates
-  bool enable_side = true;                            ///< ablation: side estimates
+  double max_reaction_range_m = 1.0;  ///< m, drop front estimates farther ahead / side radii larger (0 = off)
+  bool enable_front = true;           ///< ablation: front estimates
+  bool enable_side = true;            ///< ablation: side estimates
   // --- 3. Gaussian shape ---------------------------------------------------------------------
   double shape_floor_m2 = 1e-3;  ///< m^2, lower bound of the paper's `thresh` (keeps C positive definite)
   // --- 4. sensor-based clearing ---------------------------------------------------------------
   bool enable_clearing = true;  ///< ablation
-  int sector_count = 36;        ///< sectors over 360 deg (10 deg: >= 2 rays on a person at 3 m)
+  int sector_count = 72;        ///< sectors over 360 deg (5 deg: a person at 3 m hides a whole sector)
   int scan_rays = 0;            ///< expected rays per scan; 0 = learn from the first valid scan
   // --- 5. Kalman fusion -----------------------------------------------------------------------
   bool enable_fusion = true;              ///< ablation: off = every estimate is its own prediction
