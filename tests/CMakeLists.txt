@@ -38,7 +38,8 @@ set_tests_properties(predictor_readme_example PROPERTIES LABELS predictor)
 add_test(NAME predictor_install_consumer
          COMMAND ${CMAKE_COMMAND} -DBINARY_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer -DGENERATOR=${CMAKE_GENERATOR}
-                 -DCXX=${CMAKE_CXX_COMPILER} -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
+                 -DCXX=${CMAKE_CXX_COMPILER} "-DEXTRA_FLAGS=$<$<BOOL:${CROWDSIGHT_SANITIZE}>:-fsanitize=address,undefined>"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
 set_tests_properties(predictor_install_consumer PROPERTIES LABELS predictor TIMEOUT 300)
 
 
