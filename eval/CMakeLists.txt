@@ -1,6 +1,5 @@
 # crowdsight::eval — ground truth scoring, batch experiments, reports (OpenCV rendering).
 add_library(crowdsight_eval
-  src/placeholder.cpp
   src/dataset_map.cpp
   src/offline_logs.cpp
   src/replay.cpp

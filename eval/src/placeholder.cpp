@@ -1,1 +1,0 @@
-// eval lands with issue 3.
