@@ -1,6 +1,7 @@
 #include <crowdsight/eval/offline_logs.hpp>
 #include <crowdsight/predictor/predictor.hpp>
 #include <crowdsight/sim/atomic_file.hpp>
+#include <crowdsight/sim/csv.hpp>
 #include <crowdsight/sim/dataset.hpp>
 #include <crowdsight/sim/diagnostics.hpp>
 
@@ -21,20 +22,8 @@ const char* const kOfflinePredictionsHeader =
 
 namespace {
 
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r\n");
-  if (b == std::string::npos) return "";
-  return s.substr(b, s.find_last_not_of(" \t\r\n") - b + 1);
-}
-
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> out;
-  std::string cur;
-  std::istringstream ss(line);
-  while (std::getline(ss, cur, ',')) out.push_back(trim(cur));
-  if (!line.empty() && line.back() == ',') out.emplace_back();
-  return out;
-}
+using sim::split_csv;
+using sim::trim;
 
 bool to_double(const std::string& s, double& v) {
   if (s.empty()) return false;
@@ -66,7 +55,7 @@ std::vector<RawScan> read_scans(const std::string& path, double& file_max) {
     ++lineno;
     const std::string t = trim(line);
     if (t.empty() || t[0] == '#') continue;
-    const auto names = split(t);
+    const auto names = split_csv(t);
     std::vector<std::pair<long, std::size_t>> rays;
     for (std::size_t i = 0; i < names.size(); ++i) {
       col[names[i]] = i;
@@ -99,7 +88,7 @@ std::vector<RawScan> read_scans(const std::string& path, double& file_max) {
     ++lineno;
     const std::string t = trim(line);
     if (t.empty() || t[0] == '#') continue;
-    const auto f = split(t);
+    const auto f = split_csv(t);
     auto num = [&](const char* name) {
       const std::size_t c = col[name];
       double v = 0;

@@ -1,3 +1,4 @@
+#include <crowdsight/sim/csv.hpp>
 #include <crowdsight/sim/dataset.hpp>
 #include <crowdsight/sim/diagnostics.hpp>
 #include <crowdsight/sim/scenario_loader.hpp>
@@ -26,28 +27,12 @@ std::ifstream open_or_throw(const std::string& path, const std::string& what) {
   return in;
 }
 
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r\n");
-  if (b == std::string::npos) return "";
-  const auto e = s.find_last_not_of(" \t\r\n");
-  return s.substr(b, e - b + 1);
-}
-
 bool parse_double(const std::string& s, double& out) {
   const std::string t = trim(s);
   if (t.empty()) return false;
   char* end = nullptr;
   out = std::strtod(t.c_str(), &end);
   return end == t.c_str() + t.size() && std::isfinite(out);
-}
-
-std::vector<std::string> split_csv(const std::string& line) {
-  std::vector<std::string> out;
-  std::string cur;
-  std::istringstream ss(line);
-  while (std::getline(ss, cur, ',')) out.push_back(trim(cur));
-  if (!line.empty() && line.back() == ',') out.emplace_back();
-  return out;
 }
 
 /// Sort samples, reject duplicate times.
