@@ -1,5 +1,5 @@
 // crowdsight predict --tracks TRACKS.csv --scans SCANS.csv [--params P.yaml] [--costmap-rate HZ] --out DIR
-// Run the predictor over a real robot's logs (schemas in eval/include/crowdsight/eval/offline_logs.hpp):
+// Run the predictor over a real robot's logs (schemas in eval/score/include/crowdsight/eval/offline_logs.hpp):
 //   DIR/predictions.csv            one row per prediction per frame
 //   DIR/costmaps/costmap_<frame>   .pgm + .yaml (ROS map_server, nav2 cost bytes), at --costmap-rate
 //   DIR/costmaps.csv               frame,time,file

@@ -1,0 +1,19 @@
+# Ground-truth scoring, metrics, baselines, batch/merge, replay and their outputs (eval/README.md).
+# No OpenCV: scoring builds and is tested without the renderer.
+add_library(crowdsight_eval_score STATIC
+  src/ground_truth.cpp
+  src/classify.cpp
+  src/metrics.cpp
+  src/baseline.cpp
+  src/hashing.cpp
+  src/seed_evaluator.cpp
+  src/summary.cpp
+  src/table.cpp
+  src/batch.cpp
+  src/replay.cpp
+  src/offline_logs.cpp
+)
+add_library(crowdsight::eval_score ALIAS crowdsight_eval_score)
+target_include_directories(crowdsight_eval_score PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(crowdsight_eval_score PUBLIC crowdsight::sim crowdsight::predictor
+                      PRIVATE TBB::tbb crowdsight_warnings)
