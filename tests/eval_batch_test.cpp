@@ -205,7 +205,7 @@ TEST(EvalBatch, CliEndToEndOutputsAndSchemas) {
   EXPECT_EQ(
       first_line("predictions.csv"),
       "seed,time,x,y,distance,band,class,error,cost,timestamp,kind,source_track,sampling,pred_id,fused_count,"
-      "entity");
+      "entity,class_location");
   EXPECT_EQ(first_line("scatter.csv"), "error,cost,class");
   EXPECT_EQ(first_line("cost_bins.csv"), "sampling,class,cost_min,cost_max,count,mean_error_m");
   const std::string js = slurp(out / "summary.json");
@@ -218,13 +218,13 @@ TEST(EvalBatch, CliEndToEndOutputsAndSchemas) {
   // Each band's percentages sum to 100 (or the band is empty).
   std::regex band(
       "\"count\": ([0-9]+), \"agent_pct\": ([0-9.null]+), \"obstacle_pct\": ([0-9.null]+), "
-      "\"incorrect_pct\": ([0-9.null]+), \"unseen_pct\": ([0-9.null]+)");
+      "\"incorrect_pct\": ([0-9.null]+), \"unseen_pct\": ([0-9.null]+), \"self_pct\": ([0-9.null]+)");
   int bands = 0;
   for (auto it = std::sregex_iterator(js.begin(), js.end(), band); it != std::sregex_iterator(); ++it) {
     ++bands;
     if ((*it)[1] == "0") continue;
     double sum = 0;
-    for (int i = 2; i <= 5; ++i) sum += std::stod((*it)[i]);
+    for (int i = 2; i <= 6; ++i) sum += std::stod((*it)[i]);
     EXPECT_NEAR(sum, 100.0, 0.05);
   }
   EXPECT_EQ(bands, 6 * 3);  // headline + first + frame

@@ -66,16 +66,18 @@ TEST(EvalClassify, OneOfEachClass) {
   EXPECT_EQ(o.cls, PredClass::Obstacle);
   EXPECT_NEAR(o.error, 0.1, 1e-12);
   EXPECT_EQ(o.band, 3);
-  EXPECT_FALSE(o.self);
   // Agent: near visible person 0, produced by someone else (track 1).
   auto a = s.score(pred(0.0, 1.75, {1}));
   EXPECT_EQ(a.cls, PredClass::Agent);
   EXPECT_NEAR(a.error, 0.05, 1e-12);
   EXPECT_EQ(a.entity, (eval::EntityRef{EntityKind::Person, 0}));
-  // ... the same point supported by person 0 itself is not a cross-agent prediction.
+  // ... the same point supported by person 0 itself is Self (protocol v2), in both readings.
   auto self = s.score(pred(0.0, 1.75, {0, 3}));
-  EXPECT_EQ(self.cls, PredClass::Obstacle);
-  EXPECT_TRUE(self.self);
+  EXPECT_EQ(self.cls, PredClass::Self);
+  EXPECT_EQ(self.cls_location, PredClass::Self);
+  // ... but supported by hidden person 1, near whom it lies, it is Unseen (strict), not Self.
+  auto hidden_own = s.score(pred(0.3, -2.0, {1}));
+  EXPECT_EQ(hidden_own.cls, PredClass::Unseen);
   // Unseen person: near hidden person 1.
   auto up = s.score(pred(0.3, -2.0, {0}));
   EXPECT_EQ(up.cls, PredClass::Unseen);

@@ -3,6 +3,9 @@
 add_library(crowdsight_eval_score STATIC
   src/ground_truth.cpp
   src/classify.cpp
+  src/shadow.cpp
+  src/occupancy.cpp
+  src/bootstrap.cpp
   src/metrics.cpp
   src/baseline.cpp
   src/hashing.cpp

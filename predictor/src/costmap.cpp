@@ -17,15 +17,17 @@ std::uint8_t value_to_cost(double v, double lethal_value) {
   return static_cast<std::uint8_t>(std::clamp(std::lround(v * 252.0), 0L, 252L));
 }
 
-Costmap rasterize(std::span<const Prediction> predictions, const CostmapDef& def) {
+void rasterize_into(std::span<const Prediction> predictions, const CostmapDef& def, Costmap& map) {
   if (def.width <= 0 || def.height <= 0 || !(def.resolution > 0.0) || !std::isfinite(def.origin_x) ||
       !std::isfinite(def.origin_y))
     throw std::invalid_argument("costmap: width, height and resolution must be positive, origin finite");
-  Costmap map;
   map.def = def;
   const auto n = static_cast<std::size_t>(def.width) * static_cast<std::size_t>(def.height);
-  std::vector<double> value(n, 0.0);
-  std::vector<char> touched(n, 0);
+  map.cells.assign(n, def.fill);
+  // value_to_cost is monotone, so the cost of the max value is the max of the costs: write bytes
+  // directly. A cell keeps `fill` until a prediction first reaches it.
+  thread_local std::vector<char> touched;
+  touched.assign(n, 0);
   for (const Prediction& p : predictions) {
     if (!p.mean.allFinite() || !p.cov.allFinite() || !std::isfinite(p.cost)) continue;
     const Eigen::Matrix2d cov = 0.5 * (p.cov + p.cov.transpose());
@@ -55,14 +57,17 @@ Costmap rasterize(std::span<const Prediction> predictions, const CostmapDef& def
         if (m2 > k * k) continue;
         const std::size_t i =
             static_cast<std::size_t>(r) * static_cast<std::size_t>(def.width) + static_cast<std::size_t>(c);
-        value[i] = std::max(value[i], cost * std::exp(-0.5 * m2));
+        const std::uint8_t v = value_to_cost(cost * std::exp(-0.5 * m2), def.lethal_value);
+        map.cells[i] = touched[i] ? std::max(map.cells[i], v) : v;
         touched[i] = 1;
       }
     }
   }
-  map.cells.resize(n);
-  for (std::size_t i = 0; i < n; ++i)
-    map.cells[i] = touched[i] ? value_to_cost(value[i], def.lethal_value) : def.fill;
+}
+
+Costmap rasterize(std::span<const Prediction> predictions, const CostmapDef& def) {
+  Costmap map;
+  rasterize_into(predictions, def, map);
   return map;
 }
 

@@ -15,6 +15,7 @@ LidarMemoryBaseline::LidarMemoryBaseline(const sim::Bounds& bounds, double range
   ny_ = static_cast<int>(std::ceil((bounds.max.y() - bounds.min.y() + 2 * pad) / def_.cell));
   id_.assign(static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_), 0);
   since_.assign(id_.size(), 0.0);
+  last_hit_.assign(id_.size(), 0.0);
 }
 
 int LidarMemoryBaseline::cell_index(double x, double y) const {
@@ -55,10 +56,13 @@ const std::vector<predictor::Prediction>& LidarMemoryBaseline::update(double tim
     const double r = scan.ranges[k];
     if (!std::isfinite(r) || r >= scan.range_max) continue;
     const int idx = cell_index(robot.x + r * cos_[k], robot.y + r * sin_[k]);
-    if (idx >= 0 && id_[static_cast<std::size_t>(idx)] == 0) {
-      id_[static_cast<std::size_t>(idx)] = next_id_++;
-      since_[static_cast<std::size_t>(idx)] = time;
+    if (idx < 0) continue;
+    const auto u = static_cast<std::size_t>(idx);
+    if (id_[u] == 0) {
+      id_[u] = next_id_++;
+      since_[u] = time;
     }
+    last_hit_[u] = time;
   }
   out_.clear();
   const int i0 = std::max(0, static_cast<int>(std::floor((robot.x - range_max_ - x0_) / def_.cell)));
@@ -68,7 +72,7 @@ const std::vector<predictor::Prediction>& LidarMemoryBaseline::update(double tim
   for (int j = j0; j <= j1; ++j)
     for (int i = i0; i <= i1; ++i) {
       const auto idx = static_cast<std::size_t>(j * nx_ + i);
-      if (id_[idx] == 0) continue;
+      if (id_[idx] == 0 || !(time - last_hit_[idx] < def_.forget_s)) continue;  // forgotten
       const Eigen::Vector2d c{x0_ + (i + 0.5) * def_.cell, y0_ + (j + 0.5) * def_.cell};
       if ((c - Eigen::Vector2d(robot.x, robot.y)).norm() > range_max_) continue;
       predictor::Prediction p;
@@ -82,6 +86,25 @@ const std::vector<predictor::Prediction>& LidarMemoryBaseline::update(double tim
       out_.push_back(std::move(p));
     }
   return out_;
+}
+
+void LidarMemoryBaseline::scores(const predictor::CostmapDef& w, double time,
+                                 std::vector<std::uint8_t>& out) const {
+  out.assign(static_cast<std::size_t>(w.width) * static_cast<std::size_t>(w.height), 0);
+  for (int r = 0; r < w.height; ++r) {
+    const int j = static_cast<int>(std::floor((w.origin_y + (r + 0.5) * w.resolution - y0_) / def_.cell));
+    if (j < 0 || j >= ny_) continue;
+    for (int c = 0; c < w.width; ++c) {
+      const int i = static_cast<int>(std::floor((w.origin_x + (c + 0.5) * w.resolution - x0_) / def_.cell));
+      if (i < 0 || i >= nx_) continue;
+      const auto idx = static_cast<std::size_t>(j * nx_ + i);
+      if (id_[idx] == 0) continue;
+      const double age = time - last_hit_[idx];
+      if (!(age < def_.forget_s)) continue;
+      out[static_cast<std::size_t>(r) * static_cast<std::size_t>(w.width) + static_cast<std::size_t>(c)] =
+          static_cast<std::uint8_t>(std::clamp(std::lround(254.0 * (1.0 - age / def_.forget_s)), 0L, 254L));
+    }
+  }
 }
 
 }  // namespace crowdsight::eval

@@ -214,7 +214,7 @@ Aggregate write_outputs(const fs::path& dir, const std::vector<std::uint64_t>& s
   sim::AtomicFile scatter((dir / "scatter.csv").string());
   pred.stream()
       << "seed,time,x,y,distance,band,class,error,cost,timestamp,kind,source_track,sampling,pred_id,"
-         "fused_count,entity\n";
+         "fused_count,entity,class_location\n";
   scatter.stream() << "error,cost,class\n";
   std::vector<std::string> labels;
   for (int b = 0; b <= band_count(def); ++b) labels.push_back(band_label(b, def));
@@ -226,12 +226,12 @@ Aggregate write_outputs(const fs::path& dir, const std::vector<std::uint64_t>& s
     agg.add_seed(*r, def);
     std::string rows, srows;
     for (const auto& x : r->records) {
-      rows += fmt_csv("%" PRIu64 ",%.9g,%.9g,%.9g,%.9g,%s,%s,%.9g,%.9g,%.9g,%s,%d,%s,%" PRIu64 ",%d,%s\n",
+      rows += fmt_csv("%" PRIu64 ",%.9g,%.9g,%.9g,%.9g,%s,%s,%.9g,%.9g,%.9g,%s,%d,%s,%" PRIu64 ",%d,%s,%s\n",
                       seed, x.time, x.x, x.y, x.distance, labels[static_cast<std::size_t>(x.band)].c_str(),
                       kClassNames[static_cast<std::size_t>(x.cls)].data(), x.error, x.cost, x.timestamp,
                       x.kind == predictor::EstimateKind::Front ? "front" : "side", x.source_track,
                       kSamplingNames[static_cast<std::size_t>(x.sampling)].data(), x.pred_id, x.fused_count,
-                      entity_label(x.entity).c_str());
+                      entity_label(x.entity).c_str(), kClassNames[static_cast<std::size_t>(x.cls_location)].data());
       if (x.sampling == Sampling::First && x.band < band_count(def))
         srows +=
             fmt_csv("%.9g,%.9g,%s\n", x.error, x.cost, kClassNames[static_cast<std::size_t>(x.cls)].data());

@@ -1,4 +1,5 @@
 #include <crowdsight/eval/classify.hpp>
+#include <crowdsight/eval/shadow.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -35,17 +36,19 @@ Score score_prediction(const sim::Frame& frame, std::span<const sim::Obstacle> o
   const NearestEntity n = nearest_entity(frame, obstacles, prediction.mean, def);
   s.entity = n.entity;
   s.error = n.distance;
+  s.shadow = point_hidden(frame.robot, frame.lidar.scan, prediction.mean);
+  const bool hidden = n.entity.kind != EntityKind::None && entity_hidden(frame, n.entity);
+  const auto& st = prediction.supporting_tracks;
+  const bool own = n.entity.kind == EntityKind::Person && !hidden &&
+                   std::find(st.begin(), st.end(), n.entity.id) != st.end();
+  const PredClass by_kind = n.entity.kind == EntityKind::Person ? PredClass::Agent : PredClass::Obstacle;
   if (n.entity.kind == EntityKind::None || !(n.distance <= def.correct_radius)) {
-    s.cls = PredClass::Incorrect;
-  } else if (entity_hidden(frame, n.entity)) {
-    s.cls = PredClass::Unseen;
-  } else if (n.entity.kind == EntityKind::Person) {
-    const auto& st = prediction.supporting_tracks;
-    const bool own = std::find(st.begin(), st.end(), n.entity.id) != st.end();
-    s.cls = own ? PredClass::Obstacle : PredClass::Agent;
-    s.self = own;
+    s.cls = s.cls_location = PredClass::Incorrect;
+  } else if (own) {
+    s.cls = s.cls_location = PredClass::Self;
   } else {
-    s.cls = PredClass::Obstacle;
+    s.cls = hidden ? PredClass::Unseen : by_kind;
+    s.cls_location = s.shadow ? PredClass::Unseen : by_kind;
   }
   if (n.entity.kind == EntityKind::None) s.error = 1e300;
   return s;

@@ -5,20 +5,34 @@
 
 namespace crowdsight::eval {
 
-void TableCounts::add(const Score& s) {
+void TableCounts::add(const Score& s, Reading r) {
   const auto b = static_cast<std::size_t>(std::clamp(s.band, 0, bands()));
-  ++counts[b][static_cast<std::size_t>(s.cls)];
-  if (s.band < bands()) {
-    error_sum[static_cast<std::size_t>(s.cls)] += s.error;
-    if (s.self) ++self;
-  }
+  const auto c = static_cast<std::size_t>(s.in(r));
+  ++counts[b][c];
+  if (s.band < bands()) error_sum[c] += s.error;
+}
+
+std::int64_t TableCounts::band_total_paper(int band) const {
+  return band_total(band) - counts[static_cast<std::size_t>(band)][static_cast<std::size_t>(PredClass::Self)];
+}
+
+std::optional<double> TableCounts::pct_paper(int band, PredClass c) const {
+  const auto n = band_total_paper(band);
+  if (n == 0 || c == PredClass::Self) return std::nullopt;
+  return 100.0 * static_cast<double>(counts[static_cast<std::size_t>(band)][static_cast<std::size_t>(c)]) /
+         static_cast<double>(n);
+}
+
+std::optional<double> TableCounts::overall_pct_paper(PredClass c) const {
+  const auto n = in_range_paper();
+  if (n == 0 || c == PredClass::Self) return std::nullopt;
+  return 100.0 * static_cast<double>(in_range_class(c)) / static_cast<double>(n);
 }
 
 void TableCounts::merge(const TableCounts& o) {
   for (std::size_t b = 0; b < counts.size() && b < o.counts.size(); ++b)
     for (int c = 0; c < kClassCount; ++c) counts[b][c] += o.counts[b][c];
   for (int c = 0; c < kClassCount; ++c) error_sum[c] += o.error_sum[c];
-  self += o.self;
 }
 
 std::int64_t TableCounts::band_total(int band) const {
@@ -65,6 +79,7 @@ void RecallStats::merge(const RecallStats& o) {
   eligible_obstacles += o.eligible_obstacles;
   recalled_obstacles += o.recalled_obstacles;
   lead_times.insert(lead_times.end(), o.lead_times.begin(), o.lead_times.end());
+  intervals.insert(intervals.end(), o.intervals.begin(), o.intervals.end());
 }
 
 std::optional<double> RecallStats::recall() const {
@@ -84,9 +99,12 @@ std::optional<double> RecallStats::recall_people() const {
 }
 
 void VariantStats::merge(const VariantStats& o) {
-  table[0].merge(o.table[0]);
-  table[1].merge(o.table[1]);
+  for (int m = 0; m < 2; ++m) {
+    table[m].merge(o.table[m]);
+    table_location[m].merge(o.table_location[m]);
+  }
   recall.merge(o.recall);
+  occupancy.merge(o.occupancy);
 }
 
 std::optional<double> quantile(std::vector<double> v, double q) {
@@ -103,6 +121,14 @@ HiddenRecallTracker::HiddenRecallTracker(std::span<const sim::Obstacle> obstacle
 
 void HiddenRecallTracker::close(Interval& iv, bool sighted, double time, bool obstacle) {
   if (iv.eligible) {
+    HiddenInterval h;
+    h.obstacle = obstacle;
+    h.sighted = sighted;
+    h.start = iv.start;
+    h.end = sighted ? time : iv.last;
+    h.t_first = iv.predicted ? iv.t_first : -1.0;
+    h.peak = iv.peak;
+    stats_.intervals.push_back(h);
     ++stats_.eligible;
     if (obstacle) ++stats_.eligible_obstacles;
     if (iv.predicted) {
@@ -120,7 +146,8 @@ void HiddenRecallTracker::close(Interval& iv, bool sighted, double time, bool ob
 }
 
 void HiddenRecallTracker::step(Interval& iv, EntityRef e, const sim::Frame& frame,
-                               std::span<const predictor::Prediction> preds) {
+                               std::span<const predictor::Prediction> preds, const HiddenGrid* grid,
+                               std::span<const std::uint8_t> scores) {
   const Vec2 robot{frame.robot.x, frame.robot.y};
   const bool hidden = entity_hidden(frame, e);
   if (e.kind == EntityKind::Obstacle && iv.ever_seen) return;  // static: once seen, known
@@ -130,7 +157,10 @@ void HiddenRecallTracker::step(Interval& iv, EntityRef e, const sim::Frame& fram
     if (iv.open) close(iv, !hidden, frame.time, e.kind == EntityKind::Obstacle);
     return;
   }
+  if (!iv.open) iv.start = frame.time;
   iv.open = true;
+  iv.last = frame.time;
+  if (grid && !scores.empty()) iv.peak = std::max(iv.peak, grid->peak(scores, frame, obstacles_, e));
   if (!iv.eligible) {
     for (std::size_t p = 0; p < frame.people.size(); ++p) {
       if (static_cast<int>(p) == e.id && e.kind == EntityKind::Person) continue;
@@ -155,15 +185,15 @@ void HiddenRecallTracker::step(Interval& iv, EntityRef e, const sim::Frame& fram
   }
 }
 
-void HiddenRecallTracker::observe(const sim::Frame& frame,
-                                  std::span<const predictor::Prediction> predictions) {
+void HiddenRecallTracker::observe(const sim::Frame& frame, std::span<const predictor::Prediction> predictions,
+                                  const HiddenGrid* grid, std::span<const std::uint8_t> scores) {
   if (person_iv_.size() < frame.people.size()) person_iv_.resize(frame.people.size());
   for (std::size_t i = 0; i < obstacle_iv_.size(); ++i) {
     if (!is_scored_obstacle(obstacles_[i], def_)) continue;
-    step(obstacle_iv_[i], {EntityKind::Obstacle, static_cast<int>(i)}, frame, predictions);
+    step(obstacle_iv_[i], {EntityKind::Obstacle, static_cast<int>(i)}, frame, predictions, grid, scores);
   }
   for (std::size_t i = 0; i < frame.people.size(); ++i)
-    step(person_iv_[i], {EntityKind::Person, static_cast<int>(i)}, frame, predictions);
+    step(person_iv_[i], {EntityKind::Person, static_cast<int>(i)}, frame, predictions, grid, scores);
 }
 
 void HiddenRecallTracker::finish() {

@@ -47,14 +47,19 @@ struct SeedEvaluator::Impl {
   std::vector<std::unique_ptr<LidarMemoryBaseline>> baselines;
   std::vector<HiddenRecallTracker> recall;
   std::vector<std::unordered_set<std::uint64_t>> seen_ids;
+  HiddenGrid grid;
+  std::int64_t grid_frame = -1;  ///< frame index the grid was built for
+  double grid_time = -1.0;
+  std::vector<std::uint8_t> scores;
+  predictor::Costmap costmap;
   SeedResult result;
+  explicit Impl(const EvalDef& d) : def(d), grid(d) {}
 };
 
 SeedEvaluator::SeedEvaluator(const sim::Scenario& scenario, std::span<const sim::Obstacle> obstacles,
                              std::vector<Variant> variants, const EvalDef& def, std::uint64_t seed)
-    : impl_(std::make_unique<Impl>()) {
+    : impl_(std::make_unique<Impl>(def)) {
   auto& m = *impl_;
-  m.def = def;
   m.obstacles.assign(obstacles.begin(), obstacles.end());
   m.variants = std::move(variants);
   m.result.seed = seed;
@@ -88,11 +93,19 @@ void SeedEvaluator::score(std::size_t v, const sim::Frame& frame,
                           std::span<const predictor::Prediction> preds) {
   auto& m = *impl_;
   auto& stats = m.result.stats[v];
+  if (m.grid_frame != frame.index || m.grid_time != frame.time) {
+    m.grid.build(frame, m.obstacles);
+    m.grid_frame = frame.index;
+    m.grid_time = frame.time;
+  }
   for (const auto& p : preds) {
     const Score s = score_prediction(frame, m.obstacles, p, m.def);
     const bool first = m.seen_ids[v].insert(p.id).second;
-    stats.table[static_cast<int>(Sampling::Frame)].add(s);
-    if (first) stats.table[static_cast<int>(Sampling::First)].add(s);
+    for (auto r : {Reading::Strict, Reading::Location}) {
+      auto& t = r == Reading::Strict ? stats.table : stats.table_location;
+      t[static_cast<int>(Sampling::Frame)].add(s, r);
+      if (first) t[static_cast<int>(Sampling::First)].add(s, r);
+    }
     if (v != 0) continue;
     Record r;
     r.time = frame.time;
@@ -101,6 +114,7 @@ void SeedEvaluator::score(std::size_t v, const sim::Frame& frame,
     r.distance = finite(s.distance);
     r.band = s.band;
     r.cls = s.cls;
+    r.cls_location = s.cls_location;
     r.error = finite(s.error);
     r.cost = finite(p.cost);
     r.timestamp = finite(p.timestamp);
@@ -116,7 +130,17 @@ void SeedEvaluator::score(std::size_t v, const sim::Frame& frame,
     r.sampling = Sampling::Frame;
     m.result.records.push_back(r);
   }
-  m.recall[v].observe(frame, preds);
+  // Occupancy of the hidden space (README section 10): the variant's score of every window cell.
+  std::span<const std::uint8_t> sc;
+  if (m.baselines[v]) {
+    m.baselines[v]->scores(m.grid.window(), frame.time, m.scores);
+    sc = m.scores;
+  } else {
+    predictor::rasterize_into(preds, m.grid.window(), m.costmap);
+    sc = m.costmap.cells;
+  }
+  m.grid.accumulate(sc, stats.occupancy);
+  m.recall[v].observe(frame, preds, &m.grid, sc);
 }
 
 SeedResult SeedEvaluator::finish() {
@@ -173,26 +197,42 @@ std::string serialize_seed(const SeedResult& r, const std::string& cfg, const Ev
   for (std::size_t v = 0; v < r.variants.size(); ++v) {
     const auto& st = r.stats[v];
     appendf(s, "variant %s\n", r.variants[v].c_str());
-    for (int m = 0; m < 2; ++m) {
-      const auto& t = st.table[static_cast<std::size_t>(m)];
-      for (int b = 0; b <= nb; ++b) {
-        const auto& c = t.counts[static_cast<std::size_t>(b)];
-        appendf(s, "t %d %d %" PRId64 " %" PRId64 " %" PRId64 " %" PRId64 "\n", m, b, c[0], c[1], c[2], c[3]);
+    for (int rd = 0; rd < 2; ++rd)
+      for (int m = 0; m < 2; ++m) {
+        const auto& t = st.tables(static_cast<Reading>(rd), static_cast<Sampling>(m));
+        for (int b = 0; b <= nb; ++b) {
+          const auto& c = t.counts[static_cast<std::size_t>(b)];
+          appendf(s, "t %d %d %d", rd, m, b);
+          for (auto x : c) appendf(s, " %" PRId64, x);
+          s += '\n';
+        }
+        appendf(s, "e %d %d", rd, m);
+        for (double x : t.error_sum) appendf(s, " %.17g", x);
+        s += '\n';
       }
-      appendf(s, "e %d %.17g %.17g %.17g %.17g %" PRId64 "\n", m, t.error_sum[0], t.error_sum[1],
-              t.error_sum[2], t.error_sum[3], t.self);
-    }
     appendf(s, "r %" PRId64 " %" PRId64 " %" PRId64 " %" PRId64 " %" PRId64 " %zu\n", st.recall.eligible,
             st.recall.recalled, st.recall.censored, st.recall.eligible_obstacles,
             st.recall.recalled_obstacles, st.recall.lead_times.size());
     for (double l : st.recall.lead_times) appendf(s, "l %.9g\n", l);
+    appendf(s, "i %zu\n", st.recall.intervals.size());
+    for (const auto& h : st.recall.intervals)
+      appendf(s, "iv %d %d %.9g %.9g %.9g %d\n", h.obstacle ? 1 : 0, h.sighted ? 1 : 0, h.start, h.end,
+              h.t_first, static_cast<int>(h.peak));
+    // Occupancy counts, one dense row of kScoreLevels numbers per (band, truth).
+    appendf(s, "o %d\n", st.occupancy.bands());
+    for (int b = 0; b < st.occupancy.bands(); ++b)
+      for (int t = 0; t < kTruthCount; ++t) {
+        appendf(s, "oc %d %d", b, t);
+        for (auto x : st.occupancy.n[static_cast<std::size_t>(b)][t]) appendf(s, " %" PRId64, x);
+        s += '\n';
+      }
   }
   appendf(s, "records %zu\n", r.records.size());
   for (const auto& x : r.records)
-    appendf(s, "%d %.9g %.9g %.9g %.9g %d %d %.9g %.9g %.9g %d %d %" PRIu64 " %d %s\n",
+    appendf(s, "%d %.9g %.9g %.9g %.9g %d %d %d %.9g %.9g %.9g %d %d %" PRIu64 " %d %s\n",
             static_cast<int>(x.sampling), x.time, x.x, x.y, x.distance, x.band, static_cast<int>(x.cls),
-            x.error, x.cost, x.timestamp, static_cast<int>(x.kind), x.source_track, x.pred_id, x.fused_count,
-            entity_str(x.entity).c_str());
+            static_cast<int>(x.cls_location), x.error, x.cost, x.timestamp, static_cast<int>(x.kind),
+            x.source_track, x.pred_id, x.fused_count, entity_str(x.entity).c_str());
   appendf(s, "end %s\n", hex64(fnv1a64(s)).c_str());
   return s;
 }
@@ -221,44 +261,68 @@ std::optional<SeedResult> parse_seed(const std::string& text, const std::string&
     std::string name;
     if (!(in >> word >> name) || word != "variant") return std::nullopt;
     VariantStats st(nb);
-    for (int m = 0; m < 2; ++m) {
-      auto& t = st.table[static_cast<std::size_t>(m)];
-      for (int b = 0; b <= nb; ++b) {
-        int mm = 0, bb = 0;
-        auto& c = t.counts[static_cast<std::size_t>(b)];
-        if (!(in >> word >> mm >> bb >> c[0] >> c[1] >> c[2] >> c[3]) || word != "t" || mm != m || bb != b)
-          return std::nullopt;
+    for (int rd = 0; rd < 2; ++rd)
+      for (int m = 0; m < 2; ++m) {
+        auto& t = (rd == 0 ? st.table : st.table_location)[static_cast<std::size_t>(m)];
+        for (int b = 0; b <= nb; ++b) {
+          int r0 = 0, mm = 0, bb = 0;
+          if (!(in >> word >> r0 >> mm >> bb) || word != "t" || r0 != rd || mm != m || bb != b)
+            return std::nullopt;
+          for (auto& x : t.counts[static_cast<std::size_t>(b)])
+            if (!(in >> x)) return std::nullopt;
+        }
+        int r0 = 0, mm = 0;
+        if (!(in >> word >> r0 >> mm) || word != "e" || r0 != rd || mm != m) return std::nullopt;
+        for (auto& x : t.error_sum)
+          if (!(in >> x)) return std::nullopt;
       }
-      int mm = 0;
-      if (!(in >> word >> mm >> t.error_sum[0] >> t.error_sum[1] >> t.error_sum[2] >> t.error_sum[3] >>
-            t.self) ||
-          word != "e" || mm != m)
-        return std::nullopt;
-    }
     std::size_t nl = 0;
     if (!(in >> word >> st.recall.eligible >> st.recall.recalled >> st.recall.censored >>
           st.recall.eligible_obstacles >> st.recall.recalled_obstacles >> nl) ||
-        word != "r")
+        word != "r" || nl > 10'000'000)
       return std::nullopt;
     st.recall.lead_times.resize(nl);
     for (auto& l : st.recall.lead_times)
       if (!(in >> word >> l) || word != "l") return std::nullopt;
+    std::size_t ni = 0;
+    if (!(in >> word >> ni) || word != "i" || ni > 10'000'000) return std::nullopt;
+    st.recall.intervals.resize(ni);
+    for (auto& h : st.recall.intervals) {
+      int ob = 0, si = 0, pk = 0;
+      if (!(in >> word >> ob >> si >> h.start >> h.end >> h.t_first >> pk) || word != "iv" || pk < 0 ||
+          pk >= kScoreLevels)
+        return std::nullopt;
+      h.obstacle = ob != 0;
+      h.sighted = si != 0;
+      h.peak = static_cast<std::uint8_t>(pk);
+    }
+    int ob = 0;
+    if (!(in >> word >> ob) || word != "o" || ob != nb) return std::nullopt;
+    for (int b = 0; b < nb; ++b)
+      for (int t = 0; t < kTruthCount; ++t) {
+        int bb = 0, tt = 0;
+        if (!(in >> word >> bb >> tt) || word != "oc" || bb != b || tt != t) return std::nullopt;
+        for (auto& x : st.occupancy.n[static_cast<std::size_t>(b)][t])
+          if (!(in >> x) || x < 0) return std::nullopt;
+      }
     r.variants.push_back(name);
     r.stats.push_back(std::move(st));
   }
   std::size_t nr = 0;
-  if (!(in >> word >> nr) || word != "records") return std::nullopt;
+  if (!(in >> word >> nr) || word != "records" || nr > 100'000'000) return std::nullopt;
   r.records.resize(nr);
   for (auto& x : r.records) {
-    int sampling = 0, cls = 0, kind = 0;
+    int sampling = 0, cls = 0, cls_loc = 0, kind = 0;
     std::string ent;
-    if (!(in >> sampling >> x.time >> x.x >> x.y >> x.distance >> x.band >> cls >> x.error >> x.cost >>
-          x.timestamp >> kind >> x.source_track >> x.pred_id >> x.fused_count >> ent))
+    if (!(in >> sampling >> x.time >> x.x >> x.y >> x.distance >> x.band >> cls >> cls_loc >> x.error >>
+          x.cost >> x.timestamp >> kind >> x.source_track >> x.pred_id >> x.fused_count >> ent))
       return std::nullopt;
-    if (sampling < 0 || sampling > 1 || cls < 0 || cls >= kClassCount || x.band < 0 || x.band > nb)
+    if (sampling < 0 || sampling > 1 || cls < 0 || cls >= kClassCount || cls_loc < 0 ||
+        cls_loc >= kClassCount || x.band < 0 || x.band > nb)
       return std::nullopt;
     x.sampling = static_cast<Sampling>(sampling);
     x.cls = static_cast<PredClass>(cls);
+    x.cls_location = static_cast<PredClass>(cls_loc);
     x.kind = static_cast<predictor::EstimateKind>(kind);
     const auto e = parse_entity(ent);
     if (!e) return std::nullopt;

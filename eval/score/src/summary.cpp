@@ -93,7 +93,7 @@ std::string mean_errors_json(const TableCounts& t) {
 
 std::string table_json(const TableCounts& t, const EvalDef& def, std::int64_t frames) {
   std::string s = "{\"predictions\": " + num(t.in_range()) + ", \"beyond_range\": " + num(t.beyond()) +
-                  ", \"obstacle_self\": " + num(t.self);
+                  ", \"obstacle_self\": " + num(t.self());
   if (frames > 0)
     s += ", \"per_frame\": " + num(static_cast<double>(t.in_range()) / static_cast<double>(frames), 4);
   s += ", \"incorrect_pct\": " + num(t.overall_pct(PredClass::Incorrect), 2);
@@ -146,7 +146,7 @@ std::string summary_json(const Aggregate& a, const RunInfo& info) {
   s += "  \"sampling_mode\": \"first\",\n";
   s += "  \"predictions\": " + num(head.in_range()) + ",\n";
   s += "  \"beyond_range\": " + num(head.beyond()) + ",\n";
-  s += "  \"obstacle_self\": " + num(head.self) + ",\n";
+  s += "  \"obstacle_self\": " + num(head.self()) + ",\n";
   s += "  \"bands\": " + bands_json(head, def, "    ") + ",\n";
   s += "  \"incorrect_pct\": " + num(head.overall_pct(PredClass::Incorrect), 2) + ",\n";
   s += "  \"mean_error_m\": " + mean_errors_json(head) + ",\n";

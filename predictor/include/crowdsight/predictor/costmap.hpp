@@ -45,6 +45,8 @@ std::uint8_t value_to_cost(double v, double lethal_value);
 /// non-finite covariance are skipped. Throws std::invalid_argument for a def with non-positive size or
 /// resolution.
 Costmap rasterize(std::span<const Prediction> predictions, const CostmapDef& def);
+/// The same into `out`, reusing its storage (for callers that rasterize every frame).
+void rasterize_into(std::span<const Prediction> predictions, const CostmapDef& def, Costmap& out);
 
 /// Writes <base>.pgm (binary P5, top row = highest y, pixel = nav2 cost byte) and <base>.yaml (image,
 /// resolution, origin, negate: 0, occupied_thresh, free_thresh, mode: raw) for ROS map_server. Each file is

@@ -2,6 +2,7 @@
 // by later rays passing through. See eval/README.md section 6.
 #pragma once
 
+#include <crowdsight/predictor/costmap.hpp>
 #include <crowdsight/predictor/types.hpp>
 #include <crowdsight/sim/scenario.hpp>
 
@@ -13,6 +14,7 @@ namespace crowdsight::eval {
 struct LidarMemoryDef {
   double cell = 0.2;         ///< m, grid cell size
   double free_margin = 0.1;  ///< m, a ray clears cells up to this distance before its endpoint
+  double forget_s = 5.0;     ///< s, occupancy score: freshness 1 - age / forget_s (README section 10)
 };
 
 class LidarMemoryBaseline {
@@ -22,6 +24,11 @@ class LidarMemoryBaseline {
   const std::vector<predictor::Prediction>& update(double time, const predictor::Pose2& robot,
                                                    const predictor::Scan& scan);
 
+  /// Occupancy score of every cell of `window` (row-major, nav2 byte): round(254 (1 - a / forget_s))
+  /// for a remembered occupied cell last hit `a` seconds before `time`, else 0.
+  void scores(const predictor::CostmapDef& window, double time, std::vector<std::uint8_t>& out) const;
+  const LidarMemoryDef& def() const { return def_; }
+
  private:
   int cell_index(double x, double y) const;  ///< -1 outside the grid
   LidarMemoryDef def_;
@@ -30,6 +37,7 @@ class LidarMemoryBaseline {
   int nx_, ny_;
   std::vector<std::uint64_t> id_;  ///< 0 = free, else the id given when the cell became occupied
   std::vector<double> since_;      ///< s, time the cell became occupied
+  std::vector<double> last_hit_;   ///< s, last time a ray endpoint fell in the cell
   std::vector<double> cos_, sin_;  ///< per-ray direction cache
   double cached_angle_ = 0.0, cached_inc_ = 0.0;
   std::uint64_t next_id_ = 1;

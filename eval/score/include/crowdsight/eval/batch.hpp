@@ -17,7 +17,7 @@
 namespace crowdsight::eval {
 
 /// Version of the per-seed file format and of the protocol; part of the config hash.
-inline constexpr int kSeedFormatVersion = 2;
+inline constexpr int kSeedFormatVersion = 3;
 
 /// One predictor configuration evaluated in the batch (or the LiDAR-only baseline).
 struct Variant {
@@ -34,7 +34,8 @@ struct Record {
   Sampling sampling = Sampling::First;
   double time = 0, x = 0, y = 0, distance = 0;
   int band = 0;
-  PredClass cls = PredClass::Incorrect;
+  PredClass cls = PredClass::Incorrect;           ///< strict reading
+  PredClass cls_location = PredClass::Incorrect;  ///< location reading
   double error = 0, cost = 0, timestamp = 0;
   predictor::EstimateKind kind = predictor::EstimateKind::Front;
   int source_track = -1;

@@ -10,10 +10,16 @@
 
 namespace crowdsight::eval {
 
-enum class PredClass : std::uint8_t { Agent = 0, Obstacle = 1, Incorrect = 2, Unseen = 3 };
-inline constexpr int kClassCount = 4;
+/// Protocol v2 classes (eval/README.md section 3). Self: on a visible supporting person.
+enum class PredClass : std::uint8_t { Agent = 0, Obstacle = 1, Incorrect = 2, Unseen = 3, Self = 4 };
+inline constexpr int kClassCount = 5;
 inline constexpr std::array<std::string_view, kClassCount> kClassNames{"agent", "obstacle", "incorrect",
-                                                                       "unseen"};
+                                                                       "unseen", "self"};
+/// The two readings of Unseen: strict (the nearest entity is hidden) and location (the mean is).
+enum class Reading : std::uint8_t { Strict = 0, Location = 1 };
+inline constexpr std::array<std::string_view, 2> kReadingNames{"strict", "location"};
+/// The reading of the paper comparison (README section 3: "Headline reading").
+inline constexpr Reading kHeadlineReading = Reading::Location;
 
 /// Number of in-range bands (max_range / band_width); band index == band_count() means beyond range.
 int band_count(const EvalDef& def);
@@ -24,12 +30,14 @@ int band_of(double distance, const EvalDef& def);
 std::string band_label(int band, const EvalDef& def);
 
 struct Score {
-  PredClass cls = PredClass::Incorrect;
-  double error = 0.0;     ///< m, to the nearest entity's surface
-  double distance = 0.0;  ///< m, from the robot
+  PredClass cls = PredClass::Incorrect;           ///< strict reading
+  PredClass cls_location = PredClass::Incorrect;  ///< location reading
+  bool shadow = false;                            ///< the mean is hidden from the frame's scan
+  double error = 0.0;                             ///< m, to the nearest entity's surface
+  double distance = 0.0;                          ///< m, from the robot
   int band = 0;
-  EntityRef entity;   ///< nearest entity
-  bool self = false;  ///< Obstacle because the nearest entity is one of its own supporting tracks
+  EntityRef entity;  ///< nearest entity
+  PredClass in(Reading r) const { return r == Reading::Strict ? cls : cls_location; }
 };
 
 /// Classify a prediction at `frame` (rules in README section 3).

@@ -19,6 +19,7 @@ struct EvalDef {
   double band_width = 0.5;        ///< m, width of a distance band
   double max_range = 3.0;         ///< m, table range (the LiDAR range in the paper)
   bool include_boundary = false;  ///< score against the world's boundary walls too
+  double cell = 0.1;              ///< m, grid cell of the hidden-space occupancy metric (README section 10)
 };
 
 enum class EntityKind : std::uint8_t { None = 0, Obstacle = 1, Person = 2 };

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <crowdsight/eval/classify.hpp>
+#include <crowdsight/eval/occupancy.hpp>
 
 #include <array>
 #include <cstdint>
@@ -20,11 +21,16 @@ inline constexpr std::array<std::string_view, 2> kSamplingNames{"first", "frame"
 struct TableCounts {
   std::vector<std::array<std::int64_t, kClassCount>> counts;  ///< [band][class]
   std::array<double, kClassCount> error_sum{};                ///< m, in-range predictions only
-  std::int64_t self = 0;  ///< in-range Obstacle predictions whose entity is one of their own tracks
 
   explicit TableCounts(int bands = 6) : counts(static_cast<std::size_t>(bands) + 1) {}
   int bands() const { return static_cast<int>(counts.size()) - 1; }
-  void add(const Score& s);
+  void add(const Score& s, Reading r);
+  std::int64_t self() const { return in_range_class(PredClass::Self); }
+  /// The paper comparison: 100 * count / (band total - Self); nullopt when that is 0 or c is Self.
+  std::optional<double> pct_paper(int band, PredClass c) const;
+  std::optional<double> overall_pct_paper(PredClass c) const;
+  std::int64_t band_total_paper(int band) const;
+  std::int64_t in_range_paper() const { return in_range() - self(); }
   void merge(const TableCounts& o);
   std::int64_t band_total(int band) const;
   std::int64_t in_range() const;  ///< all in-range predictions
@@ -36,6 +42,17 @@ struct TableCounts {
   std::optional<double> mean_error(PredClass c) const;
 };
 
+/// One eligible hidden interval as a variant saw it (README sections 4, 11, 12). The list of a seed is
+/// in the same order for every variant (it depends on the ground truth only).
+struct HiddenInterval {
+  bool obstacle = false;  ///< a never-seen static obstacle (else a person)
+  bool sighted = false;   ///< ended by the LiDAR seeing it (else censored)
+  double start = 0.0;     ///< s, first hidden frame
+  double end = 0.0;       ///< s, sighting time (or the last hidden frame when censored)
+  double t_first = -1.0;  ///< s, first frame with a prediction within correct_radius; -1 none
+  std::uint8_t peak = 0;  ///< max occupancy score near the entity over the interval
+};
+
 struct RecallStats {
   std::int64_t eligible = 0;       ///< hidden intervals during which a tracked person reacted to the entity
   std::int64_t recalled = 0;       ///< ... with a prediction within correct_radius before sight
@@ -43,6 +60,7 @@ struct RecallStats {
   std::vector<double> lead_times;  ///< s, one per recalled sighted interval
   std::int64_t eligible_obstacles = 0;  ///< the part of `eligible` that are static obstacles
   std::int64_t recalled_obstacles = 0;
+  std::vector<HiddenInterval> intervals;  ///< eligible intervals, in order
   void merge(const RecallStats& o);
   std::optional<double> recall() const;
   std::optional<double> recall_obstacles() const;
@@ -50,9 +68,17 @@ struct RecallStats {
 };
 
 struct VariantStats {
-  std::array<TableCounts, 2> table;  ///< [Sampling]
+  std::array<TableCounts, 2> table;           ///< [Sampling], strict reading
+  std::array<TableCounts, 2> table_location;  ///< [Sampling], location reading
   RecallStats recall;
-  explicit VariantStats(int bands = 6) : table{TableCounts(bands), TableCounts(bands)} {}
+  OccupancyCounts occupancy;
+  explicit VariantStats(int bands = 6)
+      : table{TableCounts(bands), TableCounts(bands)},
+        table_location{TableCounts(bands), TableCounts(bands)},
+        occupancy(bands) {}
+  const TableCounts& tables(Reading r, Sampling m) const {
+    return (r == Reading::Strict ? table : table_location)[static_cast<std::size_t>(m)];
+  }
   void merge(const VariantStats& o);
 };
 
@@ -64,8 +90,10 @@ std::optional<double> quantile(std::vector<double> values, double q);
 class HiddenRecallTracker {
  public:
   HiddenRecallTracker(std::span<const sim::Obstacle> obstacles, const EvalDef& def);
-  /// Call once per frame, in order, with the variant's predictions output at that frame.
-  void observe(const sim::Frame& frame, std::span<const predictor::Prediction> predictions);
+  /// Call once per frame, in order, with the variant's predictions output at that frame and its
+  /// occupancy scores over `grid`'s window (empty: no peak scores).
+  void observe(const sim::Frame& frame, std::span<const predictor::Prediction> predictions,
+               const HiddenGrid* grid = nullptr, std::span<const std::uint8_t> scores = {});
   /// Close the intervals still open (censored). Call once after the last frame.
   void finish();
   const RecallStats& stats() const { return stats_; }
@@ -75,8 +103,11 @@ class HiddenRecallTracker {
     bool open = false, eligible = false, predicted = false;
     bool ever_seen = false;  ///< obstacles: sighted once -> no more intervals (known to a map)
     double t_first = 0.0;
+    double start = 0.0, last = 0.0;
+    std::uint8_t peak = 0;
   };
-  void step(Interval& iv, EntityRef e, const sim::Frame& frame, std::span<const predictor::Prediction> preds);
+  void step(Interval& iv, EntityRef e, const sim::Frame& frame, std::span<const predictor::Prediction> preds,
+            const HiddenGrid* grid, std::span<const std::uint8_t> scores);
   void close(Interval& iv, bool sighted, double time, bool obstacle);
   std::vector<sim::Obstacle> obstacles_;
   EvalDef def_;

@@ -1,0 +1,26 @@
+// Percentile bootstrap over seeds (eval/README.md section 13).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <span>
+
+namespace crowdsight::eval {
+
+struct BootstrapDef {
+  int replicates = 1000;
+  std::uint64_t seed = 20261216;  ///< xoshiro256** seed: the interval is reproducible
+  double level = 0.95;
+};
+
+/// `metric(weights)` recomputes a number from the seeds drawn with multiplicities `weights`
+/// (weights.size() == seeds; a ratio of weighted sums, like the point estimate). Returns the
+/// [ (1-level)/2, (1+level)/2 ] quantiles of the replicates whose metric is defined; nullopt when
+/// there are no seeds or fewer than half the replicates are defined.
+std::optional<std::array<double, 2>> bootstrap_ci(
+    std::size_t seeds, const std::function<std::optional<double>(std::span<const int>)>& metric,
+    const BootstrapDef& def = {});
+
+}  // namespace crowdsight::eval

@@ -1,0 +1,90 @@
+// Occupancy of the hidden space: every frame, the grid cells within range that the LiDAR cannot see,
+// their truth (static obstacle, person, free) and the score a variant's costmap gives them; counts
+// per score level and the metrics computed from them (AP, AUROC, Brier, threshold figures).
+// See eval/README.md sections 10 and 11.
+#pragma once
+
+#include <crowdsight/eval/ground_truth.hpp>
+#include <crowdsight/predictor/costmap.hpp>
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <vector>
+
+namespace crowdsight::eval {
+
+inline constexpr int kScoreLevels = 255;         ///< score = nav2 cost byte 0..254
+inline constexpr int kOccupancyThreshold = 127;  ///< the stated threshold: cost >= 127 (value >= 0.5)
+
+enum class CellTruth : std::uint8_t { Free = 0, Static = 1, Person = 2 };
+inline constexpr int kTruthCount = 3;
+
+/// Which cells count as positives / negatives: All (static or person vs free), Static (static vs
+/// free, person cells left out), People (person vs free, static cells left out).
+enum class OccupancySplit : std::uint8_t { All = 0, Static = 1, People = 2 };
+
+/// N[band][truth][score] over evaluated cells.
+struct OccupancyCounts {
+  std::vector<std::array<std::array<std::int64_t, kScoreLevels>, kTruthCount>> n;
+  explicit OccupancyCounts(int bands = 6) : n(static_cast<std::size_t>(bands)) {}
+  int bands() const { return static_cast<int>(n.size()); }
+  void merge(const OccupancyCounts& o);
+  bool operator==(const OccupancyCounts&) const = default;
+};
+
+struct OccupancyMetrics {
+  std::int64_t positives = 0, negatives = 0;
+  std::optional<double> ap, auroc, brier;
+  std::optional<double> precision, recall;  ///< at kOccupancyThreshold
+  double false_alarm_m2 = 0.0;              ///< m^2 per frame, at kOccupancyThreshold
+};
+
+/// Metrics of a split, over all bands (band < 0) or one band. `cell` m, `frames` for the area rate.
+OccupancyMetrics occupancy_metrics(const OccupancyCounts& c, OccupancySplit split, int band, double cell,
+                                   std::int64_t frames, int threshold = kOccupancyThreshold);
+/// The constant-prior baseline: score = the hidden-cell occupancy rate of these counts.
+OccupancyMetrics prior_metrics(const OccupancyCounts& c, OccupancySplit split, int band, double cell,
+                               std::int64_t frames);
+/// m^2 per frame of free evaluated cells with score >= t (all bands).
+double false_alarm_area(const OccupancyCounts& c, int t, double cell, std::int64_t frames);
+/// Smallest t in [1, 254] with false_alarm_area(t) <= budget; 255 if none.
+int matched_threshold(const OccupancyCounts& c, double budget_m2, double cell, std::int64_t frames);
+
+/// The evaluated cells of one frame, in a grid-aligned window around the robot that is also the
+/// costmap window handed to predictor::rasterize.
+class HiddenGrid {
+ public:
+  struct Cell {
+    std::int32_t index;  ///< row-major in the window (row 0 = lowest y)
+    CellTruth truth;
+    std::uint8_t band;
+  };
+  explicit HiddenGrid(const EvalDef& def);
+  void build(const sim::Frame& frame, std::span<const sim::Obstacle> obstacles);
+  const predictor::CostmapDef& window() const { return window_; }
+  std::span<const Cell> cells() const { return cells_; }
+  /// Adds the score of every evaluated cell (scores.size() == window cells) to `out`.
+  void accumulate(std::span<const std::uint8_t> scores, OccupancyCounts& out) const;
+  /// Max score over window cells whose centre is within def.correct_radius of entity e's surface.
+  std::uint8_t peak(std::span<const std::uint8_t> scores, const sim::Frame& frame,
+                    std::span<const sim::Obstacle> obstacles, EntityRef e) const;
+
+ private:
+  EvalDef def_;
+  predictor::CostmapDef window_;
+  std::vector<Cell> cells_;
+  std::vector<CellTruth> truth_;
+  // Per-window-cell geometry relative to the robot, cached while pose and scan layout stay put.
+  struct Geo {
+    std::int32_t index;
+    std::int32_t ray;  ///< -1: no ray looks there
+    float distance;
+    std::uint8_t band;
+  };
+  std::vector<Geo> geo_;
+  std::array<double, 8> geo_key_{};
+};
+
+}  // namespace crowdsight::eval

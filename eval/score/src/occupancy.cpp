@@ -1,0 +1,242 @@
+#include <crowdsight/eval/classify.hpp>
+#include <crowdsight/eval/occupancy.hpp>
+#include <crowdsight/eval/shadow.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace crowdsight::eval {
+
+void OccupancyCounts::merge(const OccupancyCounts& o) {
+  if (n.size() < o.n.size()) n.resize(o.n.size());
+  for (std::size_t b = 0; b < o.n.size(); ++b)
+    for (int t = 0; t < kTruthCount; ++t)
+      for (int s = 0; s < kScoreLevels; ++s) n[b][t][s] += o.n[b][t][s];
+}
+
+namespace {
+
+struct Levels {
+  std::array<double, kScoreLevels> pos{}, neg{};
+  double P = 0, N = 0;
+};
+
+Levels levels(const OccupancyCounts& c, OccupancySplit split, int band) {
+  Levels l;
+  for (int b = 0; b < c.bands(); ++b) {
+    if (band >= 0 && b != band) continue;
+    const auto& row = c.n[static_cast<std::size_t>(b)];
+    for (int s = 0; s < kScoreLevels; ++s) {
+      double p = 0;
+      if (split != OccupancySplit::People) p += static_cast<double>(row[1][s]);
+      if (split != OccupancySplit::Static) p += static_cast<double>(row[2][s]);
+      l.pos[s] += p;
+      l.neg[s] += static_cast<double>(row[0][s]);
+    }
+  }
+  for (int s = 0; s < kScoreLevels; ++s) {
+    l.P += l.pos[s];
+    l.N += l.neg[s];
+  }
+  return l;
+}
+
+}  // namespace
+
+OccupancyMetrics occupancy_metrics(const OccupancyCounts& c, OccupancySplit split, int band, double cell,
+                                   std::int64_t frames, int threshold) {
+  const Levels l = levels(c, split, band);
+  OccupancyMetrics m;
+  m.positives = static_cast<std::int64_t>(l.P);
+  m.negatives = static_cast<std::int64_t>(l.N);
+  double tp = 0, fp = 0, ap = 0;
+  for (int t = kScoreLevels - 1; t >= 0; --t) {
+    tp += l.pos[t];
+    fp += l.neg[t];
+    if (l.pos[t] > 0) ap += l.pos[t] / l.P * tp / (tp + fp);
+    if (t == threshold) {
+      if (tp + fp > 0) m.precision = tp / (tp + fp);
+      if (l.P > 0) m.recall = tp / l.P;
+      m.false_alarm_m2 = frames > 0 ? fp * cell * cell / static_cast<double>(frames) : 0.0;
+    }
+  }
+  if (l.P > 0) m.ap = ap;
+  if (l.P > 0 && l.N > 0) {
+    double below = 0, auc = 0;
+    for (int s = 0; s < kScoreLevels; ++s) {
+      auc += l.pos[s] * (below + 0.5 * l.neg[s]);
+      below += l.neg[s];
+    }
+    m.auroc = auc / (l.P * l.N);
+  }
+  if (l.P + l.N > 0) {
+    double b = 0;
+    for (int s = 0; s < kScoreLevels; ++s) {
+      const double v = s / 254.0;
+      b += l.pos[s] * (v - 1) * (v - 1) + l.neg[s] * v * v;
+    }
+    m.brier = b / (l.P + l.N);
+  }
+  return m;
+}
+
+OccupancyMetrics prior_metrics(const OccupancyCounts& c, OccupancySplit split, int band, double cell,
+                               std::int64_t frames) {
+  const Levels l = levels(c, split, band);
+  OccupancyMetrics m;
+  m.positives = static_cast<std::int64_t>(l.P);
+  m.negatives = static_cast<std::int64_t>(l.N);
+  if (l.P + l.N <= 0) return m;
+  const double p = l.P / (l.P + l.N);
+  if (l.P > 0) m.ap = p;
+  if (l.P > 0 && l.N > 0) m.auroc = 0.5;
+  m.brier = p * (1 - p);
+  if (std::lround(p * 254.0) >= kOccupancyThreshold) {
+    m.precision = p;
+    m.recall = 1.0;
+    m.false_alarm_m2 = frames > 0 ? l.N * cell * cell / static_cast<double>(frames) : 0.0;
+  } else if (l.P > 0) {
+    m.recall = 0.0;
+  }
+  return m;
+}
+
+double false_alarm_area(const OccupancyCounts& c, int t, double cell, std::int64_t frames) {
+  if (frames <= 0) return 0.0;
+  double fp = 0;
+  for (const auto& row : c.n)
+    for (int s = std::max(t, 0); s < kScoreLevels; ++s) fp += static_cast<double>(row[0][s]);
+  return fp * cell * cell / static_cast<double>(frames);
+}
+
+int matched_threshold(const OccupancyCounts& c, double budget_m2, double cell, std::int64_t frames) {
+  for (int t = 1; t < kScoreLevels; ++t)
+    if (false_alarm_area(c, t, cell, frames) <= budget_m2 * (1 + 1e-12)) return t;
+  return kScoreLevels;
+}
+
+// ---- HiddenGrid ------------------------------------------------------------------------------
+
+HiddenGrid::HiddenGrid(const EvalDef& def) : def_(def) {
+  window_.resolution = def.cell;
+  window_.fill = predictor::kCostFree;
+}
+
+void HiddenGrid::build(const sim::Frame& frame, std::span<const sim::Obstacle> obstacles) {
+  const double c = def_.cell, R = def_.max_range;
+  const double rx = frame.robot.x, ry = frame.robot.y;
+  const double i0 = std::floor((rx - R) / c), i1 = std::floor((rx + R) / c);
+  const double j0 = std::floor((ry - R) / c), j1 = std::floor((ry + R) / c);
+  window_.origin_x = i0 * c;
+  window_.origin_y = j0 * c;
+  window_.width = static_cast<int>(i1 - i0) + 1;
+  window_.height = static_cast<int>(j1 - j0) + 1;
+  const int W = window_.width, H = window_.height;
+  const auto& scan = frame.lidar.scan;
+
+  // Geometry of every in-range window cell: distance, band and ray; cached for a fixed robot.
+  const std::array<double, 8> key{rx,
+                                  ry,
+                                  frame.robot.yaw,
+                                  scan.angle_min,
+                                  scan.angle_increment,
+                                  static_cast<double>(scan.ranges.size()),
+                                  scan.range_max,
+                                  static_cast<double>(W * 65536 + H)};
+  if (key != geo_key_ || geo_.empty()) {
+    geo_key_ = key;
+    geo_.clear();
+    for (int r = 0; r < H; ++r)
+      for (int q = 0; q < W; ++q) {
+        const Vec2 p{window_.origin_x + (q + 0.5) * c, window_.origin_y + (r + 0.5) * c};
+        const double d = std::hypot(p.x() - rx, p.y() - ry);
+        if (d > R) continue;
+        Geo g;
+        g.index = r * W + q;
+        g.distance = static_cast<float>(d);
+        g.band = static_cast<std::uint8_t>(band_of(d, def_));
+        g.ray = d == 0.0 ? -2 : ray_through(frame.robot, scan, p);
+        geo_.push_back(g);
+      }
+  }
+
+  // Truth over the window: static first, then people.
+  truth_.assign(static_cast<std::size_t>(W) * static_cast<std::size_t>(H), CellTruth::Free);
+  auto mark = [&](Vec2 centre, double radius, CellTruth t, auto&& inside) {
+    const int q0 = std::max(0, static_cast<int>(std::floor((centre.x() - radius - window_.origin_x) / c)));
+    const int q1 =
+        std::min(W - 1, static_cast<int>(std::floor((centre.x() + radius - window_.origin_x) / c)));
+    const int r0 = std::max(0, static_cast<int>(std::floor((centre.y() - radius - window_.origin_y) / c)));
+    const int r1 =
+        std::min(H - 1, static_cast<int>(std::floor((centre.y() + radius - window_.origin_y) / c)));
+    for (int r = r0; r <= r1; ++r)
+      for (int q = q0; q <= q1; ++q) {
+        auto& cell = truth_[static_cast<std::size_t>(r * W + q)];
+        if (cell != CellTruth::Free) continue;
+        const Vec2 p{window_.origin_x + (q + 0.5) * c, window_.origin_y + (r + 0.5) * c};
+        if (inside(p)) cell = t;
+      }
+  };
+  for (const auto& o : obstacles) {
+    if (!is_scored_obstacle(o, def_)) continue;
+    if ((o.bound_center - Vec2(rx, ry)).norm() > R + o.bound_radius + c) continue;
+    mark(o.bound_center, o.bound_radius, CellTruth::Static,
+         [&](const Vec2& p) { return distance_to_obstacle(o.shape, p) <= 0.0; });
+  }
+  for (const auto& ps : frame.people) {
+    if (!ps.present) continue;
+    const double pr = def_.person_radius;
+    mark(ps.position, pr, CellTruth::Person, [&](const Vec2& p) { return (p - ps.position).norm() <= pr; });
+  }
+
+  cells_.clear();
+  for (const auto& g : geo_) {
+    bool hidden = g.ray != -2;  // -2: the robot's own cell centre, visible
+    if (g.ray >= 0) {
+      const double r = scan.ranges[static_cast<std::size_t>(g.ray)];
+      hidden = !std::isfinite(r) || (r < scan.range_max && g.distance > r);
+    }
+    if (!hidden) continue;
+    cells_.push_back({g.index, truth_[static_cast<std::size_t>(g.index)], g.band});
+  }
+}
+
+void HiddenGrid::accumulate(std::span<const std::uint8_t> scores, OccupancyCounts& out) const {
+  for (const auto& c : cells_) {
+    const std::uint8_t s =
+        std::min<std::uint8_t>(scores[static_cast<std::size_t>(c.index)], kScoreLevels - 1);
+    ++out.n[c.band][static_cast<std::size_t>(c.truth)][s];
+  }
+}
+
+std::uint8_t HiddenGrid::peak(std::span<const std::uint8_t> scores, const sim::Frame& frame,
+                              std::span<const sim::Obstacle> obstacles, EntityRef e) const {
+  Vec2 centre;
+  double radius;
+  if (e.kind == EntityKind::Obstacle) {
+    const auto& o = obstacles[static_cast<std::size_t>(e.id)];
+    centre = o.bound_center;
+    radius = o.bound_radius;
+  } else {
+    centre = frame.people[static_cast<std::size_t>(e.id)].position;
+    radius = def_.person_radius;
+  }
+  radius += def_.correct_radius;
+  const double c = def_.cell;
+  const int W = window_.width, H = window_.height;
+  const int q0 = std::max(0, static_cast<int>(std::floor((centre.x() - radius - window_.origin_x) / c)));
+  const int q1 = std::min(W - 1, static_cast<int>(std::floor((centre.x() + radius - window_.origin_x) / c)));
+  const int r0 = std::max(0, static_cast<int>(std::floor((centre.y() - radius - window_.origin_y) / c)));
+  const int r1 = std::min(H - 1, static_cast<int>(std::floor((centre.y() + radius - window_.origin_y) / c)));
+  std::uint8_t best = 0;
+  for (int r = r0; r <= r1; ++r)
+    for (int q = q0; q <= q1; ++q) {
+      const std::uint8_t s = scores[static_cast<std::size_t>(r * W + q)];
+      if (s <= best) continue;
+      const Vec2 p{window_.origin_x + (q + 0.5) * c, window_.origin_y + (r + 0.5) * c};
+      if (distance_to_entity(frame, obstacles, e, p, def_) <= def_.correct_radius) best = s;
+    }
+  return std::min<std::uint8_t>(best, kScoreLevels - 1);
+}
+
+}  // namespace crowdsight::eval
