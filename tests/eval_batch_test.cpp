@@ -1,6 +1,10 @@
 // crowdsight batch / merge end to end: determinism over --jobs, shards merged == one run, resume
-// after SIGKILL, refusal on a changed configuration, output schemas.
+// after SIGKILL, refusal on a changed configuration, output schemas, manifest errors. summary.json and
+// manifest.json are read with nlohmann-json, as any consumer would.
+#include <crowdsight/eval/hashing.hpp>
+
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <signal.h>
 #include <sys/wait.h>
@@ -48,19 +52,22 @@ int run(const std::string& args, const fs::path& log) {
   return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
 }
 
-std::string field(const std::string& json, const std::string& key) {
-  std::smatch m;
-  if (!std::regex_search(json, m, std::regex("\n  \"" + key + "\": (\"[^\"]*\"|[^,\n]+)"))) return "";
-  return m[1];
+using Json = nlohmann::ordered_json;
+
+/// DIR/summary.json parsed; a parse error fails the calling test.
+Json summary(const fs::path& out) {
+  return Json::parse(slurp(out / "summary.json"));
 }
 
 std::string result_hash(const fs::path& out) {
-  return field(slurp(out / "summary.json"), "result_hash");
+  return summary(out).value("result_hash", "");
 }
 
 /// summary.json without the run-dependent `run` object.
-std::string summary_sans_run(const fs::path& out) {
-  return std::regex_replace(slurp(out / "summary.json"), std::regex("\n  \"run\": [^\n]*"), "");
+Json summary_sans_run(const fs::path& out) {
+  Json j = summary(out);
+  j.erase("run");
+  return j;
 }
 
 std::size_t seed_files(const fs::path& out) {
@@ -86,7 +93,7 @@ TEST(EvalBatch, ResultHashDoesNotDependOnJobs) {
               0)
         << slurp(d / "log.txt");
     hashes[i] = result_hash(out);
-    EXPECT_EQ(hashes[i].size(), 66u);  // 64 hex digits in quotes
+    EXPECT_EQ(hashes[i].size(), 64u);  // 64 hex digits
   }
   EXPECT_EQ(hashes[0], hashes[1]);
   EXPECT_EQ(hashes[0], hashes[2]);
@@ -208,26 +215,74 @@ TEST(EvalBatch, CliEndToEndOutputsAndSchemas) {
       "entity");
   EXPECT_EQ(first_line("scatter.csv"), "error,cost,class");
   EXPECT_EQ(first_line("cost_bins.csv"), "sampling,class,cost_min,cost_max,count,mean_error_m");
-  const std::string js = slurp(out / "summary.json");
+  const std::string text = slurp(out / "summary.json");
+  const Json js = Json::parse(text);
   for (const char* k : {"scenario", "first_seed", "seeds", "predictions", "bands", "incorrect_pct",
                         "mean_error_m", "hidden_recall", "lead_time_s_median", "ablations", "result_hash"})
-    EXPECT_FALSE(field(js, k).empty()) << k;
-  EXPECT_EQ(field(js, "seeds"), "3");
+    EXPECT_TRUE(js.contains(k) && !js[k].is_null()) << k;
+  // The documented field order (eval/README.md section 7) is kept.
+  std::vector<std::string> keys;
+  for (const auto& [k, v] : js.items()) keys.push_back(k);
+  const std::vector<std::string> expected_keys{"scenario",
+                                               "scenario_name",
+                                               "first_seed",
+                                               "seeds",
+                                               "frames",
+                                               "sampling_mode",
+                                               "predictions",
+                                               "beyond_range",
+                                               "obstacle_self",
+                                               "bands",
+                                               "incorrect_pct",
+                                               "mean_error_m",
+                                               "unseen_pct",
+                                               "mean_error_unseen_m",
+                                               "hidden_recall",
+                                               "hidden_recall_obstacles",
+                                               "hidden_recall_people",
+                                               "hidden",
+                                               "lead_time_s_median",
+                                               "lead_time_s",
+                                               "sampling",
+                                               "ablations",
+                                               "eval",
+                                               "config_hash",
+                                               "result_hash",
+                                               "run"};
+  EXPECT_EQ(keys, expected_keys);
+  EXPECT_EQ(js["seeds"], 3);
   for (const char* v : {"no_clearing", "no_fusion", "no_decay", "front_only", "side_only", "lidar_only"})
-    EXPECT_NE(js.find(std::string("\"") + v + "\": {"), std::string::npos) << v;
+    EXPECT_TRUE(js["ablations"].contains(v) && js["ablations"][v].is_object()) << v;
   // Each band's percentages sum to 100 (or the band is empty).
-  std::regex band(
-      "\"count\": ([0-9]+), \"agent_pct\": ([0-9.null]+), \"obstacle_pct\": ([0-9.null]+), "
-      "\"incorrect_pct\": ([0-9.null]+), \"unseen_pct\": ([0-9.null]+)");
   int bands = 0;
-  for (auto it = std::sregex_iterator(js.begin(), js.end(), band); it != std::sregex_iterator(); ++it) {
-    ++bands;
-    if ((*it)[1] == "0") continue;
-    double sum = 0;
-    for (int i = 2; i <= 5; ++i) sum += std::stod((*it)[i]);
-    EXPECT_NEAR(sum, 100.0, 0.05);
+  for (const Json* list :
+       {&js["bands"], &js["sampling"]["first"]["bands"], &js["sampling"]["frame"]["bands"]}) {
+    ASSERT_TRUE(list->is_array());
+    for (const auto& b : *list) {
+      ++bands;
+      if (b["count"] == 0) continue;
+      double sum = 0;
+      for (const char* c : {"agent_pct", "obstacle_pct", "incorrect_pct", "unseen_pct"})
+        sum += b[c].get<double>();
+      EXPECT_NEAR(sum, 100.0, 0.05);
+    }
   }
   EXPECT_EQ(bands, 6 * 3);  // headline + first + frame
+  // Number formatting is stable: percentages with at most 2 decimals, recall and errors at most 4,
+  // always with a decimal point, never an exponent ("12.5", "3.0", "0.715").
+  auto all_match = [&](const std::string& key, const std::string& number) {
+    const std::regex re("\"" + key + "\": ([^,\n}]+)");
+    int n = 0;
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), re); it != std::sregex_iterator();
+         ++it, ++n)
+      EXPECT_TRUE(std::regex_match((*it)[1].str(), std::regex(number + "|null"))) << key << ": " << (*it)[1];
+    return n;
+  };
+  EXPECT_GE(all_match("agent_pct", "-?[0-9]+\\.[0-9]{1,2}"), 18);
+  EXPECT_GE(all_match("incorrect_pct", "-?[0-9]+\\.[0-9]{1,2}"), 10);
+  EXPECT_GE(all_match("hidden_recall", "[0-9]+\\.[0-9]{1,4}"), 7);
+  EXPECT_GE(all_match("min_m", "[0-9]+\\.[0-9]{1,2}"), 18);
+  EXPECT_EQ(all_match("seeds", "[0-9]+"), 1);
   const std::string table = slurp(out / "table.md");
   EXPECT_NE(table.find("| 0.0-0.5 |"), std::string::npos);
   EXPECT_NE(table.find("| 2.5-3.0 |"), std::string::npos);
@@ -240,4 +295,96 @@ TEST(EvalBatch, CliEndToEndOutputsAndSchemas) {
             2);
   EXPECT_EQ(run("batch " + (d / "missing.yaml").string() + " --out " + (d / "x").string(), d / "log.txt"), 2);
   EXPECT_EQ(run("merge " + (d / "nothing").string() + " --out " + (d / "x").string(), d / "log.txt"), 2);
+}
+
+TEST(EvalBatch, ResultHashIsOfTheSeedFilesNotOfSummaryJson) {
+  const auto d = work_dir("hash_of_seeds");
+  const auto sc = short_scenario(d, 5);
+  const auto out = d / "out";
+  ASSERT_EQ(run("batch " + sc.string() + " --seeds 3 --no-ablations --out " + out.string(), d / "log.txt"), 0)
+      << slurp(d / "log.txt");
+  const std::string hash = result_hash(out);
+  // result_hash = SHA-256 of the seed files' bytes concatenated in seed order (eval/README.md section 8).
+  std::string seeds;
+  for (const char* f : {"seed_00000000.txt", "seed_00000001.txt", "seed_00000002.txt"})
+    seeds += slurp(out / "seeds" / f);
+  ASSERT_FALSE(seeds.empty());
+  EXPECT_EQ(hash, crowdsight::eval::sha256_hex(seeds));
+  // summary.json does not enter it: reformat it (compact, different values), then regenerate it from
+  // the seed files by a rerun (every seed reused) and by a merge.
+  Json tampered = summary(out);
+  tampered["result_hash"] = "0000";
+  tampered["predictions"] = -1;
+  std::ofstream(out / "summary.json", std::ios::trunc) << tampered.dump();
+  ASSERT_EQ(run("merge " + out.string() + " --out " + (d / "merged").string(), d / "log.txt"), 0)
+      << slurp(d / "log.txt");
+  EXPECT_EQ(result_hash(d / "merged"), hash);
+  fs::remove(out / "summary.json");
+  ASSERT_EQ(run("batch " + sc.string() + " --seeds 3 --no-ablations --out " + out.string(), d / "log.txt"),
+            0);
+  EXPECT_NE(slurp(d / "log.txt").find("3 seed(s) already done, 0 to run"), std::string::npos);
+  EXPECT_EQ(result_hash(out), hash);
+  EXPECT_EQ(summary_sans_run(out), summary_sans_run(d / "merged"));
+}
+
+TEST(EvalBatch, BadManifestIsRefusedNamingTheFileAndField) {
+  const auto d = work_dir("manifest");
+  const auto sc = short_scenario(d, 5);
+  const auto out = d / "out";
+  const std::string batch = "batch " + sc.string() + " --seeds 1 --no-ablations --out " + out.string();
+  ASSERT_EQ(run(batch, d / "log.txt"), 0) << slurp(d / "log.txt");
+  const fs::path mf = out / "manifest.json";
+  const Json good = Json::parse(slurp(mf));
+  EXPECT_EQ(good["format"], 2);
+  EXPECT_EQ(good["shard"], "0/1");
+  EXPECT_EQ(good["seeds"], 1);
+  auto write = [&](const std::string& text) {
+    std::ofstream(mf, std::ios::binary | std::ios::trunc) << text;
+  };
+  auto refused = [&](const std::string& args, const std::string& expect) {
+    const std::string before = slurp(mf);
+    EXPECT_EQ(run(args, d / "log.txt"), 2) << slurp(d / "log.txt");
+    const std::string log = slurp(d / "log.txt");
+    EXPECT_NE(log.find(expect), std::string::npos) << "expected '" << expect << "' in:\n" << log;
+    EXPECT_EQ(slurp(mf), before) << "the bad manifest must be left as it was";
+  };
+  // Not JSON: file and line of the syntax error.
+  write("{\n  \"format\": 2,\n  \"config_hash\" \"abc\"\n}\n");
+  refused(batch, mf.string() + ":3: manifest: not valid JSON");
+  refused("merge " + out.string() + " --out " + (d / "m").string(),
+          mf.string() + ":3: manifest: not valid JSON");
+  write("");
+  refused(batch, mf.string() + ":1: manifest: not valid JSON");
+  write("[1, 2]\n");
+  refused(batch, mf.string() + ": manifest: must be a JSON object");
+  // A missing field, a field of the wrong type, a bad shard: named.
+  for (const char* key : {"config_hash", "seeds", "first_seed", "shard", "format"}) {
+    Json j = good;
+    j.erase(key);
+    write(j.dump(2));
+    refused(batch, mf.string() + ": " + key + ": required field is missing");
+  }
+  {
+    Json j = good;
+    j.erase("seeds");
+    write(j.dump(2));
+    refused("merge " + out.string() + " --out " + (d / "m").string(),
+            mf.string() + ": seeds: required field is missing");
+  }
+  Json j = good;
+  j["seeds"] = "three";
+  write(j.dump(2));
+  refused(batch, mf.string() + ": seeds: must be a non-negative integer, got \"three\"");
+  j = good;
+  j["first_seed"] = -4;
+  write(j.dump(2));
+  refused(batch, mf.string() + ": first_seed: must be a non-negative integer, got -4");
+  j = good;
+  j["shard"] = "2/2";
+  write(j.dump(2));
+  refused(batch, mf.string() + ": shard: must be \"k/N\"");
+  // The good manifest again (any valid JSON layout): accepted, nothing to rerun.
+  write(good.dump());
+  ASSERT_EQ(run(batch, d / "log.txt"), 0) << slurp(d / "log.txt");
+  EXPECT_NE(slurp(d / "log.txt").find("1 seed(s) already done, 0 to run"), std::string::npos);
 }

@@ -6,6 +6,7 @@
 //   <build>/eval_regression/paper16.candidate.json
 // over tests/baseline/paper16.json and give the reason in the commit message.
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <sys/wait.h>
 
@@ -13,7 +14,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 namespace fs = std::filesystem;
@@ -27,11 +27,12 @@ std::string slurp(const fs::path& p) {
   return ss.str();
 }
 
-/// A top-level (two-space indented) numeric field of our JSON files; NaN if absent or null.
-double number(const std::string& json, const std::string& key) {
-  std::smatch m;
-  if (!std::regex_search(json, m, std::regex("\n  \"" + key + "\": (-?[0-9.eE+-]+)"))) return std::nan("");
-  return std::stod(m[1]);
+using Json = nlohmann::ordered_json;
+
+/// A top-level numeric field; NaN if absent, null or not a number.
+double number(const Json& json, const std::string& key) {
+  const auto it = json.find(key);
+  return it != json.end() && it->is_number() ? it->get<double>() : std::nan("");
 }
 
 }  // namespace
@@ -44,22 +45,28 @@ TEST(EvalRegression, Paper16SeedsNoWorseThanBaseline) {
                           out.string() + " > " + (out.string() + ".log") + " 2>&1";
   const int rc = std::system(cmd.c_str());
   ASSERT_TRUE(WIFEXITED(rc) && WEXITSTATUS(rc) == 0) << slurp(out.string() + ".log");
-  const std::string got = slurp(out / "summary.json");
-  const std::string base = slurp(fs::path(CROWDSIGHT_SOURCE_DIR) / "tests/baseline/paper16.json");
+  const Json got = Json::parse(slurp(out / "summary.json"));
+  const std::string base_text = slurp(fs::path(CROWDSIGHT_SOURCE_DIR) / "tests/baseline/paper16.json");
+  ASSERT_FALSE(base_text.empty()) << "tests/baseline/paper16.json missing";
+  const Json base = Json::parse(base_text);
 
   const double predictions = number(got, "predictions"), incorrect = number(got, "incorrect_pct"),
                unseen = number(got, "unseen_pct"), recall = number(got, "hidden_recall"),
                unseen_err = number(got, "mean_error_unseen_m");
-  {  // candidate baseline for a deliberate update
-    std::ofstream c(out / "paper16.candidate.json");
-    c << "{\n  \"scenario\": \"scenarios/paper.yaml\",\n  \"first_seed\": 0,\n  \"seeds\": 16,\n"
-      << "  \"predictions\": " << predictions << ",\n  \"incorrect_pct\": " << incorrect
-      << ",\n  \"unseen_pct\": " << unseen << ",\n  \"hidden_recall\": " << recall
-      << ",\n  \"mean_error_unseen_m\": " << unseen_err
-      << ",\n  \"tol_incorrect_pp\": 4.0,\n  \"tol_unseen_pp\": 2.0,\n  \"tol_recall\": 0.05,\n"
-      << "  \"tol_error_m\": 0.05,\n  \"tol_predictions_ratio\": 2.0\n}\n";
+  {  // candidate baseline for a deliberate update (the tolerances are kept from the baseline)
+    Json c{{"scenario", "scenarios/paper.yaml"},
+           {"first_seed", 0},
+           {"seeds", 16},
+           {"predictions", got.value("predictions", Json())},
+           {"incorrect_pct", got.value("incorrect_pct", Json())},
+           {"unseen_pct", got.value("unseen_pct", Json())},
+           {"hidden_recall", got.value("hidden_recall", Json())},
+           {"mean_error_unseen_m", got.value("mean_error_unseen_m", Json())}};
+    for (const char* tol :
+         {"tol_incorrect_pp", "tol_unseen_pp", "tol_recall", "tol_error_m", "tol_predictions_ratio"})
+      c[tol] = base.value(tol, Json(nullptr));
+    std::ofstream(out / "paper16.candidate.json") << c.dump(2) << "\n";
   }
-  ASSERT_FALSE(base.empty()) << "tests/baseline/paper16.json missing";
   // Accuracy may only get better, within the stated tolerances.
   EXPECT_LE(incorrect, number(base, "incorrect_pct") + number(base, "tol_incorrect_pp"));
   EXPECT_GE(unseen, number(base, "unseen_pct") - number(base, "tol_unseen_pp"));

@@ -1,6 +1,7 @@
 // Batch plots and the HTML report: drawn from hand-written CSV/JSON (read by header name, extra
 // columns tolerated) and from a real tiny batch through the CLI.
 #include <crowdsight/eval/render_report.hpp>
+#include <crowdsight/sim/diagnostics.hpp>
 
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
@@ -142,3 +143,28 @@ TEST(ReportPlots, CliBatchThenReportWithSampleFrames) {
   EXPECT_EQ(WEXITSTATUS(rc), 2);
 }
 #endif
+
+TEST(ReportPlots, SummaryJsonIsReadAsJsonAndASyntaxErrorNamesFileAndLine) {
+  // Any valid layout is read (here: one line, keys in another order); the hand-written reader this
+  // replaced only knew the batch's own layout.
+  const fs::path d = out_dir("compact");
+  write(
+      d / "summary.json",
+      R"({"run":{"command":"crowdsight batch x.yaml"},"result_hash":"feed","seeds":2,"first_seed":7,)"
+      R"("scenario":"does/not/exist.yaml","bands":[{"count":1,"agent_pct":100.0,"min_m":0.0,"max_m":0.5}]})");
+  ev::ReportDef def;
+  const std::string html = slurp(ev::write_report(d.string(), def));
+  EXPECT_NE(html.find("<code>feed</code>"), std::string::npos);
+  EXPECT_NE(html.find("crowdsight batch x.yaml"), std::string::npos);
+  // A syntax error (missing comma on line 3) is bad input naming the file and the line.
+  write(d / "summary.json", "{\n  \"seeds\": 2,\n  \"first_seed\": 7\n  \"scenario\": \"x\"\n}\n");
+  try {
+    ev::write_report(d.string(), def);
+    ADD_FAILURE() << "a broken summary.json was accepted";
+  } catch (const crowdsight::sim::InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find((d / "summary.json").string() + ":4: json: not valid JSON"), std::string::npos)
+        << what;
+  }
+  EXPECT_THROW(ev::write_batch_plots(d.string()), crowdsight::sim::InputError);
+}

@@ -16,4 +16,4 @@ add_library(crowdsight_eval_score STATIC
 add_library(crowdsight::eval_score ALIAS crowdsight_eval_score)
 target_include_directories(crowdsight_eval_score PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(crowdsight_eval_score PUBLIC crowdsight::sim crowdsight::predictor
-                      PRIVATE TBB::tbb crowdsight_warnings)
+                      PRIVATE TBB::tbb nlohmann_json::nlohmann_json OpenSSL::Crypto crowdsight_warnings)

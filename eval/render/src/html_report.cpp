@@ -1,6 +1,7 @@
 // DIR/report.html: one self-contained page (images as base64 data URIs) with the scenario, our table
 // beside the paper's, the plots, a sample frame sequence t-dt, t, t+dt, the ablations, the run time
 // and the command that reproduces the batch.
+#include <crowdsight/eval/hashing.hpp>  // base64 (libcrypto)
 #include <crowdsight/eval/render_frame.hpp>
 #include <crowdsight/eval/render_report.hpp>
 #include <crowdsight/predictor/predictor.hpp>
@@ -25,35 +26,6 @@ namespace crowdsight::eval {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string base64(const std::string& in) {
-  static const char* k = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  out.reserve((in.size() + 2) / 3 * 4);
-  std::size_t i = 0;
-  for (; i + 2 < in.size(); i += 3) {
-    const unsigned v = (static_cast<unsigned char>(in[i]) << 16) |
-                       (static_cast<unsigned char>(in[i + 1]) << 8) | static_cast<unsigned char>(in[i + 2]);
-    out += k[(v >> 18) & 63];
-    out += k[(v >> 12) & 63];
-    out += k[(v >> 6) & 63];
-    out += k[v & 63];
-  }
-  if (i + 1 == in.size()) {
-    const unsigned v = static_cast<unsigned char>(in[i]) << 16;
-    out += k[(v >> 18) & 63];
-    out += k[(v >> 12) & 63];
-    out += "==";
-  } else if (i + 2 == in.size()) {
-    const unsigned v =
-        (static_cast<unsigned char>(in[i]) << 16) | (static_cast<unsigned char>(in[i + 1]) << 8);
-    out += k[(v >> 18) & 63];
-    out += k[(v >> 12) & 63];
-    out += k[(v >> 6) & 63];
-    out += '=';
-  }
-  return out;
-}
 
 std::string esc(const std::string& s) {
   std::string o;
@@ -261,7 +233,7 @@ std::string write_report(const std::string& dir_s, const ReportDef& def) {
   const auto plots = write_batch_plots(dir_s, def.plots);
   data::Json s;
   if (fs::exists(dir / "summary.json"))
-    s = data::parse_json(data::read_text((dir / "summary.json").string()));
+    s = data::read_json((dir / "summary.json").string());
   const std::string scenario_field = s.string("scenario");
   const data::Json* run = s.get("run");
 

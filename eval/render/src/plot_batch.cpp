@@ -389,7 +389,7 @@ std::vector<std::string> write_batch_plots(const std::string& dir_s, const PlotD
   if (fs::exists(dir / "scatter.csv")) plot_scatter(dir, def, out);
   if (fs::exists(dir / "cost_bins.csv")) plot_cost_bins(dir, def, out);
   if (fs::exists(dir / "summary.json")) {
-    const auto s = data::parse_json(data::read_text((dir / "summary.json").string()));
+    const auto s = data::read_json((dir / "summary.json").string());
     plot_bands(dir, s, def, out);
     plot_lead_time(dir, s, def, out);
     plot_ablations(dir, s, def, out);

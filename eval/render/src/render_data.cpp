@@ -1,5 +1,10 @@
 #include "render_data.hpp"
 
+#include <crowdsight/sim/diagnostics.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cstdlib>
@@ -113,160 +118,55 @@ std::string Json::string(const std::string& key, const std::string& fallback) co
 }
 
 namespace {
-struct Parser {
-  const std::string& t;
-  std::size_t i = 0;
-  int depth = 0;
-
-  [[noreturn]] void fail(const std::string& what) const {
-    throw std::runtime_error("JSON: " + what + " at byte " + std::to_string(i));
-  }
-  void ws() {
-    while (i < t.size() && std::isspace(static_cast<unsigned char>(t[i]))) ++i;
-  }
-  bool lit(const char* s) {
-    const std::string_view v(s);
-    if (t.compare(i, v.size(), v) == 0) {
-      i += v.size();
-      return true;
-    }
-    return false;
-  }
-  std::string str() {
-    if (t[i] != '"') fail("expected string");
-    ++i;
-    std::string out;
-    while (i < t.size() && t[i] != '"') {
-      char c = t[i++];
-      if (c == '\\') {
-        if (i >= t.size()) fail("bad escape");
-        c = t[i++];
-        switch (c) {
-          case 'n':
-            out += '\n';
-            break;
-          case 't':
-            out += '\t';
-            break;
-          case 'r':
-            out += '\r';
-            break;
-          case 'b':
-            out += '\b';
-            break;
-          case 'f':
-            out += '\f';
-            break;
-          case 'u': {
-            if (i + 4 > t.size()) fail("bad \\u escape");
-            const unsigned cp = static_cast<unsigned>(std::stoul(t.substr(i, 4), nullptr, 16));
-            i += 4;
-            if (cp < 0x80) {
-              out += static_cast<char>(cp);
-            } else if (cp < 0x800) {
-              out += static_cast<char>(0xC0 | (cp >> 6));
-              out += static_cast<char>(0x80 | (cp & 0x3F));
-            } else {
-              out += static_cast<char>(0xE0 | (cp >> 12));
-              out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
-              out += static_cast<char>(0x80 | (cp & 0x3F));
-            }
-            break;
-          }
-          default:
-            out += c;
-        }
-      } else {
-        out += c;
-      }
-    }
-    if (i >= t.size()) fail("unterminated string");
-    ++i;
-    return out;
-  }
-  Json value() {
-    if (++depth > 200) fail("nesting too deep");
-    ws();
-    if (i >= t.size()) fail("unexpected end");
-    Json j;
-    const char c = t[i];
-    if (c == '{') {
-      j.type = Json::Type::Object;
-      ++i;
-      ws();
-      if (i < t.size() && t[i] == '}') {
-        ++i;
-      } else {
-        while (true) {
-          ws();
-          std::string k = str();
-          ws();
-          if (i >= t.size() || t[i] != ':') fail("expected ':'");
-          ++i;
-          j.obj.emplace_back(std::move(k), value());
-          ws();
-          if (i < t.size() && t[i] == ',') {
-            ++i;
-            continue;
-          }
-          if (i < t.size() && t[i] == '}') {
-            ++i;
-            break;
-          }
-          fail("expected ',' or '}'");
-        }
-      }
-    } else if (c == '[') {
-      j.type = Json::Type::Array;
-      ++i;
-      ws();
-      if (i < t.size() && t[i] == ']') {
-        ++i;
-      } else {
-        while (true) {
-          j.arr.push_back(value());
-          ws();
-          if (i < t.size() && t[i] == ',') {
-            ++i;
-            continue;
-          }
-          if (i < t.size() && t[i] == ']') {
-            ++i;
-            break;
-          }
-          fail("expected ',' or ']'");
-        }
-      }
-    } else if (c == '"') {
-      j.type = Json::Type::String;
-      j.s = str();
-    } else if (lit("true")) {
+Json from_nlohmann(const nlohmann::ordered_json& v) {
+  Json j;
+  switch (v.type()) {
+    case nlohmann::ordered_json::value_t::null:
+    case nlohmann::ordered_json::value_t::discarded:
+      break;
+    case nlohmann::ordered_json::value_t::boolean:
       j.type = Json::Type::Bool;
-      j.b = true;
-    } else if (lit("false")) {
-      j.type = Json::Type::Bool;
-    } else if (lit("null")) {
-      j.type = Json::Type::Null;
-    } else {
-      const char* begin = t.c_str() + i;
-      char* end = nullptr;
-      j.n = std::strtod(begin, &end);
-      if (end == begin) fail("unexpected character");
-      i += static_cast<std::size_t>(end - begin);
+      j.b = v.get<bool>();
+      break;
+    case nlohmann::ordered_json::value_t::number_integer:
+    case nlohmann::ordered_json::value_t::number_unsigned:
+    case nlohmann::ordered_json::value_t::number_float:
       j.type = Json::Type::Number;
-    }
-    --depth;
-    return j;
+      j.n = v.get<double>();
+      break;
+    case nlohmann::ordered_json::value_t::string:
+      j.type = Json::Type::String;
+      j.s = v.get<std::string>();
+      break;
+    case nlohmann::ordered_json::value_t::array:
+      j.type = Json::Type::Array;
+      j.arr.reserve(v.size());
+      for (const auto& e : v) j.arr.push_back(from_nlohmann(e));
+      break;
+    case nlohmann::ordered_json::value_t::object:
+      j.type = Json::Type::Object;
+      j.obj.reserve(v.size());
+      for (const auto& [k, e] : v.items()) j.obj.emplace_back(k, from_nlohmann(e));
+      break;
+    case nlohmann::ordered_json::value_t::binary:
+      throw std::runtime_error("JSON: unexpected binary value");
   }
-};
+  return j;
+}
 }  // namespace
 
-Json parse_json(const std::string& text) {
-  Parser p{text};
-  Json j = p.value();
-  p.ws();
-  if (p.i != text.size()) p.fail("trailing characters");
-  return j;
+Json read_json(const std::string& path) {
+  const std::string text = read_text(path);
+  try {
+    return from_nlohmann(nlohmann::ordered_json::parse(text));
+  } catch (const nlohmann::ordered_json::parse_error& e) {
+    const auto upto = std::min<std::size_t>(e.byte > 0 ? e.byte - 1 : 0, text.size());
+    const int line =
+        1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(upto), '\n'));
+    std::string what = e.what();
+    if (const auto p = what.find("] "); p != std::string::npos) what = what.substr(p + 2);
+    throw sim::InputError(sim::Diagnostic{path, line, "json", "not valid JSON (" + what + ")"});
+  }
 }
 
 }  // namespace crowdsight::eval::data

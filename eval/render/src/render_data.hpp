@@ -1,5 +1,6 @@
-// Internal readers for the report: CSV tables read by header name (extra columns ignored) and a small
-// JSON parser for summary.json. Both are lenient about what they do not use and strict about syntax.
+// Internal readers for the report: CSV tables read by header name (extra columns ignored) and
+// summary.json (parsed by nlohmann-json, held as a small tree the plots and the page walk). Both are
+// lenient about what they do not use and strict about syntax.
 #pragma once
 
 #include <map>
@@ -41,8 +42,9 @@ struct Json {
   bool is_object() const { return type == Type::Object; }
 };
 
-/// Parse JSON text. Throws std::runtime_error with the byte offset on a syntax error.
-Json parse_json(const std::string& text);
+/// Read and parse a JSON file (nlohmann-json). Throws std::runtime_error if it cannot be read and
+/// sim::InputError `path:line: json: not valid JSON (...)` on a syntax error.
+Json read_json(const std::string& path);
 std::string read_text(const std::string& path);
 
 }  // namespace crowdsight::eval::data

@@ -10,6 +10,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
+#include <nlohmann/json.hpp>
 
 #include <signal.h>
 #include <unistd.h>
@@ -74,73 +75,86 @@ struct Manifest {
   int shard_k = 0, shard_n = 1;
 };
 
+using Json = nlohmann::ordered_json;
+
 std::string manifest_json(const Manifest& m) {
-  std::string s = "{\n";
-  s += "  \"format\": " + std::to_string(m.format) + ",\n";
-  s += "  \"config_hash\": " + json_string(m.config_hash) + ",\n";
-  s += "  \"scenario\": " + json_string(m.scenario_path) + ",\n";
-  s += "  \"scenario_name\": " + json_string(m.scenario_name) + ",\n";
-  s += "  \"scenario_hash\": " + json_string(m.scenario_hash) + ",\n";
-  s += "  \"variants\": " + json_string(m.variants) + ",\n";
-  s += "  \"eval\": " + json_string(m.eval) + ",\n";
-  s += "  \"first_seed\": " + std::to_string(m.first_seed) + ",\n";
-  s += "  \"seeds\": " + std::to_string(m.seeds) + ",\n";
-  s += "  \"shard\": \"" + std::to_string(m.shard_k) + "/" + std::to_string(m.shard_n) + "\"\n";
-  return s + "}\n";
+  const Json j{{"format", m.format},
+               {"config_hash", m.config_hash},
+               {"scenario", m.scenario_path},
+               {"scenario_name", m.scenario_name},
+               {"scenario_hash", m.scenario_hash},
+               {"variants", m.variants},
+               {"eval", m.eval},
+               {"first_seed", m.first_seed},
+               {"seeds", m.seeds},
+               {"shard", std::to_string(m.shard_k) + "/" + std::to_string(m.shard_n)}};
+  return j.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
 }
 
-// Minimal reader for the manifest we write ourselves: "key": "string" or "key": number.
-std::optional<std::string> json_field(const std::string& text, const std::string& key) {
-  const std::string k = "\"" + key + "\": ";
-  const auto p = text.find(k);
-  if (p == std::string::npos) return std::nullopt;
-  std::size_t i = p + k.size();
-  if (i < text.size() && text[i] == '"') {
-    std::string out;
-    for (++i; i < text.size() && text[i] != '"'; ++i) {
-      if (text[i] == '\\' && i + 1 < text.size()) ++i;
-      out += text[i];
-    }
-    if (i >= text.size()) return std::nullopt;
-    return out;
-  }
-  const auto e = text.find_first_of(",\n}", i);
-  if (e == std::string::npos) return std::nullopt;
-  return text.substr(i, e - i);
+sim::InputError input_error(const std::string& file, const std::string& key, const std::string& message,
+                            int line = 0) {
+  return sim::InputError(sim::Diagnostic{file, line, key, message});
 }
 
-std::optional<Manifest> read_manifest(const fs::path& dir) {
-  const std::string t = read_text(dir / "manifest.json");
-  if (t.empty()) return std::nullopt;
-  Manifest m;
+/// DIR/manifest.json, every field required and of the type manifest_json() writes. Throws
+/// sim::InputError naming the file (and the line, or the field) when it is absent, not JSON or
+/// incomplete.
+Manifest read_manifest(const fs::path& dir) {
+  const fs::path path = dir / "manifest.json";
+  const std::string file = path.string();
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw input_error(file, "manifest", "missing or unreadable: not a crowdsight batch directory");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  const std::string text = ss.str();
+  Json j;
   try {
-    auto get = [&](const char* k) {
-      auto v = json_field(t, k);
-      if (!v) throw std::runtime_error(k);
-      return *v;
-    };
-    m.format = std::stoi(get("format"));
-    m.config_hash = get("config_hash");
-    m.scenario_path = get("scenario");
-    m.scenario_name = get("scenario_name");
-    m.scenario_hash = get("scenario_hash");
-    m.variants = get("variants");
-    m.eval = get("eval");
-    m.first_seed = std::stoull(get("first_seed"));
-    m.seeds = std::stoll(get("seeds"));
-    const std::string sh = get("shard");
-    const auto slash = sh.find('/');
-    if (slash == std::string::npos) throw std::runtime_error("shard");
-    m.shard_k = std::stoi(sh.substr(0, slash));
-    m.shard_n = std::stoi(sh.substr(slash + 1));
-  } catch (const std::exception&) {
-    return std::nullopt;
+    j = Json::parse(text);
+  } catch (const Json::parse_error& e) {
+    const auto upto = std::min<std::size_t>(e.byte > 0 ? e.byte - 1 : 0, text.size());
+    const int line =
+        1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(upto), '\n'));
+    std::string what = e.what();  // "[json.exception.parse_error.101] parse error at line 1, ...: ..."
+    if (const auto p = what.find("] "); p != std::string::npos) what = what.substr(p + 2);
+    throw input_error(file, "manifest", "not valid JSON (" + what + ")", line);
   }
+  if (!j.is_object()) throw input_error(file, "manifest", "must be a JSON object");
+  auto field = [&](const char* key) -> const Json& {
+    const auto it = j.find(key);
+    if (it == j.end()) throw input_error(file, key, "required field is missing");
+    return *it;
+  };
+  auto str = [&](const char* key) {
+    const Json& v = field(key);
+    if (!v.is_string()) throw input_error(file, key, "must be a string, got " + v.dump());
+    return v.get<std::string>();
+  };
+  auto integer = [&](const char* key, bool non_negative) {
+    const Json& v = field(key);
+    if (!v.is_number_integer() || (non_negative && !v.is_number_unsigned()))
+      throw input_error(file, key,
+                        std::string("must be ") + (non_negative ? "a non-negative integer" : "an integer") +
+                            ", got " + v.dump());
+    return v;
+  };
+  Manifest m;
+  m.format = integer("format", false).get<int>();
+  m.config_hash = str("config_hash");
+  m.scenario_path = str("scenario");
+  m.scenario_name = str("scenario_name");
+  m.scenario_hash = str("scenario_hash");
+  m.variants = str("variants");
+  m.eval = str("eval");
+  m.first_seed = integer("first_seed", true).get<std::uint64_t>();
+  m.seeds = integer("seeds", true).get<std::int64_t>();
+  const std::string sh = str("shard");
+  int k = -1, n = 0;
+  char extra = 0;
+  if (std::sscanf(sh.c_str(), "%d/%d%c", &k, &n, &extra) != 2 || n < 1 || k < 0 || k >= n)
+    throw input_error(file, "shard", "must be \"k/N\" with 0 <= k < N, got \"" + sh + "\"");
+  m.shard_k = k;
+  m.shard_n = n;
   return m;
-}
-
-sim::InputError input_error(const std::string& file, const std::string& key, const std::string& message) {
-  return sim::InputError(sim::Diagnostic{file, 0, key, message});
 }
 
 /// Seed files left as path.tmp.<pid> by a killed process whose pid is gone.
@@ -310,19 +324,23 @@ BatchReport run_batch(const BatchOptions& o, std::ostream& log) {
   man.shard_k = o.shard_k;
   man.shard_n = o.shard_n;
   if (fs::exists(dir / "manifest.json")) {
-    const auto old = read_manifest(dir);
-    if (!old)
-      throw input_error((dir / "manifest.json").string(), "manifest",
-                        "unreadable; not a crowdsight batch directory? use another --out or delete it");
-    if (old->config_hash != cfg) {
+    Manifest old;
+    try {
+      old = read_manifest(dir);
+    } catch (const sim::InputError& e) {
+      auto diags = e.diagnostics();
+      for (auto& d : diags) d.message += "; use another --out or delete the directory";
+      throw sim::InputError(std::move(diags));
+    }
+    if (old.config_hash != cfg) {
       std::string what;
-      if (old->format != man.format)
-        what += " format version " + std::to_string(old->format) + " -> " + std::to_string(man.format) + ";";
-      if (old->scenario_hash != man.scenario_hash)
-        what += " scenario file content (" + old->scenario_path + " -> " + o.scenario_path + ");";
-      if (old->variants != man.variants)
-        what += " variants (" + old->variants + " -> " + man.variants + ", --ablations/--no-ablations);";
-      if (old->eval != man.eval) what += " evaluation settings (" + old->eval + " -> " + man.eval + ");";
+      if (old.format != man.format)
+        what += " format version " + std::to_string(old.format) + " -> " + std::to_string(man.format) + ";";
+      if (old.scenario_hash != man.scenario_hash)
+        what += " scenario file content (" + old.scenario_path + " -> " + o.scenario_path + ");";
+      if (old.variants != man.variants)
+        what += " variants (" + old.variants + " -> " + man.variants + ", --ablations/--no-ablations);";
+      if (old.eval != man.eval) what += " evaluation settings (" + old.eval + " -> " + man.eval + ");";
       throw input_error((dir / "manifest.json").string(), "config_hash",
                         "this directory holds results of a different configuration:" + what +
                             " refusing to mix them; use another --out or delete the directory");
@@ -396,18 +414,17 @@ BatchReport merge_batches(const std::vector<std::string>& dirs, const std::strin
   std::vector<Manifest> mans;
   for (const auto& d : dirs) {
     const auto m = read_manifest(d);
-    if (!m) throw input_error((fs::path(d) / "manifest.json").string(), "manifest", "missing or unreadable");
     if (!mans.empty()) {
       const auto& a = mans.front();
-      if (m->config_hash != a.config_hash)
+      if (m.config_hash != a.config_hash)
         throw input_error((fs::path(d) / "manifest.json").string(), "config_hash",
-                          "differs from " + dirs.front() + " (" + m->config_hash + " vs " + a.config_hash +
+                          "differs from " + dirs.front() + " (" + m.config_hash + " vs " + a.config_hash +
                               "): shards of different configurations cannot be merged");
-      if (m->first_seed != a.first_seed || m->seeds != a.seeds)
+      if (m.first_seed != a.first_seed || m.seeds != a.seeds)
         throw input_error((fs::path(d) / "manifest.json").string(), "seeds",
                           "seed range differs from " + dirs.front());
     }
-    mans.push_back(*m);
+    mans.push_back(m);
   }
   Manifest man = mans.front();
   man.shard_k = 0;
@@ -415,7 +432,7 @@ BatchReport merge_batches(const std::vector<std::string>& dirs, const std::strin
   const fs::path od(out);
   if (fs::exists(od / "manifest.json")) {
     const auto old = read_manifest(od);
-    if (!old || old->config_hash != man.config_hash)
+    if (old.config_hash != man.config_hash)
       throw input_error((od / "manifest.json").string(), "config_hash",
                         "the output directory holds results of a different configuration");
   }

@@ -1,4 +1,4 @@
-// Aggregating seed files into the batch's numbers, and summary.json (hand-written JSON).
+// Aggregating seed files into the batch's numbers, and summary.json (written with nlohmann-json).
 #pragma once
 
 #include <crowdsight/eval/batch.hpp>
@@ -41,9 +41,8 @@ struct RunInfo {
   std::int64_t seeds_run = 0, seeds_reused = 0;
 };
 
+/// summary.json's text: fields in a fixed order, 2-space indentation, numbers rounded to the
+/// decimals of eval/README.md section 7 and printed as the shortest decimal that reads back the same.
 std::string summary_json(const Aggregate& a, const RunInfo& info);
-
-/// JSON string literal with escapes.
-std::string json_string(const std::string& s);
 
 }  // namespace crowdsight::eval
