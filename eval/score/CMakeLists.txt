@@ -6,6 +6,7 @@ add_library(crowdsight_eval_score STATIC
   src/shadow.cpp
   src/occupancy.cpp
   src/bootstrap.cpp
+  src/benchmark.cpp
   src/metrics.cpp
   src/baseline.cpp
   src/hashing.cpp

@@ -6,23 +6,36 @@
 
 namespace crowdsight::eval {
 
-std::optional<std::array<double, 2>> bootstrap_ci(
-    std::size_t seeds, const std::function<std::optional<double>(std::span<const int>)>& metric,
+std::vector<std::optional<std::array<double, 2>>> bootstrap_cis(
+    std::size_t seeds, std::size_t count,
+    const std::function<std::vector<std::optional<double>>(std::span<const int>)>& metrics,
     const BootstrapDef& def) {
-  if (seeds == 0 || def.replicates <= 0) return std::nullopt;
+  std::vector<std::optional<std::array<double, 2>>> out(count);
+  if (seeds == 0 || def.replicates <= 0) return out;
   sim::Rng rng(def.seed);
   std::vector<int> w(seeds);
-  std::vector<double> values;
-  values.reserve(static_cast<std::size_t>(def.replicates));
+  std::vector<std::vector<double>> values(count);
   for (int r = 0; r < def.replicates; ++r) {
     std::fill(w.begin(), w.end(), 0);
     for (std::size_t i = 0; i < seeds; ++i)
       ++w[static_cast<std::size_t>(rng.uniform_int(0, static_cast<std::int64_t>(seeds) - 1))];
-    if (const auto v = metric(w)) values.push_back(*v);
+    const auto v = metrics(w);
+    for (std::size_t k = 0; k < count && k < v.size(); ++k)
+      if (v[k]) values[k].push_back(*v[k]);
   }
-  if (values.size() * 2 < static_cast<std::size_t>(def.replicates)) return std::nullopt;
   const double a = (1.0 - def.level) / 2.0;
-  return std::array<double, 2>{*quantile(values, a), *quantile(values, 1.0 - a)};
+  for (std::size_t k = 0; k < count; ++k)
+    if (values[k].size() * 2 >= static_cast<std::size_t>(def.replicates))
+      out[k] = std::array<double, 2>{*quantile(values[k], a), *quantile(values[k], 1.0 - a)};
+  return out;
+}
+
+std::optional<std::array<double, 2>> bootstrap_ci(
+    std::size_t seeds, const std::function<std::optional<double>(std::span<const int>)>& metric,
+    const BootstrapDef& def) {
+  return bootstrap_cis(
+      seeds, 1, [&](std::span<const int> w) { return std::vector<std::optional<double>>{metric(w)}; },
+      def)[0];
 }
 
 }  // namespace crowdsight::eval

@@ -110,8 +110,15 @@ double false_alarm_area(const OccupancyCounts& c, int t, double cell, std::int64
 }
 
 int matched_threshold(const OccupancyCounts& c, double budget_m2, double cell, std::int64_t frames) {
+  if (frames <= 0) return 1;
+  std::array<double, kScoreLevels + 1> fp{};  // fp[t] = free cells with score >= t
+  for (int s = kScoreLevels - 1; s >= 0; --s) {
+    fp[s] = fp[s + 1];
+    for (const auto& row : c.n) fp[s] += static_cast<double>(row[0][s]);
+  }
+  const double scale = cell * cell / static_cast<double>(frames);
   for (int t = 1; t < kScoreLevels; ++t)
-    if (false_alarm_area(c, t, cell, frames) <= budget_m2 * (1 + 1e-12)) return t;
+    if (fp[t] * scale <= budget_m2 * (1 + 1e-12)) return t;
   return kScoreLevels;
 }
 
@@ -177,16 +184,23 @@ void HiddenGrid::build(const sim::Frame& frame, std::span<const sim::Obstacle> o
         if (inside(p)) cell = t;
       }
   };
+  // Cells inside an entity the LiDAR sees this frame are known, not hidden: they are left out.
+  const auto known = static_cast<CellTruth>(kTruthCount);
   for (const auto& o : obstacles) {
     if (!is_scored_obstacle(o, def_)) continue;
     if ((o.bound_center - Vec2(rx, ry)).norm() > R + o.bound_radius + c) continue;
-    mark(o.bound_center, o.bound_radius, CellTruth::Static,
+    const bool seen =
+        static_cast<std::size_t>(o.id) < frame.obstacle_seen.size() && frame.obstacle_seen[o.id];
+    mark(o.bound_center, o.bound_radius, seen ? known : CellTruth::Static,
          [&](const Vec2& p) { return distance_to_obstacle(o.shape, p) <= 0.0; });
   }
-  for (const auto& ps : frame.people) {
+  for (std::size_t i = 0; i < frame.people.size(); ++i) {
+    const auto& ps = frame.people[i];
     if (!ps.present) continue;
     const double pr = def_.person_radius;
-    mark(ps.position, pr, CellTruth::Person, [&](const Vec2& p) { return (p - ps.position).norm() <= pr; });
+    const bool seen = i < frame.person_visible.size() && frame.person_visible[i];
+    mark(ps.position, pr, seen ? known : CellTruth::Person,
+         [&](const Vec2& p) { return (p - ps.position).norm() <= pr; });
   }
 
   cells_.clear();
@@ -196,8 +210,9 @@ void HiddenGrid::build(const sim::Frame& frame, std::span<const sim::Obstacle> o
       const double r = scan.ranges[static_cast<std::size_t>(g.ray)];
       hidden = !std::isfinite(r) || (r < scan.range_max && g.distance > r);
     }
-    if (!hidden) continue;
-    cells_.push_back({g.index, truth_[static_cast<std::size_t>(g.index)], g.band});
+    const CellTruth t = truth_[static_cast<std::size_t>(g.index)];
+    if (!hidden || t == known) continue;
+    cells_.push_back({g.index, t, g.band});
   }
 }
 

@@ -1,5 +1,7 @@
 #include <crowdsight/eval/summary.hpp>
 
+#include <crowdsight/eval/baseline.hpp>
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -23,6 +25,8 @@ void Aggregate::add_seed(const SeedResult& r, const EvalDef& def) {
   for (std::size_t v = 0; v < stats.size() && v < r.stats.size(); ++v) stats[v].merge(r.stats[v]);
   frames += r.frames;
   ++seeds;
+  per_seed.push_back(SeedCompact::of(r));
+  benchmark_.reset();
   for (const auto& x : r.records) {
     if (x.band >= band_count(def)) continue;
     const auto m = static_cast<std::size_t>(x.sampling), c = static_cast<std::size_t>(x.cls);
@@ -30,6 +34,11 @@ void Aggregate::add_seed(const SeedResult& r, const EvalDef& def) {
     ++bin_count[m][c][b];
     bin_error[m][c][b] += x.error;
   }
+}
+
+const Benchmark& Aggregate::benchmark(const EvalDef& def) const {
+  if (!benchmark_) benchmark_ = compute_benchmark(variants, stats, per_seed, frames, def);
+  return *benchmark_;
 }
 
 namespace {
@@ -75,8 +84,9 @@ Json mean_errors_json(const TableCounts& t) {
 }
 
 Json table_json(const TableCounts& t, const EvalDef& def, std::int64_t frames) {
-  Json o{
-      {"predictions", num(t.in_range())}, {"beyond_range", num(t.beyond())}, {"obstacle_self", num(t.self())}};
+  Json o{{"predictions", num(t.in_range())},
+         {"beyond_range", num(t.beyond())},
+         {"obstacle_self", num(t.self())}};
   if (frames > 0) o["per_frame"] = num(static_cast<double>(t.in_range()) / static_cast<double>(frames), 4);
   o["incorrect_pct"] = num(t.overall_pct(PredClass::Incorrect), 2);
   o["unseen_pct"] = num(t.overall_pct(PredClass::Unseen), 2);
@@ -107,6 +117,94 @@ Json lead_json(const RecallStats& r) {
                         {"count", num(h[static_cast<std::size_t>(i)])}});
   o["histogram"] = std::move(hist);
   return o;
+}
+
+Json opt(const std::optional<std::array<double, 2>>& ci, int digits) {
+  if (!ci) return nullptr;
+  return Json::array({num((*ci)[0], digits), num((*ci)[1], digits)});
+}
+
+Json occupancy_json(const OccupancyMetrics& m) {
+  return Json{{"ap", num(m.ap)},
+              {"auroc", num(m.auroc)},
+              {"brier", num(m.brier, 6)},
+              {"precision", num(m.precision)},
+              {"recall", num(m.recall)},
+              {"false_alarm_m2", num(m.false_alarm_m2, 5)},
+              {"positives", num(m.positives)},
+              {"negatives", num(m.negatives)}};
+}
+
+Json quantiles_json(const Quantiles& q) {
+  return Json{{"count", num(q.count)}, {"mean", num(q.mean, 3)},     {"p10", num(q.p10, 3)},
+              {"p25", num(q.p25, 3)},  {"median", num(q.median, 3)}, {"p75", num(q.p75, 3)},
+              {"p90", num(q.p90, 3)}};
+}
+
+/// The paper comparison of one table (Self excluded, headline reading), plus the strict Unseen.
+Json paper_json(const TableCounts& t, const TableCounts& strict, const EvalDef& def) {
+  Json o{{"predictions", num(t.in_range_paper())},
+         {"self", num(t.self())},
+         {"incorrect_pct", num(t.overall_pct_paper(PredClass::Incorrect), 2)},
+         {"unseen_pct", num(t.overall_pct_paper(PredClass::Unseen), 2)},
+         {"unseen_strict_pct", num(strict.overall_pct_paper(PredClass::Unseen), 2)},
+         {"reading", std::string(kReadingNames[static_cast<int>(kHeadlineReading)])}};
+  Json bands = Json::array();
+  for (int b = 0; b < t.bands(); ++b) {
+    Json x{{"min_m", num(b * def.band_width, 2)},
+           {"max_m", num((b + 1) * def.band_width, 2)},
+           {"count", num(t.band_total_paper(b))},
+           {"self", num(t.counts[static_cast<std::size_t>(b)][static_cast<std::size_t>(PredClass::Self)])}};
+    for (auto c : {PredClass::Agent, PredClass::Obstacle, PredClass::Incorrect, PredClass::Unseen})
+      x[std::string(kClassNames[static_cast<int>(c)]) + "_pct"] = num(t.pct_paper(b, c), 2);
+    x["unseen_strict_pct"] = num(strict.pct_paper(b, PredClass::Unseen), 2);
+    bands.push_back(std::move(x));
+  }
+  o["bands"] = std::move(bands);
+  return o;
+}
+
+void add_benchmark(Json& s, const Aggregate& a, const EvalDef& def) {
+  if (a.stats.empty()) return;
+  const auto& full = a.stats[0];
+  const Benchmark& b = a.benchmark(def);
+  s["self_predictions"] = num(full.table_location[0].self());
+  s["paper_table"] = paper_json(full.table_location[0], full.table[0], def);
+  s["per_frame"] = paper_json(full.table_location[1], full.table[1], def);
+  Json occ = Json::object();
+  for (const auto& o : b.occupancy) {
+    Json x = occupancy_json(o.all);
+    x["static"] = occupancy_json(o.statics);
+    x["people"] = occupancy_json(o.people);
+    Json bands = Json::array();
+    for (const auto& m : o.bands) bands.push_back(occupancy_json(m));
+    x["bands"] = std::move(bands);
+    occ[o.variant] = std::move(x);
+  }
+  s["occupancy"] = std::move(occ);
+  s["occupancy_def"] = Json{{"cell_m", num(def.cell)},
+                            {"threshold_cost", kOccupancyThreshold},
+                            {"lidar_only_forget_s", num(LidarMemoryDef{}.forget_s)},
+                            {"budget_m2", num(b.budget_m2, 5)}};
+  Json rm = Json::object(), rmo = Json::object(), th = Json::object();
+  for (const auto& o : b.occupancy) {
+    rm[o.variant] = num(o.recall_matched);
+    rmo[o.variant] = num(o.recall_matched_obstacles);
+    th[o.variant] = o.matched_threshold;
+  }
+  s["hidden_recall_matched"] = std::move(rm);
+  s["hidden_recall_matched_obstacles"] = std::move(rmo);
+  s["matched_threshold"] = std::move(th);
+  Json lead{{"interval_s", quantiles_json(b.interval_s)}};
+  Json lv = Json::object(), lvo = Json::object();
+  for (const auto& [k, q] : b.lead_vs_lidar_only) lv[k] = quantiles_json(q);
+  for (const auto& [k, q] : b.lead_vs_lidar_only_obstacles) lvo[k] = quantiles_json(q);
+  lead["lead_vs_lidar_only_s"] = std::move(lv);
+  lead["lead_vs_lidar_only_obstacles_s"] = std::move(lvo);
+  s["lead_time_v2"] = std::move(lead);
+  Json ci = Json::object();
+  for (const auto& [k, v] : b.ci95) ci[k] = opt(v, k.find("pct") != std::string::npos ? 2 : 4);
+  s["ci95"] = std::move(ci);
 }
 
 }  // namespace
@@ -164,11 +262,10 @@ std::string summary_json(const Aggregate& a, const RunInfo& info) {
                              {"mean_error_m", mean_errors_json(st.table[0])}};
   }
   s["ablations"] = std::move(ab);
-  s["eval"] = Json{{"person_radius_m", num(def.person_radius)},
-                   {"correct_radius_m", num(def.correct_radius)},
-                   {"band_width_m", num(def.band_width)},
-                   {"max_range_m", num(def.max_range)},
-                   {"include_boundary", def.include_boundary}};
+  add_benchmark(s, a, def);
+  s["eval"] = Json{{"person_radius_m", num(def.person_radius)}, {"correct_radius_m", num(def.correct_radius)},
+                   {"band_width_m", num(def.band_width)},       {"max_range_m", num(def.max_range)},
+                   {"include_boundary", def.include_boundary},  {"cell_m", num(def.cell)}};
   s["config_hash"] = info.config_hash;
   s["result_hash"] = a.result_hash;
   s["run"] = Json{{"wall_time_s", num(info.wall_s, 3)},

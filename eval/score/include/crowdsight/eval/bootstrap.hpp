@@ -6,6 +6,7 @@
 #include <functional>
 #include <optional>
 #include <span>
+#include <vector>
 
 namespace crowdsight::eval {
 
@@ -21,6 +22,13 @@ struct BootstrapDef {
 /// there are no seeds or fewer than half the replicates are defined.
 std::optional<std::array<double, 2>> bootstrap_ci(
     std::size_t seeds, const std::function<std::optional<double>(std::span<const int>)>& metric,
+    const BootstrapDef& def = {});
+
+/// Several metrics from the same resampled seed sets: `metrics(weights)` returns one value per metric
+/// (`count` of them); one interval per metric, as bootstrap_ci would give it.
+std::vector<std::optional<std::array<double, 2>>> bootstrap_cis(
+    std::size_t seeds, std::size_t count,
+    const std::function<std::vector<std::optional<double>>(std::span<const int>)>& metrics,
     const BootstrapDef& def = {});
 
 }  // namespace crowdsight::eval

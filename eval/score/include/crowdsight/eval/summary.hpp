@@ -2,8 +2,10 @@
 #pragma once
 
 #include <crowdsight/eval/batch.hpp>
+#include <crowdsight/eval/benchmark.hpp>
 
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,7 +24,14 @@ struct Aggregate {
   std::array<std::array<std::array<std::int64_t, kCostBins>, kClassCount>, 2> bin_count{};
   std::array<std::array<std::array<double, kCostBins>, kClassCount>, 2> bin_error{};
 
+  std::vector<SeedCompact> per_seed;  ///< what the bootstrap resamples, in seed order
+
   void add_seed(const SeedResult& r, const EvalDef& def);
+  /// The occlusion benchmark's numbers (computed once, on first use, after the last add_seed).
+  const Benchmark& benchmark(const EvalDef& def) const;
+
+ private:
+  mutable std::optional<Benchmark> benchmark_;
 };
 
 /// Cost bin of a cost in [0, 1] (the last bin includes 1).
