@@ -388,3 +388,41 @@ TEST(EvalBatch, BadManifestIsRefusedNamingTheFileAndField) {
   ASSERT_EQ(run(batch, d / "log.txt"), 0) << slurp(d / "log.txt");
   EXPECT_NE(slurp(d / "log.txt").find("1 seed(s) already done, 0 to run"), std::string::npos);
 }
+
+TEST(EvalBatch, HelpShowsPlainFlagNamesAndOptionErrorsNameTheOptionOnce) {
+  const auto d = work_dir("flags");
+  ASSERT_EQ(run("batch --help", d / "help.txt"), 0);
+  const std::string help = slurp(d / "help.txt");
+  EXPECT_EQ(help.find('{'), std::string::npos) << "CLI11 default-value syntax leaked into --help:\n" << help;
+  for (const char* flag : {"--no-progress ", "--no-ablations ", "--ablations "})
+    EXPECT_NE(help.find(flag), std::string::npos) << flag << " missing from:\n" << help;
+  // The flags still do what they say.
+  const auto sc = short_scenario(d, 5);
+  ASSERT_EQ(
+      run("batch " + sc.string() + " --seeds 2 --no-ablations --out " + (d / "p").string(), d / "log.txt"),
+      0);
+  EXPECT_NE(slurp(d / "log.txt").find("[batch] 2/2 seeds"), std::string::npos) << slurp(d / "log.txt");
+  EXPECT_FALSE(summary(d / "p")["ablations"].contains("no_clearing"));
+  ASSERT_EQ(
+      run("batch " + sc.string() + " --seeds 2 --no-progress --out " + (d / "q").string(), d / "log.txt"), 0);
+  EXPECT_EQ(slurp(d / "log.txt").find("2/2 seeds"), std::string::npos) << slurp(d / "log.txt");
+  EXPECT_TRUE(summary(d / "q")["ablations"].contains("no_clearing"));
+  EXPECT_EQ(run("batch " + sc.string() + " --seeds 2 --ablations --no-ablations --out " + (d / "r").string(),
+                d / "log.txt"),
+            2);
+  // Bad option values: "--seeds: must be >= 1, got 0", not "--seeds: seeds: must be >= 1".
+  const std::pair<const char*, const char*> cases[] = {
+      {"--seeds 0", "--seeds: must be >= 1, got 0"},
+      {"--jobs -3", "--jobs: must be >= 0 (0 = all cores), got -3"},
+      {"--shard 3/3", "--shard: must be k/N with 0 <= k < N, got 3/3"},
+      {"--shard two", "--shard: expected k/N, got 'two'"}};
+  for (const auto& [args, message] : cases) {
+    EXPECT_EQ(run("batch " + sc.string() + " " + args + " --out " + (d / "x").string(), d / "log.txt"), 2)
+        << args;
+    const std::string log = slurp(d / "log.txt");
+    EXPECT_NE(log.find(message), std::string::npos) << args << ":\n" << log;
+    for (const char* twice : {"seeds: seeds", "jobs: jobs", "shard: shard"})
+      EXPECT_EQ(log.find(twice), std::string::npos) << log;
+  }
+  EXPECT_FALSE(fs::exists(d / "x" / "manifest.json"));
+}

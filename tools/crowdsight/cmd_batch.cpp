@@ -21,6 +21,11 @@ std::string joined_command(int argc, char** argv) {
 void add_batch(CLI::App& app, int argc, char** argv) {
   auto o = std::make_shared<eval::BatchOptions>();
   auto shard = std::make_shared<std::string>();
+  // Plain flags (CLI11 prints "!--no-x" and "--x{false}" names as "--x{false}" in --help).
+  struct Flags {
+    bool ablations = false, no_ablations = false, no_progress = false;
+  };
+  auto flags = std::make_shared<Flags>();
   auto* cmd =
       app.add_subcommand("batch", "Evaluate the predictor (and its ablations) over many seeds of a scenario");
   cmd->add_option("FILE", o->scenario_path, "Scenario YAML file")->required();
@@ -29,12 +34,16 @@ void add_batch(CLI::App& app, int argc, char** argv) {
   cmd->add_option("--jobs,-j", o->jobs, "Parallel seeds (0 = all cores); results do not depend on it")
       ->capture_default_str();
   cmd->add_option("--shard", *shard, "k/N: run only the seeds first+i with i mod N == k (0 <= k < N)");
-  cmd->add_flag("--ablations,!--no-ablations", o->ablations,
-                "Also run no_clearing/no_fusion/no_decay/front_only/side_only (default on)");
+  auto* with = cmd->add_flag("--ablations", flags->ablations,
+                             "Also run no_clearing/no_fusion/no_decay/front_only/side_only (the default)");
+  cmd->add_flag("--no-ablations", flags->no_ablations, "Only the full predictor and the LiDAR-only baseline")
+      ->excludes(with);
   cmd->add_option("--out,-o", o->out_dir, "Output directory (default out/<scenario name>)");
-  cmd->add_flag("--no-progress{false}", o->progress, "Do not print the progress line");
+  cmd->add_flag("--no-progress", flags->no_progress, "Do not print the progress line");
   const std::string command = joined_command(argc, argv);
-  cmd->callback([o, shard, command] {
+  cmd->callback([o, shard, flags, command] {
+    o->ablations = !flags->no_ablations;
+    o->progress = !flags->no_progress;
     if (!shard->empty()) {
       const auto slash = shard->find('/');
       try {
@@ -44,7 +53,7 @@ void add_batch(CLI::App& app, int argc, char** argv) {
         o->shard_n = std::stoi(shard->substr(slash + 1), &b);
         if (a != slash || b != shard->size() - slash - 1) throw std::invalid_argument("junk");
       } catch (const std::exception&) {
-        throw sim::InputError(sim::Diagnostic{"--shard", 0, "shard", "expected k/N, got '" + *shard + "'"});
+        throw sim::InputError(sim::Diagnostic{"--shard", 0, "", "expected k/N, got '" + *shard + "'"});
       }
     }
     o->command_line = command;

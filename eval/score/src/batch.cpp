@@ -302,10 +302,14 @@ std::string config_hash(const std::string& scenario_bytes, const std::vector<Var
 
 BatchReport run_batch(const BatchOptions& o, std::ostream& log) {
   const auto t0 = Clock::now();
-  if (o.seeds < 1) throw input_error("--seeds", "seeds", "must be >= 1");
+  // Command-line values: the "file" is the option, there is no key (not "--seeds: seeds: ...").
+  if (o.seeds < 1) throw input_error("--seeds", "", "must be >= 1, got " + std::to_string(o.seeds));
   if (o.shard_n < 1 || o.shard_k < 0 || o.shard_k >= o.shard_n)
-    throw input_error("--shard", "shard", "must be k/N with 0 <= k < N");
-  if (o.jobs < 0) throw input_error("--jobs", "jobs", "must be >= 0 (0 = all cores)");
+    throw input_error(
+        "--shard", "",
+        "must be k/N with 0 <= k < N, got " + std::to_string(o.shard_k) + "/" + std::to_string(o.shard_n));
+  if (o.jobs < 0)
+    throw input_error("--jobs", "", "must be >= 0 (0 = all cores), got " + std::to_string(o.jobs));
   const sim::Scenario scenario = sim::load_scenario(o.scenario_path);
   const std::string bytes = read_text(o.scenario_path);
   const auto variants = make_variants(scenario.predictor, o.ablations);
