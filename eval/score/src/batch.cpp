@@ -7,14 +7,15 @@
 #include <crowdsight/sim/diagnostics.hpp>
 #include <crowdsight/sim/scenario_loader.hpp>
 
+#include <nlohmann/json.hpp>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
-#include <nlohmann/json.hpp>
 
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cinttypes>
