@@ -19,9 +19,17 @@ inline constexpr std::array<std::array<double, kClassCount>, 6> kPaperTable{{
 }};
 inline constexpr int kPaperPredictions = 1780;
 
-/// Markdown table of one variant and sampling mode; with `paper` the paper's value and the
-/// difference follow each of ours.
-std::string band_table_markdown(const TableCounts& t, const EvalDef& def, bool paper);
+/// Markdown table of one variant, sampling mode and reading: every class over all predictions.
+std::string band_table_markdown(const TableCounts& t, const EvalDef& def);
+
+/// The paper comparison of one table: Self excluded from the percentages (its count beside), the
+/// headline reading `t`, the strict Unseen `strict` beside it.
+std::string paper_table_markdown(const TableCounts& t, const TableCounts& strict, const EvalDef& def,
+                                 bool paper);
+/// Paper columns only for the paper's own scenario with its 6 bands of 0.5 m.
+bool paper_comparable(const RunInfo& info);
+/// The hidden-space occupancy table (every variant and the prior).
+std::string occupancy_markdown(const Aggregate& a, const RunInfo& info);
 
 std::string table_markdown(const Aggregate& a, const RunInfo& info);
 std::string ablations_markdown(const Aggregate& a, const RunInfo& info);
