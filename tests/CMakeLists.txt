@@ -54,6 +54,7 @@ if(NOT CROWDSIGHT_PREDICTOR_ONLY)
   crowdsight_test(eval_classify_test SOURCES eval_classify_test.cpp LIBS crowdsight_eval_score LABELS eval)
   crowdsight_test(eval_metrics_test SOURCES eval_metrics_test.cpp LIBS crowdsight_eval_score LABELS eval)
   crowdsight_test(eval_hashing_test SOURCES eval_hashing_test.cpp LIBS crowdsight_eval_score LABELS eval)
+  crowdsight_test(eval_occupancy_test SOURCES eval_occupancy_test.cpp LIBS crowdsight_eval_score LABELS eval)
   crowdsight_test(eval_batch_test SOURCES eval_batch_test.cpp LIBS crowdsight_eval_score nlohmann_json::nlohmann_json
                   LABELS eval)
   crowdsight_test(eval_regression_test SOURCES eval_regression_test.cpp LIBS nlohmann_json::nlohmann_json
