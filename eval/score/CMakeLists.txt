@@ -7,6 +7,7 @@ add_library(crowdsight_eval_score STATIC
   src/occupancy.cpp
   src/bootstrap.cpp
   src/benchmark.cpp
+  src/suite.cpp
   src/metrics.cpp
   src/baseline.cpp
   src/hashing.cpp

@@ -249,17 +249,21 @@ std::string summary_json(const Aggregate& a, const RunInfo& info) {
   Json ab = Json::object();
   for (std::size_t v = 1; v < a.variants.size(); ++v) {
     const auto& st = a.stats[v];
-    ab[a.variants[v]] = Json{{"predictions", num(st.table[0].in_range())},
-                             {"predictions_frame", num(st.table[1].in_range())},
-                             {"incorrect_pct", num(st.table[0].overall_pct(PredClass::Incorrect), 2)},
-                             {"incorrect_pct_frame", num(st.table[1].overall_pct(PredClass::Incorrect), 2)},
-                             {"unseen_pct", num(st.table[0].overall_pct(PredClass::Unseen), 2)},
-                             {"hidden_recall", num(st.recall.recall())},
-                             {"hidden_recalled", num(st.recall.recalled)},
-                             {"hidden_recall_obstacles", num(st.recall.recall_obstacles())},
-                             {"hidden_recall_people", num(st.recall.recall_people())},
-                             {"lead_time_s_median", num(quantile(st.recall.lead_times, 0.5), 3)},
-                             {"mean_error_m", mean_errors_json(st.table[0])}};
+    ab[a.variants[v]] = Json{
+        {"predictions", num(st.table[0].in_range())},
+        {"predictions_frame", num(st.table[1].in_range())},
+        {"incorrect_pct", num(st.table[0].overall_pct(PredClass::Incorrect), 2)},
+        {"incorrect_pct_frame", num(st.table[1].overall_pct(PredClass::Incorrect), 2)},
+        {"unseen_pct", num(st.table[0].overall_pct(PredClass::Unseen), 2)},
+        {"hidden_recall", num(st.recall.recall())},
+        {"hidden_recalled", num(st.recall.recalled)},
+        {"hidden_recall_obstacles", num(st.recall.recall_obstacles())},
+        {"hidden_recall_people", num(st.recall.recall_people())},
+        {"lead_time_s_median", num(quantile(st.recall.lead_times, 0.5), 3)},
+        {"mean_error_m", mean_errors_json(st.table[0])},
+        {"paper_incorrect_pct", num(st.table_location[0].overall_pct_paper(PredClass::Incorrect), 2)},
+        {"per_frame_incorrect_pct", num(st.table_location[1].overall_pct_paper(PredClass::Incorrect), 2)},
+        {"self_predictions", num(st.table_location[0].self())}};
   }
   s["ablations"] = std::move(ab);
   add_benchmark(s, a, def);

@@ -1,0 +1,17 @@
+// One comparison over several scenarios: every variant and baseline of each scenario's batch on
+// hidden-space AP, per-frame incorrect and recall at a matched false-alarm budget, with CIs.
+// Reads the batches' summary.json files; writes comparison.md and comparison.json.
+#pragma once
+
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace crowdsight::eval {
+
+/// `dirs[i]` holds a finished batch (summary.json). Writes <out>/comparison.md and
+/// <out>/comparison.json (atomically) and returns the markdown. Throws sim::InputError when a
+/// summary.json is missing or malformed.
+std::string write_suite_comparison(const std::vector<std::string>& dirs, const std::string& out);
+
+}  // namespace crowdsight::eval
