@@ -53,15 +53,16 @@ if(NOT CROWDSIGHT_PREDICTOR_ONLY)
   crowdsight_test(sim_run_cli_test SOURCES sim_run_cli_test.cpp LIBS crowdsight::sim LABELS sim)
   crowdsight_test(eval_classify_test SOURCES eval_classify_test.cpp LIBS crowdsight_eval_score LABELS eval)
   crowdsight_test(eval_metrics_test SOURCES eval_metrics_test.cpp LIBS crowdsight_eval_score LABELS eval)
+  crowdsight_test(eval_experiment_test SOURCES eval_experiment_test.cpp LIBS crowdsight_eval_score LABELS eval)
   crowdsight_test(eval_hashing_test SOURCES eval_hashing_test.cpp LIBS crowdsight_eval_score LABELS eval)
   crowdsight_test(eval_batch_test SOURCES eval_batch_test.cpp LABELS eval)
   crowdsight_test(eval_regression_test SOURCES eval_regression_test.cpp LABELS eval)
   crowdsight_test(bad_scenarios_test SOURCES bad_scenarios_test.cpp LABELS reliability)
-  crowdsight_test(bounded_memory_test SOURCES bounded_memory_test.cpp LIBS crowdsight::sim crowdsight::predictor
+  crowdsight_test(bounded_memory_test SOURCES bounded_memory_test.cpp LIBS crowdsight_eval_score crowdsight::sim crowdsight::predictor
                   LABELS reliability)
   crowdsight_test(dataset_test SOURCES dataset_test.cpp LIBS crowdsight::eval crowdsight::sim ${OpenCV_LIBS} LABELS sim)
   crowdsight_test(offline_logs_test SOURCES offline_logs_test.cpp LIBS crowdsight::eval crowdsight::sim LABELS eval)
-  crowdsight_test(replay_test SOURCES replay_test.cpp LIBS crowdsight::sim crowdsight::predictor ${OpenCV_LIBS} LABELS sim)
+  crowdsight_test(replay_test SOURCES replay_test.cpp LIBS crowdsight_eval_score crowdsight::sim crowdsight::predictor ${OpenCV_LIBS} LABELS sim)
   crowdsight_test(report_render_test SOURCES report_render_test.cpp
                   LIBS crowdsight_eval_render crowdsight::sim ${OpenCV_LIBS} LABELS report)
   crowdsight_test(report_plots_test SOURCES report_plots_test.cpp

@@ -6,6 +6,7 @@
 // Track ids churn like a real tracker's: every time a person is re-acquired after a gap (and every 5 s
 // anyway: id switches) they get a fresh id, and ids are recycled from a pool of 5000, so a predictor that
 // never forgets ids would grow.
+#include <crowdsight/eval/experiment.hpp>
 #include <crowdsight/predictor/predictor.hpp>
 #include <crowdsight/sim/episode.hpp>
 #include <crowdsight/sim/scenario_loader.hpp>
@@ -70,10 +71,11 @@ TEST(BoundedMemory, OneHourEpisodeKeepsPredictorStateAndRssBounded) {
 #if defined(__SANITIZE_ADDRESS__)
   GTEST_SKIP() << "ASan's quarantine and shadow memory make RSS meaningless; run in Release";
 #endif
-  sim::Scenario sc = sim::load_scenario(std::string(CROWDSIGHT_SOURCE_DIR) + "/scenarios/paper.yaml");
+  eval::Experiment x = eval::load_experiment(std::string(CROWDSIGHT_SOURCE_DIR) + "/scenarios/paper.yaml");
+  sim::Scenario& sc = x.scenario;
   sc.duration = 3600.0;
   sim::Episode episode(sc, 7);
-  predictor::Predictor predictor(sc.predictor);
+  predictor::Predictor predictor(x.predictor);
   IdChurn churn(5000);  // ids are recycled after 5000 issues
 
   sim::Frame frame;

@@ -1,6 +1,7 @@
 // Dataset import: ewap (obsmat/H/map.png) and CSV tracks, the homography, map -> obstacles, and the
 // `dataset:` scenario section. The ewap data is a tiny synthetic sequence written by the test.
 #include <crowdsight/eval/dataset_map.hpp>
+#include <crowdsight/eval/experiment.hpp>
 #include <crowdsight/sim/dataset.hpp>
 #include <crowdsight/sim/diagnostics.hpp>
 #include <crowdsight/sim/scenario_loader.hpp>
@@ -308,17 +309,17 @@ TEST(PredictorParams, ReadsOnlyThePredictorSection) {
   const fs::path dir = fs::temp_directory_path() / "crowdsight_dataset_test_params";
   fs::create_directories(dir);
   write(dir / "p.yaml", "predictor:\n  window_s: 2.5\n  gate_radius_m: 0.7\n");
-  const auto d = sim::load_predictor_params((dir / "p.yaml").string());
+  const auto d = eval::load_predictor_params((dir / "p.yaml").string());
   EXPECT_DOUBLE_EQ(d.window_s, 2.5);
   EXPECT_DOUBLE_EQ(d.gate_radius_m, 0.7);
   EXPECT_DOUBLE_EQ(d.retention_s, predictor::PredictorDef{}.retention_s);
   write(dir / "bad.yaml", "predictor:\n  window_s: 2.5\n  gate_radius: 0.7\n");
   try {
-    sim::load_predictor_params((dir / "bad.yaml").string());
+    eval::load_predictor_params((dir / "bad.yaml").string());
     FAIL() << "no error";
   } catch (const sim::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("bad.yaml:3: predictor.gate_radius: unknown key"), std::string::npos)
         << e.what();
   }
-  EXPECT_THROW(sim::load_predictor_params((dir / "none.yaml").string()), sim::InputError);
+  EXPECT_THROW(eval::load_predictor_params((dir / "none.yaml").string()), sim::InputError);
 }

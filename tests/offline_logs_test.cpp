@@ -1,5 +1,6 @@
 // `crowdsight predict` on logs: CSV schemas, frame grouping, and the CLI's predictions.csv equal to
 // running the predictor library directly on the same frames.
+#include <crowdsight/eval/experiment.hpp>
 #include <crowdsight/eval/offline_logs.hpp>
 #include <crowdsight/predictor/predictor.hpp>
 #include <crowdsight/sim/diagnostics.hpp>
@@ -85,7 +86,8 @@ TEST(OfflineLogs, GroupsTracksByScanAndFillsRanges) {
 
 TEST(OfflineLogs, PredictCliMatchesTheLibrary) {
   const auto dir = tmp("cli");
-  sim::Scenario sc = sim::load_scenario(std::string(CROWDSIGHT_SOURCE_DIR) + "/scenarios/paper.yaml");
+  eval::Experiment x = eval::load_experiment(std::string(CROWDSIGHT_SOURCE_DIR) + "/scenarios/paper.yaml");
+  sim::Scenario& sc = x.scenario;
   sc.duration = 20.0;
   sim::Episode ep(sc, 3);
   sim::Frame f;
@@ -94,7 +96,7 @@ TEST(OfflineLogs, PredictCliMatchesTheLibrary) {
   scans << "t,robot_x,robot_y,robot_yaw,angle_min,angle_increment";
   for (int i = 0; i < sc.lidar.rays; ++i) scans << ",r" << i;
   scans << ",range_max\n";
-  predictor::Predictor direct(sc.predictor);
+  predictor::Predictor direct(x.predictor);
   std::string expected = std::string(eval::kOfflinePredictionsHeader) + "\n";
   std::size_t rows = 0;
   while (ep.next(f)) {

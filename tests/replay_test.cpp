@@ -1,5 +1,6 @@
 // Replaying recorded people: kinematic discs on their tracks, the map as static bodies, the robot's
 // LiDAR/tracker as in simulation, and `crowdsight replay` end to end (synthetic data; ETH if present).
+#include <crowdsight/eval/experiment.hpp>
 #include <crowdsight/predictor/predictor.hpp>
 #include <crowdsight/sim/dataset.hpp>
 #include <crowdsight/sim/episode.hpp>
@@ -61,13 +62,14 @@ fs::path make_dataset() {
 
 TEST(Replay, RecordedPeopleFollowTheirTracksAndTheMapIsStatic) {
   const auto dir = make_dataset();
-  const sim::Scenario s = sim::load_scenario((dir / "replay.yaml").string());
+  const eval::Experiment x = eval::load_experiment((dir / "replay.yaml").string());
+  const sim::Scenario& s = x.scenario;
   ASSERT_EQ(s.recorded.size(), 8u);
   ASSERT_EQ(s.obstacles.size(), 1u);
   EXPECT_NEAR(s.duration, 2.0 * 7 + 0.4 * 14, 1e-9);
   sim::Episode ep(s, 0);
   ASSERT_EQ(ep.world().people().size(), 8u);
-  predictor::Predictor pred(s.predictor);
+  predictor::Predictor pred(x.predictor);
   sim::Frame f;
   int frames = 0, tracked = 0, wall_seen = 0, near_wall = 0, labelled = 0;
   while (ep.next(f)) {

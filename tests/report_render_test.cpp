@@ -1,4 +1,5 @@
 // Episode rendering: pixels at known places, determinism, PNG frames and the video read back.
+#include <crowdsight/eval/experiment.hpp>
 #include <crowdsight/eval/render_frame.hpp>
 #include <crowdsight/eval/render_video.hpp>
 #include <crowdsight/sim/episode.hpp>
@@ -249,11 +250,12 @@ TEST(ReportRender, PngFramesAndVideoReadBack) {
 
 TEST(ReportRender, SimulatedEpisodeRendersDeterministically) {
   const std::string file = std::string(CROWDSIGHT_SOURCE_DIR) + "/scenarios/paper.yaml";
-  auto scenario = cs::sim::load_scenario(file);
+  auto experiment = cs::eval::load_experiment(file);
+  auto& scenario = experiment.scenario;
   scenario.duration = 3.0;
   auto render = [&] {
     cs::sim::Episode ep(scenario, 7);
-    cs::predictor::Predictor pred(scenario.predictor);
+    cs::predictor::Predictor pred(experiment.predictor);
     cs::eval::FrameRenderer r(scenario, ep.world().obstacles());
     cs::sim::Frame f;
     cs::eval::Image last;

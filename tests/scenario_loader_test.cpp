@@ -4,6 +4,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
 #include <numbers>
 
 using namespace crowdsight::sim;
@@ -213,4 +217,86 @@ TEST(ScenarioLoader, ProblemsAreReportedInFileOrder) {
   EXPECT_EQ(ds[0].line, 1);
   EXPECT_EQ(ds[1].line, 2);
   EXPECT_EQ(ds[2].line, 3);
+}
+
+// ---- extra top-level sections, parsed by the library that owns them (eval::Experiment) ----------
+
+TEST(ScenarioLoaderSections, RegisteredSectionIsParsedWithTheLoadersChecks) {
+  double gain = 1.0;
+  bool on = false;
+  int calls = 0;
+  SectionParsers extra{{"extra", [&](SectionReader& r) {
+                          ++calls;
+                          EXPECT_EQ(r.name(), "extra");
+                          EXPECT_TRUE(r.has("gain"));
+                          EXPECT_FALSE(r.has("nothing"));
+                          r.get_in("gain", gain, 0.0, 10.0);
+                          r.get("on", on);
+                          EXPECT_EQ(r.line("gain"), 3);
+                          EXPECT_EQ(r.line(), 3);
+                        }}};
+  const Scenario s =
+      parse_scenario(std::string(kMinimal) + "extra:\n  gain: 2.5\n  on: true\n", "t.yaml", extra);
+  EXPECT_EQ(calls, 1);
+  EXPECT_DOUBLE_EQ(gain, 2.5);
+  EXPECT_TRUE(on);
+  EXPECT_EQ(s.name, "t");
+}
+
+TEST(ScenarioLoaderSections, ProblemsInARegisteredSectionAreFileLineKey) {
+  SectionParsers extra{{"extra", [](SectionReader& r) {
+                          double g = 1.0;
+                          r.get_in("gain", g, 0.0, 10.0);
+                          if (r.has("gain")) r.error("gain", "custom problem");
+                        }}};
+  try {
+    parse_scenario(std::string(kMinimal) + "extra:\n  gain: 20\n  gian: 1\n", "t.yaml", extra);
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    const std::string w = e.what();
+    EXPECT_THAT(w, HasSubstr("t.yaml:3: extra.gain: value 20 is out of range [0, 10]"));
+    EXPECT_THAT(w, HasSubstr("t.yaml:3: extra.gain: custom problem"));
+    EXPECT_THAT(w, HasSubstr("t.yaml:4: extra.gian: unknown key (did you mean 'gain'?)"));
+  }
+}
+
+TEST(ScenarioLoaderSections, UnregisteredSectionIsAnUnknownKeyAndNamesGetSuggestions) {
+  // The simulator alone knows no predictor: section.
+  auto ds = problems(std::string(kMinimal) + "predictor: {window_s: 1}\n");
+  ASSERT_EQ(ds.size(), 1u);
+  EXPECT_EQ(ds[0].str(), "t.yaml:2: predictor: unknown key");
+  // A registered name is suggested for a typo, even when the section is absent.
+  SectionParsers extra{{"predictor", [](SectionReader&) {}}};
+  try {
+    parse_scenario(std::string(kMinimal) + "predicter: {window_s: 1}\n", "t.yaml", extra);
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.diagnostics().at(0).str(), "t.yaml:2: predicter: unknown key (did you mean 'predictor'?)");
+  }
+}
+
+TEST(ScenarioLoaderSections, ReadSectionsFileReadsOnlyTheGivenSections) {
+  const auto dir = std::filesystem::temp_directory_path() / ("cs_sections_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  auto write = [&](const char* name, const std::string& text) {
+    std::ofstream(dir / name) << text;
+    return (dir / name).string();
+  };
+  double w = 0;
+  SectionParsers p{{"params", [&](SectionReader& r) { r.get_in("w", w, 0.0, 5.0); }, true}};
+  EXPECT_TRUE(read_sections_file(write("a.yaml", "params: {w: 2}\n"), p).empty());
+  EXPECT_DOUBLE_EQ(w, 2.0);
+  // In a scenario the other sections are not read (not even checked).
+  EXPECT_TRUE(
+      read_sections_file(write("b.yaml", std::string(kMinimal) + "lidar: {bogus: 1}\nparams: {w: 3}\n"), p)
+          .empty());
+  EXPECT_DOUBLE_EQ(w, 3.0);
+  // A parameter file holds nothing else; a required section must be there.
+  auto ds = read_sections_file(write("c.yaml", "params: {w: 1}\nparms: 2\n"), p);
+  ASSERT_EQ(ds.size(), 1u);
+  EXPECT_THAT(ds[0].str(), HasSubstr("c.yaml:2: parms: unknown key (did you mean 'params'?)"));
+  ds = read_sections_file(write("d.yaml", "other: 1\n"), p);
+  ASSERT_EQ(ds.size(), 2u);
+  EXPECT_THAT(ds[0].str(), HasSubstr("d.yaml:1: params: required key is missing"));
+  std::filesystem::remove_all(dir);
 }

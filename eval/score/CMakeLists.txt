@@ -12,6 +12,7 @@ add_library(crowdsight_eval_score STATIC
   src/batch.cpp
   src/replay.cpp
   src/offline_logs.cpp
+  src/experiment.cpp
 )
 add_library(crowdsight::eval_score ALIAS crowdsight_eval_score)
 target_include_directories(crowdsight_eval_score PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

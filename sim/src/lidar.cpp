@@ -50,7 +50,7 @@ void for_rays_in(const RayFan& fan, double a0, double width, F&& f) {
 }  // namespace
 
 void cast_scan(const World& world, const LidarDef& def, Rng& noise, LidarScan& out) {
-  const predictor::Pose2 pose = world.robot_pose();
+  const Pose2 pose = world.robot_pose();
   const int rays = std::max(def.rays, 1);
   const double range_max = def.range_max;
   RayFan fan;

@@ -189,53 +189,52 @@ void read_person(Sink& sink, const YAML::Node& item, const std::string& path, Sc
   s.people.push_back(p);
 }
 
-void read_predictor(Sink& sink, MapReader& m, predictor::PredictorDef& d) {
-  m.get_in("window_s", d.window_s, 0.0, 60.0, true);
-  m.get_in("trigger_mean_turn_rad", d.trigger_mean_turn_rad, 0.0, 3.2);
-  m.get_in("trigger_max_turn_rad", d.trigger_max_turn_rad, 0.0, 3.2);
-  m.get_in("min_speed_mps", d.min_speed_mps, 0.0, 20.0);
-  m.get_in("max_sample_gap_s", d.max_sample_gap_s, 0.0, 60.0, true);
-  m.get_in("obstacle_clearance_m", d.obstacle_clearance_m, 0.0, 10.0, true);
-  m.get_in("epsilon", d.epsilon, 0.0, 1.0, true);
-  m.get_in("max_reaction_range_m", d.max_reaction_range_m, 0.0, 100.0);
-  m.get_in("shape_floor_m2", d.shape_floor_m2, 0.0, 10.0, true);
-  m.get("enable_front", d.enable_front);
-  m.get("enable_side", d.enable_side);
-  m.get("enable_clearing", d.enable_clearing);
-  m.get_in("sector_count", d.sector_count, 3, 3600);
-  m.get_in("scan_rays", d.scan_rays, 0, 100000);
-  m.get("enable_fusion", d.enable_fusion);
-  m.get_in("gate_radius_m", d.gate_radius_m, 0.0, 100.0, true);
-  m.get_in("c1", d.c1, 1.0, 100.0, true);
-  m.get_in("c2", d.c2, 0.0, 100.0);
-  m.get_in("process_noise", d.process_noise, 0.0, 100.0);
-  m.get_in("measurement_time_var_s2", d.measurement_time_var_s2, 0.0, 1e4, true);
-  m.get_in("measurement_shape_var", d.measurement_shape_var, 0.0, 1e4, true);
-  m.get("enable_decay", d.enable_decay);
-  m.get_in("retention_s", d.retention_s, 0.0, 1e6);
-  m.get_in("cost_horizon_s", d.cost_horizon_s, 0.0, 1e6, true);
-  m.get_in("cost_min", d.cost_min, 0.0, 1.0);
-  m.get_in("cost_decay_s", d.cost_decay_s, 0.0, 1e6, true);
-  m.get_in("max_predictions", d.max_predictions, 1, 10000000);
-  std::string vs;
-  if (m.get("velocity_source", vs)) {
-    if (vs == "current") d.velocity_source = predictor::VelocitySource::Current;
-    else if (vs == "previous") d.velocity_source = predictor::VelocitySource::Previous;
-    else if (vs == "window_mean") d.velocity_source = predictor::VelocitySource::WindowMean;
-    else if (vs == "window_start") d.velocity_source = predictor::VelocitySource::WindowStart;
-    else
-      sink.error(m.node()["velocity_source"], m.key("velocity_source"),
-                 "expected current, previous, window_mean or window_start, got '" + vs + "'");
+/// SectionReader over a MapReader (sections parsed by other libraries; scenario_loader.hpp).
+class MapSectionReader final : public SectionReader {
+ public:
+  MapSectionReader(Sink& sink, MapReader& m, std::string name) : sink_(sink), m_(m), name_(std::move(name)) {}
+  const std::string& name() const override { return name_; }
+  int line(const std::string& key) const override {
+    if (!key.empty() && m_.has(key)) return Sink::line_of(m_.node()[key]);
+    return m_.line();
   }
-  std::string ts;
-  if (m.get("front_turn_source", ts)) {
-    if (ts == "step") d.front_turn_source = predictor::TurnSource::Step;
-    else if (ts == "window") d.front_turn_source = predictor::TurnSource::Window;
-    else
-      sink.error(m.node()["front_turn_source"], m.key("front_turn_source"),
-                 "expected step or window, got '" + ts + "'");
+  bool has(const std::string& key) const override { return m_.has(key); }
+  bool get(const std::string& key, bool& out) override { return m_.get(key, out); }
+  bool get(const std::string& key, std::string& out) override { return m_.get(key, out); }
+  bool get_in(const std::string& key, double& out, double lo, double hi, bool strict_lo) override {
+    return m_.get_in(key, out, lo, hi, strict_lo);
   }
-  m.finish();
+  bool get_in(const std::string& key, int& out, int lo, int hi) override {
+    return m_.get_in(key, out, lo, hi);
+  }
+  void error(const std::string& key, const std::string& message) override {
+    sink_.error(line(key), key.empty() ? name_ : m_.key(key), message);
+  }
+
+ private:
+  Sink& sink_;
+  MapReader& m_;
+  std::string name_;
+};
+
+/// The registered extra sections of `r` (always asked for, so that typos get a did-you-mean).
+/// Returns the names of the required sections that are missing.
+std::vector<std::string> read_extra_sections(Sink& sink, MapReader& r, const SectionParsers& sections) {
+  std::vector<std::string> missing;
+  for (const auto& p : sections) {
+    const bool present = r.has(p.name);
+    YAML::Node n = r.child(p.name);
+    if (!present) {
+      if (p.required) missing.push_back(p.name);
+      continue;
+    }
+    MapReader m(sink, n, p.name);
+    if (!m.ok()) continue;
+    MapSectionReader reader(sink, m, p.name);
+    if (p.parse) p.parse(reader);
+    m.finish();
+  }
+  return missing;
 }
 
 /// `dataset: {format: ewap|csv, path: ..., ...}` (issue 5); relative paths are relative to the scenario file.
@@ -272,7 +271,7 @@ void read_dataset(Sink& sink, MapReader& root, Scenario& s) {
   m.finish();
 }
 
-void read_root(Sink& sink, const YAML::Node& root, Scenario& s) {
+void read_root(Sink& sink, const YAML::Node& root, Scenario& s, const SectionParsers& sections) {
   MapReader r(sink, root, "");
   if (!r.ok()) {
     if (!root.IsDefined() || root.IsNull()) sink.error(0, "", "file is empty (expected a scenario mapping)");
@@ -359,10 +358,7 @@ void read_root(Sink& sink, const YAML::Node& root, Scenario& s) {
     w.get_in("velocity_noise", s.tracker.velocity_noise, 0.0, 10.0);
     w.finish();
   }
-  if (r.has("predictor")) {
-    MapReader w(sink, r.child("predictor"), "predictor");
-    read_predictor(sink, w, s.predictor);
-  }
+  read_extra_sections(sink, r, sections);
   r.finish();
 }
 
@@ -414,7 +410,6 @@ namespace {
 struct SourceLines {
   int robot_pose = 0;
   int lidar_rate = 0;
-  int predictor = 0;
 };
 
 /// Line of root[k0][k1], else of root[k0], else `fallback`; const lookups only (no node insertion).
@@ -433,7 +428,6 @@ SourceLines source_lines(const YAML::Node& root) {
   SourceLines l;
   l.robot_pose = line_at(root, "robot", "pose");
   l.lidar_rate = line_at(root, "lidar", "rate_hz", line_at(root, "dt", ""));
-  l.predictor = line_at(root, "predictor", "trigger_max_turn_rad");
   return l;
 }
 
@@ -537,14 +531,13 @@ std::vector<Diagnostic> validate_with_lines(const Scenario& s, const SourceLines
   // The LiDAR must fire on a physics step.
   const double steps = 1.0 / (s.lidar.rate_hz * s.dt);
   if (std::fabs(steps - std::round(steps)) > 1e-6 || std::round(steps) < 1)
-    sink.error(lines.lidar_rate, "lidar.rate_hz", "1 / (rate_hz * dt) must be a whole number of physics steps, got " +
-                                       MapReader::fmt(steps));
-  if (s.predictor.trigger_max_turn_rad < s.predictor.trigger_mean_turn_rad)
-    sink.error(lines.predictor, "predictor.trigger_max_turn_rad", "must be >= predictor.trigger_mean_turn_rad");
+    sink.error(lines.lidar_rate, "lidar.rate_hz",
+               "1 / (rate_hz * dt) must be a whole number of physics steps, got " + MapReader::fmt(steps));
   return std::move(sink.diagnostics());
 }
 
-std::vector<Diagnostic> parse_into(const std::string& text, const std::string& file, Scenario& s) {
+std::vector<Diagnostic> parse_into(const std::string& text, const std::string& file, Scenario& s,
+                                   const SectionParsers& sections) {
   Sink sink(file);
   YAML::Node root;
   try {
@@ -554,7 +547,7 @@ std::vector<Diagnostic> parse_into(const std::string& text, const std::string& f
     return std::move(sink.diagnostics());
   }
   s.path = file;
-  read_root(sink, root, s);
+  read_root(sink, root, s, sections);
   if (s.name.empty()) s.name = std::filesystem::path(file).stem().string();
   auto ds = std::move(sink.diagnostics());
   if (ds.empty()) {
@@ -575,14 +568,24 @@ std::vector<Diagnostic> parse_into(const std::string& text, const std::string& f
 
 }  // namespace
 
-Scenario parse_scenario(const std::string& yaml_text, const std::string& file) {
+Scenario parse_scenario(const std::string& yaml_text, const std::string& file,
+                        const SectionParsers& sections) {
   Scenario s;
-  auto ds = parse_into(yaml_text, file, s);
+  auto ds = parse_into(yaml_text, file, s, sections);
   if (!ds.empty()) throw InputError(std::move(ds));
   return s;
 }
 
-std::vector<Diagnostic> check_scenario_file(const std::string& path, Scenario* out) {
+std::vector<Diagnostic> check_scenario_text(const std::string& yaml_text, const std::string& file,
+                                            Scenario* out, const SectionParsers& sections) {
+  Scenario s;
+  auto ds = parse_into(yaml_text, file, s, sections);
+  if (ds.empty() && out) *out = std::move(s);
+  return ds;
+}
+
+std::vector<Diagnostic> check_scenario_file(const std::string& path, Scenario* out,
+                                            const SectionParsers& sections) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
     return {{path, 0, "", std::filesystem::exists(path, ec) ? "not a regular file" : "no such file"}};
@@ -590,43 +593,43 @@ std::vector<Diagnostic> check_scenario_file(const std::string& path, Scenario* o
   if (!in) return {{path, 0, "", "cannot open file for reading"}};
   std::stringstream ss;
   ss << in.rdbuf();
-  Scenario s;
-  auto ds = parse_into(ss.str(), path, s);
-  if (ds.empty() && out) *out = std::move(s);
-  return ds;
+  return check_scenario_text(ss.str(), path, out, sections);
 }
 
-predictor::PredictorDef load_predictor_params(const std::string& path) {
+std::vector<Diagnostic> read_sections_file(const std::string& path, const SectionParsers& sections) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
-    throw InputError(Diagnostic{path, 0, "", std::filesystem::exists(path, ec) ? "not a regular file" : "no such file"});
+    return {{path, 0, "", std::filesystem::exists(path, ec) ? "not a regular file" : "no such file"}};
   Sink sink(path);
-  predictor::PredictorDef d;
   YAML::Node root;
   try {
     root = YAML::LoadFile(path);
   } catch (const YAML::ParserException& e) {
-    throw InputError(Diagnostic{path, e.mark.line + 1, "", "YAML syntax error: " + e.msg});
+    return {{path, e.mark.line + 1, "", "YAML syntax error: " + e.msg}};
   } catch (const YAML::BadFile&) {
-    throw InputError(Diagnostic{path, 0, "", "cannot open file for reading"});
+    return {{path, 0, "", "cannot open file for reading"}};
   }
   MapReader r(sink, root, "");
-  if (!r.ok()) sink.error(0, "", "expected a mapping with a predictor: section");
-  else if (!r.has("predictor")) sink.error(root, "predictor", "required key is missing");
-  else {
-    MapReader w(sink, r.child("predictor"), "predictor");
-    read_predictor(sink, w, d);
-    if (!r.has("world") && !r.has("dataset")) r.finish();  // a parameter file: nothing but predictor:
-    if (d.trigger_max_turn_rad < d.trigger_mean_turn_rad)
-      sink.error(0, "predictor.trigger_max_turn_rad", "must be >= predictor.trigger_mean_turn_rad");
+  if (!r.ok()) {
+    std::string names;
+    for (const auto& p : sections) names += (names.empty() ? "" : ", ") + p.name + ":";
+    sink.error(0, "",
+               "expected a mapping with " + std::string(sections.size() == 1 ? "a " : "") + names +
+                   (sections.size() == 1 ? " section" : " sections"));
+  } else {
+    for (const auto& name : read_extra_sections(sink, r, sections))
+      sink.error(root, name, "required key is missing");
+    if (!r.has("world") && !r.has("dataset")) r.finish();  // a parameter file: nothing but these sections
   }
-  if (!sink.diagnostics().empty()) throw InputError(std::move(sink.diagnostics()));
-  return d;
+  auto ds = std::move(sink.diagnostics());
+  std::stable_sort(ds.begin(), ds.end(),
+                   [](const Diagnostic& a, const Diagnostic& b) { return a.line < b.line; });
+  return ds;
 }
 
-Scenario load_scenario(const std::string& path) {
+Scenario load_scenario(const std::string& path, const SectionParsers& sections) {
   Scenario s;
-  auto ds = check_scenario_file(path, &s);
+  auto ds = check_scenario_file(path, &s, sections);
   if (!ds.empty()) throw InputError(std::move(ds));
   return s;
 }

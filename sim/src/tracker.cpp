@@ -11,14 +11,14 @@ std::vector<int> count_person_hits(const LidarScan& scan, std::size_t people) {
   return hits;
 }
 
-std::vector<predictor::Track> track_people(const World& world, const LidarScan& scan, const TrackerDef& def,
-                                           Rng& noise) {
+std::vector<Track> track_people(const World& world, const LidarScan& scan, const TrackerDef& def,
+                                Rng& noise) {
   const auto& people = world.people();
   const std::vector<int> hits = count_person_hits(scan, people.size());
-  std::vector<predictor::Track> tracks;
+  std::vector<Track> tracks;
   for (std::size_t i = 0; i < people.size(); ++i) {
     if (hits[i] < def.min_hits) continue;
-    predictor::Track t;
+    Track t;
     t.id = people[i].id;
     t.position = people[i].position;
     t.velocity = people[i].velocity;

@@ -607,7 +607,7 @@ const std::vector<Obstacle>& World::obstacles() const {
 const std::vector<PersonState>& World::people() const {
   return impl_->people;
 }
-predictor::Pose2 World::robot_pose() const {
+Pose2 World::robot_pose() const {
   return {impl_->scenario.robot.x, impl_->scenario.robot.y, impl_->scenario.robot.yaw};
 }
 

@@ -1,5 +1,7 @@
-// libFuzzer target: parse_scenario on arbitrary bytes. It must never crash, hang or leak; the only
+// libFuzzer target: eval::parse_experiment (the scenario loader with the predictor: and eval:
+// sections) on arbitrary bytes. It must never crash, hang or leak; the only
 // way to refuse input is crowdsight::sim::InputError, and every diagnostic must name the file.
+#include <crowdsight/eval/experiment.hpp>
 #include <crowdsight/sim/scenario_loader.hpp>
 
 #include <cstddef>
@@ -19,7 +21,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   using namespace crowdsight::sim;
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
-    const Scenario s = parse_scenario(text, "fuzz.yaml");
+    const crowdsight::eval::Experiment x = crowdsight::eval::parse_experiment(text, "fuzz.yaml");
+    const Scenario& s = x.scenario;
     // An accepted scenario passes its own semantic checks again (validate is pure).
     if (!validate_scenario(s).empty()) fail("accepted scenario fails validate_scenario");
     if (!(s.dt > 0) || !(s.duration > 0) || s.lidar.rays < 1 || !(s.lidar.range_max > 0))

@@ -5,8 +5,8 @@
 //   DIR/costmaps.csv               frame,time,file
 #include "commands.hpp"
 
+#include <crowdsight/eval/experiment.hpp>
 #include <crowdsight/eval/offline_logs.hpp>
-#include <crowdsight/sim/scenario_loader.hpp>
 
 #include <iostream>
 #include <memory>
@@ -46,7 +46,7 @@ void add_predict(CLI::App& app) {
   cmd->add_option("--out", opt->out, "Output directory")->required();
   cmd->callback([opt] {
     const predictor::PredictorDef def =
-        opt->params.empty() ? predictor::PredictorDef{} : sim::load_predictor_params(opt->params);
+        opt->params.empty() ? predictor::PredictorDef{} : eval::load_predictor_params(opt->params);
     const auto frames = eval::read_offline_logs(opt->tracks, opt->scans, opt->range_max);
     const auto sum = eval::run_offline(frames, def, opt->run, opt->out);
     std::cout << opt->out << ": " << sum.frames << " frames, " << sum.prediction_rows << " prediction rows, "

@@ -89,7 +89,7 @@ void add_replay(CLI::App& app, int argc, char** argv) {
     ro.out_dir = o->out;
     ro.command_line = o->command_line;
     for (const auto& r : o->robots) ro.poses.push_back(parse_pose(r));
-    ro.scenario = sim::parse_scenario(text, file);
+    ro.experiment = eval::parse_experiment(text, file);
     fs::path norm = fs::absolute(p).lexically_normal();
     if (norm.filename().empty()) norm = norm.parent_path();
     const std::string name = norm.filename().string();

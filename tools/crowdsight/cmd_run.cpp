@@ -8,10 +8,10 @@
 //   trajectories.txt   ETH/UCY text form "frame id x y", every person, every frame
 #include "commands.hpp"
 
+#include <crowdsight/eval/experiment.hpp>
 #include <crowdsight/eval/render_video.hpp>
 #include <crowdsight/sim/atomic_file.hpp>
 #include <crowdsight/sim/episode.hpp>
-#include <crowdsight/sim/scenario_loader.hpp>
 
 #include <chrono>
 #include <cstdio>
@@ -72,7 +72,8 @@ void write_obstacles(const std::string& path, const sim::World& world) {
 }
 
 int run(const RunOptions& opt) {
-  sim::Scenario scenario = sim::load_scenario(opt.file);
+  eval::Experiment experiment = eval::load_experiment(opt.file);
+  sim::Scenario& scenario = experiment.scenario;
   if (opt.duration) scenario.duration = *opt.duration;
   const std::uint64_t seed = opt.seed_given ? opt.seed : scenario.seed;
   std::filesystem::create_directories(opt.out);
@@ -98,6 +99,7 @@ int run(const RunOptions& opt) {
     rd.video = opt.video;
     rd.frames = opt.frames;
     rd.render.show_costmap = opt.costmap;
+    rd.predictor = experiment.predictor;
     rd.render.title = "crowdsight: " + scenario.name;
     rd.render.subtitle = "seed " + std::to_string(seed);
     recorder.emplace(scenario, episode.world().obstacles(), rd);

@@ -1,7 +1,7 @@
 // crowdsight validate FILE...: report every problem in each scenario, exit 2 if any.
 #include "commands.hpp"
 
-#include <crowdsight/sim/scenario_loader.hpp>
+#include <crowdsight/eval/experiment.hpp>
 
 #include <iostream>
 #include <memory>
@@ -15,8 +15,9 @@ void add_validate(CLI::App& app) {
   cmd->callback([files] {
     std::size_t problems = 0;
     for (const auto& f : *files) {
-      sim::Scenario s;
-      const auto ds = sim::check_scenario_file(f, &s);
+      eval::Experiment x;  // the simulator's sections, predictor: and eval:
+      const auto ds = eval::check_experiment_file(f, &x);
+      const sim::Scenario& s = x.scenario;
       for (const auto& d : ds) std::cerr << d.str() << "\n";
       problems += ds.size();
       if (ds.empty())

@@ -1,6 +1,7 @@
 // DIR/report.html: one self-contained page (images as base64 data URIs) with the scenario, our table
 // beside the paper's, the plots, a sample frame sequence t-dt, t, t+dt, the ablations, the run time
 // and the command that reproduces the batch.
+#include <crowdsight/eval/experiment.hpp>
 #include <crowdsight/eval/render_frame.hpp>
 #include <crowdsight/eval/render_report.hpp>
 #include <crowdsight/predictor/predictor.hpp>
@@ -135,20 +136,23 @@ std::optional<std::pair<std::uint64_t, double>> pick_moment(const fs::path& dir,
   return std::nullopt;
 }
 
-Sample render_sample(const sim::Scenario& scenario, std::uint64_t seed, double t, const ReportDef& def) {
+Sample render_sample(const Experiment& experiment, std::uint64_t seed, double t, const ReportDef& def) {
+  const sim::Scenario& scenario = experiment.scenario;
   Sample out;
   out.seed = seed;
   out.t = t;
   const double want[3] = {t - def.sample_dt_s, t, t + def.sample_dt_s};
   sim::Episode ep(scenario, seed);
-  predictor::Predictor pred(scenario.predictor);
+  predictor::Predictor pred(experiment.predictor);
   RenderDef rd;
   rd.view_half_size_m = def.sample_view_m;
+  rd.cost_min = experiment.predictor.cost_min;
   rd.title = "crowdsight: " + scenario.name;
   rd.subtitle = "seed " + std::to_string(seed) + "  (sample for the report)";
   FrameRenderer r(scenario, ep.world().obstacles(), rd);
   RenderDef od;
   od.title = rd.title;
+  od.cost_min = rd.cost_min;
   od.subtitle = "seed " + std::to_string(seed) + ": the world at t = 0";
   FrameRenderer overview(scenario, ep.world().obstacles(), od);
   sim::Frame f;
@@ -268,7 +272,7 @@ std::string write_report(const std::string& dir_s, const ReportDef& def) {
   // Sample frames: find the scenario file, pick a moment, simulate that seed again.
   Sample sample;
   std::string scenario_text, scenario_used;
-  std::optional<sim::Scenario> scenario;
+  std::optional<Experiment> experiment;
   {
     std::vector<fs::path> candidates;
     if (!def.scenario_path.empty()) candidates.push_back(def.scenario_path);
@@ -283,16 +287,17 @@ std::string write_report(const std::string& dir_s, const ReportDef& def) {
         break;
       }
     if (!scenario_used.empty()) {
-      scenario = sim::load_scenario(scenario_used);
+      experiment = load_experiment(scenario_used);
       scenario_text = data::read_text(scenario_used);
     }
   }
+  const sim::Scenario* scenario = experiment ? &experiment->scenario : nullptr;
   if (def.sample_frames && scenario) {
     const auto moment = pick_moment(dir, def.sample_dt_s, scenario->duration);
     const std::uint64_t seed =
         moment ? moment->first : static_cast<std::uint64_t>(s.number("first_seed").value_or(0));
     const double t = moment ? moment->second : std::min(scenario->duration / 2, 10.0);
-    sample = render_sample(*scenario, seed, t, def);
+    sample = render_sample(*experiment, seed, t, def);
     if (!moment) sample.note = "No unseen-class prediction in predictions.csv; showing an arbitrary moment.";
   } else if (def.sample_frames) {
     sample.note = "Scenario file not found (" +

@@ -135,7 +135,7 @@ struct FrameRenderer::Impl {
   void draw_panel(cv::Mat& canvas, int x0, const sim::Frame& f, std::span<const predictor::Prediction> preds,
                   const predictor::FrameDiagnostics* diag) const;
   double cost_t(double cost) const {
-    const double lo = scenario.predictor.cost_min;
+    const double lo = def.cost_min;
     return hi_lo(cost, lo);
   }
   static double hi_lo(double cost, double lo) { return lo >= 1.0 ? 1.0 : (cost - lo) / (1.0 - lo); }
@@ -541,7 +541,7 @@ void FrameRenderer::Impl::draw_panel(cv::Mat& canvas, int x0, const sim::Frame& 
              {static_cast<double>(x0), y}, 0.58, tc, 1);
   y += 16;
   const int bar_w = w - 20, bar_h = 26;
-  const double lo = scenario.predictor.cost_min;
+  const double lo = def.cost_min;
   for (int i = 0; i < bar_w; ++i) {
     const cv::Scalar c = draw::cost_colour(static_cast<double>(i) / (bar_w - 1));
     cv::line(canvas, cv::Point(x0 + i, static_cast<int>(y)), cv::Point(x0 + i, static_cast<int>(y) + bar_h),

@@ -8,6 +8,13 @@
 
 namespace crowdsight::eval {
 
+namespace {
+RecordDef with_cost_scale(RecordDef d) {
+  d.render.cost_min = d.predictor.cost_min;
+  return d;
+}
+}  // namespace
+
 struct EpisodeRecorder::Impl {
   RecordDef def;
   FrameRenderer renderer;
@@ -20,7 +27,9 @@ struct EpisodeRecorder::Impl {
   int seen = 0, recorded = 0;
 
   Impl(const sim::Scenario& s, std::vector<sim::Obstacle> obstacles, RecordDef d)
-      : def(std::move(d)), renderer(s, std::move(obstacles), def.render), predictor(s.predictor) {
+      : def(with_cost_scale(std::move(d))),
+        renderer(s, std::move(obstacles), def.render),
+        predictor(def.predictor) {
     fps = def.fps > 0 ? def.fps : s.lidar.rate_hz / std::max(1, def.stride);
     if (def.frames) std::filesystem::create_directories(std::filesystem::path(def.out_dir) / "frames");
   }

@@ -1,5 +1,6 @@
 // crowdsight batch / merge: per-seed files under DIR/seeds, resume, shards, outputs.
 #include <crowdsight/eval/batch.hpp>
+#include <crowdsight/eval/experiment.hpp>
 #include <crowdsight/eval/hashing.hpp>
 #include <crowdsight/eval/summary.hpp>
 #include <crowdsight/eval/table.hpp>
@@ -292,9 +293,10 @@ BatchReport run_batch(const BatchOptions& o, std::ostream& log) {
   if (o.shard_n < 1 || o.shard_k < 0 || o.shard_k >= o.shard_n)
     throw input_error("--shard", "shard", "must be k/N with 0 <= k < N");
   if (o.jobs < 0) throw input_error("--jobs", "jobs", "must be >= 0 (0 = all cores)");
-  const sim::Scenario scenario = sim::load_scenario(o.scenario_path);
+  const Experiment experiment = load_experiment(o.scenario_path);
+  const sim::Scenario& scenario = experiment.scenario;
   const std::string bytes = read_text(o.scenario_path);
-  const auto variants = make_variants(scenario.predictor, o.ablations);
+  const auto variants = make_variants(experiment.predictor, o.ablations);
   const std::string cfg = config_hash(bytes, variants, o.eval);
   const fs::path dir = o.out_dir.empty() ? fs::path("out") / scenario.name : fs::path(o.out_dir);
 

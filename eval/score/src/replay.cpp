@@ -52,15 +52,17 @@ ReplayReport run_replay(const ReplayOptions& o, std::ostream& log) {
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<sim::Scenario> scenarios;
   std::vector<ReplayPose> poses = o.poses;
-  if (poses.empty()) poses.push_back({o.scenario.robot.x, o.scenario.robot.y, o.scenario.robot.yaw});
-  sim::Bounds bounds = o.scenario.bounds;
-  if (o.scenario.dataset.auto_bounds)  // bounds from the data: make room for every pose too
+  if (poses.empty())
+    poses.push_back(
+        {o.experiment.scenario.robot.x, o.experiment.scenario.robot.y, o.experiment.scenario.robot.yaw});
+  sim::Bounds bounds = o.experiment.scenario.bounds;
+  if (o.experiment.scenario.dataset.auto_bounds)  // bounds from the data: make room for every pose too
     for (const auto& p : poses) {
       bounds.min = bounds.min.cwiseMin(Eigen::Vector2d(p.x - 1.0, p.y - 1.0));
       bounds.max = bounds.max.cwiseMax(Eigen::Vector2d(p.x + 1.0, p.y + 1.0));
     }
   for (std::size_t k = 0; k < poses.size(); ++k) {
-    sim::Scenario s = o.scenario;
+    sim::Scenario s = o.experiment.scenario;
     s.bounds = bounds;
     s.robot.x = poses[k].x, s.robot.y = poses[k].y, s.robot.yaw = poses[k].yaw;
     auto ds = sim::validate_scenario(s);
@@ -70,10 +72,10 @@ ReplayReport run_replay(const ReplayOptions& o, std::ostream& log) {
     }
     scenarios.push_back(std::move(s));
   }
-  const auto variants = make_variants(o.scenario.predictor, o.ablations);
+  const auto variants = make_variants(o.experiment.predictor, o.ablations);
   std::string pose_text;
   for (const auto& p : poses) pose_text += fmt("%.17g,%.17g,%.17g\n", p.x, p.y, p.yaw);
-  const std::string cfg = config_hash(o.scenario_text + "\nposes\n" + pose_text, variants, o.eval);
+  const std::string cfg = config_hash(o.scenario_text + "\nposes\n" + pose_text, variants, o.experiment.eval);
 
   ReplayReport rep;
   rep.per_pose.resize(poses.size());
@@ -82,19 +84,19 @@ ReplayReport run_replay(const ReplayOptions& o, std::ostream& log) {
   arena.execute([&] {
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, poses.size(), 1), [&](const auto& r) {
       for (std::size_t k = r.begin(); k != r.end(); ++k)
-        rep.per_pose[k] = evaluate_seed(scenarios[k], k, variants, o.eval);
+        rep.per_pose[k] = evaluate_seed(scenarios[k], k, variants, o.experiment.eval);
     });
   });
 
   const fs::path dir(o.out_dir);
   fs::create_directories(dir / "poses");
   RunInfo info;
-  info.scenario_path = o.scenario.path;
-  info.scenario_name = o.scenario.name;
+  info.scenario_path = o.experiment.scenario.path;
+  info.scenario_name = o.experiment.scenario.name;
   info.config_hash = cfg;
   info.first_seed = 0;
   info.seeds = static_cast<std::int64_t>(poses.size());
-  info.eval = o.eval;
+  info.eval = o.experiment.eval;
   info.jobs = jobs;
   info.command_line = o.command_line;
   info.seeds_run = info.seeds;
@@ -105,13 +107,13 @@ ReplayReport run_replay(const ReplayOptions& o, std::ostream& log) {
   std::string scatter = "error,cost,class\n";
   std::string poses_csv = "pose,x,y,yaw_deg,frames,predictions_first,hidden_eligible,hidden_recalled\n";
   std::vector<std::string> labels;
-  for (int b = 0; b <= band_count(o.eval); ++b) labels.push_back(band_label(b, o.eval));
+  for (int b = 0; b <= band_count(o.experiment.eval); ++b) labels.push_back(band_label(b, o.experiment.eval));
   for (std::size_t k = 0; k < poses.size(); ++k) {
     const SeedResult& r = rep.per_pose[k];
-    all.add_seed(r, o.eval);
+    all.add_seed(r, o.experiment.eval);
     Aggregate one;
-    one.add_seed(r, o.eval);
-    one.result_hash = hex64(fnv1a64(serialize_seed(r, cfg, o.eval)));
+    one.add_seed(r, o.experiment.eval);
+    one.result_hash = hex64(fnv1a64(serialize_seed(r, cfg, o.experiment.eval)));
     RunInfo pi = info;
     pi.first_seed = k;
     pi.seeds = 1;
@@ -126,7 +128,7 @@ ReplayReport run_replay(const ReplayOptions& o, std::ostream& log) {
                   x.kind == predictor::EstimateKind::Front ? "front" : "side", x.source_track,
                   kSamplingNames[static_cast<std::size_t>(x.sampling)].data(), x.pred_id, x.fused_count,
                   entity_label(x.entity).c_str());
-      if (x.sampling == Sampling::First && x.band < band_count(o.eval))
+      if (x.sampling == Sampling::First && x.band < band_count(o.experiment.eval))
         scatter +=
             fmt("%.9g,%.9g,%s\n", x.error, x.cost, kClassNames[static_cast<std::size_t>(x.cls)].data());
     }
@@ -136,7 +138,7 @@ ReplayReport run_replay(const ReplayOptions& o, std::ostream& log) {
                      st.recall.eligible, st.recall.recalled);
   }
   std::string text_all;
-  for (const auto& r : rep.per_pose) text_all += serialize_seed(r, cfg, o.eval);
+  for (const auto& r : rep.per_pose) text_all += serialize_seed(r, cfg, o.experiment.eval);
   all.result_hash = hex64(fnv1a64(text_all));
   rep.result_hash = all.result_hash;
   std::string bins = "sampling,class,cost_min,cost_max,count,mean_error_m\n";

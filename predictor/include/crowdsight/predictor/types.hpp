@@ -2,34 +2,18 @@
 // counter-clockwise from +x; times in seconds on the caller's clock.
 #pragma once
 
+#include <crowdsight/sensor_types.hpp>
+
 #include <Eigen/Core>
 #include <cstdint>
 #include <vector>
 
 namespace crowdsight::predictor {
 
-/// Planar pose of the robot (world frame).
-struct Pose2 {
-  double x = 0.0;    ///< m
-  double y = 0.0;    ///< m
-  double yaw = 0.0;  ///< rad, heading of the LiDAR's zero angle
-};
-
-/// One person reported by the tracker at this frame. Only visible people are reported.
-struct Track {
-  int id = -1;                                         ///< stable across frames while tracked
-  Eigen::Vector2d position = Eigen::Vector2d::Zero();  ///< m, world frame
-  Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  ///< m/s, world frame
-};
-
-/// One planar LiDAR sweep. Ray i has bearing angle_min + i*angle_increment in the robot frame.
-/// A ray that hit nothing reports range_max.
-struct Scan {
-  double angle_min = 0.0;        ///< rad, robot frame
-  double angle_increment = 0.0;  ///< rad
-  double range_max = 3.0;        ///< m
-  std::vector<float> ranges;     ///< m
-};
+// The sensor types are shared with the simulator (crowdsight/sensor_types.hpp).
+using crowdsight::Pose2;
+using crowdsight::Scan;
+using crowdsight::Track;
 
 /// Which noisy model produced an estimate.
 enum class EstimateKind : std::uint8_t { Front = 0, Side = 1 };

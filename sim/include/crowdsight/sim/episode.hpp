@@ -2,7 +2,7 @@
 // the robot perceives (scan, tracks) and the ground truth needed to score predictions.
 #pragma once
 
-#include <crowdsight/predictor/types.hpp>
+#include <crowdsight/sensor_types.hpp>
 #include <crowdsight/sim/lidar.hpp>
 #include <crowdsight/sim/world.hpp>
 
@@ -14,9 +14,9 @@ namespace crowdsight::sim {
 struct Frame {
   std::int64_t index = 0;           ///< LiDAR frame number, from 0
   double time = 0.0;                ///< s
-  predictor::Pose2 robot;
+  Pose2 robot;
   LidarScan lidar;                  ///< scan + per-ray ground-truth hits
-  std::vector<predictor::Track> tracks;  ///< what the tracker reports (visible people only)
+  std::vector<Track> tracks;        ///< what the tracker reports (visible people only)
   // --- ground truth ---
   std::vector<PersonState> people;  ///< every person, index = id
   std::vector<int> person_hits;     ///< rays hitting each person

@@ -2,7 +2,7 @@
 // ground truth only, what it hit.
 #pragma once
 
-#include <crowdsight/predictor/types.hpp>
+#include <crowdsight/sensor_types.hpp>
 #include <crowdsight/sim/random.hpp>
 #include <crowdsight/sim/scenario.hpp>
 
@@ -22,7 +22,7 @@ struct RayHit {
 };
 
 struct LidarScan {
-  predictor::Scan scan;       ///< what the predictor sees
+  Scan scan;                  ///< what the predictor sees
   std::vector<RayHit> hits;   ///< per ray, same size as scan.ranges
 };
 

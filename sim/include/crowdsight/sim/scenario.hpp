@@ -1,9 +1,8 @@
 // A scenario: everything that defines an episode except the seed's random draws.
 // Plain structs with defaults (Box2D's Def style). Loaded from YAML by scenario_loader.hpp only.
+// The `predictor:` and `eval:` sections belong to their libraries (eval::Experiment, experiment.hpp).
 // Units: metres, seconds, radians, m/s. World frame: x right, y up.
 #pragma once
-
-#include <crowdsight/predictor/predictor_def.hpp>
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -153,7 +152,6 @@ struct Scenario {
   double dt = 0.05;                ///< s, physics step (the LiDAR rate must be a divisor of 1/dt)
   double duration = 60.0;          ///< s, episode length
   std::uint64_t seed = 0;          ///< default seed (batch overrides it)
-  predictor::PredictorDef predictor;  ///< the `predictor:` section
   DatasetDef dataset;                 ///< the `dataset:` section (format None = pure simulation)
   std::vector<RecordedTrack> recorded;  ///< replayed people, ids after the simulated ones (World)
 };

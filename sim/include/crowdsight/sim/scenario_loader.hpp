@@ -5,24 +5,59 @@
 #include <crowdsight/sim/diagnostics.hpp>
 #include <crowdsight/sim/scenario.hpp>
 
+#include <functional>
 #include <string>
 #include <vector>
 
 namespace crowdsight::sim {
 
-/// Parse and validate `path`. Throws InputError listing every problem found.
-Scenario load_scenario(const std::string& path);
+/// Read access to one extra top-level section of a scenario file (`predictor:`, `eval:`), for the
+/// library that owns that section's struct. Same checks and messages as the simulator's own
+/// sections (`file:line: section.key: message`); every key not read is reported as unknown, with a
+/// did-you-mean, after the parser returns. yaml-cpp stays private to sim.
+class SectionReader {
+ public:
+  virtual ~SectionReader() = default;
+  virtual const std::string& name() const = 0;  ///< the section, e.g. "predictor"
+  virtual int line(
+      const std::string& key = "") const = 0;  ///< line of `key` (of the section if "" or absent)
+  virtual bool has(const std::string& key) const = 0;
+  /// Optional values: absent leaves `out` unchanged and returns false; a wrong type or a value
+  /// outside [lo, hi] (lo excluded when strict_lo) is reported and leaves `out` unchanged.
+  virtual bool get(const std::string& key, bool& out) = 0;
+  virtual bool get(const std::string& key, std::string& out) = 0;
+  virtual bool get_in(const std::string& key, double& out, double lo, double hi, bool strict_lo = false) = 0;
+  virtual bool get_in(const std::string& key, int& out, int lo, int hi) = 0;
+  /// Report a problem with `key` of this section at its line (`key` "" = the section itself).
+  virtual void error(const std::string& key, const std::string& message) = 0;
+};
+
+/// A parser for one extra top-level section. Sections without a registered parser are unknown keys.
+struct SectionParser {
+  std::string name;                           ///< top-level key
+  std::function<void(SectionReader&)> parse;  ///< called when the section is present (a mapping)
+  bool required = false;                      ///< read_sections_file: missing section is an error
+};
+using SectionParsers = std::vector<SectionParser>;
+
+/// Parse and validate `path`; `sections` parse the top-level sections that are not the simulator's.
+/// Throws InputError listing every problem found.
+Scenario load_scenario(const std::string& path, const SectionParsers& sections = {});
 
 /// Parse and validate YAML text; `file` is used in messages. Throws InputError.
-Scenario parse_scenario(const std::string& yaml_text, const std::string& file);
+Scenario parse_scenario(const std::string& yaml_text, const std::string& file,
+                        const SectionParsers& sections = {});
 
 /// Like load_scenario but returns every problem instead of throwing (for `crowdsight validate`).
 /// `out` receives the scenario when the returned list is empty.
-std::vector<Diagnostic> check_scenario_file(const std::string& path, Scenario* out = nullptr);
+std::vector<Diagnostic> check_scenario_file(const std::string& path, Scenario* out = nullptr,
+                                            const SectionParsers& sections = {});
+std::vector<Diagnostic> check_scenario_text(const std::string& yaml_text, const std::string& file,
+                                            Scenario* out = nullptr, const SectionParsers& sections = {});
 
-/// Read only the `predictor:` mapping of a YAML file (a scenario or a parameter file holding just
-/// that section), with the same checks as in a scenario. Throws InputError.
-predictor::PredictorDef load_predictor_params(const std::string& path);
+/// Read only the given sections of a YAML file: a scenario (its other sections are not read) or a
+/// parameter file holding nothing but these sections (anything else is an unknown key).
+std::vector<Diagnostic> read_sections_file(const std::string& path, const SectionParsers& sections);
 
 /// Semantic checks on an already-built scenario (also used for scenarios built in code).
 std::vector<Diagnostic> validate_scenario(const Scenario& scenario);

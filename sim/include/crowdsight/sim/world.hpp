@@ -2,7 +2,7 @@
 // Box2D stays behind this header (pimpl): users of sim/ never include box2d.
 #pragma once
 
-#include <crowdsight/predictor/types.hpp>
+#include <crowdsight/sensor_types.hpp>
 #include <crowdsight/sim/random.hpp>
 #include <crowdsight/sim/scenario.hpp>
 
@@ -56,7 +56,7 @@ class World {
   std::uint64_t seed() const;
   const std::vector<Obstacle>& obstacles() const;
   const std::vector<PersonState>& people() const;
-  predictor::Pose2 robot_pose() const;
+  Pose2 robot_pose() const;
 
  private:
   struct Impl;

@@ -55,11 +55,13 @@ struct RenderDef {
   /// true; from Prediction::cov (what predictor::rasterize uses: where the obstacle is believed to be) when
   /// false.
   bool ellipse_from_shape = false;
-  double costmap_resolution_m = 0.04;  ///< m per costmap cell
-  bool show_estimates = true;          ///< this frame's raw estimates (needs diagnostics): + kept, x cleared
-  bool show_support = true;            ///< thin line from each prediction to the people supporting it
-  bool show_labels = true;             ///< cost value next to each prediction, id next to each person
-  bool show_panel = true;              ///< side panel with title, counts, legend and colour bar
+  double cost_min =
+      predictor::PredictorDef{}.cost_min;  ///< lowest cost of the colour scale (the predictor's cost_min)
+  double costmap_resolution_m = 0.04;      ///< m per costmap cell
+  bool show_estimates = true;  ///< this frame's raw estimates (needs diagnostics): + kept, x cleared
+  bool show_support = true;    ///< thin line from each prediction to the people supporting it
+  bool show_labels = true;     ///< cost value next to each prediction, id next to each person
+  bool show_panel = true;      ///< side panel with title, counts, legend and colour bar
   std::string title = "crowdsight";
   std::string subtitle;  ///< e.g. scenario and seed; shown under the title
   Palette palette;

@@ -19,7 +19,8 @@ struct RecordDef {
   bool frames = false;  ///< DIR/frames/frame_NNNNNN.png, one per recorded frame
   double fps = 0.0;     ///< video frame rate, 1/s; 0 = the LiDAR rate (real time)
   int stride = 1;       ///< record every stride-th frame (trails still follow every frame)
-  RenderDef render;
+  RenderDef render;     ///< (render.cost_min is taken from predictor)
+  predictor::PredictorDef predictor;  ///< parameters of the recorder's own Predictor (add(frame))
 };
 
 /// Renders the frames it is given and writes them out. Owns a Predictor for callers that do not run one.
@@ -33,7 +34,7 @@ class EpisodeRecorder {
   /// Record a frame with the caller's predictions (diagnostics may be null).
   void add(const sim::Frame& frame, std::span<const predictor::Prediction> predictions,
            const predictor::FrameDiagnostics* diagnostics = nullptr);
-  /// Record a frame, running the recorder's own Predictor (scenario.predictor) on it first.
+  /// Record a frame, running the recorder's own Predictor (RecordDef::predictor) on it first.
   void add(const sim::Frame& frame);
 
   /// Close the video. Idempotent. Throws std::runtime_error if a frame could not be written.

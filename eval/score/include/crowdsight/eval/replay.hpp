@@ -4,6 +4,7 @@
 #pragma once
 
 #include <crowdsight/eval/batch.hpp>
+#include <crowdsight/eval/experiment.hpp>
 #include <crowdsight/sim/scenario.hpp>
 
 #include <iosfwd>
@@ -20,12 +21,11 @@ struct ReplayPose {
 std::vector<ReplayPose> default_eth_poses();
 
 struct ReplayOptions {
-  sim::Scenario scenario;         ///< with its dataset loaded (sim::load_scenario does it)
-  std::string scenario_text;      ///< bytes describing the scenario, for the config hash
+  Experiment experiment;      ///< scenario with its dataset loaded (load_experiment does it), predictor, eval
+  std::string scenario_text;  ///< bytes describing the scenario, for the config hash
   std::vector<ReplayPose> poses;  ///< empty: the scenario's own robot pose
   bool ablations = true;
   int jobs = 0;  ///< 0 = all cores
-  EvalDef eval;
   std::string out_dir;
   std::string command_line;
 };

@@ -1,0 +1,41 @@
+// An experiment file: a scenario (sim), the predictor's parameters and the evaluation settings,
+// read from one YAML file by the one scenario loader (sim/scenario_loader.hpp). The simulator
+// parses its own sections; the `predictor:` and `eval:` sections are parsed here, the only place
+// that knows all three structs.
+#pragma once
+
+#include <crowdsight/eval/ground_truth.hpp>
+#include <crowdsight/predictor/predictor_def.hpp>
+#include <crowdsight/sim/diagnostics.hpp>
+#include <crowdsight/sim/scenario.hpp>
+#include <crowdsight/sim/scenario_loader.hpp>
+
+#include <string>
+#include <vector>
+
+namespace crowdsight::eval {
+
+struct Experiment {
+  sim::Scenario scenario;             ///< every section the simulator reads
+  predictor::PredictorDef predictor;  ///< the `predictor:` section (defaults when absent)
+  EvalDef eval;                       ///< the `eval:` section (defaults when absent)
+};
+
+/// The parsers of the `predictor:` and `eval:` sections, writing into `out` (for sim::load_scenario
+/// and sim::read_sections_file). Cross-field checks are reported at the offending key's line.
+sim::SectionParsers experiment_sections(Experiment& out);
+
+/// Parse and validate an experiment file. Throws sim::InputError listing every problem found.
+Experiment load_experiment(const std::string& path);
+/// Parse and validate YAML text; `file` is used in messages. Throws sim::InputError.
+Experiment parse_experiment(const std::string& yaml_text, const std::string& file);
+/// Like load_experiment but returns every problem instead of throwing (`crowdsight validate`).
+std::vector<sim::Diagnostic> check_experiment_file(const std::string& path, Experiment* out = nullptr);
+std::vector<sim::Diagnostic> check_experiment_text(const std::string& yaml_text, const std::string& file,
+                                                   Experiment* out = nullptr);
+
+/// Read only the `predictor:` section of a YAML file (an experiment, or a parameter file holding just
+/// that section), with the same checks as in an experiment. Throws sim::InputError.
+predictor::PredictorDef load_predictor_params(const std::string& path);
+
+}  // namespace crowdsight::eval

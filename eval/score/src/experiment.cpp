@@ -1,0 +1,108 @@
+// The `predictor:` and `eval:` sections of an experiment file, parsed through the scenario loader.
+#include <crowdsight/eval/experiment.hpp>
+
+namespace crowdsight::eval {
+
+namespace {
+
+void read_predictor(sim::SectionReader& m, predictor::PredictorDef& d) {
+  m.get_in("window_s", d.window_s, 0.0, 60.0, true);
+  m.get_in("trigger_mean_turn_rad", d.trigger_mean_turn_rad, 0.0, 3.2);
+  m.get_in("trigger_max_turn_rad", d.trigger_max_turn_rad, 0.0, 3.2);
+  m.get_in("min_speed_mps", d.min_speed_mps, 0.0, 20.0);
+  m.get_in("max_sample_gap_s", d.max_sample_gap_s, 0.0, 60.0, true);
+  m.get_in("obstacle_clearance_m", d.obstacle_clearance_m, 0.0, 10.0, true);
+  m.get_in("epsilon", d.epsilon, 0.0, 1.0, true);
+  m.get_in("max_reaction_range_m", d.max_reaction_range_m, 0.0, 100.0);
+  m.get_in("shape_floor_m2", d.shape_floor_m2, 0.0, 10.0, true);
+  m.get("enable_front", d.enable_front);
+  m.get("enable_side", d.enable_side);
+  m.get("enable_clearing", d.enable_clearing);
+  m.get_in("sector_count", d.sector_count, 3, 3600);
+  m.get_in("scan_rays", d.scan_rays, 0, 100000);
+  m.get("enable_fusion", d.enable_fusion);
+  m.get_in("gate_radius_m", d.gate_radius_m, 0.0, 100.0, true);
+  m.get_in("c1", d.c1, 1.0, 100.0, true);
+  m.get_in("c2", d.c2, 0.0, 100.0);
+  m.get_in("process_noise", d.process_noise, 0.0, 100.0);
+  m.get_in("measurement_time_var_s2", d.measurement_time_var_s2, 0.0, 1e4, true);
+  m.get_in("measurement_shape_var", d.measurement_shape_var, 0.0, 1e4, true);
+  m.get("enable_decay", d.enable_decay);
+  m.get_in("retention_s", d.retention_s, 0.0, 1e6);
+  m.get_in("cost_horizon_s", d.cost_horizon_s, 0.0, 1e6, true);
+  m.get_in("cost_min", d.cost_min, 0.0, 1.0);
+  m.get_in("cost_decay_s", d.cost_decay_s, 0.0, 1e6, true);
+  m.get_in("max_predictions", d.max_predictions, 1, 10000000);
+  std::string vs;
+  if (m.get("velocity_source", vs)) {
+    if (vs == "current")
+      d.velocity_source = predictor::VelocitySource::Current;
+    else if (vs == "previous")
+      d.velocity_source = predictor::VelocitySource::Previous;
+    else if (vs == "window_mean")
+      d.velocity_source = predictor::VelocitySource::WindowMean;
+    else if (vs == "window_start")
+      d.velocity_source = predictor::VelocitySource::WindowStart;
+    else
+      m.error("velocity_source", "expected current, previous, window_mean or window_start, got '" + vs + "'");
+  }
+  std::string ts;
+  if (m.get("front_turn_source", ts)) {
+    if (ts == "step")
+      d.front_turn_source = predictor::TurnSource::Step;
+    else if (ts == "window")
+      d.front_turn_source = predictor::TurnSource::Window;
+    else
+      m.error("front_turn_source", "expected step or window, got '" + ts + "'");
+  }
+  if (d.trigger_max_turn_rad < d.trigger_mean_turn_rad)
+    m.error("trigger_max_turn_rad", "must be >= predictor.trigger_mean_turn_rad");
+}
+
+}  // namespace
+
+sim::SectionParsers experiment_sections(Experiment& out) {
+  sim::SectionParsers p;
+  p.push_back({"predictor", [&out](sim::SectionReader& r) { read_predictor(r, out.predictor); }});
+  return p;
+}
+
+std::vector<sim::Diagnostic> check_experiment_text(const std::string& yaml_text, const std::string& file,
+                                                   Experiment* out) {
+  Experiment x;
+  auto ds = sim::check_scenario_text(yaml_text, file, &x.scenario, experiment_sections(x));
+  if (ds.empty() && out) *out = std::move(x);
+  return ds;
+}
+
+std::vector<sim::Diagnostic> check_experiment_file(const std::string& path, Experiment* out) {
+  Experiment x;
+  auto ds = sim::check_scenario_file(path, &x.scenario, experiment_sections(x));
+  if (ds.empty() && out) *out = std::move(x);
+  return ds;
+}
+
+Experiment parse_experiment(const std::string& yaml_text, const std::string& file) {
+  Experiment x;
+  auto ds = check_experiment_text(yaml_text, file, &x);
+  if (!ds.empty()) throw sim::InputError(std::move(ds));
+  return x;
+}
+
+Experiment load_experiment(const std::string& path) {
+  Experiment x;
+  auto ds = check_experiment_file(path, &x);
+  if (!ds.empty()) throw sim::InputError(std::move(ds));
+  return x;
+}
+
+predictor::PredictorDef load_predictor_params(const std::string& path) {
+  predictor::PredictorDef d;
+  sim::SectionParsers p;
+  p.push_back({"predictor", [&d](sim::SectionReader& r) { read_predictor(r, d); }, true});
+  auto ds = sim::read_sections_file(path, p);
+  if (!ds.empty()) throw sim::InputError(std::move(ds));
+  return d;
+}
+
+}  // namespace crowdsight::eval

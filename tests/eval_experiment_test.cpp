@@ -1,0 +1,62 @@
+// eval::Experiment: one file, three owners. The simulator parses its sections, the predictor: and
+// eval: sections are parsed in eval/score, and every problem is still `file:line: key: message`.
+#include <crowdsight/eval/experiment.hpp>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+using namespace crowdsight;
+using ::testing::HasSubstr;
+
+namespace {
+const char* kMinimal = "world: {min: [-5, -5], max: [5, 5]}\n";
+
+std::vector<sim::Diagnostic> problems(const std::string& yaml) {
+  return eval::check_experiment_text(yaml, "x.yaml");
+}
+}  // namespace
+
+TEST(Experiment, PredictorSectionGoesToThePredictorDef) {
+  const auto x = eval::parse_experiment(std::string(kMinimal) +
+                                            "predictor:\n  window_s: 2.5\n  velocity_source: current\n"
+                                            "  enable_fusion: false\n",
+                                        "x.yaml");
+  EXPECT_DOUBLE_EQ(x.predictor.window_s, 2.5);
+  EXPECT_EQ(x.predictor.velocity_source, predictor::VelocitySource::Current);
+  EXPECT_FALSE(x.predictor.enable_fusion);
+  EXPECT_DOUBLE_EQ(x.predictor.gate_radius_m, predictor::PredictorDef{}.gate_radius_m);
+  EXPECT_DOUBLE_EQ(x.scenario.bounds.max.x(), 5.0);
+}
+
+TEST(Experiment, AbsentSectionsKeepTheDefaults) {
+  const auto x = eval::parse_experiment(kMinimal, "x.yaml");
+  EXPECT_DOUBLE_EQ(x.predictor.window_s, predictor::PredictorDef{}.window_s);
+  EXPECT_DOUBLE_EQ(x.eval.correct_radius, eval::EvalDef{}.correct_radius);
+}
+
+TEST(Experiment, PredictorProblemsAreFileLineKey) {
+  const auto ds = problems(std::string(kMinimal) +
+                           "predictor:\n  window_s: -1\n  gate_radius: 0.7\n  trigger_mean_turn_rad: 0.3\n");
+  ASSERT_EQ(ds.size(), 3u);
+  EXPECT_EQ(ds[0].str(), "x.yaml:3: predictor.window_s: value -1 is out of range (0, 60]");
+  // The cross-field check is reported at the section when the key itself is absent.
+  EXPECT_EQ(ds[1].str(),
+            "x.yaml:3: predictor.trigger_max_turn_rad: must be >= predictor.trigger_mean_turn_rad");
+  EXPECT_EQ(ds[2].str(), "x.yaml:4: predictor.gate_radius: unknown key (did you mean 'gate_radius_m'?)");
+}
+
+TEST(Experiment, UnknownTopLevelKeysAreStillRejected) {
+  const auto ds = problems(std::string(kMinimal) + "predicter: {window_s: 1}\n");
+  ASSERT_EQ(ds.size(), 1u);
+  EXPECT_EQ(ds[0].str(), "x.yaml:2: predicter: unknown key (did you mean 'predictor'?)");
+}
+
+TEST(Experiment, TheSimulatorAloneRejectsThePredictorSection) {
+  // sim knows nothing of the predictor: its loader accepts the section only when eval registers it.
+  try {
+    sim::parse_scenario(std::string(kMinimal) + "predictor: {window_s: 1}\n", "x.yaml");
+    FAIL() << "accepted";
+  } catch (const sim::InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("x.yaml:2: predictor: unknown key"));
+  }
+}
