@@ -241,3 +241,54 @@ TEST(EvalBatch, CliEndToEndOutputsAndSchemas) {
   EXPECT_EQ(run("batch " + (d / "missing.yaml").string() + " --out " + (d / "x").string(), d / "log.txt"), 2);
   EXPECT_EQ(run("merge " + (d / "nothing").string() + " --out " + (d / "x").string(), d / "log.txt"), 2);
 }
+
+TEST(EvalBatch, EvalSectionSetsRangeBandsAndCell) {
+  // range_m 3 with 0.4 m bands: ceil(7.5) = 8 bands, the last one 2.8-3.0 m; no paper columns.
+  const auto d = work_dir("eval_section");
+  const auto sc = short_scenario(d, 4);
+  std::ofstream(sc, std::ios::app)
+      << "\neval: {range_m: 3.0, band_width_m: 0.4, cell_m: 0.2, correct_radius_m: 0.3}\n";
+  std::string dirs;
+  for (int k = 0; k < 2; ++k) {
+    const auto out = d / ("s" + std::to_string(k));
+    ASSERT_EQ(run("batch " + sc.string() + " --seeds 2 --no-ablations --shard " + std::to_string(k) +
+                      "/2 --out " + out.string(),
+                  d / "log.txt"),
+              0)
+        << slurp(d / "log.txt");
+    dirs += " " + out.string();
+  }
+  // Merge rebuilds the settings from the manifest (not the defaults).
+  ASSERT_EQ(run("merge" + dirs + " --out " + (d / "m").string(), d / "log.txt"), 0) << slurp(d / "log.txt");
+  const std::string s = slurp(d / "m" / "summary.json");
+  EXPECT_NE(s.find("\"correct_radius_m\": 0.3, \"band_width_m\": 0.4, \"max_range_m\": 3.0, \"cell_m\": 0.2"),
+            std::string::npos)
+      << s;
+  const std::string bands = s.substr(s.find("\"bands\": ["));
+  const std::string first_bands = bands.substr(0, bands.find(']'));
+  std::ptrdiff_t n = 0;
+  for (std::size_t p = 0; (p = first_bands.find("\"min_m\"", p)) != std::string::npos; ++p) ++n;
+  EXPECT_EQ(n, 8) << first_bands;
+  EXPECT_NE(first_bands.find("{\"min_m\": 2.8, \"max_m\": 3"), std::string::npos) << first_bands;
+  const std::string table = slurp(d / "m" / "table.md");
+  EXPECT_NE(table.find("| 2.8-3.0 |"), std::string::npos) << table;
+  EXPECT_EQ(table.find("| paper |"), std::string::npos) << table;
+}
+
+TEST(EvalBatch, ScoringRangeDefaultsToTheLidarRange) {
+  // No eval: section, lidar.range_max 2.5: the table stops at 2.5 m (5 bands), not at a fixed 3 m.
+  const auto d = work_dir("eval_default_range");
+  const auto sc = short_scenario(d, 4);
+  std::string y = slurp(sc);
+  y = std::regex_replace(y, std::regex("range_max: *3\\.0"), "range_max: 2.5");
+  std::ofstream(sc) << y;
+  ASSERT_EQ(
+      run("batch " + sc.string() + " --seeds 1 --no-ablations --out " + (d / "o").string(), d / "log.txt"), 0)
+      << slurp(d / "log.txt");
+  EXPECT_NE(slurp(d / "log.txt").find("predictions within 2.5 m"), std::string::npos) << slurp(d / "log.txt");
+  const std::string s = slurp(d / "o" / "summary.json");
+  EXPECT_NE(s.find("\"max_range_m\": 2.5"), std::string::npos) << s;
+  const std::string table = slurp(d / "o" / "table.md");
+  EXPECT_NE(table.find("| 2.0-2.5 |"), std::string::npos) << table;
+  EXPECT_EQ(table.find("| 2.5-3.0 |"), std::string::npos) << table;
+}

@@ -60,3 +60,29 @@ TEST(Experiment, TheSimulatorAloneRejectsThePredictorSection) {
     EXPECT_THAT(e.what(), HasSubstr("x.yaml:2: predictor: unknown key"));
   }
 }
+
+TEST(Experiment, EvalSectionAndItsDefaults) {
+  auto x = eval::parse_experiment(std::string(kMinimal) + "lidar: {range_max: 4.5}\n", "x.yaml");
+  EXPECT_DOUBLE_EQ(x.eval.max_range, 4.5);  // range_m defaults to lidar.range_max
+  EXPECT_DOUBLE_EQ(x.eval.band_width, 0.5);
+  EXPECT_DOUBLE_EQ(x.eval.correct_radius, 0.4);
+  EXPECT_DOUBLE_EQ(x.eval.cell, 0.1);
+  EXPECT_FALSE(x.eval.include_boundary);
+  x = eval::parse_experiment(std::string(kMinimal) +
+                                 "lidar: {range_max: 4.5}\neval:\n  range_m: 2\n  band_width_m: 0.25\n"
+                                 "  correct_radius_m: 0.3\n  include_boundary: true\n  cell_m: 0.05\n",
+                             "x.yaml");
+  EXPECT_DOUBLE_EQ(x.eval.max_range, 2.0);
+  EXPECT_DOUBLE_EQ(x.eval.band_width, 0.25);
+  EXPECT_DOUBLE_EQ(x.eval.correct_radius, 0.3);
+  EXPECT_DOUBLE_EQ(x.eval.cell, 0.05);
+  EXPECT_TRUE(x.eval.include_boundary);
+}
+
+TEST(Experiment, EvalSectionProblems) {
+  const auto ds = problems(std::string(kMinimal) + "eval: {range_m: 0, cel_m: 0.1, include_boundary: 3}\n");
+  ASSERT_EQ(ds.size(), 3u);
+  EXPECT_EQ(ds[0].str(), "x.yaml:2: eval.range_m: value 0 is out of range (0, 1000]");
+  EXPECT_EQ(ds[1].str(), "x.yaml:2: eval.include_boundary: expected true or false, got '3'");
+  EXPECT_EQ(ds[2].str(), "x.yaml:2: eval.cel_m: unknown key (did you mean 'cell_m'?)");
+}

@@ -165,17 +165,28 @@ void plot_cost_bins(const fs::path& dir, const PlotDef& def, std::vector<std::st
 void plot_bands(const fs::path& dir, const data::Json& s, const PlotDef& def, std::vector<std::string>& out) {
   const data::Json* bands = s.get("bands");
   if (!bands || bands->type != data::Json::Type::Array) return;
-  Figure f(def.width, def.height, "Predictions by distance from the robot: ours beside the paper's Table 1",
-           "share of each class per 0.5 m band (each bar sums to 100 %); paper bars are lighter");
-  const std::size_t nb = std::max(bands->arr.size(), paper_table1().size());
+  // The paper's bars only where our bands are the paper's (six of 0.5 m up to 3 m; eval: section).
+  bool paper_layout = bands->arr.size() == paper_table1().size();
+  for (std::size_t b = 0; paper_layout && b < bands->arr.size(); ++b)
+    paper_layout =
+        std::fabs(bands->arr[b].number("min_m").value_or(-1) - paper_table1()[b].min_m) < 1e-6 &&
+        std::fabs(bands->arr[b].number("max_m").value_or(-1) - (paper_table1()[b].min_m + 0.5)) < 1e-6;
+  Figure f(def.width, def.height,
+           paper_layout ? "Predictions by distance from the robot: ours beside the paper's Table 1"
+                        : "Predictions by distance from the robot",
+           paper_layout
+               ? "share of each class per 0.5 m band (each bar sums to 100 %); paper bars are lighter"
+               : "share of each class per distance band (each bar sums to 100 %)");
+  const std::size_t nb = paper_layout ? paper_table1().size() : bands->arr.size();
   const Axes a = f.axes(cv::Rect(20, f.top(), def.width - 360, def.height - f.top() - 10), -0.5,
                         static_cast<double>(nb) - 0.5, 0.0, 100.0);
   std::vector<double> xt;
   std::vector<std::string> xl;
   for (std::size_t b = 0; b < nb; ++b) {
     xt.push_back(static_cast<double>(b));
-    const double lo = b < paper_table1().size() ? paper_table1()[b].min_m : 0.5 * b;
-    xl.push_back(draw::fmt(lo, 1) + "-" + draw::fmt(lo + 0.5, 1) + " m");
+    const double lo = bands->arr[b].number("min_m").value_or(0.5 * b);
+    const double hi = bands->arr[b].number("max_m").value_or(lo + 0.5);
+    xl.push_back(draw::fmt(lo, 1) + "-" + draw::fmt(hi, 1) + " m");
   }
   f.frame(a, "distance from the robot", "share of predictions (%)", xt, plot::nice_ticks(0, 100, 5), xl);
   const double w = 0.36;
@@ -196,7 +207,7 @@ void plot_bands(const fs::path& dir, const data::Json& s, const PlotDef& def, st
       draw::text(f.mat(), "n=" + draw::fmt(n, 0), {a.px(x - w / 2 - 0.02, 0).x, a.px(0, 100).y - 6}, 0.45,
                  draw::rgb(90, 96, 106), 1, draw::Align::Center);
     }
-    if (b < paper_table1().size()) {
+    if (paper_layout && b < paper_table1().size()) {
       const auto& p = paper_table1()[b];
       const double vals[4] = {p.agent, p.obstacle, p.incorrect, p.unseen};
       double y = 0;
@@ -217,9 +228,10 @@ void plot_bands(const fs::path& dir, const data::Json& s, const PlotDef& def, st
   std::vector<LegendItem> items;
   for (const auto& cls : kClasses)
     items.push_back({plot::class_label(cls) + ", ours", plot::class_colour(cls)});
-  for (const auto& cls : kClasses)
-    items.push_back({plot::class_label(cls) + ", paper",
-                     draw::mix(plot::class_colour(cls), cv::Scalar(255, 255, 255), 0.5)});
+  if (paper_layout)
+    for (const auto& cls : kClasses)
+      items.push_back({plot::class_label(cls) + ", paper",
+                       draw::mix(plot::class_colour(cls), cv::Scalar(255, 255, 255), 0.5)});
   f.legend(side, items, false, true);
   save(f, dir / "plots" / "bands.png", out);
 }

@@ -53,12 +53,40 @@ fs::path seed_file(const fs::path& dir, std::uint64_t seed) {
   return dir / "seeds" / buf;
 }
 
+/// The evaluation settings as one line (manifest, config hash). cell= is written only when not the
+/// default, so that results from before the eval: section keep their config hash and result_hash.
 std::string eval_string(const EvalDef& d) {
-  char buf[160];
+  char buf[200];
   std::snprintf(buf, sizeof buf,
                 "person_radius=%.9g correct_radius=%.9g band_width=%.9g max_range=%.9g boundary=%d",
                 d.person_radius, d.correct_radius, d.band_width, d.max_range, d.include_boundary ? 1 : 0);
-  return buf;
+  std::string s = buf;
+  if (d.cell != EvalDef{}.cell) {
+    std::snprintf(buf, sizeof buf, " cell=%.9g", d.cell);
+    s += buf;
+  }
+  return s;
+}
+
+/// Inverse of eval_string (merge rebuilds the settings from a manifest).
+std::optional<EvalDef> parse_eval_string(const std::string& s) {
+  EvalDef d;
+  int boundary = 0, used = 0;
+  if (std::sscanf(s.c_str(),
+                  "person_radius=%lg correct_radius=%lg band_width=%lg max_range=%lg boundary=%d%n",
+                  &d.person_radius, &d.correct_radius, &d.band_width, &d.max_range, &boundary, &used) != 5)
+    return std::nullopt;
+  d.include_boundary = boundary != 0;
+  std::string rest = s.substr(static_cast<std::size_t>(used));
+  if (!rest.empty()) {
+    int more = 0;
+    if (std::sscanf(rest.c_str(), " cell=%lg%n", &d.cell, &more) != 1 ||
+        static_cast<std::size_t>(more) != rest.size())
+      return std::nullopt;
+  }
+  if (!(d.band_width > 0 && d.max_range > 0 && d.cell > 0 && d.correct_radius > 0)) return std::nullopt;
+  if (eval_string(d) != s) return std::nullopt;  // exact round trip, or refuse
+  return d;
 }
 
 std::string variants_string(const std::vector<Variant>& vs) {
@@ -261,7 +289,7 @@ Aggregate write_outputs(const fs::path& dir, const std::vector<std::uint64_t>& s
   return agg;
 }
 
-void print_headline(std::ostream& log, const Aggregate& a) {
+void print_headline(std::ostream& log, const Aggregate& a, const EvalDef& def) {
   if (a.stats.empty()) return;
   const auto& t = a.stats[0].table[0];
   const auto& r = a.stats[0].recall;
@@ -270,7 +298,7 @@ void print_headline(std::ostream& log, const Aggregate& a) {
                 "[batch] %" PRId64
                 " predictions within %.1f m (first confirmation), incorrect %.1f %%, unseen %.1f %%, "
                 "hidden recall %.3f (%" PRId64 "/%" PRId64 "), lead time median %.2f s\n",
-                t.in_range(), 3.0, t.overall_pct(PredClass::Incorrect).value_or(0.0),
+                t.in_range(), def.max_range, t.overall_pct(PredClass::Incorrect).value_or(0.0),
                 t.overall_pct(PredClass::Unseen).value_or(0.0), r.recall().value_or(0.0), r.recalled,
                 r.eligible, quantile(r.lead_times, 0.5).value_or(0.0));
   log << buf << "[batch] result_hash " << a.result_hash << "\n";
@@ -297,7 +325,8 @@ BatchReport run_batch(const BatchOptions& o, std::ostream& log) {
   const sim::Scenario& scenario = experiment.scenario;
   const std::string bytes = read_text(o.scenario_path);
   const auto variants = make_variants(experiment.predictor, o.ablations);
-  const std::string cfg = config_hash(bytes, variants, o.eval);
+  const EvalDef& def = experiment.eval;  // the scenario's eval: section (defaults otherwise)
+  const std::string cfg = config_hash(bytes, variants, def);
   const fs::path dir = o.out_dir.empty() ? fs::path("out") / scenario.name : fs::path(o.out_dir);
 
   Manifest man;
@@ -306,7 +335,7 @@ BatchReport run_batch(const BatchOptions& o, std::ostream& log) {
   man.scenario_name = scenario.name;
   man.scenario_hash = hex64(fnv1a64(bytes));
   man.variants = variants_string(variants);
-  man.eval = eval_string(o.eval);
+  man.eval = eval_string(def);
   man.first_seed = o.first_seed;
   man.seeds = o.seeds;
   man.shard_k = o.shard_k;
@@ -338,7 +367,7 @@ BatchReport run_batch(const BatchOptions& o, std::ostream& log) {
   std::vector<std::uint64_t> todo;
   for (const auto s : seeds) {
     const auto p = seed_file(dir, s);
-    if (fs::exists(p) && parse_seed(read_text(p), cfg, s, o.eval)) continue;
+    if (fs::exists(p) && parse_seed(read_text(p), cfg, s, def)) continue;
     todo.push_back(s);
   }
   BatchReport rep;
@@ -357,8 +386,8 @@ BatchReport run_batch(const BatchOptions& o, std::ostream& log) {
         tbb::blocked_range<std::size_t>(0, todo.size(), 1),
         [&](const tbb::blocked_range<std::size_t>& r) {
           for (std::size_t i = r.begin(); i != r.end(); ++i) {
-            const SeedResult res = evaluate_seed(scenario, todo[i], variants, o.eval);
-            sim::write_file_atomic(seed_file(dir, todo[i]).string(), serialize_seed(res, cfg, o.eval));
+            const SeedResult res = evaluate_seed(scenario, todo[i], variants, def);
+            sim::write_file_atomic(seed_file(dir, todo[i]).string(), serialize_seed(res, cfg, def));
             progress.tick();
           }
         },
@@ -373,7 +402,7 @@ BatchReport run_batch(const BatchOptions& o, std::ostream& log) {
   info.seeds = o.seeds;
   info.shard_k = o.shard_k;
   info.shard_n = o.shard_n;
-  info.eval = o.eval;
+  info.eval = def;
   info.jobs = jobs;
   info.command_line = o.command_line;
   info.seeds_run = rep.seeds_run;
@@ -382,7 +411,7 @@ BatchReport run_batch(const BatchOptions& o, std::ostream& log) {
   const Aggregate agg = write_outputs(dir, seeds, info);
   rep.result_hash = agg.result_hash;
   rep.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
-  print_headline(log, agg);
+  print_headline(log, agg, def);
   char buf[200];
   std::snprintf(buf, sizeof buf,
                 "[batch] %zu seeds (%" PRId64 " run, %" PRId64 " reused) in %.2f s wall -> %s\n",
@@ -421,10 +450,11 @@ BatchReport merge_batches(const std::vector<std::string>& dirs, const std::strin
       throw input_error((od / "manifest.json").string(), "config_hash",
                         "the output directory holds results of a different configuration");
   }
-  EvalDef def;  // the CLI has no evaluation-settings flags: the manifest's must be the defaults
-  if (man.eval != eval_string(def))
+  const auto parsed = parse_eval_string(man.eval);  // the scenario's eval: section, as run
+  if (!parsed)
     throw input_error((fs::path(dirs.front()) / "manifest.json").string(), "eval",
                       "unsupported evaluation settings " + man.eval);
+  const EvalDef def = *parsed;
   fs::create_directories(od / "seeds");
   const auto seeds = shard_seeds(man.first_seed, man.seeds, 0, 1);
   std::vector<std::uint64_t> missing;
@@ -468,7 +498,7 @@ BatchReport merge_batches(const std::vector<std::string>& dirs, const std::strin
   const Aggregate agg = write_outputs(od, seeds, info);
   rep.result_hash = agg.result_hash;
   rep.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
-  print_headline(log, agg);
+  print_headline(log, agg, def);
   char buf[200];
   std::snprintf(buf, sizeof buf, "[merge] %zu seeds from %zu director%s in %.2f s wall -> %s\n", seeds.size(),
                 dirs.size(), dirs.size() == 1 ? "y" : "ies", rep.wall_s, out.c_str());

@@ -7,7 +7,8 @@
 namespace crowdsight::eval {
 
 int band_count(const EvalDef& def) {
-  return static_cast<int>(std::lround(def.max_range / def.band_width));
+  // ceil(range / width): the last band is narrower when the width does not divide the range.
+  return std::max(1, static_cast<int>(std::ceil(def.max_range / def.band_width - 1e-9)));
 }
 
 int band_of(double distance, const EvalDef& def) {
@@ -22,7 +23,8 @@ std::string band_label(int band, const EvalDef& def) {
   if (band >= band_count(def))
     std::snprintf(buf, sizeof buf, ">%.1f", def.max_range);
   else
-    std::snprintf(buf, sizeof buf, "%.1f-%.1f", band * def.band_width, (band + 1) * def.band_width);
+    std::snprintf(buf, sizeof buf, "%.1f-%.1f", band * def.band_width,
+                  std::min((band + 1) * def.band_width, def.max_range));
   return buf;
 }
 

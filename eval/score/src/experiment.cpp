@@ -1,9 +1,15 @@
 // The `predictor:` and `eval:` sections of an experiment file, parsed through the scenario loader.
 #include <crowdsight/eval/experiment.hpp>
 
+#include <cmath>
+
 namespace crowdsight::eval {
 
 namespace {
+
+constexpr double kMaxEvalRange = 1000.0;  ///< m
+constexpr int kMaxEvalBands = 200;
+constexpr long long kMaxEvalCells = 4000000;  ///< cells of the per-frame occupancy grid
 
 void read_predictor(sim::SectionReader& m, predictor::PredictorDef& d) {
   m.get_in("window_s", d.window_s, 0.0, 60.0, true);
@@ -59,25 +65,71 @@ void read_predictor(sim::SectionReader& m, predictor::PredictorDef& d) {
     m.error("trigger_max_turn_rad", "must be >= predictor.trigger_mean_turn_rad");
 }
 
-}  // namespace
+/// `eval:` (scenarios/README.md). `range_given` tells whether range_m was set (else lidar.range_max).
+void read_eval(sim::SectionReader& m, EvalDef& d, bool& range_given) {
+  range_given = m.get_in("range_m", d.max_range, 0.0, kMaxEvalRange, true);
+  m.get_in("band_width_m", d.band_width, 0.0, kMaxEvalRange, true);
+  m.get_in("correct_radius_m", d.correct_radius, 0.0, 100.0, true);
+  m.get("include_boundary", d.include_boundary);
+  m.get_in("cell_m", d.cell, 0.01, 10.0);
+}
 
-sim::SectionParsers experiment_sections(Experiment& out) {
+/// Checks that need the scenario: the range default and the sizes it implies.
+void finish_eval(Experiment& x, bool range_given, int line_band, int line_cell,
+                 std::vector<sim::Diagnostic>& ds) {
+  EvalDef& d = x.eval;
+  if (!range_given) d.max_range = x.scenario.lidar.range_max;
+  const std::string& file = x.scenario.path.empty() ? std::string("<scenario>") : x.scenario.path;
+  const double bands = std::ceil(d.max_range / d.band_width - 1e-9);
+  if (bands > kMaxEvalBands)
+    ds.push_back({file, line_band, "eval.band_width_m",
+                  "range_m / band_width_m gives " + std::to_string(static_cast<long long>(bands)) +
+                      " distance bands; at most " + std::to_string(kMaxEvalBands) + " are allowed"});
+  const double side = 2.0 * d.max_range / d.cell;
+  if (side * side > static_cast<double>(kMaxEvalCells))
+    ds.push_back({file, line_cell, "eval.cell_m",
+                  "a " + std::to_string(static_cast<long long>(std::ceil(side))) + " x " +
+                      std::to_string(static_cast<long long>(std::ceil(side))) +
+                      " grid per frame is too fine (at most " + std::to_string(kMaxEvalCells) +
+                      " cells); use a larger cell_m or a smaller range_m"});
+}
+
+struct Lines {
+  bool range_given = false;
+  int band = 0, cell = 0;
+};
+
+sim::SectionParsers sections(Experiment& out, Lines& lines) {
   sim::SectionParsers p;
   p.push_back({"predictor", [&out](sim::SectionReader& r) { read_predictor(r, out.predictor); }});
+  p.push_back({"eval", [&out, &lines](sim::SectionReader& r) {
+                 read_eval(r, out.eval, lines.range_given);
+                 lines.band = r.line("band_width_m");
+                 lines.cell = r.line("cell_m");
+               }});
   return p;
 }
+
+std::vector<sim::Diagnostic> finish(std::vector<sim::Diagnostic> ds, Experiment& x, const Lines& lines) {
+  if (ds.empty()) finish_eval(x, lines.range_given, lines.band, lines.cell, ds);
+  return ds;
+}
+
+}  // namespace
 
 std::vector<sim::Diagnostic> check_experiment_text(const std::string& yaml_text, const std::string& file,
                                                    Experiment* out) {
   Experiment x;
-  auto ds = sim::check_scenario_text(yaml_text, file, &x.scenario, experiment_sections(x));
+  Lines lines;
+  auto ds = finish(sim::check_scenario_text(yaml_text, file, &x.scenario, sections(x, lines)), x, lines);
   if (ds.empty() && out) *out = std::move(x);
   return ds;
 }
 
 std::vector<sim::Diagnostic> check_experiment_file(const std::string& path, Experiment* out) {
   Experiment x;
-  auto ds = sim::check_scenario_file(path, &x.scenario, experiment_sections(x));
+  Lines lines;
+  auto ds = finish(sim::check_scenario_file(path, &x.scenario, sections(x, lines)), x, lines);
   if (ds.empty() && out) *out = std::move(x);
   return ds;
 }

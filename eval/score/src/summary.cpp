@@ -73,7 +73,8 @@ std::string bands_json(const TableCounts& t, const EvalDef& def, const std::stri
   std::string s = "[";
   for (int b = 0; b < t.bands(); ++b) {
     s += b ? ",\n" + indent : "\n" + indent;
-    s += "{\"min_m\": " + num(b * def.band_width, 2) + ", \"max_m\": " + num((b + 1) * def.band_width, 2) +
+    s += "{\"min_m\": " + num(b * def.band_width, 2) +
+         ", \"max_m\": " + num(std::min((b + 1) * def.band_width, def.max_range), 2) +
          ", \"count\": " + num(t.band_total(b));
     for (int c = 0; c < kClassCount; ++c)
       s += ", \"" + std::string(kClassNames[c]) + "_pct\": " + num(t.pct(b, static_cast<PredClass>(c)), 2);
@@ -186,7 +187,7 @@ std::string summary_json(const Aggregate& a, const RunInfo& info) {
   s += "\n  },\n";
   s += "  \"eval\": {\"person_radius_m\": " + num(def.person_radius) +
        ", \"correct_radius_m\": " + num(def.correct_radius) + ", \"band_width_m\": " + num(def.band_width) +
-       ", \"max_range_m\": " + num(def.max_range) +
+       ", \"max_range_m\": " + num(def.max_range) + ", \"cell_m\": " + num(def.cell) +
        ", \"include_boundary\": " + (def.include_boundary ? "true" : "false") + "},\n";
   s += "  \"config_hash\": " + json_string(info.config_hash) + ",\n";
   s += "  \"result_hash\": " + json_string(a.result_hash) + ",\n";

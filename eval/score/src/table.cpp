@@ -30,7 +30,9 @@ std::string f3(std::optional<double> v) {
 }  // namespace
 
 std::string band_table_markdown(const TableCounts& t, const EvalDef& def, bool paper) {
-  const bool with_paper = paper && t.bands() == static_cast<int>(kPaperTable.size());
+  // The paper's columns only for the paper's bands: six of 0.5 m up to 3 m (eval: section).
+  const bool with_paper = paper && t.bands() == static_cast<int>(kPaperTable.size()) &&
+                          std::fabs(def.band_width - 0.5) < 1e-9 && std::fabs(def.max_range - 3.0) < 1e-9;
   std::string s = "| Distance (m) | n |";
   for (const char* c : {"Agent", "Obstacle", "Incorrect", "Unseen"}) {
     s += std::string(" ") + c + " % (count) |";

@@ -87,7 +87,6 @@ struct BatchOptions {
   int shard_n = 1;
   bool ablations = true;
   std::string out_dir;  ///< "" = out/<scenario name>
-  EvalDef eval;
   std::string command_line;
   bool progress = true;
 };

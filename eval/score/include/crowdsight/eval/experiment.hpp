@@ -18,12 +18,8 @@ namespace crowdsight::eval {
 struct Experiment {
   sim::Scenario scenario;             ///< every section the simulator reads
   predictor::PredictorDef predictor;  ///< the `predictor:` section (defaults when absent)
-  EvalDef eval;                       ///< the `eval:` section (defaults when absent)
+  EvalDef eval;  ///< the `eval:` section (defaults when absent; range_m defaults to lidar.range_max)
 };
-
-/// The parsers of the `predictor:` and `eval:` sections, writing into `out` (for sim::load_scenario
-/// and sim::read_sections_file). Cross-field checks are reported at the offending key's line.
-sim::SectionParsers experiment_sections(Experiment& out);
 
 /// Parse and validate an experiment file. Throws sim::InputError listing every problem found.
 Experiment load_experiment(const std::string& path);

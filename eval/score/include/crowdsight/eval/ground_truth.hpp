@@ -12,13 +12,16 @@ namespace crowdsight::eval {
 
 using Vec2 = Eigen::Vector2d;
 
-/// Evaluation settings (the protocol's constants). Defaults follow the paper.
+/// Evaluation settings (the protocol's constants). Defaults follow the paper. A scenario's `eval:`
+/// section sets them (eval::load_experiment; keys in scenarios/README.md); there max_range defaults
+/// to lidar.range_max.
 struct EvalDef {
   double person_radius = 0.2;     ///< m, people's footprint (paper: 40 cm)
-  double correct_radius = 0.4;    ///< m, an error above this is Incorrect (paper: 40 cm)
-  double band_width = 0.5;        ///< m, width of a distance band
-  double max_range = 3.0;         ///< m, table range (the LiDAR range in the paper)
-  bool include_boundary = false;  ///< score against the world's boundary walls too
+  double correct_radius = 0.4;    ///< m, an error above this is Incorrect (paper: 40 cm); `correct_radius_m`
+  double band_width = 0.5;        ///< m, width of a distance band; `band_width_m`
+  double max_range = 3.0;         ///< m, table range (the LiDAR range in the paper); `range_m`
+  bool include_boundary = false;  ///< score against the world's boundary walls too; `include_boundary`
+  double cell = 0.1;              ///< m, grid cell of the hidden-space occupancy metric; `cell_m`
 };
 
 enum class EntityKind : std::uint8_t { None = 0, Obstacle = 1, Person = 2 };
