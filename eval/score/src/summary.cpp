@@ -65,7 +65,7 @@ Json bands_json(const TableCounts& t, const EvalDef& def) {
   Json a = Json::array();
   for (int b = 0; b < t.bands(); ++b) {
     Json o{{"min_m", num(b * def.band_width, 2)},
-           {"max_m", num((b + 1) * def.band_width, 2)},
+           {"max_m", num(std::min((b + 1) * def.band_width, def.max_range), 2)},
            {"count", num(t.band_total(b))}};
     for (int c = 0; c < kClassCount; ++c)
       o[std::string(kClassNames[c]) + "_pct"] = num(t.pct(b, static_cast<PredClass>(c)), 2);

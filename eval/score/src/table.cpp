@@ -31,8 +31,9 @@ std::string f3(std::optional<double> v) {
 }  // namespace
 
 bool paper_comparable(const RunInfo& info) {
+  // The paper's columns only for the paper's scenario and bands: six of 0.5 m up to 3 m (eval: section).
   return info.scenario_name == "paper" && band_count(info.eval) == static_cast<int>(kPaperTable.size()) &&
-         std::abs(info.eval.band_width - 0.5) < 1e-9;
+         std::abs(info.eval.band_width - 0.5) < 1e-9 && std::abs(info.eval.max_range - 3.0) < 1e-9;
 }
 
 std::string band_table_markdown(const TableCounts& t, const EvalDef& def) {
