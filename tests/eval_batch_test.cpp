@@ -1,6 +1,7 @@
 // crowdsight batch / merge end to end: determinism over --jobs, shards merged == one run, resume
 // after SIGKILL, refusal on a changed configuration, output schemas, manifest errors. summary.json and
 // manifest.json are read with nlohmann-json, as any consumer would.
+#include <crowdsight/eval/batch.hpp>
 #include <crowdsight/eval/hashing.hpp>
 
 #include <gtest/gtest.h>
@@ -245,6 +246,16 @@ TEST(EvalBatch, CliEndToEndOutputsAndSchemas) {
                                                "lead_time_s",
                                                "sampling",
                                                "ablations",
+                                               "self_predictions",
+                                               "paper_table",
+                                               "per_frame",
+                                               "occupancy",
+                                               "occupancy_def",
+                                               "hidden_recall_matched",
+                                               "hidden_recall_matched_obstacles",
+                                               "matched_threshold",
+                                               "lead_time_v2",
+                                               "ci95",
                                                "eval",
                                                "config_hash",
                                                "result_hash",
@@ -275,7 +286,8 @@ TEST(EvalBatch, CliEndToEndOutputsAndSchemas) {
     int n = 0;
     for (auto it = std::sregex_iterator(text.begin(), text.end(), re); it != std::sregex_iterator();
          ++it, ++n)
-      EXPECT_TRUE(std::regex_match((*it)[1].str(), std::regex(number + "|null"))) << key << ": " << (*it)[1];
+      EXPECT_TRUE(std::regex_match((*it)[1].str(), std::regex(number + "|null|\\[")))  // [ = a ci95 pair
+          << key << ": " << (*it)[1];
     return n;
   };
   EXPECT_GE(all_match("agent_pct", "-?[0-9]+\\.[0-9]{1,2}"), 18);
@@ -286,7 +298,7 @@ TEST(EvalBatch, CliEndToEndOutputsAndSchemas) {
   const std::string table = slurp(out / "table.md");
   EXPECT_NE(table.find("| 0.0-0.5 |"), std::string::npos);
   EXPECT_NE(table.find("| 2.5-3.0 |"), std::string::npos);
-  EXPECT_NE(table.find("66.67"), std::string::npos);  // the paper's numbers are beside ours
+  EXPECT_NE(table.find("| 66.7 |"), std::string::npos);  // the paper's numbers are beside ours
   // Bad input: exit code 2 with a message.
   EXPECT_EQ(run("batch " + sc.string() + " --seeds 3 --shard 3/3 --out " + (d / "x").string(), d / "log.txt"),
             2);
@@ -335,7 +347,7 @@ TEST(EvalBatch, BadManifestIsRefusedNamingTheFileAndField) {
   ASSERT_EQ(run(batch, d / "log.txt"), 0) << slurp(d / "log.txt");
   const fs::path mf = out / "manifest.json";
   const Json good = Json::parse(slurp(mf));
-  EXPECT_EQ(good["format"], 2);
+  EXPECT_EQ(good["format"], crowdsight::eval::kSeedFormatVersion);
   EXPECT_EQ(good["shard"], "0/1");
   EXPECT_EQ(good["seeds"], 1);
   auto write = [&](const std::string& text) {
