@@ -49,6 +49,7 @@ crowdsight_test(predictor_robustness_test SOURCES predictor_robustness_test.cpp 
 if(NOT CROWDSIGHT_PREDICTOR_ONLY)
   crowdsight_test(scenario_loader_test SOURCES scenario_loader_test.cpp LIBS crowdsight::sim LABELS sim)
   crowdsight_test(sim_world_test SOURCES sim_world_test.cpp LIBS crowdsight::sim LABELS sim)
+  crowdsight_test(sim_authored_random_test SOURCES sim_authored_random_test.cpp LIBS crowdsight::sim LABELS sim)
   crowdsight_test(sim_lidar_test SOURCES sim_lidar_test.cpp LIBS crowdsight::sim LABELS sim)
   crowdsight_test(sim_run_cli_test SOURCES sim_run_cli_test.cpp LIBS crowdsight::sim LABELS sim)
   crowdsight_test(eval_classify_test SOURCES eval_classify_test.cpp LIBS crowdsight_eval_score LABELS eval)

@@ -176,6 +176,17 @@ void read_person(Sink& sink, const YAML::Node& item, const std::string& path, Sc
       sink.error(m.node()["waypoints"], m.key("waypoints"), "waypoint list is empty");
   }
   m.get("loop", p.loop);
+  m.get_in("jitter_m", p.jitter, 0.0, 100.0);
+  std::string phase;
+  if (m.get("start_phase", phase)) {
+    if (phase == "random")
+      p.random_phase = true;
+    else if (phase != "start")
+      sink.error(m.node()["start_phase"], m.key("start_phase"),
+                 "expected start or random, got '" + phase + "'");
+    if (p.random_phase && p.goal_policy != GoalPolicy::Waypoints)
+      sink.error(m.node()["start_phase"], m.key("start_phase"), "start_phase: random needs waypoints:");
+  }
   std::string goals;
   if (m.get("goals", goals)) {
     if (goals == "random") {
@@ -436,6 +447,24 @@ std::vector<Diagnostic> validate_with_lines(const Scenario& s, const SourceLines
 }  // namespace
 
 std::vector<Diagnostic> validate_scenario(const Scenario& s) { return validate_with_lines(s, {}); }
+
+std::string identical_seeds_warning(const Scenario& s) {
+  // Everything that draws from a seed's random streams (sim/world.cpp, lidar.cpp, tracker.cpp).
+  // Recorded people are replayed as recorded: `replay` varies the robot's pose, not the seed.
+  if (s.dataset.format != DatasetFormat::None) return "";
+  for (const auto& g : s.obstacle_generators)
+    if (g.count_max > 0) return "";
+  for (const auto& g : s.crowd_generators)
+    if (g.count + g.stationary_count > 0) return "";
+  for (const auto& p : s.people) {
+    if (p.jitter > 0 || p.random_phase) return "";
+    if (p.speed > 0 && p.goal_policy == GoalPolicy::RandomGoals) return "";
+  }
+  if (s.lidar.noise_sigma > 0 || s.tracker.position_noise > 0 || s.tracker.velocity_noise > 0) return "";
+  return "every seed gives the same episode: no random obstacles or people, no random goals, no jitter_m or "
+         "start_phase: random on the authored people and no sensor noise; a batch over seeds repeats one "
+         "episode";
+}
 
 namespace {
 

@@ -298,9 +298,63 @@ struct World::Impl {
     walkers.push_back(std::move(w));
   }
 
+  /// A uniform point in the disc of radius r around c (rejection from the square).
+  Vec2 in_disc(const Vec2& c, double r) {
+    for (;;) {
+      const double x = rng.uniform(-1.0, 1.0), y = rng.uniform(-1.0, 1.0);
+      if (x * x + y * y <= 1.0) return c + r * Vec2(x, y);
+    }
+  }
+
+  /// An authored person, randomised per seed by PersonDef::jitter and random_phase (no draws when
+  /// neither is set, so authored-only scenarios keep their random stream). Jittered waypoints must
+  /// be clear of obstacles, starts also of the robot and the people placed before; a draw that finds
+  /// no free place keeps the authored value.
+  void add_authored_person(const PersonDef& d) {
+    std::vector<Vec2> wps = d.waypoints;
+    if (d.jitter > 0)
+      for (auto& w : wps)
+        for (int t = 0; t < kPlacementTries; ++t) {
+          const Vec2 q = in_disc(w, d.jitter);
+          if (!free_point(q, d.radius, 0.0, 0)) continue;
+          w = q;
+          break;
+        }
+    Vec2 start = d.start;
+    std::size_t next = 0;
+    if (d.random_phase && d.goal_policy == GoalPolicy::Waypoints && !wps.empty()) {
+      // The path walked: start, the waypoints, and back to the first one when looping.
+      std::vector<Vec2> path{d.start};
+      path.insert(path.end(), wps.begin(), wps.end());
+      if (d.loop && wps.size() >= 2) path.push_back(wps.front());
+      double total = 0.0;
+      for (std::size_t k = 0; k + 1 < path.size(); ++k) total += (path[k + 1] - path[k]).norm();
+      for (int t = 0; t < kPlacementTries && total > 0; ++t) {
+        double at = rng.uniform(0.0, total);
+        std::size_t k = 0;
+        for (; k + 2 < path.size() && at > (path[k + 1] - path[k]).norm(); ++k)
+          at -= (path[k + 1] - path[k]).norm();
+        const double len = (path[k + 1] - path[k]).norm();
+        const Vec2 q = path[k] + (len > 0 ? std::min(at / len, 1.0) : 0.0) * (path[k + 1] - path[k]);
+        if (!free_point(q, d.radius, kStartClearance, people.size())) continue;
+        start = q;
+        next = k % wps.size();  // path[k + 1] is waypoint k (the closing segment's end is waypoint 0)
+        break;
+      }
+    }
+    if (d.jitter > 0)
+      for (int t = 0; t < kPlacementTries; ++t) {
+        const Vec2 q = in_disc(start, d.jitter);
+        if (!free_point(q, d.radius, kStartClearance, people.size())) continue;
+        start = q;
+        break;
+      }
+    add_person(start, d.radius, d.speed, d.goal_policy, std::move(wps), d.loop);
+    walkers.back().next_waypoint = next;
+  }
+
   void generate_people() {
-    for (const auto& d : scenario.people)
-      add_person(d.start, d.radius, d.speed, d.goal_policy, d.waypoints, d.loop);
+    for (const auto& d : scenario.people) add_authored_person(d);
     for (const auto& g : scenario.crowd_generators) {
       const int total = g.count + g.stationary_count;
       for (int k = 0; k < total; ++k) {

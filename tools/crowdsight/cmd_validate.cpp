@@ -20,9 +20,12 @@ void add_validate(CLI::App& app) {
       const sim::Scenario& s = x.scenario;
       for (const auto& d : ds) std::cerr << d.str() << "\n";
       problems += ds.size();
-      if (ds.empty())
+      if (ds.empty()) {
         std::cout << f << ": ok (" << s.obstacles.size() << " authored obstacles, " << s.people.size()
                   << " authored people, " << s.duration << " s)\n";
+        if (const auto w = sim::identical_seeds_warning(s); !w.empty())
+          std::cerr << f << ": warning: " << w << "\n";
+      }
     }
     if (problems) {
       std::cerr << problems << " problem" << (problems == 1 ? "" : "s") << " found\n";

@@ -325,6 +325,8 @@ BatchReport run_batch(const BatchOptions& o, std::ostream& log) {
   const sim::Scenario& scenario = experiment.scenario;
   const std::string bytes = read_text(o.scenario_path);
   const auto variants = make_variants(experiment.predictor, o.ablations);
+  if (const auto w = sim::identical_seeds_warning(scenario); !w.empty())
+    log << "[batch] warning: " << o.scenario_path << ": " << w << "\n";
   const EvalDef& def = experiment.eval;  // the scenario's eval: section (defaults otherwise)
   const std::string cfg = config_hash(bytes, variants, def);
   const fs::path dir = o.out_dir.empty() ? fs::path("out") / scenario.name : fs::path(o.out_dir);

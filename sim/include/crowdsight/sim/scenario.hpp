@@ -56,6 +56,10 @@ struct PersonDef {
   GoalPolicy goal_policy = GoalPolicy::RandomGoals;
   std::vector<Vec2> waypoints;        ///< m, visited in order (Waypoints policy)
   bool loop = true;                   ///< restart the waypoint list at the end
+  double jitter = 0.0;                ///< m, start and waypoints move uniformly within a disc of this
+                                      ///< radius, redrawn every seed (`jitter_m`; 0 = as authored)
+  bool random_phase = false;          ///< start at a uniform random point along the waypoint path, redrawn
+                                      ///< every seed (`start_phase: random`; needs waypoints)
   int line = 0;
 };
 

@@ -59,6 +59,11 @@ std::vector<Diagnostic> check_scenario_text(const std::string& yaml_text, const 
 /// parameter file holding nothing but these sections (anything else is an unknown key).
 std::vector<Diagnostic> read_sections_file(const std::string& path, const SectionParsers& sections);
 
+/// "" when different seeds give different episodes; otherwise a warning saying that every seed is
+/// the same episode (no random generators, no random goals, no jitter_m / start_phase: random, no
+/// sensor noise), for `crowdsight validate` and `batch`.
+std::string identical_seeds_warning(const Scenario& scenario);
+
 /// Semantic checks on an already-built scenario (also used for scenarios built in code).
 std::vector<Diagnostic> validate_scenario(const Scenario& scenario);
 
