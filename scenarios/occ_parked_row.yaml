@@ -8,20 +8,20 @@ dt: 0.05
 duration: 30
 world: {min: [-5, -5], max: [5, 5], walls: true}
 obstacles:
-  # Parked boxes (seen), nose towards the robot: 0.6 m wide, 1.2 m long, 1.6 m apart.
+  # Parked boxes (seen), nose towards the robot: 0.6 m wide, 1.2 m long, 1.3 m apart.
   - box: {center: [0.0, 1.6], size: [0.6, 1.2]}
-  - box: {center: [-1.6, 1.6], size: [0.6, 1.2]}
-  - box: {center: [1.6, 1.6], size: [0.6, 1.2]}
+  - box: {center: [-1.3, 1.6], size: [0.6, 1.2]}
+  - box: {center: [1.3, 1.6], size: [0.6, 1.2]}
   - box: {center: [0.0, -1.6], size: [0.6, 1.2]}
-  - box: {center: [-1.6, -1.6], size: [0.6, 1.2]}
-  - box: {center: [1.6, -1.6], size: [0.6, 1.2]}
+  - box: {center: [-1.3, -1.6], size: [0.6, 1.2]}
+  - box: {center: [1.3, -1.6], size: [0.6, 1.2]}
   # Hidden objects on the pavement behind the boxes, in their shadows.
   - box: {center: [0.0, 2.7], size: [0.35, 0.35]}
-  - circle: {center: [-1.55, 2.6], radius: 0.18}
-  - circle: {center: [1.55, 2.6], radius: 0.18}
+  - circle: {center: [-1.7, 2.45], radius: 0.18}
+  - circle: {center: [1.7, 2.45], radius: 0.18}
   - box: {center: [0.0, -2.7], size: [0.35, 0.35], angle_deg: 20}
-  - circle: {center: [-1.55, -2.6], radius: 0.18}
-  - circle: {center: [1.55, -2.6], radius: 0.18}
+  - circle: {center: [-1.7, -2.45], radius: 0.18}
+  - circle: {center: [1.7, -2.45], radius: 0.18}
   - random: {count: [0, 3], size: [0.3, 0.6], keepout: 2.0, margin: 0.4}
 people:
   # Pedestrians on the pavements (2.65 m out), eastbound, back out of range: one-way loops.
