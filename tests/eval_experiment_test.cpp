@@ -1,9 +1,12 @@
 // eval::Experiment: one file, three owners. The simulator parses its sections, the predictor: and
 // eval: sections are parsed in eval/score, and every problem is still `file:line: key: message`.
 #include <crowdsight/eval/experiment.hpp>
+#include <crowdsight/sim/episode.hpp>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <filesystem>
 
 using namespace crowdsight;
 using ::testing::HasSubstr;
@@ -85,4 +88,35 @@ TEST(Experiment, EvalSectionProblems) {
   EXPECT_EQ(ds[0].str(), "x.yaml:2: eval.range_m: value 0 is out of range (0, 1000]");
   EXPECT_EQ(ds[1].str(), "x.yaml:2: eval.include_boundary: expected true or false, got '3'");
   EXPECT_EQ(ds[2].str(), "x.yaml:2: eval.cel_m: unknown key (did you mean 'cell_m'?)");
+}
+
+// The occlusion family (scenarios/README.md): every shipped scenario loads; the occ_* ones vary per
+// seed and have static obstacles within range that the LiDAR does not see at the start.
+TEST(Experiment, ShippedScenariosLoadAndTheOcclusionFamilyHidesObstacles) {
+  namespace fs = std::filesystem;
+  int family = 0;
+  for (const auto& e : fs::directory_iterator(fs::path(CROWDSIGHT_SOURCE_DIR) / "scenarios")) {
+    if (e.path().extension() != ".yaml") continue;
+    const auto ds = eval::check_experiment_file(e.path().string());
+    for (const auto& d : ds) ADD_FAILURE() << d.str();
+    if (!ds.empty() || e.path().filename().string().rfind("occ_", 0) != 0) continue;
+    ++family;
+    const auto x = eval::load_experiment(e.path().string());
+    EXPECT_EQ(sim::identical_seeds_warning(x.scenario), "") << e.path();
+    sim::Episode ep(x.scenario, 0);
+    sim::Frame f;
+    ASSERT_TRUE(ep.next(f));
+    const Eigen::Vector2d robot{f.robot.x, f.robot.y};
+    int hidden = 0;
+    const auto& obstacles = ep.world().obstacles();
+    for (std::size_t i = 0; i < obstacles.size(); ++i) {
+      if (!eval::is_scored_obstacle(obstacles[i], x.eval)) continue;
+      const eval::EntityRef ref{eval::EntityKind::Obstacle, static_cast<int>(i)};
+      if (eval::entity_hidden(f, ref) &&
+          eval::distance_to_entity(f, obstacles, ref, robot, x.eval) <= x.eval.max_range)
+        ++hidden;
+    }
+    EXPECT_GE(hidden, 2) << e.path() << ": hidden static obstacles within range at t = 0";
+  }
+  EXPECT_EQ(family, 5);
 }
