@@ -65,6 +65,15 @@ TEST(EvalRegression, Paper16SeedsNoWorseThanBaseline) {
     for (const char* tol :
          {"tol_incorrect_pp", "tol_unseen_pp", "tol_recall", "tol_error_m", "tol_predictions_ratio"})
       c[tol] = base.value(tol, Json(nullptr));
+    // Protocol v2 (eval/README.md sections 10-14): point estimates with their 95 % seed-bootstrap CIs.
+    const Json& ci = got["ci95"];
+    c["v2"] = Json{{"paper_incorrect_pct", got["paper_table"]["incorrect_pct"]},
+                   {"paper_incorrect_ci95", ci["incorrect_pct"]},
+                   {"per_frame_incorrect_pct", got["per_frame"]["incorrect_pct"]},
+                   {"per_frame_incorrect_ci95", ci["per_frame_incorrect_pct"]},
+                   {"ap_full", got["occupancy"]["full"]["ap"]},
+                   {"ap_full_ci95", ci["ap_full"]},
+                   {"hidden_recall_ci95", ci["hidden_recall"]}};
     std::ofstream(out / "paper16.candidate.json") << c.dump(2) << "\n";
   }
   // Accuracy may only get better, within the stated tolerances.
@@ -72,6 +81,17 @@ TEST(EvalRegression, Paper16SeedsNoWorseThanBaseline) {
   EXPECT_GE(unseen, number(base, "unseen_pct") - number(base, "tol_unseen_pp"));
   EXPECT_GE(recall, number(base, "hidden_recall") - number(base, "tol_recall"));
   EXPECT_LE(unseen_err, number(base, "mean_error_unseen_m") + number(base, "tol_error_m"));
+  // Protocol v2: a number may not move past the baseline's own 95 % bootstrap interval in the worse
+  // direction. The interval is the seed-to-seed noise of 16 seeds, so it is a stated tolerance that
+  // scales with the metric instead of a fixed number of points.
+  if (base.contains("v2")) {
+    const Json& v2 = base["v2"];
+    auto bound = [&](const char* key, int i) { return v2.at(key).at(i).get<double>(); };
+    EXPECT_LE(got["paper_table"]["incorrect_pct"].get<double>(), bound("paper_incorrect_ci95", 1));
+    EXPECT_LE(got["per_frame"]["incorrect_pct"].get<double>(), bound("per_frame_incorrect_ci95", 1));
+    EXPECT_GE(got["occupancy"]["full"]["ap"].get<double>(), bound("ap_full_ci95", 0));
+    EXPECT_GE(recall, bound("hidden_recall_ci95", 0));
+  }
   // The predictor still predicts about as much (a silent pipeline would otherwise pass).
   const double ratio = number(base, "tol_predictions_ratio");
   EXPECT_GE(predictions, number(base, "predictions") / ratio);
