@@ -10,6 +10,7 @@
 #include <crowdsight/sim/episode.hpp>
 #include <crowdsight/sim/scenario_loader.hpp>
 
+#include "html_occlusion.hpp"
 #include "render_data.hpp"
 #include "render_draw.hpp"
 
@@ -331,6 +332,7 @@ std::string write_report(const std::string& dir_s, const ReportDef& def) {
 
   // Table.
   h << "<h2>Predictions by distance band, beside the paper's Table 1</h2>\n" << table_html(s);
+  h << occlusion_html(s);
   h << "<p>Classes (eval/README.md): <b>Incorrect</b> error &gt; 0.4 m; else <b>Unseen</b> the nearest "
        "entity is "
        "hidden from the LiDAR (a true occlusion prediction); else <b>Agent</b> a visible person other than "
