@@ -18,7 +18,7 @@ function(crowdsight_test name)
 endfunction()
 
 # --- predictor: builds and tests alone (CROWDSIGHT_PREDICTOR_ONLY=ON) ---------------------------
-foreach(stage window estimates clearing fusion cost pipeline)
+foreach(stage window estimates clearing fusion cost pipeline v2)
   crowdsight_test(predictor_${stage}_test SOURCES predictor_${stage}_test.cpp LIBS crowdsight::predictor
                   LABELS predictor)
 endforeach()
@@ -59,6 +59,8 @@ if(NOT CROWDSIGHT_PREDICTOR_ONLY)
   crowdsight_test(eval_regression_test SOURCES eval_regression_test.cpp LIBS nlohmann_json::nlohmann_json
                   LABELS eval)
   crowdsight_test(bad_scenarios_test SOURCES bad_scenarios_test.cpp LABELS reliability)
+  crowdsight_test(predictor_paper_preset_test SOURCES predictor_paper_preset_test.cpp LIBS crowdsight::sim
+                  crowdsight::predictor LABELS predictor)
   crowdsight_test(bounded_memory_test SOURCES bounded_memory_test.cpp LIBS crowdsight::sim crowdsight::predictor
                   LABELS reliability)
   crowdsight_test(dataset_test SOURCES dataset_test.cpp LIBS crowdsight::eval crowdsight::sim ${OpenCV_LIBS} LABELS sim)

@@ -66,7 +66,7 @@ TEST(NoisyEstimates, FormulaValues) {
 }
 
 TEST(NoisyEstimates, WorkedExampleFrontAndSides) {
-  PredictorDef def;
+  PredictorDef def = PredictorDef::paper();  // the paper's formulas (v2 rules: predictor_v2_test)
   def.obstacle_clearance_m = 0.5;  // the hand-computed values below use 0.5 m
   def.max_reaction_range_m = 0.0;  // these check the paper's formulas; the range cap has its own test
   ReactionInput in;
@@ -103,7 +103,7 @@ TEST(NoisyEstimates, WorkedExampleFrontAndSides) {
 }
 
 TEST(NoisyEstimates, AlphaIsQuadrantCorrect) {
-  PredictorDef def;
+  PredictorDef def = PredictorDef::paper();  // the paper's formulas (v2 rules: predictor_v2_test)
   def.max_reaction_range_m = 0.0;  // these check the paper's formulas; the range cap has its own test
   def.enable_side = false;
   ReactionInput in;
@@ -119,7 +119,7 @@ TEST(NoisyEstimates, AlphaIsQuadrantCorrect) {
 }
 
 TEST(NoisyEstimates, AblationFlagsAndNonFiniteGuard) {
-  PredictorDef def;
+  PredictorDef def = PredictorDef::paper();  // the paper's formulas (v2 rules: predictor_v2_test)
   def.max_reaction_range_m = 0.0;  // these check the paper's formulas; the range cap has its own test
   ReactionInput in;
   in.position = {0, 0};
@@ -147,7 +147,7 @@ TEST(NoisyEstimates, AblationFlagsAndNonFiniteGuard) {
 }
 
 TEST(NoisyEstimates, ShapesArePositiveDefinite) {
-  PredictorDef def;
+  PredictorDef def = PredictorDef::paper();  // the paper's formulas (v2 rules: predictor_v2_test)
   def.max_reaction_range_m = 0.0;  // these check the paper's formulas; the range cap has its own test
   for (int k = 0; k < 36; ++k) {
     const double a = k * kPi / 18;
@@ -170,7 +170,7 @@ TEST(NoisyEstimates, ShapesArePositiveDefinite) {
 
 TEST(NoisyEstimates, ReactionRangeDropsFarFrontAndWideSideEstimates) {
   // Front distance = 0.4 / (tan(0.2) + 1e-3) = 1.964 m; side radius = 0.1 / (0.2 + 1e-3) = 0.4975 m.
-  PredictorDef def;
+  PredictorDef def = PredictorDef::paper();  // the paper's formulas (v2 rules: predictor_v2_test)
   def.obstacle_clearance_m = 0.4;
   ReactionInput in;
   in.position = {0, 0};

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -61,14 +63,26 @@ double best_fused_distance(Predictor& pr, const OccludedScene& sc, double y0) {
 TEST(Pipeline, SwervingWalkerRevealsTheHiddenObstacle) {
   const OccludedScene sc;
   for (double y0 : {0.15, 0.35}) {
-    Predictor pr;
+    Predictor pr(PredictorDef::paper());
     EXPECT_LT(best_fused_distance(pr, sc, y0), 0.4) << "lateral offset " << y0;
+  }
+}
+
+// v2 on the same walker: the person passes 0.15-0.35 m from the point obstacle, so explain-away of
+// estimates within 0.3 m of the (visible) walker removes the closest ones; measured 0.400 m / 0.595 m.
+TEST(Pipeline, V2SwervingWalkerRevealsTheHiddenObstacle) {
+  const OccludedScene sc;
+  for (double y0 : {0.15, 0.35}) {
+    Predictor pr;  // v2 defaults
+    const double d = best_fused_distance(pr, sc, y0);
+    std::printf("v2 lateral offset %.2f: best fused distance %.3f m\n", y0, d);
+    EXPECT_LT(d, 0.65) << "lateral offset " << y0;
   }
 }
 
 TEST(Pipeline, StraightWalkerTriggersNothing) {
   const OccludedScene sc;
-  Predictor pr;
+  Predictor pr(PredictorDef::paper());
   for (int f = 0; f < 80; ++f) {
     const Track t{1, Vector2d(-4.0 + 0.1 * f, 0.2), Vector2d(1.0, 0.0)};
     pr.update(0.1 * f, sc.robot, std::span<const Track>(&t, 1), sc.scan);
@@ -113,7 +127,7 @@ TEST(Pipeline, BadFramesAndTracksDoNotCorruptState) {
 
 TEST(Pipeline, UnusableScansDropTheFramesEstimates) {
   const OccludedScene sc;
-  Predictor pr;
+  Predictor pr(PredictorDef::paper());
   Scan empty = sc.scan;
   empty.ranges.clear();
   Scan short_scan = sc.scan;
@@ -137,7 +151,7 @@ TEST(Pipeline, UnusableScansDropTheFramesEstimates) {
   EXPECT_GT(raw, 0);  // the trigger still fired; clearing could not validate
   EXPECT_TRUE(pr.predictions().empty());
   // A fixed expected ray count rejects a first scan of another size too.
-  PredictorDef def;
+  PredictorDef def = PredictorDef::paper();  // the paper's formulas (v2 rules: predictor_v2_test)
   def.scan_rays = 720;
   Predictor fixed(def);
   const Track t{7, {0, 0}, {1, 0}};
@@ -156,7 +170,7 @@ TEST(Pipeline, AblationFlags) {
     }
     return pr.predictions().size();
   };
-  PredictorDef def;
+  PredictorDef def = PredictorDef::paper();  // the paper's formulas (v2 rules: predictor_v2_test)
   std::size_t raw_total = 0, kept_total = 0;
   run(def, [&](const Predictor& p) {
     raw_total += p.diagnostics().raw.size();
@@ -165,22 +179,22 @@ TEST(Pipeline, AblationFlags) {
   EXPECT_LT(kept_total, raw_total);  // clearing removes some
   def.enable_clearing = false;
   run(def, [](const Predictor& p) { EXPECT_EQ(p.diagnostics().kept.size(), p.diagnostics().raw.size()); });
-  def = {};
+  def = PredictorDef::paper();
   def.enable_front = false;
   run(def, [](const Predictor& p) {
     for (const Estimate& e : p.diagnostics().raw) EXPECT_EQ(e.kind, EstimateKind::Side);
   });
-  def = {};
+  def = PredictorDef::paper();
   def.enable_side = false;
   run(def, [](const Predictor& p) {
     for (const Estimate& e : p.diagnostics().raw) EXPECT_EQ(e.kind, EstimateKind::Front);
   });
-  def = {};
+  def = PredictorDef::paper();
   def.enable_fusion = false;
   run(def, [](const Predictor& p) {
     for (const Prediction& x : p.predictions()) EXPECT_EQ(x.fused_count, 1);
   });
-  def = {};
+  def = PredictorDef::paper();
   def.enable_decay = false;
   def.enable_clearing = false;
   std::size_t max_seen = 0;
@@ -194,7 +208,7 @@ TEST(Pipeline, AblationFlags) {
 
 TEST(Pipeline, ResetForgetsEverything) {
   const OccludedScene sc;
-  Predictor pr;
+  Predictor pr(PredictorDef::paper());
   double last = 0.0;
   for (const auto& f : testutil::swerving_walker({-4.0, 0.25}, sc.obstacle, 1.0, 4.5)) {
     const Track t{7, f.position, f.velocity};

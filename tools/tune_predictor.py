@@ -94,13 +94,24 @@ def main():
     else:
         for k, vals in sweeps:
             configs += [dict(base, **{k: v}) for v in vals]
-    print("scenario\tconfig\tpredictions\tincorrect_pct\tunseen_pct\thidden_recall\tincorrect_by_band")
+    print("scenario\tconfig\tpredictions\tincorrect_pct\tunseen_pct\thidden_recall\tincorrect_by_band"
+          "\t| v2 benchmark (issue 11): per_frame_inc\ttable_n\ttable_inc\tap_full\tap_lidar\tmatched_full"
+          "\tmatched_lidar\tmatched_obst_full\tmatched_obst_lidar")
     for scenario in a.scenario or ["scenarios/paper.yaml"]:
         for cfg in configs:
             name, s, unseen = run(a.cli, scenario, cfg, a.seeds, a.first_seed, a.jobs, a.out)
-            bands = " ".join("%.0f" % b["incorrect_pct"] for b in s["bands"])
-            print("%s\t%s\t%d\t%.1f\t%.1f\t%.3f\t%s" % (os.path.basename(scenario), name, s["predictions"],
-                  s["incorrect_pct"], unseen, s["hidden_recall"], bands), flush=True)
+            bands = " ".join("%.0f" % (b["incorrect_pct"] or 0) for b in s["bands"])
+            v2 = ""
+            if "paper_table" in s:
+                occ, m, mo = s["occupancy"], s["hidden_recall_matched"], s["hidden_recall_matched_obstacles"]
+                f = lambda x: "-" if x is None else "%.3f" % x
+                v2 = "\t| %s\t%d\t%s\t%s\t%s\t%s\t%s\t%s\t%s" % (
+                    f(s["per_frame"]["incorrect_pct"]), s["paper_table"]["predictions"],
+                    f(s["paper_table"]["incorrect_pct"]), f(occ["full"]["ap"]), f(occ["lidar_only"]["ap"]),
+                    f(m.get("full")), f(m.get("lidar_only")), f(mo.get("full")), f(mo.get("lidar_only")))
+            print("%s\t%s\t%d\t%.1f\t%.1f\t%s\t%s%s" % (os.path.basename(scenario), name, s["predictions"],
+                  s["incorrect_pct"], unseen, "-" if s["hidden_recall"] is None else "%.3f" % s["hidden_recall"],
+                  bands, v2), flush=True)
 
 
 if __name__ == "__main__":

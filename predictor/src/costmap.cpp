@@ -36,7 +36,8 @@ void rasterize_into(std::span<const Prediction> predictions, const CostmapDef& d
     const Eigen::Matrix2d info = llt.solve(Eigen::Matrix2d::Identity());
     // Axis-aligned bounding box of the cutoff ellipse: half-extent k * sqrt(cov_ii).
     const double k = def.cutoff_sigma;
-    const double hx = k * std::sqrt(cov(0, 0)), hy = k * std::sqrt(cov(1, 1));
+    const double fp = std::isfinite(def.footprint_radius_m) ? std::max(def.footprint_radius_m, 0.0) : 0.0;
+    const double hx = fp + k * std::sqrt(cov(0, 0)), hy = fp + k * std::sqrt(cov(1, 1));
     // Clamp in double before converting: a far-away or huge prediction must not overflow int.
     const double fc0 = std::floor((p.mean.x() - hx - def.origin_x) / def.resolution);
     const double fc1 = std::floor((p.mean.x() + hx - def.origin_x) / def.resolution);
@@ -52,7 +53,11 @@ void rasterize_into(std::span<const Prediction> predictions, const CostmapDef& d
       for (int c = c0; c <= c1; ++c) {
         const Eigen::Vector2d centre(def.origin_x + (c + 0.5) * def.resolution,
                                      def.origin_y + (r + 0.5) * def.resolution);
-        const Eigen::Vector2d d = centre - p.mean;
+        Eigen::Vector2d d = centre - p.mean;
+        if (fp > 0.0) {
+          const double len = d.norm();
+          d *= len > fp ? 1.0 - fp / len : 0.0;
+        }
         const double m2 = d.dot(info * d);
         if (m2 > k * k) continue;
         const std::size_t i =

@@ -2,6 +2,8 @@
 #include <crowdsight/predictor/noisy_estimates.hpp>
 
 #include <cmath>
+#include <limits>
+#include <numbers>
 
 namespace crowdsight::predictor {
 
@@ -35,7 +37,14 @@ bool make_reaction_input(const TrackWindow& window, int track_id, const Predicto
   out.step_turn = cur.turn;
   out.turn = def.front_turn_source == TurnSource::Window ? st.net_turn : cur.turn;
   out.avg_speed = st.avg_speed;
+  out.net_turn = st.net_turn;
+  out.path_length = st.path_length;
   return true;
+}
+
+double reaction_range(const ReactionInput& in, const PredictorDef& def) {
+  if (def.reaction_time_s > 0.0) return in.avg_speed * def.reaction_time_s;
+  return def.max_reaction_range_m > 0.0 ? def.max_reaction_range_m : std::numeric_limits<double>::infinity();
 }
 
 double front_relative_position(double obstacle_clearance, double turn, double eps) {
@@ -60,9 +69,12 @@ void noisy_estimates(const ReactionInput& in, const PredictorDef& def, std::vect
   const Eigen::Matrix2d c = base_covariance(shape_thresh(in.avg_speed, def.shape_floor_m2));
   // Ours: a gentle turn puts the implied obstacle (front distance, side radius) far from the person; beyond
   // the range at which people react to anything it was no reaction (goal seeking, tracking jitter).
-  const auto in_range = [&def](double d) {
-    return def.max_reaction_range_m <= 0.0 || d <= def.max_reaction_range_m;
-  };
+  const double range = reaction_range(in, def);
+  const auto in_range = [range](double d) { return d <= range; };
+  // v2 orientation (the paper's prose): side patches elongate along the moving direction, front patches
+  // across it (the base C's major axis is at +45 deg, so rotate by heading -/+ pi/4).
+  const bool motion = def.shape_orientation == ShapeOrientation::Motion;
+  const double heading = std::atan2(in.velocity.y(), in.velocity.x());
   if (def.enable_front && in_range(front_relative_position(def.obstacle_clearance_m, in.turn, eps))) {
     // Paper: alpha = atan(vy / (vx + eps)). Our reading: atan2(vy, vx), the quadrant-correct heading (the
     // one-argument form would put the estimate behind every person walking towards -x).
@@ -71,21 +83,43 @@ void noisy_estimates(const ReactionInput& in, const PredictorDef& def, std::vect
     Estimate e;
     e.kind = EstimateKind::Front;
     e.mean = in.position + rel * Eigen::Vector2d(std::cos(alpha), std::sin(alpha));
-    e.cov = rotate_covariance(c, rotation_angle(EstimateKind::Front, m, in.step_turn));
+    e.cov = rotate_covariance(c, motion ? heading + std::numbers::pi / 4.0
+                                        : rotation_angle(EstimateKind::Front, m, in.step_turn));
     e.timestamp = in.now + rel / in.avg_speed;
     e.created = in.now;
     e.source_track = in.track_id;
     if (finite_estimate(e)) out.push_back(e);
   }
-  if (def.enable_side &&
-      in_range(std::fabs(side_radius((in.position - in.prev_position).norm(), in.step_turn, eps)))) {
+  if (def.enable_side && def.side_over_window) {
+    // v2: the dynamic window's radius of curvature, path length / net turn, centred perpendicular to the
+    // current velocity on the turn's side, and its mirror.
+    const double radius = side_radius(in.path_length, in.net_turn, eps);
+    const double vn = in.velocity.norm();
+    if (in_range(std::fabs(radius)) && vn > 0.0) {
+      const Eigen::Vector2d u(-in.velocity.y() / vn, in.velocity.x() / vn);
+      const Eigen::Matrix2d cov = rotate_covariance(
+          c, motion ? heading - std::numbers::pi / 4.0 : rotation_angle(EstimateKind::Side, m, in.step_turn));
+      for (double sign : {1.0, -1.0}) {
+        Estimate e;
+        e.kind = EstimateKind::Side;
+        e.mean = in.position + sign * radius * u;
+        e.cov = cov;
+        e.timestamp = in.now;
+        e.created = in.now;
+        e.source_track = in.track_id;
+        if (finite_estimate(e)) out.push_back(e);
+      }
+    }
+  } else if (def.enable_side &&
+             in_range(std::fabs(side_radius((in.position - in.prev_position).norm(), in.step_turn, eps)))) {
     // Paper, as written: beta = atan(-vx / (vy + eps)) is perpendicular to the velocity (up to sign, which
     // the mirrored pair makes irrelevant); radius = d_S / (turning_angle + eps).
     const double d_s = (in.position - in.prev_position).norm();
     const double radius = side_radius(d_s, in.step_turn, eps);
     const double beta = std::atan(-in.direction.x() / (in.direction.y() + eps));
     const Eigen::Vector2d u(std::cos(beta), std::sin(beta));
-    const Eigen::Matrix2d cov = rotate_covariance(c, rotation_angle(EstimateKind::Side, m, in.step_turn));
+    const Eigen::Matrix2d cov = rotate_covariance(
+        c, motion ? heading - std::numbers::pi / 4.0 : rotation_angle(EstimateKind::Side, m, in.step_turn));
     for (double sign : {1.0, -1.0}) {
       Estimate e;
       e.kind = EstimateKind::Side;

@@ -4,6 +4,7 @@
 #include <crowdsight/predictor/predictor.hpp>
 #include <crowdsight/predictor/sector_clearing.hpp>
 #include <crowdsight/predictor/track_window.hpp>
+#include <crowdsight/predictor/visible_space.hpp>
 
 #include <cmath>
 #include <limits>
@@ -16,6 +17,10 @@ struct Predictor::Impl {
   Fusion fusion;
   FrameDiagnostics diagnostics;
   SectorThresholds sectors;
+  VisibleSpace visible;
+  std::vector<Track> accepted;  // this frame's accepted tracks (v2 visibility)
+  std::vector<int> near;
+  std::vector<char> drop;
   double last_time = -std::numeric_limits<double>::infinity();
   bool started = false;
   int scan_rays = 0;  // locked ray count (def.scan_rays, or learned from the first valid scan)
@@ -29,6 +34,42 @@ struct Predictor::Impl {
     scan_rays = def.scan_rays;
   }
 };
+
+namespace {
+
+/// v2 (issue 11): is the swerve of `track` explained by another tracked person or by the robot, ahead of
+/// it and on the side it turned away from? Checked at the current positions and at the window's start.
+bool explained_by_visible(const VisibleSpace& visible, const TrackHistories& histories, std::vector<int>& near,
+                          const Track& track, const TrackWindow& window, const WindowStats& st,
+                          const Pose2& robot, const PredictorDef& def) {
+  const auto samples = window.samples();
+  const TrackSample& start = samples.front();
+  const Eigen::Vector2d& h = start.velocity;
+  const double turn = st.net_turn;
+  const double range = def.cause_range_m, lat = def.cause_lateral_m;
+  const Eigen::Vector2d robot_pos(robot.x, robot.y);
+  if (explains_swerve(track.position, h, turn, robot_pos, range, lat) ||
+      explains_swerve(start.position, h, turn, robot_pos, range, lat))
+    return true;
+  // Candidates: people within range of the current position, or of the window's start (range + the path).
+  visible.people_within(track.position, range + st.path_length, near);
+  for (int k : near) {
+    const Track& other = visible.tracks()[static_cast<std::size_t>(k)];
+    if (other.id == track.id) continue;
+    if (explains_swerve(track.position, h, turn, other.position, range, lat)) return true;
+    const TrackWindow* ow = histories.find(other.id);
+    if (ow == nullptr || ow->empty()) continue;
+    // The other person's position at the time of the window's start (nearest sample not after it).
+    const auto os = ow->samples();
+    Eigen::Vector2d then = os.front().position;
+    for (const TrackSample& x : os)
+      if (x.time <= start.time + 1e-9) then = x.position;
+    if (explains_swerve(start.position, h, turn, then, range, lat)) return true;
+  }
+  return false;
+}
+
+}  // namespace
 
 Predictor::Predictor(const PredictorDef& def) : impl_(std::make_unique<Impl>()) {
   impl_->def = def;
@@ -60,19 +101,39 @@ const std::vector<Prediction>& Predictor::update(double time, const Pose2& robot
   s.last_time = time;
   s.started = true;
 
+  const bool v2_visible = def.explain_visible || def.explain_visible_cause || def.persistent_clearing;
+  const ScanStatus scan_status = check_scan(scan, s.scan_rays);
+  const auto& windowed = s.histories.update(time, tracks, def, diag.skipped_tracks);
+  if (v2_visible) {
+    s.accepted.clear();
+    for (const WindowedTrack& wt : windowed) s.accepted.push_back(*wt.track);
+    static const Scan kNoScan{};
+    s.visible.build(scan_status == ScanStatus::Ok ? scan : kNoScan, robot, s.accepted);
+  }
+
   // 1. Windows & trigger, 2./3. noisy estimates with their Gaussian shapes.
-  for (const WindowedTrack& wt : s.histories.update(time, tracks, def, diag.skipped_tracks)) {
+  for (const WindowedTrack& wt : windowed) {
     const WindowStats st = wt.window->stats();
-    if (!trigger_fires(st, wt.track->velocity.norm(), def)) continue;
+    if (!trigger_fires(st, wt.track->velocity.norm(), def)) {
+      if (def.ignore_recovery && wt.track->velocity.norm() >= def.min_speed_mps)
+        wt.window->set_reference(wt.track->velocity);
+      continue;
+    }
     ReactionInput in;
     if (!make_reaction_input(*wt.window, wt.track->id, def, in)) continue;
     ++diag.triggered_tracks;
+    // v2: turning back toward the pre-reaction heading is recovery, not avoidance.
+    if (def.ignore_recovery && wt.window->has_reference() &&
+        is_recovery(*wt.window, wt.window->reference(), def.recovery_tolerance_rad))
+      continue;
+    // v2: a swerve explained by a visible person or the robot reveals nothing hidden.
+    if (def.explain_visible_cause && explained_by_visible(s.visible, s.histories, s.near, *wt.track, *wt.window, st, robot, def)) continue;
     noisy_estimates(in, def, diag.raw);
   }
 
   // 4. Sensor-based clearing.
   if (def.enable_clearing) {
-    const ScanStatus status = check_scan(scan, s.scan_rays);
+    const ScanStatus status = scan_status;
     if (status != ScanStatus::Ok) {
       diag.scan_rejected = true;
     } else {
@@ -84,11 +145,31 @@ const std::vector<Prediction>& Predictor::update(double time, const Pose2& robot
   } else {
     diag.kept = diag.raw;
   }
+  // v2: explain away estimates in space the robot sees (a tracked person's footprint, LiDAR free space or
+  // a visible return).
+  if (def.explain_visible) {
+    std::erase_if(diag.kept, [&](const Estimate& e) {
+      return s.visible.person_near(e.mean, def.explain_person_radius_m) >= 0 ||
+             s.visible.lidar_sees(e.mean, def.footprint_radius_m, def.explain_margin_m);
+    });
+  }
 
   // 5. Fusion, 6. decay & cost.
   s.fusion.predict(time, frame_dt, def);
   s.fusion.correct(diag.kept, time, def);
   s.fusion.decay(time, def);
+  // v2: persistence is re-checked against the current scan every frame.
+  if (def.persistent_clearing && scan_status == ScanStatus::Ok) {
+    const auto& preds = s.fusion.predictions();
+    s.drop.assign(preds.size(), 0);
+    bool any = false;
+    for (std::size_t i = 0; i < preds.size(); ++i)
+      if (s.visible.lidar_sees(preds[i].mean, def.footprint_radius_m, def.explain_margin_m)) {
+        s.drop[i] = 1;
+        any = true;
+      }
+    if (any) s.fusion.drop(s.drop);
+  }
   return s.fusion.predictions();
 }
 

@@ -14,7 +14,10 @@ double turning_angle(const Eigen::Vector2d& v_prev, const Eigen::Vector2d& v_cur
 
 void TrackWindow::push(double time, const Eigen::Vector2d& position, const Eigen::Vector2d& velocity,
                        double max_gap_s) {
-  if (!samples_.empty() && time - samples_.back().time > max_gap_s) samples_.clear();
+  if (!samples_.empty() && time - samples_.back().time > max_gap_s) {
+    samples_.clear();
+    has_reference_ = false;
+  }
   TrackSample s{time, position, velocity, 0.0};
   if (!samples_.empty()) s.turn = turning_angle(samples_.back().velocity, velocity);
   samples_.push_back(s);
@@ -34,6 +37,7 @@ WindowStats TrackWindow::stats() const {
     st.avg_speed += samples_[i].velocity.norm();
     st.mean_velocity += samples_[i].velocity;
     if (i == 0) continue;  // its turn refers to a sample outside the window
+    st.path_length += (samples_[i].position - samples_[i - 1].position).norm();
     const double a = std::fabs(samples_[i].turn);
     st.mean_abs_turn += a;
     st.max_abs_turn = std::max(st.max_abs_turn, a);
@@ -51,6 +55,14 @@ bool trigger_fires(const WindowStats& st, double current_speed, const PredictorD
   return st.steps >= 2 && st.mean_abs_turn > def.trigger_mean_turn_rad &&
          st.max_abs_turn > def.trigger_max_turn_rad && st.avg_speed >= def.min_speed_mps &&
          current_speed >= def.min_speed_mps;
+}
+
+bool is_recovery(const TrackWindow& window, const Eigen::Vector2d& reference, double tolerance) {
+  const auto s = window.samples();
+  if (s.empty()) return false;
+  double peak = 0.0;
+  for (const TrackSample& x : s) peak = std::max(peak, std::fabs(turning_angle(reference, x.velocity)));
+  return std::fabs(turning_angle(reference, s.back().velocity)) < peak - tolerance;
 }
 
 bool track_is_finite(const Track& t) {

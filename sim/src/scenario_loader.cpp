@@ -190,6 +190,31 @@ void read_person(Sink& sink, const YAML::Node& item, const std::string& path, Sc
 }
 
 void read_predictor(Sink& sink, MapReader& m, predictor::PredictorDef& d) {
+  // `preset: paper | v2` first (issue 11); keys given beside it override the preset.
+  std::string preset;
+  if (m.get("preset", preset)) {
+    if (preset == "paper") d = predictor::PredictorDef::paper();
+    else if (preset == "v2") d = predictor::PredictorDef{};
+    else sink.error(m.node()["preset"], m.key("preset"), "expected paper or v2, got '" + preset + "'");
+  }
+  m.get("explain_visible", d.explain_visible);
+  m.get_in("explain_person_radius_m", d.explain_person_radius_m, 0.0, 10.0);
+  m.get_in("explain_margin_m", d.explain_margin_m, -10.0, 10.0);
+  m.get_in("footprint_radius_m", d.footprint_radius_m, 0.0, 10.0);
+  m.get("side_over_window", d.side_over_window);
+  m.get("explain_visible_cause", d.explain_visible_cause);
+  m.get_in("cause_range_m", d.cause_range_m, 0.0, 100.0);
+  m.get_in("cause_lateral_m", d.cause_lateral_m, 0.0, 100.0);
+  m.get("ignore_recovery", d.ignore_recovery);
+  m.get_in("reaction_time_s", d.reaction_time_s, 0.0, 100.0);
+  m.get("persistent_clearing", d.persistent_clearing);
+  std::string so;
+  if (m.get("shape_orientation", so)) {
+    if (so == "paper") d.shape_orientation = predictor::ShapeOrientation::Paper;
+    else if (so == "motion") d.shape_orientation = predictor::ShapeOrientation::Motion;
+    else sink.error(m.node()["shape_orientation"], m.key("shape_orientation"),
+                    "expected paper or motion, got '" + so + "'");
+  }
   m.get_in("window_s", d.window_s, 0.0, 60.0, true);
   m.get_in("trigger_mean_turn_rad", d.trigger_mean_turn_rad, 0.0, 3.2);
   m.get_in("trigger_max_turn_rad", d.trigger_max_turn_rad, 0.0, 3.2);

@@ -16,6 +16,12 @@ namespace crowdsight::eval {
 std::vector<Variant> make_variants(const predictor::PredictorDef& base, bool ablations) {
   std::vector<Variant> v;
   v.push_back({"full", false, base});
+  // The paper's pipeline as reproduced before v2 (issue 11), costmap without the entity footprint.
+  {
+    Variant paper{"paper", false, predictor::PredictorDef::paper()};
+    paper.costmap_footprint_m = 0.0;
+    v.push_back(std::move(paper));
+  }
   if (ablations) {
     auto add = [&](const char* name, auto&& change) {
       Variant x{name, false, base};
@@ -136,7 +142,9 @@ void SeedEvaluator::score(std::size_t v, const sim::Frame& frame,
     m.baselines[v]->scores(m.grid.window(), frame.time, m.scores);
     sc = m.scores;
   } else {
-    predictor::rasterize_into(preds, m.grid.window(), m.costmap);
+    predictor::CostmapDef window = m.grid.window();
+    window.footprint_radius_m = m.variants[v].costmap_footprint_m;
+    predictor::rasterize_into(preds, window, m.costmap);
     sc = m.costmap.cells;
   }
   m.grid.accumulate(sc, stats.occupancy);

@@ -66,6 +66,9 @@ class Fusion {
   /// max_predictions (oldest support first), and refreshes every cost.
   void decay(double now, const PredictorDef& def);
 
+  /// Drops every obstacle i with drop[i] != 0 (drop.size() == predictions().size()); order is kept.
+  void drop(const std::vector<char>& drop) { erase_if_flagged(drop); }
+
   const std::vector<Prediction>& predictions() const { return predictions_; }
   std::span<const FusionState> states() const { return states_; }
   std::span<const FusionCov> covariances() const { return covs_; }

@@ -25,7 +25,13 @@ struct ReactionInput {
   double step_turn =
       0.0;  ///< rad, signed turning angle of the last step (theta_turning in the front rotation)
   double avg_speed = 0.0;  ///< m/s
+  double net_turn = 0.0;     ///< rad, net signed turn over the window (v2 side radius)
+  double path_length = 0.0;  ///< m, path length over the window (v2 side radius)
 };
+
+/// The reaction range for this input: avg_speed * reaction_time_s if reaction_time_s > 0, else
+/// max_reaction_range_m (0 = unlimited, returned as +inf).
+double reaction_range(const ReactionInput& in, const PredictorDef& def);
 
 /// Builds the formulas' input from a window with at least 2 samples (returns false otherwise).
 bool make_reaction_input(const TrackWindow& window, int track_id, const PredictorDef& def,

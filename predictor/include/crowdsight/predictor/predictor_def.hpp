@@ -13,6 +13,11 @@ enum class VelocitySource { Current, Previous, WindowMean, WindowStart };
 /// (Step = the last step's signed turning angle, Window = the net signed turn over the window.)
 enum class TurnSource { Step, Window };
 
+/// How the Gaussian patch is oriented (issue 11).
+/// (Paper = theta from m = dv_y/dv_x as written, which is the slope of the velocity *change*;
+///  Motion = the paper's prose: side patches elongate along the moving direction, front patches across it.)
+enum class ShapeOrientation { Paper, Motion };
+
 struct PredictorDef {
   // --- 1. window & trigger -------------------------------------------------------------------
   double window_s = 1.0;                ///< s, length of the per-track trajectory window (paper: 1 s)
@@ -50,6 +55,69 @@ struct PredictorDef {
   double cost_min = 0.1;        ///< cost floor (paper's scatter saturates at 0.1)
   double cost_decay_s = 2.0;    ///< s, after the occupancy time has passed, cost falls to cost_min over this
   int max_predictions = 4096;   ///< hard cap on live predictions (oldest support dropped first)
+
+  // --- v2 (issue 11): rules beyond the paper. All off / paper values in paper(). -----------------
+  /// Explain away: drop an estimate that lies in space the robot sees — within `explain_person_radius_m`
+  /// of any tracked person (the source included), or not behind the scan (some ray within the estimate's
+  /// angular footprint `footprint_radius_m` ends farther than d - `explain_margin_m`: LiDAR free space or a
+  /// visible return).
+  bool explain_visible = true;
+  double explain_person_radius_m = 0.3;  ///< m, a visible person's footprint (0.2 m) + tracking noise
+  double explain_margin_m = 0.1;         ///< m, how far behind the returns an estimate must lie
+  double footprint_radius_m = 0.2;       ///< m, angular footprint of an estimate for the ray test
+  /// Side radius over the dynamic window: d_S = path length over the window, turn = net turn over it,
+  /// centre perpendicular to the current velocity (false = the paper's one step).
+  bool side_over_window = true;
+  /// A swerve with a visible cause yields nothing: another tracked person, or the robot, ahead of the
+  /// person (window-start heading) within `cause_range_m`, on the side the person turned away from (or
+  /// within `cause_lateral_m` of their path).
+  bool explain_visible_cause = true;
+  double cause_range_m = 2.0;    ///< m
+  double cause_lateral_m = 0.4;  ///< m
+  /// Recovery turns (turning back toward the heading held before the trigger fired) yield nothing.
+  bool ignore_recovery = true;
+  double recovery_tolerance_rad = 0.1;  ///< rad, how far below its peak deviation a heading must be back
+  /// Reaction range relative to speed: > 0 replaces max_reaction_range_m by avg_speed * reaction_time_s.
+  double reaction_time_s = 0.0;  ///< s
+  /// Every frame, a fused prediction whose mean the current scan sees (ray test above) is dropped.
+  bool persistent_clearing = true;
+  ShapeOrientation shape_orientation = ShapeOrientation::Motion;  ///< patch orientation
+
+  /// Today's reproduction of the paper's pipeline (every v2 rule off, the pre-v2 defaults). Pinned by
+  /// tests/predictor_paper_preset_test.cpp.
+  static PredictorDef paper() {
+    PredictorDef d;
+    d.window_s = 1.0;
+    d.trigger_mean_turn_rad = 0.05;
+    d.trigger_max_turn_rad = 0.15;
+    d.min_speed_mps = 0.15;
+    d.max_sample_gap_s = 0.5;
+    d.obstacle_clearance_m = 0.4;
+    d.epsilon = 1e-3;
+    d.velocity_source = VelocitySource::WindowStart;
+    d.front_turn_source = TurnSource::Window;
+    d.max_reaction_range_m = 1.0;
+    d.shape_floor_m2 = 1e-3;
+    d.sector_count = 72;
+    d.gate_radius_m = 1.0;
+    d.c1 = 1.1;
+    d.c2 = 0.3;
+    d.process_noise = 0.01;
+    d.measurement_time_var_s2 = 0.25;
+    d.measurement_shape_var = 0.01;
+    d.retention_s = 3.0;
+    d.cost_horizon_s = 3.0;
+    d.cost_min = 0.1;
+    d.cost_decay_s = 2.0;
+    d.explain_visible = false;
+    d.side_over_window = false;
+    d.explain_visible_cause = false;
+    d.ignore_recovery = false;
+    d.reaction_time_s = 0.0;
+    d.persistent_clearing = false;
+    d.shape_orientation = ShapeOrientation::Paper;
+    return d;
+  }
 };
 
 }  // namespace crowdsight::predictor

@@ -32,6 +32,7 @@ struct WindowStats {
   double max_abs_turn = 0.0;   ///< rad/step, max |turning angle|
   double net_turn = 0.0;       ///< rad, sum of signed turning angles (heading change over the window)
   double avg_speed = 0.0;      ///< m/s, mean |velocity| over the window's samples
+  double path_length = 0.0;    ///< m, sum of the distances between consecutive samples (v2 side radius)
   Eigen::Vector2d mean_velocity = Eigen::Vector2d::Zero();  ///< m/s, mean velocity vector
 };
 
@@ -48,10 +49,25 @@ class TrackWindow {
   bool empty() const { return samples_.empty(); }
   double last_time() const { return samples_.empty() ? 0.0 : samples_.back().time; }
   WindowStats stats() const;
+  /// v2 (recovery turns): the velocity the person held before their current reaction (set by the predictor
+  /// while the trigger does not fire; forgotten when the history restarts).
+  void set_reference(const Eigen::Vector2d& v) {
+    reference_ = v;
+    has_reference_ = true;
+  }
+  bool has_reference() const { return has_reference_; }
+  const Eigen::Vector2d& reference() const { return reference_; }
 
  private:
   std::vector<TrackSample> samples_;
+  Eigen::Vector2d reference_ = Eigen::Vector2d::Zero();
+  bool has_reference_ = false;
 };
+
+/// v2: true if the person is turning back toward `reference` (recovery, not avoidance): the current
+/// deviation |angle(reference, v_t)| is below the largest deviation of the window's samples by more than
+/// `tolerance` rad.
+bool is_recovery(const TrackWindow& window, const Eigen::Vector2d& reference, double tolerance);
 
 /// Paper's trigger: mean |turn| > trigger_mean_turn_rad AND max |turn| > trigger_max_turn_rad, with at
 /// least 2 turning steps in the window, the window's average speed >= min_speed_mps and the current
@@ -64,7 +80,7 @@ bool track_is_finite(const Track& t);
 /// A track accepted this frame and its updated window.
 struct WindowedTrack {
   const Track* track = nullptr;
-  const TrackWindow* window = nullptr;
+  TrackWindow* window = nullptr;
 };
 
 /// All per-track windows, keyed by track id. Memory is bounded: a history not refreshed for longer

@@ -24,9 +24,11 @@ struct Variant {
   std::string name;
   bool lidar_only = false;
   predictor::PredictorDef def;
+  /// m, entity footprint the occupancy costmap draws around each prediction (predictor/costmap.hpp).
+  double costmap_footprint_m = predictor::CostmapDef{}.footprint_radius_m;
 };
 
-/// full, [no_clearing, no_fusion, no_decay, front_only, side_only,] lidar_only.
+/// full, paper (PredictorDef::paper(), no costmap footprint), [no_clearing, no_fusion, no_decay, front_only, side_only,] lidar_only.
 std::vector<Variant> make_variants(const predictor::PredictorDef& base, bool ablations);
 
 /// One scored prediction of the first variant (a predictions.csv row).

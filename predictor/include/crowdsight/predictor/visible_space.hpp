@@ -1,0 +1,49 @@
+// Stage v2 (issue 11) — what the robot sees this frame: the scan ray by ray and the tracked people. An
+// estimate or prediction in visible space carries no information about hidden obstacles (explain-away);
+// a swerve with a visible cause (another tracked person, the robot) reveals nothing hidden.
+#pragma once
+
+#include <crowdsight/predictor/kalman_fusion.hpp>
+#include <crowdsight/predictor/types.hpp>
+
+#include <Eigen/Core>
+#include <span>
+#include <vector>
+
+namespace crowdsight::predictor {
+
+class VisibleSpace {
+ public:
+  /// Frame data: a scan that passed check_scan (or an empty scan: no ray evidence), the robot pose and the
+  /// accepted tracks. The scan and tracks must outlive the queries.
+  void build(const Scan& scan, const Pose2& robot, std::span<const Track> tracks);
+
+  /// True if the LiDAR sees p: d = |p - robot| < range_max and some usable ray whose bearing lies within
+  /// asin(min(1, footprint / d)) of p's bearing (the nearest ray at least) ends at or beyond d - margin
+  /// (free space through p, or a return at p). Points beyond range_max, or with no ray evidence, are not
+  /// seen.
+  bool lidar_sees(const Eigen::Vector2d& p, double footprint, double margin) const;
+  /// Index (into the tracks given to build) of the nearest tracked person within radius of p, or -1.
+  int person_near(const Eigen::Vector2d& p, double radius) const;
+  /// Tracks within radius of p (indices into the tracks given to build, sorted by distance).
+  void people_within(const Eigen::Vector2d& p, double radius, std::vector<int>& out) const;
+  std::span<const Track> tracks() const { return tracks_; }
+  const Pose2& robot() const { return robot_; }
+
+ private:
+  const Scan* scan_ = nullptr;
+  bool rays_ok_ = false;
+  Pose2 robot_;
+  std::span<const Track> tracks_;
+  std::vector<Eigen::Vector2d> points_;
+  PointIndex index_;
+};
+
+/// Is a swerve explained by something the robot sees? `pos` and `heading` (any length) are the person's
+/// position and heading before the reaction, `turn` the signed net turn (left > 0). A cause is a point c with
+/// rel = c - pos: |rel| <= range, ahead (rel . h > 0) and either within `lateral` of the path
+/// (|h x rel| <= lateral) or on the side the person turned away from ((h x rel) * turn < 0).
+bool explains_swerve(const Eigen::Vector2d& pos, const Eigen::Vector2d& heading, double turn,
+                     const Eigen::Vector2d& cause, double range, double lateral);
+
+}  // namespace crowdsight::predictor

@@ -1,0 +1,70 @@
+#include <crowdsight/predictor/visible_space.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace crowdsight::predictor {
+
+void VisibleSpace::build(const Scan& scan, const Pose2& robot, std::span<const Track> tracks) {
+  scan_ = &scan;
+  rays_ok_ = !scan.ranges.empty() && std::isfinite(scan.angle_increment) && scan.angle_increment != 0.0 &&
+             std::isfinite(scan.angle_min) && std::isfinite(scan.range_max) && scan.range_max > 0.0;
+  robot_ = robot;
+  tracks_ = tracks;
+  points_.clear();
+  for (const Track& t : tracks) points_.push_back(t.position);
+  index_.build(points_);
+}
+
+bool VisibleSpace::lidar_sees(const Eigen::Vector2d& p, double footprint, double margin) const {
+  if (!rays_ok_) return false;
+  const Scan& s = *scan_;
+  const Eigen::Vector2d d = p - Eigen::Vector2d(robot_.x, robot_.y);
+  const double dist = d.norm();
+  if (!(dist < s.range_max)) return false;
+  const auto n = static_cast<long>(s.ranges.size());
+  const double inc = std::fabs(s.angle_increment);
+  const double half = dist > footprint ? std::asin(std::min(1.0, footprint / dist)) : std::numbers::pi;
+  const double centre = (std::atan2(d.y(), d.x()) - robot_.yaw - s.angle_min) / s.angle_increment;
+  const long k0 = std::lround(centre);
+  const long w = std::min<long>(static_cast<long>(half / inc), n / 2);
+  const bool full_circle = inc * static_cast<double>(n) > 2.0 * std::numbers::pi - 1.5 * inc;
+  for (long j = -w; j <= w; ++j) {
+    long k = k0 + j;
+    if (full_circle) {
+      k %= n;
+      if (k < 0) k += n;
+    } else if (k < 0 || k >= n) {
+      continue;
+    }
+    double r = s.ranges[static_cast<std::size_t>(k)];
+    if (std::isnan(r) || r < 0.0) continue;
+    r = std::min(r, s.range_max);
+    if (r >= dist - margin) return true;
+  }
+  return false;
+}
+
+int VisibleSpace::person_near(const Eigen::Vector2d& p, double radius) const {
+  return index_.nearest_within(p, radius);
+}
+
+void VisibleSpace::people_within(const Eigen::Vector2d& p, double radius, std::vector<int>& out) const {
+  index_.within(p, radius, out);
+}
+
+bool explains_swerve(const Eigen::Vector2d& pos, const Eigen::Vector2d& heading, double turn,
+                     const Eigen::Vector2d& cause, double range, double lateral) {
+  const double hn = heading.norm();
+  if (!(hn > 0.0)) return false;
+  const Eigen::Vector2d h = heading / hn;
+  const Eigen::Vector2d rel = cause - pos;
+  if (rel.norm() > range) return false;
+  const double ahead = rel.dot(h);
+  if (ahead <= 0.0) return false;
+  const double side = h.x() * rel.y() - h.y() * rel.x();  // > 0: cause on the person's left
+  return std::fabs(side) <= lateral || side * turn < 0.0;
+}
+
+}  // namespace crowdsight::predictor
