@@ -69,7 +69,8 @@ TEST(Pipeline, SwervingWalkerRevealsTheHiddenObstacle) {
 }
 
 // v2 on the same walker: the person passes 0.15-0.35 m from the point obstacle, so explain-away of
-// estimates within 0.3 m of the (visible) walker removes the closest ones; measured 0.400 m / 0.595 m.
+// estimates near the (visible) walker would remove the closest ones (explain_visible is off by default);
+// measured with the v2 defaults: 0.336 m / 0.595 m (the paper pipeline: < 0.4 m for both).
 TEST(Pipeline, V2SwervingWalkerRevealsTheHiddenObstacle) {
   const OccludedScene sc;
   for (double y0 : {0.15, 0.35}) {

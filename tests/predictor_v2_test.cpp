@@ -40,9 +40,10 @@ TEST(V2Preset, PaperTurnsEveryV2RuleOff) {
   EXPECT_EQ(p.shape_orientation, cp::ShapeOrientation::Paper);
   EXPECT_EQ(p.max_reaction_range_m, 1.0);
   EXPECT_EQ(p.sector_count, 72);
-  const cp::PredictorDef v2;
-  EXPECT_TRUE(v2.explain_visible);
+  const cp::PredictorDef v2;  // the defaults chosen by the benchmark (predictor/README.md)
   EXPECT_TRUE(v2.persistent_clearing);
+  EXPECT_TRUE(v2.side_over_window);
+  EXPECT_TRUE(v2.ignore_recovery);
 }
 
 TEST(V2Cause, AheadOnTheSideTurnedAwayFromOrOnThePath) {
@@ -239,6 +240,7 @@ TEST(V2Pipeline, SwerveExplainedByAVisiblePersonYieldsNothing) {
   // Person 3 walks +x and turns left; person 9 stays 0.8 m ahead and 0.3 m to the right of them
   // (same velocity), so the swerve has a visible cause.
   cp::PredictorDef base = cp::PredictorDef::paper();
+  base.explain_visible_cause = false;
   const std::vector<cp::Track> ahead = {{9, {-1.2, 0.7}, {1.0, 0.0}}};
   const WalkerRun without = walker(base, ahead);
   ASSERT_GT(without.raw, 0u);

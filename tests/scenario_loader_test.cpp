@@ -214,3 +214,18 @@ TEST(ScenarioLoader, ProblemsAreReportedInFileOrder) {
   EXPECT_EQ(ds[1].line, 2);
   EXPECT_EQ(ds[2].line, 3);
 }
+
+TEST(ScenarioLoader, PredictorPresetPaperWithOverridesInAnyOrder) {
+  // Issue 11: preset first, then the keys beside it, whatever their order in the file.
+  const Scenario s = parse_scenario(std::string(kMinimal) + "predictor: {retention_s: 2.0, preset: paper}\n", "t.yaml");
+  EXPECT_FALSE(s.predictor.side_over_window);
+  EXPECT_FALSE(s.predictor.persistent_clearing);
+  EXPECT_DOUBLE_EQ(s.predictor.retention_s, 2.0);
+  const Scenario v2 = parse_scenario(std::string(kMinimal) + "predictor: {preset: v2}\n", "t.yaml");
+  EXPECT_TRUE(v2.predictor.persistent_clearing);
+  const auto ds = problems(std::string(kMinimal) + "predictor: {preset: papr}\n");
+  ASSERT_EQ(ds.size(), 1u);
+  EXPECT_EQ(ds[0].key, "predictor.preset");
+  EXPECT_EQ(ds[0].line, 2);
+  EXPECT_THAT(ds[0].message, HasSubstr("expected paper or v2"));
+}

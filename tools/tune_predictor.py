@@ -67,7 +67,7 @@ def run(cli, scenario, overrides, seeds, first_seed, jobs, out):
     with open(os.path.join(outdir, "summary.json")) as f:
         s = json.load(f)
     total = sum(b["count"] for b in s["bands"]) or 1
-    unseen = sum(b["count"] * b["unseen_pct"] for b in s["bands"]) / total
+    unseen = sum(b["count"] * (b["unseen_pct"] or 0) for b in s["bands"]) / total
     return name, s, unseen
 
 

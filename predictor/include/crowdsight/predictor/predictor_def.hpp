@@ -61,8 +61,8 @@ struct PredictorDef {
   /// of any tracked person (the source included), or not behind the scan (some ray within the estimate's
   /// angular footprint `footprint_radius_m` ends farther than d - `explain_margin_m`: LiDAR free space or a
   /// visible return).
-  bool explain_visible = true;
-  double explain_person_radius_m = 0.3;  ///< m, a visible person's footprint (0.2 m) + tracking noise
+  bool explain_visible = false;  // measured: removes more correct than wrong estimates (README)
+  double explain_person_radius_m = 0.2;  ///< m, a visible person's footprint (0.2 m) + tracking noise
   double explain_margin_m = 0.1;         ///< m, how far behind the returns an estimate must lie
   double footprint_radius_m = 0.2;       ///< m, angular footprint of an estimate for the ray test
   /// Side radius over the dynamic window: d_S = path length over the window, turn = net turn over it,
@@ -71,7 +71,7 @@ struct PredictorDef {
   /// A swerve with a visible cause yields nothing: another tracked person, or the robot, ahead of the
   /// person (window-start heading) within `cause_range_m`, on the side the person turned away from (or
   /// within `cause_lateral_m` of their path).
-  bool explain_visible_cause = true;
+  bool explain_visible_cause = false;  // measured: halves the predictions, accuracy unchanged (README)
   double cause_range_m = 2.0;    ///< m
   double cause_lateral_m = 0.4;  ///< m
   /// Recovery turns (turning back toward the heading held before the trigger fired) yield nothing.
