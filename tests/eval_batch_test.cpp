@@ -262,7 +262,7 @@ TEST(EvalBatch, CliEndToEndOutputsAndSchemas) {
                                                "run"};
   EXPECT_EQ(keys, expected_keys);
   EXPECT_EQ(js["seeds"], 3);
-  for (const char* v : {"no_clearing", "no_fusion", "no_decay", "front_only", "side_only", "lidar_only"})
+  for (const char* v : {"paper", "no_clearing", "no_fusion", "no_decay", "front_only", "side_only", "lidar_only"})
     EXPECT_TRUE(js["ablations"].contains(v) && js["ablations"][v].is_object()) << v;
   // Each band's percentages sum to 100 (or the band is empty).
   int bands = 0;
@@ -467,7 +467,7 @@ TEST(EvalBatch, EvalSectionSetsRangeBandsAndCell) {
   EXPECT_EQ(s["bands"][7]["max_m"], 3.0);
   const std::string table = slurp(d / "m" / "table.md");
   EXPECT_NE(table.find("| 2.8-3.0 |"), std::string::npos) << table;
-  EXPECT_EQ(table.find("| paper |"), std::string::npos) << table;
+  EXPECT_EQ(table.find("| paper | Δ |"), std::string::npos) << table;  // no paper columns
 }
 
 TEST(EvalBatch, ScoringRangeDefaultsToTheLidarRange) {
