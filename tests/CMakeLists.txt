@@ -57,6 +57,7 @@ if(NOT CROWDSIGHT_PREDICTOR_ONLY)
   crowdsight_test(eval_batch_test SOURCES eval_batch_test.cpp LABELS eval)
   crowdsight_test(eval_regression_test SOURCES eval_regression_test.cpp LABELS eval)
   crowdsight_test(bad_scenarios_test SOURCES bad_scenarios_test.cpp LABELS reliability)
+  crowdsight_test(cli_usability_test SOURCES cli_usability_test.cpp LABELS reliability)
   crowdsight_test(bounded_memory_test SOURCES bounded_memory_test.cpp LIBS crowdsight::sim crowdsight::predictor
                   LABELS reliability)
   crowdsight_test(dataset_test SOURCES dataset_test.cpp LIBS crowdsight::eval crowdsight::sim ${OpenCV_LIBS} LABELS sim)

@@ -24,8 +24,12 @@ void add_batch(CLI::App& app, int argc, char** argv) {
   auto* cmd =
       app.add_subcommand("batch", "Evaluate the predictor (and its ablations) over many seeds of a scenario");
   cmd->add_option("FILE", o->scenario_path, "Scenario YAML file")->required();
-  cmd->add_option("--seeds", o->seeds, "Number of seeds")->capture_default_str();
-  cmd->add_option("--first-seed", o->first_seed, "First seed")->capture_default_str();
+  cmd->add_option("--seeds", o->seeds, "Number of seeds")
+      ->capture_default_str()
+      ->check(non_negative_integer());
+  cmd->add_option("--first-seed", o->first_seed, "First seed")
+      ->capture_default_str()
+      ->check(non_negative_integer());
   cmd->add_option("--jobs,-j", o->jobs, "Parallel seeds (0 = all cores); results do not depend on it")
       ->capture_default_str();
   cmd->add_option("--shard", *shard, "k/N: run only the seeds first+i with i mod N == k (0 <= k < N)");
@@ -47,6 +51,7 @@ void add_batch(CLI::App& app, int argc, char** argv) {
         throw sim::InputError(sim::Diagnostic{"--shard", 0, "shard", "expected k/N, got '" + *shard + "'"});
       }
     }
+    if (!o->out_dir.empty()) check_out_dir(o->out_dir);
     o->command_line = command;
     const auto done = eval::run_batch(*o, std::cerr);
     eval::ReportDef report;  // plots + report.html (eval/render_report.hpp)

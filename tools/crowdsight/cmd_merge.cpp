@@ -17,7 +17,10 @@ void add_merge(CLI::App& app, int argc, char** argv) {
   cmd->add_option("--out,-o", *out, "Output directory")->required();
   std::string command;
   for (int i = 0; i < argc; ++i) command += (i ? " " : "") + std::string(argv[i]);
-  cmd->callback([dirs, out, command] { eval::merge_batches(*dirs, *out, command, std::cerr); });
+  cmd->callback([dirs, out, command] {
+    check_out_dir(*out);
+    eval::merge_batches(*dirs, *out, command, std::cerr);
+  });
 }
 
 }  // namespace crowdsight::cli

@@ -1,5 +1,6 @@
 // crowdsight predict --tracks TRACKS.csv --scans SCANS.csv [--params P.yaml] [--costmap-rate HZ] --out DIR
-// Run the predictor over a real robot's logs (schemas in eval/score/include/crowdsight/eval/offline_logs.hpp):
+// Run the predictor over a real robot's logs (schemas in
+// eval/score/include/crowdsight/eval/offline_logs.hpp):
 //   DIR/predictions.csv            one row per prediction per frame
 //   DIR/costmaps/costmap_<frame>   .pgm + .yaml (ROS map_server, nav2 cost bytes), at --costmap-rate
 //   DIR/costmaps.csv               frame,time,file
@@ -43,8 +44,9 @@ void add_predict(CLI::App& app) {
   cmd->add_option("--range-max", opt->range_max,
                   "LiDAR range (m); default: the scans' range_max column, else the largest range in the file")
       ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--out", opt->out, "Output directory")->required();
+  cmd->add_option("--out,-o", opt->out, "Output directory")->required();
   cmd->callback([opt] {
+    check_out_dir(opt->out);
     const predictor::PredictorDef def =
         opt->params.empty() ? predictor::PredictorDef{} : sim::load_predictor_params(opt->params);
     const auto frames = eval::read_offline_logs(opt->tracks, opt->scans, opt->range_max);

@@ -61,6 +61,7 @@ void add_replay(CLI::App& app, int argc, char** argv) {
   cmd->add_option("--jobs,-j", o->jobs, "Parallel poses (0 = all cores)");
   cmd->add_flag("--no-ablations", o->no_ablations, "Only the full predictor and the LiDAR-only baseline");
   cmd->callback([o] {
+    check_out_dir(o->out);
     namespace fs = std::filesystem;
     std::error_code ec;
     std::string text, file;

@@ -75,7 +75,7 @@ int run(const RunOptions& opt) {
   sim::Scenario scenario = sim::load_scenario(opt.file);
   if (opt.duration) scenario.duration = *opt.duration;
   const std::uint64_t seed = opt.seed_given ? opt.seed : scenario.seed;
-  std::filesystem::create_directories(opt.out);
+  prepare_out_dir(opt.out);
   const std::string dir = opt.out + "/";
 
   const auto t0 = std::chrono::steady_clock::now();
@@ -139,7 +139,8 @@ int run(const RunOptions& opt) {
   if (recorder) {
     recorder->finish();
     if (!recorder->message().empty()) std::cerr << "crowdsight run: " << recorder->message() << "\n";
-    if (!recorder->video_path().empty()) std::cerr << "crowdsight run: video " << recorder->video_path() << "\n";
+    if (!recorder->video_path().empty())
+      std::cerr << "crowdsight run: video " << recorder->video_path() << "\n";
     if (opt.frames) std::cerr << "crowdsight run: frames " << opt.out << "/frames/frame_*.png\n";
   }
 
@@ -163,13 +164,16 @@ void add_run(CLI::App& app) {
       app.add_subcommand("run", "Simulate one episode and write people, scans, tracks and obstacles as CSV");
   cmd->add_option("FILE", opt->file, "Scenario YAML file")->required();
   cmd->add_option("--seed", opt->seed, "Seed of the random layout, goals and noise (default: the scenario's)")
+      ->check(non_negative_integer())
       ->each([opt](const std::string&) { opt->seed_given = true; });
-  cmd->add_option("--out", opt->out, "Output directory (created if missing)")->required();
+  cmd->add_option("--out,-o", opt->out, "Output directory (created if missing)")->required();
   cmd->add_option("--duration", opt->duration, "Episode length in seconds (default: the scenario's)")
       ->check(CLI::PositiveNumber);
-  cmd->add_flag("--video", opt->video, "Also write DIR/episode.mp4 (H.264 avc1; MJPG episode.avi if unavailable)");
+  cmd->add_flag("--video", opt->video,
+                "Also write DIR/episode.mp4 (H.264 avc1; MJPG episode.avi if unavailable)");
   cmd->add_flag("--frames", opt->frames, "Also write every frame as DIR/frames/frame_NNNNNN.png (1920x1080)");
-  cmd->add_flag("--costmap", opt->costmap, "Draw the predictions' costmap as a translucent layer in video/frames");
+  cmd->add_flag("--costmap", opt->costmap,
+                "Draw the predictions' costmap as a translucent layer in video/frames");
   cmd->callback([opt] {
     const int rc = run(*opt);
     if (rc != kOk) throw CLI::RuntimeError(rc);

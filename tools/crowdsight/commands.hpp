@@ -3,6 +3,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include <string>
+#include <vector>
+
 namespace crowdsight::cli {
 
 /// Exit codes shared by every verb.
@@ -16,5 +19,18 @@ void add_replay(CLI::App& app, int argc, char** argv);
 void add_batch(CLI::App& app, int argc, char** argv);
 void add_merge(CLI::App& app, int argc, char** argv);
 void add_report(CLI::App& app);
+
+// --- shared helpers (cli_support.cpp) ---
+/// Seeds and counts: digits only, so `--seed -1` is refused instead of wrapping to 2^64-1.
+CLI::Validator non_negative_integer();
+std::size_t edit_distance(const std::string& a, const std::string& b);
+/// The candidate nearest to `word` by edit distance, or "" when none is close.
+std::string closest(const std::string& word, const std::vector<std::string>& candidates);
+/// argv[1] names no verb: print "unknown command 'x' (did you mean 'y'?)" and return kBadInput; else kOk.
+int check_verb(const CLI::App& app, int argc, char** argv);
+/// An output directory that is a file (or lies under one) is bad input (sim::InputError); creates nothing.
+void check_out_dir(const std::string& dir, const std::string& option = "--out");
+/// check_out_dir, then create it; a path that is a file (or under one) is bad input (sim::InputError).
+void prepare_out_dir(const std::string& dir, const std::string& option = "--out");
 
 }  // namespace crowdsight::cli

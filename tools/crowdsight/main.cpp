@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   cli::add_batch(app, argc, argv);
   cli::add_merge(app, argc, argv);
   cli::add_report(app);
+  if (const int rc = cli::check_verb(app, argc, argv); rc != cli::kOk) return rc;
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

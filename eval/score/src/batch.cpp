@@ -423,23 +423,18 @@ BatchReport merge_batches(const std::vector<std::string>& dirs, const std::strin
   if (man.eval != eval_string(def))
     throw input_error((fs::path(dirs.front()) / "manifest.json").string(), "eval",
                       "unsupported evaluation settings " + man.eval);
-  fs::create_directories(od / "seeds");
+  // Find every seed's source before writing anything: a refused merge leaves no files behind.
   const auto seeds = shard_seeds(man.first_seed, man.seeds, 0, 1);
   std::vector<std::uint64_t> missing;
-  for (const auto s : seeds) {
-    const auto target = seed_file(od, s);
-    bool have = false;
+  std::vector<fs::path> source(seeds.size());
+  for (std::size_t i = 0; i < seeds.size(); ++i) {
     for (const auto& d : dirs) {
-      const auto p = seed_file(d, s);
-      std::error_code ec;
-      if (!fs::exists(p)) continue;
-      const std::string text = read_text(p);
-      if (!parse_seed(text, man.config_hash, s, def)) continue;
-      if (!fs::equivalent(p, target, ec)) sim::write_file_atomic(target.string(), text);
-      have = true;
+      const auto p = seed_file(d, seeds[i]);
+      if (!fs::exists(p) || !parse_seed(read_text(p), man.config_hash, seeds[i], def)) continue;
+      source[i] = p;
       break;
     }
-    if (!have) missing.push_back(s);
+    if (source[i].empty()) missing.push_back(seeds[i]);
   }
   if (!missing.empty()) {
     std::string list;
@@ -448,6 +443,12 @@ BatchReport merge_batches(const std::vector<std::string>& dirs, const std::strin
                       std::to_string(missing.size()) + " seed(s) of " + std::to_string(man.first_seed) +
                           ".." + std::to_string(man.first_seed + static_cast<std::uint64_t>(man.seeds) - 1) +
                           " are in none of the inputs:" + list + (missing.size() > 10 ? " ..." : ""));
+  }
+  fs::create_directories(od / "seeds");
+  for (std::size_t i = 0; i < seeds.size(); ++i) {
+    const auto target = seed_file(od, seeds[i]);
+    std::error_code ec;
+    if (!fs::equivalent(source[i], target, ec)) sim::write_file_atomic(target.string(), read_text(source[i]));
   }
   sim::write_file_atomic((od / "manifest.json").string(), manifest_json(man));
   RunInfo info;

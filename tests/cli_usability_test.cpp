@@ -1,0 +1,129 @@
+// What a new user trips over (issue 15): every mistake gets a plain message and exit code 2, and a
+// refused command leaves nothing behind. Runs the real CLI.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using ::testing::Not;
+
+namespace {
+
+struct Result {
+  int exit_code = -1;
+  std::string out;  ///< stdout + stderr
+};
+
+/// Run `crowdsight ARGS` (ARGS is shell text), capturing both streams.
+Result cli(const std::string& args) {
+  const std::string cmd = std::string(CROWDSIGHT_CLI) + " " + args + " 2>&1";
+  Result r;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  std::array<char, 4096> buf{};
+  std::size_t n = 0;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+  const int status = pclose(p);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  return r;
+}
+
+fs::path temp_dir(const std::string& name) {
+  const fs::path d =
+      fs::temp_directory_path() / ("crowdsight_cli_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+std::string scenario(const std::string& name) {
+  return std::string(CROWDSIGHT_SOURCE_DIR) + "/scenarios/" + name;
+}
+
+void write(const fs::path& p, const std::string& text) {
+  std::ofstream(p) << text;
+}
+
+TEST(CliUsability, NegativeSeedsAreRefused) {
+  const fs::path d = temp_dir("seeds");
+  auto r = cli("run " + scenario("paper.yaml") + " --seed -1 --duration 1 --out " + (d / "run").string());
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("--seed: must be a non-negative integer"));
+  EXPECT_THAT(r.out, Not(HasSubstr("18446744073709551615")));
+  EXPECT_FALSE(fs::exists(d / "run"));
+  r = cli("batch " + scenario("paper.yaml") + " --first-seed -2 --seeds 3 --out " + (d / "b").string());
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("--first-seed: must be a non-negative integer"));
+  EXPECT_THAT(r.out, Not(HasSubstr("18446744073709551614")));
+  EXPECT_FALSE(fs::exists(d / "b"));
+  r = cli("batch " + scenario("paper.yaml") + " --seeds -5 --out " + (d / "b").string());
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("non-negative integer"));
+  r = cli("run " + scenario("paper.yaml") + " --seed 1.5 --duration 1 --out " + (d / "run").string());
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+}
+
+TEST(CliUsability, UnknownVerbSuggestsTheClosest) {
+  auto r = cli("vaildate x.yaml");
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("unknown command 'vaildate' (did you mean 'validate'?)"));
+  r = cli("frobnicate");
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("unknown command 'frobnicate'"));
+  EXPECT_THAT(r.out, Not(HasSubstr("did you mean")));
+  r = cli("bacth");
+  EXPECT_THAT(r.out, HasSubstr("(did you mean 'batch'?)"));
+  EXPECT_EQ(cli("--version").exit_code, 0);
+}
+
+TEST(CliUsability, OutThatIsAFileIsBadInput) {
+  const fs::path d = temp_dir("outfile");
+  const fs::path file = d / "a_file";
+  write(file, "x\n");
+  for (const std::string& verb :
+       {"run " + scenario("paper.yaml") + " --duration 1", "batch " + scenario("paper.yaml") + " --seeds 1",
+        "merge " + d.string(), std::string("predict --tracks t.csv --scans s.csv")}) {
+    for (const std::string& target : {file.string(), (file / "sub").string()}) {
+      const auto r = cli(verb + " --out " + target);
+      EXPECT_EQ(r.exit_code, 2) << verb << "\n" << r.out;
+      EXPECT_THAT(r.out, HasSubstr("--out: ")) << verb;
+      EXPECT_THAT(r.out, HasSubstr("is not a directory")) << verb;
+      EXPECT_THAT(r.out, Not(HasSubstr("filesystem error"))) << verb;
+    }
+  }
+  std::ifstream in(file);
+  std::string content((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_EQ(content, "x\n");
+}
+
+TEST(CliUsability, FailedMergeLeavesNothingBehind) {
+  const fs::path d = temp_dir("merge");
+  const std::string a = (d / "a").string();
+  const auto b =
+      cli("batch " + scenario("paper.yaml") + " --seeds 4 --shard 0/2 --no-ablations --no-progress -o " + a);
+  ASSERT_EQ(b.exit_code, 0) << b.out;
+  const fs::path out = d / "merged";
+  const auto r = cli("merge " + a + " -o " + out.string());
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("are in none of the inputs: 1 3"));
+  EXPECT_FALSE(fs::exists(out)) << "a refused merge must not leave copied seed files";
+  // Into an existing directory: it stays as it was.
+  fs::create_directories(out);
+  write(out / "keep.txt", "k");
+  EXPECT_EQ(cli("merge " + a + " -o " + out.string()).exit_code, 2);
+  std::size_t n = 0;
+  for (const auto& e : fs::recursive_directory_iterator(out)) n += e.is_regular_file() ? 1 : 0;
+  EXPECT_EQ(n, 1u);
+}
+
+}  // namespace

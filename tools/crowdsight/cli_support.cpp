@@ -1,0 +1,96 @@
+// Small helpers shared by the verbs: option validators, did-you-mean, output directories.
+#include "commands.hpp"
+
+#include <crowdsight/sim/diagnostics.hpp>
+
+#include <algorithm>
+#include <filesystem>
+#include <iostream>
+#include <system_error>
+
+namespace crowdsight::cli {
+
+CLI::Validator non_negative_integer() {
+  return CLI::Validator(
+      [](std::string& s) -> std::string {
+        if (!s.empty() && s.size() <= 19 && s.find_first_not_of("0123456789") == std::string::npos) return {};
+        if (!s.empty() && s[0] == '-')
+          return "must be a non-negative integer (0, 1, 2, ...), got '" + s + "'";
+        return "expected a non-negative integer, got '" + s + "'";
+      },
+      "UINT");
+}
+
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j)
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] != b[j - 1] ? 1u : 0u)});
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+
+std::string closest(const std::string& word, const std::vector<std::string>& candidates) {
+  std::string best;
+  std::size_t best_d = std::max<std::size_t>(3, word.size() / 3 + 1);  // at most ~1/3 of the letters wrong
+  for (const auto& c : candidates) {
+    const std::size_t d = edit_distance(word, c);
+    if (d < best_d) best_d = d, best = c;
+  }
+  return best;
+}
+
+int check_verb(const CLI::App& app, int argc, char** argv) {
+  if (argc < 2) return kOk;
+  const std::string word = argv[1];
+  if (word.empty() || word[0] == '-') return kOk;  // an option (--help, --version): CLI11 handles it
+  std::vector<std::string> verbs;
+  for (const auto* sub : app.get_subcommands([](const CLI::App*) { return true; }))
+    verbs.push_back(sub->get_name());
+  if (std::find(verbs.begin(), verbs.end(), word) != verbs.end()) return kOk;
+  const std::string best = closest(word, verbs);
+  std::string all;
+  for (const auto& v : verbs) all += (all.empty() ? "" : ", ") + v;
+  std::cerr << "crowdsight: unknown command '" << word << "'"
+            << (best.empty() ? "" : " (did you mean '" + best + "'?)") << "\ncommands: " << all
+            << "; see crowdsight --help\n";
+  return kBadInput;
+}
+
+void check_out_dir(const std::string& dir, const std::string& option) {
+  namespace fs = std::filesystem;
+  if (dir.empty()) throw sim::InputError(sim::Diagnostic{option, 0, "", "the output directory is empty"});
+  std::error_code ec;
+  const fs::path p(dir);
+  const auto st = fs::status(p, ec);
+  if (fs::exists(st) && !fs::is_directory(st))
+    throw sim::InputError(sim::Diagnostic{option, 0, "", "'" + dir + "' exists and is not a directory"});
+  // The nearest existing ancestor must be a directory, too (`--out file.txt/sub`).
+  for (fs::path a = p.parent_path(); !a.empty(); a = a.parent_path()) {
+    const auto ast = fs::status(a, ec);
+    if (fs::exists(ast)) {
+      if (!fs::is_directory(ast))
+        throw sim::InputError(sim::Diagnostic{
+            option, 0, "", "cannot create '" + dir + "': '" + a.string() + "' is not a directory"});
+      break;
+    }
+    if (a == a.parent_path()) break;
+  }
+}
+
+void prepare_out_dir(const std::string& dir, const std::string& option) {
+  namespace fs = std::filesystem;
+  check_out_dir(dir, option);
+  std::error_code ec;
+  const fs::path p(dir);
+  fs::create_directories(p, ec);
+  if (ec || !fs::is_directory(p, ec))
+    throw sim::InputError(sim::Diagnostic{
+        option, 0, "",
+        "cannot create the directory '" + dir + "'" + (ec ? ": " + ec.message() : std::string())});
+}
+
+}  // namespace crowdsight::cli
