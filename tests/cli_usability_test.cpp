@@ -10,8 +10,10 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
@@ -124,6 +126,99 @@ TEST(CliUsability, FailedMergeLeavesNothingBehind) {
   std::size_t n = 0;
   for (const auto& e : fs::recursive_directory_iterator(out)) n += e.is_regular_file() ? 1 : 0;
   EXPECT_EQ(n, 1u);
+}
+
+/// `crowdsight run` logs of 5 s of paper.yaml (tracks.csv, scans.csv) plus edited copies of the scans:
+/// free.csv (every ray "no return") and ragged.csv (the 4th scan has 350 of 360 ranges).
+fs::path predict_logs() {
+  static const fs::path d = [] {
+    const fs::path dir = temp_dir("predict_logs");
+    const auto r = cli("run " + scenario("paper.yaml") + " --seed 0 --duration 5 -o " + dir.string());
+    EXPECT_EQ(r.exit_code, 0) << r.out;
+    std::ifstream in(dir / "scans.csv");
+    std::ofstream free_scans(dir / "free.csv"), ragged(dir / "ragged.csv");
+    std::string line;
+    std::getline(in, line);
+    free_scans << line << "\n";
+    ragged << line << "\n";
+    const std::size_t first_range_field =
+        7;  // frame,time,robot_x,robot_y,robot_yaw,angle_min,angle_increment
+    for (int row = 0; std::getline(in, line); ++row) {
+      std::vector<std::string> f;
+      std::stringstream ss(line);
+      for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
+      std::string a, b;
+      for (std::size_t i = 0; i < f.size(); ++i) {
+        a += (i ? "," : "") + (i < first_range_field ? f[i] : std::string());
+        if (row != 3 || i < first_range_field + 350) b += (i ? "," : "") + f[i];
+      }
+      free_scans << a << "\n";
+      ragged << b << "\n";
+    }
+    return dir;
+  }();
+  return d;
+}
+
+std::string predict(const std::string& scans, const std::string& extra, const fs::path& out) {
+  const fs::path d = predict_logs();
+  return "predict --tracks " + (d / "tracks.csv").string() + " --scans " + (d / scans).string() + " " +
+         extra + " -o " + out.string();
+}
+
+TEST(CliUsability, PredictTakesAScenarioWithoutPredictorSection) {
+  const fs::path d = temp_dir("predict_params");
+  const auto r = cli(predict("scans.csv", "--params " + scenario("paper.yaml"), d / "out"));
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("paper.yaml: a scenario without a predictor: section; using the default"));
+  EXPECT_TRUE(fs::exists(d / "out" / "predictions.csv"));
+  // A file that is neither a scenario nor has predictor: is still refused.
+  write(d / "p.yaml", "something: 1\n");
+  const auto bad = cli(predict("scans.csv", "--params " + (d / "p.yaml").string(), d / "out2"));
+  EXPECT_EQ(bad.exit_code, 2) << bad.out;
+  EXPECT_THAT(bad.out, HasSubstr("p.yaml:1: predictor: required key is missing"));
+}
+
+TEST(CliUsability, PredictSaysWhyEveryEstimateWasCleared) {
+  const fs::path d = temp_dir("predict_cleared");
+  const auto r = cli(predict("free.csv", "--range-max 3", d / "out"));
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(r.out, m,
+                                std::regex(R"(stages: 50 of 50 frames with tracks, (\d+) triggers, )"
+                                           R"((\d+) estimates made, (\d+) cleared .*, 0 kept)")))
+      << r.out;
+  EXPECT_GT(std::stoi(m[2]), 0);
+  EXPECT_EQ(m[2], m[3]);
+  EXPECT_THAT(r.out, HasSubstr("no predictions: clearing removed every estimate"));
+  // With the real scans some survive, and no excuse is printed.
+  const auto ok = cli(predict("scans.csv", "", d / "out2"));
+  EXPECT_THAT(ok.out, Not(HasSubstr("no predictions")));
+  EXPECT_THAT(ok.out, Not(HasSubstr(", 0 kept")));
+}
+
+TEST(CliUsability, PredictRefusesAScanWithAnotherRayCount) {
+  const fs::path d = temp_dir("predict_ragged");
+  const auto r = cli(predict("ragged.csv", "", d / "out"));
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_THAT(r.out,
+              HasSubstr("ragged.csv:5: row has 357 fields (350 ranges) but the header on line 1 has 367 "
+                        "(360 ranges r0..r359)"));
+  EXPECT_FALSE(fs::exists(d / "out" / "predictions.csv"));
+}
+
+TEST(CliUsability, PredictRefusesAHugeCostmap) {
+  const fs::path d = temp_dir("predict_huge");
+  const auto r = cli(predict("scans.csv", "--costmap-resolution 0.001 --costmap-size 100", d / "out"));
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("--costmap-resolution: 100 m at 0.001 m per cell is 100000 x 100000"));
+  EXPECT_THAT(r.out, Not(HasSubstr("bad_alloc")));
+  EXPECT_FALSE(fs::exists(d / "out"));
+  // Without costmaps (--costmap-rate 0) the costmap settings do not matter.
+  EXPECT_EQ(
+      cli(predict("scans.csv", "--costmap-rate 0 --costmap-resolution 0.001 --costmap-size 100", d / "o2"))
+          .exit_code,
+      0);
 }
 
 }  // namespace

@@ -596,7 +596,7 @@ std::vector<Diagnostic> check_scenario_file(const std::string& path, Scenario* o
   return ds;
 }
 
-predictor::PredictorDef load_predictor_params(const std::string& path) {
+predictor::PredictorDef load_predictor_params(const std::string& path, std::string* note) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
     throw InputError(Diagnostic{path, 0, "", std::filesystem::exists(path, ec) ? "not a regular file" : "no such file"});
@@ -612,7 +612,10 @@ predictor::PredictorDef load_predictor_params(const std::string& path) {
   }
   MapReader r(sink, root, "");
   if (!r.ok()) sink.error(0, "", "expected a mapping with a predictor: section");
-  else if (!r.has("predictor")) sink.error(root, "predictor", "required key is missing");
+  else if (!r.has("predictor") && (r.has("world") || r.has("dataset"))) {
+    if (note) *note = path + ": a scenario without a predictor: section; using the default predictor parameters";
+  } else if (!r.has("predictor"))
+    sink.error(root, "predictor", "required key is missing (a parameter file holds a predictor: mapping)");
   else {
     MapReader w(sink, r.child("predictor"), "predictor");
     read_predictor(sink, w, d);

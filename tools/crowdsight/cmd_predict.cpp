@@ -31,7 +31,8 @@ void add_predict(CLI::App& app) {
   cmd->add_option("--scans", opt->scans,
                   "Scans CSV: t,robot_x,robot_y,robot_yaw,angle_min,angle_increment,r0,r1,... [range_max]")
       ->required();
-  cmd->add_option("--params", opt->params, "YAML file with a predictor: section (a scenario works too)");
+  cmd->add_option("--params", opt->params,
+                  "YAML file with a predictor: section, or a scenario (without predictor: the defaults)");
   cmd->add_option("--costmap-rate", opt->run.costmap_rate_hz, "Costmaps per second (0 = none)")
       ->default_val(1.0)
       ->check(CLI::NonNegativeNumber);
@@ -47,12 +48,40 @@ void add_predict(CLI::App& app) {
   cmd->add_option("--out,-o", opt->out, "Output directory")->required();
   cmd->callback([opt] {
     check_out_dir(opt->out);
+    if (opt->run.costmap_rate_hz > 0) eval::check_costmap_limits(opt->run);
+    std::string note;
     const predictor::PredictorDef def =
-        opt->params.empty() ? predictor::PredictorDef{} : sim::load_predictor_params(opt->params);
+        opt->params.empty() ? predictor::PredictorDef{} : sim::load_predictor_params(opt->params, &note);
+    if (!note.empty()) std::cerr << "crowdsight predict: " << note << "\n";
     const auto frames = eval::read_offline_logs(opt->tracks, opt->scans, opt->range_max);
     const auto sum = eval::run_offline(frames, def, opt->run, opt->out);
     std::cout << opt->out << ": " << sum.frames << " frames, " << sum.prediction_rows << " prediction rows, "
               << sum.costmaps << " costmaps, predictor " << sum.seconds << " s\n";
+    std::cerr << "crowdsight predict: stages: " << sum.frames_with_tracks << " of " << sum.frames
+              << " frames with tracks, " << sum.triggers << " triggers, " << sum.estimates_made
+              << " estimates made, " << (sum.estimates_made - sum.estimates_kept) << " cleared ("
+              << sum.estimates_dropped_bad_scan << " with " << sum.scans_rejected << " unusable scans), "
+              << sum.estimates_kept << " kept\n";
+    if (sum.prediction_rows == 0) {
+      std::string why;
+      if (sum.frames_rejected == sum.frames)
+        why = "every frame was rejected (times must increase, robot poses must be finite)";
+      else if (sum.frames_with_tracks == 0)
+        why = "no scan had a track: check that the tracks' t lies within the scans' times";
+      else if (sum.triggers == 0)
+        why = "no tracked person turned sharply enough to trigger an estimate (predictor.trigger_*)";
+      else if (sum.estimates_made == 0)
+        why = "triggers fired but produced no estimate";
+      else if (sum.estimates_dropped_bad_scan == sum.estimates_made)
+        why =
+            "every scan was unusable for clearing (ray count vs angle_increment/fov?), so every estimate "
+            "was dropped";
+      else if (sum.estimates_kept == 0)
+        why = "clearing removed every estimate: each lay where the LiDAR saw free space";
+      else
+        why = "the kept estimates were removed by fusion gating or decay before the end of each frame";
+      std::cerr << "crowdsight predict: no predictions: " << why << "\n";
+    }
   });
 }
 

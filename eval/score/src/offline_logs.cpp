@@ -51,11 +51,15 @@ std::vector<RawScan> read_scans(const std::string& path, double& file_max) {
   int lineno = 0;
   std::map<std::string, std::size_t> col;
   std::vector<std::size_t> ray_cols;
+  std::size_t header_fields = 0;
+  int header_line = 0;
   while (std::getline(in, line)) {
     ++lineno;
     const std::string t = trim(line);
     if (t.empty() || t[0] == '#') continue;
     const auto names = split_csv(t);
+    header_fields = names.size();
+    header_line = lineno;
     std::vector<std::pair<long, std::size_t>> rays;
     for (std::size_t i = 0; i < names.size(); ++i) {
       col[names[i]] = i;
@@ -89,6 +93,16 @@ std::vector<RawScan> read_scans(const std::string& path, double& file_max) {
     const std::string t = trim(line);
     if (t.empty() || t[0] == '#') continue;
     const auto f = split_csv(t);
+    if (f.size() != header_fields) {  // e.g. a 350-ray scan among 360-ray ones: refuse, don't pad
+      const long rays_here = static_cast<long>(f.size()) - static_cast<long>(header_fields - ray_cols.size());
+      throw sim::InputError(sim::Diagnostic{
+          path, lineno, "",
+          "row has " + std::to_string(f.size()) + " fields (" + std::to_string(std::max(0L, rays_here)) +
+              " ranges) but the header on line " + std::to_string(header_line) + " has " +
+              std::to_string(header_fields) + " (" + std::to_string(ray_cols.size()) + " ranges r0..r" +
+              std::to_string(ray_cols.size() - 1) +
+              "); every scan must have the header's ray count (write an empty field for no return)"});
+    }
     auto num = [&](const char* name) {
       const std::size_t c = col[name];
       double v = 0;
@@ -193,9 +207,28 @@ std::string format_prediction_rows(const OfflineFrame& frame,
   return out;
 }
 
+void check_costmap_limits(const OfflineRunDef& run) {
+  const double res = run.costmap.resolution, size = run.costmap_size_m;
+  if (!(res > 0) || !std::isfinite(res))
+    throw sim::InputError(
+        sim::Diagnostic{"--costmap-resolution", 0, "", "must be a positive number of metres"});
+  if (!(size > 0) || !std::isfinite(size))
+    throw sim::InputError(sim::Diagnostic{"--costmap-size", 0, "", "must be a positive number of metres"});
+  const double side = std::round(size / res);
+  if (side * side > static_cast<double>(kMaxCostmapCells)) {
+    char buf[256];
+    std::snprintf(buf, sizeof buf,
+                  "%g m at %g m per cell is %.0f x %.0f = %.3g cells, more than the limit of %lld (%d x %d); "
+                  "use a coarser --costmap-resolution or a smaller --costmap-size",
+                  size, res, side, side, side * side, static_cast<long long>(kMaxCostmapCells), 5000, 5000);
+    throw sim::InputError(sim::Diagnostic{"--costmap-resolution", 0, "", buf});
+  }
+}
+
 OfflineRunSummary run_offline(const std::vector<OfflineFrame>& frames, const predictor::PredictorDef& def,
                               const OfflineRunDef& run, const std::string& out_dir) {
   namespace fs = std::filesystem;
+  if (run.costmap_rate_hz > 0) check_costmap_limits(run);
   fs::create_directories(out_dir);
   const bool maps = run.costmap_rate_hz > 0;
   if (maps) fs::create_directories(fs::path(out_dir) / "costmaps");
@@ -208,6 +241,16 @@ OfflineRunSummary run_offline(const std::vector<OfflineFrame>& frames, const pre
   const auto t0 = std::chrono::steady_clock::now();
   for (const auto& f : frames) {
     const auto& p = pred.update(f.time, f.robot, f.tracks, f.scan);
+    const auto& dg = pred.diagnostics();
+    sum.frames_with_tracks += f.tracks.empty() ? 0 : 1;
+    sum.triggers += dg.triggered_tracks;
+    sum.estimates_made += static_cast<std::int64_t>(dg.raw.size());
+    sum.estimates_kept += static_cast<std::int64_t>(dg.kept.size());
+    if (dg.scan_rejected) {
+      ++sum.scans_rejected;
+      sum.estimates_dropped_bad_scan += static_cast<std::int64_t>(dg.raw.size() - dg.kept.size());
+    }
+    sum.frames_rejected += dg.frame_rejected ? 1 : 0;
     const std::string rows = format_prediction_rows(f, p);
     csv.stream() << rows;
     sum.prediction_rows += static_cast<std::int64_t>(p.size());

@@ -21,8 +21,9 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& file);
 std::vector<Diagnostic> check_scenario_file(const std::string& path, Scenario* out = nullptr);
 
 /// Read only the `predictor:` mapping of a YAML file (a scenario or a parameter file holding just
-/// that section), with the same checks as in a scenario. Throws InputError.
-predictor::PredictorDef load_predictor_params(const std::string& path);
+/// that section), with the same checks as in a scenario. Throws InputError. A scenario (it has world:
+/// or dataset:) without a predictor: section gives the defaults, and `*note` (if given) says so.
+predictor::PredictorDef load_predictor_params(const std::string& path, std::string* note = nullptr);
 
 /// Semantic checks on an already-built scenario (also used for scenarios built in code).
 std::vector<Diagnostic> validate_scenario(const Scenario& scenario);

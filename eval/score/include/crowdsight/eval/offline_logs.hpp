@@ -40,11 +40,27 @@ struct OfflineRunDef {
   predictor::CostmapDef costmap;  ///< resolution, cutoff, lethal value (size/origin set per frame)
 };
 
+/// Largest costmap written (cells, 5000 x 5000 = 25 M, 25 MB per PGM): bigger is refused as bad input
+/// instead of an allocation failure.
+inline constexpr std::int64_t kMaxCostmapCells = 25'000'000;
+
+/// Throws sim::InputError (keys --costmap-resolution / --costmap-size) when the costmap is not finite,
+/// not positive, or larger than kMaxCostmapCells.
+void check_costmap_limits(const OfflineRunDef& run);
+
 struct OfflineRunSummary {
   std::int64_t frames = 0;
   std::int64_t prediction_rows = 0;
   std::int64_t costmaps = 0;
-  double seconds = 0.0;  ///< wall time of the predictor loop
+  // Counts per stage, summed over frames (predictor::FrameDiagnostics), to say why nothing came out.
+  std::int64_t frames_with_tracks = 0;  ///< frames with at least one track
+  std::int64_t frames_rejected = 0;     ///< frames ignored by the predictor (time not increasing, NaN pose)
+  std::int64_t triggers = 0;            ///< track-frames whose turning-angle trigger fired
+  std::int64_t estimates_made = 0;      ///< estimates produced (before clearing)
+  std::int64_t estimates_kept = 0;      ///< estimates that survived clearing (then fused)
+  std::int64_t scans_rejected = 0;      ///< scans unusable for clearing (wrong size, bad geometry)
+  std::int64_t estimates_dropped_bad_scan = 0;  ///< of the cleared estimates, dropped with a rejected scan
+  double seconds = 0.0;                         ///< wall time of the predictor loop
 };
 
 /// predictions.csv header (one row per prediction per frame):
