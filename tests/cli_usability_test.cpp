@@ -172,6 +172,8 @@ TEST(CliUsability, PredictTakesAScenarioWithoutPredictorSection) {
   EXPECT_EQ(r.exit_code, 0) << r.out;
   EXPECT_THAT(r.out, HasSubstr("paper.yaml: a scenario without a predictor: section; using the default"));
   EXPECT_TRUE(fs::exists(d / "out" / "predictions.csv"));
+  for (const char* ext : {".pgm", ".yaml", ".png"})  // map_server pair + coloured preview
+    EXPECT_TRUE(fs::exists(d / "out" / "costmaps" / (std::string("costmap_000000") + ext))) << ext;
   // A file that is neither a scenario nor has predictor: is still refused.
   write(d / "p.yaml", "something: 1\n");
   const auto bad = cli(predict("scans.csv", "--params " + (d / "p.yaml").string(), d / "out2"));

@@ -9,7 +9,10 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <sstream>
+#include <string>
+#include <vector>
 
 using namespace crowdsight::predictor;
 
@@ -127,38 +130,132 @@ TEST(Costmap, RasterisesGaussianMassTimesCost) {
   EXPECT_THROW(rasterize(v, def), std::invalid_argument);
 }
 
-TEST(Costmap, WritesMapServerPair) {
+namespace {
+
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+/// An independent map_server reader (nav2_map_server map_io.cpp rules): reads <base>.yaml's mode,
+/// negate and thresholds, and the P5 <base>.pgm; returns the OccupancyGrid data (row 0 = lowest y).
+struct LoadedMap {
+  std::string mode;
+  int width = 0, height = 0;
+  std::vector<int> data;
+};
+LoadedMap map_server_load(const std::string& base) {
+  std::istringstream y(slurp(base + ".yaml"));
+  std::map<std::string, std::string> kv;
+  for (std::string line; std::getline(y, line);) {
+    const auto c = line.find(':');
+    if (c == std::string::npos) continue;
+    std::string v = line.substr(c + 1);
+    v.erase(0, v.find_first_not_of(' '));
+    kv[line.substr(0, c)] = v;
+  }
+  LoadedMap m;
+  m.mode = kv["mode"];
+  const bool negate = kv["negate"] == "1";
+  const double occ_th = std::stod(kv["occupied_thresh"]), free_th = std::stod(kv["free_thresh"]);
+  std::istringstream pgm(slurp(base + ".pgm"));
+  std::string magic;
+  int maxval = 0;
+  pgm >> magic >> m.width >> m.height >> maxval;
+  pgm.get();
+  EXPECT_EQ(magic, "P5");
+  EXPECT_EQ(maxval, 255);
+  m.data.assign(static_cast<std::size_t>(m.width * m.height), -2);
+  for (int row = 0; row < m.height; ++row)  // the image's top row is the map's highest y
+    for (int col = 0; col < m.width; ++col) {
+      const int p = pgm.get();
+      const double shade = p / 255.0;
+      const double occ = negate ? shade : 1.0 - shade;
+      int v = -1;
+      if (occ_th < occ)
+        v = 100;
+      else if (occ < free_th)
+        v = 0;
+      else if (m.mode == "scale")
+        v = static_cast<int>(std::rint((occ - free_th) / (occ_th - free_th) * 100.0));
+      else if (m.mode == "raw")
+        v = p <= 100 ? p : -1;
+      m.data[static_cast<std::size_t>((m.height - 1 - row) * m.width + col)] = v;
+    }
+  return m;
+}
+
+}  // namespace
+
+TEST(Costmap, OccupancyOfCostValues) {
+  EXPECT_EQ(cost_to_occupancy(kCostFree), 0);
+  EXPECT_EQ(cost_to_occupancy(kCostLethal), 100);
+  EXPECT_EQ(cost_to_occupancy(kCostUnknown), -1);
+  EXPECT_EQ(cost_to_occupancy(126), 50);  // 126 * 100 / 253 = 49.8
+  EXPECT_EQ(cost_to_occupancy(252), 99);  // only lethal is 100 (nav2's static layer: lethal)
+  for (int c = 1; c <= 253; ++c) {
+    EXPECT_GE(cost_to_occupancy(static_cast<std::uint8_t>(c)),
+              cost_to_occupancy(static_cast<std::uint8_t>(c - 1)));
+    // nav2 static layer (trinary_costmap false): cost = occupancy / 100 * 253, so about the cost again.
+    EXPECT_NEAR(cost_to_occupancy(static_cast<std::uint8_t>(c)) * 253.0 / 100.0, c, c <= 250 ? 1.3 : 2.6)
+        << c;  // 251..253 capped at 99
+  }
+}
+
+TEST(Costmap, MapServerRoundTripScale) {
+  // One cell per cost 0..254, 255 x 1 cells; plus a 2-row map to check the row order.
   CostmapDef def;
   def.resolution = 0.5;
-  def.width = 3;
+  def.width = 255;
   def.height = 2;
   def.origin_x = -1.0;
   def.origin_y = 2.0;
   Costmap m;
   m.def = def;
-  m.cells = {0, 1, 2, 253, 254, 255};  // row 0 (low y) = 0 1 2, row 1 = 253 254 255
+  for (int r = 0; r < 2; ++r)
+    for (int c = 0; c < 255; ++c) m.cells.push_back(static_cast<std::uint8_t>(r == 0 ? c : 254 - c));
   const auto dir = std::filesystem::path(CROWDSIGHT_BINARY_DIR) / "predictor_costmap_test";
   std::filesystem::create_directories(dir);
   write_map_server(m, (dir / "map").string());
-  std::ifstream pgm(dir / "map.pgm", std::ios::binary);
-  const std::string bytes((std::istreambuf_iterator<char>(pgm)), std::istreambuf_iterator<char>());
-  const std::string header = "P5\n3 2\n255\n";
-  ASSERT_EQ(bytes.size(), header.size() + 6);
-  EXPECT_EQ(bytes.substr(0, header.size()), header);
-  const std::string px = bytes.substr(header.size());
-  EXPECT_EQ(static_cast<unsigned char>(px[0]), 253);  // top row first = highest y
-  EXPECT_EQ(static_cast<unsigned char>(px[2]), 255);
-  EXPECT_EQ(static_cast<unsigned char>(px[3]), 0);
-  EXPECT_EQ(static_cast<unsigned char>(px[5]), 2);
-  std::ifstream yaml(dir / "map.yaml");
-  std::stringstream ys;
-  ys << yaml.rdbuf();
-  const std::string y = ys.str();
-  for (const char* key : {"image: map.pgm\n", "mode: raw\n", "resolution: 0.5\n", "origin: [-1, 2, 0.0]\n",
-                          "negate: 0\n", "occupied_thresh: ", "free_thresh: "})
+  const LoadedMap got = map_server_load((dir / "map").string());
+  EXPECT_EQ(got.mode, "scale");
+  ASSERT_EQ(got.width, 255);
+  ASSERT_EQ(got.height, 2);
+  for (int r = 0; r < 2; ++r)
+    for (int c = 0; c < 255; ++c) {
+      const std::uint8_t cost = m.at(c, r);
+      EXPECT_EQ(got.data[static_cast<std::size_t>(r * 255 + c)], cost_to_occupancy(cost))
+          << "cost " << int(cost) << " at " << c << "," << r;
+    }
+  // High cost is dark: lethal black, free white, grey levels decrease with cost.
+  const std::string px = slurp(dir / "map.pgm").substr(std::string("P5\n255 2\n255\n").size());
+  ASSERT_EQ(px.size(), 510u);
+  const auto bottom = [&](int col) { return static_cast<unsigned char>(px[255 + col]); };  // row 0 = 2nd line
+  EXPECT_EQ(bottom(0), 255);
+  EXPECT_EQ(bottom(254), 0);
+  for (int c = 1; c < 255; ++c) EXPECT_LE(bottom(c), bottom(c - 1));
+  const std::string y = slurp(dir / "map.yaml");
+  for (const char* key : {"image: map.pgm\n", "mode: scale\n", "resolution: 0.5\n", "origin: [-1, 2, 0.0]\n",
+                          "negate: 0\n", "occupied_thresh: 0.999\n", "free_thresh: 0.001\n"})
     EXPECT_NE(y.find(key), std::string::npos) << key;
   EXPECT_FALSE(std::filesystem::exists(dir / "map.pgm.tmp"));
   EXPECT_THROW(write_map_server(m, (dir / "no_such_dir" / "map").string()), std::runtime_error);
   m.cells.pop_back();
   EXPECT_THROW(write_map_server(m, (dir / "map").string()), std::runtime_error);
+}
+
+TEST(Costmap, MapServerRoundTripUnknownCellsUseTrinary) {
+  CostmapDef def;
+  def.resolution = 0.1;
+  def.width = 4;
+  def.height = 1;
+  Costmap m;
+  m.def = def;
+  m.cells = {kCostUnknown, 0, 200, kCostLethal};
+  const auto dir = std::filesystem::path(CROWDSIGHT_BINARY_DIR) / "predictor_costmap_test";
+  std::filesystem::create_directories(dir);
+  write_map_server(m, (dir / "unk").string());
+  const LoadedMap got = map_server_load((dir / "unk").string());
+  EXPECT_EQ(got.mode, "trinary");
+  EXPECT_EQ(got.data, (std::vector<int>{-1, 0, 100, 100}));  // 200 -> occupancy 79 >= 50: occupied
 }

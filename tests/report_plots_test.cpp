@@ -142,3 +142,32 @@ TEST(ReportPlots, CliBatchThenReportWithSampleFrames) {
   EXPECT_EQ(WEXITSTATUS(rc), 2);
 }
 #endif
+
+#include <crowdsight/eval/costmap_preview.hpp>
+
+TEST(CostmapPreview, NorthUpDarkForHighCostGreyForUnknown) {
+  namespace pr = crowdsight::predictor;
+  pr::Costmap m;
+  m.def.width = 4;
+  m.def.height = 2;
+  // Row 0 (lowest y): free, low, high, lethal; row 1: unknown everywhere.
+  m.cells = {0, 40, 200, pr::kCostLethal, 255, 255, 255, 255};
+  const ev::Image img = ev::costmap_preview(m, 100);
+  ASSERT_EQ(img.width, 320);        // 4 cells x 50 px, widened to fit the legend
+  ASSERT_EQ(img.height, 100 + 36);  // 2 x 50 px + legend
+  const auto lum = [&](int x, int y) {
+    const auto c = img.at(x, y);
+    return 0.299 * c.r + 0.587 * c.g + 0.114 * c.b;
+  };
+  // Bottom row of cells (y 50..99) is row 0.
+  EXPECT_EQ(img.at(25, 75), (ev::Rgb{255, 255, 255}));
+  EXPECT_GT(lum(75, 75), lum(125, 75));
+  EXPECT_GT(lum(125, 75), lum(175, 75));
+  EXPECT_LT(lum(175, 75), 20.0);                       // lethal is (nearly) black
+  EXPECT_EQ(img.at(25, 25), (ev::Rgb{128, 128, 128}));  // unknown, top row
+  const fs::path d = out_dir("costmap_preview");
+  ev::write_costmap_preview(m, (d / "m.png").string(), 100);
+  const cv::Mat back = cv::imread((d / "m.png").string());
+  ASSERT_FALSE(back.empty());
+  EXPECT_EQ(back.cols, 320);
+}

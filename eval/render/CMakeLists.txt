@@ -9,6 +9,7 @@ add_library(crowdsight_eval_render STATIC
   src/plot_batch.cpp
   src/html_report.cpp
   src/dataset_map.cpp
+  src/costmap_preview.cpp
 )
 add_library(crowdsight::eval_render ALIAS crowdsight_eval_render)
 target_include_directories(crowdsight_eval_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -2,6 +2,7 @@
 
 #include <Eigen/Cholesky>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -66,6 +67,40 @@ Costmap rasterize(std::span<const Prediction> predictions, const CostmapDef& def
   return map;
 }
 
+std::int8_t cost_to_occupancy(std::uint8_t cost) {
+  if (cost == kCostUnknown) return -1;
+  if (cost == kCostLethal) return 100;
+  return static_cast<std::int8_t>(std::min(99L, std::lround(cost * 100.0 / 253.0)));
+}
+
+namespace {
+
+/// nav2_map_server's reading of a grey level p (negate: 0).
+int map_server_value(int p, const MapServerEncoding& enc, bool scale) {
+  const double occ = (255.0 - p) / 255.0;
+  if (enc.occupied_thresh < occ) return 100;
+  if (occ < enc.free_thresh) return 0;
+  if (!scale) return -1;
+  return static_cast<int>(
+      std::rint((occ - enc.free_thresh) / (enc.occupied_thresh - enc.free_thresh) * 100.0));
+}
+
+}  // namespace
+
+std::uint8_t occupancy_to_pixel(int occupancy, const MapServerEncoding& enc) {
+  const bool scale = std::string(enc.mode) == "scale";
+  const int want = occupancy < 0 ? -1 : !scale ? (occupancy >= 50 ? 100 : 0) : std::min(occupancy, 100);
+  if (!scale && want < 0) return 205;
+  if (!scale) return want == 100 ? 0 : 254;
+  // The grey level nearest to the linear inverse that map_server reads back as `want`.
+  const double occ = enc.free_thresh + want / 100.0 * (enc.occupied_thresh - enc.free_thresh);
+  const int guess = static_cast<int>(std::lround(255.0 * (1.0 - occ)));
+  for (int d = 0; d < 256; ++d)
+    for (int p : {guess - d, guess + d})
+      if (p >= 0 && p <= 255 && map_server_value(p, enc, true) == want) return static_cast<std::uint8_t>(p);
+  return static_cast<std::uint8_t>(std::clamp(guess, 0, 255));
+}
+
 namespace {
 
 void write_atomically(const std::filesystem::path& path, const std::string& bytes) {
@@ -94,24 +129,31 @@ void write_map_server(const Costmap& map, const std::string& base) {
       d.width <= 0)
     throw std::runtime_error("costmap: cells do not match width x height");
   const std::filesystem::path pgm = base + ".pgm", yaml = base + ".yaml";
+  const bool unknown = std::find(map.cells.begin(), map.cells.end(), kCostUnknown) != map.cells.end();
+  const MapServerEncoding& enc = unknown ? kMapServerTrinary : kMapServerScale;
+  std::array<std::uint8_t, 256> grey{};
+  for (int c = 0; c < 256; ++c)
+    grey[static_cast<std::size_t>(c)] =
+        occupancy_to_pixel(cost_to_occupancy(static_cast<std::uint8_t>(c)), enc);
   std::string img = "P5\n" + std::to_string(d.width) + " " + std::to_string(d.height) + "\n255\n";
   const std::size_t header = img.size();
   img.resize(header + map.cells.size());
   for (int r = 0; r < d.height; ++r) {  // PGM's first row is the top (highest y)
     const auto src = map.cells.begin() + static_cast<std::ptrdiff_t>(r) * d.width;
-    std::copy(src, src + d.width,
-              img.begin() + static_cast<std::ptrdiff_t>(header) +
-                  static_cast<std::ptrdiff_t>(d.height - 1 - r) * d.width);
+    std::transform(src, src + d.width,
+                   img.begin() + static_cast<std::ptrdiff_t>(header) +
+                       static_cast<std::ptrdiff_t>(d.height - 1 - r) * d.width,
+                   [&grey](std::uint8_t c) { return static_cast<char>(grey[c]); });
   }
   std::ostringstream y;
   y << std::setprecision(10);
   y << "image: " << pgm.filename().string() << "\n"
-    << "mode: raw\n"
+    << "mode: " << enc.mode << "\n"
     << "resolution: " << d.resolution << "\n"
     << "origin: [" << d.origin_x << ", " << d.origin_y << ", 0.0]\n"
     << "negate: 0\n"
-    << "occupied_thresh: 0.65\n"
-    << "free_thresh: 0.196\n";
+    << "occupied_thresh: " << enc.occupied_thresh << "\n"
+    << "free_thresh: " << enc.free_thresh << "\n";
   write_atomically(pgm, img);
   write_atomically(yaml, y.str());
 }

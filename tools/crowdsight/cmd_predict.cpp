@@ -2,10 +2,12 @@
 // Run the predictor over a real robot's logs (schemas in
 // eval/score/include/crowdsight/eval/offline_logs.hpp):
 //   DIR/predictions.csv            one row per prediction per frame
-//   DIR/costmaps/costmap_<frame>   .pgm + .yaml (ROS map_server, nav2 cost bytes), at --costmap-rate
+//   DIR/costmaps/costmap_<frame>   .pgm + .yaml (ROS map_server, occupancy 0-100 / -1, see
+//                                  predictor/costmap.hpp) + .png (coloured preview), at --costmap-rate
 //   DIR/costmaps.csv               frame,time,file
 #include "commands.hpp"
 
+#include <crowdsight/eval/costmap_preview.hpp>
 #include <crowdsight/eval/offline_logs.hpp>
 #include <crowdsight/sim/scenario_loader.hpp>
 
@@ -54,7 +56,10 @@ void add_predict(CLI::App& app) {
         opt->params.empty() ? predictor::PredictorDef{} : sim::load_predictor_params(opt->params, &note);
     if (!note.empty()) std::cerr << "crowdsight predict: " << note << "\n";
     const auto frames = eval::read_offline_logs(opt->tracks, opt->scans, opt->range_max);
-    const auto sum = eval::run_offline(frames, def, opt->run, opt->out);
+    const auto sum = eval::run_offline(frames, def, opt->run, opt->out,
+                                       [](const predictor::Costmap& map, const std::string& base) {
+                                         eval::write_costmap_preview(map, base + ".png");
+                                       });
     std::cout << opt->out << ": " << sum.frames << " frames, " << sum.prediction_rows << " prediction rows, "
               << sum.costmaps << " costmaps, predictor " << sum.seconds << " s\n";
     std::cerr << "crowdsight predict: stages: " << sum.frames_with_tracks << " of " << sum.frames

@@ -226,7 +226,8 @@ void check_costmap_limits(const OfflineRunDef& run) {
 }
 
 OfflineRunSummary run_offline(const std::vector<OfflineFrame>& frames, const predictor::PredictorDef& def,
-                              const OfflineRunDef& run, const std::string& out_dir) {
+                              const OfflineRunDef& run, const std::string& out_dir,
+                              const CostmapHook& on_costmap) {
   namespace fs = std::filesystem;
   if (run.costmap_rate_hz > 0) check_costmap_limits(run);
   fs::create_directories(out_dir);
@@ -264,8 +265,10 @@ OfflineRunSummary run_offline(const std::vector<OfflineFrame>& frames, const pre
       cd.origin_y = f.robot.y - 0.5 * cd.height * cd.resolution;
       char name[64];
       std::snprintf(name, sizeof name, "costmap_%06lld", static_cast<long long>(f.index));
-      predictor::write_map_server(predictor::rasterize(p, cd),
-                                  (fs::path(out_dir) / "costmaps" / name).string());
+      const auto map = predictor::rasterize(p, cd);
+      const std::string base = (fs::path(out_dir) / "costmaps" / name).string();
+      predictor::write_map_server(map, base);
+      if (on_costmap) on_costmap(map, base);
       index += std::to_string(f.index) + ',' + g(f.time) + ",costmaps/" + name + ".yaml\n";
       ++sum.costmaps;
     }

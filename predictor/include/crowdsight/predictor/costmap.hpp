@@ -46,9 +46,32 @@ std::uint8_t value_to_cost(double v, double lethal_value);
 /// resolution.
 Costmap rasterize(std::span<const Prediction> predictions, const CostmapDef& def);
 
-/// Writes <base>.pgm (binary P5, top row = highest y, pixel = nav2 cost byte) and <base>.yaml (image,
-/// resolution, origin, negate: 0, occupied_thresh, free_thresh, mode: raw) for ROS map_server. Each file is
-/// written to a temporary name in the same directory and renamed into place. Throws std::runtime_error.
+/// ROS OccupancyGrid value (0..100, -1 unknown) of a nav2 cost byte, chosen so that nav2's static layer
+/// (costmap_2d, trinary_costmap: false, lethal_cost_threshold 100) maps it back to about the same cost:
+/// 255 (unknown) -> -1, 254 (lethal) -> 100, c <= 253 -> min(99, round(c * 100 / 253)).
+std::int8_t cost_to_occupancy(std::uint8_t cost);
+
+/// How write_map_server encodes occupancy as PGM grey levels (map_server's YAML fields).
+struct MapServerEncoding {
+  const char* mode;        ///< "scale" (graded 0..100) or "trinary" (free / occupied / unknown)
+  double free_thresh;      ///< map_server: occ < free_thresh -> 0
+  double occupied_thresh;  ///< map_server: occ > occupied_thresh -> 100
+};
+/// Maps without unknown cells: scale mode, graded. A PGM has no alpha, and in scale mode only alpha says
+/// "unknown", so maps with unknown cells (CostmapDef::fill = kCostUnknown) use trinary mode: occupancy
+/// >= 50 -> occupied, < 50 -> free, -1 -> unknown (grey 205, as map_saver writes).
+inline constexpr MapServerEncoding kMapServerScale{"scale", 0.001, 0.999};
+inline constexpr MapServerEncoding kMapServerTrinary{"trinary", 0.196, 0.65};
+
+/// PGM grey level of an occupancy (0..100, -1) under an encoding, negate: 0 (dark = occupied):
+/// the level that map_server reads back as `occupancy` (scale) or as its class (trinary).
+std::uint8_t occupancy_to_pixel(int occupancy, const MapServerEncoding& enc);
+
+/// Writes <base>.pgm (binary P5, top row = highest y, grey = occupancy_to_pixel(cost_to_occupancy(cost)),
+/// so high cost is dark) and <base>.yaml (image, mode, resolution, origin, negate: 0, occupied_thresh,
+/// free_thresh) for ROS map_server (nav2_map_server's map_io rules: occ = (255 - p) / 255, then the
+/// thresholds; scale: rint((occ - free) / (occupied - free) * 100)). Each file is written to a temporary
+/// name in the same directory and renamed into place. Throws std::runtime_error.
 void write_map_server(const Costmap& map, const std::string& base);
 
 }  // namespace crowdsight::predictor

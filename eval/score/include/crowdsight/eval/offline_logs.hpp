@@ -16,6 +16,7 @@
 #include <crowdsight/predictor/types.hpp>
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -73,8 +74,13 @@ extern const char* const kOfflinePredictionsHeader;
 std::string format_prediction_rows(const OfflineFrame& frame,
                                    const std::vector<predictor::Prediction>& preds);
 
+/// Called with each costmap written and its path without extension (the CLI adds a PNG preview from
+/// eval/render; scoring links no OpenCV).
+using CostmapHook = std::function<void(const predictor::Costmap& map, const std::string& base)>;
+
 /// Run the predictor over the frames and write DIR/predictions.csv and the costmaps.
 OfflineRunSummary run_offline(const std::vector<OfflineFrame>& frames, const predictor::PredictorDef& def,
-                              const OfflineRunDef& run, const std::string& out_dir);
+                              const OfflineRunDef& run, const std::string& out_dir,
+                              const CostmapHook& on_costmap = {});
 
 }  // namespace crowdsight::eval
