@@ -58,6 +58,12 @@ if(NOT CROWDSIGHT_PREDICTOR_ONLY)
   crowdsight_test(eval_regression_test SOURCES eval_regression_test.cpp LABELS eval)
   crowdsight_test(bad_scenarios_test SOURCES bad_scenarios_test.cpp LABELS reliability)
   crowdsight_test(cli_usability_test SOURCES cli_usability_test.cpp LABELS reliability)
+  # Packaging: `cmake --install --component crowdsight_cli` gives a working bin/crowdsight.
+  add_test(NAME cli_install
+           COMMAND ${CMAKE_COMMAND} -DBINARY_DIR=${PROJECT_BINARY_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_cli
+                   -DSCENARIO=${PROJECT_SOURCE_DIR}/scenarios/paper.yaml
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/install_cli/run_install_cli.cmake)
+  set_tests_properties(cli_install PROPERTIES LABELS reliability TIMEOUT 120)
   crowdsight_test(bounded_memory_test SOURCES bounded_memory_test.cpp LIBS crowdsight::sim crowdsight::predictor
                   LABELS reliability)
   crowdsight_test(dataset_test SOURCES dataset_test.cpp LIBS crowdsight::eval crowdsight::sim ${OpenCV_LIBS} LABELS sim)

@@ -17,3 +17,6 @@ target_link_libraries(crowdsight PRIVATE crowdsight::eval crowdsight::sim crowds
 if(CROWDSIGHT_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_sim.cpp)
   add_subdirectory(bench)
 endif()
+
+# `cmake --install` installs the CLI too (component crowdsight_cli; the library is crowdsight_predictor).
+install(TARGETS crowdsight RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT crowdsight_cli)

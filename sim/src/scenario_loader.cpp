@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <set>
 #include <sstream>
 
 namespace crowdsight::sim {
@@ -504,6 +505,13 @@ std::vector<Diagnostic> validate_with_lines(const Scenario& s, const SourceLines
         }
     if ((p.start - robot).norm() < p.radius + s.robot.radius)
       sink.error(p.line, key + ".start", "person starts on top of the robot");
+    for (std::size_t j = 0; j < i; ++j)  // bodies must not overlap at the start (Box2D would shove them)
+      if (const double d = (p.start - s.people[j].start).norm(); d < p.radius + s.people[j].radius) {
+        sink.error(p.line, key + ".start",
+                   "person starts overlapping people[" + std::to_string(j) + "] (centres " + MapReader::fmt(d) +
+                       " m apart, radii sum " + MapReader::fmt(p.radius + s.people[j].radius) + " m)");
+        break;
+      }
     for (std::size_t k = 0; k < p.waypoints.size(); ++k)
       if (!inside_bounds(b, p.waypoints[k], p.radius))
         sink.error(p.line, key + ".waypoints[" + std::to_string(k) + "]", "waypoint is outside the world");
@@ -544,22 +552,51 @@ std::vector<Diagnostic> validate_with_lines(const Scenario& s, const SourceLines
   return std::move(sink.diagnostics());
 }
 
+/// 1-based line of the first tab in a line's indentation (YAML forbids them), 0 if none.
+int first_tab_indent_line(const std::string& text) {
+  int line = 1;
+  bool indent = true;
+  for (char c : text) {
+    if (c == '\n') {
+      ++line;
+      indent = true;
+    } else if (indent && c == '\t') {
+      return line;
+    } else if (c != ' ' && c != '-') {
+      indent = false;
+    }
+  }
+  return 0;
+}
+
+/// "people[2].start" -> "people", "lidar.rays" -> "lidar".
+std::string section_of(const std::string& key) { return key.substr(0, key.find_first_of(".[")); }
+
 std::vector<Diagnostic> parse_into(const std::string& text, const std::string& file, Scenario& s) {
   Sink sink(file);
   YAML::Node root;
   try {
     root = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
-    sink.error(e.mark.line + 1, "", "YAML syntax error: " + e.msg);
+    if (const int tab_line = first_tab_indent_line(text))
+      sink.error(tab_line, "", "tabs are not allowed in YAML (use spaces)");
+    else
+      sink.error(e.mark.line + 1, "", "YAML syntax error: " + e.msg);
     return std::move(sink.diagnostics());
   }
   s.path = file;
   read_root(sink, root, s);
   if (s.name.empty()) s.name = std::filesystem::path(file).stem().string();
   auto ds = std::move(sink.diagnostics());
-  if (ds.empty()) {
-    auto sem = validate_with_lines(s, source_lines(root));
-    ds.insert(ds.end(), sem.begin(), sem.end());
+  {
+    // Semantic checks also run next to syntax/key errors (so "robot outside the world" is not hidden
+    // by a typo elsewhere), except for sections that had errors: their values may be defaults.
+    std::set<std::string> broken;
+    for (const auto& d : ds) broken.insert(section_of(d.key));
+    if (!broken.count("world") && !broken.count("") && !broken.count("(top level)")) {
+      for (auto& d : validate_with_lines(s, source_lines(root)))
+        if (!broken.count(section_of(d.key))) ds.push_back(std::move(d));
+    }
   }
   // Report in file order (sections are read in a fixed order, not the file's).
   std::stable_sort(ds.begin(), ds.end(), [](const Diagnostic& a, const Diagnostic& b) { return a.line < b.line; });
@@ -606,6 +643,11 @@ predictor::PredictorDef load_predictor_params(const std::string& path, std::stri
   try {
     root = YAML::LoadFile(path);
   } catch (const YAML::ParserException& e) {
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream text;
+    text << in.rdbuf();
+    if (const int tab_line = first_tab_indent_line(text.str()))
+      throw InputError(Diagnostic{path, tab_line, "", "tabs are not allowed in YAML (use spaces)"});
     throw InputError(Diagnostic{path, e.mark.line + 1, "", "YAML syntax error: " + e.msg});
   } catch (const YAML::BadFile&) {
     throw InputError(Diagnostic{path, 0, "", "cannot open file for reading"});

@@ -232,6 +232,8 @@ class MapReader {
     // Closest used key by edit distance, to catch typos like `radious`.
     std::string best;
     std::size_t best_d = 3;
+    for (const char* unit : {"_deg", "_m", "_s", "_hz", "_rad", "_mps"})  // `fov` for `fov_deg`
+      if (used_.count(k + unit)) return " (did you mean '" + k + unit + "'?)";
     for (const auto& u : used_) {
       const std::size_t d = edit_distance(k, u);
       if (d < best_d) best_d = d, best = u;
