@@ -128,6 +128,19 @@ TEST(CliUsability, FailedMergeLeavesNothingBehind) {
   EXPECT_EQ(n, 1u);
 }
 
+TEST(CliUsability, RunVideoShowsProgressAndCountsObstaclesWithoutWalls) {
+  const fs::path d = temp_dir("run_video");
+  const auto r =
+      cli("run " + scenario("paper.yaml") + " --seed 0 --duration 1 --video -o " + (d / "v").string());
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("[run] frame 10/10 (100%)"));
+  // paper.yaml seed 0: 7 random obstacles inside 4 boundary walls (obstacles.csv has 11 rows).
+  EXPECT_THAT(r.out, HasSubstr(": 10 frames, 10 people, 7 obstacles (+4 boundary walls);"));
+  const auto quiet = cli("run " + scenario("paper.yaml") +
+                         " --seed 0 --duration 1 --video --no-progress -o " + (d / "q").string());
+  EXPECT_THAT(quiet.out, Not(HasSubstr("[run] frame")));
+}
+
 /// `crowdsight run` logs of 5 s of paper.yaml (tracks.csv, scans.csv) plus edited copies of the scans:
 /// free.csv (every ray "no return") and ragged.csv (the 4th scan has 350 of 360 ranges).
 fs::path predict_logs() {

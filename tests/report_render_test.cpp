@@ -1,6 +1,7 @@
 // Episode rendering: pixels at known places, determinism, PNG frames and the video read back.
 #include <crowdsight/eval/render_frame.hpp>
 #include <crowdsight/eval/render_video.hpp>
+#include <crowdsight/predictor/predictor.hpp>
 #include <crowdsight/sim/episode.hpp>
 #include <crowdsight/sim/scenario_loader.hpp>
 
@@ -8,9 +9,14 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
+#include <vector>
 
 namespace cs = crowdsight;
 namespace fs = std::filesystem;
@@ -270,4 +276,76 @@ TEST(ReportRender, SimulatedEpisodeRendersDeterministically) {
   ASSERT_EQ(a.width, 1920);
   EXPECT_TRUE(a == b);
   cs::eval::write_png((out_dir("episode") / "paper_seed7.png").string(), a);
+}
+
+// The recorder draws buffered frames in parallel (TBB) from renderer copies: every PNG must equal the
+// one a single renderer draws frame by frame, trails included (stride 2: skipped frames still feed them).
+TEST(ReportRender, ParallelRecorderMatchesSerialRendering) {
+  const std::string file = std::string(CROWDSIGHT_SOURCE_DIR) + "/scenarios/paper.yaml";
+  auto scenario = cs::sim::load_scenario(file);
+  scenario.duration = 4.0;
+  const fs::path dir = out_dir("parallel");
+  cs::eval::RecordDef def;
+  def.out_dir = dir.string();
+  def.frames = true;
+  def.stride = 2;
+  def.render.width = 960;
+  def.render.height = 540;
+  def.render.show_costmap = true;
+  std::vector<cs::eval::Image> serial;
+  {
+    cs::sim::Episode ep(scenario, 5);
+    cs::predictor::Predictor pred(scenario.predictor);
+    cs::eval::FrameRenderer r(scenario, ep.world().obstacles(), def.render);
+    cs::eval::EpisodeRecorder rec(scenario, ep.world().obstacles(), def);
+    cs::sim::Frame f;
+    int i = 0;
+    while (ep.next(f)) {
+      const auto& p = pred.update(f.time, f.robot, f.tracks, f.lidar.scan);
+      const auto img = r.render(f, p, &pred.diagnostics());
+      if (i++ % 2 == 0) serial.push_back(img);
+      rec.add(f, p, &pred.diagnostics());
+    }
+    rec.finish();
+    EXPECT_EQ(rec.frames_recorded(), 20);
+  }
+  ASSERT_EQ(serial.size(), 20u);
+  for (std::size_t k = 0; k < serial.size(); ++k) {
+    char name[64];
+    std::snprintf(name, sizeof name, "frame_%06zu.png", 2 * k);
+    std::ifstream in(dir / "frames" / name, std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const auto want = cs::eval::encode_png(serial[k]);
+    EXPECT_EQ(bytes, std::string(want.begin(), want.end())) << name;
+  }
+}
+
+// The --costmap layer is visible: with it, pixels under a prediction change clearly, and the panel
+// gains a legend entry.
+TEST(ReportRender, CostmapLayerIsVisibleAndInTheLegend) {
+  Hand h;
+  const auto f = h.frame(5);
+  const auto preds = h.predictions(f.time);
+  ASSERT_FALSE(preds.empty());
+  cs::eval::RenderDef on, off;
+  on.show_costmap = true;
+  cs::eval::FrameRenderer a(h.scenario, h.obstacles, on), b(h.scenario, h.obstacles, off);
+  const auto with = a.render(f, preds), without = b.render(f, preds);
+  // Largest colour change near a prediction's mean: the layer must move some pixel clearly.
+  // preds[1] is the low-cost (0.2) side prediction in open floor; the old layer (alpha 0.55 * 1.4 v)
+  // moved it by ~30, the current one (0.3 + 0.55 v) by ~80.
+  const auto c = a.to_pixel(preds[1].mean.x() + 0.12, preds[1].mean.y() - 0.12);
+  int best = 0;
+  for (int dy = -6; dy <= 6; ++dy)
+    for (int dx = -6; dx <= 6; ++dx) {
+      const Rgb p = with.at(static_cast<int>(c[0]) + dx, static_cast<int>(c[1]) + dy);
+      const Rgb q = without.at(static_cast<int>(c[0]) + dx, static_cast<int>(c[1]) + dy);
+      best = std::max(best, std::abs(p.r - q.r) + std::abs(p.g - q.g) + std::abs(p.b - q.b));
+    }
+  EXPECT_GT(best, 60);
+  // The panel (right of the map) differs only by the legend entry: some panel pixel changes.
+  int panel_diff = 0;
+  for (int y = 0; y < with.height; y += 2)
+    for (int x = with.height; x < with.width; x += 2) panel_diff += with.at(x, y) == without.at(x, y) ? 0 : 1;
+  EXPECT_GT(panel_diff, 50);
 }

@@ -14,4 +14,4 @@ add_library(crowdsight_eval_render STATIC
 add_library(crowdsight::eval_render ALIAS crowdsight_eval_render)
 target_include_directories(crowdsight_eval_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(crowdsight_eval_render PUBLIC crowdsight::sim crowdsight::predictor
-                      PRIVATE ${OpenCV_LIBS} crowdsight_warnings)
+                      PRIVATE ${OpenCV_LIBS} TBB::tbb crowdsight_warnings)

@@ -13,6 +13,9 @@
 #include <crowdsight/sim/episode.hpp>
 #include <crowdsight/sim/scenario_loader.hpp>
 
+#include <unistd.h>
+
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -32,6 +35,44 @@ struct RunOptions {
   std::string out;
   std::optional<double> duration;
   bool video = false, frames = false, costmap = false;  // rendering (eval/render_video.hpp)
+  bool no_progress = false;
+};
+
+/// "[run] frame 120/600 (20%)  3.1 s elapsed  ETA 12.4 s" on stderr: in place on a terminal (at most
+/// 4 per second), one line per 10 % otherwise.
+class RunProgress {
+ public:
+  RunProgress(std::int64_t total, bool enabled)
+      : total_(std::max<std::int64_t>(1, total)), enabled_(enabled), tty_(::isatty(2) == 1) {}
+  void tick(std::int64_t done) {
+    if (!enabled_) return;
+    const auto now = std::chrono::steady_clock::now();
+    const bool last = done >= total_;
+    const std::int64_t step = done * 10 / total_;
+    if (tty_ ? (!last && now - last_print_ < std::chrono::milliseconds(250)) : (step == last_step_ && !last))
+      return;
+    if (last && printed_last_) return;
+    printed_last_ = last;
+    last_step_ = step;
+    last_print_ = now;
+    const double el = std::chrono::duration<double>(now - start_).count();
+    const double eta = done > 0 ? el / static_cast<double>(done) * static_cast<double>(total_ - done) : 0.0;
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "[run] frame %lld/%lld (%d%%)  %.1f s elapsed  ETA %.1f s",
+                  static_cast<long long>(done), static_cast<long long>(total_),
+                  static_cast<int>(100 * done / total_), el, std::max(0.0, eta));
+    if (tty_)
+      std::cerr << "\r" << buf << "   " << (last ? "\n" : "") << std::flush;
+    else
+      std::cerr << buf << "\n" << std::flush;
+  }
+
+ private:
+  std::int64_t total_;
+  bool enabled_, tty_;
+  bool printed_last_ = false;
+  std::int64_t last_step_ = -1;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now(), last_print_{};
 };
 
 /// Fixed-format number (C locale, no stream state involved).
@@ -104,6 +145,9 @@ int run(const RunOptions& opt) {
   }
   sim::Frame fr;
   std::int64_t frames = 0, visible = 0, person_samples = 0, reacting = 0;
+  // Frames of the episode: one per LiDAR scan.
+  RunProgress progress(std::llround(scenario.duration * scenario.lidar.rate_hz),
+                       recorder.has_value() && !opt.no_progress);
   while (episode.next(fr)) {
     const std::string head = std::to_string(fr.index) + ',' + num(fr.time, 3) + ',';
     for (std::size_t i = 0; i < fr.people.size(); ++i) {
@@ -130,6 +174,7 @@ int run(const RunOptions& opt) {
       seen.stream() << head << k << ',' << (fr.obstacle_seen[k] ? 1 : 0) << '\n';
     if (recorder) recorder->add(fr);
     ++frames;
+    progress.tick(frames);
   }
   people.commit();
   scans.commit();
@@ -138,6 +183,7 @@ int run(const RunOptions& opt) {
   traj.commit();
   if (recorder) {
     recorder->finish();
+    progress.tick(std::llround(scenario.duration * scenario.lidar.rate_hz));
     if (!recorder->message().empty()) std::cerr << "crowdsight run: " << recorder->message() << "\n";
     if (!recorder->video_path().empty())
       std::cerr << "crowdsight run: video " << recorder->video_path() << "\n";
@@ -149,10 +195,15 @@ int run(const RunOptions& opt) {
       person_samples ? 100.0 * static_cast<double>(visible) / static_cast<double>(person_samples) : 0.0;
   const double react =
       person_samples ? 100.0 * static_cast<double>(reacting) / static_cast<double>(person_samples) : 0.0;
+  const auto& obstacles = episode.world().obstacles();
+  const auto walls =
+      std::count_if(obstacles.begin(), obstacles.end(), [](const auto& o) { return o.boundary; });
   std::cerr << "crowdsight run: " << scenario.name << " seed " << seed << ": " << frames << " frames, "
-            << episode.world().people().size() << " people, " << episode.world().obstacles().size()
-            << " obstacles; visible " << num(share, 1) << "% of person-frames, reacting " << num(react, 1)
-            << "%; " << num(secs, 2) << " s -> " << opt.out << "\n";
+            << episode.world().people().size() << " people, "
+            << static_cast<std::int64_t>(obstacles.size()) - walls << " obstacles"
+            << (walls ? " (+" + std::to_string(walls) + " boundary walls)" : std::string()) << "; visible "
+            << num(share, 1) << "% of person-frames, reacting " << num(react, 1) << "%; " << num(secs, 2)
+            << " s -> " << opt.out << "\n";
   return kOk;
 }
 
@@ -172,6 +223,7 @@ void add_run(CLI::App& app) {
   cmd->add_flag("--video", opt->video,
                 "Also write DIR/episode.mp4 (H.264 avc1; MJPG episode.avi if unavailable)");
   cmd->add_flag("--frames", opt->frames, "Also write every frame as DIR/frames/frame_NNNNNN.png (1920x1080)");
+  cmd->add_flag("--no-progress", opt->no_progress, "With --video/--frames: no progress line on stderr");
   cmd->add_flag("--costmap", opt->costmap,
                 "Draw the predictions' costmap as a translucent layer in video/frames");
   cmd->callback([opt] {

@@ -141,6 +141,12 @@ struct FrameRenderer::Impl {
   static double hi_lo(double cost, double lo) { return lo >= 1.0 ? 1.0 : (cost - lo) / (1.0 - lo); }
 };
 
+/// Opacity of the costmap layer at value v in [0.02, 1]: clearly visible from low values on (0.3),
+/// nearly opaque (0.85) at 1, so the layer reads over the floor and the LiDAR region.
+static double costmap_alpha(double v) {
+  return std::clamp(0.3 + 0.55 * v, 0.0, 0.85);
+}
+
 void FrameRenderer::Impl::draw_costmap(cv::Mat& m, std::span<const predictor::Prediction> preds) const {
   if (preds.empty()) return;
   const double res = std::max(0.01, def.costmap_resolution_m);
@@ -181,7 +187,7 @@ void FrameRenderer::Impl::draw_costmap(cv::Mat& m, std::span<const predictor::Pr
       const double v = u[x];
       if (v < 0.02) continue;
       const cv::Scalar c = draw::cost_colour(v);
-      const double a = 0.55 * std::min(1.0, v * 1.4);
+      const double a = costmap_alpha(v);
       for (int ch = 0; ch < 3; ++ch)
         px[x][ch] = static_cast<std::uint8_t>(std::lround(px[x][ch] * (1.0 - a) + c[ch] * a));
     }
@@ -445,7 +451,7 @@ void FrameRenderer::Impl::draw_panel(cv::Mat& canvas, int x0, const sim::Frame& 
     std::string label;
     int kind;
   };
-  const std::vector<Item> items = {
+  std::vector<Item> items = {
       {"obstacle seen by LiDAR", 0},
       {"obstacle hidden", 1},
       {"person, tracked", 2},
@@ -459,6 +465,7 @@ void FrameRenderer::Impl::draw_panel(cv::Mat& canvas, int x0, const sim::Frame& 
       {"side estimate 1/2 sigma", 10},
       {"raw estimate +kept xcleared", 11},
   };
+  if (def.show_costmap) items.push_back({"costmap (cost x Gaussian)", 12});
   const int col_w = w / 2;
   for (std::size_t i = 0; i < items.size(); ++i) {
     const double cx = x0 + static_cast<double>(i % 2) * col_w + 22;
@@ -529,6 +536,16 @@ void FrameRenderer::Impl::draw_panel(cv::Mat& canvas, int x0, const sim::Frame& 
         draw::line(canvas, {cx + 4, cy - 12}, {cx + 16, cy}, cv::Scalar(160, 160, 160), 2);
         draw::line(canvas, {cx + 4, cy}, {cx + 16, cy - 12}, cv::Scalar(160, 160, 160), 2);
         break;
+      case 12: {  // a swatch of the layer: low to high value, blended over the floor as in the map
+        const cv::Rect r(static_cast<int>(cx) - 14, static_cast<int>(cy) - 18, 28, 24);
+        for (int k = 0; k < r.width; ++k) {
+          const double v = 0.1 + 0.9 * k / (r.width - 1.0);
+          const cv::Scalar col = draw::mix(bgr(pal.floor), draw::cost_colour(v), costmap_alpha(v));
+          cv::line(canvas, {r.x + k, r.y}, {r.x + k, r.y + r.height - 1}, col, 1);
+        }
+        cv::rectangle(canvas, r, draw::mix(tc, kWhite, 0.5), 1);
+        break;
+      }
       default:
         break;
     }
@@ -604,6 +621,11 @@ double FrameRenderer::pixels_per_metre() const {
 }
 void FrameRenderer::remember(const sim::Frame& frame) {
   impl_->remember(frame);
+}
+FrameRenderer FrameRenderer::clone() const {
+  FrameRenderer r(impl_->scenario, impl_->obstacles, impl_->def);
+  *r.impl_ = *impl_;
+  return r;
 }
 void FrameRenderer::clear_trails() {
   impl_->trails.clear();

@@ -1,14 +1,26 @@
 #include <crowdsight/eval/render_video.hpp>
 
+#include <tbb/info.h>
+#include <tbb/parallel_for.h>
 #include <opencv2/videoio.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 
 namespace crowdsight::eval {
 
 struct EpisodeRecorder::Impl {
+  /// A recorded frame waiting to be drawn, with the renderer as it was just before it.
+  struct Pending {
+    sim::Frame frame;
+    std::vector<predictor::Prediction> predictions;
+    std::optional<predictor::FrameDiagnostics> diagnostics;
+    FrameRenderer renderer;
+    Image image;
+  };
   RecordDef def;
   FrameRenderer renderer;
   predictor::Predictor predictor;
@@ -18,11 +30,14 @@ struct EpisodeRecorder::Impl {
   std::string video_path, message;
   double fps = 10.0;
   int seen = 0, recorded = 0;
+  std::vector<Pending> pending;
+  std::size_t batch = 8;  ///< frames drawn per parallel round (bounds memory: ~6 MB per 1080p frame)
 
   Impl(const sim::Scenario& s, std::vector<sim::Obstacle> obstacles, RecordDef d)
       : def(std::move(d)), renderer(s, std::move(obstacles), def.render), predictor(s.predictor) {
     fps = def.fps > 0 ? def.fps : s.lidar.rate_hz / std::max(1, def.stride);
     if (def.frames) std::filesystem::create_directories(std::filesystem::path(def.out_dir) / "frames");
+    batch = static_cast<std::size_t>(std::clamp(2 * tbb::info::default_concurrency(), 2, 32));
   }
 
   void open_writer(int w, int h) {
@@ -67,23 +82,45 @@ void EpisodeRecorder::add(const sim::Frame& frame, std::span<const predictor::Pr
   if (m.finished) throw std::logic_error("EpisodeRecorder::add after finish()");
   const int stride = std::max(1, m.def.stride);
   const bool record = m.seen++ % stride == 0;
-  const Image img = m.renderer.render(frame, predictions, diagnostics);  // always: keeps the trails going
-  if (!record || (!m.def.video && !m.def.frames)) return;
-  if (m.def.frames) {
-    char name[64];
-    std::snprintf(name, sizeof name, "frame_%06lld.png", static_cast<long long>(frame.index));
-    write_png((std::filesystem::path(m.def.out_dir) / "frames" / name).string(), img);
+  if (!record || (!m.def.video && !m.def.frames)) {
+    m.renderer.remember(frame);  // what render() would do to the trails
+    return;
   }
-  if (m.def.video) {
-    if (!m.writer_tried) m.open_writer(img.width, img.height);
-    const cv::Mat mat(img.height, img.width, CV_8UC3, const_cast<std::uint8_t*>(img.bgr.data()));
-    m.writer.write(mat);
+  Impl::Pending p{frame, {predictions.begin(), predictions.end()}, std::nullopt, m.renderer.clone(), {}};
+  if (diagnostics) p.diagnostics = *diagnostics;
+  m.renderer.remember(frame);
+  m.pending.push_back(std::move(p));
+  if (m.pending.size() >= m.batch) flush();
+}
+
+void EpisodeRecorder::flush() {
+  Impl& m = *impl_;
+  if (m.pending.empty()) return;
+  const std::filesystem::path frames_dir = std::filesystem::path(m.def.out_dir) / "frames";
+  tbb::parallel_for(std::size_t{0}, m.pending.size(), [&](std::size_t i) {
+    auto& p = m.pending[i];
+    p.image = p.renderer.render(p.frame, p.predictions, p.diagnostics ? &*p.diagnostics : nullptr);
+    if (m.def.frames) {
+      char name[64];
+      std::snprintf(name, sizeof name, "frame_%06lld.png", static_cast<long long>(p.frame.index));
+      write_png((frames_dir / name).string(), p.image);
+    }
+  });
+  for (auto& p : m.pending) {
+    if (m.def.video) {
+      const Image& img = p.image;
+      if (!m.writer_tried) m.open_writer(img.width, img.height);
+      const cv::Mat mat(img.height, img.width, CV_8UC3, const_cast<std::uint8_t*>(img.bgr.data()));
+      m.writer.write(mat);
+    }
+    ++m.recorded;
   }
-  ++m.recorded;
+  m.pending.clear();
 }
 
 void EpisodeRecorder::finish() {
   if (impl_->finished) return;
+  flush();
   impl_->finished = true;
   if (impl_->writer.isOpened()) impl_->writer.release();
 }

@@ -95,6 +95,9 @@ class FrameRenderer {
   double pixels_per_metre() const;
   void clear_trails();
   const RenderDef& def() const;
+  /// An independent copy (same trails): render() of the copy draws exactly what this one would, so
+  /// frames can be drawn in parallel from copies taken in time order.
+  FrameRenderer clone() const;
 
  private:
   struct Impl;

@@ -23,6 +23,8 @@ struct RecordDef {
 };
 
 /// Renders the frames it is given and writes them out. Owns a Predictor for callers that do not run one.
+/// Frames are buffered and drawn (and PNG-encoded) in parallel with TBB, from renderer copies taken in
+/// time order, then written in order: the outputs are byte-identical to drawing them one by one.
 class EpisodeRecorder {
  public:
   EpisodeRecorder(const sim::Scenario& scenario, std::vector<sim::Obstacle> obstacles, RecordDef def);
@@ -36,6 +38,8 @@ class EpisodeRecorder {
   /// Record a frame, running the recorder's own Predictor (scenario.predictor) on it first.
   void add(const sim::Frame& frame);
 
+  /// Draw and write the buffered frames now (add() does it every few frames; finish() at the end).
+  void flush();
   /// Close the video. Idempotent. Throws std::runtime_error if a frame could not be written.
   void finish();
 
