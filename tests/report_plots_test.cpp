@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -35,8 +36,9 @@ std::string slurp(const fs::path& p) {
 }
 
 /// A tiny batch directory: columns in a different order than the batch writes them, plus extras.
-fs::path tiny_batch() {
-  const fs::path d = out_dir("tiny");
+/// Each test its own directory: ctest runs them in parallel processes.
+fs::path tiny_batch(const std::string& name) {
+  const fs::path d = out_dir(name);
   write(
       d / "scatter.csv",
       "class,extra,cost,error\nunseen,x,1.0,0.05\nagent,x,0.5,0.2\nobstacle,x,0.1,0.1\nincorrect,x,0.7,0.9\n"
@@ -66,8 +68,9 @@ fs::path tiny_batch() {
 }  // namespace
 
 TEST(ReportPlots, TinyBatchPlotsHaveTheExpectedSize) {
-  const fs::path d = tiny_batch();
+  const fs::path d = tiny_batch("tiny_plots");
   ev::PlotDef def;
+  def.scatter_max_error_m = 1.5;  // a fixed range (the default 0 fits the data, see below)
   const auto files = ev::write_batch_plots(d.string(), def);
   ASSERT_EQ(files.size(), 5u);
   for (const char* name : {"scatter", "cost_bins", "bands", "lead_time", "ablations"}) {
@@ -89,23 +92,46 @@ TEST(ReportPlots, TinyBatchPlotsHaveTheExpectedSize) {
   EXPECT_EQ(first, slurp(d / "plots" / "bands.png"));
 }
 
+TEST(ReportPlots, ScatterAxisFitsTheData) {
+  // Largest error 0.8 m: the axis runs to 0.9 m (10 % margin, 0.1 m steps), not 1.5 m.
+  const fs::path d = out_dir("scatter_fit");
+  write(d / "scatter.csv", "class,cost,error\nunseen,1.0,0.05\nincorrect,0.5,0.8\n");
+  ev::PlotDef def;
+  ev::write_batch_plots(d.string(), def);
+  const cv::Mat s = cv::imread((d / "plots" / "scatter.png").string());
+  ASSERT_FALSE(s.empty());
+  // Plot area y 148..898 px for error 0.9..0 m: the unseen dot (error 0.05) is at y = 898 - 0.05/0.9*750.
+  const int y = static_cast<int>(std::lround(898 - 0.05 / 0.9 * 750));
+  const cv::Vec3b dot = s.at<cv::Vec3b>(y, 1488);
+  EXPECT_GT(dot[2] - dot[0], 60) << "no orange dot at y " << y << ": " << dot;
+  // With the old fixed 1.5 m range that pixel would be well above the dot (y 873).
+  const cv::Vec3b old_place = s.at<cv::Vec3b>(y - 25, 1488);
+  EXPECT_LT(std::abs(old_place[2] - old_place[0]), 30) << old_place;
+}
+
 TEST(ReportPlots, MissingInputsAreAnError) {
   const fs::path d = out_dir("empty");
   EXPECT_THROW(ev::write_batch_plots(d.string()), std::runtime_error);
 }
 
 TEST(ReportPlots, HtmlHasTablesAndEmbeddedImages) {
-  const fs::path d = tiny_batch();
+  const fs::path d = tiny_batch("tiny_html");
   ev::ReportDef def;
   const std::string path = ev::write_report(d.string(), def);
   ASSERT_EQ(fs::path(path), d / "report.html");
   const std::string html = slurp(path);
   EXPECT_NE(html.find("<table class=\"bands\">"), std::string::npos);
-  EXPECT_NE(html.find("<th colspan=\"4\">Paper Table 1 (%)</th>"), std::string::npos);
-  EXPECT_NE(html.find("<td class=\"paper\">83.33</td>"), std::string::npos);  // paper 0.5-1.0 m obstacle
-  EXPECT_NE(html.find("<td>66.7</td>"), std::string::npos);                   // ours 0.5-1.0 m incorrect
+  // "tiny" is not the paper's scenario: no paper columns.
+  EXPECT_EQ(html.find("Paper Table 1 (%)"), std::string::npos);
+  EXPECT_EQ(html.find("<td class=\"paper\">"), std::string::npos);
+  EXPECT_NE(html.find("is not the paper's setup"), std::string::npos);
+  EXPECT_NE(html.find("<td>66.7</td>"), std::string::npos);  // ours 0.5-1.0 m incorrect
   EXPECT_NE(html.find("<table class=\"abl\">"), std::string::npos);
   EXPECT_NE(html.find("no_clearing"), std::string::npos);
+  EXPECT_NE(html.find("<tr><td>full</td><td>5</td><td>40.0</td>"), std::string::npos);  // the full row
+  // The band table scrolls inside its box instead of being cut on narrow windows.
+  EXPECT_NE(html.find("<div class=\"scroll\"><table class=\"bands\">"), std::string::npos);
+  EXPECT_NE(html.find(".scroll{max-width:100%;overflow-x:auto"), std::string::npos);
   EXPECT_NE(html.find("crowdsight batch tiny.yaml --seeds 2 --first-seed 3"), std::string::npos);
   std::size_t images = 0;
   for (auto p = html.find("src=\"data:image/png;base64,iVBORw0KGgo"); p != std::string::npos;
@@ -114,6 +140,40 @@ TEST(ReportPlots, HtmlHasTablesAndEmbeddedImages) {
   EXPECT_EQ(images, 5u);  // the five plots; no sample frames without the scenario file
   EXPECT_NE(html.find("Scenario file not found"), std::string::npos);
   EXPECT_EQ(html.find("src=\"plots/"), std::string::npos);  // self-contained: no external images
+}
+
+TEST(ReportPlots, PaperColumnsDeltaColoursAndOneRounding) {
+  const fs::path d = out_dir("paper_html");
+  // Band 2.0-2.5 m of the 80-seed paper batch: 136 incorrect of 1110 = 12.2523 %, stored rounded as
+  // 12.25 in summary.json; printed once from the counts it is 12.3 (as in table.md), not 12.2.
+  write(d / "summary.json", R"({"scenario": "scenarios/paper.yaml", "scenario_name": "paper", "seeds": 1,
+  "predictions": 1110,
+  "bands": [{"min_m": 0.0, "max_m": 0.5, "count": 0}, {"min_m": 0.5, "max_m": 1.0, "count": 0},
+            {"min_m": 1.0, "max_m": 1.5, "count": 0}, {"min_m": 1.5, "max_m": 2.0, "count": 0},
+            {"min_m": 2.0, "max_m": 2.5, "count": 1110, "agent_pct": 5.23, "obstacle_pct": 78.74,
+             "incorrect_pct": 12.25, "unseen_pct": 3.78, "agent": 58, "obstacle": 874, "incorrect": 136,
+             "unseen": 42}],
+  "incorrect_pct": 12.25, "unseen_pct": 3.78,
+  "ablations": {"no_clearing": {"predictions": 5931, "incorrect_pct": 27.15, "unseen_pct": 2.07,
+                                "incorrect": 1610, "unseen": 123}}})");
+  ev::ReportDef def;
+  def.sample_frames = false;
+  const std::string html = slurp(ev::write_report(d.string(), def));
+  EXPECT_NE(html.find("<th colspan=\"4\">Paper Table 1 (%)</th>"), std::string::npos);
+  EXPECT_NE(html.find("<td class=\"paper\">11.71</td>"), std::string::npos);
+  EXPECT_NE(html.find("<td>12.3</td>"), std::string::npos);
+  EXPECT_EQ(html.find("<td>12.2</td>"), std::string::npos);
+  EXPECT_NE(html.find("12.3 %"), std::string::npos);  // headline
+  // Δ: incorrect +0.5 (more incorrect than the paper) is worse, unseen 3.8 - 54.75 is worse, agent and
+  // obstacle are uncoloured.
+  EXPECT_NE(html.find("<td class=\"worse\">+0.5</td>"), std::string::npos);
+  EXPECT_NE(html.find("<td class=\"worse\">-51.0</td>"), std::string::npos);
+  EXPECT_NE(html.find("<td class=\"neutral\">-11.2</td>"), std::string::npos);
+  EXPECT_EQ(html.find("class=\"pos\""), std::string::npos);
+  EXPECT_NE(html.find("fewer <b>Incorrect</b> is better"), std::string::npos);
+  // Ablations: 1610 / 5931 = 27.146 % -> 27.1; the full row comes first.
+  EXPECT_NE(html.find("<tr><td>full</td><td>1110</td><td>12.3</td><td>3.8</td>"), std::string::npos);
+  EXPECT_NE(html.find("<tr><td>no_clearing</td><td>5931</td><td>27.1</td><td>2.1</td>"), std::string::npos);
 }
 
 #ifdef CROWDSIGHT_CLI
@@ -163,7 +223,7 @@ TEST(CostmapPreview, NorthUpDarkForHighCostGreyForUnknown) {
   EXPECT_EQ(img.at(25, 75), (ev::Rgb{255, 255, 255}));
   EXPECT_GT(lum(75, 75), lum(125, 75));
   EXPECT_GT(lum(125, 75), lum(175, 75));
-  EXPECT_LT(lum(175, 75), 20.0);                       // lethal is (nearly) black
+  EXPECT_LT(lum(175, 75), 20.0);                        // lethal is (nearly) black
   EXPECT_EQ(img.at(25, 25), (ev::Rgb{128, 128, 128}));  // unknown, top row
   const fs::path d = out_dir("costmap_preview");
   ev::write_costmap_preview(m, (d / "m.png").string(), 100);

@@ -174,67 +174,125 @@ Sample render_sample(const sim::Scenario& scenario, std::uint64_t seed, double t
   return out;
 }
 
+/// Percentages in the report follow table.md's rule: 100 * count / n from the counts, printed once with
+/// one decimal (%.1f); a value only known rounded (2 decimals in summary.json) is printed with one decimal.
+std::optional<double> pct_of(const data::Json& j, const std::string& cls) {
+  const auto n = j.number("count"), c = j.number(cls);
+  if (n && c && *n > 0) return 100.0 * *c / *n;
+  return j.number(cls + "_pct");
+}
+
+/// Whether a difference ours - paper is better (+1), worse (-1) or neither (0) for a class: fewer
+/// Incorrect is better, more Unseen (true occlusion predictions) is better; Agent and Obstacle shares
+/// are neither (a prediction on a visible person or obstacle is correct but not what the method is for).
+int better(int cls, double d) {
+  if (cls == 2) return d < 0 ? 1 : d > 0 ? -1 : 0;  // incorrect
+  if (cls == 3) return d > 0 ? 1 : d < 0 ? -1 : 0;  // unseen
+  return 0;
+}
+
 std::string table_html(const data::Json& s) {
   const data::Json* bands = s.get("bands");
+  const bool paper_cols = is_paper_scenario(s.string("scenario_name"), s.string("scenario"));
   std::ostringstream h;
-  h << "<table class=\"bands\"><thead><tr><th rowspan=\"2\">Distance (m)</th><th rowspan=\"2\">n</th>"
-       "<th colspan=\"4\">Ours (%)</th><th colspan=\"4\">Paper Table 1 (%)</th><th colspan=\"4\">Ours "
-       "&minus; paper "
-       "(points)</th></tr><tr>";
-  for (int k = 0; k < 3; ++k) h << "<th>Agent</th><th>Obstacle</th><th>Incorrect</th><th>Unseen</th>";
+  h << "<div class=\"scroll\"><table class=\"bands\"><thead><tr><th rowspan=\"2\">Distance (m)</th><th "
+       "rowspan=\"2\">n</th><th colspan=\"4\">Ours (%)</th>";
+  if (paper_cols)
+    h << "<th colspan=\"4\">Paper Table 1 (%)</th><th colspan=\"4\">Ours &minus; paper (points)</th>";
+  h << "</tr><tr>";
+  for (int k = 0; k < (paper_cols ? 3 : 1); ++k)
+    h << "<th>Agent</th><th>Obstacle</th><th>Incorrect</th><th>Unseen</th>";
   h << "</tr></thead><tbody>\n";
   const auto& paper = paper_table1();
-  const std::size_t n =
-      std::max(paper.size(), bands && bands->type == data::Json::Type::Array ? bands->arr.size() : 0);
-  const char* keys[4] = {"agent_pct", "obstacle_pct", "incorrect_pct", "unseen_pct"};
+  const std::size_t nj = bands && bands->type == data::Json::Type::Array ? bands->arr.size() : 0;
+  const std::size_t n = paper_cols ? std::max(paper.size(), nj) : nj;
+  const char* keys[4] = {"agent", "obstacle", "incorrect", "unseen"};
   for (std::size_t b = 0; b < n; ++b) {
-    const data::Json* j = bands && b < bands->arr.size() ? &bands->arr[b] : nullptr;
+    const data::Json* j = b < nj ? &bands->arr[b] : nullptr;
     const double lo = j ? j->number("min_m").value_or(0.5 * b) : paper[b].min_m;
     const double hi = j ? j->number("max_m").value_or(0.5 * b + 0.5) : paper[b].max_m;
     h << "<tr><td>" << draw::fmt(lo, 1) << "&ndash;" << draw::fmt(hi, 1) << "</td><td>"
       << (j ? num_or_dash(j->number("count"), 0) : "&ndash;") << "</td>";
     std::optional<double> ours[4], theirs[4];
     for (int k = 0; k < 4; ++k) {
-      if (j) ours[k] = j->number(keys[k]);
+      if (j) ours[k] = pct_of(*j, keys[k]);
       if (b < paper.size()) {
         const double v[4] = {paper[b].agent, paper[b].obstacle, paper[b].incorrect, paper[b].unseen};
         theirs[k] = v[k];
       }
     }
     for (int k = 0; k < 4; ++k) h << "<td>" << num_or_dash(ours[k], 1) << "</td>";
-    for (int k = 0; k < 4; ++k) h << "<td class=\"paper\">" << num_or_dash(theirs[k], 2) << "</td>";
-    for (int k = 0; k < 4; ++k) {
-      if (ours[k] && theirs[k]) {
-        const double d = *ours[k] - *theirs[k];
-        h << "<td class=\"" << (d >= 0 ? "pos" : "neg") << "\">" << (d >= 0 ? "+" : "") << draw::fmt(d, 1)
-          << "</td>";
-      } else {
-        h << "<td>&ndash;</td>";
+    if (paper_cols) {
+      for (int k = 0; k < 4; ++k) h << "<td class=\"paper\">" << num_or_dash(theirs[k], 2) << "</td>";
+      for (int k = 0; k < 4; ++k) {
+        if (ours[k] && theirs[k]) {
+          const double d = *ours[k] - *theirs[k];
+          const int q = better(k, d);
+          const std::string txt = draw::fmt(d, 1);
+          h << "<td class=\""
+            << (q > 0   ? "better"
+                : q < 0 ? "worse"
+                        : "neutral")
+            << "\">" << (d >= 0 && txt != "0.0" ? "+" : "") << txt << "</td>";
+        } else {
+          h << "<td>&ndash;</td>";
+        }
       }
     }
     h << "</tr>\n";
   }
-  h << "</tbody></table>\n";
+  h << "</tbody></table></div>\n";
+  if (paper_cols)
+    h << "<p class=\"note\">&Delta; colours: <span class=\"better\">green = better</span>, <span "
+         "class=\"worse\">red = worse</span> than the paper: fewer <b>Incorrect</b> is better, more "
+         "<b>Unseen</b> (true occlusion predictions) is better; <b>Agent</b> and <b>Obstacle</b> shares are "
+         "neither better nor worse (uncoloured).</p>\n";
+  else
+    h << "<p class=\"note\">Scenario " << esc(s.string("scenario_name", s.string("scenario")))
+      << " is not the paper's setup (scenarios/paper.yaml): the paper's Table 1 columns are left out.</p>\n";
   return h.str();
+}
+
+/// Overall share of a class over the bands (first confirmation), from the counts; else summary.json's value.
+std::optional<double> overall_pct(const data::Json& s, const std::string& cls) {
+  if (const data::Json* bands = s.get("bands"); bands && bands->type == data::Json::Type::Array) {
+    double n = 0, k = 0;
+    bool counts = true;  // older summaries have only the rounded shares
+    for (const auto& b : bands->arr) {
+      const auto bn = b.number("count"), bk = b.number(cls);
+      counts = counts && bn && (bk || *bn == 0);
+      n += bn.value_or(0);
+      k += bk.value_or(0);
+    }
+    if (counts && n > 0) return 100.0 * k / n;
+  }
+  return s.number(cls + "_pct");
 }
 
 std::string ablation_html(const data::Json& s) {
   const data::Json* ab = s.get("ablations");
   if (!ab || !ab->is_object() || ab->obj.empty()) return "<p>No ablations in this batch.</p>\n";
   std::ostringstream h;
-  h << "<table class=\"abl\"><thead><tr><th>Variant</th><th>Predictions</th><th>Incorrect (%)</th><th>Unseen "
-       "(%)</th>"
-       "<th>Hidden recall</th><th>Lead time median (s)</th><th>Mean error unseen "
-       "(m)</th></tr></thead><tbody>\n";
-  for (const auto& [name, j] : ab->obj) {
+  h << "<div class=\"scroll\"><table class=\"abl\"><thead><tr><th>Variant</th><th>Predictions</th><th>"
+       "Incorrect (%)</th><th>Unseen (%)</th><th>Hidden recall</th><th>Lead time median (s)</th><th>Mean "
+       "error unseen (m)</th></tr></thead><tbody>\n";
+  // The full predictor's numbers are summary.json's top level (its bands give exact percentages).
+  auto row = [&](const std::string& name, const data::Json& j, std::optional<double> inc,
+                 std::optional<double> uns) {
     const data::Json* me = j.get("mean_error_m");
     h << "<tr><td>" << esc(name) << "</td><td>" << num_or_dash(j.number("predictions"), 0) << "</td><td>"
-      << num_or_dash(j.number("incorrect_pct"), 2) << "</td><td>" << num_or_dash(j.number("unseen_pct"), 2)
-      << "</td><td>" << num_or_dash(j.number("hidden_recall"), 3) << "</td><td>"
+      << num_or_dash(inc, 1) << "</td><td>" << num_or_dash(uns, 1) << "</td><td>"
+      << num_or_dash(j.number("hidden_recall"), 3) << "</td><td>"
       << num_or_dash(j.number("lead_time_s_median"), 2) << "</td><td>"
       << (me ? num_or_dash(me->number("unseen"), 3) : "&ndash;") << "</td></tr>\n";
+  };
+  if (!ab->get("full")) row("full", s, overall_pct(s, "incorrect"), overall_pct(s, "unseen"));
+  for (const auto& [name, j] : ab->obj) {
+    const auto n = j.number("predictions"), ni = j.number("incorrect"), nu = j.number("unseen");
+    row(name, j, n && ni && *n > 0 ? std::optional(100.0 * *ni / *n) : j.number("incorrect_pct"),
+        n && nu && *n > 0 ? std::optional(100.0 * *nu / *n) : j.number("unseen_pct"));
   }
-  h << "</tbody></table>\n";
+  h << "</tbody></table></div>\n";
   return h.str();
 }
 
@@ -245,7 +303,10 @@ h1{font-size:28px;margin:8px 0 4px}h2{font-size:21px;margin:36px 0 10px;border-b
 p.lead{color:#5b626d;margin-top:0}
 table{border-collapse:collapse;margin:10px 0;font-size:14px}
 th,td{border:1px solid #d5d9df;padding:5px 9px;text-align:right}th{background:#eef0f3;text-align:center}
-td:first-child{text-align:left}td.paper{color:#5b626d;background:#fafbfc}td.pos{color:#1a7f37}td.neg{color:#b42318}
+td:first-child{text-align:left}td.paper{color:#5b626d;background:#fafbfc}.better{color:#1a7f37}.worse{color:#b42318}
+td.neutral{color:#1e2126}p.note{color:#5b626d;font-size:14px}
+.scroll{max-width:100%;overflow-x:auto;-webkit-overflow-scrolling:touch}.scroll table{margin:0}
+@media (max-width:900px){main{padding:12px}table{font-size:12px}th,td{padding:3px 5px}.grid2{grid-template-columns:1fr}}
 img{max-width:100%;height:auto;border:1px solid #e3e6ea;display:block;margin:8px 0}
 .grid2{display:grid;grid-template-columns:1fr 1fr;gap:12px}
 .kv td:first-child{color:#5b626d}
@@ -330,7 +391,7 @@ std::string write_report(const std::string& dir_s, const ReportDef& def) {
   const data::Json* me = s.get("mean_error_m");
   h << "<table class=\"kv\"><tbody>\n";
   h << "<tr><td>Incorrect predictions (error &gt; 0.4 m)</td><td>"
-    << num_or_dash(s.number("incorrect_pct"), 2, " %") << "</td></tr>\n";
+    << num_or_dash(overall_pct(s, "incorrect"), 1, " %") << "</td></tr>\n";
   if (me)
     h << "<tr><td>Mean error: agent / obstacle / unseen</td><td>" << num_or_dash(me->number("agent"), 3)
       << " / " << num_or_dash(me->number("obstacle"), 3) << " / " << num_or_dash(me->number("unseen"), 3)
@@ -353,7 +414,10 @@ std::string write_report(const std::string& dir_s, const ReportDef& def) {
     h << "<details><summary>Scenario file</summary><pre>" << esc(scenario_text) << "</pre></details>\n";
 
   // Table.
-  h << "<h2>Predictions by distance band, beside the paper's Table 1</h2>\n" << table_html(s);
+  h << (is_paper_scenario(s.string("scenario_name"), s.string("scenario"))
+            ? "<h2>Predictions by distance band, beside the paper's Table 1</h2>\n"
+            : "<h2>Predictions by distance band</h2>\n")
+    << table_html(s);
   h << "<p>Classes (eval/README.md): <b>Incorrect</b> error &gt; 0.4 m; else <b>Unseen</b> the nearest "
        "entity is "
        "hidden from the LiDAR (a true occlusion prediction); else <b>Agent</b> a visible person other than "

@@ -33,6 +33,12 @@ const std::vector<PaperBand>& paper_table1() {
   return t;
 }
 
+bool is_paper_scenario(const std::string& scenario_name, const std::string& scenario_path) {
+  const fs::path p(scenario_path);
+  return scenario_name == "paper" ||
+         (p.stem() == "paper" && (p.extension() == ".yaml" || p.extension() == ".yml"));
+}
+
 namespace {
 
 const std::vector<std::string> kClasses = {"agent", "obstacle", "incorrect", "unseen"};
@@ -51,13 +57,20 @@ std::string with_count(const std::string& label, std::size_t n) {
   return label + "  (n = " + std::to_string(n) + ")";
 }
 
+
 void plot_scatter(const fs::path& dir, const PlotDef& def, std::vector<std::string>& out) {
   const auto csv = data::read_csv((dir / "scatter.csv").string());
   const int ce = csv.col("error"), cc = csv.col("cost"), ck = csv.col("class");
   if (ce < 0 || cc < 0 || ck < 0) throw std::runtime_error("scatter.csv: needs columns error, cost, class");
   std::map<std::string, std::pair<std::vector<double>, std::vector<double>>> pts;
   std::size_t above = 0, total = 0;
-  const double ymax = def.scatter_max_error_m;
+  double ymax = def.scatter_max_error_m;
+  if (!(ymax > 0)) {  // fit the data: largest error + 10 %, on a 0.1 m step
+    double emax = 0.0;
+    for (std::size_t r = 0; r < csv.rows.size(); ++r)
+      if (const auto e = csv.num(r, ce); e && std::isfinite(*e)) emax = std::max(emax, *e);
+    ymax = std::max(1.5 * def.correct_radius_m, std::ceil(emax * 1.1 * 10.0 - 1e-9) / 10.0);
+  }
   for (std::size_t r = 0; r < csv.rows.size(); ++r) {
     const auto e = csv.num(r, ce), c = csv.num(r, cc);
     if (!e || !c) continue;
@@ -165,9 +178,13 @@ void plot_cost_bins(const fs::path& dir, const PlotDef& def, std::vector<std::st
 void plot_bands(const fs::path& dir, const data::Json& s, const PlotDef& def, std::vector<std::string>& out) {
   const data::Json* bands = s.get("bands");
   if (!bands || bands->type != data::Json::Type::Array) return;
-  Figure f(def.width, def.height, "Predictions by distance from the robot: ours beside the paper's Table 1",
-           "share of each class per 0.5 m band (each bar sums to 100 %); paper bars are lighter");
-  const std::size_t nb = std::max(bands->arr.size(), paper_table1().size());
+  const bool paper = is_paper_scenario(s.string("scenario_name"), s.string("scenario"));
+  Figure f(def.width, def.height,
+           paper ? "Predictions by distance from the robot: ours beside the paper's Table 1"
+                 : "Predictions by distance from the robot",
+           paper ? "share of each class per 0.5 m band (each bar sums to 100 %); paper bars are lighter"
+                 : "share of each class per 0.5 m band (each bar sums to 100 %)");
+  const std::size_t nb = paper ? std::max(bands->arr.size(), paper_table1().size()) : bands->arr.size();
   const Axes a = f.axes(cv::Rect(20, f.top(), def.width - 360, def.height - f.top() - 10), -0.5,
                         static_cast<double>(nb) - 0.5, 0.0, 100.0);
   std::vector<double> xt;
@@ -196,7 +213,7 @@ void plot_bands(const fs::path& dir, const data::Json& s, const PlotDef& def, st
       draw::text(f.mat(), "n=" + draw::fmt(n, 0), {a.px(x - w / 2 - 0.02, 0).x, a.px(0, 100).y - 6}, 0.45,
                  draw::rgb(90, 96, 106), 1, draw::Align::Center);
     }
-    if (b < paper_table1().size()) {
+    if (paper && b < paper_table1().size()) {
       const auto& p = paper_table1()[b];
       const double vals[4] = {p.agent, p.obstacle, p.incorrect, p.unseen};
       double y = 0;
@@ -217,9 +234,10 @@ void plot_bands(const fs::path& dir, const data::Json& s, const PlotDef& def, st
   std::vector<LegendItem> items;
   for (const auto& cls : kClasses)
     items.push_back({plot::class_label(cls) + ", ours", plot::class_colour(cls)});
-  for (const auto& cls : kClasses)
-    items.push_back({plot::class_label(cls) + ", paper",
-                     draw::mix(plot::class_colour(cls), cv::Scalar(255, 255, 255), 0.5)});
+  if (paper)
+    for (const auto& cls : kClasses)
+      items.push_back({plot::class_label(cls) + ", paper",
+                       draw::mix(plot::class_colour(cls), cv::Scalar(255, 255, 255), 0.5)});
   f.legend(side, items, false, true);
   save(f, dir / "plots" / "bands.png", out);
 }

@@ -176,6 +176,8 @@ std::string summary_json(const Aggregate& a, const RunInfo& info) {
     s += ", \"incorrect_pct\": " + num(st.table[0].overall_pct(PredClass::Incorrect), 2);
     s += ", \"incorrect_pct_frame\": " + num(st.table[1].overall_pct(PredClass::Incorrect), 2);
     s += ", \"unseen_pct\": " + num(st.table[0].overall_pct(PredClass::Unseen), 2);
+    s += ", \"incorrect\": " + num(st.table[0].in_range_class(PredClass::Incorrect));  // counts: exact pct
+    s += ", \"unseen\": " + num(st.table[0].in_range_class(PredClass::Unseen));
     s += ", \"hidden_recall\": " + num(st.recall.recall());
     s += ", \"hidden_recalled\": " + num(st.recall.recalled);
     s += ", \"hidden_recall_obstacles\": " + num(st.recall.recall_obstacles());

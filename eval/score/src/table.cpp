@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 
 namespace crowdsight::eval {
 
@@ -63,25 +64,33 @@ std::string band_table_markdown(const TableCounts& t, const EvalDef& def, bool p
   return s;
 }
 
+bool is_paper_scenario(const RunInfo& info) {
+  const std::filesystem::path p(info.scenario_path);
+  return info.scenario_name == "paper" ||
+         (p.stem() == "paper" && (p.extension() == ".yaml" || p.extension() == ".yml"));
+}
+
 std::string table_markdown(const Aggregate& a, const RunInfo& info) {
+  const bool paper = is_paper_scenario(info);
   std::string s = "# Table 1: predictions by distance from the robot\n\n";
-  s +=
-      "Scenario `" + info.scenario_path + "`, seeds " + std::to_string(info.first_seed) + "–" +
-      std::to_string(info.first_seed + static_cast<std::uint64_t>(std::max<std::int64_t>(a.seeds, 1)) - 1) +
-      " (" + std::to_string(a.seeds) + " seeds, " + std::to_string(a.frames) +
-      " frames). Protocol: eval/README.md. Each row sums to 100 %; Δ = ours − paper (percentage points).\n\n";
+  s += "Scenario `" + info.scenario_path + "`, seeds " + std::to_string(info.first_seed) + "–" +
+       std::to_string(info.first_seed + static_cast<std::uint64_t>(std::max<std::int64_t>(a.seeds, 1)) - 1) +
+       " (" + std::to_string(a.seeds) + " seeds, " + std::to_string(a.frames) +
+       " frames). Protocol: eval/README.md. Each row sums to 100 %" +
+       (paper ? "; Δ = ours − paper (percentage points).\n\n"
+              : ". Not the paper's setup (scenarios/paper.yaml), so no paper columns.\n\n");
   if (a.stats.empty()) return s + "No results.\n";
   const auto& full = a.stats[0];
-  s += "## Sampled once per fused obstacle at first confirmation (the paper's counting; paper n = " +
-       std::to_string(kPaperPredictions) + ")\n\n";
-  s += band_table_markdown(full.table[0], info.eval, true);
+  s += "## Sampled once per fused obstacle at first confirmation (the paper's counting" +
+       (paper ? "; paper n = " + std::to_string(kPaperPredictions) : std::string()) + ")\n\n";
+  s += band_table_markdown(full.table[0], info.eval, paper);
   s += "\nBeyond " + f1(info.eval.max_range) +
        " m (not in the table): " + std::to_string(full.table[0].beyond()) + ". Mean error (m): agent " +
        f3(full.table[0].mean_error(PredClass::Agent)) + ", obstacle " +
        f3(full.table[0].mean_error(PredClass::Obstacle)) + ", unseen " +
        f3(full.table[0].mean_error(PredClass::Unseen)) + ".\n\n";
   s += "## Sampled every frame\n\n";
-  s += band_table_markdown(full.table[1], info.eval, true);
+  s += band_table_markdown(full.table[1], info.eval, paper);
   s += "\nBeyond range: " + std::to_string(full.table[1].beyond()) + ".\n\n";
   const auto& r = full.recall;
   s += "## Hidden entities\n\nRecall " + f3(r.recall()) + " (" + std::to_string(r.recalled) + " of " +

@@ -11,7 +11,9 @@ namespace crowdsight::eval {
 struct PlotDef {
   int width = 1600;                  ///< px, every plot
   int height = 1000;                 ///< px
-  double scatter_max_error_m = 1.5;  ///< m, y range of the scatter (larger errors drawn at the top edge)
+  double scatter_max_error_m = 0.0;  ///< m, y range of the scatter (larger errors drawn at the top edge);
+                                     ///< 0 = fit the data: 10 % above the largest error, at least 1.5 x
+                                     ///< the correct radius
   double correct_radius_m = 0.4;     ///< m, the correct/incorrect line
 };
 
@@ -39,5 +41,10 @@ struct PaperBand {
   double min_m, max_m, agent, obstacle, incorrect, unseen;
 };
 const std::vector<PaperBand>& paper_table1();
+
+/// Whether a batch's scenario is the paper's setup, so that its table and plots show the paper's columns:
+/// summary.json's "scenario_name" is "paper", or its "scenario" file is named paper.yaml / paper.yml.
+/// (eval::is_paper_scenario in table.hpp applies the same rule to table.md.)
+bool is_paper_scenario(const std::string& scenario_name, const std::string& scenario_path);
 
 }  // namespace crowdsight::eval

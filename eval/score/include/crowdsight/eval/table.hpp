@@ -23,6 +23,11 @@ inline constexpr int kPaperPredictions = 1780;
 /// difference follow each of ours.
 std::string band_table_markdown(const TableCounts& t, const EvalDef& def, bool paper);
 
+/// The paper's columns belong only beside the paper's setup: the scenario is named "paper" or its file
+/// is paper.yaml / paper.yml (the HTML report applies the same rule, eval::is_paper_scenario there).
+bool is_paper_scenario(const RunInfo& info);
+
+/// Percentages printed with one decimal (%.1f of 100 * count / n, rounded once); Δ = exact ours - paper.
 std::string table_markdown(const Aggregate& a, const RunInfo& info);
 std::string ablations_markdown(const Aggregate& a, const RunInfo& info);
 
