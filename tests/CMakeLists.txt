@@ -73,6 +73,8 @@ if(NOT CROWDSIGHT_PREDICTOR_ONLY)
                   LIBS crowdsight_eval_render crowdsight::sim ${OpenCV_LIBS} LABELS report)
   crowdsight_test(report_plots_test SOURCES report_plots_test.cpp
                   LIBS crowdsight_eval_render ${OpenCV_LIBS} LABELS report)
+  # report.html in headless chromium (skips when chromium is absent; CI installs it separately).
+  crowdsight_test(report_browser_test SOURCES report_browser_test.cpp LIBS ${OpenCV_LIBS} LABELS report)
 endif()
 
 if(CROWDSIGHT_FUZZ)
