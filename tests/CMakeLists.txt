@@ -64,6 +64,17 @@ if(NOT CROWDSIGHT_PREDICTOR_ONLY)
                    -DSCENARIO=${PROJECT_SOURCE_DIR}/scenarios/paper.yaml
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/install_cli/run_install_cli.cmake)
   set_tests_properties(cli_install PROPERTIES LABELS reliability TIMEOUT 120)
+  # The READMEs' marked result numbers (tools/readme_numbers) against a fresh 80-seed batch.
+  find_program(CROWDSIGHT_PYTHON3 python3)
+  if(CROWDSIGHT_PYTHON3)
+    add_test(NAME readme_numbers
+             COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:crowdsight> -DPYTHON=${CROWDSIGHT_PYTHON3}
+                     -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/readme_numbers
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_numbers/run_readme_numbers.cmake)
+    set_tests_properties(readme_numbers PROPERTIES LABELS eval TIMEOUT 600)
+  else()
+    message(STATUS "python3 not found: ctest readme_numbers is not registered (tools/dev installs python3)")
+  endif()
   crowdsight_test(bounded_memory_test SOURCES bounded_memory_test.cpp LIBS crowdsight::sim crowdsight::predictor
                   LABELS reliability)
   crowdsight_test(dataset_test SOURCES dataset_test.cpp LIBS crowdsight::eval crowdsight::sim ${OpenCV_LIBS} LABELS sim)

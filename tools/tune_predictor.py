@@ -6,7 +6,7 @@ Each configuration is a set of PredictorDef overrides written into a copy of the
 configuration is printed (predictions, incorrect %, unseen %, hidden recall, incorrect % per band).
 Tune ONLY on seeds 0-79 (the protocol's tuning seeds); seeds >= 80 are kept for checking.
 
-  python3 tools/tune_predictor.py --cli build/tools/crowdsight --scenario scenarios/paper.yaml \
+  python3 tools/tune_predictor.py --cli build/release/tools/crowdsight --scenario scenarios/paper.yaml \
       --sweep trigger_max_turn_rad=0.15,0.2,0.25 --sweep obstacle_clearance_m=0.3,0.4,0.5 \
       [--base min_speed_mps=0.3] [--grid] [--seeds 80] [--out /tmp/tune]
 
@@ -73,7 +73,7 @@ def run(cli, scenario, overrides, seeds, first_seed, jobs, out):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--cli", default="build/tools/crowdsight")
+    ap.add_argument("--cli", default="build/release/tools/crowdsight")
     ap.add_argument("--scenario", action="append", default=[])
     ap.add_argument("--sweep", action="append", default=[], help="key=v1,v2,...")
     ap.add_argument("--base", action="append", default=[], help="key=value applied to every run")
