@@ -1,4 +1,5 @@
 // Episode rendering: pixels at known places, determinism, PNG frames and the video read back.
+#include <crowdsight/eval/experiment.hpp>
 #include <crowdsight/eval/render_frame.hpp>
 #include <crowdsight/eval/render_video.hpp>
 #include <crowdsight/predictor/predictor.hpp>
@@ -255,11 +256,12 @@ TEST(ReportRender, PngFramesAndVideoReadBack) {
 
 TEST(ReportRender, SimulatedEpisodeRendersDeterministically) {
   const std::string file = std::string(CROWDSIGHT_SOURCE_DIR) + "/scenarios/paper.yaml";
-  auto scenario = cs::sim::load_scenario(file);
+  auto experiment = cs::eval::load_experiment(file);
+  auto& scenario = experiment.scenario;
   scenario.duration = 3.0;
   auto render = [&] {
     cs::sim::Episode ep(scenario, 7);
-    cs::predictor::Predictor pred(scenario.predictor);
+    cs::predictor::Predictor pred(experiment.predictor);
     cs::eval::FrameRenderer r(scenario, ep.world().obstacles());
     cs::sim::Frame f;
     cs::eval::Image last;
@@ -282,10 +284,12 @@ TEST(ReportRender, SimulatedEpisodeRendersDeterministically) {
 // one a single renderer draws frame by frame, trails included (stride 2: skipped frames still feed them).
 TEST(ReportRender, ParallelRecorderMatchesSerialRendering) {
   const std::string file = std::string(CROWDSIGHT_SOURCE_DIR) + "/scenarios/paper.yaml";
-  auto scenario = cs::sim::load_scenario(file);
+  auto experiment = cs::eval::load_experiment(file);
+  auto& scenario = experiment.scenario;
   scenario.duration = 4.0;
   const fs::path dir = out_dir("parallel");
   cs::eval::RecordDef def;
+  def.predictor = experiment.predictor;
   def.out_dir = dir.string();
   def.frames = true;
   def.stride = 2;
@@ -295,7 +299,7 @@ TEST(ReportRender, ParallelRecorderMatchesSerialRendering) {
   std::vector<cs::eval::Image> serial;
   {
     cs::sim::Episode ep(scenario, 5);
-    cs::predictor::Predictor pred(scenario.predictor);
+    cs::predictor::Predictor pred(experiment.predictor);
     cs::eval::FrameRenderer r(scenario, ep.world().obstacles(), def.render);
     cs::eval::EpisodeRecorder rec(scenario, ep.world().obstacles(), def);
     cs::sim::Frame f;

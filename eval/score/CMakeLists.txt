@@ -3,6 +3,11 @@
 add_library(crowdsight_eval_score STATIC
   src/ground_truth.cpp
   src/classify.cpp
+  src/shadow.cpp
+  src/occupancy.cpp
+  src/bootstrap.cpp
+  src/benchmark.cpp
+  src/suite.cpp
   src/metrics.cpp
   src/baseline.cpp
   src/hashing.cpp
@@ -12,8 +17,9 @@ add_library(crowdsight_eval_score STATIC
   src/batch.cpp
   src/replay.cpp
   src/offline_logs.cpp
+  src/experiment.cpp
 )
 add_library(crowdsight::eval_score ALIAS crowdsight_eval_score)
 target_include_directories(crowdsight_eval_score PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(crowdsight_eval_score PUBLIC crowdsight::sim crowdsight::predictor
-                      PRIVATE TBB::tbb crowdsight_warnings)
+                      PRIVATE TBB::tbb nlohmann_json::nlohmann_json OpenSSL::Crypto crowdsight_warnings)

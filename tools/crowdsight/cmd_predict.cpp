@@ -8,8 +8,8 @@
 #include "commands.hpp"
 
 #include <crowdsight/eval/costmap_preview.hpp>
+#include <crowdsight/eval/experiment.hpp>
 #include <crowdsight/eval/offline_logs.hpp>
-#include <crowdsight/sim/scenario_loader.hpp>
 
 #include <iostream>
 #include <memory>
@@ -53,7 +53,7 @@ void add_predict(CLI::App& app) {
     if (opt->run.costmap_rate_hz > 0) eval::check_costmap_limits(opt->run);
     std::string note;
     const predictor::PredictorDef def =
-        opt->params.empty() ? predictor::PredictorDef{} : sim::load_predictor_params(opt->params, &note);
+        opt->params.empty() ? predictor::PredictorDef{} : eval::load_predictor_params(opt->params, &note);
     if (!note.empty()) std::cerr << "crowdsight predict: " << note << "\n";
     const auto frames = eval::read_offline_logs(opt->tracks, opt->scans, opt->range_max);
     const auto sum = eval::run_offline(frames, def, opt->run, opt->out,

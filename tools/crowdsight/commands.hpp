@@ -19,6 +19,7 @@ void add_replay(CLI::App& app, int argc, char** argv);
 void add_batch(CLI::App& app, int argc, char** argv);
 void add_merge(CLI::App& app, int argc, char** argv);
 void add_report(CLI::App& app);
+void add_suite(CLI::App& app, int argc, char** argv);
 
 // --- shared helpers (cli_support.cpp) ---
 /// Seeds and counts: digits only, so `--seed -1` is refused instead of wrapping to 2^64-1.

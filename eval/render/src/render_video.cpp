@@ -12,6 +12,13 @@
 
 namespace crowdsight::eval {
 
+namespace {
+RecordDef with_cost_scale(RecordDef d) {
+  d.render.cost_min = d.predictor.cost_min;
+  return d;
+}
+}  // namespace
+
 struct EpisodeRecorder::Impl {
   /// A recorded frame waiting to be drawn, with the renderer as it was just before it.
   struct Pending {
@@ -34,7 +41,9 @@ struct EpisodeRecorder::Impl {
   std::size_t batch = 8;  ///< frames drawn per parallel round (bounds memory: ~6 MB per 1080p frame)
 
   Impl(const sim::Scenario& s, std::vector<sim::Obstacle> obstacles, RecordDef d)
-      : def(std::move(d)), renderer(s, std::move(obstacles), def.render), predictor(s.predictor) {
+      : def(with_cost_scale(std::move(d))),
+        renderer(s, std::move(obstacles), def.render),
+        predictor(def.predictor) {
     fps = def.fps > 0 ? def.fps : s.lidar.rate_hz / std::max(1, def.stride);
     if (def.frames) std::filesystem::create_directories(std::filesystem::path(def.out_dir) / "frames");
     batch = static_cast<std::size_t>(std::clamp(2 * tbb::info::default_concurrency(), 2, 32));

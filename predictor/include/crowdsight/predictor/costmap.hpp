@@ -45,6 +45,8 @@ std::uint8_t value_to_cost(double v, double lethal_value);
 /// non-finite covariance are skipped. Throws std::invalid_argument for a def with non-positive size or
 /// resolution.
 Costmap rasterize(std::span<const Prediction> predictions, const CostmapDef& def);
+/// The same into `out`, reusing its storage (for callers that rasterize every frame).
+void rasterize_into(std::span<const Prediction> predictions, const CostmapDef& def, Costmap& out);
 
 /// ROS OccupancyGrid value (0..100, -1 unknown) of a nav2 cost byte, chosen so that nav2's static layer
 /// (costmap_2d, trinary_costmap: false, lethal_cost_threshold 100) maps it back to about the same cost:
