@@ -64,6 +64,24 @@ if(NOT CROWDSIGHT_PREDICTOR_ONLY)
   crowdsight_test(bad_scenarios_test SOURCES bad_scenarios_test.cpp LABELS reliability)
   crowdsight_test(predictor_paper_preset_test SOURCES predictor_paper_preset_test.cpp LIBS crowdsight_eval_score
                   crowdsight::sim crowdsight::predictor LABELS predictor)
+  crowdsight_test(cli_usability_test SOURCES cli_usability_test.cpp LABELS reliability)
+  # Packaging: `cmake --install --component crowdsight_cli` gives a working bin/crowdsight.
+  add_test(NAME cli_install
+           COMMAND ${CMAKE_COMMAND} -DBINARY_DIR=${PROJECT_BINARY_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_cli
+                   -DSCENARIO=${PROJECT_SOURCE_DIR}/scenarios/paper.yaml
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/install_cli/run_install_cli.cmake)
+  set_tests_properties(cli_install PROPERTIES LABELS reliability TIMEOUT 120)
+  # The READMEs' marked result numbers (tools/readme_numbers) against a fresh 80-seed batch.
+  find_program(CROWDSIGHT_PYTHON3 python3)
+  if(CROWDSIGHT_PYTHON3 AND NOT CROWDSIGHT_SANITIZE)  # an 80-seed batch: too slow under ASan
+    add_test(NAME readme_numbers
+             COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:crowdsight> -DPYTHON=${CROWDSIGHT_PYTHON3}
+                     -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/readme_numbers
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_numbers/run_readme_numbers.cmake)
+    set_tests_properties(readme_numbers PROPERTIES LABELS eval TIMEOUT 600)
+  else()
+    message(STATUS "python3 not found: ctest readme_numbers is not registered (tools/dev installs python3)")
+  endif()
   crowdsight_test(bounded_memory_test SOURCES bounded_memory_test.cpp LIBS crowdsight_eval_score crowdsight::sim crowdsight::predictor
                   LABELS reliability)
   crowdsight_test(dataset_test SOURCES dataset_test.cpp LIBS crowdsight::eval crowdsight::sim ${OpenCV_LIBS} LABELS sim)
@@ -73,6 +91,8 @@ if(NOT CROWDSIGHT_PREDICTOR_ONLY)
                   LIBS crowdsight_eval_render crowdsight::sim ${OpenCV_LIBS} LABELS report)
   crowdsight_test(report_plots_test SOURCES report_plots_test.cpp
                   LIBS crowdsight_eval_render ${OpenCV_LIBS} LABELS report)
+  # report.html in headless chromium (skips when chromium is absent; CI installs it separately).
+  crowdsight_test(report_browser_test SOURCES report_browser_test.cpp LIBS ${OpenCV_LIBS} LABELS report)
 endif()
 
 if(CROWDSIGHT_FUZZ)

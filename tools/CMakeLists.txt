@@ -8,6 +8,7 @@ add_executable(crowdsight
   crowdsight/cmd_batch.cpp
   crowdsight/cmd_merge.cpp
   crowdsight/cmd_report.cpp
+  crowdsight/cli_support.cpp
   crowdsight/cmd_suite.cpp
 )
 target_include_directories(crowdsight PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/crowdsight)
@@ -17,3 +18,6 @@ target_link_libraries(crowdsight PRIVATE crowdsight::eval crowdsight::sim crowds
 if(CROWDSIGHT_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_sim.cpp)
   add_subdirectory(bench)
 endif()
+
+# `cmake --install` installs the CLI too (component crowdsight_cli; the library is crowdsight_predictor).
+install(TARGETS crowdsight RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT crowdsight_cli)

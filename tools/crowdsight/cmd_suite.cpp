@@ -27,8 +27,12 @@ void add_suite(CLI::App& app, int argc, char** argv) {
   auto* cmd = app.add_subcommand(
       "suite", "Batch several scenarios and compare every variant and baseline across them (comparison.md)");
   cmd->add_option("FILE", o->files, "Scenario YAML files")->required();
-  cmd->add_option("--seeds", o->seeds, "Number of seeds per scenario")->capture_default_str();
-  cmd->add_option("--first-seed", o->first_seed, "First seed")->capture_default_str();
+  cmd->add_option("--seeds", o->seeds, "Number of seeds per scenario")
+      ->capture_default_str()
+      ->check(non_negative_integer());
+  cmd->add_option("--first-seed", o->first_seed, "First seed")
+      ->capture_default_str()
+      ->check(non_negative_integer());
   cmd->add_option("--jobs,-j", o->jobs, "Parallel seeds (0 = all cores)")->capture_default_str();
   cmd->add_flag("--no-ablations", o->no_ablations, "Only the full predictor and the baselines");
   cmd->add_option("--out,-o", o->out, "Output directory: one folder per scenario + comparison.md")
@@ -39,6 +43,7 @@ void add_suite(CLI::App& app, int argc, char** argv) {
   cmd->callback([o, command] {
     if (o->seeds < 1) throw sim::InputError(sim::Diagnostic{"--seeds", 0, "", "must be >= 1"});
     if (o->first_seed < 0) throw sim::InputError(sim::Diagnostic{"--first-seed", 0, "", "must be >= 0"});
+    check_out_dir(o->out);  // a file given as --out: bad input before any batch runs
     std::vector<std::string> dirs;
     std::set<std::string> names;
     for (std::size_t i = 0; i < o->files.size(); ++i) {

@@ -33,6 +33,12 @@ const std::vector<PaperBand>& paper_table1() {
   return t;
 }
 
+bool is_paper_scenario(const std::string& scenario_name, const std::string& scenario_path) {
+  const fs::path p(scenario_path);
+  return scenario_name == "paper" ||
+         (p.stem() == "paper" && (p.extension() == ".yaml" || p.extension() == ".yml"));
+}
+
 namespace {
 
 const std::vector<std::string> kClasses = {"agent", "obstacle", "incorrect", "unseen"};
@@ -51,13 +57,20 @@ std::string with_count(const std::string& label, std::size_t n) {
   return label + "  (n = " + std::to_string(n) + ")";
 }
 
+
 void plot_scatter(const fs::path& dir, const PlotDef& def, std::vector<std::string>& out) {
   const auto csv = data::read_csv((dir / "scatter.csv").string());
   const int ce = csv.col("error"), cc = csv.col("cost"), ck = csv.col("class");
   if (ce < 0 || cc < 0 || ck < 0) throw std::runtime_error("scatter.csv: needs columns error, cost, class");
   std::map<std::string, std::pair<std::vector<double>, std::vector<double>>> pts;
   std::size_t above = 0, total = 0;
-  const double ymax = def.scatter_max_error_m;
+  double ymax = def.scatter_max_error_m;
+  if (!(ymax > 0)) {  // fit the data: largest error + 10 %, on a 0.1 m step
+    double emax = 0.0;
+    for (std::size_t r = 0; r < csv.rows.size(); ++r)
+      if (const auto e = csv.num(r, ce); e && std::isfinite(*e)) emax = std::max(emax, *e);
+    ymax = std::max(1.5 * def.correct_radius_m, std::ceil(emax * 1.1 * 10.0 - 1e-9) / 10.0);
+  }
   for (std::size_t r = 0; r < csv.rows.size(); ++r) {
     const auto e = csv.num(r, ce), c = csv.num(r, cc);
     if (!e || !c) continue;
@@ -165,8 +178,10 @@ void plot_cost_bins(const fs::path& dir, const PlotDef& def, std::vector<std::st
 void plot_bands(const fs::path& dir, const data::Json& s, const PlotDef& def, std::vector<std::string>& out) {
   const data::Json* bands = s.get("bands");
   if (!bands || bands->type != data::Json::Type::Array) return;
-  // The paper's bars only where our bands are the paper's (six of 0.5 m up to 3 m; eval: section).
-  bool paper_layout = bands->arr.size() == paper_table1().size();
+  // The paper's bars only for the paper's scenario (by name or file) where our bands are the paper's
+  // (six of 0.5 m up to 3 m; eval: section), as in table.md (eval::paper_comparable).
+  bool paper_layout = is_paper_scenario(s.string("scenario_name"), s.string("scenario")) &&
+                      bands->arr.size() == paper_table1().size();
   for (std::size_t b = 0; paper_layout && b < bands->arr.size(); ++b)
     paper_layout =
         std::fabs(bands->arr[b].number("min_m").value_or(-1) - paper_table1()[b].min_m) < 1e-6 &&

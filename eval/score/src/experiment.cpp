@@ -178,12 +178,15 @@ Experiment load_experiment(const std::string& path) {
   return x;
 }
 
-predictor::PredictorDef load_predictor_params(const std::string& path) {
+predictor::PredictorDef load_predictor_params(const std::string& path, std::string* note) {
   predictor::PredictorDef d;
   sim::SectionParsers p;
   p.push_back({"predictor", [&d](sim::SectionReader& r) { read_predictor(r, d); }, true});
-  auto ds = sim::read_sections_file(path, p);
+  std::vector<std::string> defaulted;
+  auto ds = sim::read_sections_file(path, p, &defaulted);  // a scenario without it: the defaults
   if (!ds.empty()) throw sim::InputError(std::move(ds));
+  if (note && !defaulted.empty())
+    *note = path + ": a scenario without a predictor: section; using the default predictor parameters";
   return d;
 }
 

@@ -255,6 +255,9 @@ std::string summary_json(const Aggregate& a, const RunInfo& info) {
         {"incorrect_pct", num(st.table[0].overall_pct(PredClass::Incorrect), 2)},
         {"incorrect_pct_frame", num(st.table[1].overall_pct(PredClass::Incorrect), 2)},
         {"unseen_pct", num(st.table[0].overall_pct(PredClass::Unseen), 2)},
+        // Counts beside the rounded shares, so a reader can compute exact percentages (issue 15).
+        {"incorrect", num(st.table[0].in_range_class(PredClass::Incorrect))},
+        {"unseen", num(st.table[0].in_range_class(PredClass::Unseen))},
         {"hidden_recall", num(st.recall.recall())},
         {"hidden_recalled", num(st.recall.recalled)},
         {"hidden_recall_obstacles", num(st.recall.recall_obstacles())},

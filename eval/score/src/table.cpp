@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 
 namespace crowdsight::eval {
 
@@ -31,8 +32,8 @@ std::string f3(std::optional<double> v) {
 }  // namespace
 
 bool paper_comparable(const RunInfo& info) {
-  // The paper's columns only for the paper's scenario and bands: six of 0.5 m up to 3 m (eval: section).
-  return info.scenario_name == "paper" && band_count(info.eval) == static_cast<int>(kPaperTable.size()) &&
+  // The paper's columns only for the paper's scenario (by name or file) and bands: six of 0.5 m up to 3 m.
+  return is_paper_scenario(info) && band_count(info.eval) == static_cast<int>(kPaperTable.size()) &&
          std::abs(info.eval.band_width - 0.5) < 1e-9 && std::abs(info.eval.max_range - 3.0) < 1e-9;
 }
 
@@ -142,6 +143,12 @@ std::string occupancy_markdown(const Aggregate& a, const RunInfo& info) {
   return s;
 }
 
+bool is_paper_scenario(const RunInfo& info) {
+  const std::filesystem::path p(info.scenario_path);
+  return info.scenario_name == "paper" ||
+         (p.stem() == "paper" && (p.extension() == ".yaml" || p.extension() == ".yml"));
+}
+
 std::string table_markdown(const Aggregate& a, const RunInfo& info) {
   std::string s = "# Table 1 (protocol v2): predictions by distance from the robot\n\n";
   s += "Scenario `" + info.scenario_path + "`, seeds " + std::to_string(info.first_seed) + "–" +
@@ -153,7 +160,9 @@ std::string table_markdown(const Aggregate& a, const RunInfo& info) {
        "Unseen is the location reading (the prediction lies where the LiDAR cannot see), the strict reading "
        "(the nearest entity is wholly hidden) beside it. Rows sum to 100 %";
   const bool paper = paper_comparable(info);
-  s += paper ? "; Δ = ours − paper (percentage points).\n\n" : ".\n\n";
+  s += paper ? "; Δ = ours − paper (percentage points).\n\n"
+             : ". Not the paper's setup (scenarios/paper.yaml with its six 0.5 m bands), so no paper "
+               "columns.\n\n";
   if (a.stats.empty()) return s + "No results.\n";
   const auto& full = a.stats[0];
   const Benchmark& b = a.benchmark(info.eval);

@@ -31,7 +31,8 @@ std::vector<sim::Diagnostic> check_experiment_text(const std::string& yaml_text,
                                                    Experiment* out = nullptr);
 
 /// Read only the `predictor:` section of a YAML file (an experiment, or a parameter file holding just
-/// that section), with the same checks as in an experiment. Throws sim::InputError.
-predictor::PredictorDef load_predictor_params(const std::string& path);
+/// that section), with the same checks as in an experiment. Throws sim::InputError. A scenario (it has
+/// world: or dataset:) without a predictor: section gives the defaults, and `*note` (if given) says so.
+predictor::PredictorDef load_predictor_params(const std::string& path, std::string* note = nullptr);
 
 }  // namespace crowdsight::eval

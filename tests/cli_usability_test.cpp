@@ -1,0 +1,243 @@
+// What a new user trips over (issue 15): every mistake gets a plain message and exit code 2, and a
+// refused command leaves nothing behind. Runs the real CLI.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using ::testing::Not;
+
+namespace {
+
+struct Result {
+  int exit_code = -1;
+  std::string out;  ///< stdout + stderr
+};
+
+/// Run `crowdsight ARGS` (ARGS is shell text), capturing both streams.
+Result cli(const std::string& args) {
+  const std::string cmd = std::string(CROWDSIGHT_CLI) + " " + args + " 2>&1";
+  Result r;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  std::array<char, 4096> buf{};
+  std::size_t n = 0;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+  const int status = pclose(p);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  return r;
+}
+
+fs::path temp_dir(const std::string& name) {
+  const fs::path d =
+      fs::temp_directory_path() / ("crowdsight_cli_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+std::string scenario(const std::string& name) {
+  return std::string(CROWDSIGHT_SOURCE_DIR) + "/scenarios/" + name;
+}
+
+void write(const fs::path& p, const std::string& text) {
+  std::ofstream(p) << text;
+}
+
+TEST(CliUsability, NegativeSeedsAreRefused) {
+  const fs::path d = temp_dir("seeds");
+  auto r = cli("run " + scenario("paper.yaml") + " --seed -1 --duration 1 --out " + (d / "run").string());
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("--seed: must be a non-negative integer"));
+  EXPECT_THAT(r.out, Not(HasSubstr("18446744073709551615")));
+  EXPECT_FALSE(fs::exists(d / "run"));
+  r = cli("batch " + scenario("paper.yaml") + " --first-seed -2 --seeds 3 --out " + (d / "b").string());
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("--first-seed: must be a non-negative integer"));
+  EXPECT_THAT(r.out, Not(HasSubstr("18446744073709551614")));
+  EXPECT_FALSE(fs::exists(d / "b"));
+  r = cli("batch " + scenario("paper.yaml") + " --seeds -5 --out " + (d / "b").string());
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("non-negative integer"));
+  r = cli("run " + scenario("paper.yaml") + " --seed 1.5 --duration 1 --out " + (d / "run").string());
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+}
+
+TEST(CliUsability, UnknownVerbSuggestsTheClosest) {
+  auto r = cli("vaildate x.yaml");
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("unknown command 'vaildate' (did you mean 'validate'?)"));
+  r = cli("frobnicate");
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("unknown command 'frobnicate'"));
+  EXPECT_THAT(r.out, Not(HasSubstr("did you mean")));
+  r = cli("bacth");
+  EXPECT_THAT(r.out, HasSubstr("(did you mean 'batch'?)"));
+  r = cli("suit");  // verbs added later (suite) are suggested and listed too
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("(did you mean 'suite'?)"));
+  EXPECT_THAT(r.out, HasSubstr("commands: validate, run, predict, replay, batch, merge, report, suite;"));
+  EXPECT_EQ(cli("--version").exit_code, 0);
+}
+
+TEST(CliUsability, OutThatIsAFileIsBadInput) {
+  const fs::path d = temp_dir("outfile");
+  const fs::path file = d / "a_file";
+  write(file, "x\n");
+  for (const std::string& verb :
+       {"run " + scenario("paper.yaml") + " --duration 1", "batch " + scenario("paper.yaml") + " --seeds 1",
+        "merge " + d.string(), std::string("predict --tracks t.csv --scans s.csv")}) {
+    for (const std::string& target : {file.string(), (file / "sub").string()}) {
+      const auto r = cli(verb + " --out " + target);
+      EXPECT_EQ(r.exit_code, 2) << verb << "\n" << r.out;
+      EXPECT_THAT(r.out, HasSubstr("--out: ")) << verb;
+      EXPECT_THAT(r.out, HasSubstr("is not a directory")) << verb;
+      EXPECT_THAT(r.out, Not(HasSubstr("filesystem error"))) << verb;
+    }
+  }
+  std::ifstream in(file);
+  std::string content((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_EQ(content, "x\n");
+}
+
+TEST(CliUsability, FailedMergeLeavesNothingBehind) {
+  const fs::path d = temp_dir("merge");
+  const std::string a = (d / "a").string();
+  const auto b =
+      cli("batch " + scenario("paper.yaml") + " --seeds 4 --shard 0/2 --no-ablations --no-progress -o " + a);
+  ASSERT_EQ(b.exit_code, 0) << b.out;
+  const fs::path out = d / "merged";
+  const auto r = cli("merge " + a + " -o " + out.string());
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("are in none of the inputs: 1 3"));
+  EXPECT_FALSE(fs::exists(out)) << "a refused merge must not leave copied seed files";
+  // Into an existing directory: it stays as it was.
+  fs::create_directories(out);
+  write(out / "keep.txt", "k");
+  EXPECT_EQ(cli("merge " + a + " -o " + out.string()).exit_code, 2);
+  std::size_t n = 0;
+  for (const auto& e : fs::recursive_directory_iterator(out)) n += e.is_regular_file() ? 1 : 0;
+  EXPECT_EQ(n, 1u);
+}
+
+TEST(CliUsability, RunVideoShowsProgressAndCountsObstaclesWithoutWalls) {
+  const fs::path d = temp_dir("run_video");
+  const auto r =
+      cli("run " + scenario("paper.yaml") + " --seed 0 --duration 1 --video -o " + (d / "v").string());
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("[run] frame 10/10 (100%)"));
+  // paper.yaml seed 0: 7 random obstacles inside 4 boundary walls (obstacles.csv has 11 rows).
+  EXPECT_THAT(r.out, HasSubstr(": 10 frames, 10 people, 7 obstacles (+4 boundary walls);"));
+  const auto quiet = cli("run " + scenario("paper.yaml") +
+                         " --seed 0 --duration 1 --video --no-progress -o " + (d / "q").string());
+  EXPECT_THAT(quiet.out, Not(HasSubstr("[run] frame")));
+}
+
+/// `crowdsight run` logs of 5 s of paper.yaml (tracks.csv, scans.csv) plus edited copies of the scans:
+/// free.csv (every ray "no return") and ragged.csv (the 4th scan has 350 of 360 ranges).
+fs::path predict_logs() {
+  static const fs::path d = [] {
+    const fs::path dir = temp_dir("predict_logs");
+    const auto r = cli("run " + scenario("paper.yaml") + " --seed 0 --duration 5 -o " + dir.string());
+    EXPECT_EQ(r.exit_code, 0) << r.out;
+    std::ifstream in(dir / "scans.csv");
+    std::ofstream free_scans(dir / "free.csv"), ragged(dir / "ragged.csv");
+    std::string line;
+    std::getline(in, line);
+    free_scans << line << "\n";
+    ragged << line << "\n";
+    const std::size_t first_range_field =
+        7;  // frame,time,robot_x,robot_y,robot_yaw,angle_min,angle_increment
+    for (int row = 0; std::getline(in, line); ++row) {
+      std::vector<std::string> f;
+      std::stringstream ss(line);
+      for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
+      std::string a, b;
+      for (std::size_t i = 0; i < f.size(); ++i) {
+        a += (i ? "," : "") + (i < first_range_field ? f[i] : std::string());
+        if (row != 3 || i < first_range_field + 350) b += (i ? "," : "") + f[i];
+      }
+      free_scans << a << "\n";
+      ragged << b << "\n";
+    }
+    return dir;
+  }();
+  return d;
+}
+
+std::string predict(const std::string& scans, const std::string& extra, const fs::path& out) {
+  const fs::path d = predict_logs();
+  return "predict --tracks " + (d / "tracks.csv").string() + " --scans " + (d / scans).string() + " " +
+         extra + " -o " + out.string();
+}
+
+TEST(CliUsability, PredictTakesAScenarioWithoutPredictorSection) {
+  const fs::path d = temp_dir("predict_params");
+  const auto r = cli(predict("scans.csv", "--params " + scenario("paper.yaml"), d / "out"));
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("paper.yaml: a scenario without a predictor: section; using the default"));
+  EXPECT_TRUE(fs::exists(d / "out" / "predictions.csv"));
+  for (const char* ext : {".pgm", ".yaml", ".png"})  // map_server pair + coloured preview
+    EXPECT_TRUE(fs::exists(d / "out" / "costmaps" / (std::string("costmap_000000") + ext))) << ext;
+  // A file that is neither a scenario nor has predictor: is still refused.
+  write(d / "p.yaml", "something: 1\n");
+  const auto bad = cli(predict("scans.csv", "--params " + (d / "p.yaml").string(), d / "out2"));
+  EXPECT_EQ(bad.exit_code, 2) << bad.out;
+  EXPECT_THAT(bad.out, HasSubstr("p.yaml:1: predictor: required key is missing"));
+}
+
+TEST(CliUsability, PredictSaysWhyEveryEstimateWasCleared) {
+  const fs::path d = temp_dir("predict_cleared");
+  const auto r = cli(predict("free.csv", "--range-max 3", d / "out"));
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(r.out, m,
+                                std::regex(R"(stages: 50 of 50 frames with tracks, (\d+) triggers, )"
+                                           R"((\d+) estimates made, (\d+) cleared .*, 0 kept)")))
+      << r.out;
+  EXPECT_GT(std::stoi(m[2]), 0);
+  EXPECT_EQ(m[2], m[3]);
+  EXPECT_THAT(r.out, HasSubstr("no predictions: clearing removed every estimate"));
+  // With the real scans some survive, and no excuse is printed.
+  const auto ok = cli(predict("scans.csv", "", d / "out2"));
+  EXPECT_THAT(ok.out, Not(HasSubstr("no predictions")));
+  EXPECT_THAT(ok.out, Not(HasSubstr(", 0 kept")));
+}
+
+TEST(CliUsability, PredictRefusesAScanWithAnotherRayCount) {
+  const fs::path d = temp_dir("predict_ragged");
+  const auto r = cli(predict("ragged.csv", "", d / "out"));
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_THAT(r.out,
+              HasSubstr("ragged.csv:5: row has 357 fields (350 ranges) but the header on line 1 has 367 "
+                        "(360 ranges r0..r359)"));
+  EXPECT_FALSE(fs::exists(d / "out" / "predictions.csv"));
+}
+
+TEST(CliUsability, PredictRefusesAHugeCostmap) {
+  const fs::path d = temp_dir("predict_huge");
+  const auto r = cli(predict("scans.csv", "--costmap-resolution 0.001 --costmap-size 100", d / "out"));
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("--costmap-resolution: 100 m at 0.001 m per cell is 100000 x 100000"));
+  EXPECT_THAT(r.out, Not(HasSubstr("bad_alloc")));
+  EXPECT_FALSE(fs::exists(d / "out"));
+  // Without costmaps (--costmap-rate 0) the costmap settings do not matter.
+  EXPECT_EQ(
+      cli(predict("scans.csv", "--costmap-rate 0 --costmap-resolution 0.001 --costmap-size 100", d / "o2"))
+          .exit_code,
+      0);
+}
+
+}  // namespace
