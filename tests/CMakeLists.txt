@@ -62,6 +62,8 @@ if(NOT CROWDSIGHT_PREDICTOR_ONLY)
   crowdsight_test(dataset_test SOURCES dataset_test.cpp LIBS crowdsight::eval crowdsight::sim ${OpenCV_LIBS} LABELS sim)
   crowdsight_test(offline_logs_test SOURCES offline_logs_test.cpp LIBS crowdsight::eval crowdsight::sim LABELS eval)
   crowdsight_test(replay_test SOURCES replay_test.cpp LIBS crowdsight::sim crowdsight::predictor ${OpenCV_LIBS} LABELS sim)
+  crowdsight_test(replay_datasets_test SOURCES replay_datasets_test.cpp
+                  LIBS crowdsight::eval crowdsight::sim ${OpenCV_LIBS} LABELS sim)
   crowdsight_test(report_render_test SOURCES report_render_test.cpp
                   LIBS crowdsight_eval_render crowdsight::sim ${OpenCV_LIBS} LABELS report)
   crowdsight_test(report_plots_test SOURCES report_plots_test.cpp

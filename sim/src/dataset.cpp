@@ -53,6 +53,13 @@ void finish_tracks(std::map<int, RecordedTrack>& by_id, std::map<int, int>& firs
   if (!problems.empty()) throw InputError(std::move(problems));
 }
 
+std::string fmt_num(double v, int prec = 3) {
+  std::ostringstream ss;
+  ss.precision(prec);
+  ss << v;
+  return ss.str();
+}
+
 }  // namespace
 
 // ------------------------------------------------------------------------------------------------
@@ -141,6 +148,31 @@ std::vector<RecordedTrack> read_ewap_obsmat(const std::string& path, double fram
   finish_tracks(by_id, first_line, path, out);
   if (out.empty()) throw InputError(Diagnostic{path, 0, "", "no samples in the file"});
   return out;
+}
+
+FrameRateFit fit_frame_rate(const std::vector<RecordedTrack>& tracks) {
+  constexpr double kMinSpeed = 0.2;  // m/s: standing people's velocity columns are mostly noise
+  double saa = 0.0, sab = 0.0;
+  std::vector<double> ratio;  // b / a per sample
+  for (const auto& tr : tracks)
+    for (std::size_t i = 1; i + 1 < tr.samples.size(); ++i) {
+      const auto& p = tr.samples[i - 1];
+      const auto& q = tr.samples[i + 1];
+      const double speed = tr.samples[i].velocity.norm(), df = q.t - p.t;
+      if (speed < kMinSpeed || !(df > 0)) continue;
+      const double a = speed * df, b = (q.position - p.position).norm();
+      saa += a * a;
+      sab += a * b;
+      ratio.push_back(b / a);
+    }
+  FrameRateFit f;
+  f.pairs = static_cast<std::int64_t>(ratio.size());
+  if (ratio.empty() || !(sab > 0)) return f;
+  f.rate = saa / sab;
+  auto mid = ratio.begin() + static_cast<std::ptrdiff_t>(ratio.size() / 2);
+  std::nth_element(ratio.begin(), mid, ratio.end());
+  f.median_ratio = *mid * f.rate;
+  return f;
 }
 
 std::vector<RecordedTrack> read_tracks_csv(const std::string& path) {
@@ -307,6 +339,54 @@ std::string dataset_map_path(const DatasetDef& def) {
   return (std::filesystem::path(def.path) / "map.png").string();
 }
 
+namespace {
+
+/// The ewap tracks at the rate given (DatasetDef::frame_rate) or fitted from the velocity columns;
+/// refuses a given rate at which displacement and velocity disagree by more than 10 %.
+std::vector<RecordedTrack> read_ewap_tracks(DatasetDef& d, const std::string& obsmat) {
+  auto tracks = read_ewap_obsmat(obsmat, 1.0);  // t = frame number
+  const FrameRateFit fit = fit_frame_rate(tracks);
+  double rate = d.frame_rate;
+  const std::string file = std::filesystem::path(obsmat).filename().string();
+  if (!(rate > 0)) {
+    if (fit.pairs == 0)
+      throw InputError(Diagnostic{obsmat, 0, "frame_rate",
+                                  "cannot infer the frame rate: the velocity columns are zero (or everyone "
+                                  "stands still); give it with --frame-rate or dataset.frame_rate"});
+    rate = fit.rate;
+    // Video rates are whole numbers: 14.93 fitted from noisy velocities means 15.
+    if (std::fabs(std::round(rate) / rate - 1.0) <= 0.01) rate = std::round(rate);
+    d.notes.push_back(file + ": frame rate " + fmt_num(rate, 4) + " Hz, fitted from the velocity columns (" +
+                      std::to_string(fit.pairs) + " sample pairs; give --frame-rate to override)");
+  } else if (fit.pairs > 0) {
+    const double ratio = rate / fit.rate;  // displacement speed / velocity-column speed at `rate`
+    if (std::fabs(ratio - 1.0) > kFrameRateTolerance)
+      throw InputError(Diagnostic{obsmat, 0, "frame_rate",
+                                  "at " + fmt_num(rate, 4) + " Hz people move at " + fmt_num(ratio) +
+                                      " x the speed of the file's velocity columns, which fit " +
+                                      fmt_num(fit.rate, 4) + " Hz (frames per second); use --frame-rate " +
+                                      fmt_num(std::round(fit.rate * 10) / 10, 4) +
+                                      " (or dataset.frame_rate), or omit it to use the fitted rate"});
+    d.notes.push_back(file + ": frame rate " + fmt_num(rate, 4) + " Hz as given (the velocity columns fit " +
+                      fmt_num(fit.rate, 4) + " Hz)");
+  }
+  for (auto& tr : tracks)
+    for (auto& x : tr.samples) x.t /= rate;
+  if (fit.pairs == 0) {
+    for (auto& tr : tracks) fill_velocities(tr);
+    d.notes.push_back(file + ": frame rate " + fmt_num(rate, 4) +
+                      " Hz as given; the velocity columns are unusable, velocities from finite differences");
+  } else if (std::fabs(fit.median_ratio * rate / fit.rate - 1.0) > kFrameRateTolerance) {
+    d.notes.push_back("warning: " + file + ": at " + fmt_num(rate, 4) +
+                      " Hz the median sample pair moves at " + fmt_num(fit.median_ratio * rate / fit.rate) +
+                      " x its velocity columns (more than 10 % apart): are the velocities smoothed?");
+  }
+  d.frame_rate_used = rate;
+  return tracks;
+}
+
+}  // namespace
+
 void load_dataset(Scenario& s, const GrayImage* map) {
   DatasetDef& d = s.dataset;
   if (d.format == DatasetFormat::None || d.resolved) return;
@@ -317,7 +397,7 @@ void load_dataset(Scenario& s, const GrayImage* map) {
       throw InputError(Diagnostic{s.path.empty() ? d.path : s.path, d.line, "dataset.path",
                                   "ewap dataset directory '" + d.path + "' does not exist"});
     const auto dir = std::filesystem::path(d.path);
-    tracks = read_ewap_obsmat((dir / "obsmat.txt").string(), d.frame_rate);
+    tracks = read_ewap_tracks(d, (dir / "obsmat.txt").string());
     if (map) {
       const Homography h = read_homography((dir / "H.txt").string());
       auto obs = obstacles_from_image(*map, h, {d.map_threshold, d.map_block_px});

@@ -544,7 +544,8 @@ std::vector<Diagnostic> validate_with_lines(const Scenario& s, const SourceLines
   return std::move(sink.diagnostics());
 }
 
-std::vector<Diagnostic> parse_into(const std::string& text, const std::string& file, Scenario& s) {
+std::vector<Diagnostic> parse_into(const std::string& text, const std::string& file, Scenario& s,
+                                   bool load_data = true) {
   Sink sink(file);
   YAML::Node root;
   try {
@@ -563,7 +564,7 @@ std::vector<Diagnostic> parse_into(const std::string& text, const std::string& f
   }
   // Report in file order (sections are read in a fixed order, not the file's).
   std::stable_sort(ds.begin(), ds.end(), [](const Diagnostic& a, const Diagnostic& b) { return a.line < b.line; });
-  if (ds.empty() && s.dataset.format != DatasetFormat::None) {  // recorded people + map (dataset.hpp)
+  if (ds.empty() && load_data && s.dataset.format != DatasetFormat::None) {  // recorded people + map (dataset.hpp)
     try {
       load_dataset(s);
     } catch (const InputError& e) {
@@ -575,9 +576,9 @@ std::vector<Diagnostic> parse_into(const std::string& text, const std::string& f
 
 }  // namespace
 
-Scenario parse_scenario(const std::string& yaml_text, const std::string& file) {
+Scenario parse_scenario(const std::string& yaml_text, const std::string& file, bool load_data) {
   Scenario s;
-  auto ds = parse_into(yaml_text, file, s);
+  auto ds = parse_into(yaml_text, file, s, load_data);
   if (!ds.empty()) throw InputError(std::move(ds));
   return s;
 }

@@ -8,6 +8,7 @@
 #include "commands.hpp"
 
 #include <crowdsight/eval/replay.hpp>
+#include <crowdsight/sim/dataset.hpp>
 #include <crowdsight/sim/diagnostics.hpp>
 #include <crowdsight/sim/scenario_loader.hpp>
 
@@ -27,6 +28,7 @@ struct ReplayCli {
   bool no_ablations = false;
   int jobs = 0;
   double duration = 0.0;
+  double frame_rate = 0.0;
   std::string command_line;
 };
 
@@ -58,6 +60,10 @@ void add_replay(CLI::App& app, int argc, char** argv) {
   cmd->add_option("--robot", o->robots, "Robot pose X,Y[,YAW_DEG] (repeatable)");
   cmd->add_option("--out,-o", o->out, "Output directory")->required();
   cmd->add_option("--duration", o->duration, "Seconds of the recording to play (default: all)");
+  cmd->add_option(
+         "--frame-rate", o->frame_rate,
+         "ewap frames per second (default: dataset.frame_rate, else fitted from the velocity columns)")
+      ->check(CLI::PositiveNumber);
   cmd->add_option("--jobs,-j", o->jobs, "Parallel poses (0 = all cores)");
   cmd->add_flag("--no-ablations", o->no_ablations, "Only the full predictor and the LiDAR-only baseline");
   cmd->callback([o] {
@@ -76,12 +82,14 @@ void add_replay(CLI::App& app, int argc, char** argv) {
     } else {
       if (!fs::exists(p, ec)) throw sim::InputError(sim::Diagnostic{o->dataset, 0, "", "no such dataset"});
       const bool dir = fs::is_directory(p, ec);
-      // A scenario in memory: the dataset with the default LiDAR/tracker/predictor settings.
+      // A scenario in memory: the dataset with the default LiDAR/tracker/predictor settings. Messages
+      // name what the user gave (the generated text has no file and its lines mean nothing to them).
       text = "name: replay_" + p.filename().string() + "\ndataset: {format: " + (dir ? "ewap" : "csv") +
              ", path: \"" + fs::absolute(p).lexically_normal().string() + "\"}\n";
-      file = (fs::absolute(p).parent_path() / ("replay_" + p.filename().string() + ".yaml")).string();
+      file = o->dataset;
     }
     if (o->duration > 0) text += "\nduration: " + std::to_string(o->duration) + "\n";
+    if (o->frame_rate > 0) text += "\n# --frame-rate " + std::to_string(o->frame_rate) + "\n";  // hashed
     eval::ReplayOptions ro;
     ro.scenario_text = text;
     ro.ablations = !o->no_ablations;
@@ -89,7 +97,17 @@ void add_replay(CLI::App& app, int argc, char** argv) {
     ro.out_dir = o->out;
     ro.command_line = o->command_line;
     for (const auto& r : o->robots) ro.poses.push_back(parse_pose(r));
-    ro.scenario = sim::parse_scenario(text, file);
+    try {
+      ro.scenario = sim::parse_scenario(text, file, /*load_data=*/false);
+      if (o->frame_rate > 0) ro.scenario.dataset.frame_rate = o->frame_rate;
+      sim::load_dataset(ro.scenario);
+    } catch (const sim::InputError& e) {
+      if (yaml) throw;
+      auto ds = e.diagnostics();
+      for (auto& d : ds)
+        if (d.file == file) d.line = 0;
+      throw sim::InputError(std::move(ds));
+    }
     fs::path norm = fs::absolute(p).lexically_normal();
     if (norm.filename().empty()) norm = norm.parent_path();
     const std::string name = norm.filename().string();

@@ -50,6 +50,7 @@ std::string entity_label(EntityRef e) {
 
 ReplayReport run_replay(const ReplayOptions& o, std::ostream& log) {
   const auto t0 = std::chrono::steady_clock::now();
+  for (const auto& n : o.scenario.dataset.notes) log << "[replay] " << n << "\n";
   std::vector<sim::Scenario> scenarios;
   std::vector<ReplayPose> poses = o.poses;
   if (poses.empty()) poses.push_back({o.scenario.robot.x, o.scenario.robot.y, o.scenario.robot.yaw});

@@ -41,6 +41,24 @@ Homography read_homography(const std::string& path);
 /// Velocities come from the file. Throws InputError naming file:line for malformed rows.
 std::vector<RecordedTrack> read_ewap_obsmat(const std::string& path, double frame_rate = 15.0);
 
+/// How fast a recording's frame numbers run, judged from its velocity columns.
+struct FrameRateFit {
+  double rate = 0.0;  ///< Hz, least-squares frames per second (0: nothing to fit)
+  double median_ratio =
+      0;  ///< median over samples of (displacement speed at `rate`) / (velocity-column speed)
+  std::int64_t pairs = 0;  ///< samples used: inside a track, velocity-column speed >= 0.2 m/s
+};
+
+/// Fit the frame rate of tracks whose sample times are frame numbers (read_ewap_obsmat(path, 1.0)).
+/// ewap velocities are central differences, so for every inner sample i of a track
+/// a = |v_i| (frame_i+1 - frame_i-1) (metres the velocity column predicts per frame/s) and
+/// b = |p_i+1 - p_i-1| (metres moved); b = a / rate in the least-squares sense gives
+/// rate = sum(a^2) / sum(a b). Exactly 15 on seq_eth.
+FrameRateFit fit_frame_rate(const std::vector<RecordedTrack>& tracks_in_frames);
+
+/// Displacement and velocity columns may disagree by this fraction at the chosen frame rate (10 %).
+inline constexpr double kFrameRateTolerance = 0.10;
+
 /// Read a CSV of tracks with a header naming the columns `t,id,x,y` and optionally `vx,vy` (any order;
 /// extra columns are ignored; `time` is accepted for `t`, so `crowdsight run`'s tracks.csv reads). Missing
 /// velocities are filled by fill_velocities(). Throws InputError.

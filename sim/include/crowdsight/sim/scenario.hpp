@@ -124,7 +124,7 @@ struct DatasetDef {
   DatasetFormat format = DatasetFormat::None;
   std::string path;                  ///< ewap: the sequence directory; csv: the tracks file `t,id,x,y[,vx,vy]`
   std::string map;                   ///< ewap: obstacle image (default path/map.png; "none" = no map)
-  double frame_rate = 15.0;          ///< Hz, ewap: t = frame / frame_rate (seq_eth: 15, 6 frames per 0.4 s step)
+  double frame_rate = 0.0;           ///< Hz, ewap: t = frame / frame_rate; 0 = fitted from the velocity columns (dataset.hpp)
   double start = -1.0;               ///< s, recording time that becomes t = 0 (< 0: the first sample)
   double person_radius = 0.2;        ///< m, disc radius of replayed people
   int map_threshold = 127;           ///< pixels > threshold are obstacles
@@ -135,6 +135,8 @@ struct DatasetDef {
   bool auto_bounds = false;          ///< no `world:` given: bounds from the data (+1 m), no walls
   bool whole_recording = false;      ///< no `duration:` given: play the whole recording
   bool resolved = false;             ///< tracks and map have been loaded into the scenario
+  double frame_rate_used = 0.0;      ///< Hz, set by load_dataset: the rate the tracks were read with
+  std::vector<std::string> notes;    ///< set by load_dataset: how the data was read, warnings (printed by replay)
   int line = 0;
 };
 

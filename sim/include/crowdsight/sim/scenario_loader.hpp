@@ -13,8 +13,9 @@ namespace crowdsight::sim {
 /// Parse and validate `path`. Throws InputError listing every problem found.
 Scenario load_scenario(const std::string& path);
 
-/// Parse and validate YAML text; `file` is used in messages. Throws InputError.
-Scenario parse_scenario(const std::string& yaml_text, const std::string& file);
+/// Parse and validate YAML text; `file` is used in messages. Throws InputError. With `load_data`
+/// false a `dataset:` is left unresolved: adjust it, then call load_dataset (dataset.hpp).
+Scenario parse_scenario(const std::string& yaml_text, const std::string& file, bool load_data = true);
 
 /// Like load_scenario but returns every problem instead of throwing (for `crowdsight validate`).
 /// `out` receives the scenario when the returned list is empty.

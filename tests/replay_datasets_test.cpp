@@ -1,0 +1,193 @@
+// Recordings the project was never tuned on (issue 14): frame rates read from the velocity columns,
+// automatic robot poses, connected-component maps, photo maps refused, messages naming the user's
+// input, the UCY form (no map). Every recording here is small and synthetic, written by the test.
+#include <crowdsight/eval/replay.hpp>
+#include <crowdsight/sim/dataset.hpp>
+#include <crowdsight/sim/diagnostics.hpp>
+#include <crowdsight/sim/episode.hpp>
+#include <crowdsight/sim/scenario_loader.hpp>
+
+#include <gtest/gtest.h>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+
+namespace fs = std::filesystem;
+using namespace crowdsight;
+using sim::Vec2;
+
+namespace {
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+int run(const std::string& args, const fs::path& log) {
+  const std::string cmd = std::string(CROWDSIGHT_CLI) + " " + args + " > " + log.string() + " 2>&1";
+  const int rc = std::system(cmd.c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+struct Walker {
+  Vec2 start, velocity;  // m, m/s
+  double t0;             // s
+};
+
+/// People walking straight lines: person k from (-4 + 0.5 k, -3 + 0.3 k) heading (cos a, sin a) with
+/// a = 0.7 k rad at 1.0 + 0.1 k m/s, starting at 1.5 k s, for 8 s.
+std::vector<Walker> walkers(int n = 6) {
+  std::vector<Walker> w;
+  for (int k = 0; k < n; ++k) {
+    const double a = 0.7 * k, v = 1.0 + 0.1 * k;
+    w.push_back({Vec2(-4.0 + 0.5 * k, -3.0 + 0.3 * k), v * Vec2(std::cos(a), std::sin(a)), 1.5 * k});
+  }
+  return w;
+}
+
+/// An ewap obsmat of `people` recorded at `fps` frames per second, annotated every `step` frames, with
+/// velocity columns as ewap writes them (central differences, here exact for straight lines).
+/// `H.txt` maps 20 px per metre around the origin; no map unless written by the caller.
+fs::path write_ewap(const std::string& name, double fps, int step, const std::vector<Walker>& people) {
+  const fs::path dir = fs::temp_directory_path() / ("crowdsight_replay_datasets_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "H.txt") << "0 0.05 -10\n-0.05 0 10\n0 0 1\n";
+  std::ofstream ob(dir / "obsmat.txt");
+  for (std::size_t k = 0; k < people.size(); ++k) {
+    const auto& w = people[k];
+    const int f0 = static_cast<int>(std::lround(w.t0 * fps / step)) * step;
+    for (int f = f0; f <= f0 + static_cast<int>(8.0 * fps); f += step) {
+      const Vec2 p = w.start + w.velocity * ((f - f0) / fps);
+      ob << f << ' ' << k + 1 << ' ' << p.x() << " 0 " << p.y() << ' ' << w.velocity.x() << " 0 "
+         << w.velocity.y() << '\n';
+    }
+  }
+  return dir;
+}
+
+/// Replay `s` and compare each present person's speed over consecutive LiDAR frames with the speed of
+/// its velocity columns. Returns the largest relative difference of the mean speeds.
+double replayed_speed_error(const sim::Scenario& s, const std::vector<Walker>& people) {
+  sim::Episode ep(s, 0);
+  sim::Frame f, prev;
+  bool have_prev = false;
+  std::vector<double> dist(people.size(), 0.0), time(people.size(), 0.0);
+  while (ep.next(f)) {
+    if (have_prev)
+      for (std::size_t i = 0; i < people.size(); ++i)
+        if (f.people[i].present && prev.people[i].present) {
+          dist[i] += (f.people[i].position - prev.people[i].position).norm();
+          time[i] += f.time - prev.time;
+        }
+    prev = f;
+    have_prev = true;
+  }
+  double worst = 0.0;
+  for (std::size_t i = 0; i < people.size(); ++i) {
+    EXPECT_GT(time[i], 4.0) << "person " << i << " replayed for too short a time";
+    worst = std::max(worst, std::fabs(dist[i] / time[i] / people[i].velocity.norm() - 1.0));
+  }
+  return worst;
+}
+
+sim::Scenario load(const fs::path& dir, const std::string& extra = "") {
+  return sim::parse_scenario("dataset: {format: ewap, path: " + dir.string() + extra + "}\n",
+                             (dir / "s.yaml").string());
+}
+
+}  // namespace
+
+// ---- 1. frame rate ---------------------------------------------------------------------------------
+
+TEST(FrameRate, FitRecoversTheRateOfBothRecordingForms) {
+  const auto people = walkers();
+  // seq_eth style: 15 fps numbering, one annotation every 6 frames (0.4 s)
+  const auto eth = write_ewap("fit15", 15.0, 6, people);
+  const auto f15 = sim::fit_frame_rate(sim::read_ewap_obsmat((eth / "obsmat.txt").string(), 1.0));
+  EXPECT_NEAR(f15.rate, 15.0, 1e-3);  // the file has 6 significant digits
+  EXPECT_NEAR(f15.median_ratio, 1.0, 1e-4);
+  EXPECT_EQ(f15.pairs, 6 * 19);  // 21 samples per person, 19 inner ones
+  // hotel / UCY style: 25 fps video annotated every 10 frames
+  const auto ucy = write_ewap("fit25", 25.0, 10, people);
+  const auto f25 = sim::fit_frame_rate(sim::read_ewap_obsmat((ucy / "obsmat.txt").string(), 1.0));
+  EXPECT_NEAR(f25.rate, 25.0, 1e-3);
+}
+
+TEST(FrameRate, ReplayedSpeedEqualsTheFilesVelocityAt15And25Fps) {
+  const auto people = walkers();
+  for (const auto& [name, fps, step] : {std::tuple{"speed15", 15.0, 6}, std::tuple{"speed25", 25.0, 10}}) {
+    const auto dir = write_ewap(name, fps, step, people);
+    const sim::Scenario s = load(dir);
+    EXPECT_DOUBLE_EQ(s.dataset.frame_rate_used, fps) << name;
+    ASSERT_FALSE(s.dataset.notes.empty());
+    EXPECT_NE(s.dataset.notes[0].find("fitted from the velocity columns"), std::string::npos)
+        << s.dataset.notes[0];
+    EXPECT_LT(replayed_speed_error(s, people), 0.02) << name;
+  }
+}
+
+TEST(FrameRate, AWrongGivenRateIsRefusedNamingTheFile) {
+  const auto people = walkers();
+  const auto dir = write_ewap("wrong", 25.0, 10, people);
+  // The old fixed t = frame / 15 on a 25 fps recording: people would move at 0.6 x their speed.
+  try {
+    load(dir, ", frame_rate: 15");
+    FAIL() << "a frame rate 40 % off the velocity columns was accepted";
+  } catch (const sim::InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("obsmat.txt: frame_rate: at 15 Hz people move at 0.6 x"), std::string::npos) << m;
+    EXPECT_NE(m.find("fit 25 Hz"), std::string::npos) << m;
+  }
+  // Within 10 %: accepted as given (24 Hz for a 25 fps file is 4 % off).
+  const sim::Scenario s = load(dir, ", frame_rate: 24");
+  EXPECT_DOUBLE_EQ(s.dataset.frame_rate_used, 24.0);
+
+  // The CLI: --frame-rate overrides, a wrong one exits 2 naming obsmat.txt, a right one runs.
+  const fs::path log = dir / "log.txt";
+  EXPECT_EQ(run("replay " + dir.string() + " --frame-rate 15 --robot 0,5 --no-ablations --out " +
+                    (dir / "o1").string(),
+                log),
+            2)
+      << read(log);
+  EXPECT_NE(read(log).find("obsmat.txt: frame_rate: at 15 Hz"), std::string::npos) << read(log);
+  EXPECT_FALSE(fs::exists(dir / "o1" / "summary.json"));
+  ASSERT_EQ(run("replay " + dir.string() + " --frame-rate 25 --robot 0,5 --no-ablations --out " +
+                    (dir / "o2").string(),
+                log),
+            0)
+      << read(log);
+  EXPECT_NE(read(log).find("frame rate 25 Hz as given"), std::string::npos) << read(log);
+}
+
+TEST(FrameRate, ZeroVelocityColumnsNeedAGivenRate) {
+  const auto dir = write_ewap("zerov", 25.0, 10, walkers(2));
+  std::stringstream zeroed;
+  std::istringstream in(read(dir / "obsmat.txt"));
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream ls(line);
+    double v[8];
+    for (double& x : v) ls >> x;
+    zeroed << v[0] << ' ' << v[1] << ' ' << v[2] << " 0 " << v[4] << " 0 0 0\n";
+  }
+  std::ofstream(dir / "obsmat.txt") << zeroed.str();
+  try {
+    load(dir);
+    FAIL() << "no error";
+  } catch (const sim::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("obsmat.txt: frame_rate: cannot infer the frame rate"),
+              std::string::npos)
+        << e.what();
+  }
+  const sim::Scenario s = load(dir, ", frame_rate: 25");
+  EXPECT_NEAR(s.recorded[0].samples[3].velocity.norm(), 1.0, 1e-9);  // finite differences
+}
