@@ -191,3 +191,87 @@ TEST(FrameRate, ZeroVelocityColumnsNeedAGivenRate) {
   const sim::Scenario s = load(dir, ", frame_rate: 25");
   EXPECT_NEAR(s.recorded[0].samples[3].velocity.norm(), 1.0, 1e-9);  // finite differences
 }
+
+// ---- 2. robot poses --------------------------------------------------------------------------------
+
+namespace {
+
+/// A stream of 8 people along y = 0 (x from -5, 1.2 m/s, one every 2 s) past a 0.5 x 1 m block at
+/// x in [1, 1.5], y in [0.6, 1.6] (map.png through H: 20 px per metre).
+fs::path write_stream_with_block(const std::string& name, bool with_map = true) {
+  std::vector<Walker> w;
+  for (int k = 0; k < 8; ++k) w.push_back({Vec2(-5.0, 0.0), Vec2(1.2, 0.0), 2.0 * k});
+  const auto dir = write_ewap(name, 25.0, 10, w);
+  if (with_map) {
+    cv::Mat map(400, 400, CV_8UC1, cv::Scalar(0));
+    map(cv::Range(168, 188), cv::Range(220, 230))
+        .setTo(255);  // rows = (10 - y) / 0.05, cols = (x + 10) / 0.05
+    cv::imwrite((dir / "map.png").string(), map);
+  }
+  return dir;
+}
+
+double min_track_distance(const sim::Scenario& s, const Vec2& c) {
+  double best = 1e300;
+  for (const auto& tr : s.recorded)
+    for (std::size_t i = 0; i < tr.samples.size(); ++i) {
+      const Vec2 a = tr.samples[i].position, b = tr.samples[i ? i - 1 : 0].position;
+      for (int k = 0; k <= 20; ++k) best = std::min(best, (a + (b - a) * (k / 20.0) - c).norm());
+    }
+  return best;
+}
+
+}  // namespace
+
+TEST(ReplayPoses, ChosenNearTheObstacleThePeoplePassAndOutOfTheirWay) {
+  const auto dir = write_stream_with_block("poses");
+  const sim::Scenario s = load(dir);
+  ASSERT_FALSE(s.obstacles.empty());
+  const auto ch = eval::choose_poses(s, {.count = 2});
+  ASSERT_EQ(ch.chosen.size(), 2u);
+  EXPECT_TRUE(ch.map);
+  EXPECT_GT(ch.walked_through, 0) << "grid points on the stream must be rejected";
+  EXPECT_NEAR(ch.required_clearance, 0.25 + 0.2 + 0.1, 1e-12);
+  for (const auto& c : ch.chosen)
+    EXPECT_GT(min_track_distance(s, Vec2(c.pose.x, c.pose.y)), ch.required_clearance)
+        << "someone walks through the robot at " << c.pose.x << "," << c.pose.y;
+  // The best pose sees all 8 people pass next to the block, which is in LiDAR range.
+  const auto& best = ch.chosen[0];
+  EXPECT_EQ(best.near_obstacles, 8);
+  EXPECT_EQ(best.people_in_range, 8);
+  EXPECT_LT(best.obstacle_clearance, 3.0);
+  // Chosen poses are at least the LiDAR range apart.
+  EXPECT_GE(std::hypot(ch.chosen[1].pose.x - best.pose.x, ch.chosen[1].pose.y - best.pose.y), 3.0);
+  const std::string why = eval::describe_pose_choice(ch, 3.0);
+  EXPECT_NE(why.find("pose 0: "), std::string::npos) << why;
+  EXPECT_NE(why.find("8 people pass within 3.0 m, 8 of them within 1.0 m of a mapped obstacle"),
+            std::string::npos)
+      << why;
+
+  // The CLI chooses --poses N of them and prints why; poses.csv lists them.
+  const fs::path log = dir / "log.txt";
+  ASSERT_EQ(run("replay " + dir.string() + " --poses 2 --no-ablations --out " + (dir / "out").string(), log),
+            0)
+      << read(log);
+  const std::string text = read(log);
+  EXPECT_NE(text.find("poses chosen from"), std::string::npos) << text;
+  EXPECT_NE(text.find("pose 1: "), std::string::npos) << text;
+  const std::string poses = read(dir / "out" / "poses.csv");
+  EXPECT_EQ(std::count(poses.begin(), poses.end(), '\n'), 3) << poses;
+  char row[64];
+  std::snprintf(row, sizeof row, "0,%.3f,%.3f,", best.pose.x, best.pose.y);
+  EXPECT_NE(poses.find(row), std::string::npos) << poses << " lacks " << row;
+  EXPECT_NE(run("replay " + dir.string() + " --poses 2 --robot 0,3 --out " + (dir / "o2").string(), log), 0);
+}
+
+TEST(ReplayPoses, NothingScoredIsSaidSo) {
+  const auto dir = write_stream_with_block("nothing");
+  const fs::path log = dir / "log.txt";
+  // 6 m from the stream: nobody in range, no prediction.
+  ASSERT_EQ(
+      run("replay " + dir.string() + " --robot -4,-6 --no-ablations --out " + (dir / "out").string(), log), 0)
+      << read(log);
+  const std::string text = read(log);
+  EXPECT_NE(text.find("nothing scored"), std::string::npos) << text;
+  EXPECT_EQ(text.find("0.000 (0/0)"), std::string::npos) << text;
+}

@@ -11,6 +11,7 @@ add_library(crowdsight_eval_score STATIC
   src/table.cpp
   src/batch.cpp
   src/replay.cpp
+  src/replay_poses.cpp
   src/offline_logs.cpp
 )
 add_library(crowdsight::eval_score ALIAS crowdsight_eval_score)

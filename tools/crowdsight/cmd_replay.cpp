@@ -3,8 +3,8 @@
 // scenario YAML with a dataset: section (its lidar/tracker/predictor settings apply). Recorded people
 // move as kinematic discs, the virtual robot's LiDAR and tracker work as in simulation, and every
 // predictor variant is scored with the batch protocol: same summary.json / table.md / CSVs as batch,
-// with "seed" = robot pose index. Without --robot: the scenario's pose, or for seq_eth the defaults
-// of eval/README.md ("Replaying real pedestrians").
+// with "seed" = robot pose index. Without --robot: --poses N (default 3) chosen from the data
+// (eval::choose_poses), or a scenario YAML's own pose.
 #include "commands.hpp"
 
 #include <crowdsight/eval/replay.hpp>
@@ -29,6 +29,7 @@ struct ReplayCli {
   int jobs = 0;
   double duration = 0.0;
   double frame_rate = 0.0;
+  int poses = 0;
   std::string command_line;
 };
 
@@ -58,6 +59,9 @@ void add_replay(CLI::App& app, int argc, char** argv) {
   cmd->add_option("DATASET", o->dataset, "ewap directory, tracks CSV, or scenario YAML with dataset:")
       ->required();
   cmd->add_option("--robot", o->robots, "Robot pose X,Y[,YAW_DEG] (repeatable)");
+  cmd->add_option("--poses", o->poses,
+                  "Choose N robot poses from the data (default without --robot: 3, or a YAML's own pose)")
+      ->check(CLI::Range(1, 100));
   cmd->add_option("--out,-o", o->out, "Output directory")->required();
   cmd->add_option("--duration", o->duration, "Seconds of the recording to play (default: all)");
   cmd->add_option(
@@ -108,12 +112,9 @@ void add_replay(CLI::App& app, int argc, char** argv) {
         if (d.file == file) d.line = 0;
       throw sim::InputError(std::move(ds));
     }
-    fs::path norm = fs::absolute(p).lexically_normal();
-    if (norm.filename().empty()) norm = norm.parent_path();
-    const std::string name = norm.filename().string();
-    if (o->robots.empty() && !yaml && fs::exists(p / "obsmat.txt", ec) &&
-        (name == "eth" || name == "seq_eth"))
-      ro.poses = eval::default_eth_poses();
+    if (o->poses > 0 && !o->robots.empty())
+      throw sim::InputError(sim::Diagnostic{"--poses", 0, "", "give --robot poses or --poses N, not both"});
+    ro.auto_poses = o->poses > 0 ? o->poses : (o->robots.empty() && !yaml ? 3 : 0);
     eval::run_replay(ro, std::cout);
   });
 }

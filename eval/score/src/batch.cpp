@@ -207,57 +207,14 @@ std::string entity_label(EntityRef e) {
 
 /// Aggregate the seed files of `seeds` (all valid) and write every output of DIR.
 Aggregate write_outputs(const fs::path& dir, const std::vector<std::uint64_t>& seeds, RunInfo info) {
-  const EvalDef& def = info.eval;
-  Aggregate agg;
-  Sha256 sha;
-  sim::AtomicFile pred((dir / "predictions.csv").string());
-  sim::AtomicFile scatter((dir / "scatter.csv").string());
-  pred.stream()
-      << "seed,time,x,y,distance,band,class,error,cost,timestamp,kind,source_track,sampling,pred_id,"
-         "fused_count,entity\n";
-  scatter.stream() << "error,cost,class\n";
-  std::vector<std::string> labels;
-  for (int b = 0; b <= band_count(def); ++b) labels.push_back(band_label(b, def));
+  OutputWriter w(dir.string(), info.eval);
   for (const auto seed : seeds) {
     const std::string text = read_text(seed_file(dir, seed));
-    const auto r = parse_seed(text, info.config_hash, seed, def);
+    const auto r = parse_seed(text, info.config_hash, seed, info.eval);
     if (!r) throw std::runtime_error("seed file became invalid: " + seed_file(dir, seed).string());
-    sha.update(text);
-    agg.add_seed(*r, def);
-    std::string rows, srows;
-    for (const auto& x : r->records) {
-      rows += fmt_csv("%" PRIu64 ",%.9g,%.9g,%.9g,%.9g,%s,%s,%.9g,%.9g,%.9g,%s,%d,%s,%" PRIu64 ",%d,%s\n",
-                      seed, x.time, x.x, x.y, x.distance, labels[static_cast<std::size_t>(x.band)].c_str(),
-                      kClassNames[static_cast<std::size_t>(x.cls)].data(), x.error, x.cost, x.timestamp,
-                      x.kind == predictor::EstimateKind::Front ? "front" : "side", x.source_track,
-                      kSamplingNames[static_cast<std::size_t>(x.sampling)].data(), x.pred_id, x.fused_count,
-                      entity_label(x.entity).c_str());
-      if (x.sampling == Sampling::First && x.band < band_count(def))
-        srows +=
-            fmt_csv("%.9g,%.9g,%s\n", x.error, x.cost, kClassNames[static_cast<std::size_t>(x.cls)].data());
-    }
-    pred.stream() << rows;
-    scatter.stream() << srows;
+    w.add(*r, text);
   }
-  agg.result_hash = sha.hex_digest();
-  pred.commit();
-  scatter.commit();
-
-  std::string bins = "sampling,class,cost_min,cost_max,count,mean_error_m\n";
-  for (int m = 0; m < 2; ++m)
-    for (int c = 0; c < kClassCount; ++c)
-      for (int b = 0; b < kCostBins; ++b) {
-        const auto n = agg.bin_count[m][c][b];
-        bins += fmt_csv("%s,%s,%.1f,%.1f,%" PRId64 ",", kSamplingNames[m].data(), kClassNames[c].data(),
-                        b * 0.1, (b + 1) * 0.1, n);
-        if (n > 0) bins += fmt_csv("%.6f", agg.bin_error[m][c][b] / static_cast<double>(n));
-        bins += "\n";
-      }
-  sim::write_file_atomic((dir / "cost_bins.csv").string(), bins);
-  sim::write_file_atomic((dir / "table.md").string(), table_markdown(agg, info));
-  sim::write_file_atomic((dir / "ablations.md").string(), ablations_markdown(agg, info));
-  sim::write_file_atomic((dir / "summary.json").string(), summary_json(agg, info));
-  return agg;
+  return w.finish(info);
 }
 
 void print_headline(std::ostream& log, const Aggregate& a) {
@@ -276,6 +233,70 @@ void print_headline(std::ostream& log, const Aggregate& a) {
 }
 
 }  // namespace
+
+struct OutputWriter::Impl {
+  fs::path dir;
+  EvalDef def;
+  Aggregate agg;
+  Sha256 sha;
+  sim::AtomicFile pred, scatter;
+  std::vector<std::string> labels;
+  Impl(const fs::path& d, const EvalDef& e)
+      : dir(d), def(e), pred((d / "predictions.csv").string()), scatter((d / "scatter.csv").string()) {}
+};
+
+OutputWriter::OutputWriter(const std::string& dir, const EvalDef& def)
+    : impl_(std::make_unique<Impl>(fs::path(dir), def)) {
+  impl_->pred.stream()
+      << "seed,time,x,y,distance,band,class,error,cost,timestamp,kind,source_track,sampling,pred_id,"
+         "fused_count,entity\n";
+  impl_->scatter.stream() << "error,cost,class\n";
+  for (int b = 0; b <= band_count(def); ++b) impl_->labels.push_back(band_label(b, def));
+}
+
+OutputWriter::~OutputWriter() = default;
+
+void OutputWriter::add(const SeedResult& r, const std::string& seed_text) {
+  Impl& m = *impl_;
+  m.sha.update(seed_text);
+  m.agg.add_seed(r, m.def);
+  std::string rows, srows;
+  for (const auto& x : r.records) {
+    rows += fmt_csv("%" PRIu64 ",%.9g,%.9g,%.9g,%.9g,%s,%s,%.9g,%.9g,%.9g,%s,%d,%s,%" PRIu64 ",%d,%s\n", r.seed,
+                    x.time, x.x, x.y, x.distance, m.labels[static_cast<std::size_t>(x.band)].c_str(),
+                    kClassNames[static_cast<std::size_t>(x.cls)].data(), x.error, x.cost, x.timestamp,
+                    x.kind == predictor::EstimateKind::Front ? "front" : "side", x.source_track,
+                    kSamplingNames[static_cast<std::size_t>(x.sampling)].data(), x.pred_id, x.fused_count,
+                    entity_label(x.entity).c_str());
+    if (x.sampling == Sampling::First && x.band < band_count(m.def))
+      srows += fmt_csv("%.9g,%.9g,%s\n", x.error, x.cost, kClassNames[static_cast<std::size_t>(x.cls)].data());
+  }
+  m.pred.stream() << rows;
+  m.scatter.stream() << srows;
+}
+
+Aggregate OutputWriter::finish(const RunInfo& info) {
+  Impl& m = *impl_;
+  Aggregate& agg = m.agg;
+  agg.result_hash = m.sha.hex_digest();
+  m.pred.commit();
+  m.scatter.commit();
+  std::string bins = "sampling,class,cost_min,cost_max,count,mean_error_m\n";
+  for (int s = 0; s < 2; ++s)
+    for (int c = 0; c < kClassCount; ++c)
+      for (int b = 0; b < kCostBins; ++b) {
+        const auto n = agg.bin_count[s][c][b];
+        bins += fmt_csv("%s,%s,%.1f,%.1f,%" PRId64 ",", kSamplingNames[s].data(), kClassNames[c].data(),
+                        b * 0.1, (b + 1) * 0.1, n);
+        if (n > 0) bins += fmt_csv("%.6f", agg.bin_error[s][c][b] / static_cast<double>(n));
+        bins += "\n";
+      }
+  sim::write_file_atomic((m.dir / "cost_bins.csv").string(), bins);
+  sim::write_file_atomic((m.dir / "table.md").string(), table_markdown(agg, info));
+  sim::write_file_atomic((m.dir / "ablations.md").string(), ablations_markdown(agg, info));
+  sim::write_file_atomic((m.dir / "summary.json").string(), summary_json(agg, info));
+  return agg;
+}
 
 std::string config_hash(const std::string& scenario_bytes, const std::vector<Variant>& variants,
                         const EvalDef& def) {

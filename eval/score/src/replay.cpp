@@ -23,27 +23,12 @@ namespace crowdsight::eval {
 
 namespace fs = std::filesystem;
 
-std::vector<ReplayPose> default_eth_poses() {
-  constexpr double kDeg = std::numbers::pi / 180.0;
-  return {
-      {13.2, 4.2, 90.0 * kDeg},   // south of the door: the door frame and people leaving hide each other
-      {12.5, 8.5, 180.0 * kDeg},  // north of the door, against the building wall people walk along
-      {10.0, 3.0, 90.0 * kDeg},   // beside the stream: near people hide far ones (no map nearby)
-  };
-}
-
 namespace {
 
 std::string fmt(const char* f, auto... args) {
   char buf[512];
   const int n = std::snprintf(buf, sizeof buf, f, args...);
   return std::string(buf, static_cast<std::size_t>(std::clamp(n, 0, static_cast<int>(sizeof buf) - 1)));
-}
-
-std::string entity_label(EntityRef e) {
-  if (e.kind == EntityKind::Obstacle) return "o" + std::to_string(e.id);
-  if (e.kind == EntityKind::Person) return "p" + std::to_string(e.id);
-  return "-";
 }
 
 }  // namespace
@@ -53,6 +38,17 @@ ReplayReport run_replay(const ReplayOptions& o, std::ostream& log) {
   for (const auto& n : o.scenario.dataset.notes) log << "[replay] " << n << "\n";
   std::vector<sim::Scenario> scenarios;
   std::vector<ReplayPose> poses = o.poses;
+  if (poses.empty() && o.auto_poses > 0) {
+    PoseChoiceDef pd = o.pose_choice;
+    pd.count = o.auto_poses;
+    const PoseChoice ch = choose_poses(o.scenario, pd);
+    log << describe_pose_choice(ch, o.scenario.lidar.range_max);
+    if (ch.chosen.empty())
+      throw sim::InputError(
+          sim::Diagnostic{o.scenario.path, 0, "--poses",
+                          "no robot pose keeps clear of every track and obstacle; give --robot"});
+    for (const auto& c : ch.chosen) poses.push_back(c.pose);
+  }
   if (poses.empty()) poses.push_back({o.scenario.robot.x, o.scenario.robot.y, o.scenario.robot.yaw});
   sim::Bounds bounds = o.scenario.bounds;
   if (o.scenario.dataset.auto_bounds)  // bounds from the data: make room for every pose too
@@ -99,20 +95,15 @@ ReplayReport run_replay(const ReplayOptions& o, std::ostream& log) {
   info.jobs = jobs;
   info.command_line = o.command_line;
   info.seeds_run = info.seeds;
-  Aggregate all;
-  std::string pred =
-      "seed,time,x,y,distance,band,class,error,cost,timestamp,kind,source_track,sampling,pred_id,fused_count,"
-      "entity\n";
-  std::string scatter = "error,cost,class\n";
+  OutputWriter writer(dir.string(), o.eval);
   std::string poses_csv = "pose,x,y,yaw_deg,frames,predictions_first,hidden_eligible,hidden_recalled\n";
-  std::vector<std::string> labels;
-  for (int b = 0; b <= band_count(o.eval); ++b) labels.push_back(band_label(b, o.eval));
   for (std::size_t k = 0; k < poses.size(); ++k) {
     const SeedResult& r = rep.per_pose[k];
-    all.add_seed(r, o.eval);
+    const std::string text = serialize_seed(r, cfg, o.eval);
+    writer.add(r, text);
     Aggregate one;
     one.add_seed(r, o.eval);
-    one.result_hash = hex64(fnv1a64(serialize_seed(r, cfg, o.eval)));
+    one.result_hash = hex64(fnv1a64(text));
     RunInfo pi = info;
     pi.first_seed = k;
     pi.seeds = 1;
@@ -120,54 +111,29 @@ ReplayReport run_replay(const ReplayOptions& o, std::ostream& log) {
     fs::create_directories(pd);
     sim::write_file_atomic((pd / "summary.json").string(), summary_json(one, pi));
     sim::write_file_atomic((pd / "table.md").string(), table_markdown(one, pi));
-    for (const auto& x : r.records) {
-      pred += fmt("%zu,%.9g,%.9g,%.9g,%.9g,%s,%s,%.9g,%.9g,%.9g,%s,%d,%s,%" PRIu64 ",%d,%s\n", k, x.time, x.x,
-                  x.y, x.distance, labels[static_cast<std::size_t>(x.band)].c_str(),
-                  kClassNames[static_cast<std::size_t>(x.cls)].data(), x.error, x.cost, x.timestamp,
-                  x.kind == predictor::EstimateKind::Front ? "front" : "side", x.source_track,
-                  kSamplingNames[static_cast<std::size_t>(x.sampling)].data(), x.pred_id, x.fused_count,
-                  entity_label(x.entity).c_str());
-      if (x.sampling == Sampling::First && x.band < band_count(o.eval))
-        scatter +=
-            fmt("%.9g,%.9g,%s\n", x.error, x.cost, kClassNames[static_cast<std::size_t>(x.cls)].data());
-    }
     const auto& st = r.stats.front();
     poses_csv += fmt("%zu,%.3f,%.3f,%.1f,%" PRId64 ",%" PRId64 ",%" PRId64 ",%" PRId64 "\n", k, poses[k].x,
                      poses[k].y, poses[k].yaw * 180.0 / std::numbers::pi, r.frames, st.table[0].in_range(),
                      st.recall.eligible, st.recall.recalled);
   }
-  std::string text_all;
-  for (const auto& r : rep.per_pose) text_all += serialize_seed(r, cfg, o.eval);
-  all.result_hash = hex64(fnv1a64(text_all));
-  rep.result_hash = all.result_hash;
-  std::string bins = "sampling,class,cost_min,cost_max,count,mean_error_m\n";
-  for (int m = 0; m < 2; ++m)
-    for (int c = 0; c < kClassCount; ++c)
-      for (int b = 0; b < kCostBins; ++b) {
-        const auto n = all.bin_count[m][c][b];
-        bins += fmt("%s,%s,%.1f,%.1f,%" PRId64 ",", kSamplingNames[m].data(), kClassNames[c].data(), b * 0.1,
-                    (b + 1) * 0.1, n);
-        if (n > 0) bins += fmt("%.6f", all.bin_error[m][c][b] / static_cast<double>(n));
-        bins += "\n";
-      }
   rep.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   info.wall_s = rep.wall_s;
-  sim::write_file_atomic((dir / "predictions.csv").string(), pred);
-  sim::write_file_atomic((dir / "scatter.csv").string(), scatter);
-  sim::write_file_atomic((dir / "cost_bins.csv").string(), bins);
   sim::write_file_atomic((dir / "poses.csv").string(), poses_csv);
-  sim::write_file_atomic((dir / "table.md").string(), table_markdown(all, info));
-  sim::write_file_atomic((dir / "ablations.md").string(), ablations_markdown(all, info));
-  sim::write_file_atomic((dir / "summary.json").string(), summary_json(all, info));
+  const Aggregate all = writer.finish(info);
+  rep.result_hash = all.result_hash;
   if (!all.stats.empty()) {
     const auto& t = all.stats[0].table[0];
     const auto& rc = all.stats[0].recall;
-    log << fmt(
-        "[replay] %zu pose(s), %" PRId64 " frames, %" PRId64
-        " predictions within range (first confirmation), incorrect %.1f %%, hidden recall %.3f (%" PRId64
-        "/%" PRId64 "), %.1f s wall -> %s\n",
-        poses.size(), all.frames, t.in_range(), t.overall_pct(PredClass::Incorrect).value_or(0.0),
-        rc.recall().value_or(0.0), rc.recalled, rc.eligible, rep.wall_s, dir.string().c_str());
+    std::string scored = "nothing scored (no prediction within range)";
+    if (t.in_range() > 0)
+      scored = fmt("%" PRId64 " predictions within range (first confirmation), incorrect %.1f %%",
+                   t.in_range(), t.overall_pct(PredClass::Incorrect).value_or(0.0));
+    std::string recall = "no hidden entity anyone reacted to (recall not scored)";
+    if (rc.eligible > 0)
+      recall = fmt("hidden recall %.3f (%" PRId64 "/%" PRId64 ")", rc.recall().value_or(0.0), rc.recalled,
+                   rc.eligible);
+    log << fmt("[replay] %zu pose(s), %" PRId64 " frames, %s, %s, %.1f s wall -> %s\n", poses.size(),
+               all.frames, scored.c_str(), recall.c_str(), rep.wall_s, dir.string().c_str());
   }
   return rep;
 }

@@ -78,6 +78,26 @@ std::string serialize_seed(const SeedResult& r, const std::string& config_hash, 
 std::optional<SeedResult> parse_seed(const std::string& text, const std::string& config_hash,
                                      std::uint64_t seed, const EvalDef& def);
 
+struct RunInfo;
+struct Aggregate;
+
+/// The aggregate outputs of a batch directory — predictions.csv, scatter.csv, cost_bins.csv, table.md,
+/// ablations.md, summary.json (eval/README.md section 7) — written seed by seed. The one writer of
+/// batch, merge and replay. result_hash = SHA-256 of the seed texts in the order added.
+class OutputWriter {
+ public:
+  OutputWriter(const std::string& dir, const EvalDef& def);
+  ~OutputWriter();
+  /// `seed_text` is serialize_seed(r, ...): what the result hash covers.
+  void add(const SeedResult& r, const std::string& seed_text);
+  /// Write everything atomically; returns the aggregate (with result_hash).
+  Aggregate finish(const RunInfo& info);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
 struct BatchOptions {
   std::string scenario_path;
   std::uint64_t first_seed = 0;
