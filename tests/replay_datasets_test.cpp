@@ -1,6 +1,7 @@
 // Recordings the project was never tuned on (issue 14): frame rates read from the velocity columns,
 // automatic robot poses, connected-component maps, photo maps refused, messages naming the user's
 // input, the UCY form (no map). Every recording here is small and synthetic, written by the test.
+#include <crowdsight/eval/ground_truth.hpp>
 #include <crowdsight/eval/replay.hpp>
 #include <crowdsight/sim/dataset.hpp>
 #include <crowdsight/sim/diagnostics.hpp>
@@ -10,6 +11,7 @@
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include <cmath>
 #include <cstdlib>
@@ -274,4 +276,142 @@ TEST(ReplayPoses, NothingScoredIsSaidSo) {
   const std::string text = read(log);
   EXPECT_NE(text.find("nothing scored"), std::string::npos) << text;
   EXPECT_EQ(text.find("0.000 (0/0)"), std::string::npos) << text;
+}
+
+// ---- 3. map import: one obstacle per connected component ------------------------------------------
+
+namespace {
+
+/// A 400 x 400 map (20 px per metre, H as write_ewap): a filled disc of radius 0.6 m centred at
+/// (2, 2) — many strips — an L of two bars touching at a corner diagonal, and a separate square.
+cv::Mat component_map() {
+  cv::Mat map(400, 400, CV_8UC1, cv::Scalar(0));
+  cv::circle(map, cv::Point(240, 160), 12, cv::Scalar(255),
+             cv::FILLED);                                    // col = (x + 10) 20, row = (10 - y) 20
+  map(cv::Range(300, 304), cv::Range(100, 130)).setTo(255);  // horizontal bar
+  map(cv::Range(304, 330), cv::Range(130, 134)).setTo(255);  // vertical bar, touching diagonally
+  map(cv::Range(50, 60), cv::Range(50, 60)).setTo(255);      // a square
+  return map;
+}
+
+sim::GrayImage to_gray(const cv::Mat& m) {
+  sim::GrayImage g;
+  g.rows = m.rows, g.cols = m.cols;
+  g.pixels.assign(m.datastart, m.dataend);
+  return g;
+}
+
+}  // namespace
+
+TEST(MapComponents, EachConnectedComponentIsOneGroupOfConsecutiveConvexParts) {
+  const auto img = to_gray(component_map());
+  int count = 0;
+  const sim::MapImportDef def{127, 1};
+  const auto label = sim::label_components(img, def, count);
+  EXPECT_EQ(count, 3);
+  const sim::Homography h((Eigen::Matrix3d() << 0, 0.05, -10, -0.05, 0, 10, 0, 0, 1).finished());
+  const auto parts = sim::obstacles_from_image(img, h, def);
+  EXPECT_GT(parts.size(), 10u) << "the disc alone is many strips";
+  std::vector<int> seen_groups;
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    ASSERT_GE(parts[i].group, 0);
+    if (i == 0 || parts[i].group != parts[i - 1].group) {
+      EXPECT_EQ(std::count(seen_groups.begin(), seen_groups.end(), parts[i].group), 0)
+          << "group not consecutive";
+      seen_groups.push_back(parts[i].group);
+    }
+    EXPECT_EQ(parts[i].vertices.size(), 4u);  // convex quads for Box2D
+  }
+  EXPECT_EQ(seen_groups.size(), 3u);
+}
+
+TEST(MapComponents, ScoredAsOneObstacleSeenWhenAnyPartIsAndAtTheNearestPart) {
+  const auto dir = write_ewap("components", 25.0, 10, walkers(2));
+  cv::imwrite((dir / "map.png").string(), component_map());
+  sim::Scenario s = load(dir, ", map_block_px: 1");
+  ASSERT_GT(s.obstacles.size(), 10u);
+  s.robot.x = 2.0, s.robot.y = 0.6;  // 0.8 m south of the disc's surface: sees its south face only
+  s.duration = 1.0;
+  sim::Episode ep(s, 0);
+  const auto& obs = ep.world().obstacles();
+  // World: entity = first part of the group.
+  int disc = -1;
+  for (const auto& o : obs)
+    if (eval::distance_to_obstacle(o.shape, Vec2(2.0, 2.0)) == 0.0) disc = o.entity_id();
+  ASSERT_GE(disc, 0);
+  std::vector<int> disc_parts;
+  for (const auto& o : obs)
+    if (o.entity_id() == disc) disc_parts.push_back(o.id);
+  ASSERT_GT(disc_parts.size(), 5u);
+  EXPECT_EQ(disc_parts.front(), disc);
+  sim::Frame f;
+  ASSERT_TRUE(ep.next(f));
+  // Only the south strips are hit by rays, yet every part of the disc counts as seen.
+  int hit_parts = 0;
+  for (int id : disc_parts)
+    hit_parts += std::any_of(f.lidar.hits.begin(), f.lidar.hits.end(), [&](const sim::RayHit& r) {
+      return r.kind == sim::HitKind::Obstacle && r.id == id;
+    });
+  EXPECT_GT(hit_parts, 0);
+  EXPECT_LT(hit_parts, static_cast<int>(disc_parts.size())) << "the north strips should be hidden";
+  for (int id : disc_parts) EXPECT_TRUE(f.obstacle_seen[static_cast<std::size_t>(id)]) << "part " << id;
+  EXPECT_FALSE(eval::entity_hidden(f, {eval::EntityKind::Obstacle, disc}));
+  // A point at the disc's north side: nearest entity is the disc (its first part's id), distance to the
+  // nearest part (0 inside the disc).
+  const eval::EvalDef def;
+  const auto n = eval::nearest_entity(f, obs, Vec2(2.0, 2.5), def);
+  EXPECT_EQ(n.entity.kind, eval::EntityKind::Obstacle);
+  EXPECT_EQ(n.entity.id, disc);
+  EXPECT_EQ(n.distance, 0.0);
+  EXPECT_NEAR(eval::distance_to_entity(f, obs, {eval::EntityKind::Obstacle, disc}, Vec2(2.0, 3.0), def), 0.4,
+              0.06);
+}
+
+TEST(MapComponents, APhotographIsRefusedUnlessAThresholdIsGiven) {
+  const auto dir = write_ewap("photo", 25.0, 10, walkers(2));
+  cv::Mat photo(120, 160, CV_8UC3);
+  cv::RNG rng(7);
+  rng.fill(photo, cv::RNG::UNIFORM, 0, 256);
+  cv::GaussianBlur(photo, photo, cv::Size(5, 5), 0);  // smooth like a picture, not noise
+  cv::imwrite((dir / "map.png").string(), photo);
+  try {
+    load(dir);
+    FAIL() << "a photograph was accepted as an obstacle map";
+  } catch (const sim::InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("map.png: map: not a two-level obstacle map"), std::string::npos) << m;
+    EXPECT_NE(m.find("map_threshold"), std::string::npos) << m;
+  }
+  EXPECT_NO_THROW(load(dir, ", map_threshold: 200"));
+  // A two-level map with a few anti-aliased pixels (as seq_eth's) is fine without a threshold.
+  cv::Mat map = component_map();
+  map.at<std::uint8_t>(10, 10) = 133;
+  cv::imwrite((dir / "map.png").string(), map);
+  EXPECT_NO_THROW(load(dir));
+}
+
+// ---- 4. messages name what the user gave ----------------------------------------------------------
+
+TEST(ReplayMessages, ErrorsAndSummaryNameTheDatasetGivenNotAGeneratedFile) {
+  const auto dir = write_stream_with_block("messages");
+  const fs::path log = dir / "log.txt";
+  // A pose inside the block: bad input, and the message names the dataset directory.
+  EXPECT_EQ(run("replay " + dir.string() + " --robot 1.25,1.1 --out " + (dir / "bad").string(), log), 2)
+      << read(log);
+  std::string text = read(log);
+  EXPECT_EQ(text.find("replay_"), std::string::npos) << text;
+  EXPECT_NE(text.find(dir.string() + ": --robot 0: "), std::string::npos) << text;
+  // A broken obsmat names obsmat.txt and its line.
+  std::ofstream(dir / "obsmat.txt", std::ios::app) << "1 2 3\n";
+  EXPECT_EQ(run("replay " + dir.string() + " --robot 0,3 --out " + (dir / "bad2").string(), log), 2);
+  text = read(log);
+  EXPECT_NE(text.find("obsmat.txt:"), std::string::npos) << text;
+  EXPECT_EQ(text.find("replay_"), std::string::npos) << text;
+  // summary.json's scenario is the directory given.
+  const auto good = write_stream_with_block("messages_ok");
+  ASSERT_EQ(run("replay " + good.string() + " --robot 0,3 --no-ablations --out " + (good / "out").string(), log), 0)
+      << read(log);
+  const std::string summary = read(good / "out" / "summary.json");
+  EXPECT_NE(summary.find("\"scenario\": \"" + good.string() + "\""), std::string::npos) << summary;
+  EXPECT_EQ(summary.find(".yaml"), std::string::npos) << summary;
 }

@@ -5,6 +5,7 @@
 
 #include <Eigen/LU>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -268,14 +269,53 @@ bool sample_track(const RecordedTrack& track, double t, Vec2& position, Vec2& ve
 }
 
 // ------------------------------------------------------------------------------------------------
-std::vector<PixelRect> merge_occupied(const GrayImage& image, const MapImportDef& def) {
+namespace {
+
+/// Occupancy per block of block_px x block_px pixels (any pixel > threshold), row-major br x bc.
+std::vector<std::uint8_t> occupied_blocks(const GrayImage& image, const MapImportDef& def, int& br, int& bc) {
   const int k = std::max(def.block_px, 1);
-  const int br = (image.rows + k - 1) / k, bc = (image.cols + k - 1) / k;
+  br = (image.rows + k - 1) / k, bc = (image.cols + k - 1) / k;
   std::vector<std::uint8_t> occ(static_cast<std::size_t>(br) * bc, 0);
   for (int r = 0; r < image.rows; ++r)
     for (int c = 0; c < image.cols; ++c)
       if (image.pixels[static_cast<std::size_t>(r) * image.cols + c] > def.threshold)
         occ[static_cast<std::size_t>(r / k) * bc + c / k] = 1;
+  return occ;
+}
+
+}  // namespace
+
+std::vector<int> label_components(const GrayImage& image, const MapImportDef& def, int& count) {
+  int br = 0, bc = 0;
+  const auto occ = occupied_blocks(image, def, br, bc);
+  std::vector<int> label(occ.size(), -1);
+  std::vector<std::size_t> stack;
+  count = 0;
+  for (std::size_t start = 0; start < occ.size(); ++start) {
+    if (!occ[start] || label[start] >= 0) continue;
+    label[start] = count;
+    stack.assign(1, start);
+    while (!stack.empty()) {
+      const std::size_t i = stack.back();
+      stack.pop_back();
+      const int r = static_cast<int>(i) / bc, c = static_cast<int>(i) % bc;
+      for (int dr = -1; dr <= 1; ++dr)
+        for (int dc = -1; dc <= 1; ++dc) {
+          const int rr = r + dr, cc = c + dc;
+          if (rr < 0 || cc < 0 || rr >= br || cc >= bc) continue;
+          const std::size_t j = static_cast<std::size_t>(rr) * bc + cc;
+          if (occ[j] && label[j] < 0) label[j] = count, stack.push_back(j);
+        }
+    }
+    ++count;
+  }
+  return label;
+}
+
+std::vector<PixelRect> merge_occupied(const GrayImage& image, const MapImportDef& def) {
+  const int k = std::max(def.block_px, 1);
+  int br = 0, bc = 0;
+  const auto occ = occupied_blocks(image, def, br, bc);
   // Open rectangles keyed by their column run [c0, c1) in block units.
   struct Open {
     int c0, c1, r0;
@@ -312,6 +352,9 @@ std::vector<PixelRect> merge_occupied(const GrayImage& image, const MapImportDef
 
 std::vector<ObstacleDef> obstacles_from_image(const GrayImage& image, const Homography& h,
                                               const MapImportDef& def) {
+  int components = 0;
+  const auto label = label_components(image, def, components);
+  const int k = std::max(def.block_px, 1), bc = (image.cols + k - 1) / k;
   std::vector<ObstacleDef> out;
   for (const auto& rc : merge_occupied(image, def)) {
     const double r0 = rc.row - 0.5, r1 = rc.row + rc.rows - 0.5, c0 = rc.col - 0.5,
@@ -328,9 +371,37 @@ std::vector<ObstacleDef> obstacles_from_image(const GrayImage& image, const Homo
     if (area2 < 0) std::reverse(o.vertices.begin(), o.vertices.end());
     o.center = Vec2::Zero();
     for (const auto& v : o.vertices) o.center += v / 4.0;
+    // A rectangle is one connected run of blocks, so all of it lies in one component.
+    o.group = label[static_cast<std::size_t>(rc.row / k) * bc + rc.col / k];
     out.push_back(std::move(o));
   }
+  // The parts of a component are consecutive (sim::Obstacle::entity).
+  std::stable_sort(out.begin(), out.end(),
+                   [](const ObstacleDef& a, const ObstacleDef& b) { return a.group < b.group; });
   return out;
+}
+
+MapLevels map_levels(const GrayImage& image) {
+  std::array<std::int64_t, 256> hist{};
+  for (const auto p : image.pixels) ++hist[p];
+  MapLevels m;
+  std::int64_t first = -1, second = -1;
+  for (int v = 0; v < 256; ++v) {
+    if (hist[v] == 0) continue;
+    ++m.levels;
+    if (first < 0 || hist[v] > hist[first])
+      second = first, first = v;
+    else if (second < 0 || hist[v] > hist[second])
+      second = v;
+  }
+  const auto total = static_cast<double>(std::max<std::size_t>(image.pixels.size(), 1));
+  std::int64_t top2 = 0;
+  if (first >= 0) top2 += hist[first], m.low = m.high = static_cast<int>(first);
+  if (second >= 0)
+    top2 += hist[second], m.low = static_cast<int>(std::min(first, second)),
+                          m.high = static_cast<int>(std::max(first, second));
+  m.other_fraction = 1.0 - static_cast<double>(top2) / total;
+  return m;
 }
 
 std::string dataset_map_path(const DatasetDef& def) {
@@ -400,7 +471,18 @@ void load_dataset(Scenario& s, const GrayImage* map) {
     tracks = read_ewap_tracks(d, (dir / "obsmat.txt").string());
     if (map) {
       const Homography h = read_homography((dir / "H.txt").string());
-      auto obs = obstacles_from_image(*map, h, {d.map_threshold, d.map_block_px});
+      if (d.map_threshold < 0) {  // no threshold given: only a two-level map has an obvious one
+        const MapLevels lv = map_levels(*map);
+        if (lv.other_fraction > kMapOtherLevelsMax)
+          throw InputError(Diagnostic{dataset_map_path(d), 0, "map",
+                                      "not a two-level obstacle map: " + std::to_string(lv.levels) +
+                                          " grey levels, " + fmt_num(100.0 * lv.other_fraction) +
+                                          " % of the pixels outside the two commonest (" +
+                                          std::to_string(lv.low) + " and " + std::to_string(lv.high) +
+                                          ") — a photograph? Give dataset.map_threshold (pixels above it are "
+                                          "obstacles) to use it anyway"});
+      }
+      auto obs = obstacles_from_image(*map, h, {d.map_threshold < 0 ? 127 : d.map_threshold, d.map_block_px});
       for (auto& o : obs) o.line = d.line;
       s.obstacles.insert(s.obstacles.end(), obs.begin(), obs.end());
     }

@@ -35,6 +35,15 @@ bool Episode::next(Frame& out) {
   for (const RayHit& h : out.lidar.hits)
     if (h.kind == HitKind::Obstacle && h.id >= 0 && static_cast<std::size_t>(h.id) < out.obstacle_seen.size())
       out.obstacle_seen[static_cast<std::size_t>(h.id)] = true;
+  // A grouped obstacle (one map object in convex parts) is seen when any part is: OR into the first
+  // part, then copy back to every part.
+  const auto& obs = world_.obstacles();
+  for (std::size_t i = 0; i < obs.size(); ++i)
+    if (obs[i].entity_id() != obs[i].id && out.obstacle_seen[i])
+      out.obstacle_seen[static_cast<std::size_t>(obs[i].entity_id())] = true;
+  for (std::size_t i = 0; i < obs.size(); ++i)
+    if (obs[i].entity_id() != obs[i].id)
+      out.obstacle_seen[i] = out.obstacle_seen[static_cast<std::size_t>(obs[i].entity_id())];
   ++frame_;
   return true;
 }

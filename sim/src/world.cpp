@@ -164,6 +164,9 @@ struct World::Impl {
   void add_obstacle(ObstacleDef def, bool generated, bool boundary) {
     Obstacle o;
     o.id = static_cast<int>(obstacles.size());
+    o.entity = def.group >= 0 && !obstacles.empty() && obstacles.back().shape.group == def.group
+                   ? obstacles.back().entity
+                   : o.id;
     o.shape = std::move(def);
     o.generated = generated;
     o.boundary = boundary;

@@ -62,8 +62,13 @@ bool is_scored_obstacle(const sim::Obstacle& o, const EvalDef& def) {
 
 double distance_to_entity(const sim::Frame& frame, std::span<const sim::Obstacle> obstacles, EntityRef e,
                           const Vec2& p, const EvalDef& def) {
-  if (e.kind == EntityKind::Obstacle)
-    return distance_to_obstacle(obstacles[static_cast<std::size_t>(e.id)].shape, p);
+  if (e.kind == EntityKind::Obstacle) {  // nearest of the entity's parts (consecutive, see sim::Obstacle)
+    double d = 1e300;
+    for (auto j = static_cast<std::size_t>(e.id); j < obstacles.size() && obstacles[j].entity_id() == e.id;
+         ++j)
+      d = std::min(d, distance_to_obstacle(obstacles[j].shape, p));
+    return d;
+  }
   if (e.kind == EntityKind::Person)
     return distance_to_disc(frame.people[static_cast<std::size_t>(e.id)].position, def.person_radius, p);
   return 1e300;
@@ -75,7 +80,7 @@ NearestEntity nearest_entity(const sim::Frame& frame, std::span<const sim::Obsta
   for (std::size_t i = 0; i < obstacles.size(); ++i) {
     if (!is_scored_obstacle(obstacles[i], def)) continue;
     const double d = distance_to_obstacle(obstacles[i].shape, p);
-    if (d < best.distance) best = {{EntityKind::Obstacle, static_cast<int>(i)}, d};
+    if (d < best.distance) best = {{EntityKind::Obstacle, obstacles[i].entity_id()}, d};
   }
   for (std::size_t i = 0; i < frame.people.size(); ++i) {
     const double d = distance_to_disc(frame.people[i].position, def.person_radius, p);

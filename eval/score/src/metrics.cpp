@@ -137,7 +137,9 @@ void HiddenRecallTracker::step(Interval& iv, EntityRef e, const sim::Frame& fram
       if (p >= frame.person_visible.size() || !frame.person_visible[p]) continue;
       const auto& ps = frame.people[p];
       if (!ps.reacting) continue;
-      const int target = e.kind == EntityKind::Obstacle ? ps.reacting_to_obstacle : ps.reacting_to_person;
+      int target = e.kind == EntityKind::Obstacle ? ps.reacting_to_obstacle : ps.reacting_to_person;
+      if (e.kind == EntityKind::Obstacle && target >= 0 && static_cast<std::size_t>(target) < obstacles_.size())
+        target = obstacles_[static_cast<std::size_t>(target)].entity_id();  // the part's whole obstacle
       if (target == e.id) {
         iv.eligible = true;
         break;
@@ -159,7 +161,7 @@ void HiddenRecallTracker::observe(const sim::Frame& frame,
                                   std::span<const predictor::Prediction> predictions) {
   if (person_iv_.size() < frame.people.size()) person_iv_.resize(frame.people.size());
   for (std::size_t i = 0; i < obstacle_iv_.size(); ++i) {
-    if (!is_scored_obstacle(obstacles_[i], def_)) continue;
+    if (!is_scored_obstacle(obstacles_[i], def_) || obstacles_[i].entity_id() != obstacles_[i].id) continue;
     step(obstacle_iv_[i], {EntityKind::Obstacle, static_cast<int>(i)}, frame, predictions);
   }
   for (std::size_t i = 0; i < frame.people.size(); ++i)

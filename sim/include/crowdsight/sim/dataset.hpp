@@ -98,10 +98,28 @@ struct PixelRect {
 /// the next block row has the identical run. Every occupied pixel is covered; no free block is.
 std::vector<PixelRect> merge_occupied(const GrayImage& image, const MapImportDef& def = {});
 
-/// Each merged rectangle mapped through H to a convex quadrilateral (polygon ObstacleDef, CCW).
+/// Connected components (8-neighbourhood) of the occupied blocks: a label per block (row-major,
+/// -1 = free), numbered in scan order; `count` receives their number.
+std::vector<int> label_components(const GrayImage& image, const MapImportDef& def, int& count);
+
+/// Each merged rectangle mapped through H to a convex quadrilateral (polygon ObstacleDef, CCW), with
+/// ObstacleDef::group = its connected component: one map object is one obstacle for scoring, in convex
+/// parts for Box2D. Parts of a component are consecutive, components in scan order.
 /// Pixel centres sit at integer (row, col), so a rectangle spans [row - 0.5, row + rows - 0.5].
 std::vector<ObstacleDef> obstacles_from_image(const GrayImage& image, const Homography& h,
                                               const MapImportDef& def = {});
+
+/// Grey-level statistics of a map image.
+struct MapLevels {
+  int levels = 0;             ///< distinct values
+  int low = 0, high = 0;      ///< the two commonest values
+  double other_fraction = 0;  ///< fraction of pixels at any other value (anti-aliasing, or a photograph)
+};
+MapLevels map_levels(const GrayImage& image);
+
+/// A map without an explicit threshold must be two-level: at most this fraction of its pixels off the
+/// two commonest values (seq_eth: 23 anti-aliased pixels of 307,200).
+inline constexpr double kMapOtherLevelsMax = 0.01;
 
 /// The map image an ewap dataset uses: DatasetDef::map, else path/map.png; "" for csv or map: none.
 std::string dataset_map_path(const DatasetDef& def);

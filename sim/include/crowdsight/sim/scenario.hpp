@@ -32,6 +32,8 @@ struct ObstacleDef {
   Vec2 half_extents{0.2, 0.2};        ///< m (box)
   double angle = 0.0;                 ///< rad (box)
   std::vector<Vec2> vertices;         ///< m, world frame (polygon, 3..8 vertices, convex)
+  int group = -1;                     ///< >= 0: consecutive parts with the same group are ONE obstacle (a map
+                                      ///< object decomposed into convex parts); -1: an obstacle of its own
   int line = 0;                       ///< YAML source line, for messages
 };
 
@@ -127,7 +129,7 @@ struct DatasetDef {
   double frame_rate = 0.0;           ///< Hz, ewap: t = frame / frame_rate; 0 = fitted from the velocity columns (dataset.hpp)
   double start = -1.0;               ///< s, recording time that becomes t = 0 (< 0: the first sample)
   double person_radius = 0.2;        ///< m, disc radius of replayed people
-  int map_threshold = 127;           ///< pixels > threshold are obstacles
+  int map_threshold = -1;            ///< pixels > threshold are obstacles; -1: 127, and the map must be two-level
   int map_block_px = 2;              ///< map cells of block_px x block_px pixels are merged into boxes
   double reaction_turn_rate = 0.5;   ///< rad/s, replayed turning above this near something counts as reacting
   double reaction_distance = 2.0;    ///< m, ... "near": a surface this close inside walker.reaction_fov ahead

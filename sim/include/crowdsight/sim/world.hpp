@@ -15,9 +15,12 @@ namespace crowdsight::sim {
 /// A static obstacle after random generation: authored and generated ones alike.
 struct Obstacle {
   int id = 0;            ///< index in World::obstacles()
+  int entity = -1;       ///< id of the first part of its ObstacleDef::group (World sets it; == id when
+                         ///< ungrouped, -1 = id): the ground-truth obstacle this part belongs to
   ObstacleDef shape;     ///< polygon vertices are world-frame; boxes keep center/half_extents/angle
   bool generated = false;
   bool boundary = false; ///< one of the world's bounding walls
+  int entity_id() const { return entity >= 0 ? entity : id; }  ///< parts of one entity are consecutive
   std::vector<Vec2> outline;  ///< m, world-frame corners counter-clockwise (box, polygon); empty for circles
   Vec2 bound_center = Vec2::Zero();  ///< m, centre of a circle enclosing the obstacle
   double bound_radius = 0.0;         ///< m, radius of that circle
