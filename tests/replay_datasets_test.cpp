@@ -399,17 +399,18 @@ TEST(ReplayMessages, ErrorsAndSummaryNameTheDatasetGivenNotAGeneratedFile) {
   EXPECT_EQ(run("replay " + dir.string() + " --robot 1.25,1.1 --out " + (dir / "bad").string(), log), 2)
       << read(log);
   std::string text = read(log);
-  EXPECT_EQ(text.find("replay_"), std::string::npos) << text;
+  EXPECT_EQ(text.find(".yaml"), std::string::npos) << text;
   EXPECT_NE(text.find(dir.string() + ": --robot 0: "), std::string::npos) << text;
   // A broken obsmat names obsmat.txt and its line.
   std::ofstream(dir / "obsmat.txt", std::ios::app) << "1 2 3\n";
   EXPECT_EQ(run("replay " + dir.string() + " --robot 0,3 --out " + (dir / "bad2").string(), log), 2);
   text = read(log);
   EXPECT_NE(text.find("obsmat.txt:"), std::string::npos) << text;
-  EXPECT_EQ(text.find("replay_"), std::string::npos) << text;
+  EXPECT_EQ(text.find(".yaml"), std::string::npos) << text;
   // summary.json's scenario is the directory given.
   const auto good = write_stream_with_block("messages_ok");
-  ASSERT_EQ(run("replay " + good.string() + " --robot 0,3 --no-ablations --out " + (good / "out").string(), log), 0)
+  ASSERT_EQ(
+      run("replay " + good.string() + " --robot 0,3 --no-ablations --out " + (good / "out").string(), log), 0)
       << read(log);
   const std::string summary = read(good / "out" / "summary.json");
   EXPECT_NE(summary.find("\"scenario\": \"" + good.string() + "\""), std::string::npos) << summary;

@@ -101,21 +101,21 @@ void add_replay(CLI::App& app, int argc, char** argv) {
     ro.out_dir = o->out;
     ro.command_line = o->command_line;
     for (const auto& r : o->robots) ro.poses.push_back(parse_pose(r));
+    if (o->poses > 0 && !o->robots.empty())
+      throw sim::InputError(sim::Diagnostic{"--poses", 0, "", "give --robot poses or --poses N, not both"});
+    ro.auto_poses = o->poses > 0 ? o->poses : (o->robots.empty() && !yaml ? 3 : 0);
     try {
       ro.scenario = sim::parse_scenario(text, file, /*load_data=*/false);
       if (o->frame_rate > 0) ro.scenario.dataset.frame_rate = o->frame_rate;
       sim::load_dataset(ro.scenario);
+      eval::run_replay(ro, std::cout);
     } catch (const sim::InputError& e) {
       if (yaml) throw;
       auto ds = e.diagnostics();
       for (auto& d : ds)
-        if (d.file == file) d.line = 0;
+        if (d.file == file) d.line = 0;  // a line of the generated text
       throw sim::InputError(std::move(ds));
     }
-    if (o->poses > 0 && !o->robots.empty())
-      throw sim::InputError(sim::Diagnostic{"--poses", 0, "", "give --robot poses or --poses N, not both"});
-    ro.auto_poses = o->poses > 0 ? o->poses : (o->robots.empty() && !yaml ? 3 : 0);
-    eval::run_replay(ro, std::cout);
   });
 }
 
