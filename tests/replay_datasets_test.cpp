@@ -416,3 +416,38 @@ TEST(ReplayMessages, ErrorsAndSummaryNameTheDatasetGivenNotAGeneratedFile) {
   EXPECT_NE(summary.find("\"scenario\": \"" + good.string() + "\""), std::string::npos) << summary;
   EXPECT_EQ(summary.find(".yaml"), std::string::npos) << summary;
 }
+
+// ---- 6. the UCY form: obsmat in metres + H, 25 fps annotated every 10 frames, no map -------------
+
+TEST(ReplayUcyForm, NoMapScoresAgainstPeopleOnlyAndSaysSo) {
+  // Two groups crossing: 12 people, as zara/students recordings in their ewap form (no map.png).
+  std::vector<Walker> w;
+  for (int k = 0; k < 6; ++k) w.push_back({Vec2(-5.0, -0.6 + 0.4 * (k % 3)), Vec2(1.3, 0.0), 1.0 * k});
+  for (int k = 0; k < 6; ++k) w.push_back({Vec2(5.0, -0.4 + 0.4 * (k % 3)), Vec2(-1.2, 0.1), 1.0 * k + 0.5});
+  const auto dir = write_ewap("ucy", 25.0, 10, w);
+  ASSERT_FALSE(fs::exists(dir / "map.png"));
+  const sim::Scenario s = load(dir);
+  EXPECT_DOUBLE_EQ(s.dataset.frame_rate_used, 25.0);
+  EXPECT_TRUE(s.obstacles.empty());
+  EXPECT_LT(replayed_speed_error(s, w), 0.02);
+  const fs::path log = dir / "log.txt";
+  ASSERT_EQ(run("replay " + dir.string() + " --poses 2 --no-ablations --out " + (dir / "out").string(), log),
+            0)
+      << read(log);
+  const std::string text = read(log);
+  EXPECT_NE(text.find("frame rate 25 Hz, fitted"), std::string::npos) << text;
+  EXPECT_NE(text.find("no obstacle map: predictions are scored against people only"), std::string::npos)
+      << text;
+  EXPECT_NE(text.find("no map: people can only hide people"), std::string::npos) << text;
+  // No prediction is attributed to an obstacle entity.
+  std::istringstream pred(read(dir / "out" / "predictions.csv"));
+  std::string line;
+  std::getline(pred, line);
+  int rows = 0;
+  while (std::getline(pred, line)) {
+    ++rows;
+    const std::string entity = line.substr(line.rfind(',') + 1);
+    EXPECT_TRUE(entity == "-" || entity[0] == 'p') << line;
+  }
+  RecordProperty("predictions", rows);
+}

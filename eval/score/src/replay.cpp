@@ -36,6 +36,9 @@ std::string fmt(const char* f, auto... args) {
 ReplayReport run_replay(const ReplayOptions& o, std::ostream& log) {
   const auto t0 = std::chrono::steady_clock::now();
   for (const auto& n : o.scenario.dataset.notes) log << "[replay] " << n << "\n";
+  if (o.scenario.obstacles.empty() && !o.scenario.bounds.walls)
+    log << "[replay] no obstacle map: predictions are scored against people only (a prediction near no "
+           "person is Incorrect; Obstacle means the person whose swerve produced it)\n";
   std::vector<sim::Scenario> scenarios;
   std::vector<ReplayPose> poses = o.poses;
   if (poses.empty() && o.auto_poses > 0) {

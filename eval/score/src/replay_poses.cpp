@@ -81,6 +81,7 @@ PoseChoice choose_poses(const sim::Scenario& s, const PoseChoiceDef& def) {
               std::min(pc.people_clearance, k ? segment_distance(t[k - 1].p, t[k].p, c) : d);
           if (d > range) continue;
           in_range = true;
+          ++pc.samples_in_range;
           if (t[k].obstacle <= def.near_obstacle &&
               to_obstacle[static_cast<std::size_t>(t[k].nearest)] <= range) {
             near = true;
@@ -106,6 +107,7 @@ PoseChoice choose_poses(const sim::Scenario& s, const PoseChoiceDef& def) {
   std::stable_sort(cands.begin(), cands.end(), [](const PoseCandidate& a, const PoseCandidate& b) {
     if (a.near_obstacles != b.near_obstacles) return a.near_obstacles > b.near_obstacles;
     if (a.people_in_range != b.people_in_range) return a.people_in_range > b.people_in_range;
+    if (a.samples_in_range != b.samples_in_range) return a.samples_in_range > b.samples_in_range;
     return a.people_clearance > b.people_clearance;
   });
   const double sep = def.separation > 0 ? def.separation : range;
@@ -124,7 +126,7 @@ std::string describe_pose_choice(const PoseChoice& ch, double range_max) {
   std::snprintf(buf, sizeof buf,
                 "[replay] poses chosen from %d grid points: %d rejected because someone walks within %.2f m "
                 "(robot + person radius + margin), %d too near an obstacle; ranked by people within %.1f m "
-                "%s\n",
+                "%s, then recorded samples in range\n",
                 ch.candidates, ch.walked_through, ch.required_clearance, ch.in_obstacle, range_max,
                 ch.map ? "next to a mapped obstacle, then all people in range"
                        : "(no map: people can only hide people)");
@@ -139,9 +141,9 @@ std::string describe_pose_choice(const PoseChoice& ch, double range_max) {
     std::snprintf(
         buf, sizeof buf,
         "[replay] pose %zu: (%.2f, %.2f, %.0f deg): %d people pass within %.1f m, %d of them within "
-        "%.1f m of a mapped obstacle; nobody closer than %.2f m; %s\n",
+        "%.1f m of a mapped obstacle; %d samples in range; nobody closer than %.2f m; %s\n",
         k, c.pose.x, c.pose.y, c.pose.yaw * 180.0 / 3.141592653589793, c.people_in_range, range_max,
-        c.near_obstacles, ch.near_obstacle, c.people_clearance, obs.c_str());
+        c.near_obstacles, ch.near_obstacle, c.samples_in_range, c.people_clearance, obs.c_str());
     s += buf;
   }
   if (ch.chosen.empty()) s += "[replay] no pose satisfies the constraints: give --robot X,Y\n";

@@ -28,9 +28,11 @@ struct PoseChoiceDef {
 /// One candidate pose and its score terms.
 struct PoseCandidate {
   ReplayPose pose;
-  int people_in_range = 0;  ///< recorded people with a sample within the LiDAR range of the pose
-  int near_obstacles =
-      0;  ///< ... of whom, while in range, within near_obstacle of a mapped obstacle in range
+  /// recorded people with a sample within the LiDAR range of the pose
+  int people_in_range = 0;
+  /// ... of whom, while in range, within near_obstacle of a mapped obstacle in range
+  int near_obstacles = 0;
+  int samples_in_range = 0;       ///< recorded samples within the LiDAR range of the pose (exposure)
   double people_clearance = 0;    ///< m, nearest approach of any track (its centre) to the pose
   double obstacle_clearance = 0;  ///< m, distance to the nearest mapped obstacle's surface (1e300: none)
 };
@@ -46,7 +48,8 @@ struct PoseChoice {
 };
 
 /// Candidate poses on a grid over the walkable area (the recorded tracks' bounding box + 1 m), without
-/// anyone walking through the robot's disc, ranked by (near_obstacles, people_in_range) — occlusion
+/// anyone walking through the robot's disc, ranked by (near_obstacles, people_in_range,
+/// samples_in_range) — occlusion
 /// opportunities: people within LiDAR range next to mapped obstacles, or, without a map, people in range
 /// (people hide people) — and picked greedily at least `separation` apart. Yaw faces the mean of the
 /// counted samples. Uses the first `scenario.duration` seconds of the recording.
