@@ -13,6 +13,6 @@ add_library(crowdsight_sim
 )
 add_library(crowdsight::sim ALIAS crowdsight_sim)
 target_include_directories(crowdsight_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-find_package(ZLIB REQUIRED)  # map.png of recorded datasets (src/png_gray.cpp)
+find_package(PNG REQUIRED)  # map.png of recorded datasets (src/png_gray.cpp), Debian libpng-dev
 target_link_libraries(crowdsight_sim PUBLIC crowdsight::predictor Eigen3::Eigen
-                      PRIVATE box2d::box2d yaml-cpp ZLIB::ZLIB crowdsight_warnings)
+                      PRIVATE box2d::box2d yaml-cpp PNG::PNG crowdsight_warnings)

@@ -37,6 +37,11 @@ bool inside(const sim::ObstacleDef& o, const Vec2& p) {
   return true;
 }
 
+std::string read_bytes(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
 void write(const fs::path& p, const std::string& text) {
   std::ofstream(p) << text;
 }
@@ -179,7 +184,7 @@ TEST(MapImport, KnownPixelLandsAtItsWorldPoint) {
   EXPECT_NEAR(p.y(), 5.25 / 1.029, 1e-12);
 }
 
-TEST(MapImport, ZlibPngReaderMatchesOpenCv) {
+TEST(MapImport, LibpngReaderMatchesOpenCv) {
   const auto dir = make_ewap("png");
   cv::Mat colour(37, 53, CV_8UC3, cv::Scalar(0, 0, 0));  // every filter type shows up on noise
   cv::randu(colour, cv::Scalar::all(0), cv::Scalar::all(256));
@@ -199,8 +204,23 @@ TEST(MapImport, ZlibPngReaderMatchesOpenCv) {
         ASSERT_EQ(a.pixels[static_cast<std::size_t>(r) * a.cols + c], m.at<std::uint8_t>(r, c))
             << p << " " << r << "," << c;
   }
+  // libpng reads what the hand-written decoder could not: 16-bit samples (two-level 0 / 65535 -> 0 / 255).
+  cv::Mat deep(20, 30, CV_16UC1, cv::Scalar(0));
+  deep(cv::Rect(5, 5, 10, 4)).setTo(65535);
+  cv::imwrite((dir / "deep.png").string(), deep);
+  const auto d16 = sim::read_png_gray((dir / "deep.png").string());
+  ASSERT_EQ(d16.rows, 20);
+  EXPECT_EQ(d16.pixels[6 * 30 + 7], 255);
+  EXPECT_EQ(d16.pixels[0], 0);
   std::ofstream(dir / "fake.png") << "not a png";
   EXPECT_THROW(sim::read_png_gray((dir / "fake.png").string()), sim::InputError);
+  std::ofstream(dir / "truncated.png") << read_bytes(dir / "map.png").substr(0, 60);
+  try {
+    sim::read_png_gray((dir / "truncated.png").string());
+    FAIL() << "a truncated PNG was accepted";
+  } catch (const sim::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("truncated.png: "), std::string::npos) << e.what();
+  }
   const std::string eth = std::string(CROWDSIGHT_SHARED_DIR) + "/data/real/eth/map.png";
   if (fs::exists(eth)) {
     const auto a = sim::read_png_gray(eth);

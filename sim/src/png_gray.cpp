@@ -1,100 +1,57 @@
-// A minimal PNG reader for dataset obstacle maps: non-interlaced, 8-bit, gray / gray+alpha / RGB /
-// RGBA (converted to gray by the maximum channel, so any marked colour counts). zlib inflates.
+// Obstacle-map PNGs decoded with libpng's simplified API (any bit depth, palette, interlacing,
+// alpha), converted to gray by the maximum colour channel so that any marked colour counts.
 #include <crowdsight/sim/dataset.hpp>
 #include <crowdsight/sim/diagnostics.hpp>
 
-#include <zlib.h>
+#include <png.h>
 
 #include <algorithm>
-#include <cstdlib>
 #include <fstream>
 #include <iterator>
 
 namespace crowdsight::sim {
 
-namespace {
-std::uint32_t be32(const unsigned char* p) {
-  return (std::uint32_t{p[0]} << 24) | (std::uint32_t{p[1]} << 16) | (std::uint32_t{p[2]} << 8) | p[3];
+GrayImage decode_png_gray(const std::uint8_t* data, std::size_t size, const std::string& name) {
+  auto fail = [&](const std::string& m) { return InputError(Diagnostic{name, 0, "", m}); };
+  if (size < 8 || png_sig_cmp(data, 0, 8) != 0) throw fail("not a PNG file");
+  png_image image{};
+  image.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_memory(&image, data, size)) {
+    const std::string why = image.message;
+    png_image_free(&image);
+    throw fail("cannot decode the PNG: " + why);
+  }
+  if (image.width == 0 || image.height == 0 || image.width > kMaxMapSide || image.height > kMaxMapSide ||
+      static_cast<std::uint64_t>(image.width) * image.height > kMaxMapPixels) {
+    png_image_free(&image);
+    throw fail("PNG size " + std::to_string(image.width) + " x " + std::to_string(image.height) +
+               " out of range (at most " + std::to_string(kMaxMapSide) + " per side, " +
+               std::to_string(kMaxMapPixels) + " pixels)");
+  }
+  image.format = PNG_FORMAT_RGBA;  // alpha kept apart (not composited), then ignored
+  std::vector<std::uint8_t> rgba(PNG_IMAGE_SIZE(image));
+  if (!png_image_finish_read(&image, nullptr, rgba.data(), 0, nullptr)) {
+    const std::string why = image.message;
+    png_image_free(&image);
+    throw fail("corrupt PNG: " + why);
+  }
+  GrayImage img;
+  img.rows = static_cast<int>(image.height);
+  img.cols = static_cast<int>(image.width);
+  img.pixels.resize(static_cast<std::size_t>(image.width) * image.height);
+  for (std::size_t i = 0; i < img.pixels.size(); ++i) {
+    const std::uint8_t* px = &rgba[4 * i];
+    img.pixels[i] = std::max({px[0], px[1], px[2]});
+  }
+  png_image_free(&image);
+  return img;
 }
-int paeth(int a, int b, int c) {
-  const int p = a + b - c, pa = std::abs(p - a), pb = std::abs(p - b), pc = std::abs(p - c);
-  return pa <= pb && pa <= pc ? a : pb <= pc ? b : c;
-}
-}  // namespace
 
 GrayImage read_png_gray(const std::string& path) {
-  auto fail = [&](const std::string& m) { return InputError(Diagnostic{path, 0, "", m}); };
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw fail("no such image file (or unreadable)");
-  const std::vector<unsigned char> d((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  static const unsigned char sig[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-  if (d.size() < 8 || !std::equal(sig, sig + 8, d.begin())) throw fail("not a PNG file");
-  std::uint32_t w = 0, h = 0;
-  int depth = 0, color = -1, interlace = 0;
-  std::vector<unsigned char> idat;
-  for (std::size_t i = 8; i + 12 <= d.size();) {
-    const std::uint32_t n = be32(&d[i]);
-    if (i + 12 + n > d.size()) throw fail("truncated PNG chunk");
-    const std::string type(d.begin() + static_cast<long>(i) + 4, d.begin() + static_cast<long>(i) + 8);
-    const unsigned char* p = &d[i + 8];
-    if (type == "IHDR" && n >= 13) {
-      w = be32(p), h = be32(p + 4), depth = p[8], color = p[9], interlace = p[12];
-    } else if (type == "IDAT") {
-      idat.insert(idat.end(), p, p + n);
-    } else if (type == "IEND") {
-      break;
-    }
-    i += 12 + n;
-  }
-  const int channels = color == 0 ? 1 : color == 4 ? 2 : color == 2 ? 3 : color == 6 ? 4 : 0;
-  if (channels == 0 || depth != 8 || interlace != 0)
-    throw fail("unsupported PNG (need 8-bit gray, gray+alpha, RGB or RGBA, non-interlaced)");
-  if (w == 0 || h == 0 || w > 20000 || h > 20000) throw fail("PNG size out of range");
-  const std::size_t stride = static_cast<std::size_t>(w) * channels;
-  std::vector<unsigned char> raw((stride + 1) * h);
-  uLongf len = static_cast<uLongf>(raw.size());
-  if (uncompress(raw.data(), &len, idat.data(), static_cast<uLong>(idat.size())) != Z_OK || len != raw.size())
-    throw fail("corrupt PNG image data");
-  GrayImage img;
-  img.rows = static_cast<int>(h);
-  img.cols = static_cast<int>(w);
-  img.pixels.resize(static_cast<std::size_t>(w) * h);
-  std::vector<unsigned char> prev(stride, 0), cur(stride);
-  for (std::uint32_t r = 0; r < h; ++r) {
-    const unsigned char* line = &raw[r * (stride + 1)];
-    const int filter = line[0];
-    for (std::size_t x = 0; x < stride; ++x) {
-      const int a = x >= static_cast<std::size_t>(channels) ? cur[x - channels] : 0, b = prev[x],
-                c = x >= static_cast<std::size_t>(channels) ? prev[x - channels] : 0;
-      int v = line[1 + x];
-      switch (filter) {
-        case 0:
-          break;
-        case 1:
-          v += a;
-          break;
-        case 2:
-          v += b;
-          break;
-        case 3:
-          v += (a + b) / 2;
-          break;
-        case 4:
-          v += paeth(a, b, c);
-          break;
-        default:
-          throw fail("corrupt PNG (bad filter type)");
-      }
-      cur[x] = static_cast<unsigned char>(v & 0xff);
-    }
-    for (std::uint32_t c = 0; c < w; ++c) {
-      const unsigned char* px = &cur[static_cast<std::size_t>(c) * channels];
-      const int colour = channels >= 3 ? 3 : 1;
-      img.pixels[static_cast<std::size_t>(r) * w + c] = *std::max_element(px, px + colour);
-    }
-    std::swap(prev, cur);
-  }
-  return img;
+  if (!in) throw InputError(Diagnostic{path, 0, "", "no such image file (or unreadable)"});
+  const std::vector<std::uint8_t> d((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return decode_png_gray(d.data(), d.size(), path);
 }
 
 }  // namespace crowdsight::sim

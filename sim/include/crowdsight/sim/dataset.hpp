@@ -1,7 +1,7 @@
 // Recorded pedestrian datasets: the BIWI "ewap" format (obsmat.txt, H.txt, map.png) and plain CSV
 // tracks. load_scenario() resolves a scenario's `dataset:` through load_dataset(), so every verb
 // (validate, run, batch, replay) sees the recorded people and the map; the PNG map is decoded with
-// zlib (read_png_gray), no image library.
+// libpng (read_png_gray).
 //
 // ewap conventions (verified on seq_eth, see eval/README.md "Replaying real pedestrians"):
 //   obsmat.txt  rows `frame id pos_x pos_z pos_y v_x v_z v_y` (metres, m/s; z unused), t = frame / fps
@@ -12,6 +12,7 @@
 #include <crowdsight/sim/scenario.hpp>
 
 #include <Eigen/Core>
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -79,8 +80,15 @@ struct GrayImage {
   std::vector<std::uint8_t> pixels;
 };
 
-/// Decode a PNG (non-interlaced, 8-bit gray / gray+alpha / RGB / RGBA; colour -> max channel) with
-/// zlib. Throws InputError naming the file.
+/// Largest map accepted: pixels per side and in all.
+inline constexpr std::uint32_t kMaxMapSide = 20000;
+inline constexpr std::uint64_t kMaxMapPixels = 50'000'000;
+
+/// Decode a PNG held in memory with libpng (any bit depth, palette, interlacing; colour -> max
+/// channel, alpha ignored). `name` is used in messages. Throws InputError.
+GrayImage decode_png_gray(const std::uint8_t* data, std::size_t size, const std::string& name);
+
+/// decode_png_gray of a file. Throws InputError naming the file.
 GrayImage read_png_gray(const std::string& path);
 
 /// How an obstacle image becomes static geometry.

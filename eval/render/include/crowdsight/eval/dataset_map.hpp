@@ -1,5 +1,5 @@
 // Recorded datasets from the eval side. sim::load_scenario already resolves a scenario's `dataset:`
-// (sim decodes map.png with zlib); this adds an OpenCV reader for map images in any format OpenCV
+// (sim decodes map.png with libpng); this adds an OpenCV reader for map images in any format OpenCV
 // knows, for scenarios built in code.
 #pragma once
 
