@@ -168,6 +168,13 @@ TEST(FrameRate, AWrongGivenRateIsRefusedNamingTheFile) {
             0)
       << read(log);
   EXPECT_NE(read(log).find("frame rate 25 Hz as given"), std::string::npos) << read(log);
+  // A tracks CSV has times, not frame numbers: --frame-rate is refused there.
+  std::ofstream(dir / "t.csv") << "t,id,x,y\n0,1,0,0\n0.4,1,0.5,0\n";
+  EXPECT_EQ(run("replay " + (dir / "t.csv").string() + " --frame-rate 25 --robot 0,3 --out " +
+                    (dir / "o3").string(),
+                log),
+            2);
+  EXPECT_NE(read(log).find("--frame-rate: is for ewap recordings"), std::string::npos) << read(log);
 }
 
 TEST(FrameRate, ZeroVelocityColumnsNeedAGivenRate) {

@@ -106,6 +106,9 @@ void add_replay(CLI::App& app, int argc, char** argv) {
     ro.auto_poses = o->poses > 0 ? o->poses : (o->robots.empty() && !yaml ? 3 : 0);
     try {
       ro.scenario = sim::parse_scenario(text, file, /*load_data=*/false);
+      if (o->frame_rate > 0 && ro.scenario.dataset.format != sim::DatasetFormat::Ewap)
+        throw sim::InputError(sim::Diagnostic{
+            "--frame-rate", 0, "", "is for ewap recordings (frame numbers); a tracks CSV has times"});
       if (o->frame_rate > 0) ro.scenario.dataset.frame_rate = o->frame_rate;
       sim::load_dataset(ro.scenario);
       eval::run_replay(ro, std::cout);

@@ -121,7 +121,7 @@ enum class DatasetFormat { None, Ewap, Csv };
 
 /// The `dataset:` section: replay recorded people instead of (or besides) simulated ones.
 /// Loaded into Scenario::recorded / obstacles by sim::load_dataset (dataset.hpp); the map image of
-/// an ewap dataset is decoded by eval::resolve_dataset (OpenCV), so sim/ stays free of image codecs.
+/// an ewap dataset is decoded with libpng (read_png_gray).
 struct DatasetDef {
   DatasetFormat format = DatasetFormat::None;
   std::string path;                  ///< ewap: the sequence directory; csv: the tracks file `t,id,x,y[,vx,vy]`
