@@ -220,10 +220,12 @@ fs::path write_stream_with_block(const std::string& name, bool with_map = true) 
   return dir;
 }
 
+/// Nearest approach of any track to c over the scenario's duration (segments between samples).
 double min_track_distance(const sim::Scenario& s, const Vec2& c) {
   double best = 1e300;
   for (const auto& tr : s.recorded)
     for (std::size_t i = 0; i < tr.samples.size(); ++i) {
+      if (tr.samples[i].t > s.duration || (i > 0 && tr.samples[i - 1].t > s.duration)) continue;
       const Vec2 a = tr.samples[i].position, b = tr.samples[i ? i - 1 : 0].position;
       for (int k = 0; k <= 20; ++k) best = std::min(best, (a + (b - a) * (k / 20.0) - c).norm());
     }
@@ -457,4 +459,30 @@ TEST(ReplayUcyForm, NoMapScoresAgainstPeopleOnlyAndSaysSo) {
     EXPECT_TRUE(entity == "-" || entity[0] == 'p') << line;
   }
   RecordProperty("predictions", rows);
+}
+
+// ---- the real seq_eth recording, when present ------------------------------------------------------
+
+TEST(ReplayEth, FittedRateComponentsAndPosesOnTheRealRecording) {
+  const fs::path eth = fs::path(CROWDSIGHT_SHARED_DIR) / "data" / "real" / "eth";
+  if (!fs::exists(eth / "obsmat.txt"))
+    GTEST_SKIP() << "ETH walking-pedestrians data not found at " << eth.string() << " (see SOURCE.md there)";
+  sim::Scenario s = load(eth);
+  EXPECT_DOUBLE_EQ(s.dataset.frame_rate_used, 15.0);  // SOURCE.md: t = frame / 15
+  const auto fit = sim::fit_frame_rate(sim::read_ewap_obsmat((eth / "obsmat.txt").string(), 1.0));
+  EXPECT_NEAR(fit.rate, 15.0, 0.01);
+  std::vector<int> groups;
+  for (const auto& o : s.obstacles)
+    if (groups.empty() || groups.back() != o.group) groups.push_back(o.group);
+  // seq_eth's walls and planter edges touch: the map is 2 connected objects in 93 convex parts.
+  EXPECT_EQ(groups.size(), 2u);
+  EXPECT_EQ(s.obstacles.size(), 93u);
+  s.duration = 120.0;
+  const auto ch = eval::choose_poses(s);
+  ASSERT_EQ(ch.chosen.size(), 3u);
+  for (const auto& c : ch.chosen) {
+    EXPECT_GT(min_track_distance(s, Vec2(c.pose.x, c.pose.y)), ch.required_clearance);
+    EXPECT_GT(c.people_in_range, 0);
+  }
+  EXPECT_GT(ch.chosen[0].near_obstacles, 0);
 }
