@@ -474,7 +474,7 @@ TEST(ReplayEth, FittedRateComponentsAndPosesOnTheRealRecording) {
   std::vector<int> groups;
   for (const auto& o : s.obstacles)
     if (groups.empty() || groups.back() != o.group) groups.push_back(o.group);
-  // seq_eth's walls and planter edges touch: the map is 2 connected objects in 93 convex parts.
+  // seq_eth's walls and planter edges touch: the map is 2 connected outlines in 93 convex parts.
   EXPECT_EQ(groups.size(), 2u);
   EXPECT_EQ(s.obstacles.size(), 93u);
   s.duration = 120.0;
