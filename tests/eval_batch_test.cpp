@@ -1,6 +1,11 @@
 // crowdsight batch / merge end to end: determinism over --jobs, shards merged == one run, resume
-// after SIGKILL, refusal on a changed configuration, output schemas.
+// after SIGKILL, refusal on a changed configuration, output schemas, manifest errors. summary.json and
+// manifest.json are read with nlohmann-json, as any consumer would.
+#include <crowdsight/eval/batch.hpp>
+#include <crowdsight/eval/hashing.hpp>
+
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <signal.h>
 #include <sys/wait.h>
@@ -48,19 +53,22 @@ int run(const std::string& args, const fs::path& log) {
   return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
 }
 
-std::string field(const std::string& json, const std::string& key) {
-  std::smatch m;
-  if (!std::regex_search(json, m, std::regex("\n  \"" + key + "\": (\"[^\"]*\"|[^,\n]+)"))) return "";
-  return m[1];
+using Json = nlohmann::ordered_json;
+
+/// DIR/summary.json parsed; a parse error fails the calling test.
+Json summary(const fs::path& out) {
+  return Json::parse(slurp(out / "summary.json"));
 }
 
 std::string result_hash(const fs::path& out) {
-  return field(slurp(out / "summary.json"), "result_hash");
+  return summary(out).value("result_hash", "");
 }
 
 /// summary.json without the run-dependent `run` object.
-std::string summary_sans_run(const fs::path& out) {
-  return std::regex_replace(slurp(out / "summary.json"), std::regex("\n  \"run\": [^\n]*"), "");
+Json summary_sans_run(const fs::path& out) {
+  Json j = summary(out);
+  j.erase("run");
+  return j;
 }
 
 std::size_t seed_files(const fs::path& out) {
@@ -86,7 +94,7 @@ TEST(EvalBatch, ResultHashDoesNotDependOnJobs) {
               0)
         << slurp(d / "log.txt");
     hashes[i] = result_hash(out);
-    EXPECT_EQ(hashes[i].size(), 66u);  // 64 hex digits in quotes
+    EXPECT_EQ(hashes[i].size(), 64u);  // 64 hex digits
   }
   EXPECT_EQ(hashes[0], hashes[1]);
   EXPECT_EQ(hashes[0], hashes[2]);
@@ -205,33 +213,92 @@ TEST(EvalBatch, CliEndToEndOutputsAndSchemas) {
   EXPECT_EQ(
       first_line("predictions.csv"),
       "seed,time,x,y,distance,band,class,error,cost,timestamp,kind,source_track,sampling,pred_id,fused_count,"
-      "entity");
+      "entity,class_location");
   EXPECT_EQ(first_line("scatter.csv"), "error,cost,class");
   EXPECT_EQ(first_line("cost_bins.csv"), "sampling,class,cost_min,cost_max,count,mean_error_m");
-  const std::string js = slurp(out / "summary.json");
+  const std::string text = slurp(out / "summary.json");
+  const Json js = Json::parse(text);
   for (const char* k : {"scenario", "first_seed", "seeds", "predictions", "bands", "incorrect_pct",
                         "mean_error_m", "hidden_recall", "lead_time_s_median", "ablations", "result_hash"})
-    EXPECT_FALSE(field(js, k).empty()) << k;
-  EXPECT_EQ(field(js, "seeds"), "3");
+    EXPECT_TRUE(js.contains(k) && !js[k].is_null()) << k;
+  // The documented field order (eval/README.md section 7) is kept.
+  std::vector<std::string> keys;
+  for (const auto& [k, v] : js.items()) keys.push_back(k);
+  const std::vector<std::string> expected_keys{"scenario",
+                                               "scenario_name",
+                                               "first_seed",
+                                               "seeds",
+                                               "frames",
+                                               "sampling_mode",
+                                               "predictions",
+                                               "beyond_range",
+                                               "obstacle_self",
+                                               "bands",
+                                               "incorrect_pct",
+                                               "mean_error_m",
+                                               "unseen_pct",
+                                               "mean_error_unseen_m",
+                                               "hidden_recall",
+                                               "hidden_recall_obstacles",
+                                               "hidden_recall_people",
+                                               "hidden",
+                                               "lead_time_s_median",
+                                               "lead_time_s",
+                                               "sampling",
+                                               "ablations",
+                                               "self_predictions",
+                                               "paper_table",
+                                               "per_frame",
+                                               "occupancy",
+                                               "occupancy_def",
+                                               "hidden_recall_matched",
+                                               "hidden_recall_matched_obstacles",
+                                               "matched_threshold",
+                                               "lead_time_v2",
+                                               "ci95",
+                                               "eval",
+                                               "config_hash",
+                                               "result_hash",
+                                               "run"};
+  EXPECT_EQ(keys, expected_keys);
+  EXPECT_EQ(js["seeds"], 3);
   for (const char* v : {"no_clearing", "no_fusion", "no_decay", "front_only", "side_only", "lidar_only"})
-    EXPECT_NE(js.find(std::string("\"") + v + "\": {"), std::string::npos) << v;
+    EXPECT_TRUE(js["ablations"].contains(v) && js["ablations"][v].is_object()) << v;
   // Each band's percentages sum to 100 (or the band is empty).
-  std::regex band(
-      "\"count\": ([0-9]+), \"agent_pct\": ([0-9.null]+), \"obstacle_pct\": ([0-9.null]+), "
-      "\"incorrect_pct\": ([0-9.null]+), \"unseen_pct\": ([0-9.null]+)");
   int bands = 0;
-  for (auto it = std::sregex_iterator(js.begin(), js.end(), band); it != std::sregex_iterator(); ++it) {
-    ++bands;
-    if ((*it)[1] == "0") continue;
-    double sum = 0;
-    for (int i = 2; i <= 5; ++i) sum += std::stod((*it)[i]);
-    EXPECT_NEAR(sum, 100.0, 0.05);
+  for (const Json* list :
+       {&js["bands"], &js["sampling"]["first"]["bands"], &js["sampling"]["frame"]["bands"]}) {
+    ASSERT_TRUE(list->is_array());
+    for (const auto& b : *list) {
+      ++bands;
+      if (b["count"] == 0) continue;
+      double sum = 0;
+      for (const char* c : {"agent_pct", "obstacle_pct", "incorrect_pct", "unseen_pct", "self_pct"})
+        sum += b[c].get<double>();
+      EXPECT_NEAR(sum, 100.0, 0.05);
+    }
   }
   EXPECT_EQ(bands, 6 * 3);  // headline + first + frame
+  // Number formatting is stable: percentages with at most 2 decimals, recall and errors at most 4,
+  // always with a decimal point, never an exponent ("12.5", "3.0", "0.715").
+  auto all_match = [&](const std::string& key, const std::string& number) {
+    const std::regex re("\"" + key + "\": ([^,\n}]+)");
+    int n = 0;
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), re); it != std::sregex_iterator();
+         ++it, ++n)
+      EXPECT_TRUE(std::regex_match((*it)[1].str(), std::regex(number + "|null|\\[")))  // [ = a ci95 pair
+          << key << ": " << (*it)[1];
+    return n;
+  };
+  EXPECT_GE(all_match("agent_pct", "-?[0-9]+\\.[0-9]{1,2}"), 18);
+  EXPECT_GE(all_match("incorrect_pct", "-?[0-9]+\\.[0-9]{1,2}"), 10);
+  EXPECT_GE(all_match("hidden_recall", "[0-9]+\\.[0-9]{1,4}"), 7);
+  EXPECT_GE(all_match("min_m", "[0-9]+\\.[0-9]{1,2}"), 18);
+  EXPECT_EQ(all_match("seeds", "[0-9]+"), 1);
   const std::string table = slurp(out / "table.md");
   EXPECT_NE(table.find("| 0.0-0.5 |"), std::string::npos);
   EXPECT_NE(table.find("| 2.5-3.0 |"), std::string::npos);
-  EXPECT_NE(table.find("66.67"), std::string::npos);  // the paper's numbers are beside ours
+  EXPECT_NE(table.find("| 66.7 |"), std::string::npos);  // the paper's numbers are beside ours
   // Bad input: exit code 2 with a message.
   EXPECT_EQ(run("batch " + sc.string() + " --seeds 3 --shard 3/3 --out " + (d / "x").string(), d / "log.txt"),
             2);
@@ -240,4 +307,182 @@ TEST(EvalBatch, CliEndToEndOutputsAndSchemas) {
             2);
   EXPECT_EQ(run("batch " + (d / "missing.yaml").string() + " --out " + (d / "x").string(), d / "log.txt"), 2);
   EXPECT_EQ(run("merge " + (d / "nothing").string() + " --out " + (d / "x").string(), d / "log.txt"), 2);
+}
+
+TEST(EvalBatch, ResultHashIsOfTheSeedFilesNotOfSummaryJson) {
+  const auto d = work_dir("hash_of_seeds");
+  const auto sc = short_scenario(d, 5);
+  const auto out = d / "out";
+  ASSERT_EQ(run("batch " + sc.string() + " --seeds 3 --no-ablations --out " + out.string(), d / "log.txt"), 0)
+      << slurp(d / "log.txt");
+  const std::string hash = result_hash(out);
+  // result_hash = SHA-256 of the seed files' bytes concatenated in seed order (eval/README.md section 8).
+  std::string seeds;
+  for (const char* f : {"seed_00000000.txt", "seed_00000001.txt", "seed_00000002.txt"})
+    seeds += slurp(out / "seeds" / f);
+  ASSERT_FALSE(seeds.empty());
+  EXPECT_EQ(hash, crowdsight::eval::sha256_hex(seeds));
+  // summary.json does not enter it: reformat it (compact, different values), then regenerate it from
+  // the seed files by a rerun (every seed reused) and by a merge.
+  Json tampered = summary(out);
+  tampered["result_hash"] = "0000";
+  tampered["predictions"] = -1;
+  std::ofstream(out / "summary.json", std::ios::trunc) << tampered.dump();
+  ASSERT_EQ(run("merge " + out.string() + " --out " + (d / "merged").string(), d / "log.txt"), 0)
+      << slurp(d / "log.txt");
+  EXPECT_EQ(result_hash(d / "merged"), hash);
+  fs::remove(out / "summary.json");
+  ASSERT_EQ(run("batch " + sc.string() + " --seeds 3 --no-ablations --out " + out.string(), d / "log.txt"),
+            0);
+  EXPECT_NE(slurp(d / "log.txt").find("3 seed(s) already done, 0 to run"), std::string::npos);
+  EXPECT_EQ(result_hash(out), hash);
+  EXPECT_EQ(summary_sans_run(out), summary_sans_run(d / "merged"));
+}
+
+TEST(EvalBatch, BadManifestIsRefusedNamingTheFileAndField) {
+  const auto d = work_dir("manifest");
+  const auto sc = short_scenario(d, 5);
+  const auto out = d / "out";
+  const std::string batch = "batch " + sc.string() + " --seeds 1 --no-ablations --out " + out.string();
+  ASSERT_EQ(run(batch, d / "log.txt"), 0) << slurp(d / "log.txt");
+  const fs::path mf = out / "manifest.json";
+  const Json good = Json::parse(slurp(mf));
+  EXPECT_EQ(good["format"], crowdsight::eval::kSeedFormatVersion);
+  EXPECT_EQ(good["shard"], "0/1");
+  EXPECT_EQ(good["seeds"], 1);
+  auto write = [&](const std::string& text) {
+    std::ofstream(mf, std::ios::binary | std::ios::trunc) << text;
+  };
+  auto refused = [&](const std::string& args, const std::string& expect) {
+    const std::string before = slurp(mf);
+    EXPECT_EQ(run(args, d / "log.txt"), 2) << slurp(d / "log.txt");
+    const std::string log = slurp(d / "log.txt");
+    EXPECT_NE(log.find(expect), std::string::npos) << "expected '" << expect << "' in:\n" << log;
+    EXPECT_EQ(slurp(mf), before) << "the bad manifest must be left as it was";
+  };
+  // Not JSON: file and line of the syntax error.
+  write("{\n  \"format\": 2,\n  \"config_hash\" \"abc\"\n}\n");
+  refused(batch, mf.string() + ":3: manifest: not valid JSON");
+  refused("merge " + out.string() + " --out " + (d / "m").string(),
+          mf.string() + ":3: manifest: not valid JSON");
+  write("");
+  refused(batch, mf.string() + ":1: manifest: not valid JSON");
+  write("[1, 2]\n");
+  refused(batch, mf.string() + ": manifest: must be a JSON object");
+  // A missing field, a field of the wrong type, a bad shard: named.
+  for (const char* key : {"config_hash", "seeds", "first_seed", "shard", "format"}) {
+    Json j = good;
+    j.erase(key);
+    write(j.dump(2));
+    refused(batch, mf.string() + ": " + key + ": required field is missing");
+  }
+  {
+    Json j = good;
+    j.erase("seeds");
+    write(j.dump(2));
+    refused("merge " + out.string() + " --out " + (d / "m").string(),
+            mf.string() + ": seeds: required field is missing");
+  }
+  Json j = good;
+  j["seeds"] = "three";
+  write(j.dump(2));
+  refused(batch, mf.string() + ": seeds: must be a non-negative integer, got \"three\"");
+  j = good;
+  j["first_seed"] = -4;
+  write(j.dump(2));
+  refused(batch, mf.string() + ": first_seed: must be a non-negative integer, got -4");
+  j = good;
+  j["shard"] = "2/2";
+  write(j.dump(2));
+  refused(batch, mf.string() + ": shard: must be \"k/N\"");
+  // The good manifest again (any valid JSON layout): accepted, nothing to rerun.
+  write(good.dump());
+  ASSERT_EQ(run(batch, d / "log.txt"), 0) << slurp(d / "log.txt");
+  EXPECT_NE(slurp(d / "log.txt").find("1 seed(s) already done, 0 to run"), std::string::npos);
+}
+
+TEST(EvalBatch, HelpShowsPlainFlagNamesAndOptionErrorsNameTheOptionOnce) {
+  const auto d = work_dir("flags");
+  ASSERT_EQ(run("batch --help", d / "help.txt"), 0);
+  const std::string help = slurp(d / "help.txt");
+  EXPECT_EQ(help.find('{'), std::string::npos) << "CLI11 default-value syntax leaked into --help:\n" << help;
+  for (const char* flag : {"--no-progress ", "--no-ablations ", "--ablations "})
+    EXPECT_NE(help.find(flag), std::string::npos) << flag << " missing from:\n" << help;
+  // The flags still do what they say.
+  const auto sc = short_scenario(d, 5);
+  ASSERT_EQ(
+      run("batch " + sc.string() + " --seeds 2 --no-ablations --out " + (d / "p").string(), d / "log.txt"),
+      0);
+  EXPECT_NE(slurp(d / "log.txt").find("[batch] 2/2 seeds"), std::string::npos) << slurp(d / "log.txt");
+  EXPECT_FALSE(summary(d / "p")["ablations"].contains("no_clearing"));
+  ASSERT_EQ(
+      run("batch " + sc.string() + " --seeds 2 --no-progress --out " + (d / "q").string(), d / "log.txt"), 0);
+  EXPECT_EQ(slurp(d / "log.txt").find("2/2 seeds"), std::string::npos) << slurp(d / "log.txt");
+  EXPECT_TRUE(summary(d / "q")["ablations"].contains("no_clearing"));
+  EXPECT_EQ(run("batch " + sc.string() + " --seeds 2 --ablations --no-ablations --out " + (d / "r").string(),
+                d / "log.txt"),
+            2);
+  // Bad option values: "--seeds: must be >= 1, got 0", not "--seeds: seeds: must be >= 1".
+  const std::pair<const char*, const char*> cases[] = {
+      {"--seeds 0", "--seeds: must be >= 1, got 0"},
+      {"--jobs -3", "--jobs: must be >= 0 (0 = all cores), got -3"},
+      {"--shard 3/3", "--shard: must be k/N with 0 <= k < N, got 3/3"},
+      {"--shard two", "--shard: expected k/N, got 'two'"}};
+  for (const auto& [args, message] : cases) {
+    EXPECT_EQ(run("batch " + sc.string() + " " + args + " --out " + (d / "x").string(), d / "log.txt"), 2)
+        << args;
+    const std::string log = slurp(d / "log.txt");
+    EXPECT_NE(log.find(message), std::string::npos) << args << ":\n" << log;
+    for (const char* twice : {"seeds: seeds", "jobs: jobs", "shard: shard"})
+      EXPECT_EQ(log.find(twice), std::string::npos) << log;
+  }
+  EXPECT_FALSE(fs::exists(d / "x" / "manifest.json"));
+}
+
+TEST(EvalBatch, EvalSectionSetsRangeBandsAndCell) {
+  // range_m 3 with 0.4 m bands: ceil(7.5) = 8 bands, the last one 2.8-3.0 m; no paper columns.
+  const auto d = work_dir("eval_section");
+  const auto sc = short_scenario(d, 4);
+  std::ofstream(sc, std::ios::app)
+      << "\neval: {range_m: 3.0, band_width_m: 0.4, cell_m: 0.2, correct_radius_m: 0.3}\n";
+  std::string dirs;
+  for (int k = 0; k < 2; ++k) {
+    const auto out = d / ("s" + std::to_string(k));
+    ASSERT_EQ(run("batch " + sc.string() + " --seeds 2 --no-ablations --shard " + std::to_string(k) +
+                      "/2 --out " + out.string(),
+                  d / "log.txt"),
+              0)
+        << slurp(d / "log.txt");
+    dirs += " " + out.string();
+  }
+  // Merge rebuilds the settings from the manifest (not the defaults).
+  ASSERT_EQ(run("merge" + dirs + " --out " + (d / "m").string(), d / "log.txt"), 0) << slurp(d / "log.txt");
+  const Json s = Json::parse(slurp(d / "m" / "summary.json"));
+  EXPECT_EQ(s["eval"]["correct_radius_m"], 0.3);
+  EXPECT_EQ(s["eval"]["band_width_m"], 0.4);
+  EXPECT_EQ(s["eval"]["max_range_m"], 3.0);
+  EXPECT_EQ(s["eval"]["cell_m"], 0.2);
+  ASSERT_EQ(s["bands"].size(), 8u);
+  EXPECT_EQ(s["bands"][7]["min_m"], 2.8);
+  EXPECT_EQ(s["bands"][7]["max_m"], 3.0);
+  const std::string table = slurp(d / "m" / "table.md");
+  EXPECT_NE(table.find("| 2.8-3.0 |"), std::string::npos) << table;
+  EXPECT_EQ(table.find("| paper |"), std::string::npos) << table;
+}
+
+TEST(EvalBatch, ScoringRangeDefaultsToTheLidarRange) {
+  // No eval: section, lidar.range_max 2.5: the table stops at 2.5 m (5 bands), not at a fixed 3 m.
+  const auto d = work_dir("eval_default_range");
+  const auto sc = short_scenario(d, 4);
+  std::string y = slurp(sc);
+  y = std::regex_replace(y, std::regex("range_max: *3\\.0"), "range_max: 2.5");
+  std::ofstream(sc) << y;
+  ASSERT_EQ(
+      run("batch " + sc.string() + " --seeds 1 --no-ablations --out " + (d / "o").string(), d / "log.txt"), 0)
+      << slurp(d / "log.txt");
+  EXPECT_NE(slurp(d / "log.txt").find("predictions within 2.5 m"), std::string::npos) << slurp(d / "log.txt");
+  EXPECT_EQ(Json::parse(slurp(d / "o" / "summary.json"))["eval"]["max_range_m"], 2.5);
+  const std::string table = slurp(d / "o" / "table.md");
+  EXPECT_NE(table.find("| 2.0-2.5 |"), std::string::npos) << table;
+  EXPECT_EQ(table.find("| 2.5-3.0 |"), std::string::npos) << table;
 }

@@ -2,6 +2,7 @@
 // automatic robot poses, connected-component maps, photo maps refused, messages naming the user's
 // input, the UCY form (no map). Every recording here is small and synthetic, written by the test.
 #include <crowdsight/eval/ground_truth.hpp>
+#include <crowdsight/eval/occupancy.hpp>
 #include <crowdsight/eval/replay.hpp>
 #include <crowdsight/sim/dataset.hpp>
 #include <crowdsight/sim/diagnostics.hpp>
@@ -374,6 +375,41 @@ TEST(MapComponents, ScoredAsOneObstacleSeenWhenAnyPartIsAndAtTheNearestPart) {
   EXPECT_EQ(n.distance, 0.0);
   EXPECT_NEAR(eval::distance_to_entity(f, obs, {eval::EntityKind::Obstacle, disc}, Vec2(2.0, 3.0), def), 0.4,
               0.06);
+
+  // Hidden-space occupancy (eval/README.md): the disc is one entity, known when it is seen, even in a
+  // frame whose seen flag is on its first part only (the entity's flag): its hidden north cells are
+  // not Static positives. With the entity unseen they are.
+  const auto disc_static_cells = [&](const sim::Frame& fr) {
+    eval::HiddenGrid grid(def);
+    grid.build(fr, obs);
+    const auto& w = grid.window();
+    int n = 0;
+    for (const auto& c : grid.cells()) {
+      const Vec2 p{w.origin_x + (c.index % w.width + 0.5) * w.resolution,
+                   w.origin_y + (c.index / w.width + 0.5) * w.resolution};
+      if (c.truth == eval::CellTruth::Static && (p - Vec2(2.0, 2.0)).norm() < 0.6) ++n;
+    }
+    return n;
+  };
+  sim::Frame g = f;
+  for (int id : disc_parts) g.obstacle_seen[static_cast<std::size_t>(id)] = id == disc;
+  EXPECT_EQ(disc_static_cells(g), 0);
+  g.obstacle_seen[static_cast<std::size_t>(disc)] = false;
+  EXPECT_GT(disc_static_cells(g), 10);
+  // The peak score of the entity looks near every part, not only the first.
+  eval::HiddenGrid grid(def);
+  grid.build(f, obs);
+  const auto& w = grid.window();
+  const auto peak_with_one_cell_at = [&](Vec2 p) {
+    std::vector<std::uint8_t> scores(static_cast<std::size_t>(w.width) * w.height, 0);
+    const int q = static_cast<int>(std::floor((p.x() - w.origin_x) / w.resolution));
+    const int r = static_cast<int>(std::floor((p.y() - w.origin_y) / w.resolution));
+    scores[static_cast<std::size_t>(r * w.width + q)] = 200;
+    return static_cast<int>(grid.peak(scores, f, obs, {eval::EntityKind::Obstacle, disc}));
+  };
+  EXPECT_EQ(peak_with_one_cell_at(Vec2(2.02, 2.72)), 200);  // 0.1-0.2 m north of the disc
+  EXPECT_EQ(peak_with_one_cell_at(Vec2(2.02, 1.28)), 200);  // ... south
+  EXPECT_EQ(peak_with_one_cell_at(Vec2(2.02, 3.52)), 0);    // about 0.9 m away
 }
 
 TEST(MapComponents, APhotographIsRefusedUnlessAThresholdIsGiven) {
@@ -452,10 +488,22 @@ TEST(ReplayUcyForm, NoMapScoresAgainstPeopleOnlyAndSaysSo) {
   std::istringstream pred(read(dir / "out" / "predictions.csv"));
   std::string line;
   std::getline(pred, line);
+  const auto columns = [](const std::string& l) {
+    std::vector<std::string> v;
+    std::stringstream ss(l);
+    for (std::string c; std::getline(ss, c, ',');) v.push_back(c);
+    return v;
+  };
+  const auto header = columns(line);
+  const auto at = std::find(header.begin(), header.end(), "entity");
+  ASSERT_NE(at, header.end()) << line;
+  const auto col = static_cast<std::size_t>(at - header.begin());
   int rows = 0;
   while (std::getline(pred, line)) {
     ++rows;
-    const std::string entity = line.substr(line.rfind(',') + 1);
+    const auto row = columns(line);
+    ASSERT_EQ(row.size(), header.size()) << line;
+    const std::string& entity = row[col];
     EXPECT_TRUE(entity == "-" || entity[0] == 'p') << line;
   }
   RecordProperty("predictions", rows);

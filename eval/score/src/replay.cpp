@@ -35,8 +35,8 @@ std::string fmt(const char* f, auto... args) {
 
 ReplayReport run_replay(const ReplayOptions& o, std::ostream& log) {
   const auto t0 = std::chrono::steady_clock::now();
-  for (const auto& n : o.scenario.dataset.notes) log << "[replay] " << n << "\n";
-  if (o.scenario.obstacles.empty() && !o.scenario.bounds.walls)
+  for (const auto& n : o.experiment.scenario.dataset.notes) log << "[replay] " << n << "\n";
+  if (o.experiment.scenario.obstacles.empty() && !o.experiment.scenario.bounds.walls)
     log << "[replay] no obstacle map: predictions are scored against people only (a prediction near no "
            "person is Incorrect; Obstacle means the person whose swerve produced it)\n";
   std::vector<sim::Scenario> scenarios;
@@ -44,23 +44,25 @@ ReplayReport run_replay(const ReplayOptions& o, std::ostream& log) {
   if (poses.empty() && o.auto_poses > 0) {
     PoseChoiceDef pd = o.pose_choice;
     pd.count = o.auto_poses;
-    const PoseChoice ch = choose_poses(o.scenario, pd);
-    log << describe_pose_choice(ch, o.scenario.lidar.range_max);
+    const PoseChoice ch = choose_poses(o.experiment.scenario, pd);
+    log << describe_pose_choice(ch, o.experiment.scenario.lidar.range_max);
     if (ch.chosen.empty())
       throw sim::InputError(
-          sim::Diagnostic{o.scenario.path, 0, "--poses",
+          sim::Diagnostic{o.experiment.scenario.path, 0, "--poses",
                           "no robot pose keeps clear of every track and obstacle; give --robot"});
     for (const auto& c : ch.chosen) poses.push_back(c.pose);
   }
-  if (poses.empty()) poses.push_back({o.scenario.robot.x, o.scenario.robot.y, o.scenario.robot.yaw});
-  sim::Bounds bounds = o.scenario.bounds;
-  if (o.scenario.dataset.auto_bounds)  // bounds from the data: make room for every pose too
+  if (poses.empty())
+    poses.push_back(
+        {o.experiment.scenario.robot.x, o.experiment.scenario.robot.y, o.experiment.scenario.robot.yaw});
+  sim::Bounds bounds = o.experiment.scenario.bounds;
+  if (o.experiment.scenario.dataset.auto_bounds)  // bounds from the data: make room for every pose too
     for (const auto& p : poses) {
       bounds.min = bounds.min.cwiseMin(Eigen::Vector2d(p.x - 1.0, p.y - 1.0));
       bounds.max = bounds.max.cwiseMax(Eigen::Vector2d(p.x + 1.0, p.y + 1.0));
     }
   for (std::size_t k = 0; k < poses.size(); ++k) {
-    sim::Scenario s = o.scenario;
+    sim::Scenario s = o.experiment.scenario;
     s.bounds = bounds;
     s.robot.x = poses[k].x, s.robot.y = poses[k].y, s.robot.yaw = poses[k].yaw;
     auto ds = sim::validate_scenario(s);
@@ -70,10 +72,10 @@ ReplayReport run_replay(const ReplayOptions& o, std::ostream& log) {
     }
     scenarios.push_back(std::move(s));
   }
-  const auto variants = make_variants(o.scenario.predictor, o.ablations);
+  const auto variants = make_variants(o.experiment.predictor, o.ablations);
   std::string pose_text;
   for (const auto& p : poses) pose_text += fmt("%.17g,%.17g,%.17g\n", p.x, p.y, p.yaw);
-  const std::string cfg = config_hash(o.scenario_text + "\nposes\n" + pose_text, variants, o.eval);
+  const std::string cfg = config_hash(o.scenario_text + "\nposes\n" + pose_text, variants, o.experiment.eval);
 
   ReplayReport rep;
   rep.per_pose.resize(poses.size());
@@ -82,30 +84,30 @@ ReplayReport run_replay(const ReplayOptions& o, std::ostream& log) {
   arena.execute([&] {
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, poses.size(), 1), [&](const auto& r) {
       for (std::size_t k = r.begin(); k != r.end(); ++k)
-        rep.per_pose[k] = evaluate_seed(scenarios[k], k, variants, o.eval);
+        rep.per_pose[k] = evaluate_seed(scenarios[k], k, variants, o.experiment.eval);
     });
   });
 
   const fs::path dir(o.out_dir);
   fs::create_directories(dir / "poses");
   RunInfo info;
-  info.scenario_path = o.scenario.path;
-  info.scenario_name = o.scenario.name;
+  info.scenario_path = o.experiment.scenario.path;
+  info.scenario_name = o.experiment.scenario.name;
   info.config_hash = cfg;
   info.first_seed = 0;
   info.seeds = static_cast<std::int64_t>(poses.size());
-  info.eval = o.eval;
+  info.eval = o.experiment.eval;
   info.jobs = jobs;
   info.command_line = o.command_line;
   info.seeds_run = info.seeds;
-  OutputWriter writer(dir.string(), o.eval);
+  OutputWriter writer(dir.string(), o.experiment.eval);
   std::string poses_csv = "pose,x,y,yaw_deg,frames,predictions_first,hidden_eligible,hidden_recalled\n";
   for (std::size_t k = 0; k < poses.size(); ++k) {
     const SeedResult& r = rep.per_pose[k];
-    const std::string text = serialize_seed(r, cfg, o.eval);
+    const std::string text = serialize_seed(r, cfg, o.experiment.eval);
     writer.add(r, text);
     Aggregate one;
-    one.add_seed(r, o.eval);
+    one.add_seed(r, o.experiment.eval);
     one.result_hash = hex64(fnv1a64(text));
     RunInfo pi = info;
     pi.first_seed = k;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <crowdsight/eval/batch.hpp>
+#include <crowdsight/eval/experiment.hpp>
 #include <crowdsight/sim/scenario.hpp>
 
 #include <iosfwd>
@@ -59,14 +60,13 @@ PoseChoice choose_poses(const sim::Scenario& scenario, const PoseChoiceDef& def 
 std::string describe_pose_choice(const PoseChoice& choice, double range_max);
 
 struct ReplayOptions {
-  sim::Scenario scenario;         ///< with its dataset loaded (sim::load_scenario does it)
-  std::string scenario_text;      ///< bytes describing the scenario, for the config hash
+  Experiment experiment;      ///< scenario with its dataset loaded (load_experiment does it), predictor, eval
+  std::string scenario_text;  ///< bytes describing the scenario, for the config hash
   std::vector<ReplayPose> poses;  ///< empty: auto_poses chosen poses, or the scenario's own robot pose
   int auto_poses = 0;             ///< > 0 and no poses: choose this many (choose_poses)
   PoseChoiceDef pose_choice;
   bool ablations = true;
   int jobs = 0;  ///< 0 = all cores
-  EvalDef eval;
   std::string out_dir;
   std::string command_line;
 };

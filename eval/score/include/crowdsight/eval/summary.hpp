@@ -1,9 +1,11 @@
-// Aggregating seed files into the batch's numbers, and summary.json (hand-written JSON).
+// Aggregating seed files into the batch's numbers, and summary.json (written with nlohmann-json).
 #pragma once
 
 #include <crowdsight/eval/batch.hpp>
+#include <crowdsight/eval/benchmark.hpp>
 
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,7 +24,14 @@ struct Aggregate {
   std::array<std::array<std::array<std::int64_t, kCostBins>, kClassCount>, 2> bin_count{};
   std::array<std::array<std::array<double, kCostBins>, kClassCount>, 2> bin_error{};
 
+  std::vector<SeedCompact> per_seed;  ///< what the bootstrap resamples, in seed order
+
   void add_seed(const SeedResult& r, const EvalDef& def);
+  /// The occlusion benchmark's numbers (computed once, on first use, after the last add_seed).
+  const Benchmark& benchmark(const EvalDef& def) const;
+
+ private:
+  mutable std::optional<Benchmark> benchmark_;
 };
 
 /// Cost bin of a cost in [0, 1] (the last bin includes 1).
@@ -41,9 +50,8 @@ struct RunInfo {
   std::int64_t seeds_run = 0, seeds_reused = 0;
 };
 
+/// summary.json's text: fields in a fixed order, 2-space indentation, numbers rounded to the
+/// decimals of eval/README.md section 7 and printed as the shortest decimal that reads back the same.
 std::string summary_json(const Aggregate& a, const RunInfo& info);
-
-/// JSON string literal with escapes.
-std::string json_string(const std::string& s);
 
 }  // namespace crowdsight::eval
