@@ -383,13 +383,13 @@ TEST(MapComponents, ScoredAsOneObstacleSeenWhenAnyPartIsAndAtTheNearestPart) {
     eval::HiddenGrid grid(def);
     grid.build(fr, obs);
     const auto& w = grid.window();
-    int n = 0;
+    int count = 0;
     for (const auto& c : grid.cells()) {
       const Vec2 p{w.origin_x + (c.index % w.width + 0.5) * w.resolution,
                    w.origin_y + (c.index / w.width + 0.5) * w.resolution};
-      if (c.truth == eval::CellTruth::Static && (p - Vec2(2.0, 2.0)).norm() < 0.6) ++n;
+      if (c.truth == eval::CellTruth::Static && (p - Vec2(2.0, 2.0)).norm() < 0.6) ++count;
     }
-    return n;
+    return count;
   };
   sim::Frame g = f;
   for (int id : disc_parts) g.obstacle_seen[static_cast<std::size_t>(id)] = id == disc;
