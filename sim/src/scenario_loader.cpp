@@ -594,7 +594,7 @@ int first_tab_indent_line(const std::string& text) {
 std::string section_of(const std::string& key) { return key.substr(0, key.find_first_of(".[")); }
 
 std::vector<Diagnostic> parse_into(const std::string& text, const std::string& file, Scenario& s,
-                                   const SectionParsers& sections) {
+                                   const SectionParsers& sections, bool load_data = true) {
   Sink sink(file);
   YAML::Node root;
   try {
@@ -622,7 +622,7 @@ std::vector<Diagnostic> parse_into(const std::string& text, const std::string& f
   }
   // Report in file order (sections are read in a fixed order, not the file's).
   std::stable_sort(ds.begin(), ds.end(), [](const Diagnostic& a, const Diagnostic& b) { return a.line < b.line; });
-  if (ds.empty() && s.dataset.format != DatasetFormat::None) {  // recorded people + map (dataset.hpp)
+  if (ds.empty() && load_data && s.dataset.format != DatasetFormat::None) {  // recorded people + map (dataset.hpp)
     try {
       load_dataset(s);
     } catch (const InputError& e) {
@@ -635,17 +635,17 @@ std::vector<Diagnostic> parse_into(const std::string& text, const std::string& f
 }  // namespace
 
 Scenario parse_scenario(const std::string& yaml_text, const std::string& file,
-                        const SectionParsers& sections) {
+                        const SectionParsers& sections, bool load_data) {
   Scenario s;
-  auto ds = parse_into(yaml_text, file, s, sections);
+  auto ds = parse_into(yaml_text, file, s, sections, load_data);
   if (!ds.empty()) throw InputError(std::move(ds));
   return s;
 }
 
 std::vector<Diagnostic> check_scenario_text(const std::string& yaml_text, const std::string& file,
-                                            Scenario* out, const SectionParsers& sections) {
+                                            Scenario* out, const SectionParsers& sections, bool load_data) {
   Scenario s;
-  auto ds = parse_into(yaml_text, file, s, sections);
+  auto ds = parse_into(yaml_text, file, s, sections, load_data);
   if (ds.empty() && out) *out = std::move(s);
   return ds;
 }

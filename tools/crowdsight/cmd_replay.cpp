@@ -3,11 +3,12 @@
 // scenario YAML with a dataset: section (its lidar/tracker/predictor settings apply). Recorded people
 // move as kinematic discs, the virtual robot's LiDAR and tracker work as in simulation, and every
 // predictor variant is scored with the batch protocol: same summary.json / table.md / CSVs as batch,
-// with "seed" = robot pose index. Without --robot: the scenario's pose, or for seq_eth the defaults
-// of eval/README.md ("Replaying real pedestrians").
+// with "seed" = robot pose index. Without --robot: --poses N (default 3) chosen from the data
+// (eval::choose_poses), or a scenario YAML's own pose.
 #include "commands.hpp"
 
 #include <crowdsight/eval/replay.hpp>
+#include <crowdsight/sim/dataset.hpp>
 #include <crowdsight/sim/diagnostics.hpp>
 #include <crowdsight/sim/scenario_loader.hpp>
 
@@ -27,6 +28,8 @@ struct ReplayCli {
   bool no_ablations = false;
   int jobs = 0;
   double duration = 0.0;
+  double frame_rate = 0.0;
+  int poses = 0;
   std::string command_line;
 };
 
@@ -56,8 +59,15 @@ void add_replay(CLI::App& app, int argc, char** argv) {
   cmd->add_option("DATASET", o->dataset, "ewap directory, tracks CSV, or scenario YAML with dataset:")
       ->required();
   cmd->add_option("--robot", o->robots, "Robot pose X,Y[,YAW_DEG] (repeatable)");
+  cmd->add_option("--poses", o->poses,
+                  "Choose N robot poses from the data (default without --robot: 3, or a YAML's own pose)")
+      ->check(CLI::Range(1, 100));
   cmd->add_option("--out,-o", o->out, "Output directory")->required();
   cmd->add_option("--duration", o->duration, "Seconds of the recording to play (default: all)");
+  cmd->add_option(
+         "--frame-rate", o->frame_rate,
+         "ewap frames per second (default: dataset.frame_rate, else fitted from the velocity columns)")
+      ->check(CLI::PositiveNumber);
   cmd->add_option("--jobs,-j", o->jobs, "Parallel poses (0 = all cores)");
   cmd->add_flag("--no-ablations", o->no_ablations, "Only the full predictor and the LiDAR-only baseline");
   cmd->callback([o] {
@@ -77,12 +87,14 @@ void add_replay(CLI::App& app, int argc, char** argv) {
     } else {
       if (!fs::exists(p, ec)) throw sim::InputError(sim::Diagnostic{o->dataset, 0, "", "no such dataset"});
       const bool dir = fs::is_directory(p, ec);
-      // A scenario in memory: the dataset with the default LiDAR/tracker/predictor settings.
+      // A scenario in memory: the dataset with the default LiDAR/tracker/predictor settings. Messages
+      // name what the user gave (the generated text has no file and its lines mean nothing to them).
       text = "name: replay_" + p.filename().string() + "\ndataset: {format: " + (dir ? "ewap" : "csv") +
              ", path: \"" + fs::absolute(p).lexically_normal().string() + "\"}\n";
-      file = (fs::absolute(p).parent_path() / ("replay_" + p.filename().string() + ".yaml")).string();
+      file = o->dataset;
     }
     if (o->duration > 0) text += "\nduration: " + std::to_string(o->duration) + "\n";
+    if (o->frame_rate > 0) text += "\n# --frame-rate " + std::to_string(o->frame_rate) + "\n";  // hashed
     eval::ReplayOptions ro;
     ro.scenario_text = text;
     ro.ablations = !o->no_ablations;
@@ -90,14 +102,24 @@ void add_replay(CLI::App& app, int argc, char** argv) {
     ro.out_dir = o->out;
     ro.command_line = o->command_line;
     for (const auto& r : o->robots) ro.poses.push_back(parse_pose(r));
-    ro.experiment = eval::parse_experiment(text, file);
-    fs::path norm = fs::absolute(p).lexically_normal();
-    if (norm.filename().empty()) norm = norm.parent_path();
-    const std::string name = norm.filename().string();
-    if (o->robots.empty() && !yaml && fs::exists(p / "obsmat.txt", ec) &&
-        (name == "eth" || name == "seq_eth"))
-      ro.poses = eval::default_eth_poses();
-    eval::run_replay(ro, std::cout);
+    if (o->poses > 0 && !o->robots.empty())
+      throw sim::InputError(sim::Diagnostic{"--poses", 0, "", "give --robot poses or --poses N, not both"});
+    ro.auto_poses = o->poses > 0 ? o->poses : (o->robots.empty() && !yaml ? 3 : 0);
+    try {
+      ro.experiment = eval::parse_experiment(text, file, /*load_data=*/false);
+      if (o->frame_rate > 0 && ro.experiment.scenario.dataset.format != sim::DatasetFormat::Ewap)
+        throw sim::InputError(sim::Diagnostic{
+            "--frame-rate", 0, "", "is for ewap recordings (frame numbers); a tracks CSV has times"});
+      if (o->frame_rate > 0) ro.experiment.scenario.dataset.frame_rate = o->frame_rate;
+      sim::load_dataset(ro.experiment.scenario);
+      eval::run_replay(ro, std::cout);
+    } catch (const sim::InputError& e) {
+      if (yaml) throw;
+      auto ds = e.diagnostics();
+      for (auto& d : ds)
+        if (d.file == file) d.line = 0;  // a line of the generated text
+      throw sim::InputError(std::move(ds));
+    }
   });
 }
 

@@ -164,9 +164,11 @@ std::vector<sim::Diagnostic> check_experiment_file(const std::string& path, Expe
   return ds;
 }
 
-Experiment parse_experiment(const std::string& yaml_text, const std::string& file) {
+Experiment parse_experiment(const std::string& yaml_text, const std::string& file, bool load_data) {
   Experiment x;
-  auto ds = check_experiment_text(yaml_text, file, &x);
+  Lines lines;
+  auto ds =
+      finish(sim::check_scenario_text(yaml_text, file, &x.scenario, sections(x, lines), load_data), x, lines);
   if (!ds.empty()) throw sim::InputError(std::move(ds));
   return x;
 }

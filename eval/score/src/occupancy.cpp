@@ -184,13 +184,14 @@ void HiddenGrid::build(const sim::Frame& frame, std::span<const sim::Obstacle> o
         if (inside(p)) cell = t;
       }
   };
-  // Cells inside an entity the LiDAR sees this frame are known, not hidden: they are left out.
+  // Cells inside an entity the LiDAR sees this frame are known, not hidden: they are left out. A map
+  // object in convex parts (sim::ObstacleDef::group) is one entity: seen when any part is.
   const auto known = static_cast<CellTruth>(kTruthCount);
   for (const auto& o : obstacles) {
     if (!is_scored_obstacle(o, def_)) continue;
     if ((o.bound_center - Vec2(rx, ry)).norm() > R + o.bound_radius + c) continue;
-    const bool seen =
-        static_cast<std::size_t>(o.id) < frame.obstacle_seen.size() && frame.obstacle_seen[o.id];
+    const auto ent = static_cast<std::size_t>(o.entity_id());
+    const bool seen = ent < frame.obstacle_seen.size() && frame.obstacle_seen[ent];
     mark(o.bound_center, o.bound_radius, seen ? known : CellTruth::Static,
          [&](const Vec2& p) { return distance_to_obstacle(o.shape, p) <= 0.0; });
   }
@@ -226,31 +227,41 @@ void HiddenGrid::accumulate(std::span<const std::uint8_t> scores, OccupancyCount
 
 std::uint8_t HiddenGrid::peak(std::span<const std::uint8_t> scores, const sim::Frame& frame,
                               std::span<const sim::Obstacle> obstacles, EntityRef e) const {
-  Vec2 centre;
-  double radius;
-  if (e.kind == EntityKind::Obstacle) {
-    const auto& o = obstacles[static_cast<std::size_t>(e.id)];
-    centre = o.bound_center;
-    radius = o.bound_radius;
-  } else {
-    centre = frame.people[static_cast<std::size_t>(e.id)].position;
-    radius = def_.person_radius;
-  }
-  radius += def_.correct_radius;
   const double c = def_.cell;
   const int W = window_.width, H = window_.height;
-  const int q0 = std::max(0, static_cast<int>(std::floor((centre.x() - radius - window_.origin_x) / c)));
-  const int q1 = std::min(W - 1, static_cast<int>(std::floor((centre.x() + radius - window_.origin_x) / c)));
-  const int r0 = std::max(0, static_cast<int>(std::floor((centre.y() - radius - window_.origin_y) / c)));
-  const int r1 = std::min(H - 1, static_cast<int>(std::floor((centre.y() + radius - window_.origin_y) / c)));
   std::uint8_t best = 0;
-  for (int r = r0; r <= r1; ++r)
-    for (int q = q0; q <= q1; ++q) {
-      const std::uint8_t s = scores[static_cast<std::size_t>(r * W + q)];
-      if (s <= best) continue;
-      const Vec2 p{window_.origin_x + (q + 0.5) * c, window_.origin_y + (r + 0.5) * c};
-      if (distance_to_entity(frame, obstacles, e, p, def_) <= def_.correct_radius) best = s;
+  // Max score over cells whose centre is within correct_radius of the shape `near` tests, inside the
+  // box around a circle that encloses it.
+  auto scan = [&](Vec2 centre, double radius, auto&& near) {
+    radius += def_.correct_radius;
+    const int q0 = std::max(0, static_cast<int>(std::floor((centre.x() - radius - window_.origin_x) / c)));
+    const int q1 =
+        std::min(W - 1, static_cast<int>(std::floor((centre.x() + radius - window_.origin_x) / c)));
+    const int r0 = std::max(0, static_cast<int>(std::floor((centre.y() - radius - window_.origin_y) / c)));
+    const int r1 =
+        std::min(H - 1, static_cast<int>(std::floor((centre.y() + radius - window_.origin_y) / c)));
+    for (int r = r0; r <= r1; ++r)
+      for (int q = q0; q <= q1; ++q) {
+        const std::uint8_t s = scores[static_cast<std::size_t>(r * W + q)];
+        if (s <= best) continue;
+        const Vec2 p{window_.origin_x + (q + 0.5) * c, window_.origin_y + (r + 0.5) * c};
+        if (near(p)) best = s;
+      }
+  };
+  if (e.kind == EntityKind::Obstacle) {
+    // Every part of the entity (consecutive, sim::Obstacle::entity_id): the entity's distance is the
+    // nearest part's, so the union of the parts' neighbourhoods is the entity's.
+    for (auto j = static_cast<std::size_t>(e.id); j < obstacles.size() && obstacles[j].entity_id() == e.id;
+         ++j) {
+      const auto& o = obstacles[j];
+      scan(o.bound_center, o.bound_radius,
+           [&](const Vec2& p) { return distance_to_obstacle(o.shape, p) <= def_.correct_radius; });
     }
+  } else {
+    scan(frame.people[static_cast<std::size_t>(e.id)].position, def_.person_radius, [&](const Vec2& p) {
+      return distance_to_entity(frame, obstacles, e, p, def_) <= def_.correct_radius;
+    });
+  }
   return std::min<std::uint8_t>(best, kScoreLevels - 1);
 }
 

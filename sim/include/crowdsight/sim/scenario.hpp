@@ -31,6 +31,8 @@ struct ObstacleDef {
   Vec2 half_extents{0.2, 0.2};        ///< m (box)
   double angle = 0.0;                 ///< rad (box)
   std::vector<Vec2> vertices;         ///< m, world frame (polygon, 3..8 vertices, convex)
+  int group = -1;                     ///< >= 0: consecutive parts with the same group are ONE obstacle (a map
+                                      ///< object decomposed into convex parts); -1: an obstacle of its own
   int line = 0;                       ///< YAML source line, for messages
 };
 
@@ -122,15 +124,15 @@ enum class DatasetFormat { None, Ewap, Csv };
 
 /// The `dataset:` section: replay recorded people instead of (or besides) simulated ones.
 /// Loaded into Scenario::recorded / obstacles by sim::load_dataset (dataset.hpp); the map image of
-/// an ewap dataset is decoded by eval::resolve_dataset (OpenCV), so sim/ stays free of image codecs.
+/// an ewap dataset is decoded with libpng (read_png_gray).
 struct DatasetDef {
   DatasetFormat format = DatasetFormat::None;
   std::string path;                  ///< ewap: the sequence directory; csv: the tracks file `t,id,x,y[,vx,vy]`
   std::string map;                   ///< ewap: obstacle image (default path/map.png; "none" = no map)
-  double frame_rate = 15.0;          ///< Hz, ewap: t = frame / frame_rate (seq_eth: 15, 6 frames per 0.4 s step)
+  double frame_rate = 0.0;           ///< Hz, ewap: t = frame / frame_rate; 0 = fitted from the velocity columns (dataset.hpp)
   double start = -1.0;               ///< s, recording time that becomes t = 0 (< 0: the first sample)
   double person_radius = 0.2;        ///< m, disc radius of replayed people
-  int map_threshold = 127;           ///< pixels > threshold are obstacles
+  int map_threshold = -1;            ///< pixels > threshold are obstacles; -1: 127, and the map must be two-level
   int map_block_px = 2;              ///< map cells of block_px x block_px pixels are merged into boxes
   double reaction_turn_rate = 0.5;   ///< rad/s, replayed turning above this near something counts as reacting
   double reaction_distance = 2.0;    ///< m, ... "near": a surface this close inside walker.reaction_fov ahead
@@ -138,6 +140,8 @@ struct DatasetDef {
   bool auto_bounds = false;          ///< no `world:` given: bounds from the data (+1 m), no walls
   bool whole_recording = false;      ///< no `duration:` given: play the whole recording
   bool resolved = false;             ///< tracks and map have been loaded into the scenario
+  double frame_rate_used = 0.0;      ///< Hz, set by load_dataset: the rate the tracks were read with
+  std::vector<std::string> notes;    ///< set by load_dataset: how the data was read, warnings (printed by replay)
   int line = 0;
 };
 

@@ -44,16 +44,18 @@ using SectionParsers = std::vector<SectionParser>;
 /// Throws InputError listing every problem found.
 Scenario load_scenario(const std::string& path, const SectionParsers& sections = {});
 
-/// Parse and validate YAML text; `file` is used in messages. Throws InputError.
+/// Parse and validate YAML text; `file` is used in messages. Throws InputError. With `load_data`
+/// false a `dataset:` is left unresolved: adjust it, then call load_dataset (dataset.hpp).
 Scenario parse_scenario(const std::string& yaml_text, const std::string& file,
-                        const SectionParsers& sections = {});
+                        const SectionParsers& sections = {}, bool load_data = true);
 
 /// Like load_scenario but returns every problem instead of throwing (for `crowdsight validate`).
 /// `out` receives the scenario when the returned list is empty.
 std::vector<Diagnostic> check_scenario_file(const std::string& path, Scenario* out = nullptr,
                                             const SectionParsers& sections = {});
 std::vector<Diagnostic> check_scenario_text(const std::string& yaml_text, const std::string& file,
-                                            Scenario* out = nullptr, const SectionParsers& sections = {});
+                                            Scenario* out = nullptr, const SectionParsers& sections = {},
+                                            bool load_data = true);
 
 /// Read only the given sections of a YAML file: a scenario (its other sections are not read) or a
 /// parameter file holding nothing but these sections (anything else is an unknown key). A scenario

@@ -23,8 +23,9 @@ struct Experiment {
 
 /// Parse and validate an experiment file. Throws sim::InputError listing every problem found.
 Experiment load_experiment(const std::string& path);
-/// Parse and validate YAML text; `file` is used in messages. Throws sim::InputError.
-Experiment parse_experiment(const std::string& yaml_text, const std::string& file);
+/// Parse and validate YAML text; `file` is used in messages. Throws sim::InputError. With `load_data`
+/// false a `dataset:` is left unresolved: adjust it, then call sim::load_dataset (sim/dataset.hpp).
+Experiment parse_experiment(const std::string& yaml_text, const std::string& file, bool load_data = true);
 /// Like load_experiment but returns every problem instead of throwing (`crowdsight validate`).
 std::vector<sim::Diagnostic> check_experiment_file(const std::string& path, Experiment* out = nullptr);
 std::vector<sim::Diagnostic> check_experiment_text(const std::string& yaml_text, const std::string& file,
