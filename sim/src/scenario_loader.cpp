@@ -327,18 +327,45 @@ void read_root(Sink& sink, const YAML::Node& root, Scenario& s) {
   }
   if (r.has("robot")) {
     MapReader w(sink, r.child("robot"), "robot");
-    YAML::Node pose = w.child("pose");
+    s.robot.line = w.line();
+    // `start` (issue 12, moving robot) is another name for `pose`; not both.
+    const bool has_start = w.has("start");
+    if (has_start && w.has("pose"))
+      sink.error(w.child("start"), "robot.start", "give either pose or start, not both");
+    const std::string pk = has_start ? "start" : "pose";
+    YAML::Node pose = w.child(pk);
     if (pose.IsDefined()) {
       if (!pose.IsSequence() || (pose.size() != 2 && pose.size() != 3)) {
-        sink.error(pose, "robot.pose", "expected [x, y] or [x, y, yaw_deg]");
+        sink.error(pose, "robot." + pk, "expected [x, y] or [x, y, yaw_deg]");
       } else {
         double yaw_deg = 0.0;
-        detail::decode(sink, pose[0], "robot.pose[0]", s.robot.x);
-        detail::decode(sink, pose[1], "robot.pose[1]", s.robot.y);
-        if (pose.size() == 3 && detail::decode(sink, pose[2], "robot.pose[2]", yaw_deg)) s.robot.yaw = yaw_deg * kDeg;
+        detail::decode(sink, pose[0], "robot." + pk + "[0]", s.robot.x);
+        detail::decode(sink, pose[1], "robot." + pk + "[1]", s.robot.y);
+        if (pose.size() == 3 && detail::decode(sink, pose[2], "robot." + pk + "[2]", yaw_deg))
+          s.robot.yaw = yaw_deg * kDeg;
       }
     }
     w.get_in("radius", s.robot.radius, 0.0, 10.0, true);
+    if (YAML::Node goal = w.child("goal"); goal.IsDefined()) {
+      s.robot.goal_line = Sink::line_of(goal);
+      if (!goal.IsSequence() || goal.size() != 2) {
+        sink.error(goal, "robot.goal", "expected [x, y]");
+      } else {
+        double gx = 0, gy = 0;
+        if (detail::decode(sink, goal[0], "robot.goal[0]", gx) &
+            detail::decode(sink, goal[1], "robot.goal[1]", gy)) {
+          s.robot.goal = {gx, gy};
+          s.robot.has_goal = true;
+        }
+      }
+    }
+    w.get_in("goal_tolerance", s.robot.goal_tolerance, 0.0, 100.0, true);
+    w.get_in("v_max", s.robot.v_max, 0.0, 100.0, true);
+    w.get_in("accel_max", s.robot.accel_max, 0.0, 1e3, true);
+    double omega_deg = s.robot.omega_max / kDeg;
+    if (w.get_in("omega_max_deg", omega_deg, 0.0, 1e5, true)) s.robot.omega_max = omega_deg * kDeg;
+    double alpha_deg = s.robot.alpha_max / kDeg;
+    if (w.get_in("alpha_max_deg", alpha_deg, 0.0, 1e6, true)) s.robot.alpha_max = alpha_deg * kDeg;
     w.finish();
   }
   if (r.has("lidar")) {
@@ -432,6 +459,8 @@ int line_at(const YAML::Node& root, const char* k0, const char* k1, int fallback
 SourceLines source_lines(const YAML::Node& root) {
   SourceLines l;
   l.robot_pose = line_at(root, "robot", "pose");
+  if (l.robot_pose == line_at(root, "robot", ""))
+    l.robot_pose = line_at(root, "robot", "start");  // no pose: start
   l.lidar_rate = line_at(root, "lidar", "rate_hz", line_at(root, "dt", ""));
   l.predictor = line_at(root, "predictor", "trigger_max_turn_rad");
   return l;
@@ -491,6 +520,15 @@ std::vector<Diagnostic> validate_with_lines(const Scenario& s, const SourceLines
     }
     if (obstacle_distance(o, robot) < s.robot.radius)
       sink.error(o.line, key, "the robot is inside (or touching) this obstacle");
+    if (s.robot.has_goal && (o.type != ShapeType::Polygon || o.vertices.size() >= 3) &&
+        obstacle_distance(o, s.robot.goal) < s.robot.radius)
+      sink.error(s.robot.goal_line, "robot.goal", "the goal is inside (or touching) " + key);
+  }
+  if (s.robot.has_goal) {
+    if (!inside_bounds(b, s.robot.goal, s.robot.radius))
+      sink.error(s.robot.goal_line, "robot.goal", "the goal is outside the world bounds");
+    if (s.dataset.format != DatasetFormat::None)
+      sink.error(s.robot.goal_line, "robot.goal", "a moving robot is not supported with a dataset: section");
   }
   for (std::size_t i = 0; i < s.people.size(); ++i) {
     const auto& p = s.people[i];
@@ -503,7 +541,9 @@ std::vector<Diagnostic> validate_with_lines(const Scenario& s, const SourceLines
           break;
         }
     if ((p.start - robot).norm() < p.radius + s.robot.radius)
-      sink.error(p.line, key + ".start", "person starts on top of the robot");
+      sink.error(
+          p.line, key + ".start",
+          std::string("person starts on top of the robot") + (s.robot.has_goal ? " (robot.start)" : ""));
     for (std::size_t k = 0; k < p.waypoints.size(); ++k)
       if (!inside_bounds(b, p.waypoints[k], p.radius))
         sink.error(p.line, key + ".waypoints[" + std::to_string(k) + "]", "waypoint is outside the world");

@@ -157,8 +157,12 @@ struct World::Impl {
   // --- replayed people (issue 5): ids [n_simulated, people.size()), kinematic, not walkers ---
   detail::Replay replay;
   std::size_t n_simulated = 0;
+  // --- the robot: fixed, or a kinematic unicycle (issue 12) ---
+  RobotState robot_state;
+  double cmd_v = 0.0, cmd_omega = 0.0;
+  std::optional<RobotContact> contact;
 
-  Vec2 robot_pos() const { return {scenario.robot.x, scenario.robot.y}; }
+  Vec2 robot_pos() const { return {robot_state.pose.x, robot_state.pose.y}; }
   std::string file() const { return scenario.path.empty() ? "<scenario>" : scenario.path; }
 
   void add_obstacle(ObstacleDef def, bool generated, bool boundary) {
@@ -242,6 +246,8 @@ struct World::Impl {
           if (b.max.x() - b.min.x() <= 2 * m || b.max.y() - b.min.y() <= 2 * m) break;
           d.center = {rng.uniform(b.min.x() + m, b.max.x() - m), rng.uniform(b.min.y() + m, b.max.y() - m)};
           if ((d.center - robot_pos()).norm() < g.keepout_radius + br) continue;
+          if (scenario.robot.has_goal && (d.center - scenario.robot.goal).norm() < g.keepout_radius + br)
+            continue;
           bool ok = true;
           for (const auto& o : obstacles)
             if ((d.center - o.bound_center).norm() < br + o.bound_radius + g.margin) {
@@ -383,6 +389,7 @@ struct World::Impl {
   }
 
   void create_robot() {
+    if (scenario.robot.has_goal) return;  // a moving robot is kinematic outside Box2D: contacts are recorded
     b2BodyDef bd;
     bd.type = b2_staticBody;
     bd.position = b2v(robot_pos());
@@ -395,7 +402,40 @@ struct World::Impl {
     robot->CreateFixture(&fd);
   }
 
+  /// Unicycle step of the moving robot, then the first-contact check (people and obstacles).
+  void move_robot() {
+    const RobotDef& r = scenario.robot;
+    const double dt = scenario.dt;
+    RobotState& st = robot_state;
+    const double v_cmd = std::clamp(cmd_v, 0.0, r.v_max);
+    const double w_cmd = std::clamp(cmd_omega, -r.omega_max, r.omega_max);
+    st.v += std::clamp(v_cmd - st.v, -r.accel_max * dt, r.accel_max * dt);
+    st.omega += std::clamp(w_cmd - st.omega, -r.alpha_max * dt, r.alpha_max * dt);
+    const double mid = st.pose.yaw + 0.5 * st.omega * dt;
+    st.pose.x += st.v * std::cos(mid) * dt;
+    st.pose.y += st.v * std::sin(mid) * dt;
+    st.pose.yaw = detail::wrap_angle(st.pose.yaw + st.omega * dt);
+    if (contact) return;
+    const Vec2 c = robot_pos();
+    const double t = static_cast<double>(step) * dt;
+    for (const PersonState& p : people) {
+      if (!p.present) continue;
+      if ((p.position - c).norm() < p.radius + r.radius) {
+        contact = RobotContact{t, true, p.id};
+        return;
+      }
+    }
+    for (const Obstacle& o : obstacles) {
+      if ((c - o.bound_center).norm() > o.bound_radius + r.radius) continue;
+      if (detail::surface_distance(o.shape, o.outline, c) < r.radius) {
+        contact = RobotContact{t, false, o.id};
+        return;
+      }
+    }
+  }
+
   void build() {
+    robot_state.pose = {scenario.robot.x, scenario.robot.y, scenario.robot.yaw};
     // People move ~0.07 m per step against >= 0.2 m radii and thick walls: no tunnelling, so the
     // continuous-collision pass (SolveTOI) is wasted work.
     world.SetContinuousPhysics(false);
@@ -549,6 +589,7 @@ struct World::Impl {
     world.Step(static_cast<float>(dt), kVelocityIterations, kPositionIterations);
     ++step;
     sync_replay(static_cast<double>(step) * dt);
+    if (scenario.robot.has_goal) move_robot();
     for (std::size_t i = 0; i < n_simulated; ++i) {
       PersonState& p = people[i];
       if (p.stationary) continue;
@@ -608,7 +649,20 @@ const std::vector<PersonState>& World::people() const {
   return impl_->people;
 }
 predictor::Pose2 World::robot_pose() const {
-  return {impl_->scenario.robot.x, impl_->scenario.robot.y, impl_->scenario.robot.yaw};
+  return impl_->robot_state.pose;
+}
+void World::set_robot_command(double v, double omega) {
+  impl_->cmd_v = std::isfinite(v) ? v : 0.0;
+  impl_->cmd_omega = std::isfinite(omega) ? omega : 0.0;
+}
+const RobotState& World::robot_state() const {
+  return impl_->robot_state;
+}
+bool World::robot_moving() const {
+  return impl_->scenario.robot.has_goal;
+}
+const std::optional<RobotContact>& World::robot_contact() const {
+  return impl_->contact;
 }
 
 }  // namespace crowdsight::sim

@@ -83,8 +83,19 @@ struct WalkerDef {
 };
 
 struct RobotDef {
-  double x = 0.0, y = 0.0, yaw = 0.0;  ///< m, m, rad
+  double x = 0.0, y = 0.0, yaw = 0.0;  ///< m, m, rad (the start pose of a moving robot)
   double radius = 0.25;                ///< m, the robot body (a static disc: fixed by default)
+  // --- a moving robot (issue 12): only when has_goal. A kinematic unicycle driven by (v, omega)
+  // commands (World::set_robot_command); it has no Box2D body, so contacts are recorded, never resolved.
+  bool has_goal = false;        ///< `robot.goal` given: the robot moves (else it stays fixed)
+  Vec2 goal = Vec2::Zero();     ///< m, world frame
+  double goal_tolerance = 0.3;  ///< m, the goal counts as reached within this distance of the centre
+  double v_max = 1.0;           ///< m/s, forward speed limit (no reversing: v in [0, v_max])
+  double accel_max = 1.0;       ///< m/s^2, max |dv/dt|
+  double omega_max = 1.5;       ///< rad/s, max |turn rate|
+  double alpha_max = 4.0;       ///< rad/s^2, max |d omega/dt|
+  int line = 0;                 ///< YAML source line of `robot`, for messages
+  int goal_line = 0;            ///< YAML source line of `robot.goal`
 };
 
 struct LidarDef {

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace crowdsight::sim {
@@ -38,6 +39,21 @@ struct PersonState {
   bool present = true;             ///< false: a replayed person outside their recording (parked far away)
 };
 
+/// What a moving robot touched first (RobotDef::has_goal). Recorded, not resolved: the robot has no
+/// physical body, so nothing pushes it away and the contact stays visible.
+struct RobotContact {
+  double time = 0.0;    ///< s, world time of the first step that ended in contact
+  bool person = false;  ///< true: a person (id = person id); false: an obstacle (id = obstacle id)
+  int id = -1;
+};
+
+/// Kinematic state of the robot (fixed robot: v = omega = 0 forever).
+struct RobotState {
+  predictor::Pose2 pose;
+  double v = 0.0;      ///< m/s, forward speed
+  double omega = 0.0;  ///< rad/s, turn rate
+};
+
 class World {
  public:
   /// Build the world for one seed: draws random obstacles, people and goals from Rng(seed).
@@ -57,6 +73,16 @@ class World {
   const std::vector<Obstacle>& obstacles() const;
   const std::vector<PersonState>& people() const;
   predictor::Pose2 robot_pose() const;
+
+  // --- the moving robot (RobotDef::has_goal; no-ops / defaults for a fixed robot) ---
+  /// Commanded speed and turn rate, held until the next call. Each step the robot's (v, omega) move
+  /// towards the command by at most accel_max*dt / alpha_max*dt, clamped to [0, v_max] and
+  /// [-omega_max, omega_max]; then pose += (v cos(yaw + omega dt/2), v sin(...), omega) dt.
+  void set_robot_command(double v, double omega);
+  const RobotState& robot_state() const;
+  bool robot_moving() const;
+  /// The first contact of the moving robot's disc with a person or an obstacle (surface distance < 0).
+  const std::optional<RobotContact>& robot_contact() const;
 
  private:
   struct Impl;
