@@ -3,6 +3,7 @@
 #                                           replay and offline logs, summary.json and table.md
 #   eval/render/  crowdsight::eval_render — frames, video, plots and the HTML report (OpenCV)
 # crowdsight::eval re-exports both for the CLI.
+add_subdirectory(nav)     # crowdsight::nav — the local planner of the closed-loop benchmark (Eigen + predictor types)
 add_subdirectory(score)
 add_subdirectory(render)
 

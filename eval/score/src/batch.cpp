@@ -1,6 +1,7 @@
 // crowdsight batch / merge: per-seed files under DIR/seeds, resume, shards, outputs.
 #include <crowdsight/eval/batch.hpp>
 #include <crowdsight/eval/hashing.hpp>
+#include <crowdsight/eval/navigation.hpp>
 #include <crowdsight/eval/summary.hpp>
 #include <crowdsight/eval/table.hpp>
 #include <crowdsight/sim/atomic_file.hpp>
@@ -260,6 +261,21 @@ Aggregate write_outputs(const fs::path& dir, const std::vector<std::uint64_t>& s
   return agg;
 }
 
+/// Runs the navigation variants and writes navigation.md / navigation.csv; returns the summary object.
+std::string write_navigation(const fs::path& dir, const sim::Scenario& scenario,
+                             const std::vector<std::uint64_t>& seeds, int jobs, std::ostream& log) {
+  const auto t0 = Clock::now();
+  const NavResults nav = run_navigation(scenario, seeds, jobs, planner_def_for(scenario));
+  sim::write_file_atomic((dir / "navigation.md").string(), navigation_markdown(nav, scenario.name));
+  sim::write_file_atomic((dir / "navigation.csv").string(), navigation_csv(nav));
+  char buf[160];
+  std::snprintf(buf, sizeof buf,
+                "[batch] navigation: %zu seeds x %d variants in %.2f s wall -> navigation.md\n", seeds.size(),
+                kNavVariantCount, std::chrono::duration<double>(Clock::now() - t0).count());
+  log << buf;
+  return navigation_json(nav);
+}
+
 void print_headline(std::ostream& log, const Aggregate& a) {
   if (a.stats.empty()) return;
   const auto& t = a.stats[0].table[0];
@@ -376,6 +392,8 @@ BatchReport run_batch(const BatchOptions& o, std::ostream& log) {
   info.command_line = o.command_line;
   info.seeds_run = rep.seeds_run;
   info.seeds_reused = rep.seeds_reused;
+  if (scenario.robot.has_goal && o.shard_n == 1)  // the closed-loop benchmark (issue 12, eval/README.md)
+    info.navigation_json = write_navigation(dir, scenario, seeds, jobs, log);
   info.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
   const Aggregate agg = write_outputs(dir, seeds, info);
   rep.result_hash = agg.result_hash;

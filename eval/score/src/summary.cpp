@@ -190,6 +190,7 @@ std::string summary_json(const Aggregate& a, const RunInfo& info) {
        ", \"include_boundary\": " + (def.include_boundary ? "true" : "false") + "},\n";
   s += "  \"config_hash\": " + json_string(info.config_hash) + ",\n";
   s += "  \"result_hash\": " + json_string(a.result_hash) + ",\n";
+  if (!info.navigation_json.empty()) s += "  \"navigation\": " + info.navigation_json + ",\n";  // issue 12
   s += "  \"run\": {\"wall_time_s\": " + num(info.wall_s, 3) + ", \"jobs\": " + std::to_string(info.jobs) +
        ", \"seeds_run\": " + num(info.seeds_run) + ", \"seeds_reused\": " + num(info.seeds_reused) +
        ", \"command\": " + json_string(info.command_line) + "}\n";

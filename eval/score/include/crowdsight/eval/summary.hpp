@@ -39,6 +39,7 @@ struct RunInfo {
   int jobs = 0;
   std::string command_line;
   std::int64_t seeds_run = 0, seeds_reused = 0;
+  std::string navigation_json;  ///< the `navigation` object (a JSON value; "" = no robot goal, left out)
 };
 
 std::string summary_json(const Aggregate& a, const RunInfo& info);

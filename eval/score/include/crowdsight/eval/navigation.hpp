@@ -1,0 +1,76 @@
+// The closed-loop navigation benchmark (issue 12): a robot drives from robot.start to robot.goal with the
+// local planner of crowdsight::nav, once per seed and variant (lidar_only, predictor, oracle), scored by
+// the metrics of nav_metrics.hpp. Protocol: eval/README.md "Navigation".
+#pragma once
+
+#include <crowdsight/eval/nav_metrics.hpp>
+#include <crowdsight/nav/planner.hpp>
+#include <crowdsight/predictor/costmap.hpp>
+#include <crowdsight/sim/episode.hpp>
+#include <crowdsight/sim/scenario.hpp>
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace crowdsight::eval {
+
+enum class NavVariant { LidarOnly = 0, Predictor = 1, Oracle = 2 };
+inline constexpr int kNavVariantCount = 3;
+inline constexpr std::array<std::string_view, kNavVariantCount> kNavVariantNames{"lidar_only", "predictor",
+                                                                                 "oracle"};
+
+/// The planner settings for a scenario: the robot's limits and the LiDAR period, default weights.
+nav::PlannerDef planner_def_for(const sim::Scenario& scenario);
+
+/// The local costmap window around the robot used for the layer (10 cm cells, 7 x 7 m).
+predictor::CostmapDef layer_def_at(const predictor::Pose2& robot);
+
+/// The oracle's layer: what the robot cannot see this frame, from ground truth (eval/README.md).
+predictor::Costmap oracle_layer(const sim::Frame& frame, std::span<const sim::Obstacle> obstacles,
+                                const predictor::CostmapDef& def);
+
+/// The global route: the goal's navigation function over the static obstacles (the robot's prior map,
+/// inflated by its radius + 5 cm, 10 cm cells). People and the hidden/seen distinction play no part in it.
+nav::GoalField route_for(const sim::Scenario& scenario, std::span<const sim::Obstacle> obstacles);
+
+/// Called once per planned frame (for videos): the frame, the planner after planning, its command, the
+/// layer (nullptr for lidar_only) and the robot's path so far.
+struct NavFrameView {
+  const sim::Frame& frame;
+  const nav::Planner& planner;
+  const nav::Command& command;
+  const predictor::Costmap* layer;
+  const std::vector<Eigen::Vector2d>& path;
+  const std::vector<predictor::Prediction>* predictions;  ///< predictor variant only
+};
+using NavObserver = std::function<void(const NavFrameView&)>;
+
+struct NavEpisodeResult {
+  std::uint64_t seed = 0;
+  NavVariant variant = NavVariant::LidarOnly;
+  NavTrace trace;
+  EpisodeMetrics metrics;
+};
+
+NavEpisodeResult run_nav_episode(const sim::Scenario& scenario, std::uint64_t seed, NavVariant variant,
+                                 const nav::PlannerDef& def, const NavObserver* observer = nullptr);
+
+struct NavResults {
+  std::vector<std::uint64_t> seeds;
+  std::array<std::vector<NavEpisodeResult>, kNavVariantCount> episodes;  ///< [variant][seed index]
+};
+
+/// Every variant on every seed (TBB, `jobs` threads; results do not depend on it).
+NavResults run_navigation(const sim::Scenario& scenario, const std::vector<std::uint64_t>& seeds, int jobs,
+                          const nav::PlannerDef& def);
+
+/// navigation.md, the `navigation` object of summary.json (a JSON value) and navigation.csv.
+std::string navigation_markdown(const NavResults& r, const std::string& scenario_name);
+std::string navigation_json(const NavResults& r);
+std::string navigation_csv(const NavResults& r);
+
+}  // namespace crowdsight::eval

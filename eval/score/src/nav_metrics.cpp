@@ -1,0 +1,96 @@
+#include <crowdsight/eval/nav_metrics.hpp>
+#include <crowdsight/sim/random.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace crowdsight::eval {
+
+double freezing_time(std::span<const double> speed, double frame_dt) {
+  double total = 0.0;
+  std::size_t run = 0;
+  auto close_run = [&] {
+    const double d = static_cast<double>(run) * frame_dt;
+    if (d > kNavFreezeMinTime + 1e-9) total += d;
+    run = 0;
+  };
+  for (const double v : speed) {
+    if (v < kNavFreezeSpeed)
+      ++run;
+    else
+      close_run();
+  }
+  close_run();
+  return total;
+}
+
+EpisodeMetrics episode_metrics(const NavTrace& tr) {
+  EpisodeMetrics m;
+  m.collision = tr.collided;
+  m.collision_person = tr.collided && tr.collided_person;
+  m.collision_obstacle = tr.collided && !tr.collided_person;
+  m.success = tr.reached && !tr.collided;
+  if (m.success && !tr.time.empty()) m.time_to_goal_s = tr.time.back();
+  for (std::size_t k = 1; k < tr.position.size(); ++k)
+    m.path_length_m += (tr.position[k] - tr.position[k - 1]).norm();
+  for (const double g : tr.person_gap) {
+    if (!std::isfinite(g)) continue;
+    m.min_person_distance_m = m.min_person_distance_m ? std::min(*m.min_person_distance_m, g) : g;
+    if (g < kNavCloseGap) m.close_time_s += tr.frame_dt;
+  }
+  m.surprises = tr.surprises;
+  m.freezing_s = freezing_time(tr.speed, tr.frame_dt);
+  return m;
+}
+
+int SurpriseCounter::add_frame(const predictor::Pose2& robot, double robot_radius,
+                               std::span<const Sighting> visible) {
+  int n = 0;
+  const Eigen::Vector2d c(robot.x, robot.y), h(std::cos(robot.yaw), std::sin(robot.yaw));
+  for (const Sighting& s : visible) {
+    if (!seen_.insert(s.key).second || first_) continue;
+    const Eigen::Vector2d d = s.nearest - c;
+    if (d.norm() - robot_radius <= kNavSurpriseRange && d.dot(h) >= 0.0) ++n;
+  }
+  first_ = false;
+  count_ += n;
+  return n;
+}
+
+double quantile_sorted(std::span<const double> x, double p) {
+  if (x.empty()) return 0.0;
+  const double h = (static_cast<double>(x.size()) - 1.0) * std::clamp(p, 0.0, 1.0);
+  const auto lo = static_cast<std::size_t>(std::floor(h));
+  const std::size_t hi = std::min(lo + 1, x.size() - 1);
+  return x[lo] + (h - static_cast<double>(lo)) * (x[hi] - x[lo]);
+}
+
+NavEstimate bootstrap_mean(std::span<const std::optional<double>> v, int resamples, std::uint64_t seed) {
+  NavEstimate e;
+  double sum = 0;
+  for (const auto& x : v)
+    if (x) sum += *x, ++e.n;
+  if (e.n == 0) return e;
+  e.mean = sum / static_cast<double>(e.n);
+  sim::Rng rng(seed);
+  std::vector<double> means;
+  means.reserve(static_cast<std::size_t>(resamples));
+  const auto n = static_cast<std::int64_t>(v.size());
+  for (int b = 0; b < resamples; ++b) {
+    double s = 0;
+    std::int64_t k = 0;
+    for (std::int64_t i = 0; i < n; ++i) {
+      const auto& x = v[static_cast<std::size_t>(rng.uniform_int(0, n - 1))];
+      if (x) s += *x, ++k;
+    }
+    if (k > 0) means.push_back(s / static_cast<double>(k));
+  }
+  std::sort(means.begin(), means.end());
+  if (!means.empty()) {
+    e.lo = quantile_sorted(means, 0.025);
+    e.hi = quantile_sorted(means, 0.975);
+  }
+  return e;
+}
+
+}  // namespace crowdsight::eval

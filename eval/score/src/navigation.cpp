@@ -1,0 +1,381 @@
+#include <crowdsight/eval/navigation.hpp>
+#include <crowdsight/predictor/predictor.hpp>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <cinttypes>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+namespace crowdsight::eval {
+
+namespace {
+
+using Vec2 = Eigen::Vector2d;
+constexpr std::int64_t kObstacleKey = 1'000'000;  ///< sighting keys: person id, or this + obstacle id
+constexpr double kOracleInflation = 0.1;  ///< m, added to a hidden person's radius in the oracle layer
+
+/// Nearest point of an obstacle's surface to p (p itself when inside).
+Vec2 nearest_on(const sim::Obstacle& o, const Vec2& p) {
+  if (o.shape.type == sim::ShapeType::Circle) {
+    const Vec2 d = p - o.shape.center;
+    const double n = d.norm();
+    if (n <= o.shape.radius) return p;
+    return o.shape.center + d * (o.shape.radius / n);
+  }
+  const auto& v = o.outline;
+  bool inside = v.size() >= 3;
+  double best = std::numeric_limits<double>::infinity();
+  Vec2 q = p;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const Vec2 a = v[i], b = v[(i + 1) % v.size()], e = b - a;
+    const double t = std::clamp((p - a).dot(e) / std::max(e.squaredNorm(), 1e-12), 0.0, 1.0);
+    const Vec2 c = a + t * e;
+    if (const double d2 = (p - c).squaredNorm(); d2 < best) best = d2, q = c;
+    if (e.x() * (p.y() - a.y()) - e.y() * (p.x() - a.x()) < 0) inside = false;
+  }
+  return inside ? p : q;
+}
+
+bool inside_obstacle(const sim::Obstacle& o, const Vec2& p) {
+  return (nearest_on(o, p) - p).squaredNorm() == 0.0;
+}
+
+void stamp_disc(predictor::Costmap& m, const Vec2& c, double r, std::uint8_t cost) {
+  const auto& d = m.def;
+  const int c0 = std::max(0, static_cast<int>(std::floor((c.x() - r - d.origin_x) / d.resolution)));
+  const int c1 = std::min(d.width - 1, static_cast<int>(std::floor((c.x() + r - d.origin_x) / d.resolution)));
+  const int r0 = std::max(0, static_cast<int>(std::floor((c.y() - r - d.origin_y) / d.resolution)));
+  const int r1 =
+      std::min(d.height - 1, static_cast<int>(std::floor((c.y() + r - d.origin_y) / d.resolution)));
+  for (int row = r0; row <= r1; ++row)
+    for (int col = c0; col <= c1; ++col) {
+      const Vec2 q(d.origin_x + (col + 0.5) * d.resolution, d.origin_y + (row + 0.5) * d.resolution);
+      if ((q - c).squaredNorm() > r * r) continue;
+      auto& cell = m.cells[static_cast<std::size_t>(row) * d.width + col];
+      cell = std::max(cell, cost);
+    }
+}
+
+std::string fmt(const char* f, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
+std::string num(const std::optional<double>& v) {
+  return v ? fmt("%.6g", *v) : "null";
+}
+
+struct MetricDef {
+  const char* name;
+  const char* label;
+  std::optional<double> (*get)(const EpisodeMetrics&);
+};
+const MetricDef kMetrics[] = {
+    {"success_rate", "success",
+     [](const EpisodeMetrics& m) -> std::optional<double> { return m.success ? 1.0 : 0.0; }},
+    {"collision_rate", "collision",
+     [](const EpisodeMetrics& m) -> std::optional<double> { return m.collision ? 1.0 : 0.0; }},
+    {"collision_rate_person", "collision (person)",
+     [](const EpisodeMetrics& m) -> std::optional<double> { return m.collision_person ? 1.0 : 0.0; }},
+    {"collision_rate_obstacle", "collision (obstacle)",
+     [](const EpisodeMetrics& m) -> std::optional<double> { return m.collision_obstacle ? 1.0 : 0.0; }},
+    {"time_to_goal_s", "time to goal (s)", [](const EpisodeMetrics& m) { return m.time_to_goal_s; }},
+    {"path_length_m", "path length (m)",
+     [](const EpisodeMetrics& m) -> std::optional<double> {
+       if (!m.success) return std::nullopt;
+       return m.path_length_m;
+     }},
+    {"min_person_distance_m", "min distance to a person (m)",
+     [](const EpisodeMetrics& m) { return m.min_person_distance_m; }},
+    {"close_time_s", "time within 0.5 m (s)",
+     [](const EpisodeMetrics& m) -> std::optional<double> { return m.close_time_s; }},
+    {"surprises_per_run", "surprises per run",
+     [](const EpisodeMetrics& m) -> std::optional<double> { return static_cast<double>(m.surprises); }},
+    {"freezing_s", "freezing (s)",
+     [](const EpisodeMetrics& m) -> std::optional<double> { return m.freezing_s; }},
+};
+
+std::vector<std::optional<double>> column(const std::vector<NavEpisodeResult>& eps, const MetricDef& md) {
+  std::vector<std::optional<double>> v;
+  for (const auto& e : eps) v.push_back(md.get(e.metrics));
+  return v;
+}
+
+std::vector<std::optional<double>> paired(const NavResults& r, const MetricDef& md) {
+  const auto a = column(r.episodes[static_cast<int>(NavVariant::Predictor)], md);
+  const auto b = column(r.episodes[static_cast<int>(NavVariant::LidarOnly)], md);
+  std::vector<std::optional<double>> d(a.size());
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (a[i] && b[i]) d[i] = *a[i] - *b[i];
+  return d;
+}
+
+}  // namespace
+
+nav::PlannerDef planner_def_for(const sim::Scenario& s) {
+  nav::PlannerDef d;
+  d.robot_radius = s.robot.radius;
+  d.v_max = s.robot.v_max;
+  d.accel_max = s.robot.accel_max;
+  d.omega_max = s.robot.omega_max;
+  d.alpha_max = s.robot.alpha_max;
+  d.goal_tolerance = s.robot.goal_tolerance;
+  d.control_period = 1.0 / s.lidar.rate_hz;
+  return d;
+}
+
+predictor::CostmapDef layer_def_at(const predictor::Pose2& robot) {
+  predictor::CostmapDef d;
+  d.resolution = 0.1;
+  d.width = d.height = 70;
+  d.origin_x = robot.x - 3.5;
+  d.origin_y = robot.y - 3.5;
+  return d;
+}
+
+predictor::Costmap oracle_layer(const sim::Frame& f, std::span<const sim::Obstacle> obstacles,
+                                const predictor::CostmapDef& def) {
+  predictor::Costmap m;
+  m.def = def;
+  m.cells.assign(static_cast<std::size_t>(def.width) * def.height, predictor::kCostFree);
+  const Vec2 lo(def.origin_x, def.origin_y), hi = lo + Vec2(def.width, def.height) * def.resolution;
+  for (std::size_t i = 0; i < obstacles.size(); ++i) {
+    if (i < f.obstacle_seen.size() && f.obstacle_seen[i]) continue;
+    const sim::Obstacle& o = obstacles[i];
+    const Vec2 bc = o.bound_center;
+    const double br = o.bound_radius;
+    if (bc.x() + br < lo.x() || bc.y() + br < lo.y() || bc.x() - br > hi.x() || bc.y() - br > hi.y())
+      continue;
+    const int c0 = std::max(0, static_cast<int>(std::floor((bc.x() - br - lo.x()) / def.resolution)));
+    const int c1 =
+        std::min(def.width - 1, static_cast<int>(std::floor((bc.x() + br - lo.x()) / def.resolution)));
+    const int r0 = std::max(0, static_cast<int>(std::floor((bc.y() - br - lo.y()) / def.resolution)));
+    const int r1 =
+        std::min(def.height - 1, static_cast<int>(std::floor((bc.y() + br - lo.y()) / def.resolution)));
+    for (int row = r0; row <= r1; ++row)
+      for (int col = c0; col <= c1; ++col) {
+        const Vec2 q(lo.x() + (col + 0.5) * def.resolution, lo.y() + (row + 0.5) * def.resolution);
+        if (inside_obstacle(o, q))
+          m.cells[static_cast<std::size_t>(row) * def.width + col] = predictor::kCostLethal;
+      }
+  }
+  for (std::size_t i = 0; i < f.people.size(); ++i) {
+    const sim::PersonState& p = f.people[i];
+    if (!p.present || (i < f.person_visible.size() && f.person_visible[i])) continue;
+    const double r = p.radius + kOracleInflation;
+    stamp_disc(m, p.position, r, predictor::kCostLethal);
+    stamp_disc(m, p.position + 0.5 * p.velocity, r, 200);
+    stamp_disc(m, p.position + 1.0 * p.velocity, r, 150);
+  }
+  return m;
+}
+
+nav::GoalField route_for(const sim::Scenario& sc, std::span<const sim::Obstacle> obstacles) {
+  // The robot's prior map: every static obstacle (authored, generated, walls), inflated by its radius
+  // plus 5 cm, on 10 cm cells over the world (+ 0.5 m).
+  const double res = 0.1, inflate = sc.robot.radius + 0.05;
+  const Vec2 lo = sc.bounds.min - Vec2(0.5, 0.5), hi = sc.bounds.max + Vec2(0.5, 0.5);
+  const int w = static_cast<int>(std::ceil((hi.x() - lo.x()) / res)),
+            h = static_cast<int>(std::ceil((hi.y() - lo.y()) / res));
+  std::vector<std::uint8_t> blocked(static_cast<std::size_t>(w) * h, 0);
+  for (const auto& o : obstacles) {
+    const double br = o.bound_radius + inflate;
+    const int c0 = std::max(0, static_cast<int>(std::floor((o.bound_center.x() - br - lo.x()) / res)));
+    const int c1 = std::min(w - 1, static_cast<int>(std::floor((o.bound_center.x() + br - lo.x()) / res)));
+    const int r0 = std::max(0, static_cast<int>(std::floor((o.bound_center.y() - br - lo.y()) / res)));
+    const int r1 = std::min(h - 1, static_cast<int>(std::floor((o.bound_center.y() + br - lo.y()) / res)));
+    for (int r = r0; r <= r1; ++r)
+      for (int c = c0; c <= c1; ++c) {
+        const Vec2 q(lo.x() + (c + 0.5) * res, lo.y() + (r + 0.5) * res);
+        if ((nearest_on(o, q) - q).norm() < inflate) blocked[static_cast<std::size_t>(r) * w + c] = 1;
+      }
+  }
+  nav::GoalField f;
+  f.build(blocked, w, h, res, lo, sc.robot.goal);
+  return f;
+}
+
+NavEpisodeResult run_nav_episode(const sim::Scenario& sc, std::uint64_t seed, NavVariant variant,
+                                 const nav::PlannerDef& def, const NavObserver* observer) {
+  NavEpisodeResult res;
+  res.seed = seed;
+  res.variant = variant;
+  NavTrace& tr = res.trace;
+  sim::Episode ep(sc, seed);
+  sim::Frame f;
+  predictor::Predictor pred(sc.predictor);
+  nav::Planner planner(def);
+  SurpriseCounter surprises;
+  std::vector<Vec2> returns;
+  std::vector<Sighting> seen;
+  predictor::Costmap layer;
+  const double R = sc.robot.radius;
+  const auto& obstacles = ep.world().obstacles();
+  const nav::GoalField route = route_for(sc, obstacles);
+  tr.frame_dt = std::max(1, static_cast<int>(std::lround(1.0 / (sc.lidar.rate_hz * sc.dt)))) * sc.dt;
+  while (ep.next(f)) {
+    const sim::RobotState& rs = ep.world().robot_state();
+    const Vec2 c(f.robot.x, f.robot.y);
+    tr.time.push_back(f.time);
+    tr.position.push_back(c);
+    tr.speed.push_back(rs.v);
+    double gap = std::numeric_limits<double>::infinity();
+    for (const auto& p : f.people)
+      if (p.present) gap = std::min(gap, (p.position - c).norm() - p.radius - R);
+    tr.person_gap.push_back(gap);
+    seen.clear();
+    for (std::size_t i = 0; i < f.people.size(); ++i)
+      if (f.person_visible[i]) {
+        const Vec2 d = c - f.people[i].position;
+        const double n = d.norm();
+        seen.push_back({static_cast<std::int64_t>(i),
+                        n > 1e-9 ? Vec2(f.people[i].position + d * (f.people[i].radius / n)) : c});
+      }
+    for (std::size_t i = 0; i < f.obstacle_seen.size(); ++i)
+      if (f.obstacle_seen[i])
+        seen.push_back({kObstacleKey + static_cast<std::int64_t>(i), nearest_on(obstacles[i], c)});
+    surprises.add_frame(f.robot, R, seen);
+    if (const auto& hit = ep.world().robot_contact()) {
+      tr.collided = true;
+      tr.collided_person = hit->person;
+      tr.contact_id = hit->id;
+      tr.contact_time = hit->time;
+      break;
+    }
+    if ((sc.robot.goal - c).norm() <= sc.robot.goal_tolerance) {
+      tr.reached = true;
+      break;
+    }
+    const predictor::Costmap* lp = nullptr;
+    const std::vector<predictor::Prediction>* preds = nullptr;
+    if (variant == NavVariant::Predictor) {
+      preds = &pred.update(f.time, f.robot, f.tracks, f.lidar.scan);
+      layer = predictor::rasterize(*preds, layer_def_at(f.robot));
+      lp = &layer;
+    } else if (variant == NavVariant::Oracle) {
+      layer = oracle_layer(f, obstacles, layer_def_at(f.robot));
+      lp = &layer;
+    }
+    nav::scan_points(f.robot, f.lidar.scan, returns);
+    nav::PlannerInput in;
+    in.pose = f.robot;
+    in.v = rs.v;
+    in.omega = rs.omega;
+    in.goal = sc.robot.goal;
+    in.returns = returns;
+    in.people = f.tracks;
+    in.layer = lp;
+    in.route = &route;
+    const nav::Command cmd = planner.plan(in);
+    ep.world().set_robot_command(cmd.v, cmd.omega);
+    if (observer && *observer) (*observer)(NavFrameView{f, planner, cmd, lp, tr.position, preds});
+  }
+  tr.surprises = surprises.count();
+  res.metrics = episode_metrics(tr);
+  return res;
+}
+
+NavResults run_navigation(const sim::Scenario& sc, const std::vector<std::uint64_t>& seeds, int jobs,
+                          const nav::PlannerDef& def) {
+  NavResults r;
+  r.seeds = seeds;
+  for (auto& v : r.episodes) v.resize(seeds.size());
+  const std::size_t n = seeds.size() * kNavVariantCount;
+  tbb::task_arena arena(std::max(1, jobs));
+  arena.execute([&] {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1),
+                      [&](const tbb::blocked_range<std::size_t>& b) {
+                        for (std::size_t k = b.begin(); k != b.end(); ++k) {
+                          const std::size_t s = k / kNavVariantCount;
+                          const int v = static_cast<int>(k % kNavVariantCount);
+                          r.episodes[static_cast<std::size_t>(v)][s] =
+                              run_nav_episode(sc, seeds[s], static_cast<NavVariant>(v), def);
+                        }
+                      });
+  });
+  return r;
+}
+
+std::string navigation_json(const NavResults& r) {
+  std::string s = "{\n";
+  for (int v = 0; v < kNavVariantCount; ++v) {
+    const auto& eps = r.episodes[static_cast<std::size_t>(v)];
+    s += "    \"" + std::string(kNavVariantNames[static_cast<std::size_t>(v)]) +
+         "\": {\"episodes\": " + std::to_string(eps.size());
+    std::string ci;
+    for (const auto& md : kMetrics) {
+      const NavEstimate e = bootstrap_mean(column(eps, md));
+      s += ", \"" + std::string(md.name) + "\": " + num(e.mean);
+      ci +=
+          std::string(ci.empty() ? "" : ", ") + "\"" + md.name + "\": [" + num(e.lo) + ", " + num(e.hi) + "]";
+    }
+    s += ", \"ci95\": {" + ci + "}},\n";
+  }
+  s += "    \"paired_predictor_minus_lidar_only\": {";
+  bool first = true;
+  for (const auto& md : kMetrics) {
+    const NavEstimate e = bootstrap_mean(paired(r, md));
+    s += std::string(first ? "" : ", ") + "\"" + md.name + "\": {\"mean\": " + num(e.mean) + ", \"ci95\": [" +
+         num(e.lo) + ", " + num(e.hi) + "], \"n\": " + std::to_string(e.n) + "}";
+    first = false;
+  }
+  s += "}\n  }";
+  return s;
+}
+
+std::string navigation_markdown(const NavResults& r, const std::string& name) {
+  std::string s = "# Navigation: " + name + "\n\n";
+  s += std::to_string(r.seeds.size()) + " seeds";
+  if (!r.seeds.empty())
+    s += " (" + std::to_string(r.seeds.front()) + "–" + std::to_string(r.seeds.back()) + ")";
+  s += ", every variant on the same seeds. Mean [95 % percentile-bootstrap CI over seeds]; time to goal and "
+       "path length over successful episodes (eval/README.md, Navigation).\n\n| metric |";
+  for (const auto& n : kNavVariantNames) s += " " + std::string(n) + " |";
+  s += " predictor − lidar_only (paired) |\n|---|";
+  for (int v = 0; v <= kNavVariantCount; ++v) s += "---|";
+  s += "\n";
+  auto cell = [](const NavEstimate& e) {
+    if (!e.mean) return std::string("–");
+    return fmt("%.3f", *e.mean) + " [" + (e.lo ? fmt("%.3f", *e.lo) : "–") + ", " +
+           (e.hi ? fmt("%.3f", *e.hi) : "–") + "]";
+  };
+  for (const auto& md : kMetrics) {
+    s += "| " + std::string(md.label) + " |";
+    for (int v = 0; v < kNavVariantCount; ++v)
+      s += " " + cell(bootstrap_mean(column(r.episodes[static_cast<std::size_t>(v)], md))) + " |";
+    s += " " + cell(bootstrap_mean(paired(r, md))) + " |\n";
+  }
+  return s;
+}
+
+std::string navigation_csv(const NavResults& r) {
+  std::string s =
+      "seed,variant,success,collision,collision_with,contact_id,time_to_goal_s,path_length_m,min_person_"
+      "distance_m,"
+      "close_time_s,surprises,freezing_s,end_time_s\n";
+  for (std::size_t i = 0; i < r.seeds.size(); ++i)
+    for (int v = 0; v < kNavVariantCount; ++v) {
+      const auto& e = r.episodes[static_cast<std::size_t>(v)][i];
+      const auto& m = e.metrics;
+      char buf[512];
+      std::snprintf(
+          buf, sizeof buf, "%" PRIu64 ",%s,%d,%d,%s,%d,%s,%.6g,%s,%.6g,%d,%.6g,%.6g\n", e.seed,
+          kNavVariantNames[static_cast<std::size_t>(v)].data(), m.success ? 1 : 0, m.collision ? 1 : 0,
+          m.collision_person     ? "person"
+          : m.collision_obstacle ? "obstacle"
+                                 : "",
+          e.trace.contact_id, m.time_to_goal_s ? fmt("%.6g", *m.time_to_goal_s).c_str() : "", m.path_length_m,
+          m.min_person_distance_m ? fmt("%.6g", *m.min_person_distance_m).c_str() : "", m.close_time_s,
+          m.surprises, m.freezing_s, e.trace.time.empty() ? 0.0 : e.trace.time.back());
+      s += buf;
+    }
+  return s;
+}
+
+}  // namespace crowdsight::eval
