@@ -40,6 +40,9 @@ constexpr double kStartClearance = 0.05;  // m, free gap around a person's rando
 constexpr double kGoalClearance = 0.25;   // m, free gap around a random goal
 constexpr double kStuckTime = 4.0;        // s without progress before a random goal is re-drawn
 constexpr double kProgress = 0.3;         // m, what counts as progress towards the goal
+constexpr double kRobotContactGap = 0.01;  // m, a moving robot this close to a body is in contact (Box2D's
+                                           // contact solver leaves a few mm between touching bodies)
+constexpr double kRobotMovingSpeed = 0.05; // m/s, slower: a person bumping into a stopped robot, not a collision
 
 b2Vec2 b2v(const Vec2& v) {
   return {static_cast<float>(v.x()), static_cast<float>(v.y())};
@@ -161,6 +164,7 @@ struct World::Impl {
   RobotState robot_state;
   double cmd_v = 0.0, cmd_omega = 0.0;
   std::optional<RobotContact> contact;
+  std::int64_t touches = 0;  // steps in contact while (nearly) stopped
 
   Vec2 robot_pos() const { return {robot_state.pose.x, robot_state.pose.y}; }
   std::string file() const { return scenario.path.empty() ? "<scenario>" : scenario.path; }
@@ -389,9 +393,10 @@ struct World::Impl {
   }
 
   void create_robot() {
-    if (scenario.robot.has_goal) return;  // a moving robot is kinematic outside Box2D: contacts are recorded
     b2BodyDef bd;
-    bd.type = b2_staticBody;
+    // A moving robot is a kinematic body: people bump into it and are pushed by it like by any body, but
+    // nothing pushes it back (and kinematic bodies pass through static ones): contacts are recorded.
+    bd.type = scenario.robot.has_goal ? b2_kinematicBody : b2_staticBody;
     bd.position = b2v(robot_pos());
     robot = world.CreateBody(&bd);
     b2CircleShape c;
@@ -402,11 +407,12 @@ struct World::Impl {
     robot->CreateFixture(&fd);
   }
 
-  /// Unicycle step of the moving robot, then the first-contact check (people and obstacles).
-  void move_robot() {
+  /// Unicycle step of the moving robot: the pose after this physics step (the body is given the
+  /// velocity that gets it there, so Box2D pushes people out of its way).
+  RobotState next_robot_state() const {
     const RobotDef& r = scenario.robot;
     const double dt = scenario.dt;
-    RobotState& st = robot_state;
+    RobotState st = robot_state;
     const double v_cmd = std::clamp(cmd_v, 0.0, r.v_max);
     const double w_cmd = std::clamp(cmd_omega, -r.omega_max, r.omega_max);
     st.v += std::clamp(v_cmd - st.v, -r.accel_max * dt, r.accel_max * dt);
@@ -415,22 +421,38 @@ struct World::Impl {
     st.pose.x += st.v * std::cos(mid) * dt;
     st.pose.y += st.v * std::sin(mid) * dt;
     st.pose.yaw = detail::wrap_angle(st.pose.yaw + st.omega * dt);
-    if (contact) return;
+    return st;
+  }
+
+  /// After the physics step: the robot at its new pose, then the first-contact check (people, obstacles).
+  void commit_robot(const RobotState& next) {
+    robot_state = next;
+    robot->SetTransform(b2v(robot_pos()), 0.0f);
+    robot->SetLinearVelocity(b2Vec2(0.0f, 0.0f));
+    const RobotDef& r = scenario.robot;
     const Vec2 c = robot_pos();
-    const double t = static_cast<double>(step) * dt;
+    const double t = static_cast<double>(step) * scenario.dt;
+    std::optional<RobotContact> now;
     for (const PersonState& p : people) {
       if (!p.present) continue;
-      if ((p.position - c).norm() < p.radius + r.radius) {
-        contact = RobotContact{t, true, p.id};
-        return;
+      if ((p.position - c).norm() < p.radius + r.radius + kRobotContactGap) {
+        now = RobotContact{t, true, p.id, robot_state.v};
+        break;
       }
     }
-    for (const Obstacle& o : obstacles) {
-      if ((c - o.bound_center).norm() > o.bound_radius + r.radius) continue;
-      if (detail::surface_distance(o.shape, o.outline, c) < r.radius) {
-        contact = RobotContact{t, false, o.id};
-        return;
+    if (!now)
+      for (const Obstacle& o : obstacles) {
+        if ((c - o.bound_center).norm() > o.bound_radius + r.radius + kRobotContactGap) continue;
+        if (detail::surface_distance(o.shape, o.outline, c) < r.radius + kRobotContactGap) {
+          now = RobotContact{t, false, o.id, robot_state.v};
+          break;
+        }
       }
+    if (!now) return;
+    if (now->speed >= kRobotMovingSpeed) {
+      if (!contact) contact = now;
+    } else {
+      ++touches;
     }
   }
 
@@ -586,10 +608,15 @@ struct World::Impl {
       const Vec2 v = w.state.speed * w.state.heading;
       bodies[i]->SetLinearVelocity(b2v(v));
     }
+    RobotState robot_next;
+    if (scenario.robot.has_goal) {
+      robot_next = next_robot_state();
+      robot->SetLinearVelocity(b2v((Vec2(robot_next.pose.x, robot_next.pose.y) - robot_pos()) / dt));
+    }
     world.Step(static_cast<float>(dt), kVelocityIterations, kPositionIterations);
     ++step;
     sync_replay(static_cast<double>(step) * dt);
-    if (scenario.robot.has_goal) move_robot();
+    if (scenario.robot.has_goal) commit_robot(robot_next);
     for (std::size_t i = 0; i < n_simulated; ++i) {
       PersonState& p = people[i];
       if (p.stationary) continue;
@@ -663,6 +690,9 @@ bool World::robot_moving() const {
 }
 const std::optional<RobotContact>& World::robot_contact() const {
   return impl_->contact;
+}
+std::int64_t World::robot_touches() const {
+  return impl_->touches;
 }
 
 }  // namespace crowdsight::sim

@@ -277,6 +277,7 @@ NavEpisodeResult run_nav_episode(const sim::Scenario& sc, std::uint64_t seed, Na
     if (observer && *observer) (*observer)(NavFrameView{f, planner, cmd, lp, tr.position, preds});
   }
   tr.surprises = surprises.count();
+  tr.touches = ep.world().robot_touches();
   res.metrics = episode_metrics(tr);
   return res;
 }
@@ -358,21 +359,22 @@ std::string navigation_csv(const NavResults& r) {
   std::string s =
       "seed,variant,success,collision,collision_with,contact_id,time_to_goal_s,path_length_m,min_person_"
       "distance_m,"
-      "close_time_s,surprises,freezing_s,end_time_s\n";
+      "close_time_s,surprises,freezing_s,end_time_s,touches_while_stopped\n";
   for (std::size_t i = 0; i < r.seeds.size(); ++i)
     for (int v = 0; v < kNavVariantCount; ++v) {
       const auto& e = r.episodes[static_cast<std::size_t>(v)][i];
       const auto& m = e.metrics;
       char buf[512];
       std::snprintf(
-          buf, sizeof buf, "%" PRIu64 ",%s,%d,%d,%s,%d,%s,%.6g,%s,%.6g,%d,%.6g,%.6g\n", e.seed,
+          buf, sizeof buf, "%" PRIu64 ",%s,%d,%d,%s,%d,%s,%.6g,%s,%.6g,%d,%.6g,%.6g,%lld\n", e.seed,
           kNavVariantNames[static_cast<std::size_t>(v)].data(), m.success ? 1 : 0, m.collision ? 1 : 0,
           m.collision_person     ? "person"
           : m.collision_obstacle ? "obstacle"
                                  : "",
           e.trace.contact_id, m.time_to_goal_s ? fmt("%.6g", *m.time_to_goal_s).c_str() : "", m.path_length_m,
           m.min_person_distance_m ? fmt("%.6g", *m.min_person_distance_m).c_str() : "", m.close_time_s,
-          m.surprises, m.freezing_s, e.trace.time.empty() ? 0.0 : e.trace.time.back());
+          m.surprises, m.freezing_s, e.trace.time.empty() ? 0.0 : e.trace.time.back(),
+                    static_cast<long long>(e.trace.touches));
       s += buf;
     }
   return s;

@@ -39,12 +39,14 @@ struct PersonState {
   bool present = true;             ///< false: a replayed person outside their recording (parked far away)
 };
 
-/// What a moving robot touched first (RobotDef::has_goal). Recorded, not resolved: the robot has no
-/// physical body, so nothing pushes it away and the contact stays visible.
+/// What a moving robot touched first (RobotDef::has_goal): its disc within 1 cm of a person's disc or of
+/// an obstacle while it moves at >= 0.05 m/s. Recorded, not resolved: the robot is a kinematic body —
+/// people are blocked and pushed by it, nothing pushes it back, and it passes through obstacles.
 struct RobotContact {
-  double time = 0.0;    ///< s, world time of the first step that ended in contact
-  bool person = false;  ///< true: a person (id = person id); false: an obstacle (id = obstacle id)
+  double time = 0.0;     ///< s, world time of the first step that ended in contact
+  bool person = false;   ///< true: a person (id = person id); false: an obstacle (id = obstacle id)
   int id = -1;
+  double speed = 0.0;    ///< m/s, the robot's speed at that step
 };
 
 /// Kinematic state of the robot (fixed robot: v = omega = 0 forever).
@@ -83,6 +85,9 @@ class World {
   bool robot_moving() const;
   /// The first contact of the moving robot's disc with a person or an obstacle (surface distance < 0).
   const std::optional<RobotContact>& robot_contact() const;
+  /// Steps that ended with the robot in contact while (nearly) stopped (< 0.05 m/s): people walking or
+  /// being pushed into a stopped robot. Not collisions; reported separately.
+  std::int64_t robot_touches() const;
 
  private:
   struct Impl;

@@ -36,6 +36,7 @@ struct NavTrace {
   bool collided_person = false;           ///< ... with a person (else an obstacle)
   int contact_id = -1;
   double contact_time = 0.0;  ///< s
+  std::int64_t touches = 0;   ///< steps in contact while the robot was stopped (not collisions)
 };
 
 struct EpisodeMetrics {
