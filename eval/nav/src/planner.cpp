@@ -23,6 +23,18 @@ std::uint8_t layer_cost(const predictor::Costmap& map, const Vec2& p) {
   return map.at(c, r);
 }
 
+std::uint8_t footprint_cost(const predictor::Costmap& map, const Vec2& p, double radius) {
+  // The centre and 8 points on the footprint's rim (every 45 deg).
+  constexpr double k = 0.70710678118654752;
+  static const Vec2 dirs[8] = {{1, 0}, {k, k}, {0, 1}, {-k, k}, {-1, 0}, {-k, -k}, {0, -1}, {k, -k}};
+  std::uint8_t best = layer_cost(map, p);
+  for (const Vec2& u : dirs) {
+    const std::uint8_t c = layer_cost(map, p + radius * u);
+    if (c != predictor::kCostUnknown) best = std::max(best, c);
+  }
+  return best;
+}
+
 Planner::Planner(const PlannerDef& def) : def_(def) {}
 
 Command Planner::plan(const PlannerInput& in) {
@@ -36,7 +48,7 @@ Command Planner::plan(const PlannerInput& in) {
   const double goal_dist = to_go(pos);
 
   const int steps = std::max(1, static_cast<int>(std::lround(d.horizon_s / d.step_s)));
-  const double reach = d.v_max * d.horizon_s + d.robot_radius + d.clearance_scale + 0.5;
+  const double reach = d.v_max * d.horizon_s + d.robot_radius + d.clearance_scale;
   grid_.build(pos, reach, d.grid_resolution, in.returns, std::max(d.clearance_scale, 0.5) + d.robot_radius,
               d.robot_radius + d.safety_margin + 0.05);
 
@@ -87,7 +99,7 @@ Command Planner::plan(const PlannerInput& in) {
         ro.min_people_gap = std::min(ro.min_people_gap, gap);
         if (gap < inf) people_pen += std::max(0.0, 1.0 - gap / d.people_scale);
         if (in.layer) {
-          const std::uint8_t c = layer_cost(*in.layer, q);
+          const std::uint8_t c = footprint_cost(*in.layer, q, d.robot_radius);
           if (c >= predictor::kCostInscribed && c != predictor::kCostUnknown) lethal = true;
           map_pen += c == predictor::kCostUnknown ? 0.0 : std::min<double>(c, 252) / 252.0;
         }

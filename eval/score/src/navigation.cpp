@@ -170,8 +170,8 @@ predictor::Costmap oracle_layer(const sim::Frame& f, std::span<const sim::Obstac
     if (!p.present || (i < f.person_visible.size() && f.person_visible[i])) continue;
     const double r = p.radius + kOracleInflation;
     stamp_disc(m, p.position, r, predictor::kCostLethal);
-    stamp_disc(m, p.position + 0.5 * p.velocity, r, 200);
-    stamp_disc(m, p.position + 1.0 * p.velocity, r, 150);
+    stamp_disc(m, p.position + 0.5 * p.velocity, r, predictor::kCostLethal);
+    stamp_disc(m, p.position + 1.0 * p.velocity, r, predictor::kCostLethal);
   }
   return m;
 }
@@ -374,7 +374,7 @@ std::string navigation_csv(const NavResults& r) {
           e.trace.contact_id, m.time_to_goal_s ? fmt("%.6g", *m.time_to_goal_s).c_str() : "", m.path_length_m,
           m.min_person_distance_m ? fmt("%.6g", *m.min_person_distance_m).c_str() : "", m.close_time_s,
           m.surprises, m.freezing_s, e.trace.time.empty() ? 0.0 : e.trace.time.back(),
-                    static_cast<long long>(e.trace.touches));
+          static_cast<long long>(e.trace.touches));
       s += buf;
     }
   return s;

@@ -28,7 +28,7 @@ struct PlannerDef {
   int omega_samples = 11;         ///< turn rates over the dynamic window (>= 2; odd keeps omega = 0)
   double horizon_s = 2.0;         ///< s, rollout length
   double step_s = 0.1;            ///< s, rollout integration step
-  double grid_resolution = 0.05;  ///< m, distance grid of the LiDAR returns
+  double grid_resolution = 0.1;   ///< m, distance grid of the LiDAR returns (soft clearance term)
   double person_radius = 0.2;     ///< m, assumed radius of a tracked person
   double safety_margin = 0.1;     ///< m, added to the radii for the collision test
   double brake_time_s = 0.3;  ///< s, a rollout colliding later than v/accel_max + this is still admissible
@@ -41,7 +41,7 @@ struct PlannerDef {
   double w_people = 0.8;
   double people_scale = 0.8;  ///< m
   double w_costmap = 1.0;
-  double w_lethal = 1.0;
+  double w_lethal = 3.0;
   double w_speed = 0.1;
   double w_collision = 3.0;  ///< x (1 - t_collision / horizon) for a rollout that collides late
 };
@@ -86,5 +86,8 @@ class Planner {
 
 /// Value (0..255) of the layer's cell containing p; 0 outside the layer.
 std::uint8_t layer_cost(const predictor::Costmap& map, const Vec2& p);
+/// Highest layer value under a robot of `radius` at p: its centre and 8 points on its rim (the rollout's
+/// footprint cost; the layer itself is not inflated).
+std::uint8_t footprint_cost(const predictor::Costmap& map, const Vec2& p, double radius);
 
 }  // namespace crowdsight::nav
