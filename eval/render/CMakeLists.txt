@@ -8,6 +8,7 @@ add_library(crowdsight_eval_render STATIC
   src/plot.cpp
   src/plot_batch.cpp
   src/html_report.cpp
+  src/nav_report.cpp
   src/dataset_map.cpp
 )
 add_library(crowdsight::eval_render ALIAS crowdsight_eval_render)

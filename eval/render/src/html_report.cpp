@@ -8,6 +8,7 @@
 #include <crowdsight/sim/episode.hpp>
 #include <crowdsight/sim/scenario_loader.hpp>
 
+#include "nav_report.hpp"
 #include "render_data.hpp"
 #include "render_draw.hpp"
 
@@ -391,6 +392,10 @@ std::string write_report(const std::string& dir_s, const ReportDef& def) {
         << draw::fmt(sample.times[i], 2) << " s</figcaption></figure>\n";
   }
   if (!sample.note.empty()) h << "<p>" << esc(sample.note) << "</p>\n";
+
+  // Navigation (issue 12): only when the scenario has a robot goal.
+  h << navigation_html(dir, s, scenario ? &*scenario : nullptr,
+                       [](const std::string& png, const std::string& alt) { return img_tag(png, alt); });
 
   // Ablations.
   h << "<h2>Ablations</h2>\n" << ablation_html(s);

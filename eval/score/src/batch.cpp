@@ -268,6 +268,7 @@ std::string write_navigation(const fs::path& dir, const sim::Scenario& scenario,
   const NavResults nav = run_navigation(scenario, seeds, jobs, planner_def_for(scenario));
   sim::write_file_atomic((dir / "navigation.md").string(), navigation_markdown(nav, scenario.name));
   sim::write_file_atomic((dir / "navigation.csv").string(), navigation_csv(nav));
+  sim::write_file_atomic((dir / "navigation_paths.csv").string(), navigation_paths_csv(nav));
   char buf[160];
   std::snprintf(buf, sizeof buf,
                 "[batch] navigation: %zu seeds x %d variants in %.2f s wall -> navigation.md\n", seeds.size(),

@@ -355,6 +355,22 @@ std::string navigation_markdown(const NavResults& r, const std::string& name) {
   return s;
 }
 
+std::string navigation_paths_csv(const NavResults& r) {
+  std::string s = "seed,variant,t,x,y\n";
+  char buf[128];
+  for (std::size_t i = 0; i < r.seeds.size(); ++i)
+    for (int v = 0; v < kNavVariantCount; ++v) {
+      const auto& tr = r.episodes[static_cast<std::size_t>(v)][i].trace;
+      for (std::size_t k = 0; k < tr.position.size(); ++k) {
+        std::snprintf(buf, sizeof buf, "%" PRIu64 ",%s,%.2f,%.3f,%.3f\n", r.seeds[i],
+                      kNavVariantNames[static_cast<std::size_t>(v)].data(), tr.time[k], tr.position[k].x(),
+                      tr.position[k].y());
+        s += buf;
+      }
+    }
+  return s;
+}
+
 std::string navigation_csv(const NavResults& r) {
   std::string s =
       "seed,variant,success,collision,collision_with,contact_id,time_to_goal_s,path_length_m,min_person_"

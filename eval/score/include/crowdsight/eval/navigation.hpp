@@ -72,5 +72,7 @@ NavResults run_navigation(const sim::Scenario& scenario, const std::vector<std::
 std::string navigation_markdown(const NavResults& r, const std::string& scenario_name);
 std::string navigation_json(const NavResults& r);
 std::string navigation_csv(const NavResults& r);
+/// Every episode's robot path, one row per frame: seed,variant,t,x,y (for the report's overlays).
+std::string navigation_paths_csv(const NavResults& r);
 
 }  // namespace crowdsight::eval
