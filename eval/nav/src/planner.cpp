@@ -77,7 +77,7 @@ Command Planner::plan(const PlannerInput& in) {
       ro.min_clearance = inf, ro.min_people_gap = inf, ro.collision_time = inf;
       predictor::Pose2 p = in.pose;
       double clear_pen = 0, people_pen = 0, map_pen = 0;
-      bool lethal = false;
+      double lethal_t = -1.0;  // time of the first step on a lethal/inscribed cell (-1: none)
       int used = 0;
       for (int k = 1; k <= steps; ++k) {
         const double mid = p.yaw + 0.5 * w * d.step_s;
@@ -100,7 +100,7 @@ Command Planner::plan(const PlannerInput& in) {
         if (gap < inf) people_pen += std::max(0.0, 1.0 - gap / d.people_scale);
         if (in.layer) {
           const std::uint8_t c = footprint_cost(*in.layer, q, d.robot_radius);
-          if (c >= predictor::kCostInscribed && c != predictor::kCostUnknown) lethal = true;
+          if (c >= predictor::kCostInscribed && c != predictor::kCostUnknown && lethal_t < 0) lethal_t = t;
           map_pen += c == predictor::kCostUnknown ? 0.0 : std::min<double>(c, 252) / 252.0;
         }
         const bool hit = (clearance < clear_limit && grid_.near_distance(q) - d.robot_radius < clear_limit) ||
@@ -125,7 +125,8 @@ Command Planner::plan(const PlannerInput& in) {
       const double n = static_cast<double>(used);
       ro.score = d.w_progress * (goal_dist - end_dist) / std::max(1e-9, d.v_max * d.horizon_s) -
                  d.w_heading * heading_err / std::numbers::pi - d.w_clearance * clear_pen / n -
-                 d.w_people * people_pen / n - d.w_costmap * map_pen / n - (lethal ? d.w_lethal : 0.0) +
+                 d.w_people * people_pen / n - d.w_costmap * map_pen / n -
+                 (lethal_t >= 0 ? d.w_lethal * (1.0 - lethal_t / (d.horizon_s + d.step_s)) : 0.0) +
                  d.w_speed * v / std::max(1e-9, d.v_max);
       if (ro.collision_time < inf) ro.score -= d.w_collision * (1.0 - ro.collision_time / d.horizon_s);
       rollouts_.push_back(std::move(ro));

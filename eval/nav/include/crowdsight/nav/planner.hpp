@@ -31,14 +31,14 @@ struct PlannerDef {
   double grid_resolution = 0.1;   ///< m, distance grid of the LiDAR returns (soft clearance term)
   double person_radius = 0.2;     ///< m, assumed radius of a tracked person
   double safety_margin = 0.1;     ///< m, added to the radii for the collision test
-  double brake_time_s = 0.3;  ///< s, a rollout colliding later than v/accel_max + this is still admissible
+  double brake_time_s = 0.6;  ///< s, a rollout colliding later than v/accel_max + this is still admissible
                               ///< (the robot can stop before; it is penalised by w_collision)
   // --- score weights (tuned on seeds 0-79 of scenarios/nav_*.yaml; eval/README.md) ---
   double w_progress = 1.0;
   double w_heading = 0.25;
   double w_clearance = 0.4;
   double clearance_scale = 0.5;  ///< m
-  double w_people = 0.8;
+  double w_people = 2.0;
   double people_scale = 0.8;  ///< m
   double w_costmap = 1.0;
   double w_lethal = 3.0;
