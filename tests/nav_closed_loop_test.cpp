@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -76,4 +78,26 @@ TEST(NavClosedLoop, BatchWritesNavigationOutputs) {
         "\"surprises_per_run\"", "\"freezing_s\"", "\"ci95\"", "\"paired_predictor_minus_lidar_only\""})
     EXPECT_NE(js.find(k), std::string::npos) << k;
   EXPECT_NE(slurp(out + "/navigation.csv").find("seed,variant,success"), std::string::npos);
+}
+
+TEST(NavClosedLoop, RunDrivesTheRobotAndRejectsAnUnknownVariant) {
+  const std::string out = std::string(CROWDSIGHT_BINARY_DIR) + "/tests/nav_run_out";
+  std::filesystem::remove_all(out);
+  const std::string base = std::string(CROWDSIGHT_CLI) + " run " + kHidden + " --out " + out;
+  ASSERT_EQ(std::system((base + " --nav-variant oracle 2> " + out + ".err").c_str()), 0);
+  const std::string err = slurp(out + ".err");
+  EXPECT_NE(err.find("robot (oracle): reached the goal"), std::string::npos) << err;
+  // The scans are taken from the moving pose: robot_x of the last frame is near the goal's x = 4.
+  const std::string scans = slurp(out + "/scans.csv");
+  const auto last = scans.rfind('\n', scans.size() - 2);
+  ASSERT_NE(last, std::string::npos);
+  const std::string row = scans.substr(last + 1);
+  std::stringstream ss(row);
+  std::string frame, t, x;
+  std::getline(ss, frame, ',');
+  std::getline(ss, t, ',');
+  std::getline(ss, x, ',');
+  EXPECT_NEAR(std::stod(x), 4.0, 0.35);
+  const int rc = std::system((base + " --nav-variant bogus > /dev/null 2>&1").c_str());
+  EXPECT_EQ(WEXITSTATUS(rc), 2);
 }

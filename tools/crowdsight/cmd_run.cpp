@@ -8,6 +8,7 @@
 //   trajectories.txt   ETH/UCY text form "frame id x y", every person, every frame
 #include "commands.hpp"
 
+#include <crowdsight/eval/navigation.hpp>
 #include <crowdsight/eval/render_video.hpp>
 #include <crowdsight/sim/atomic_file.hpp>
 #include <crowdsight/sim/episode.hpp>
@@ -32,6 +33,7 @@ struct RunOptions {
   std::string out;
   std::optional<double> duration;
   bool video = false, frames = false, costmap = false;  // rendering (eval/render_video.hpp)
+  std::string nav_variant = "predictor";  // a scenario with a robot goal: which planner drives (issue 12)
 };
 
 /// Fixed-format number (C locale, no stream state involved).
@@ -102,9 +104,8 @@ int run(const RunOptions& opt) {
     rd.render.subtitle = "seed " + std::to_string(seed);
     recorder.emplace(scenario, episode.world().obstacles(), rd);
   }
-  sim::Frame fr;
   std::int64_t frames = 0, visible = 0, person_samples = 0, reacting = 0;
-  while (episode.next(fr)) {
+  auto emit = [&](const sim::Frame& fr) {
     const std::string head = std::to_string(fr.index) + ',' + num(fr.time, 3) + ',';
     for (std::size_t i = 0; i < fr.people.size(); ++i) {
       const auto& p = fr.people[i];
@@ -130,6 +131,33 @@ int run(const RunOptions& opt) {
       seen.stream() << head << k << ',' << (fr.obstacle_seen[k] ? 1 : 0) << '\n';
     if (recorder) recorder->add(fr);
     ++frames;
+  };
+  std::optional<eval::NavEpisodeResult> nav;
+  if (scenario.robot
+          .has_goal) {  // the robot drives itself (eval/navigation.hpp); the episode ends at the goal
+    int variant = -1;
+    for (int v = 0; v < eval::kNavVariantCount; ++v)
+      if (opt.nav_variant == eval::kNavVariantNames[static_cast<std::size_t>(v)]) variant = v;
+    if (variant < 0)
+      throw sim::InputError(
+          sim::Diagnostic{"--nav-variant", 0, "nav-variant",
+                          "expected lidar_only, predictor or oracle, got '" + opt.nav_variant + "'"});
+    const eval::NavObserver observer = [&](const eval::NavFrameView& view) {
+      if (recorder) {
+        eval::NavOverlay o;
+        o.path = view.path;
+        if (view.command.chosen >= 0)
+          o.rollout = view.planner.rollouts()[static_cast<std::size_t>(view.command.chosen)].poses;
+        if (view.layer) o.layer = *view.layer;
+        recorder->set_nav_overlay(std::move(o));
+      }
+      emit(view.frame);
+    };
+    nav = eval::run_nav_episode(scenario, seed, static_cast<eval::NavVariant>(variant),
+                                eval::planner_def_for(scenario), &observer);
+  } else {
+    sim::Frame fr;
+    while (episode.next(fr)) emit(fr);
   }
   people.commit();
   scans.commit();
@@ -152,6 +180,16 @@ int run(const RunOptions& opt) {
             << episode.world().people().size() << " people, " << episode.world().obstacles().size()
             << " obstacles; visible " << num(share, 1) << "% of person-frames, reacting " << num(react, 1)
             << "%; " << num(secs, 2) << " s -> " << opt.out << "\n";
+  if (nav)
+    std::cerr << "crowdsight run: robot (" << opt.nav_variant << "): "
+              << (nav->metrics.success ? "reached the goal in " + num(*nav->metrics.time_to_goal_s, 1) + " s"
+                  : nav->metrics.collision ? std::string("collision with ") +
+                                                 (nav->metrics.collision_person ? "person " : "obstacle ") +
+                                                 std::to_string(nav->trace.contact_id) + " at " +
+                                                 num(nav->trace.contact_time, 2) + " s"
+                                           : std::string("time limit"))
+              << ", path " << num(nav->metrics.path_length_m, 2) << " m, " << nav->metrics.surprises
+              << " surprise(s)\n";
   return kOk;
 }
 
@@ -169,6 +207,9 @@ void add_run(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--video", opt->video, "Also write DIR/episode.mp4 (H.264 avc1; MJPG episode.avi if unavailable)");
   cmd->add_flag("--frames", opt->frames, "Also write every frame as DIR/frames/frame_NNNNNN.png (1920x1080)");
+  cmd->add_option("--nav-variant", opt->nav_variant,
+                  "Scenario with a robot goal: the planner that drives it (lidar_only, predictor, oracle)")
+      ->capture_default_str();
   cmd->add_flag("--costmap", opt->costmap, "Draw the predictions' costmap as a translucent layer in video/frames");
   cmd->callback([opt] {
     const int rc = run(*opt);

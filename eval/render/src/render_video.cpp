@@ -1,6 +1,10 @@
 #include <crowdsight/eval/render_video.hpp>
 
+#include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
+
+#include <algorithm>
+#include <cmath>
 
 #include <cstdio>
 #include <filesystem>
@@ -10,6 +14,7 @@ namespace crowdsight::eval {
 
 struct EpisodeRecorder::Impl {
   RecordDef def;
+  std::optional<NavOverlay> nav;
   FrameRenderer renderer;
   predictor::Predictor predictor;
   cv::VideoWriter writer;
@@ -56,6 +61,43 @@ EpisodeRecorder::~EpisodeRecorder() {
   }
 }
 
+namespace {
+
+void draw_nav(Image& img, const NavOverlay& nav, const FrameRenderer& r) {
+  cv::Mat m(img.height, img.width, CV_8UC3, img.bgr.data());
+  auto px = [&](double x, double y) {
+    const auto p = r.to_pixel(x, y);
+    return cv::Point(static_cast<int>(std::lround(p[0])), static_cast<int>(std::lround(p[1])));
+  };
+  if (nav.layer) {
+    const auto& d = nav.layer->def;
+    for (int row = 0; row < d.height; ++row)
+      for (int col = 0; col < d.width; ++col) {
+        const std::uint8_t c = nav.layer->at(col, row);
+        if (c == 0 || c == predictor::kCostUnknown) continue;
+        const double x0 = d.origin_x + col * d.resolution, y0 = d.origin_y + row * d.resolution;
+        cv::Rect rect(px(x0, y0 + d.resolution), px(x0 + d.resolution, y0));
+        rect &= cv::Rect(0, 0, m.cols, m.rows);
+        if (rect.empty()) continue;
+        const double a = 0.55 * std::min(1.0, c / 254.0);
+        cv::Mat roi = m(rect);
+        roi = roi * (1.0 - a) + cv::Scalar(200, 0, 200) * a;  // BGR magenta
+      }
+  }
+  std::vector<cv::Point> path;
+  for (const auto& p : nav.path) path.push_back(px(p.x(), p.y()));
+  if (path.size() >= 2) cv::polylines(m, path, false, cv::Scalar(20, 20, 20), 3, cv::LINE_AA);
+  std::vector<cv::Point> ro;
+  for (const auto& p : nav.rollout) ro.push_back(px(p.x, p.y));
+  if (ro.size() >= 2) cv::polylines(m, ro, false, cv::Scalar(0, 140, 255), 4, cv::LINE_AA);
+}
+
+}  // namespace
+
+void EpisodeRecorder::set_nav_overlay(NavOverlay overlay) {
+  impl_->nav = std::move(overlay);
+}
+
 void EpisodeRecorder::add(const sim::Frame& frame) {
   const auto& preds = impl_->predictor.update(frame.time, frame.robot, frame.tracks, frame.lidar.scan);
   add(frame, preds, &impl_->predictor.diagnostics());
@@ -67,8 +109,11 @@ void EpisodeRecorder::add(const sim::Frame& frame, std::span<const predictor::Pr
   if (m.finished) throw std::logic_error("EpisodeRecorder::add after finish()");
   const int stride = std::max(1, m.def.stride);
   const bool record = m.seen++ % stride == 0;
-  const Image img = m.renderer.render(frame, predictions, diagnostics);  // always: keeps the trails going
+  Image img = m.renderer.render(frame, predictions, diagnostics);  // always: keeps the trails going
+  std::optional<NavOverlay> nav = std::move(m.nav);
+  m.nav.reset();
   if (!record || (!m.def.video && !m.def.frames)) return;
+  if (nav) draw_nav(img, *nav, m.renderer);
   if (m.def.frames) {
     char name[64];
     std::snprintf(name, sizeof name, "frame_%06lld.png", static_cast<long long>(frame.index));

@@ -2,11 +2,13 @@
 #pragma once
 
 #include <crowdsight/eval/render_frame.hpp>
+#include <crowdsight/predictor/costmap.hpp>
 #include <crowdsight/predictor/predictor.hpp>
 #include <crowdsight/sim/episode.hpp>
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -22,6 +24,15 @@ struct RecordDef {
   RenderDef render;
 };
 
+/// Navigation overlay (issue 12) drawn over the next frame given to EpisodeRecorder::add: the costmap layer
+/// the planner used (translucent magenta, by cost), the robot's path so far (black) and the planner's
+/// chosen rollout (orange).
+struct NavOverlay {
+  std::vector<Eigen::Vector2d> path;        ///< m, robot positions so far
+  std::vector<predictor::Pose2> rollout;    ///< the chosen rollout's poses (empty: none chosen)
+  std::optional<predictor::Costmap> layer;  ///< the planner's layer (none for lidar_only)
+};
+
 /// Renders the frames it is given and writes them out. Owns a Predictor for callers that do not run one.
 class EpisodeRecorder {
  public:
@@ -35,6 +46,9 @@ class EpisodeRecorder {
            const predictor::FrameDiagnostics* diagnostics = nullptr);
   /// Record a frame, running the recorder's own Predictor (scenario.predictor) on it first.
   void add(const sim::Frame& frame);
+
+  /// Draw `overlay` on top of the next frame added (then forget it).
+  void set_nav_overlay(NavOverlay overlay);
 
   /// Close the video. Idempotent. Throws std::runtime_error if a frame could not be written.
   void finish();
