@@ -86,7 +86,7 @@ struct RobotDef {
   double x = 0.0, y = 0.0, yaw = 0.0;  ///< m, m, rad (the start pose of a moving robot)
   double radius = 0.25;                ///< m, the robot body (a static disc: fixed by default)
   // --- a moving robot (issue 12): only when has_goal. A kinematic unicycle driven by (v, omega)
-  // commands (World::set_robot_command); it has no Box2D body, so contacts are recorded, never resolved.
+  // commands (World::set_robot_command); a kinematic Box2D body, so its contacts are recorded, not resolved.
   bool has_goal = false;        ///< `robot.goal` given: the robot moves (else it stays fixed)
   Vec2 goal = Vec2::Zero();     ///< m, world frame
   double goal_tolerance = 0.3;  ///< m, the goal counts as reached within this distance of the centre
