@@ -1,6 +1,7 @@
 // End-to-end closed loop (issue 12): sim + tracker + predictor + planner, on a scenario built so that the
 // hidden person walks into the robot's path; the oracle (which knows where they are) must never do worse
 // than the LiDAR alone. Plus: determinism, and batch writing navigation.md / summary.json.
+#include <crowdsight/eval/experiment.hpp>
 #include <crowdsight/eval/navigation.hpp>
 #include <crowdsight/sim/scenario_loader.hpp>
 
@@ -26,7 +27,8 @@ std::string slurp(const std::string& p) {
 }  // namespace
 
 TEST(NavClosedLoop, OracleNeverWorseThanLidarOnlyWhenTheHiddenPersonWouldHit) {
-  const sim::Scenario sc = sim::load_scenario(kHidden);
+  const eval::Experiment ex = eval::load_experiment(kHidden);
+  const sim::Scenario& sc = ex.scenario;
   // Built so the hidden person would hit it: a robot that drives straight on, blind, collides with them.
   {
     sim::Episode ep(sc, 0);
@@ -38,8 +40,8 @@ TEST(NavClosedLoop, OracleNeverWorseThanLidarOnlyWhenTheHiddenPersonWouldHit) {
     EXPECT_EQ(ep.world().robot_contact()->id, 0);
   }
   const auto def = eval::planner_def_for(sc);
-  const auto lidar = eval::run_nav_episode(sc, 0, eval::NavVariant::LidarOnly, def);
-  const auto oracle = eval::run_nav_episode(sc, 0, eval::NavVariant::Oracle, def);
+  const auto lidar = eval::run_nav_episode(ex, 0, eval::NavVariant::LidarOnly, def);
+  const auto oracle = eval::run_nav_episode(ex, 0, eval::NavVariant::Oracle, def);
   // With the LiDAR the person is first seen within 1 m in front: a surprise.
   EXPECT_EQ(lidar.metrics.surprises, 1);
   EXPECT_LE(oracle.metrics.collision, lidar.metrics.collision);
@@ -53,11 +55,12 @@ TEST(NavClosedLoop, OracleNeverWorseThanLidarOnlyWhenTheHiddenPersonWouldHit) {
 }
 
 TEST(NavClosedLoop, EpisodesAreDeterministicForAnyThreadCount) {
-  const sim::Scenario sc =
-      sim::load_scenario(std::string(CROWDSIGHT_SOURCE_DIR) + "/scenarios/nav_doorway.yaml");
+  const eval::Experiment ex =
+      eval::load_experiment(std::string(CROWDSIGHT_SOURCE_DIR) + "/scenarios/nav_doorway.yaml");
+  const sim::Scenario& sc = ex.scenario;
   const auto def = eval::planner_def_for(sc);
-  const auto one = eval::run_navigation(sc, {3, 4}, 1, def);
-  const auto two = eval::run_navigation(sc, {3, 4}, 2, def);
+  const auto one = eval::run_navigation(ex, {3, 4}, 1, def);
+  const auto two = eval::run_navigation(ex, {3, 4}, 2, def);
   EXPECT_EQ(eval::navigation_csv(one), eval::navigation_csv(two));
   EXPECT_EQ(eval::navigation_json(one), eval::navigation_json(two));
   EXPECT_EQ(one.episodes[1][0].trace.position, two.episodes[1][0].trace.position);

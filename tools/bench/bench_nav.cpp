@@ -40,7 +40,8 @@ cs::sim::Scenario room(int people) {
 void BM_ClosedLoopFrame(benchmark::State& state) {
   cs::sim::Scenario sc = room(static_cast<int>(state.range(0)));
   auto ep = std::make_unique<cs::sim::Episode>(sc, 1);
-  cs::predictor::Predictor pred(sc.predictor);
+  const cs::predictor::PredictorDef pred_def;  // predictor defaults (no experiment file here)
+  cs::predictor::Predictor pred(pred_def);
   cs::nav::Planner planner(cs::eval::planner_def_for(sc));
   const cs::nav::GoalField to_east = cs::eval::route_for(sc, ep->world().obstacles());
   sc.robot.goal = {-4.0, 0.0};

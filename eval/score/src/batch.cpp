@@ -1,5 +1,6 @@
 // crowdsight batch / merge: per-seed files under DIR/seeds, resume, shards, outputs.
 #include <crowdsight/eval/batch.hpp>
+#include <crowdsight/eval/experiment.hpp>
 #include <crowdsight/eval/hashing.hpp>
 #include <crowdsight/eval/navigation.hpp>
 #include <crowdsight/eval/summary.hpp>
@@ -8,6 +9,7 @@
 #include <crowdsight/sim/diagnostics.hpp>
 #include <crowdsight/sim/scenario_loader.hpp>
 
+#include <nlohmann/json.hpp>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
@@ -15,6 +17,7 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cinttypes>
@@ -53,12 +56,40 @@ fs::path seed_file(const fs::path& dir, std::uint64_t seed) {
   return dir / "seeds" / buf;
 }
 
+/// The evaluation settings as one line (manifest, config hash). cell= is written only when not the
+/// default, so that results from before the eval: section keep their config hash and result_hash.
 std::string eval_string(const EvalDef& d) {
-  char buf[160];
+  char buf[200];
   std::snprintf(buf, sizeof buf,
                 "person_radius=%.9g correct_radius=%.9g band_width=%.9g max_range=%.9g boundary=%d",
                 d.person_radius, d.correct_radius, d.band_width, d.max_range, d.include_boundary ? 1 : 0);
-  return buf;
+  std::string s = buf;
+  if (d.cell != EvalDef{}.cell) {
+    std::snprintf(buf, sizeof buf, " cell=%.9g", d.cell);
+    s += buf;
+  }
+  return s;
+}
+
+/// Inverse of eval_string (merge rebuilds the settings from a manifest).
+std::optional<EvalDef> parse_eval_string(const std::string& s) {
+  EvalDef d;
+  int boundary = 0, used = 0;
+  if (std::sscanf(s.c_str(),
+                  "person_radius=%lg correct_radius=%lg band_width=%lg max_range=%lg boundary=%d%n",
+                  &d.person_radius, &d.correct_radius, &d.band_width, &d.max_range, &boundary, &used) != 5)
+    return std::nullopt;
+  d.include_boundary = boundary != 0;
+  std::string rest = s.substr(static_cast<std::size_t>(used));
+  if (!rest.empty()) {
+    int more = 0;
+    if (std::sscanf(rest.c_str(), " cell=%lg%n", &d.cell, &more) != 1 ||
+        static_cast<std::size_t>(more) != rest.size())
+      return std::nullopt;
+  }
+  if (!(d.band_width > 0 && d.max_range > 0 && d.cell > 0 && d.correct_radius > 0)) return std::nullopt;
+  if (eval_string(d) != s) return std::nullopt;  // exact round trip, or refuse
+  return d;
 }
 
 std::string variants_string(const std::vector<Variant>& vs) {
@@ -75,73 +106,86 @@ struct Manifest {
   int shard_k = 0, shard_n = 1;
 };
 
+using Json = nlohmann::ordered_json;
+
 std::string manifest_json(const Manifest& m) {
-  std::string s = "{\n";
-  s += "  \"format\": " + std::to_string(m.format) + ",\n";
-  s += "  \"config_hash\": " + json_string(m.config_hash) + ",\n";
-  s += "  \"scenario\": " + json_string(m.scenario_path) + ",\n";
-  s += "  \"scenario_name\": " + json_string(m.scenario_name) + ",\n";
-  s += "  \"scenario_hash\": " + json_string(m.scenario_hash) + ",\n";
-  s += "  \"variants\": " + json_string(m.variants) + ",\n";
-  s += "  \"eval\": " + json_string(m.eval) + ",\n";
-  s += "  \"first_seed\": " + std::to_string(m.first_seed) + ",\n";
-  s += "  \"seeds\": " + std::to_string(m.seeds) + ",\n";
-  s += "  \"shard\": \"" + std::to_string(m.shard_k) + "/" + std::to_string(m.shard_n) + "\"\n";
-  return s + "}\n";
+  const Json j{{"format", m.format},
+               {"config_hash", m.config_hash},
+               {"scenario", m.scenario_path},
+               {"scenario_name", m.scenario_name},
+               {"scenario_hash", m.scenario_hash},
+               {"variants", m.variants},
+               {"eval", m.eval},
+               {"first_seed", m.first_seed},
+               {"seeds", m.seeds},
+               {"shard", std::to_string(m.shard_k) + "/" + std::to_string(m.shard_n)}};
+  return j.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
 }
 
-// Minimal reader for the manifest we write ourselves: "key": "string" or "key": number.
-std::optional<std::string> json_field(const std::string& text, const std::string& key) {
-  const std::string k = "\"" + key + "\": ";
-  const auto p = text.find(k);
-  if (p == std::string::npos) return std::nullopt;
-  std::size_t i = p + k.size();
-  if (i < text.size() && text[i] == '"') {
-    std::string out;
-    for (++i; i < text.size() && text[i] != '"'; ++i) {
-      if (text[i] == '\\' && i + 1 < text.size()) ++i;
-      out += text[i];
-    }
-    if (i >= text.size()) return std::nullopt;
-    return out;
-  }
-  const auto e = text.find_first_of(",\n}", i);
-  if (e == std::string::npos) return std::nullopt;
-  return text.substr(i, e - i);
+sim::InputError input_error(const std::string& file, const std::string& key, const std::string& message,
+                            int line = 0) {
+  return sim::InputError(sim::Diagnostic{file, line, key, message});
 }
 
-std::optional<Manifest> read_manifest(const fs::path& dir) {
-  const std::string t = read_text(dir / "manifest.json");
-  if (t.empty()) return std::nullopt;
-  Manifest m;
+/// DIR/manifest.json, every field required and of the type manifest_json() writes. Throws
+/// sim::InputError naming the file (and the line, or the field) when it is absent, not JSON or
+/// incomplete.
+Manifest read_manifest(const fs::path& dir) {
+  const fs::path path = dir / "manifest.json";
+  const std::string file = path.string();
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw input_error(file, "manifest", "missing or unreadable: not a crowdsight batch directory");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  const std::string text = ss.str();
+  Json j;
   try {
-    auto get = [&](const char* k) {
-      auto v = json_field(t, k);
-      if (!v) throw std::runtime_error(k);
-      return *v;
-    };
-    m.format = std::stoi(get("format"));
-    m.config_hash = get("config_hash");
-    m.scenario_path = get("scenario");
-    m.scenario_name = get("scenario_name");
-    m.scenario_hash = get("scenario_hash");
-    m.variants = get("variants");
-    m.eval = get("eval");
-    m.first_seed = std::stoull(get("first_seed"));
-    m.seeds = std::stoll(get("seeds"));
-    const std::string sh = get("shard");
-    const auto slash = sh.find('/');
-    if (slash == std::string::npos) throw std::runtime_error("shard");
-    m.shard_k = std::stoi(sh.substr(0, slash));
-    m.shard_n = std::stoi(sh.substr(slash + 1));
-  } catch (const std::exception&) {
-    return std::nullopt;
+    j = Json::parse(text);
+  } catch (const Json::parse_error& e) {
+    const auto upto = std::min<std::size_t>(e.byte > 0 ? e.byte - 1 : 0, text.size());
+    const int line =
+        1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(upto), '\n'));
+    std::string what = e.what();  // "[json.exception.parse_error.101] parse error at line 1, ...: ..."
+    if (const auto p = what.find("] "); p != std::string::npos) what = what.substr(p + 2);
+    throw input_error(file, "manifest", "not valid JSON (" + what + ")", line);
   }
+  if (!j.is_object()) throw input_error(file, "manifest", "must be a JSON object");
+  auto field = [&](const char* key) -> const Json& {
+    const auto it = j.find(key);
+    if (it == j.end()) throw input_error(file, key, "required field is missing");
+    return *it;
+  };
+  auto str = [&](const char* key) {
+    const Json& v = field(key);
+    if (!v.is_string()) throw input_error(file, key, "must be a string, got " + v.dump());
+    return v.get<std::string>();
+  };
+  auto integer = [&](const char* key, bool non_negative) {
+    const Json& v = field(key);
+    if (!v.is_number_integer() || (non_negative && !v.is_number_unsigned()))
+      throw input_error(file, key,
+                        std::string("must be ") + (non_negative ? "a non-negative integer" : "an integer") +
+                            ", got " + v.dump());
+    return v;
+  };
+  Manifest m;
+  m.format = integer("format", false).get<int>();
+  m.config_hash = str("config_hash");
+  m.scenario_path = str("scenario");
+  m.scenario_name = str("scenario_name");
+  m.scenario_hash = str("scenario_hash");
+  m.variants = str("variants");
+  m.eval = str("eval");
+  m.first_seed = integer("first_seed", true).get<std::uint64_t>();
+  m.seeds = integer("seeds", true).get<std::int64_t>();
+  const std::string sh = str("shard");
+  int k = -1, n = 0;
+  char extra = 0;
+  if (std::sscanf(sh.c_str(), "%d/%d%c", &k, &n, &extra) != 2 || n < 1 || k < 0 || k >= n)
+    throw input_error(file, "shard", "must be \"k/N\" with 0 <= k < N, got \"" + sh + "\"");
+  m.shard_k = k;
+  m.shard_n = n;
   return m;
-}
-
-sim::InputError input_error(const std::string& file, const std::string& key, const std::string& message) {
-  return sim::InputError(sim::Diagnostic{file, 0, key, message});
 }
 
 /// Seed files left as path.tmp.<pid> by a killed process whose pid is gone.
@@ -215,7 +259,7 @@ Aggregate write_outputs(const fs::path& dir, const std::vector<std::uint64_t>& s
   sim::AtomicFile scatter((dir / "scatter.csv").string());
   pred.stream()
       << "seed,time,x,y,distance,band,class,error,cost,timestamp,kind,source_track,sampling,pred_id,"
-         "fused_count,entity\n";
+         "fused_count,entity,class_location\n";
   scatter.stream() << "error,cost,class\n";
   std::vector<std::string> labels;
   for (int b = 0; b <= band_count(def); ++b) labels.push_back(band_label(b, def));
@@ -227,12 +271,12 @@ Aggregate write_outputs(const fs::path& dir, const std::vector<std::uint64_t>& s
     agg.add_seed(*r, def);
     std::string rows, srows;
     for (const auto& x : r->records) {
-      rows += fmt_csv("%" PRIu64 ",%.9g,%.9g,%.9g,%.9g,%s,%s,%.9g,%.9g,%.9g,%s,%d,%s,%" PRIu64 ",%d,%s\n",
+      rows += fmt_csv("%" PRIu64 ",%.9g,%.9g,%.9g,%.9g,%s,%s,%.9g,%.9g,%.9g,%s,%d,%s,%" PRIu64 ",%d,%s,%s\n",
                       seed, x.time, x.x, x.y, x.distance, labels[static_cast<std::size_t>(x.band)].c_str(),
                       kClassNames[static_cast<std::size_t>(x.cls)].data(), x.error, x.cost, x.timestamp,
                       x.kind == predictor::EstimateKind::Front ? "front" : "side", x.source_track,
                       kSamplingNames[static_cast<std::size_t>(x.sampling)].data(), x.pred_id, x.fused_count,
-                      entity_label(x.entity).c_str());
+                      entity_label(x.entity).c_str(), kClassNames[static_cast<std::size_t>(x.cls_location)].data());
       if (x.sampling == Sampling::First && x.band < band_count(def))
         srows +=
             fmt_csv("%.9g,%.9g,%s\n", x.error, x.cost, kClassNames[static_cast<std::size_t>(x.cls)].data());
@@ -262,11 +306,11 @@ Aggregate write_outputs(const fs::path& dir, const std::vector<std::uint64_t>& s
 }
 
 /// Runs the navigation variants and writes navigation.md / navigation.csv; returns the summary object.
-std::string write_navigation(const fs::path& dir, const sim::Scenario& scenario,
+std::string write_navigation(const fs::path& dir, const Experiment& experiment,
                              const std::vector<std::uint64_t>& seeds, int jobs, std::ostream& log) {
   const auto t0 = Clock::now();
-  const NavResults nav = run_navigation(scenario, seeds, jobs, planner_def_for(scenario));
-  sim::write_file_atomic((dir / "navigation.md").string(), navigation_markdown(nav, scenario.name));
+  const NavResults nav = run_navigation(experiment, seeds, jobs, planner_def_for(experiment.scenario));
+  sim::write_file_atomic((dir / "navigation.md").string(), navigation_markdown(nav, experiment.scenario.name));
   sim::write_file_atomic((dir / "navigation.csv").string(), navigation_csv(nav));
   sim::write_file_atomic((dir / "navigation_paths.csv").string(), navigation_paths_csv(nav));
   char buf[160];
@@ -277,7 +321,7 @@ std::string write_navigation(const fs::path& dir, const sim::Scenario& scenario,
   return navigation_json(nav);
 }
 
-void print_headline(std::ostream& log, const Aggregate& a) {
+void print_headline(std::ostream& log, const Aggregate& a, const EvalDef& def) {
   if (a.stats.empty()) return;
   const auto& t = a.stats[0].table[0];
   const auto& r = a.stats[0].recall;
@@ -286,7 +330,7 @@ void print_headline(std::ostream& log, const Aggregate& a) {
                 "[batch] %" PRId64
                 " predictions within %.1f m (first confirmation), incorrect %.1f %%, unseen %.1f %%, "
                 "hidden recall %.3f (%" PRId64 "/%" PRId64 "), lead time median %.2f s\n",
-                t.in_range(), 3.0, t.overall_pct(PredClass::Incorrect).value_or(0.0),
+                t.in_range(), def.max_range, t.overall_pct(PredClass::Incorrect).value_or(0.0),
                 t.overall_pct(PredClass::Unseen).value_or(0.0), r.recall().value_or(0.0), r.recalled,
                 r.eligible, quantile(r.lead_times, 0.5).value_or(0.0));
   log << buf << "[batch] result_hash " << a.result_hash << "\n";
@@ -305,14 +349,22 @@ std::string config_hash(const std::string& scenario_bytes, const std::vector<Var
 
 BatchReport run_batch(const BatchOptions& o, std::ostream& log) {
   const auto t0 = Clock::now();
-  if (o.seeds < 1) throw input_error("--seeds", "seeds", "must be >= 1");
+  // Command-line values: the "file" is the option, there is no key (not "--seeds: seeds: ...").
+  if (o.seeds < 1) throw input_error("--seeds", "", "must be >= 1, got " + std::to_string(o.seeds));
   if (o.shard_n < 1 || o.shard_k < 0 || o.shard_k >= o.shard_n)
-    throw input_error("--shard", "shard", "must be k/N with 0 <= k < N");
-  if (o.jobs < 0) throw input_error("--jobs", "jobs", "must be >= 0 (0 = all cores)");
-  const sim::Scenario scenario = sim::load_scenario(o.scenario_path);
+    throw input_error(
+        "--shard", "",
+        "must be k/N with 0 <= k < N, got " + std::to_string(o.shard_k) + "/" + std::to_string(o.shard_n));
+  if (o.jobs < 0)
+    throw input_error("--jobs", "", "must be >= 0 (0 = all cores), got " + std::to_string(o.jobs));
+  const Experiment experiment = load_experiment(o.scenario_path);
+  const sim::Scenario& scenario = experiment.scenario;
   const std::string bytes = read_text(o.scenario_path);
-  const auto variants = make_variants(scenario.predictor, o.ablations);
-  const std::string cfg = config_hash(bytes, variants, o.eval);
+  const auto variants = make_variants(experiment.predictor, o.ablations);
+  if (const auto w = sim::identical_seeds_warning(scenario); !w.empty())
+    log << "[batch] warning: " << o.scenario_path << ": " << w << "\n";
+  const EvalDef& def = experiment.eval;  // the scenario's eval: section (defaults otherwise)
+  const std::string cfg = config_hash(bytes, variants, def);
   const fs::path dir = o.out_dir.empty() ? fs::path("out") / scenario.name : fs::path(o.out_dir);
 
   Manifest man;
@@ -321,25 +373,29 @@ BatchReport run_batch(const BatchOptions& o, std::ostream& log) {
   man.scenario_name = scenario.name;
   man.scenario_hash = hex64(fnv1a64(bytes));
   man.variants = variants_string(variants);
-  man.eval = eval_string(o.eval);
+  man.eval = eval_string(def);
   man.first_seed = o.first_seed;
   man.seeds = o.seeds;
   man.shard_k = o.shard_k;
   man.shard_n = o.shard_n;
   if (fs::exists(dir / "manifest.json")) {
-    const auto old = read_manifest(dir);
-    if (!old)
-      throw input_error((dir / "manifest.json").string(), "manifest",
-                        "unreadable; not a crowdsight batch directory? use another --out or delete it");
-    if (old->config_hash != cfg) {
+    Manifest old;
+    try {
+      old = read_manifest(dir);
+    } catch (const sim::InputError& e) {
+      auto diags = e.diagnostics();
+      for (auto& d : diags) d.message += "; use another --out or delete the directory";
+      throw sim::InputError(std::move(diags));
+    }
+    if (old.config_hash != cfg) {
       std::string what;
-      if (old->format != man.format)
-        what += " format version " + std::to_string(old->format) + " -> " + std::to_string(man.format) + ";";
-      if (old->scenario_hash != man.scenario_hash)
-        what += " scenario file content (" + old->scenario_path + " -> " + o.scenario_path + ");";
-      if (old->variants != man.variants)
-        what += " variants (" + old->variants + " -> " + man.variants + ", --ablations/--no-ablations);";
-      if (old->eval != man.eval) what += " evaluation settings (" + old->eval + " -> " + man.eval + ");";
+      if (old.format != man.format)
+        what += " format version " + std::to_string(old.format) + " -> " + std::to_string(man.format) + ";";
+      if (old.scenario_hash != man.scenario_hash)
+        what += " scenario file content (" + old.scenario_path + " -> " + o.scenario_path + ");";
+      if (old.variants != man.variants)
+        what += " variants (" + old.variants + " -> " + man.variants + ", --ablations/--no-ablations);";
+      if (old.eval != man.eval) what += " evaluation settings (" + old.eval + " -> " + man.eval + ");";
       throw input_error((dir / "manifest.json").string(), "config_hash",
                         "this directory holds results of a different configuration:" + what +
                             " refusing to mix them; use another --out or delete the directory");
@@ -353,7 +409,7 @@ BatchReport run_batch(const BatchOptions& o, std::ostream& log) {
   std::vector<std::uint64_t> todo;
   for (const auto s : seeds) {
     const auto p = seed_file(dir, s);
-    if (fs::exists(p) && parse_seed(read_text(p), cfg, s, o.eval)) continue;
+    if (fs::exists(p) && parse_seed(read_text(p), cfg, s, def)) continue;
     todo.push_back(s);
   }
   BatchReport rep;
@@ -372,8 +428,8 @@ BatchReport run_batch(const BatchOptions& o, std::ostream& log) {
         tbb::blocked_range<std::size_t>(0, todo.size(), 1),
         [&](const tbb::blocked_range<std::size_t>& r) {
           for (std::size_t i = r.begin(); i != r.end(); ++i) {
-            const SeedResult res = evaluate_seed(scenario, todo[i], variants, o.eval);
-            sim::write_file_atomic(seed_file(dir, todo[i]).string(), serialize_seed(res, cfg, o.eval));
+            const SeedResult res = evaluate_seed(scenario, todo[i], variants, def);
+            sim::write_file_atomic(seed_file(dir, todo[i]).string(), serialize_seed(res, cfg, def));
             progress.tick();
           }
         },
@@ -388,18 +444,18 @@ BatchReport run_batch(const BatchOptions& o, std::ostream& log) {
   info.seeds = o.seeds;
   info.shard_k = o.shard_k;
   info.shard_n = o.shard_n;
-  info.eval = o.eval;
+  info.eval = def;
   info.jobs = jobs;
   info.command_line = o.command_line;
   info.seeds_run = rep.seeds_run;
   info.seeds_reused = rep.seeds_reused;
   if (scenario.robot.has_goal && o.shard_n == 1)  // the closed-loop benchmark (issue 12, eval/README.md)
-    info.navigation_json = write_navigation(dir, scenario, seeds, jobs, log);
+    info.navigation_json = write_navigation(dir, experiment, seeds, jobs, log);
   info.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
   const Aggregate agg = write_outputs(dir, seeds, info);
   rep.result_hash = agg.result_hash;
   rep.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
-  print_headline(log, agg);
+  print_headline(log, agg, def);
   char buf[200];
   std::snprintf(buf, sizeof buf,
                 "[batch] %zu seeds (%" PRId64 " run, %" PRId64 " reused) in %.2f s wall -> %s\n",
@@ -415,18 +471,17 @@ BatchReport merge_batches(const std::vector<std::string>& dirs, const std::strin
   std::vector<Manifest> mans;
   for (const auto& d : dirs) {
     const auto m = read_manifest(d);
-    if (!m) throw input_error((fs::path(d) / "manifest.json").string(), "manifest", "missing or unreadable");
     if (!mans.empty()) {
       const auto& a = mans.front();
-      if (m->config_hash != a.config_hash)
+      if (m.config_hash != a.config_hash)
         throw input_error((fs::path(d) / "manifest.json").string(), "config_hash",
-                          "differs from " + dirs.front() + " (" + m->config_hash + " vs " + a.config_hash +
+                          "differs from " + dirs.front() + " (" + m.config_hash + " vs " + a.config_hash +
                               "): shards of different configurations cannot be merged");
-      if (m->first_seed != a.first_seed || m->seeds != a.seeds)
+      if (m.first_seed != a.first_seed || m.seeds != a.seeds)
         throw input_error((fs::path(d) / "manifest.json").string(), "seeds",
                           "seed range differs from " + dirs.front());
     }
-    mans.push_back(*m);
+    mans.push_back(m);
   }
   Manifest man = mans.front();
   man.shard_k = 0;
@@ -434,14 +489,15 @@ BatchReport merge_batches(const std::vector<std::string>& dirs, const std::strin
   const fs::path od(out);
   if (fs::exists(od / "manifest.json")) {
     const auto old = read_manifest(od);
-    if (!old || old->config_hash != man.config_hash)
+    if (old.config_hash != man.config_hash)
       throw input_error((od / "manifest.json").string(), "config_hash",
                         "the output directory holds results of a different configuration");
   }
-  EvalDef def;  // the CLI has no evaluation-settings flags: the manifest's must be the defaults
-  if (man.eval != eval_string(def))
+  const auto parsed = parse_eval_string(man.eval);  // the scenario's eval: section, as run
+  if (!parsed)
     throw input_error((fs::path(dirs.front()) / "manifest.json").string(), "eval",
                       "unsupported evaluation settings " + man.eval);
+  const EvalDef def = *parsed;
   fs::create_directories(od / "seeds");
   const auto seeds = shard_seeds(man.first_seed, man.seeds, 0, 1);
   std::vector<std::uint64_t> missing;
@@ -485,7 +541,7 @@ BatchReport merge_batches(const std::vector<std::string>& dirs, const std::strin
   const Aggregate agg = write_outputs(od, seeds, info);
   rep.result_hash = agg.result_hash;
   rep.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
-  print_headline(log, agg);
+  print_headline(log, agg, def);
   char buf[200];
   std::snprintf(buf, sizeof buf, "[merge] %zu seeds from %zu director%s in %.2f s wall -> %s\n", seeds.size(),
                 dirs.size(), dirs.size() == 1 ? "y" : "ies", rep.wall_s, out.c_str());

@@ -1,4 +1,5 @@
 #include <crowdsight/eval/classify.hpp>
+#include <crowdsight/eval/shadow.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +8,8 @@
 namespace crowdsight::eval {
 
 int band_count(const EvalDef& def) {
-  return static_cast<int>(std::lround(def.max_range / def.band_width));
+  // ceil(range / width): the last band is narrower when the width does not divide the range.
+  return std::max(1, static_cast<int>(std::ceil(def.max_range / def.band_width - 1e-9)));
 }
 
 int band_of(double distance, const EvalDef& def) {
@@ -22,7 +24,8 @@ std::string band_label(int band, const EvalDef& def) {
   if (band >= band_count(def))
     std::snprintf(buf, sizeof buf, ">%.1f", def.max_range);
   else
-    std::snprintf(buf, sizeof buf, "%.1f-%.1f", band * def.band_width, (band + 1) * def.band_width);
+    std::snprintf(buf, sizeof buf, "%.1f-%.1f", band * def.band_width,
+                  std::min((band + 1) * def.band_width, def.max_range));
   return buf;
 }
 
@@ -35,17 +38,19 @@ Score score_prediction(const sim::Frame& frame, std::span<const sim::Obstacle> o
   const NearestEntity n = nearest_entity(frame, obstacles, prediction.mean, def);
   s.entity = n.entity;
   s.error = n.distance;
+  s.shadow = point_hidden(frame.robot, frame.lidar.scan, prediction.mean);
+  const bool hidden = n.entity.kind != EntityKind::None && entity_hidden(frame, n.entity);
+  const auto& st = prediction.supporting_tracks;
+  const bool own = n.entity.kind == EntityKind::Person && !hidden &&
+                   std::find(st.begin(), st.end(), n.entity.id) != st.end();
+  const PredClass by_kind = n.entity.kind == EntityKind::Person ? PredClass::Agent : PredClass::Obstacle;
   if (n.entity.kind == EntityKind::None || !(n.distance <= def.correct_radius)) {
-    s.cls = PredClass::Incorrect;
-  } else if (entity_hidden(frame, n.entity)) {
-    s.cls = PredClass::Unseen;
-  } else if (n.entity.kind == EntityKind::Person) {
-    const auto& st = prediction.supporting_tracks;
-    const bool own = std::find(st.begin(), st.end(), n.entity.id) != st.end();
-    s.cls = own ? PredClass::Obstacle : PredClass::Agent;
-    s.self = own;
+    s.cls = s.cls_location = PredClass::Incorrect;
+  } else if (own) {
+    s.cls = s.cls_location = PredClass::Self;
   } else {
-    s.cls = PredClass::Obstacle;
+    s.cls = hidden ? PredClass::Unseen : by_kind;
+    s.cls_location = s.shadow ? PredClass::Unseen : by_kind;
   }
   if (n.entity.kind == EntityKind::None) s.error = 1e300;
   return s;

@@ -201,15 +201,16 @@ nav::GoalField route_for(const sim::Scenario& sc, std::span<const sim::Obstacle>
   return f;
 }
 
-NavEpisodeResult run_nav_episode(const sim::Scenario& sc, std::uint64_t seed, NavVariant variant,
+NavEpisodeResult run_nav_episode(const Experiment& ex, std::uint64_t seed, NavVariant variant,
                                  const nav::PlannerDef& def, const NavObserver* observer) {
+  const sim::Scenario& sc = ex.scenario;
   NavEpisodeResult res;
   res.seed = seed;
   res.variant = variant;
   NavTrace& tr = res.trace;
   sim::Episode ep(sc, seed);
   sim::Frame f;
-  predictor::Predictor pred(sc.predictor);
+  predictor::Predictor pred(ex.predictor);  // the predictor: section, parsed by eval (experiment.hpp)
   nav::Planner planner(def);
   SurpriseCounter surprises;
   std::vector<Vec2> returns;
@@ -282,7 +283,7 @@ NavEpisodeResult run_nav_episode(const sim::Scenario& sc, std::uint64_t seed, Na
   return res;
 }
 
-NavResults run_navigation(const sim::Scenario& sc, const std::vector<std::uint64_t>& seeds, int jobs,
+NavResults run_navigation(const Experiment& ex, const std::vector<std::uint64_t>& seeds, int jobs,
                           const nav::PlannerDef& def) {
   NavResults r;
   r.seeds = seeds;
@@ -296,7 +297,7 @@ NavResults run_navigation(const sim::Scenario& sc, const std::vector<std::uint64
                           const std::size_t s = k / kNavVariantCount;
                           const int v = static_cast<int>(k % kNavVariantCount);
                           r.episodes[static_cast<std::size_t>(v)][s] =
-                              run_nav_episode(sc, seeds[s], static_cast<NavVariant>(v), def);
+                              run_nav_episode(ex, seeds[s], static_cast<NavVariant>(v), def);
                         }
                       });
   });

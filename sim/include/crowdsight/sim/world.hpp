@@ -2,7 +2,7 @@
 // Box2D stays behind this header (pimpl): users of sim/ never include box2d.
 #pragma once
 
-#include <crowdsight/predictor/types.hpp>
+#include <crowdsight/sensor_types.hpp>
 #include <crowdsight/sim/random.hpp>
 #include <crowdsight/sim/scenario.hpp>
 
@@ -51,7 +51,7 @@ struct RobotContact {
 
 /// Kinematic state of the robot (fixed robot: v = omega = 0 forever).
 struct RobotState {
-  predictor::Pose2 pose;
+  Pose2 pose;
   double v = 0.0;      ///< m/s, forward speed
   double omega = 0.0;  ///< rad/s, turn rate
 };
@@ -74,7 +74,7 @@ class World {
   std::uint64_t seed() const;
   const std::vector<Obstacle>& obstacles() const;
   const std::vector<PersonState>& people() const;
-  predictor::Pose2 robot_pose() const;
+  Pose2 robot_pose() const;
 
   // --- the moving robot (RobotDef::has_goal; no-ops / defaults for a fixed robot) ---
   /// Commanded speed and turn rate, held until the next call. Each step the robot's (v, omega) move

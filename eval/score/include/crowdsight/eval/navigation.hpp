@@ -3,6 +3,7 @@
 // the metrics of nav_metrics.hpp. Protocol: eval/README.md "Navigation".
 #pragma once
 
+#include <crowdsight/eval/experiment.hpp>
 #include <crowdsight/eval/nav_metrics.hpp>
 #include <crowdsight/nav/planner.hpp>
 #include <crowdsight/predictor/costmap.hpp>
@@ -56,7 +57,7 @@ struct NavEpisodeResult {
   EpisodeMetrics metrics;
 };
 
-NavEpisodeResult run_nav_episode(const sim::Scenario& scenario, std::uint64_t seed, NavVariant variant,
+NavEpisodeResult run_nav_episode(const Experiment& experiment, std::uint64_t seed, NavVariant variant,
                                  const nav::PlannerDef& def, const NavObserver* observer = nullptr);
 
 struct NavResults {
@@ -65,7 +66,7 @@ struct NavResults {
 };
 
 /// Every variant on every seed (TBB, `jobs` threads; results do not depend on it).
-NavResults run_navigation(const sim::Scenario& scenario, const std::vector<std::uint64_t>& seeds, int jobs,
+NavResults run_navigation(const Experiment& experiment, const std::vector<std::uint64_t>& seeds, int jobs,
                           const nav::PlannerDef& def);
 
 /// navigation.md, the `navigation` object of summary.json (a JSON value) and navigation.csv.
