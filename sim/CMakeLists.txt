@@ -7,6 +7,9 @@ add_library(crowdsight_sim
   src/png_gray.cpp
   src/world.cpp
   src/walker.cpp
+  src/navigation_grid.cpp
+  src/social_force.cpp
+  src/orca.cpp
   src/lidar.cpp
   src/tracker.cpp
   src/episode.cpp

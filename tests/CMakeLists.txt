@@ -49,6 +49,8 @@ crowdsight_test(predictor_robustness_test SOURCES predictor_robustness_test.cpp 
 if(NOT CROWDSIGHT_PREDICTOR_ONLY)
   crowdsight_test(scenario_loader_test SOURCES scenario_loader_test.cpp LIBS crowdsight::sim LABELS sim)
   crowdsight_test(sim_world_test SOURCES sim_world_test.cpp LIBS crowdsight::sim LABELS sim)
+  crowdsight_test(sim_walkers_test SOURCES sim_walkers_test.cpp LIBS crowdsight::sim LABELS sim)
+  target_include_directories(sim_walkers_test PRIVATE ${PROJECT_SOURCE_DIR}/sim/src)  # the models' headers
   crowdsight_test(sim_lidar_test SOURCES sim_lidar_test.cpp LIBS crowdsight::sim LABELS sim)
   crowdsight_test(sim_run_cli_test SOURCES sim_run_cli_test.cpp LIBS crowdsight::sim LABELS sim)
   crowdsight_test(eval_classify_test SOURCES eval_classify_test.cpp LIBS crowdsight_eval_score LABELS eval)

@@ -147,6 +147,62 @@ void read_obstacle(Sink& sink, const YAML::Node& item, const std::string& path, 
   }
 }
 
+/// walker.model, walker.route and the models' sub-sections (issue 13).
+void read_walker_models(Sink& sink, MapReader& w, WalkerDef& d) {
+  std::string model;
+  if (w.get("model", model)) {
+    if (model == "reactive") d.model = WalkerModelKind::Reactive;
+    else if (model == "social_force") d.model = WalkerModelKind::SocialForce;
+    else if (model == "orca") d.model = WalkerModelKind::Orca;
+    else
+      sink.error(w.node()["model"], w.key("model"), "expected reactive, social_force or orca, got '" + model + "'");
+  }
+  std::string route;
+  if (w.get("route", route)) {
+    if (route == "auto") d.route = RouteMode::Auto;
+    else if (route == "straight") d.route = RouteMode::Straight;
+    else if (route == "astar") d.route = RouteMode::AStar;
+    else
+      sink.error(w.node()["route"], w.key("route"), "expected auto, straight or astar, got '" + route + "'");
+  }
+  w.get_in("route_cell", d.route_cell, 0.02, 2.0);
+  w.get_in("route_clearance", d.route_clearance, 0.0, 5.0);
+  w.get_in("route_lookahead", d.route_lookahead, 0.0, 1e3, true);
+  w.get_in("stuck_time", d.stuck_time, 0.0, 1e6, true);
+  if (w.has("social_force")) {
+    MapReader m(sink, w.child("social_force"), w.key("social_force"));
+    auto& f = d.social_force;
+    m.get_in("tau", f.tau, 0.0, 100.0, true);
+    m.get_in("a_people", f.a_people, 0.0, 1e4);
+    m.get_in("b_people", f.b_people, 0.0, 100.0, true);
+    m.get_in("lambda", f.lambda, 0.0, 1.0);
+    m.get_in("a_obstacle", f.a_obstacle, 0.0, 1e4);
+    m.get_in("b_obstacle", f.b_obstacle, 0.0, 100.0, true);
+    m.get_in("body_k", f.body_k, 0.0, 1e7);
+    m.get_in("friction_kappa", f.friction_kappa, 0.0, 1e7);
+    m.get_in("range", f.range, 0.0, 100.0);
+    m.get_in("max_neighbors", f.max_neighbors, 0, 1000);
+    m.get_in("max_speed_factor", f.max_speed_factor, 0.0, 10.0, true);
+    m.finish();
+  } else {
+    w.child("social_force");
+  }
+  if (w.has("orca")) {
+    MapReader m(sink, w.child("orca"), w.key("orca"));
+    auto& o = d.orca;
+    m.get_in("time_horizon", o.time_horizon, 0.0, 100.0, true);
+    m.get_in("time_horizon_obstacle", o.time_horizon_obstacle, 0.0, 100.0, true);
+    m.get_in("neighbor_distance", o.neighbor_distance, 0.0, 100.0);
+    m.get_in("max_neighbors", o.max_neighbors, 0, 1000);
+    m.get_in("personal_space", o.personal_space, 0.0, 10.0);
+    m.get_in("max_speed_factor", o.max_speed_factor, 0.0, 10.0, true);
+    m.get_in("accel_max", o.accel_max, 0.0, 1e3, true);
+    m.finish();
+  } else {
+    w.child("orca");
+  }
+}
+
 void read_person(Sink& sink, const YAML::Node& item, const std::string& path, Scenario& s) {
   MapReader m(sink, item, path);
   if (!m.ok()) return;
@@ -323,6 +379,7 @@ void read_root(Sink& sink, const YAML::Node& root, Scenario& s) {
     w.get_in("accel_max", d.accel_max, 0.0, 1e3, true);
     w.get_in("goal_tolerance", d.goal_tolerance, 0.0, 100.0, true);
     w.get_in("goal_min_distance", d.goal_min_distance, 0.0, 1e3);
+    read_walker_models(sink, w, d);
     w.finish();
   }
   if (r.has("robot")) {

@@ -3,7 +3,10 @@
 #include <crowdsight/sim/world.hpp>
 
 #include "geometry.hpp"
+#include "navigation_grid.hpp"
+#include "orca.hpp"
 #include "replay.hpp"
+#include "social_force.hpp"
 #include "walker.hpp"
 
 #include <box2d/box2d.h>
@@ -38,8 +41,11 @@ constexpr double kWallThickness = 0.5;    // m, boundary walls lie just outside 
 constexpr int kPlacementTries = 2000;     // rejection-sampling attempts per placed object
 constexpr double kStartClearance = 0.05;  // m, free gap around a person's random start
 constexpr double kGoalClearance = 0.25;   // m, free gap around a random goal
-constexpr double kStuckTime = 4.0;        // s without progress before a random goal is re-drawn
 constexpr double kProgress = 0.3;         // m, what counts as progress towards the goal
+constexpr double kImmobileMove = 0.5;     // m, a walker that moved less than this is "immobile" (stats)
+constexpr double kReplanInterval = 1.0;   // s, least time between re-plans of a walker that lost its route
+constexpr double kReactAngle = 0.17;      // rad (~10 deg): velocity models "react" when turned this far off
+                                          // the direction to their target by the interaction terms
 
 b2Vec2 b2v(const Vec2& v) {
   return {static_cast<float>(v.x()), static_cast<float>(v.y())};
@@ -54,6 +60,13 @@ struct Walker {
   bool finished = false;  // stop-at-end waypoint list done
   double best_dist = 1e300;
   double stuck_time = 0.0;
+  // Global route (RouteMode::AStar): corner points, the last one is the goal.
+  std::vector<Vec2> route;
+  std::size_t route_index = 0;
+  double replan_timer = 0.0;  // s since the last (re)plan
+  // Statistics: where the walker was when it last moved kImmobileMove, and since when.
+  Vec2 anchor = Vec2::Zero();
+  double immobile = 0.0;  // s
 };
 
 /// Uniform grid for perception queries (faster than b2World::QueryAABB on the dynamic tree here:
@@ -153,6 +166,12 @@ struct World::Impl {
   std::vector<PersonState> snapshot;
   detail::WalkerModel model;
   PerceptionGrid grid;
+  RouteMode route_mode = RouteMode::Straight;  // walker.route with Auto resolved
+  detail::NavigationGrid nav;
+  WalkerStats stats;
+  std::vector<detail::Neighbor> neighbors;  // velocity models' scratch
+  std::vector<detail::ObstaclePoint> obstacle_points;
+  std::vector<detail::OrcaLine> orca_lines;
   double max_person_radius = 0.0;
   // --- replayed people (issue 5): ids [n_simulated, people.size()), kinematic, not walkers ---
   detail::Replay replay;
@@ -329,9 +348,11 @@ struct World::Impl {
     const double min_d = scenario.walker.goal_min_distance;
     Vec2 fallback = p.position;
     bool have_fallback = false;
+    const int component = route_mode == RouteMode::AStar ? nav.component(p.position) : -1;
     for (int t = 0; t < 200; ++t) {
       const Vec2 q = random_point(p.radius + kGoalClearance);
       if (!free_point(q, p.radius, kGoalClearance, 0)) continue;
+      if (component >= 0 && (!nav.free(q) || nav.component(q) != component)) continue;  // reachable only
       if ((q - p.position).norm() >= min_d) return q;
       if (!have_fallback) fallback = q, have_fallback = true;
     }
@@ -342,10 +363,40 @@ struct World::Impl {
     people[i].goal = g;
     walkers[i].best_dist = (g - people[i].position).norm();
     walkers[i].stuck_time = 0.0;
+    if (route_mode == RouteMode::AStar) plan_route(i);
+  }
+
+  /// Route to the current goal; unreachable goals (or a walker off the grid) walk straight.
+  void plan_route(std::size_t i) {
+    Walker& w = walkers[i];
+    w.route_index = 0;
+    w.replan_timer = 0.0;
+    if (!nav.plan(people[i].position, people[i].goal, w.route)) w.route.assign(1, people[i].goal);
+  }
+
+  /// The point the local model walks to: the furthest route point in sight within the lookahead.
+  Vec2 route_target(std::size_t i) {
+    Walker& w = walkers[i];
+    const PersonState& p = people[i];
+    if (route_mode != RouteMode::AStar || w.route.empty()) return p.goal;
+    const double look2 = scenario.walker.route_lookahead * scenario.walker.route_lookahead;
+    while (w.route_index + 1 < w.route.size()) {
+      const Vec2& next = w.route[w.route_index + 1];
+      const bool reached = (w.route[w.route_index] - p.position).norm() < scenario.walker.goal_tolerance;
+      if (!reached && ((next - p.position).squaredNorm() > look2 || !nav.line_of_sight(p.position, next))) break;
+      ++w.route_index;
+    }
+    const Vec2 target = w.route[w.route_index];
+    if (w.replan_timer >= kReplanInterval && !nav.line_of_sight(p.position, target)) {
+      plan_route(i);  // pushed off the route
+      return w.route[w.route_index];
+    }
+    return target;
   }
 
   void next_goal(std::size_t i) {
     Walker& w = walkers[i];
+    ++stats.goals_reached;
     if (w.policy == GoalPolicy::RandomGoals) {
       set_goal(i, draw_goal(people[i]));
       return;
@@ -405,9 +456,19 @@ struct World::Impl {
     if (scenario.bounds.walls) add_walls();
     for (const auto& o : obstacles) create_obstacle_body(o);
     generate_people();
+    route_mode = scenario.walker.route;
+    if (route_mode == RouteMode::Auto)
+      route_mode = scenario.walker.model == WalkerModelKind::Reactive ? RouteMode::Straight : RouteMode::AStar;
+    if (route_mode == RouteMode::AStar) {
+      double r = 0.0;
+      for (const auto& p : people) r = std::max(r, p.radius);
+      nav.build(scenario.bounds, obstacles, r + scenario.walker.route_clearance, scenario.walker.route_cell);
+    }
     for (std::size_t i = 0; i < people.size(); ++i) {
       if (people[i].stationary) continue;
+      walkers[i].anchor = people[i].position;
       next_goal(i);
+      --stats.goals_reached;  // the first goal is not an arrival
       const Vec2 d = people[i].goal - people[i].position;
       walkers[i].state.heading = d.squaredNorm() > 0 ? Vec2(d.normalized()) : Vec2(1.0, 0.0);
     }
@@ -508,6 +569,90 @@ struct World::Impl {
     }
   }
 
+  /// People and obstacle surfaces within `range` of walker i (surface distance), for the velocity
+  /// models: the `max_neighbors` nearest people by centre distance (ties by id), every obstacle.
+  void gather(std::size_t i, double range, int max_neighbors) {
+    const PersonState& me = snapshot[i];
+    const double reach = range + me.radius;
+    query.tags.clear();
+    grid.query(me.position - Vec2(reach, reach), me.position + Vec2(reach, reach), max_person_radius, query.tags);
+    neighbors.clear();
+    obstacle_points.clear();
+    for (const std::uintptr_t t : query.tags) {
+      const int id = tag_id(t);
+      if (tag_kind(t) == kTagPerson) {
+        if (id == me.id) continue;
+        const PersonState& o = snapshot[static_cast<std::size_t>(id)];
+        if (!o.present) continue;
+        const double lim = reach + o.radius;
+        if ((o.position - me.position).squaredNorm() > lim * lim) continue;
+        neighbors.push_back({o.position, o.velocity, o.radius, id});
+      } else if (tag_kind(t) == kTagObstacle) {
+        const Obstacle& o = obstacles[static_cast<std::size_t>(id)];
+        if ((o.bound_center - me.position).norm() > reach + o.bound_radius) continue;
+        detail::ObstaclePoint op;
+        if (detail::surface_distance(o.shape, o.outline, me.position, &op.surface) > reach) continue;
+        op.obstacle = id;
+        obstacle_points.push_back(op);
+      }
+    }
+    const Vec2 d = me.position - robot_pos();
+    const double n = d.norm();
+    if (n > 1e-9 && n - scenario.robot.radius < reach)
+      obstacle_points.push_back({robot_pos() + d * (scenario.robot.radius / n), -1});
+    if (neighbors.size() > static_cast<std::size_t>(max_neighbors)) {
+      auto closer = [&](const detail::Neighbor& a, const detail::Neighbor& b) {
+        const double da = (a.position - me.position).squaredNorm(), db = (b.position - me.position).squaredNorm();
+        return da != db ? da < db : a.id < b.id;
+      };
+      std::nth_element(neighbors.begin(), neighbors.begin() + max_neighbors, neighbors.end(), closer);
+      neighbors.resize(static_cast<std::size_t>(max_neighbors));
+      std::sort(neighbors.begin(), neighbors.end(), closer);  // a fixed order for the LP
+    }
+  }
+
+  /// One step of the social force or ORCA model for walker i.
+  void velocity_model_step(std::size_t i, const Vec2& target, double speed) {
+    PersonState& p = people[i];
+    Walker& w = walkers[i];
+    const WalkerDef& wd = scenario.walker;
+    detail::AgentInput in;
+    in.position = p.position;
+    in.velocity = p.velocity;
+    in.heading = w.state.heading;
+    in.radius = p.radius;
+    in.target = target;
+    in.preferred_speed = speed;
+    in.dt = scenario.dt;
+    Vec2 v;
+    if (wd.model == WalkerModelKind::SocialForce) {
+      gather(i, wd.social_force.range, wd.social_force.max_neighbors);
+      v = detail::social_force_step(wd.social_force, in, neighbors, obstacle_points);
+    } else {
+      gather(i, std::max(0.0, wd.orca.neighbor_distance - p.radius), wd.orca.max_neighbors);
+      v = detail::orca_step(wd.orca, in, neighbors, obstacle_points, orca_lines);
+    }
+    const double s = v.norm();
+    w.state.speed = s;
+    if (s > 0.05) w.state.heading = v / s;
+    // Ground truth "reacting": the interactions turned the walker off the direction to its target.
+    const Vec2 to = target - p.position;
+    p.reacting = false;
+    p.reacting_to_obstacle = p.reacting_to_person = -1;
+    if (s > 0.05 && to.norm() > 1e-6 && v.dot(to) < std::cos(kReactAngle) * s * to.norm()) {
+      double best = wd.reaction_distance;  // the nearest surface within the reaction distance
+      for (const auto& nb : neighbors) {
+        const double d = (nb.position - p.position).norm() - nb.radius - p.radius;
+        if (d < best) best = d, p.reacting = true, p.reacting_to_person = nb.id, p.reacting_to_obstacle = -1;
+      }
+      for (const auto& op : obstacle_points) {
+        const double d = (op.surface - p.position).norm() - p.radius;
+        if (d < best) best = d, p.reacting = true, p.reacting_to_person = -1, p.reacting_to_obstacle = op.obstacle;
+      }
+    }
+    bodies[i]->SetLinearVelocity(b2v(v));
+  }
+
   /// Replayed people to their recorded state at time t; their bodies follow (absent: disabled).
   void sync_replay(double t) {
     if (!replay.size()) return;
@@ -537,9 +682,14 @@ struct World::Impl {
       Walker& w = walkers[i];
       const double dist = (p.goal - p.position).norm();
       if (!w.finished && dist < scenario.walker.goal_tolerance) next_goal(i);
-      perceive(i);
       const double speed = w.finished ? 0.0 : p.preferred_speed;
-      const auto r = detail::walker_step(model, p.position, p.radius, p.goal, speed, percepts, w.state);
+      const Vec2 target = route_target(i);
+      if (scenario.walker.model != WalkerModelKind::Reactive) {
+        velocity_model_step(i, target, speed);
+        continue;
+      }
+      perceive(i);
+      const auto r = detail::walker_step(model, p.position, p.radius, target, speed, percepts, w.state);
       p.reacting = r.reacting;
       p.reacting_to_obstacle = r.reacting_to_obstacle;
       p.reacting_to_person = r.reacting_to_person;
@@ -558,11 +708,20 @@ struct World::Impl {
       p.velocity = {v.x, v.y};
       Walker& w = walkers[i];
       if (w.finished) continue;
+      w.replan_timer += dt;
+      if ((p.position - w.anchor).norm() >= kImmobileMove) {
+        w.anchor = p.position;
+        w.immobile = 0.0;
+      } else {
+        w.immobile += dt;
+        stats.max_stuck_s = std::max(stats.max_stuck_s, w.immobile);
+      }
       const double dist = (p.goal - p.position).norm();
       if (dist < w.best_dist - kProgress) {
         w.best_dist = dist;
         w.stuck_time = 0.0;
-      } else if ((w.stuck_time += dt) > kStuckTime) {
+      } else if ((w.stuck_time += dt) > scenario.walker.stuck_time) {
+        ++stats.stuck_events;
         if (w.policy == GoalPolicy::RandomGoals)
           set_goal(i, draw_goal(p));
         else
@@ -606,6 +765,9 @@ const std::vector<Obstacle>& World::obstacles() const {
 }
 const std::vector<PersonState>& World::people() const {
   return impl_->people;
+}
+const WalkerStats& World::walker_stats() const {
+  return impl_->stats;
 }
 predictor::Pose2 World::robot_pose() const {
   return {impl_->scenario.robot.x, impl_->scenario.robot.y, impl_->scenario.robot.yaw};

@@ -152,6 +152,10 @@ int run(const RunOptions& opt) {
             << episode.world().people().size() << " people, " << episode.world().obstacles().size()
             << " obstacles; visible " << num(share, 1) << "% of person-frames, reacting " << num(react, 1)
             << "%; " << num(secs, 2) << " s -> " << opt.out << "\n";
+  const sim::WalkerStats& ws = episode.world().walker_stats();
+  std::cerr << "crowdsight run: walkers: " << ws.goals_reached << " goals reached, " << ws.stuck_events
+            << " stuck (no progress for " << num(scenario.walker.stuck_time, 1) << " s -> new goal), longest immobile "
+            << num(ws.max_stuck_s, 1) << " s\n";
   return kOk;
 }
 

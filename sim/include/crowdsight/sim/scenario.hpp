@@ -71,8 +71,57 @@ struct CrowdGeneratorDef {
   int line = 0;
 };
 
-/// The reaction-based walking model (see sim/walker.hpp).
+/// Which local model moves the walkers (scenarios/README.md, `walker.model`).
+enum class WalkerModelKind {
+  Reactive,     ///< the paper's reaction-based swerve model (sim/src/walker.hpp), the default
+  SocialForce,  ///< Helbing & Molnar's social force model (sim/src/social_force.hpp)
+  Orca          ///< optimal reciprocal collision avoidance, van den Berg et al. 2011 (sim/src/orca.hpp)
+};
+
+/// How walkers get to their goal (`walker.route`).
+enum class RouteMode {
+  Auto,      ///< straight for the reactive model (today's behaviour), astar for the others
+  Straight,  ///< head straight for the goal (the local model alone)
+  AStar      ///< follow a grid A* route over the static obstacles (sim/src/navigation_grid.hpp)
+};
+
+/// Social force model parameters (per unit mass: forces are accelerations). Defaults: see
+/// scenarios/README.md (Helbing & Molnar 1995 form, Helbing et al. 2000 body/friction terms).
+struct SocialForceDef {
+  double tau = 0.5;            ///< s, relaxation time towards the desired velocity
+  double a_people = 5.0;       ///< m/s^2, strength A of the person-person repulsion
+  double b_people = 0.8;       ///< m, range B of the person-person repulsion
+  double lambda = 0.2;         ///< anisotropy: weight of interactions behind (1 = isotropic)
+  double a_obstacle = 5.0;     ///< m/s^2, strength of the obstacle repulsion
+  double b_obstacle = 0.2;     ///< m, range of the obstacle repulsion
+  double body_k = 1500.0;      ///< 1/s^2, body force k/m on overlap (1.2e5 kg/s^2 / 80 kg)
+  double friction_kappa = 3000.0;  ///< 1/(m s), sliding friction kappa/m on overlap (2.4e5 / 80)
+  double range = 3.0;          ///< m, interactions beyond this surface distance are ignored
+  int max_neighbors = 10;      ///< nearest people considered
+  double max_speed_factor = 1.3;  ///< speeds are capped at this times the preferred speed
+};
+
+/// ORCA parameters (van den Berg et al. 2011).
+struct OrcaDef {
+  double time_horizon = 2.0;          ///< s, horizon of the people's velocity obstacles
+  double time_horizon_obstacle = 1.0; ///< s, horizon of the static obstacles' constraints
+  double neighbor_distance = 3.0;     ///< m, people (centres) farther than this are ignored
+  int max_neighbors = 10;             ///< nearest people considered
+  double personal_space = 0.1;        ///< m, extra gap kept between people (added to r_A + r_B)
+  double max_speed_factor = 1.3;      ///< max speed = this times the preferred speed
+  double accel_max = 3.0;             ///< m/s^2, the new velocity moves at most this much per second
+};
+
+/// The walking model (see sim/walker.hpp; social_force.hpp, orca.hpp for the other models).
 struct WalkerDef {
+  WalkerModelKind model = WalkerModelKind::Reactive;  ///< local model
+  RouteMode route = RouteMode::Auto;  ///< global routing
+  double route_cell = 0.1;          ///< m, cell of the A* grid
+  double route_clearance = 0.1;     ///< m, extra gap kept from obstacles (beyond the body radius) by routes
+  double route_lookahead = 4.0;     ///< m, the route point walked to is the furthest visible one within this
+  double stuck_time = 4.0;          ///< s without 0.3 m of progress towards the goal => a new goal
+  SocialForceDef social_force;
+  OrcaDef orca;
   double reaction_distance = 1.0;   ///< m, obstacles/people within this distance in front trigger a swerve
   double reaction_fov = 2.1;        ///< rad, full angle of the cone in which a walker perceives
   double repulsion_gain = 2.5;      ///< weight of the repulsion added to the unit goal direction

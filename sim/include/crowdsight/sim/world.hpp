@@ -38,6 +38,13 @@ struct PersonState {
   bool present = true;             ///< false: a replayed person outside their recording (parked far away)
 };
 
+/// Episode statistics of the walkers (printed by `crowdsight run`).
+struct WalkerStats {
+  std::int64_t goals_reached = 0;  ///< goals (random or waypoints) reached
+  std::int64_t stuck_events = 0;   ///< times a walker made no progress for WalkerDef::stuck_time (=> new goal)
+  double max_stuck_s = 0.0;        ///< s, longest time any walker stayed within 0.5 m of one spot
+};
+
 class World {
  public:
   /// Build the world for one seed: draws random obstacles, people and goals from Rng(seed).
@@ -57,6 +64,7 @@ class World {
   const std::vector<Obstacle>& obstacles() const;
   const std::vector<PersonState>& people() const;
   predictor::Pose2 robot_pose() const;
+  const WalkerStats& walker_stats() const;
 
  private:
   struct Impl;

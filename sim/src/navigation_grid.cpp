@@ -1,0 +1,218 @@
+#include "navigation_grid.hpp"
+
+#include "geometry.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <queue>
+#include <utility>
+
+namespace crowdsight::sim::detail {
+
+void NavigationGrid::build(const Bounds& bounds, const std::vector<Obstacle>& obstacles, double inflate,
+                           double cell) {
+  cell_ = cell;
+  origin_ = bounds.min;
+  nx_ = std::max(1, static_cast<int>(std::ceil((bounds.max.x() - bounds.min.x()) / cell)));
+  ny_ = std::max(1, static_cast<int>(std::ceil((bounds.max.y() - bounds.min.y()) / cell)));
+  const std::size_t n = static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_);
+  blocked_.assign(n, 0);
+  for (int y = 0; y < ny_; ++y)
+    for (int x = 0; x < nx_; ++x) {
+      const Vec2 c = centre(y * nx_ + x);
+      if (c.x() < bounds.min.x() + inflate || c.x() > bounds.max.x() - inflate ||
+          c.y() < bounds.min.y() + inflate || c.y() > bounds.max.y() - inflate)
+        blocked_[static_cast<std::size_t>(y * nx_ + x)] = 1;
+    }
+  // Each obstacle marks the cells of its inflated bounding box whose centre is too close.
+  for (const Obstacle& o : obstacles) {
+    const double r = o.bound_radius + inflate;
+    const int x0 = std::max(0, static_cast<int>(std::floor((o.bound_center.x() - r - origin_.x()) / cell)));
+    const int x1 =
+        std::min(nx_ - 1, static_cast<int>(std::floor((o.bound_center.x() + r - origin_.x()) / cell)));
+    const int y0 = std::max(0, static_cast<int>(std::floor((o.bound_center.y() - r - origin_.y()) / cell)));
+    const int y1 =
+        std::min(ny_ - 1, static_cast<int>(std::floor((o.bound_center.y() + r - origin_.y()) / cell)));
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x) {
+        const std::size_t i = static_cast<std::size_t>(y * nx_ + x);
+        if (blocked_[i]) continue;
+        if (surface_distance(o.shape, o.outline, centre(y * nx_ + x)) < inflate) blocked_[i] = 1;
+      }
+  }
+  // Connected components of the free cells (8-connected like A*, same corner rule).
+  label_.assign(n, -1);
+  int next = 0;
+  std::vector<int> stack;
+  for (std::size_t s = 0; s < n; ++s) {
+    if (blocked_[s] || label_[s] >= 0) continue;
+    label_[s] = next;
+    stack.assign(1, static_cast<int>(s));
+    while (!stack.empty()) {
+      const int c = stack.back();
+      stack.pop_back();
+      const int cx = c % nx_, cy = c / nx_;
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          if (!dx && !dy) continue;
+          const int x = cx + dx, y = cy + dy;
+          if (x < 0 || y < 0 || x >= nx_ || y >= ny_) continue;
+          const int j = y * nx_ + x;
+          if (blocked_[static_cast<std::size_t>(j)] || label_[static_cast<std::size_t>(j)] >= 0) continue;
+          if (dx && dy &&
+              (blocked_[static_cast<std::size_t>(cy * nx_ + x)] ||
+               blocked_[static_cast<std::size_t>(y * nx_ + cx)]))
+            continue;
+          label_[static_cast<std::size_t>(j)] = next;
+          stack.push_back(j);
+        }
+    }
+    ++next;
+  }
+  g_.assign(n, 0.0f);
+  parent_.assign(n, -1);
+  seen_.assign(n, 0);
+  closed_.assign(n, 0);
+  stamp_ = 0;
+}
+
+int NavigationGrid::index_of(const Vec2& p) const {
+  const int x = static_cast<int>(std::floor((p.x() - origin_.x()) / cell_));
+  const int y = static_cast<int>(std::floor((p.y() - origin_.y()) / cell_));
+  if (x < 0 || y < 0 || x >= nx_ || y >= ny_) return -1;
+  return y * nx_ + x;
+}
+
+Vec2 NavigationGrid::centre(int idx) const {
+  return {origin_.x() + (idx % nx_ + 0.5) * cell_, origin_.y() + (idx / nx_ + 0.5) * cell_};
+}
+
+bool NavigationGrid::free(const Vec2& p) const {
+  const int i = index_of(p);
+  return i >= 0 && !blocked_[static_cast<std::size_t>(i)];
+}
+
+int NavigationGrid::nearest_free(const Vec2& p) const {
+  const int i = index_of(p);
+  if (i >= 0 && !blocked_[static_cast<std::size_t>(i)]) return i;
+  // Rings of growing radius up to 1 m; the nearest centre wins (ties: lowest index, deterministic).
+  const int px = static_cast<int>(std::floor((p.x() - origin_.x()) / cell_));
+  const int py = static_cast<int>(std::floor((p.y() - origin_.y()) / cell_));
+  const int max_ring = std::max(1, static_cast<int>(std::ceil(1.0 / cell_)));
+  for (int ring = 1; ring <= max_ring; ++ring) {
+    int best = -1;
+    double best_d = 1e300;
+    for (int y = py - ring; y <= py + ring; ++y)
+      for (int x = px - ring; x <= px + ring; ++x) {
+        if (std::max(std::abs(x - px), std::abs(y - py)) != ring) continue;
+        if (x < 0 || y < 0 || x >= nx_ || y >= ny_) continue;
+        const int j = y * nx_ + x;
+        if (blocked_[static_cast<std::size_t>(j)]) continue;
+        const double d = (centre(j) - p).squaredNorm();
+        if (d < best_d) best_d = d, best = j;
+      }
+    if (best >= 0) return best;
+  }
+  return -1;
+}
+
+int NavigationGrid::component(const Vec2& p) const {
+  const int i = nearest_free(p);
+  return i < 0 ? -1 : label_[static_cast<std::size_t>(i)];
+}
+
+bool NavigationGrid::line_of_sight(const Vec2& a, const Vec2& b) const {
+  const double len = (b - a).norm();
+  const int steps = std::max(1, static_cast<int>(std::ceil(len / (0.5 * cell_))));
+  bool leaving = true;  // still inside the blocked zone around the start
+  for (int k = 0; k <= steps; ++k) {
+    const Vec2 q = a + (b - a) * (static_cast<double>(k) / steps);
+    const int i = index_of(q);
+    const bool blocked = i < 0 || blocked_[static_cast<std::size_t>(i)];
+    if (!blocked) {
+      leaving = false;
+      continue;
+    }
+    if (!leaving) return false;
+  }
+  return !leaving || steps == 0;
+}
+
+bool NavigationGrid::plan(const Vec2& start, const Vec2& goal, std::vector<Vec2>& route) {
+  route.clear();
+  const int s = nearest_free(start), t = nearest_free(goal);
+  if (s < 0 || t < 0 || label_[static_cast<std::size_t>(s)] != label_[static_cast<std::size_t>(t)])
+    return false;
+  if (line_of_sight(start, goal)) {
+    route.push_back(goal);
+    return true;
+  }
+  if (++stamp_ == 0) {  // wrapped: clear the stamps once
+    std::fill(seen_.begin(), seen_.end(), 0);
+    std::fill(closed_.begin(), closed_.end(), 0);
+    stamp_ = 1;
+  }
+  const int tx = t % nx_, ty = t / nx_;
+  auto h = [&](int i) {
+    const int dx = std::abs(i % nx_ - tx), dy = std::abs(i / nx_ - ty);
+    return static_cast<float>(std::max(dx, dy) + (std::sqrt(2.0) - 1.0) * std::min(dx, dy));
+  };
+  using Item = std::pair<float, int>;  // (f, cell): ties broken by cell index, deterministic
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
+  g_[static_cast<std::size_t>(s)] = 0.0f;
+  parent_[static_cast<std::size_t>(s)] = -1;
+  seen_[static_cast<std::size_t>(s)] = stamp_;
+  open.push({h(s), s});
+  constexpr float kDiag = 1.41421356f;
+  bool found = false;
+  while (!open.empty()) {
+    const int c = open.top().second;
+    open.pop();
+    if (closed_[static_cast<std::size_t>(c)] == stamp_) continue;
+    closed_[static_cast<std::size_t>(c)] = stamp_;
+    if (c == t) {
+      found = true;
+      break;
+    }
+    const int cx = c % nx_, cy = c / nx_;
+    const float gc = g_[static_cast<std::size_t>(c)];
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        if (!dx && !dy) continue;
+        const int x = cx + dx, y = cy + dy;
+        if (x < 0 || y < 0 || x >= nx_ || y >= ny_) continue;
+        const int j = y * nx_ + x;
+        const auto ju = static_cast<std::size_t>(j);
+        if (blocked_[ju] || closed_[ju] == stamp_) continue;
+        if (dx && dy &&
+            (blocked_[static_cast<std::size_t>(cy * nx_ + x)] ||
+             blocked_[static_cast<std::size_t>(y * nx_ + cx)]))
+          continue;
+        const float g = gc + (dx && dy ? kDiag : 1.0f);
+        if (seen_[ju] == stamp_ && g >= g_[ju]) continue;
+        seen_[ju] = stamp_;
+        g_[ju] = g;
+        parent_[ju] = c;
+        open.push({g + h(j), j});
+      }
+  }
+  if (!found) return false;
+  cells_.clear();
+  for (int c = t; c >= 0; c = parent_[static_cast<std::size_t>(c)]) cells_.push_back(c);
+  std::reverse(cells_.begin(), cells_.end());
+  // String-pulling: from the anchor, keep the furthest cell centre still in sight.
+  Vec2 anchor = start;
+  std::size_t k = 1;
+  while (k < cells_.size()) {
+    std::size_t last = k;
+    while (last + 1 < cells_.size() && line_of_sight(anchor, centre(cells_[last + 1]))) ++last;
+    if (line_of_sight(anchor, goal)) break;
+    anchor = centre(cells_[last]);
+    route.push_back(anchor);
+    k = last + 1;
+  }
+  route.push_back(goal);
+  return true;
+}
+
+}  // namespace crowdsight::sim::detail

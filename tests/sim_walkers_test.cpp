@@ -1,0 +1,326 @@
+// Issue 13: global routes, stuck detection and the social force / ORCA walker models.
+#include "sim_test_util.hpp"
+
+#include <crowdsight/sim/diagnostics.hpp>
+#include <crowdsight/sim/scenario_loader.hpp>
+
+// The models are private to sim/: tested directly, without Box2D, through their headers.
+#include "orca.hpp"
+#include "social_force.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace crowdsight::sim {
+namespace {
+
+using test::empty_room;
+using test::walker;
+
+ObstacleDef wall(Vec2 from, Vec2 to, double thickness = 0.2) {
+  ObstacleDef o;
+  o.type = ShapeType::Box;
+  o.center = 0.5 * (from + to);
+  o.half_extents = {0.5 * (to - from).norm(), 0.5 * thickness};
+  o.angle = std::atan2(to.y() - from.y(), to.x() - from.x());
+  return o;
+}
+
+const WalkerModelKind kModels[] = {WalkerModelKind::Reactive, WalkerModelKind::SocialForce,
+                                   WalkerModelKind::Orca};
+const char* name_of(WalkerModelKind m) {
+  return m == WalkerModelKind::Reactive      ? "reactive"
+         : m == WalkerModelKind::SocialForce ? "social_force"
+                                             : "orca";
+}
+
+/// Steps until person 0 is within 0.3 m of `goal` or `seconds` pass; returns the time (or +inf).
+double time_to_reach(World& w, const Vec2& goal, double seconds) {
+  while (w.time() < seconds) {
+    w.step();
+    if ((w.people()[0].position - goal).norm() < 0.35) return w.time();
+  }
+  return INFINITY;
+}
+
+// A wall from the bottom nearly to the top: the goal is straight behind it.
+TEST(WalkerRoutes, PersonReachesAGoalBehindAWall) {
+  for (const WalkerModelKind m : kModels) {
+    Scenario s = empty_room();
+    s.bounds.walls = true;
+    s.obstacles.push_back(wall({0.0, -5.0}, {0.0, 3.0}));
+    s.people.push_back(walker({-3.0, 0.0}, {{3.0, 0.0}}));
+    s.walker.model = m;
+    s.walker.route = RouteMode::AStar;
+    s.duration = 40.0;
+    World w(s, 1);
+    EXPECT_LT(time_to_reach(w, {3.0, 0.0}, 40.0), 25.0) << name_of(m);
+    // Today's straight-line reactive walker does not find its way round (why routes exist).
+    if (m == WalkerModelKind::Reactive) {
+      s.walker.route = RouteMode::Straight;
+      World straight(s, 1);
+      EXPECT_EQ(time_to_reach(straight, {3.0, 0.0}, 40.0), INFINITY);
+    }
+  }
+}
+
+// A wall across the room with a 1 m door near the top; start and goal low on either side.
+TEST(WalkerRoutes, PersonWalksThroughADoor) {
+  for (const WalkerModelKind m : kModels) {
+    Scenario s = empty_room();
+    s.bounds.walls = true;
+    s.obstacles.push_back(wall({0.0, -5.0}, {0.0, 2.5}));
+    s.obstacles.push_back(wall({0.0, 3.5}, {0.0, 5.0}));
+    s.people.push_back(walker({-3.0, -3.0}, {{3.0, -3.0}}));
+    s.walker.model = m;  // route auto: astar for the velocity models
+    s.walker.route = RouteMode::AStar;
+    World w(s, 1);
+    double max_y = -1e9;
+    bool reached = false;
+    while (w.time() < 40.0 && !reached) {
+      w.step();
+      max_y = std::max(max_y, w.people()[0].position.y());
+      reached = (w.people()[0].position - Vec2(3.0, -3.0)).norm() < 0.35;
+    }
+    EXPECT_TRUE(reached) << name_of(m);
+    EXPECT_GT(max_y, 2.5) << name_of(m) << ": went through the door";
+  }
+}
+
+// A closed 3 x 3 m box in the room: random goals are never drawn inside it (unreachable).
+TEST(WalkerRoutes, RandomGoalsAreReachable) {
+  Scenario s = empty_room();
+  s.bounds.walls = true;
+  s.obstacles.push_back(wall({1.0, 1.0}, {4.0, 1.0}));
+  s.obstacles.push_back(wall({4.0, 1.0}, {4.0, 4.0}));
+  s.obstacles.push_back(wall({4.0, 4.0}, {1.0, 4.0}));
+  s.obstacles.push_back(wall({1.0, 4.0}, {1.0, 1.0}));
+  s.robot.x = -4.5;
+  s.robot.y = -4.5;
+  CrowdGeneratorDef g;
+  g.count = 6;
+  s.crowd_generators.push_back(g);
+  s.walker.goal_min_distance = 1.0;
+  for (const RouteMode r : {RouteMode::Straight, RouteMode::AStar}) {
+    s.walker.route = r;
+    World w(s, 3);
+    auto in_box = [](const Vec2& q) { return q.x() > 1.0 && q.x() < 4.0 && q.y() > 1.0 && q.y() < 4.0; };
+    std::vector<bool> outside;  // people who start outside the box (random starts may be inside)
+    for (const auto& p : w.people()) outside.push_back(!in_box(p.position));
+    int inside = 0;
+    for (int k = 0; k < 1200; ++k) {
+      w.step();
+      for (const auto& p : w.people())
+        if (outside[static_cast<std::size_t>(p.id)] && in_box(p.goal)) ++inside;
+    }
+    if (r == RouteMode::AStar)
+      EXPECT_EQ(inside, 0);
+    else
+      EXPECT_GT(inside, 0)
+          << "the straight mode draws goals anywhere free (the test would not fail otherwise)";
+  }
+}
+
+// A waypoint inside a closed box cannot be reached: the stuck detector fires every stuck_time.
+TEST(WalkerRoutes, StuckWalkersAreCounted) {
+  Scenario s = empty_room();
+  s.bounds.walls = true;
+  s.obstacles.push_back(wall({1.0, 1.0}, {4.0, 1.0}));
+  s.obstacles.push_back(wall({4.0, 1.0}, {4.0, 4.0}));
+  s.obstacles.push_back(wall({4.0, 4.0}, {1.0, 4.0}));
+  s.obstacles.push_back(wall({1.0, 4.0}, {1.0, 1.0}));
+  s.people.push_back(walker({-3.0, -3.0}, {{2.5, 2.5}}));
+  s.walker.stuck_time = 2.0;
+  World w(s, 1);
+  for (int k = 0; k < 400; ++k) w.step();  // 20 s
+  EXPECT_GE(w.walker_stats().stuck_events, 4);
+  EXPECT_LE(w.walker_stats().stuck_events, 10);
+  EXPECT_EQ(w.walker_stats().goals_reached, 0);
+}
+
+double min_distance_head_on(WalkerModelKind m, double offset) {
+  Scenario s = empty_room();
+  s.people.push_back(walker({-4.0, 0.0}, {{4.0, 0.0}}, 1.2));
+  s.people.push_back(walker({4.0, offset}, {{-4.0, offset}}, 1.2));
+  s.walker.model = m;
+  World w(s, 1);
+  double best = 1e9;
+  for (int k = 0; k < 300; ++k) {
+    w.step();
+    best = std::min(best, (w.people()[0].position - w.people()[1].position).norm());
+  }
+  EXPECT_LT(w.people()[0].position.x(), 4.5);
+  EXPECT_GT(w.people()[0].position.x(), 3.0) << name_of(m) << ": got past the other";
+  EXPECT_LT(w.people()[1].position.x(), -3.0) << name_of(m) << ": got past the other";
+  return best;
+}
+
+TEST(WalkerModels, HeadOnPeoplePassWithoutContact) {
+  for (const WalkerModelKind m : {WalkerModelKind::SocialForce, WalkerModelKind::Orca})
+    for (const double offset : {0.0, 0.1}) {
+      if (m == WalkerModelKind::SocialForce && offset == 0.0) continue;  // exact symmetry: no lateral force
+      EXPECT_GT(min_distance_head_on(m, offset), 0.4 + 0.02) << name_of(m) << " offset " << offset;
+    }
+}
+
+// Mirror image about y = 0: person 1 starts and walks where person 0 does, mirrored; a disc on
+// the axis in between. Straight routes: the A* grid's tie-breaking (by cell index) is not mirror
+// symmetric, so routes around the disc differ by up to a cell. The local models are exactly
+// symmetric (IEEE negation is exact); 1e-6 m leaves room for the order of Box2D's contacts.
+TEST(WalkerModels, SymmetricStartGivesMirrorSymmetricPaths) {
+  for (const WalkerModelKind m : kModels) {
+    Scenario s = empty_room();
+    s.walker.route = RouteMode::Straight;
+    s.robot.y = 0.0;  // on the axis too
+    s.obstacles.push_back(test::circle({0.0, 0.0}, 0.5));
+    s.people.push_back(walker({-4.0, 0.6}, {{4.0, 0.6}}));
+    s.people.push_back(walker({-4.0, -0.6}, {{4.0, -0.6}}));
+    s.walker.model = m;
+    World w(s, 1);
+    double worst = 0.0, max_y = 0.0;
+    for (int k = 0; k < 200; ++k) {
+      w.step();
+      const Vec2 a = w.people()[0].position, b = w.people()[1].position;
+      worst = std::max(worst, (a - Vec2(b.x(), -b.y())).norm());
+      max_y = std::max(max_y, a.y());
+    }
+    EXPECT_LT(worst, 1e-6) << name_of(m);
+    EXPECT_GT(max_y, 0.7) << name_of(m) << ": they interact (else the test proves nothing)";
+  }
+}
+
+// --- the models' formulas on hand-computed cases ----------------------------------------------
+
+TEST(SocialForce, FreeWalkerRelaxesTowardsTheDesiredVelocity) {
+  SocialForceDef d;
+  detail::AgentInput in;
+  in.position = {0, 0};
+  in.velocity = {0, 0};
+  in.target = {10, 0};
+  in.preferred_speed = 1.0;
+  in.dt = 0.05;
+  // a = (v0 e - v)/tau = (1/0.5, 0) = (2, 0) m/s^2; v' = 0.05 * 2 = 0.1 m/s
+  const Vec2 v = detail::social_force_step(d, in, {}, {});
+  EXPECT_NEAR(v.x(), 0.1, 1e-12);
+  EXPECT_NEAR(v.y(), 0.0, 1e-12);
+}
+
+TEST(SocialForce, RepulsionFromOnePersonAheadAndBehind) {
+  SocialForceDef d;
+  d.lambda = 0.2;
+  detail::AgentInput in;
+  in.position = {0, 0};
+  in.velocity = {1, 0};
+  in.target = {10, 0};
+  in.preferred_speed = 1.0;
+  in.dt = 0.1;
+  detail::Neighbor ahead{{1.4, 0.0}, {0, 0}, 0.2, 1};
+  // Ahead: w = lambda + (1 - lambda) (1 + 1)/2 = 1; f = A exp((0.4 - 1.4)/B) in -x.
+  const double f = d.a_people * std::exp((0.4 - 1.4) / d.b_people);
+  Vec2 v = detail::social_force_step(d, in, {ahead}, {});
+  EXPECT_NEAR(v.x(), 1.0 + 0.1 * (0.0 - f), 1e-12);  // driving term 0 at v = v0 e
+  // Behind: w = lambda = 0.2.
+  detail::Neighbor behind{{-1.4, 0.0}, {0, 0}, 0.2, 1};
+  v = detail::social_force_step(d, in, {behind}, {});
+  EXPECT_NEAR(v.x(), std::min(1.0 + 0.1 * 0.2 * f, d.max_speed_factor), 1e-12);
+  // Overlap 0.1 m with a wall point: A_w exp(0.1/B_w) + k * 0.1 outwards (+y).
+  detail::ObstaclePoint wall_pt{{0.0, -0.1}, 0};
+  in.velocity = {0, 0};
+  in.target = {0, 0};
+  v = detail::social_force_step(d, in, {}, {wall_pt});
+  const double fw = d.a_obstacle * std::exp(0.1 / d.b_obstacle) + d.body_k * 0.1;
+  EXPECT_NEAR(v.y(), std::min(0.1 * fw, d.max_speed_factor * 1.0), 1e-9);
+}
+
+TEST(Orca, HalfPlaneOfAHeadOnPairSplitsTheAvoidance) {
+  // B 2 m ahead on +x, both at 1 m/s towards each other, radii 0.2 + 0.2, tau 2 s.
+  const detail::OrcaLine L = detail::orca_line({2.0, 0.0}, {1.0, 0.0}, {-1.0, 0.0}, 0.4, 2.0, 0.05);
+  // Relative velocity (2, 0) points at B: inside the cone; the nearest boundary is a leg at
+  // asin(0.4/2) from +x; u = projection of (2,0) on the leg minus (2,0).
+  const double alpha = std::asin(0.2);
+  const Vec2 leg(std::cos(alpha), std::sin(alpha));  // det(p, w) = 0 -> right leg (reversed)
+  const Vec2 rel(2.0, 0.0);
+  const Vec2 dir_r = -Vec2(std::cos(-alpha), std::sin(-alpha));
+  const Vec2 u = rel.dot(dir_r) * dir_r - rel;
+  EXPECT_NEAR(L.direction.x(), dir_r.x(), 1e-12);
+  EXPECT_NEAR(L.direction.y(), dir_r.y(), 1e-12);
+  EXPECT_NEAR(L.point.x(), 1.0 + 0.5 * u.x(), 1e-12);
+  EXPECT_NEAR(L.point.y(), 0.5 * u.y(), 1e-12);
+  (void)leg;
+  // Far apart and moving apart: the current velocity is permitted.
+  const detail::OrcaLine far = detail::orca_line({5.0, 0.0}, {-1.0, 0.0}, {1.0, 0.0}, 0.4, 2.0, 0.05);
+  const Vec2 v(-1.0, 0.0);
+  EXPECT_GE(far.direction.x() * (v - far.point).y() - far.direction.y() * (v - far.point).x(), 0.0);
+}
+
+TEST(Orca, LinearProgramProjectsOntoTheViolatedLine) {
+  // Permitted: y >= 0.5 (left of direction (1, 0) through (0, 0.5)); preferred (1, 0), |v| <= 2.
+  std::vector<detail::OrcaLine> lines{{{0.0, 0.5}, {1.0, 0.0}}};
+  Vec2 v;
+  EXPECT_EQ(detail::orca_solve(lines, 0, 2.0, {1.0, 0.0}, v), 1u);
+  EXPECT_NEAR(v.x(), 1.0, 1e-12);
+  EXPECT_NEAR(v.y(), 0.5, 1e-12);
+  // Add x <= 0.25 (left of direction (0, 1) through (0.25, 0)... i.e. det((0,1), v - p) >= 0 <=> x <= 0.25).
+  lines.push_back({{0.25, 0.0}, {0.0, 1.0}});
+  EXPECT_EQ(detail::orca_solve(lines, 0, 2.0, {1.0, 0.0}, v), 2u);
+  EXPECT_NEAR(v.x(), 0.25, 1e-12);
+  EXPECT_NEAR(v.y(), 0.5, 1e-12);
+  // Infeasible with the speed disc: y >= 3 while |v| <= 2: the least violation is (0, 2).
+  std::vector<detail::OrcaLine> bad{{{0.0, 3.0}, {1.0, 0.0}}};
+  EXPECT_EQ(detail::orca_solve(bad, 0, 2.0, {1.0, 0.0}, v), 0u);
+  EXPECT_NEAR(v.x(), 0.0, 1e-9);
+  EXPECT_NEAR(v.y(), 2.0, 1e-9);
+}
+
+TEST(Orca, StaticObstacleStopsTheWalkerAtItsTangent) {
+  OrcaDef d;
+  detail::AgentInput in;
+  in.position = {0, 0};
+  in.velocity = {1, 0};
+  in.target = {10, 0};
+  in.preferred_speed = 1.0;
+  in.radius = 0.2;
+  in.dt = 0.05;
+  d.accel_max = 100.0;
+  std::vector<detail::OrcaLine> scratch;
+  // A wall 0.7 m ahead: v.x <= (0.7 - 0.2) / tau_obs = 0.5 m/s.
+  const Vec2 v = detail::orca_step(d, in, {}, {{{0.7, 0.0}, 0}}, scratch);
+  EXPECT_NEAR(v.x(), 0.5 / d.time_horizon_obstacle, 1e-12);
+  EXPECT_NEAR(v.y(), 0.0, 1e-12);
+}
+
+TEST(WalkerLoader, ModelAndRouteKeys) {
+  const char* yaml = R"(
+world: {min: [-5, -5], max: [5, 5]}
+walker:
+  model: orca
+  route: astar
+  stuck_time: 6
+  orca: {time_horizon: 3, max_neighbors: 5}
+  social_force: {tau: 0.6, a_people: 1.5}
+)";
+  const Scenario s = parse_scenario(yaml, "t.yaml");
+  EXPECT_EQ(s.walker.model, WalkerModelKind::Orca);
+  EXPECT_EQ(s.walker.route, RouteMode::AStar);
+  EXPECT_DOUBLE_EQ(s.walker.stuck_time, 6.0);
+  EXPECT_DOUBLE_EQ(s.walker.orca.time_horizon, 3.0);
+  EXPECT_EQ(s.walker.orca.max_neighbors, 5);
+  EXPECT_DOUBLE_EQ(s.walker.social_force.tau, 0.6);
+  EXPECT_DOUBLE_EQ(s.walker.social_force.a_people, 1.5);
+  try {
+    parse_scenario("world: {min: [-5, -5], max: [5, 5]}\nwalker: {model: sfm, orca: {tau: 1}}\n", "t.yaml");
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("t.yaml:2: walker.model: expected reactive, social_force or orca, got 'sfm'"),
+              std::string::npos)
+        << msg;
+    EXPECT_NE(msg.find("walker.orca.tau: unknown key"), std::string::npos) << msg;
+  }
+}
+
+}  // namespace
+}  // namespace crowdsight::sim
