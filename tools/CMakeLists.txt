@@ -8,6 +8,7 @@ add_executable(crowdsight
   crowdsight/cmd_batch.cpp
   crowdsight/cmd_merge.cpp
   crowdsight/cmd_report.cpp
+  crowdsight/cmd_walkers.cpp
 )
 target_include_directories(crowdsight PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/crowdsight)
 target_link_libraries(crowdsight PRIVATE crowdsight::eval crowdsight::sim crowdsight::predictor CLI11::CLI11

@@ -9,8 +9,9 @@ add_library(crowdsight_eval_render STATIC
   src/plot_batch.cpp
   src/html_report.cpp
   src/dataset_map.cpp
+  src/motion_plots.cpp
 )
 add_library(crowdsight::eval_render ALIAS crowdsight_eval_render)
 target_include_directories(crowdsight_eval_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(crowdsight_eval_render PUBLIC crowdsight::sim crowdsight::predictor
+target_link_libraries(crowdsight_eval_render PUBLIC crowdsight::sim crowdsight::predictor crowdsight::eval_score
                       PRIVATE ${OpenCV_LIBS} crowdsight_warnings)

@@ -12,8 +12,10 @@ add_library(crowdsight_eval_score STATIC
   src/batch.cpp
   src/replay.cpp
   src/offline_logs.cpp
+  src/motion_stats.cpp
+  src/motion_report.cpp
 )
 add_library(crowdsight::eval_score ALIAS crowdsight_eval_score)
 target_include_directories(crowdsight_eval_score PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(crowdsight_eval_score PUBLIC crowdsight::sim crowdsight::predictor
-                      PRIVATE TBB::tbb crowdsight_warnings)
+                      PRIVATE TBB::tbb nlohmann_json::nlohmann_json crowdsight_warnings)

@@ -16,5 +16,6 @@ void add_replay(CLI::App& app, int argc, char** argv);
 void add_batch(CLI::App& app, int argc, char** argv);
 void add_merge(CLI::App& app, int argc, char** argv);
 void add_report(CLI::App& app);
+void add_walkers(CLI::App& app, int argc, char** argv);
 
 }  // namespace crowdsight::cli

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   cli::add_batch(app, argc, argv);
   cli::add_merge(app, argc, argv);
   cli::add_report(app);
+  cli::add_walkers(app, argc, argv);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
