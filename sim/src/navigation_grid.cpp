@@ -9,6 +9,10 @@
 
 namespace crowdsight::sim::detail {
 
+namespace {
+constexpr double kHeuristicWeight = 1.5;  // routes within 1.5x of the shortest (before string-pulling)
+}  // namespace
+
 void NavigationGrid::build(const Bounds& bounds, const std::vector<Obstacle>& obstacles, double inflate,
                            double cell) {
   cell_ = cell;
@@ -122,20 +126,36 @@ int NavigationGrid::component(const Vec2& p) const {
 }
 
 bool NavigationGrid::line_of_sight(const Vec2& a, const Vec2& b) const {
-  const double len = (b - a).norm();
-  const int steps = std::max(1, static_cast<int>(std::ceil(len / (0.5 * cell_))));
+  // Grid traversal (Amanatides & Woo): every cell the segment passes through, in order.
+  const double fx = (a.x() - origin_.x()) / cell_, fy = (a.y() - origin_.y()) / cell_;
+  const double gx = (b.x() - origin_.x()) / cell_, gy = (b.y() - origin_.y()) / cell_;
+  int x = static_cast<int>(std::floor(fx)), y = static_cast<int>(std::floor(fy));
+  const int tx = static_cast<int>(std::floor(gx)), ty = static_cast<int>(std::floor(gy));
+  const double dx = gx - fx, dy = gy - fy;
+  const int sx = dx > 0 ? 1 : -1, sy = dy > 0 ? 1 : -1;
+  const double inf = 1e300;
+  const double ddx = dx != 0 ? std::fabs(1.0 / dx) : inf, ddy = dy != 0 ? std::fabs(1.0 / dy) : inf;
+  double nx = dx != 0 ? (dx > 0 ? (x + 1 - fx) : (fx - x)) * ddx : inf;
+  double ny = dy != 0 ? (dy > 0 ? (y + 1 - fy) : (fy - y)) * ddy : inf;
   bool leaving = true;  // still inside the blocked zone around the start
-  for (int k = 0; k <= steps; ++k) {
-    const Vec2 q = a + (b - a) * (static_cast<double>(k) / steps);
-    const int i = index_of(q);
-    const bool blocked = i < 0 || blocked_[static_cast<std::size_t>(i)];
-    if (!blocked) {
+  const int max_cells = std::abs(tx - x) + std::abs(ty - y) + 1;
+  for (int c = 0; c < max_cells; ++c) {
+    const bool blocked =
+        x < 0 || y < 0 || x >= nx_ || y >= ny_ || blocked_[static_cast<std::size_t>(y * nx_ + x)];
+    if (!blocked)
       leaving = false;
-      continue;
+    else if (!leaving)
+      return false;
+    if (x == tx && y == ty) break;
+    if (nx < ny) {
+      nx += ddx;
+      x += sx;
+    } else {
+      ny += ddy;
+      y += sy;
     }
-    if (!leaving) return false;
   }
-  return !leaving || steps == 0;
+  return !leaving;
 }
 
 bool NavigationGrid::plan(const Vec2& start, const Vec2& goal, std::vector<Vec2>& route) {
@@ -155,7 +175,9 @@ bool NavigationGrid::plan(const Vec2& start, const Vec2& goal, std::vector<Vec2>
   const int tx = t % nx_, ty = t / nx_;
   auto h = [&](int i) {
     const int dx = std::abs(i % nx_ - tx), dy = std::abs(i / nx_ - ty);
-    return static_cast<float>(std::max(dx, dy) + (std::sqrt(2.0) - 1.0) * std::min(dx, dy));
+    // Weighted A* (x kHeuristicWeight): far fewer expansions; string-pulling removes the detours.
+    return static_cast<float>(kHeuristicWeight *
+                              (std::max(dx, dy) + (std::sqrt(2.0) - 1.0) * std::min(dx, dy)));
   };
   using Item = std::pair<float, int>;  // (f, cell): ties broken by cell index, deterministic
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;

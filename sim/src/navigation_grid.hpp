@@ -23,7 +23,7 @@ class NavigationGrid {
   bool free(const Vec2& p) const;
   /// Connected-component label of the free cell nearest to p (within 1 m), or -1.
   int component(const Vec2& p) const;
-  /// Every sample along the segment (every half cell) is free, ignoring blocked samples at the
+  /// Every sample along the segment (one per cell length) is free, ignoring blocked samples at the
   /// very start (a walker brushing a wall stands inside the inflated zone).
   bool line_of_sight(const Vec2& a, const Vec2& b) const;
   /// Route from start to goal: corner points after string-pulling, the last one = goal. False when

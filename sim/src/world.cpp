@@ -43,7 +43,8 @@ constexpr double kStartClearance = 0.05;  // m, free gap around a person's rando
 constexpr double kGoalClearance = 0.25;   // m, free gap around a random goal
 constexpr double kProgress = 0.3;         // m, what counts as progress towards the goal
 constexpr double kImmobileMove = 0.5;     // m, a walker that moved less than this is "immobile" (stats)
-constexpr double kReplanInterval = 1.0;   // s, least time between re-plans of a walker that lost its route
+constexpr double kReplanInterval = 2.0;   // s, least time between re-plans of a walker that lost its route
+constexpr int kRouteCheckSteps = 5;       // route points are advanced every this many steps (staggered)
 constexpr double kReactAngle = 0.17;      // rad (~10 deg): velocity models "react" when turned this far off
                                           // the direction to their target by the interaction terms
 
@@ -170,6 +171,11 @@ struct World::Impl {
   detail::NavigationGrid nav;
   WalkerStats stats;
   std::vector<detail::Neighbor> neighbors;  // velocity models' scratch
+  std::vector<std::pair<double, int>> near;
+  struct Compact {
+    double x, y, r;
+  };
+  std::vector<Compact> compact;  // the snapshot's positions and radii, packed for gather()
   std::vector<detail::ObstaclePoint> obstacle_points;
   std::vector<detail::OrcaLine> orca_lines;
   double max_person_radius = 0.0;
@@ -379,6 +385,7 @@ struct World::Impl {
     Walker& w = walkers[i];
     const PersonState& p = people[i];
     if (route_mode != RouteMode::AStar || w.route.empty()) return p.goal;
+    if ((static_cast<std::int64_t>(i) + step) % kRouteCheckSteps != 0) return w.route[w.route_index];
     const double look2 = scenario.walker.route_lookahead * scenario.walker.route_lookahead;
     while (w.route_index + 1 < w.route.size()) {
       const Vec2& next = w.route[w.route_index + 1];
@@ -576,17 +583,18 @@ struct World::Impl {
     const double reach = range + me.radius;
     query.tags.clear();
     grid.query(me.position - Vec2(reach, reach), me.position + Vec2(reach, reach), max_person_radius, query.tags);
-    neighbors.clear();
+    near.clear();
     obstacle_points.clear();
     for (const std::uintptr_t t : query.tags) {
       const int id = tag_id(t);
       if (tag_kind(t) == kTagPerson) {
         if (id == me.id) continue;
-        const PersonState& o = snapshot[static_cast<std::size_t>(id)];
-        if (!o.present) continue;
-        const double lim = reach + o.radius;
-        if ((o.position - me.position).squaredNorm() > lim * lim) continue;
-        neighbors.push_back({o.position, o.velocity, o.radius, id});
+        const Compact& o = compact[static_cast<std::size_t>(id)];  // (x, y, radius; < 0: absent)
+        const double lim = reach + o.r;
+        const double ex = o.x - me.position.x(), ey = o.y - me.position.y();
+        const double d2 = ex * ex + ey * ey;
+        if (d2 > lim * lim || o.r < 0) continue;
+        near.emplace_back(d2, id);
       } else if (tag_kind(t) == kTagObstacle) {
         const Obstacle& o = obstacles[static_cast<std::size_t>(id)];
         if ((o.bound_center - me.position).norm() > reach + o.bound_radius) continue;
@@ -600,14 +608,13 @@ struct World::Impl {
     const double n = d.norm();
     if (n > 1e-9 && n - scenario.robot.radius < reach)
       obstacle_points.push_back({robot_pos() + d * (scenario.robot.radius / n), -1});
-    if (neighbors.size() > static_cast<std::size_t>(max_neighbors)) {
-      auto closer = [&](const detail::Neighbor& a, const detail::Neighbor& b) {
-        const double da = (a.position - me.position).squaredNorm(), db = (b.position - me.position).squaredNorm();
-        return da != db ? da < db : a.id < b.id;
-      };
-      std::nth_element(neighbors.begin(), neighbors.begin() + max_neighbors, neighbors.end(), closer);
-      neighbors.resize(static_cast<std::size_t>(max_neighbors));
-      std::sort(neighbors.begin(), neighbors.end(), closer);  // a fixed order for the LP
+    // The nearest max_neighbors by (squared distance, id): a fixed order for the models.
+    const std::size_t k = std::min(near.size(), static_cast<std::size_t>(std::max(max_neighbors, 0)));
+    std::partial_sort(near.begin(), near.begin() + static_cast<std::ptrdiff_t>(k), near.end());
+    neighbors.clear();
+    for (std::size_t j = 0; j < k; ++j) {
+      const PersonState& o = snapshot[static_cast<std::size_t>(near[j].second)];
+      neighbors.push_back({o.position, o.velocity, o.radius, o.id});
     }
   }
 
@@ -668,6 +675,12 @@ struct World::Impl {
     const double dt = scenario.dt;
     snapshot = people;
     grid.set_people(snapshot);
+    if (scenario.walker.model != WalkerModelKind::Reactive) {
+      compact.resize(snapshot.size());
+      for (std::size_t k = 0; k < snapshot.size(); ++k)
+        compact[k] = {snapshot[k].position.x(), snapshot[k].position.y(),
+                      snapshot[k].present ? snapshot[k].radius : -1.0};
+    }
     for (std::size_t k = 0; k < replay.size(); ++k) {  // kinematic: reach the next sample point
       const std::size_t i = n_simulated + k;
       if (people[i].present) {

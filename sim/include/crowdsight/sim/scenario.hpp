@@ -96,7 +96,7 @@ struct SocialForceDef {
   double b_obstacle = 0.2;     ///< m, range of the obstacle repulsion
   double body_k = 1500.0;      ///< 1/s^2, body force k/m on overlap (1.2e5 kg/s^2 / 80 kg)
   double friction_kappa = 3000.0;  ///< 1/(m s), sliding friction kappa/m on overlap (2.4e5 / 80)
-  double range = 3.0;          ///< m, interactions beyond this surface distance are ignored
+  double range = 2.0;          ///< m, interactions beyond this surface distance are ignored
   int max_neighbors = 10;      ///< nearest people considered
   double max_speed_factor = 1.3;  ///< speeds are capped at this times the preferred speed
 };
@@ -105,7 +105,7 @@ struct SocialForceDef {
 struct OrcaDef {
   double time_horizon = 2.0;          ///< s, horizon of the people's velocity obstacles
   double time_horizon_obstacle = 1.0; ///< s, horizon of the static obstacles' constraints
-  double neighbor_distance = 3.0;     ///< m, people (centres) farther than this are ignored
+  double neighbor_distance = 2.5;     ///< m, people (centres) farther than this are ignored
   int max_neighbors = 10;             ///< nearest people considered
   double personal_space = 0.1;        ///< m, extra gap kept between people (added to r_A + r_B)
   double max_speed_factor = 1.3;      ///< max speed = this times the preferred speed
