@@ -89,10 +89,10 @@ enum class RouteMode {
 /// scenarios/README.md (Helbing & Molnar 1995 form, Helbing et al. 2000 body/friction terms).
 struct SocialForceDef {
   double tau = 0.5;            ///< s, relaxation time towards the desired velocity
-  double a_people = 5.0;       ///< m/s^2, strength A of the person-person repulsion
-  double b_people = 0.8;       ///< m, range B of the person-person repulsion
+  double a_people = 3.0;       ///< m/s^2, strength A of the person-person repulsion
+  double b_people = 1.5;       ///< m, range B of the person-person repulsion
   double lambda = 0.2;         ///< anisotropy: weight of interactions behind (1 = isotropic)
-  double a_obstacle = 5.0;     ///< m/s^2, strength of the obstacle repulsion
+  double a_obstacle = 2.0;     ///< m/s^2, strength of the obstacle repulsion
   double b_obstacle = 0.2;     ///< m, range of the obstacle repulsion
   double body_k = 1500.0;      ///< 1/s^2, body force k/m on overlap (1.2e5 kg/s^2 / 80 kg)
   double friction_kappa = 3000.0;  ///< 1/(m s), sliding friction kappa/m on overlap (2.4e5 / 80)
@@ -104,12 +104,12 @@ struct SocialForceDef {
 /// ORCA parameters (van den Berg et al. 2011).
 struct OrcaDef {
   double time_horizon = 2.0;          ///< s, horizon of the people's velocity obstacles
-  double time_horizon_obstacle = 1.0; ///< s, horizon of the static obstacles' constraints
+  double time_horizon_obstacle = 2.0; ///< s, horizon of the static obstacles' constraints
   double neighbor_distance = 2.5;     ///< m, people (centres) farther than this are ignored
   int max_neighbors = 10;             ///< nearest people considered
   double personal_space = 0.1;        ///< m, extra gap kept between people (added to r_A + r_B)
   double max_speed_factor = 1.3;      ///< max speed = this times the preferred speed
-  double accel_max = 3.0;             ///< m/s^2, the new velocity moves at most this much per second
+  double accel_max = 1.5;             ///< m/s^2, the new velocity moves at most this much per second
 };
 
 /// The walking model (see sim/walker.hpp; social_force.hpp, orca.hpp for the other models).
