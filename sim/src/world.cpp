@@ -390,7 +390,8 @@ struct World::Impl {
     while (w.route_index + 1 < w.route.size()) {
       const Vec2& next = w.route[w.route_index + 1];
       const bool reached = (w.route[w.route_index] - p.position).norm() < scenario.walker.goal_tolerance;
-      if (!reached && ((next - p.position).squaredNorm() > look2 || !nav.line_of_sight(p.position, next))) break;
+      if (!reached && ((next - p.position).squaredNorm() > look2 || !nav.line_of_sight(p.position, next)))
+        break;
       ++w.route_index;
     }
     const Vec2 target = w.route[w.route_index];
@@ -465,11 +466,24 @@ struct World::Impl {
     generate_people();
     route_mode = scenario.walker.route;
     if (route_mode == RouteMode::Auto)
-      route_mode = scenario.walker.model == WalkerModelKind::Reactive ? RouteMode::Straight : RouteMode::AStar;
+      route_mode =
+          scenario.walker.model == WalkerModelKind::Reactive ? RouteMode::Straight : RouteMode::AStar;
     if (route_mode == RouteMode::AStar) {
       double r = 0.0;
       for (const auto& p : people) r = std::max(r, p.radius);
-      nav.build(scenario.bounds, obstacles, r + scenario.walker.route_clearance, scenario.walker.route_cell);
+      // Standing people never move: routes go round them like round the obstacles.
+      std::vector<Obstacle> blockers = obstacles;
+      for (const auto& p : people) {
+        if (!p.stationary) continue;
+        Obstacle o;
+        o.shape.type = ShapeType::Circle;
+        o.shape.center = p.position;
+        o.shape.radius = p.radius;
+        o.bound_center = p.position;
+        o.bound_radius = p.radius;
+        blockers.push_back(std::move(o));
+      }
+      nav.build(scenario.bounds, blockers, r + scenario.walker.route_clearance, scenario.walker.route_cell);
     }
     for (std::size_t i = 0; i < people.size(); ++i) {
       if (people[i].stationary) continue;
@@ -578,11 +592,12 @@ struct World::Impl {
 
   /// People and obstacle surfaces within `range` of walker i (surface distance), for the velocity
   /// models: the `max_neighbors` nearest people by centre distance (ties by id), every obstacle.
-  void gather(std::size_t i, double range, int max_neighbors) {
+  void gather(std::size_t i, double range, int max_neighbors, bool standing_as_obstacles = false) {
     const PersonState& me = snapshot[i];
     const double reach = range + me.radius;
     query.tags.clear();
-    grid.query(me.position - Vec2(reach, reach), me.position + Vec2(reach, reach), max_person_radius, query.tags);
+    grid.query(me.position - Vec2(reach, reach), me.position + Vec2(reach, reach), max_person_radius,
+               query.tags);
     near.clear();
     obstacle_points.clear();
     for (const std::uintptr_t t : query.tags) {
@@ -594,6 +609,12 @@ struct World::Impl {
         const double ex = o.x - me.position.x(), ey = o.y - me.position.y();
         const double d2 = ex * ex + ey * ey;
         if (d2 > lim * lim || o.r < 0) continue;
+        if (standing_as_obstacles && snapshot[static_cast<std::size_t>(id)].stationary) {
+          const double dn = std::sqrt(d2);  // > 0: the same id was skipped
+          const Vec2 c(o.x, o.y);
+          obstacle_points.push_back({c + (me.position - c) * (o.r / std::max(dn, 1e-9)), -1});
+          continue;
+        }
         near.emplace_back(d2, id);
       } else if (tag_kind(t) == kTagObstacle) {
         const Obstacle& o = obstacles[static_cast<std::size_t>(id)];
@@ -636,7 +657,8 @@ struct World::Impl {
       gather(i, wd.social_force.range, wd.social_force.max_neighbors);
       v = detail::social_force_step(wd.social_force, in, neighbors, obstacle_points);
     } else {
-      gather(i, std::max(0.0, wd.orca.neighbor_distance - p.radius), wd.orca.max_neighbors);
+      // ORCA: standing people do not reciprocate; they are avoided like obstacles (whole avoidance).
+      gather(i, std::max(0.0, wd.orca.neighbor_distance - p.radius), wd.orca.max_neighbors, true);
       v = detail::orca_step(wd.orca, in, neighbors, obstacle_points, orca_lines);
     }
     const double s = v.norm();
@@ -654,7 +676,8 @@ struct World::Impl {
       }
       for (const auto& op : obstacle_points) {
         const double d = (op.surface - p.position).norm() - p.radius;
-        if (d < best) best = d, p.reacting = true, p.reacting_to_person = -1, p.reacting_to_obstacle = op.obstacle;
+        if (d < best)
+          best = d, p.reacting = true, p.reacting_to_person = -1, p.reacting_to_obstacle = op.obstacle;
       }
     }
     bodies[i]->SetLinearVelocity(b2v(v));
