@@ -50,6 +50,8 @@ if(NOT CROWDSIGHT_PREDICTOR_ONLY)
   crowdsight_test(scenario_loader_test SOURCES scenario_loader_test.cpp LIBS crowdsight::sim LABELS sim)
   crowdsight_test(sim_world_test SOURCES sim_world_test.cpp LIBS crowdsight::sim LABELS sim)
   crowdsight_test(sim_authored_random_test SOURCES sim_authored_random_test.cpp LIBS crowdsight::sim LABELS sim)
+  crowdsight_test(sim_walkers_test SOURCES sim_walkers_test.cpp LIBS crowdsight::sim LABELS sim)
+  target_include_directories(sim_walkers_test PRIVATE ${PROJECT_SOURCE_DIR}/sim/src)  # the models' headers
   crowdsight_test(sim_lidar_test SOURCES sim_lidar_test.cpp LIBS crowdsight::sim LABELS sim)
   crowdsight_test(sim_robot_test SOURCES sim_robot_test.cpp LIBS crowdsight::sim LABELS sim)
   crowdsight_test(sim_run_cli_test SOURCES sim_run_cli_test.cpp LIBS crowdsight::sim LABELS sim)
@@ -65,6 +67,8 @@ if(NOT CROWDSIGHT_PREDICTOR_ONLY)
                   LABELS eval)
   crowdsight_test(eval_regression_test SOURCES eval_regression_test.cpp LIBS nlohmann_json::nlohmann_json
                   LABELS eval)
+  crowdsight_test(eval_motion_stats_test SOURCES eval_motion_stats_test.cpp LIBS crowdsight_eval_score LABELS eval)
+  crowdsight_test(walkers_cli_test SOURCES walkers_cli_test.cpp LABELS eval)
   crowdsight_test(bad_scenarios_test SOURCES bad_scenarios_test.cpp LABELS reliability)
   crowdsight_test(bounded_memory_test SOURCES bounded_memory_test.cpp LIBS crowdsight_eval_score crowdsight::sim crowdsight::predictor
                   LABELS reliability)

@@ -20,6 +20,8 @@ add_library(crowdsight_eval_score STATIC
   src/experiment.cpp
   src/navigation.cpp
   src/nav_metrics.cpp
+  src/motion_stats.cpp
+  src/motion_report.cpp
 )
 add_library(crowdsight::eval_score ALIAS crowdsight_eval_score)
 target_include_directories(crowdsight_eval_score PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -192,6 +192,10 @@ int run(const RunOptions& opt) {
                                            : std::string("time limit"))
               << ", path " << num(nav->metrics.path_length_m, 2) << " m, " << nav->metrics.surprises
               << " surprise(s)\n";
+  const sim::WalkerStats& ws = episode.world().walker_stats();
+  std::cerr << "crowdsight run: walkers: " << ws.goals_reached << " goals reached, " << ws.stuck_events
+            << " stuck (no progress for " << num(scenario.walker.stuck_time, 1) << " s -> new goal), longest immobile "
+            << num(ws.max_stuck_s, 1) << " s\n";
   return kOk;
 }
 

@@ -56,6 +56,13 @@ struct RobotState {
   double omega = 0.0;  ///< rad/s, turn rate
 };
 
+/// Episode statistics of the walkers (printed by `crowdsight run`).
+struct WalkerStats {
+  std::int64_t goals_reached = 0;  ///< goals (random or waypoints) reached
+  std::int64_t stuck_events = 0;   ///< times a walker made no progress for WalkerDef::stuck_time (=> new goal)
+  double max_stuck_s = 0.0;        ///< s, longest time any walker stayed within 0.5 m of one spot
+};
+
 class World {
  public:
   /// Build the world for one seed: draws random obstacles, people and goals from Rng(seed).
@@ -88,6 +95,7 @@ class World {
   /// Steps that ended with the robot in contact while (nearly) stopped (< 0.05 m/s): people walking or
   /// being pushed into a stopped robot. Not collisions; reported separately.
   std::int64_t robot_touches() const;
+  const WalkerStats& walker_stats() const;
 
  private:
   struct Impl;
