@@ -18,7 +18,7 @@ function(crowdsight_test name)
 endfunction()
 
 # --- predictor: builds and tests alone (CROWDSIGHT_PREDICTOR_ONLY=ON) ---------------------------
-foreach(stage window estimates clearing fusion cost pipeline v2)
+foreach(stage window estimates clearing fusion cost pipeline v2 motion)
   crowdsight_test(predictor_${stage}_test SOURCES predictor_${stage}_test.cpp LIBS crowdsight::predictor
                   LABELS predictor)
 endforeach()
@@ -50,8 +50,14 @@ if(NOT CROWDSIGHT_PREDICTOR_ONLY)
   crowdsight_test(scenario_loader_test SOURCES scenario_loader_test.cpp LIBS crowdsight::sim LABELS sim)
   crowdsight_test(sim_world_test SOURCES sim_world_test.cpp LIBS crowdsight::sim LABELS sim)
   crowdsight_test(sim_authored_random_test SOURCES sim_authored_random_test.cpp LIBS crowdsight::sim LABELS sim)
+  crowdsight_test(sim_walkers_test SOURCES sim_walkers_test.cpp LIBS crowdsight::sim LABELS sim)
+  target_include_directories(sim_walkers_test PRIVATE ${PROJECT_SOURCE_DIR}/sim/src)  # the models' headers
   crowdsight_test(sim_lidar_test SOURCES sim_lidar_test.cpp LIBS crowdsight::sim LABELS sim)
+  crowdsight_test(sim_robot_test SOURCES sim_robot_test.cpp LIBS crowdsight::sim LABELS sim)
   crowdsight_test(sim_run_cli_test SOURCES sim_run_cli_test.cpp LIBS crowdsight::sim LABELS sim)
+  crowdsight_test(nav_planner_test SOURCES nav_planner_test.cpp LIBS crowdsight::nav LABELS eval)
+  crowdsight_test(nav_metrics_test SOURCES nav_metrics_test.cpp LIBS crowdsight_eval_score LABELS eval)
+  crowdsight_test(nav_closed_loop_test SOURCES nav_closed_loop_test.cpp LIBS crowdsight_eval_score LABELS eval)
   crowdsight_test(eval_classify_test SOURCES eval_classify_test.cpp LIBS crowdsight_eval_score LABELS eval)
   crowdsight_test(eval_metrics_test SOURCES eval_metrics_test.cpp LIBS crowdsight_eval_score LABELS eval)
   crowdsight_test(eval_experiment_test SOURCES eval_experiment_test.cpp LIBS crowdsight_eval_score LABELS eval)
@@ -61,6 +67,8 @@ if(NOT CROWDSIGHT_PREDICTOR_ONLY)
                   LABELS eval)
   crowdsight_test(eval_regression_test SOURCES eval_regression_test.cpp LIBS nlohmann_json::nlohmann_json
                   LABELS eval)
+  crowdsight_test(eval_motion_stats_test SOURCES eval_motion_stats_test.cpp LIBS crowdsight_eval_score LABELS eval)
+  crowdsight_test(walkers_cli_test SOURCES walkers_cli_test.cpp LABELS eval)
   crowdsight_test(bad_scenarios_test SOURCES bad_scenarios_test.cpp LABELS reliability)
   crowdsight_test(predictor_paper_preset_test SOURCES predictor_paper_preset_test.cpp LIBS crowdsight_eval_score
                   crowdsight::sim crowdsight::predictor LABELS predictor)

@@ -19,8 +19,12 @@ add_library(crowdsight_eval_score STATIC
   src/replay_poses.cpp
   src/offline_logs.cpp
   src/experiment.cpp
+  src/navigation.cpp
+  src/nav_metrics.cpp
+  src/motion_stats.cpp
+  src/motion_report.cpp
 )
 add_library(crowdsight::eval_score ALIAS crowdsight_eval_score)
 target_include_directories(crowdsight_eval_score PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(crowdsight_eval_score PUBLIC crowdsight::sim crowdsight::predictor
+target_link_libraries(crowdsight_eval_score PUBLIC crowdsight::sim crowdsight::predictor crowdsight::nav
                       PRIVATE TBB::tbb nlohmann_json::nlohmann_json OpenSSL::Crypto crowdsight_warnings)

@@ -148,6 +148,62 @@ void read_obstacle(Sink& sink, const YAML::Node& item, const std::string& path, 
   }
 }
 
+/// walker.model, walker.route and the models' sub-sections (issue 13).
+void read_walker_models(Sink& sink, MapReader& w, WalkerDef& d) {
+  std::string model;
+  if (w.get("model", model)) {
+    if (model == "reactive") d.model = WalkerModelKind::Reactive;
+    else if (model == "social_force") d.model = WalkerModelKind::SocialForce;
+    else if (model == "orca") d.model = WalkerModelKind::Orca;
+    else
+      sink.error(w.node()["model"], w.key("model"), "expected reactive, social_force or orca, got '" + model + "'");
+  }
+  std::string route;
+  if (w.get("route", route)) {
+    if (route == "auto") d.route = RouteMode::Auto;
+    else if (route == "straight") d.route = RouteMode::Straight;
+    else if (route == "astar") d.route = RouteMode::AStar;
+    else
+      sink.error(w.node()["route"], w.key("route"), "expected auto, straight or astar, got '" + route + "'");
+  }
+  w.get_in("route_cell", d.route_cell, 0.02, 2.0);
+  w.get_in("route_clearance", d.route_clearance, 0.0, 5.0);
+  w.get_in("route_lookahead", d.route_lookahead, 0.0, 1e3, true);
+  w.get_in("stuck_time", d.stuck_time, 0.0, 1e6, true);
+  if (w.has("social_force")) {
+    MapReader m(sink, w.child("social_force"), w.key("social_force"));
+    auto& f = d.social_force;
+    m.get_in("tau", f.tau, 0.0, 100.0, true);
+    m.get_in("a_people", f.a_people, 0.0, 1e4);
+    m.get_in("b_people", f.b_people, 0.0, 100.0, true);
+    m.get_in("lambda", f.lambda, 0.0, 1.0);
+    m.get_in("a_obstacle", f.a_obstacle, 0.0, 1e4);
+    m.get_in("b_obstacle", f.b_obstacle, 0.0, 100.0, true);
+    m.get_in("body_k", f.body_k, 0.0, 1e7);
+    m.get_in("friction_kappa", f.friction_kappa, 0.0, 1e7);
+    m.get_in("range", f.range, 0.0, 100.0);
+    m.get_in("max_neighbors", f.max_neighbors, 0, 1000);
+    m.get_in("max_speed_factor", f.max_speed_factor, 0.0, 10.0, true);
+    m.finish();
+  } else {
+    w.child("social_force");
+  }
+  if (w.has("orca")) {
+    MapReader m(sink, w.child("orca"), w.key("orca"));
+    auto& o = d.orca;
+    m.get_in("time_horizon", o.time_horizon, 0.0, 100.0, true);
+    m.get_in("time_horizon_obstacle", o.time_horizon_obstacle, 0.0, 100.0, true);
+    m.get_in("neighbor_distance", o.neighbor_distance, 0.0, 100.0);
+    m.get_in("max_neighbors", o.max_neighbors, 0, 1000);
+    m.get_in("personal_space", o.personal_space, 0.0, 10.0);
+    m.get_in("max_speed_factor", o.max_speed_factor, 0.0, 10.0, true);
+    m.get_in("accel_max", o.accel_max, 0.0, 1e3, true);
+    m.finish();
+  } else {
+    w.child("orca");
+  }
+}
+
 void read_person(Sink& sink, const YAML::Node& item, const std::string& path, Scenario& s) {
   MapReader m(sink, item, path);
   if (!m.ok()) return;
@@ -334,22 +390,50 @@ void read_root(Sink& sink, const YAML::Node& root, Scenario& s, const SectionPar
     w.get_in("accel_max", d.accel_max, 0.0, 1e3, true);
     w.get_in("goal_tolerance", d.goal_tolerance, 0.0, 100.0, true);
     w.get_in("goal_min_distance", d.goal_min_distance, 0.0, 1e3);
+    read_walker_models(sink, w, d);
     w.finish();
   }
   if (r.has("robot")) {
     MapReader w(sink, r.child("robot"), "robot");
-    YAML::Node pose = w.child("pose");
+    s.robot.line = w.line();
+    // `start` (issue 12, moving robot) is another name for `pose`; not both.
+    const bool has_start = w.has("start");
+    if (has_start && w.has("pose"))
+      sink.error(w.child("start"), "robot.start", "give either pose or start, not both");
+    const std::string pk = has_start ? "start" : "pose";
+    YAML::Node pose = w.child(pk);
     if (pose.IsDefined()) {
       if (!pose.IsSequence() || (pose.size() != 2 && pose.size() != 3)) {
-        sink.error(pose, "robot.pose", "expected [x, y] or [x, y, yaw_deg]");
+        sink.error(pose, "robot." + pk, "expected [x, y] or [x, y, yaw_deg]");
       } else {
         double yaw_deg = 0.0;
-        detail::decode(sink, pose[0], "robot.pose[0]", s.robot.x);
-        detail::decode(sink, pose[1], "robot.pose[1]", s.robot.y);
-        if (pose.size() == 3 && detail::decode(sink, pose[2], "robot.pose[2]", yaw_deg)) s.robot.yaw = yaw_deg * kDeg;
+        detail::decode(sink, pose[0], "robot." + pk + "[0]", s.robot.x);
+        detail::decode(sink, pose[1], "robot." + pk + "[1]", s.robot.y);
+        if (pose.size() == 3 && detail::decode(sink, pose[2], "robot." + pk + "[2]", yaw_deg))
+          s.robot.yaw = yaw_deg * kDeg;
       }
     }
     w.get_in("radius", s.robot.radius, 0.0, 10.0, true);
+    if (YAML::Node goal = w.child("goal"); goal.IsDefined()) {
+      s.robot.goal_line = Sink::line_of(goal);
+      if (!goal.IsSequence() || goal.size() != 2) {
+        sink.error(goal, "robot.goal", "expected [x, y]");
+      } else {
+        double gx = 0, gy = 0;
+        if (detail::decode(sink, goal[0], "robot.goal[0]", gx) &
+            detail::decode(sink, goal[1], "robot.goal[1]", gy)) {
+          s.robot.goal = {gx, gy};
+          s.robot.has_goal = true;
+        }
+      }
+    }
+    w.get_in("goal_tolerance", s.robot.goal_tolerance, 0.0, 100.0, true);
+    w.get_in("v_max", s.robot.v_max, 0.0, 100.0, true);
+    w.get_in("accel_max", s.robot.accel_max, 0.0, 1e3, true);
+    double omega_deg = s.robot.omega_max / kDeg;
+    if (w.get_in("omega_max_deg", omega_deg, 0.0, 1e5, true)) s.robot.omega_max = omega_deg * kDeg;
+    double alpha_deg = s.robot.alpha_max / kDeg;
+    if (w.get_in("alpha_max_deg", alpha_deg, 0.0, 1e6, true)) s.robot.alpha_max = alpha_deg * kDeg;
     w.finish();
   }
   if (r.has("lidar")) {
@@ -439,6 +523,8 @@ int line_at(const YAML::Node& root, const char* k0, const char* k1, int fallback
 SourceLines source_lines(const YAML::Node& root) {
   SourceLines l;
   l.robot_pose = line_at(root, "robot", "pose");
+  if (l.robot_pose == line_at(root, "robot", ""))
+    l.robot_pose = line_at(root, "robot", "start");  // no pose: start
   l.lidar_rate = line_at(root, "lidar", "rate_hz", line_at(root, "dt", ""));
   return l;
 }
@@ -515,6 +601,15 @@ std::vector<Diagnostic> validate_with_lines(const Scenario& s, const SourceLines
     }
     if (obstacle_distance(o, robot) < s.robot.radius)
       sink.error(o.line, key, "the robot is inside (or touching) this obstacle");
+    if (s.robot.has_goal && (o.type != ShapeType::Polygon || o.vertices.size() >= 3) &&
+        obstacle_distance(o, s.robot.goal) < s.robot.radius)
+      sink.error(s.robot.goal_line, "robot.goal", "the goal is inside (or touching) " + key);
+  }
+  if (s.robot.has_goal) {
+    if (!inside_bounds(b, s.robot.goal, s.robot.radius))
+      sink.error(s.robot.goal_line, "robot.goal", "the goal is outside the world bounds");
+    if (s.dataset.format != DatasetFormat::None)
+      sink.error(s.robot.goal_line, "robot.goal", "a moving robot is not supported with a dataset: section");
   }
   for (std::size_t i = 0; i < s.people.size(); ++i) {
     const auto& p = s.people[i];
@@ -527,7 +622,9 @@ std::vector<Diagnostic> validate_with_lines(const Scenario& s, const SourceLines
           break;
         }
     if ((p.start - robot).norm() < p.radius + s.robot.radius)
-      sink.error(p.line, key + ".start", "person starts on top of the robot");
+      sink.error(
+          p.line, key + ".start",
+          std::string("person starts on top of the robot") + (s.robot.has_goal ? " (robot.start)" : ""));
     for (std::size_t j = 0; j < i; ++j)  // bodies must not overlap at the start (Box2D would shove them)
       if (const double d = (p.start - s.people[j].start).norm(); d < p.radius + s.people[j].radius) {
         sink.error(p.line, key + ".start",

@@ -3,7 +3,10 @@
 #include <crowdsight/sim/world.hpp>
 
 #include "geometry.hpp"
+#include "navigation_grid.hpp"
+#include "orca.hpp"
 #include "replay.hpp"
+#include "social_force.hpp"
 #include "walker.hpp"
 
 #include <box2d/box2d.h>
@@ -38,8 +41,15 @@ constexpr double kWallThickness = 0.5;    // m, boundary walls lie just outside 
 constexpr int kPlacementTries = 2000;     // rejection-sampling attempts per placed object
 constexpr double kStartClearance = 0.05;  // m, free gap around a person's random start
 constexpr double kGoalClearance = 0.25;   // m, free gap around a random goal
-constexpr double kStuckTime = 4.0;        // s without progress before a random goal is re-drawn
 constexpr double kProgress = 0.3;         // m, what counts as progress towards the goal
+constexpr double kRobotContactGap = 0.01;  // m, a moving robot this close to a body is in contact (Box2D's
+                                           // contact solver leaves a few mm between touching bodies)
+constexpr double kRobotMovingSpeed = 0.05; // m/s, slower: a person bumping into a stopped robot, not a collision
+constexpr double kImmobileMove = 0.5;     // m, a walker that moved less than this is "immobile" (stats)
+constexpr double kReplanInterval = 2.0;   // s, least time between re-plans of a walker that lost its route
+constexpr int kRouteCheckSteps = 5;       // route points are advanced every this many steps (staggered)
+constexpr double kReactAngle = 0.17;      // rad (~10 deg): velocity models "react" when turned this far off
+                                          // the direction to their target by the interaction terms
 
 b2Vec2 b2v(const Vec2& v) {
   return {static_cast<float>(v.x()), static_cast<float>(v.y())};
@@ -54,6 +64,13 @@ struct Walker {
   bool finished = false;  // stop-at-end waypoint list done
   double best_dist = 1e300;
   double stuck_time = 0.0;
+  // Global route (RouteMode::AStar): corner points, the last one is the goal.
+  std::vector<Vec2> route;
+  std::size_t route_index = 0;
+  double replan_timer = 0.0;  // s since the last (re)plan
+  // Statistics: where the walker was when it last moved kImmobileMove, and since when.
+  Vec2 anchor = Vec2::Zero();
+  double immobile = 0.0;  // s
 };
 
 /// Uniform grid for perception queries (faster than b2World::QueryAABB on the dynamic tree here:
@@ -153,12 +170,28 @@ struct World::Impl {
   std::vector<PersonState> snapshot;
   detail::WalkerModel model;
   PerceptionGrid grid;
+  RouteMode route_mode = RouteMode::Straight;  // walker.route with Auto resolved
+  detail::NavigationGrid nav;
+  WalkerStats stats;
+  std::vector<detail::Neighbor> neighbors;  // velocity models' scratch
+  std::vector<std::pair<double, int>> near;
+  struct Compact {
+    double x, y, r;
+  };
+  std::vector<Compact> compact;  // the snapshot's positions and radii, packed for gather()
+  std::vector<detail::ObstaclePoint> obstacle_points;
+  std::vector<detail::OrcaLine> orca_lines;
   double max_person_radius = 0.0;
   // --- replayed people (issue 5): ids [n_simulated, people.size()), kinematic, not walkers ---
   detail::Replay replay;
   std::size_t n_simulated = 0;
+  // --- the robot: fixed, or a kinematic unicycle (issue 12) ---
+  RobotState robot_state;
+  double cmd_v = 0.0, cmd_omega = 0.0;
+  std::optional<RobotContact> contact;
+  std::int64_t touches = 0;  // steps in contact while (nearly) stopped
 
-  Vec2 robot_pos() const { return {scenario.robot.x, scenario.robot.y}; }
+  Vec2 robot_pos() const { return {robot_state.pose.x, robot_state.pose.y}; }
   std::string file() const { return scenario.path.empty() ? "<scenario>" : scenario.path; }
 
   void add_obstacle(ObstacleDef def, bool generated, bool boundary) {
@@ -245,6 +278,8 @@ struct World::Impl {
           if (b.max.x() - b.min.x() <= 2 * m || b.max.y() - b.min.y() <= 2 * m) break;
           d.center = {rng.uniform(b.min.x() + m, b.max.x() - m), rng.uniform(b.min.y() + m, b.max.y() - m)};
           if ((d.center - robot_pos()).norm() < g.keepout_radius + br) continue;
+          if (scenario.robot.has_goal && (d.center - scenario.robot.goal).norm() < g.keepout_radius + br)
+            continue;
           bool ok = true;
           for (const auto& o : obstacles)
             if ((d.center - o.bound_center).norm() < br + o.bound_radius + g.margin) {
@@ -386,9 +421,11 @@ struct World::Impl {
     const double min_d = scenario.walker.goal_min_distance;
     Vec2 fallback = p.position;
     bool have_fallback = false;
+    const int component = route_mode == RouteMode::AStar ? nav.component(p.position) : -1;
     for (int t = 0; t < 200; ++t) {
       const Vec2 q = random_point(p.radius + kGoalClearance);
       if (!free_point(q, p.radius, kGoalClearance, 0)) continue;
+      if (component >= 0 && (!nav.free(q) || nav.component(q) != component)) continue;  // reachable only
       if ((q - p.position).norm() >= min_d) return q;
       if (!have_fallback) fallback = q, have_fallback = true;
     }
@@ -399,10 +436,42 @@ struct World::Impl {
     people[i].goal = g;
     walkers[i].best_dist = (g - people[i].position).norm();
     walkers[i].stuck_time = 0.0;
+    if (route_mode == RouteMode::AStar) plan_route(i);
+  }
+
+  /// Route to the current goal; unreachable goals (or a walker off the grid) walk straight.
+  void plan_route(std::size_t i) {
+    Walker& w = walkers[i];
+    w.route_index = 0;
+    w.replan_timer = 0.0;
+    if (!nav.plan(people[i].position, people[i].goal, w.route)) w.route.assign(1, people[i].goal);
+  }
+
+  /// The point the local model walks to: the furthest route point in sight within the lookahead.
+  Vec2 route_target(std::size_t i) {
+    Walker& w = walkers[i];
+    const PersonState& p = people[i];
+    if (route_mode != RouteMode::AStar || w.route.empty()) return p.goal;
+    if ((static_cast<std::int64_t>(i) + step) % kRouteCheckSteps != 0) return w.route[w.route_index];
+    const double look2 = scenario.walker.route_lookahead * scenario.walker.route_lookahead;
+    while (w.route_index + 1 < w.route.size()) {
+      const Vec2& next = w.route[w.route_index + 1];
+      const bool reached = (w.route[w.route_index] - p.position).norm() < scenario.walker.goal_tolerance;
+      if (!reached && ((next - p.position).squaredNorm() > look2 || !nav.line_of_sight(p.position, next)))
+        break;
+      ++w.route_index;
+    }
+    const Vec2 target = w.route[w.route_index];
+    if (w.replan_timer >= kReplanInterval && !nav.line_of_sight(p.position, target)) {
+      plan_route(i);  // pushed off the route
+      return w.route[w.route_index];
+    }
+    return target;
   }
 
   void next_goal(std::size_t i) {
     Walker& w = walkers[i];
+    ++stats.goals_reached;
     if (w.policy == GoalPolicy::RandomGoals) {
       set_goal(i, draw_goal(people[i]));
       return;
@@ -441,7 +510,9 @@ struct World::Impl {
 
   void create_robot() {
     b2BodyDef bd;
-    bd.type = b2_staticBody;
+    // A moving robot is a kinematic body: people bump into it and are pushed by it like by any body, but
+    // nothing pushes it back (and kinematic bodies pass through static ones): contacts are recorded.
+    bd.type = scenario.robot.has_goal ? b2_kinematicBody : b2_staticBody;
     bd.position = b2v(robot_pos());
     robot = world.CreateBody(&bd);
     b2CircleShape c;
@@ -452,7 +523,57 @@ struct World::Impl {
     robot->CreateFixture(&fd);
   }
 
+  /// Unicycle step of the moving robot: the pose after this physics step (the body is given the
+  /// velocity that gets it there, so Box2D pushes people out of its way).
+  RobotState next_robot_state() const {
+    const RobotDef& r = scenario.robot;
+    const double dt = scenario.dt;
+    RobotState st = robot_state;
+    const double v_cmd = std::clamp(cmd_v, 0.0, r.v_max);
+    const double w_cmd = std::clamp(cmd_omega, -r.omega_max, r.omega_max);
+    st.v += std::clamp(v_cmd - st.v, -r.accel_max * dt, r.accel_max * dt);
+    st.omega += std::clamp(w_cmd - st.omega, -r.alpha_max * dt, r.alpha_max * dt);
+    const double mid = st.pose.yaw + 0.5 * st.omega * dt;
+    st.pose.x += st.v * std::cos(mid) * dt;
+    st.pose.y += st.v * std::sin(mid) * dt;
+    st.pose.yaw = detail::wrap_angle(st.pose.yaw + st.omega * dt);
+    return st;
+  }
+
+  /// After the physics step: the robot at its new pose, then the first-contact check (people, obstacles).
+  void commit_robot(const RobotState& next) {
+    robot_state = next;
+    robot->SetTransform(b2v(robot_pos()), 0.0f);
+    robot->SetLinearVelocity(b2Vec2(0.0f, 0.0f));
+    const RobotDef& r = scenario.robot;
+    const Vec2 c = robot_pos();
+    const double t = static_cast<double>(step) * scenario.dt;
+    std::optional<RobotContact> now;
+    for (const PersonState& p : people) {
+      if (!p.present) continue;
+      if ((p.position - c).norm() < p.radius + r.radius + kRobotContactGap) {
+        now = RobotContact{t, true, p.id, robot_state.v};
+        break;
+      }
+    }
+    if (!now)
+      for (const Obstacle& o : obstacles) {
+        if ((c - o.bound_center).norm() > o.bound_radius + r.radius + kRobotContactGap) continue;
+        if (detail::surface_distance(o.shape, o.outline, c) < r.radius + kRobotContactGap) {
+          now = RobotContact{t, false, o.id, robot_state.v};
+          break;
+        }
+      }
+    if (!now) return;
+    if (now->speed >= kRobotMovingSpeed) {
+      if (!contact) contact = now;
+    } else {
+      ++touches;
+    }
+  }
+
   void build() {
+    robot_state.pose = {scenario.robot.x, scenario.robot.y, scenario.robot.yaw};
     // People move ~0.07 m per step against >= 0.2 m radii and thick walls: no tunnelling, so the
     // continuous-collision pass (SolveTOI) is wasted work.
     world.SetContinuousPhysics(false);
@@ -462,9 +583,32 @@ struct World::Impl {
     if (scenario.bounds.walls) add_walls();
     for (const auto& o : obstacles) create_obstacle_body(o);
     generate_people();
+    route_mode = scenario.walker.route;
+    if (route_mode == RouteMode::Auto)
+      route_mode =
+          scenario.walker.model == WalkerModelKind::Reactive ? RouteMode::Straight : RouteMode::AStar;
+    if (route_mode == RouteMode::AStar) {
+      double r = 0.0;
+      for (const auto& p : people) r = std::max(r, p.radius);
+      // Standing people never move: routes go round them like round the obstacles.
+      std::vector<Obstacle> blockers = obstacles;
+      for (const auto& p : people) {
+        if (!p.stationary) continue;
+        Obstacle o;
+        o.shape.type = ShapeType::Circle;
+        o.shape.center = p.position;
+        o.shape.radius = p.radius;
+        o.bound_center = p.position;
+        o.bound_radius = p.radius;
+        blockers.push_back(std::move(o));
+      }
+      nav.build(scenario.bounds, blockers, r + scenario.walker.route_clearance, scenario.walker.route_cell);
+    }
     for (std::size_t i = 0; i < people.size(); ++i) {
       if (people[i].stationary) continue;
+      walkers[i].anchor = people[i].position;
       next_goal(i);
+      --stats.goals_reached;  // the first goal is not an arrival
       const Vec2 d = people[i].goal - people[i].position;
       walkers[i].state.heading = d.squaredNorm() > 0 ? Vec2(d.normalized()) : Vec2(1.0, 0.0);
     }
@@ -565,6 +709,99 @@ struct World::Impl {
     }
   }
 
+  /// People and obstacle surfaces within `range` of walker i (surface distance), for the velocity
+  /// models: the `max_neighbors` nearest people by centre distance (ties by id), every obstacle.
+  void gather(std::size_t i, double range, int max_neighbors, bool standing_as_obstacles = false) {
+    const PersonState& me = snapshot[i];
+    const double reach = range + me.radius;
+    query.tags.clear();
+    grid.query(me.position - Vec2(reach, reach), me.position + Vec2(reach, reach), max_person_radius,
+               query.tags);
+    near.clear();
+    obstacle_points.clear();
+    for (const std::uintptr_t t : query.tags) {
+      const int id = tag_id(t);
+      if (tag_kind(t) == kTagPerson) {
+        if (id == me.id) continue;
+        const Compact& o = compact[static_cast<std::size_t>(id)];  // (x, y, radius; < 0: absent)
+        const double lim = reach + o.r;
+        const double ex = o.x - me.position.x(), ey = o.y - me.position.y();
+        const double d2 = ex * ex + ey * ey;
+        if (d2 > lim * lim || o.r < 0) continue;
+        if (standing_as_obstacles && snapshot[static_cast<std::size_t>(id)].stationary) {
+          const double dn = std::sqrt(d2);  // > 0: the same id was skipped
+          const Vec2 c(o.x, o.y);
+          obstacle_points.push_back({c + (me.position - c) * (o.r / std::max(dn, 1e-9)), -1});
+          continue;
+        }
+        near.emplace_back(d2, id);
+      } else if (tag_kind(t) == kTagObstacle) {
+        const Obstacle& o = obstacles[static_cast<std::size_t>(id)];
+        if ((o.bound_center - me.position).norm() > reach + o.bound_radius) continue;
+        detail::ObstaclePoint op;
+        if (detail::surface_distance(o.shape, o.outline, me.position, &op.surface) > reach) continue;
+        op.obstacle = id;
+        obstacle_points.push_back(op);
+      }
+    }
+    const Vec2 d = me.position - robot_pos();
+    const double n = d.norm();
+    if (n > 1e-9 && n - scenario.robot.radius < reach)
+      obstacle_points.push_back({robot_pos() + d * (scenario.robot.radius / n), -1});
+    // The nearest max_neighbors by (squared distance, id): a fixed order for the models.
+    const std::size_t k = std::min(near.size(), static_cast<std::size_t>(std::max(max_neighbors, 0)));
+    std::partial_sort(near.begin(), near.begin() + static_cast<std::ptrdiff_t>(k), near.end());
+    neighbors.clear();
+    for (std::size_t j = 0; j < k; ++j) {
+      const PersonState& o = snapshot[static_cast<std::size_t>(near[j].second)];
+      neighbors.push_back({o.position, o.velocity, o.radius, o.id});
+    }
+  }
+
+  /// One step of the social force or ORCA model for walker i.
+  void velocity_model_step(std::size_t i, const Vec2& target, double speed) {
+    PersonState& p = people[i];
+    Walker& w = walkers[i];
+    const WalkerDef& wd = scenario.walker;
+    detail::AgentInput in;
+    in.position = p.position;
+    in.velocity = p.velocity;
+    in.heading = w.state.heading;
+    in.radius = p.radius;
+    in.target = target;
+    in.preferred_speed = speed;
+    in.dt = scenario.dt;
+    Vec2 v;
+    if (wd.model == WalkerModelKind::SocialForce) {
+      gather(i, wd.social_force.range, wd.social_force.max_neighbors);
+      v = detail::social_force_step(wd.social_force, in, neighbors, obstacle_points);
+    } else {
+      // ORCA: standing people do not reciprocate; they are avoided like obstacles (whole avoidance).
+      gather(i, std::max(0.0, wd.orca.neighbor_distance - p.radius), wd.orca.max_neighbors, true);
+      v = detail::orca_step(wd.orca, in, neighbors, obstacle_points, orca_lines);
+    }
+    const double s = v.norm();
+    w.state.speed = s;
+    if (s > 0.05) w.state.heading = v / s;
+    // Ground truth "reacting": the interactions turned the walker off the direction to its target.
+    const Vec2 to = target - p.position;
+    p.reacting = false;
+    p.reacting_to_obstacle = p.reacting_to_person = -1;
+    if (s > 0.05 && to.norm() > 1e-6 && v.dot(to) < std::cos(kReactAngle) * s * to.norm()) {
+      double best = wd.reaction_distance;  // the nearest surface within the reaction distance
+      for (const auto& nb : neighbors) {
+        const double d = (nb.position - p.position).norm() - nb.radius - p.radius;
+        if (d < best) best = d, p.reacting = true, p.reacting_to_person = nb.id, p.reacting_to_obstacle = -1;
+      }
+      for (const auto& op : obstacle_points) {
+        const double d = (op.surface - p.position).norm() - p.radius;
+        if (d < best)
+          best = d, p.reacting = true, p.reacting_to_person = -1, p.reacting_to_obstacle = op.obstacle;
+      }
+    }
+    bodies[i]->SetLinearVelocity(b2v(v));
+  }
+
   /// Replayed people to their recorded state at time t; their bodies follow (absent: disabled).
   void sync_replay(double t) {
     if (!replay.size()) return;
@@ -580,6 +817,12 @@ struct World::Impl {
     const double dt = scenario.dt;
     snapshot = people;
     grid.set_people(snapshot);
+    if (scenario.walker.model != WalkerModelKind::Reactive) {
+      compact.resize(snapshot.size());
+      for (std::size_t k = 0; k < snapshot.size(); ++k)
+        compact[k] = {snapshot[k].position.x(), snapshot[k].position.y(),
+                      snapshot[k].present ? snapshot[k].radius : -1.0};
+    }
     for (std::size_t k = 0; k < replay.size(); ++k) {  // kinematic: reach the next sample point
       const std::size_t i = n_simulated + k;
       if (people[i].present) {
@@ -594,18 +837,29 @@ struct World::Impl {
       Walker& w = walkers[i];
       const double dist = (p.goal - p.position).norm();
       if (!w.finished && dist < scenario.walker.goal_tolerance) next_goal(i);
-      perceive(i);
       const double speed = w.finished ? 0.0 : p.preferred_speed;
-      const auto r = detail::walker_step(model, p.position, p.radius, p.goal, speed, percepts, w.state);
+      const Vec2 target = route_target(i);
+      if (scenario.walker.model != WalkerModelKind::Reactive) {
+        velocity_model_step(i, target, speed);
+        continue;
+      }
+      perceive(i);
+      const auto r = detail::walker_step(model, p.position, p.radius, target, speed, percepts, w.state);
       p.reacting = r.reacting;
       p.reacting_to_obstacle = r.reacting_to_obstacle;
       p.reacting_to_person = r.reacting_to_person;
       const Vec2 v = w.state.speed * w.state.heading;
       bodies[i]->SetLinearVelocity(b2v(v));
     }
+    RobotState robot_next;
+    if (scenario.robot.has_goal) {
+      robot_next = next_robot_state();
+      robot->SetLinearVelocity(b2v((Vec2(robot_next.pose.x, robot_next.pose.y) - robot_pos()) / dt));
+    }
     world.Step(static_cast<float>(dt), kVelocityIterations, kPositionIterations);
     ++step;
     sync_replay(static_cast<double>(step) * dt);
+    if (scenario.robot.has_goal) commit_robot(robot_next);
     for (std::size_t i = 0; i < n_simulated; ++i) {
       PersonState& p = people[i];
       if (p.stationary) continue;
@@ -615,11 +869,20 @@ struct World::Impl {
       p.velocity = {v.x, v.y};
       Walker& w = walkers[i];
       if (w.finished) continue;
+      w.replan_timer += dt;
+      if ((p.position - w.anchor).norm() >= kImmobileMove) {
+        w.anchor = p.position;
+        w.immobile = 0.0;
+      } else {
+        w.immobile += dt;
+        stats.max_stuck_s = std::max(stats.max_stuck_s, w.immobile);
+      }
       const double dist = (p.goal - p.position).norm();
       if (dist < w.best_dist - kProgress) {
         w.best_dist = dist;
         w.stuck_time = 0.0;
-      } else if ((w.stuck_time += dt) > kStuckTime) {
+      } else if ((w.stuck_time += dt) > scenario.walker.stuck_time) {
+        ++stats.stuck_events;
         if (w.policy == GoalPolicy::RandomGoals)
           set_goal(i, draw_goal(p));
         else
@@ -664,8 +927,27 @@ const std::vector<Obstacle>& World::obstacles() const {
 const std::vector<PersonState>& World::people() const {
   return impl_->people;
 }
+const WalkerStats& World::walker_stats() const {
+  return impl_->stats;
+}
 Pose2 World::robot_pose() const {
-  return {impl_->scenario.robot.x, impl_->scenario.robot.y, impl_->scenario.robot.yaw};
+  return impl_->robot_state.pose;
+}
+void World::set_robot_command(double v, double omega) {
+  impl_->cmd_v = std::isfinite(v) ? v : 0.0;
+  impl_->cmd_omega = std::isfinite(omega) ? omega : 0.0;
+}
+const RobotState& World::robot_state() const {
+  return impl_->robot_state;
+}
+bool World::robot_moving() const {
+  return impl_->scenario.robot.has_goal;
+}
+const std::optional<RobotContact>& World::robot_contact() const {
+  return impl_->contact;
+}
+std::int64_t World::robot_touches() const {
+  return impl_->touches;
 }
 
 }  // namespace crowdsight::sim

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace crowdsight::sim {
@@ -41,6 +42,30 @@ struct PersonState {
   bool present = true;             ///< false: a replayed person outside their recording (parked far away)
 };
 
+/// What a moving robot touched first (RobotDef::has_goal): its disc within 1 cm of a person's disc or of
+/// an obstacle while it moves at >= 0.05 m/s. Recorded, not resolved: the robot is a kinematic body —
+/// people are blocked and pushed by it, nothing pushes it back, and it passes through obstacles.
+struct RobotContact {
+  double time = 0.0;     ///< s, world time of the first step that ended in contact
+  bool person = false;   ///< true: a person (id = person id); false: an obstacle (id = obstacle id)
+  int id = -1;
+  double speed = 0.0;    ///< m/s, the robot's speed at that step
+};
+
+/// Kinematic state of the robot (fixed robot: v = omega = 0 forever).
+struct RobotState {
+  Pose2 pose;
+  double v = 0.0;      ///< m/s, forward speed
+  double omega = 0.0;  ///< rad/s, turn rate
+};
+
+/// Episode statistics of the walkers (printed by `crowdsight run`).
+struct WalkerStats {
+  std::int64_t goals_reached = 0;  ///< goals (random or waypoints) reached
+  std::int64_t stuck_events = 0;   ///< times a walker made no progress for WalkerDef::stuck_time (=> new goal)
+  double max_stuck_s = 0.0;        ///< s, longest time any walker stayed within 0.5 m of one spot
+};
+
 class World {
  public:
   /// Build the world for one seed: draws random obstacles, people and goals from Rng(seed).
@@ -60,6 +85,20 @@ class World {
   const std::vector<Obstacle>& obstacles() const;
   const std::vector<PersonState>& people() const;
   Pose2 robot_pose() const;
+
+  // --- the moving robot (RobotDef::has_goal; no-ops / defaults for a fixed robot) ---
+  /// Commanded speed and turn rate, held until the next call. Each step the robot's (v, omega) move
+  /// towards the command by at most accel_max*dt / alpha_max*dt, clamped to [0, v_max] and
+  /// [-omega_max, omega_max]; then pose += (v cos(yaw + omega dt/2), v sin(...), omega) dt.
+  void set_robot_command(double v, double omega);
+  const RobotState& robot_state() const;
+  bool robot_moving() const;
+  /// The first contact of the moving robot's disc with a person or an obstacle (surface distance < 0).
+  const std::optional<RobotContact>& robot_contact() const;
+  /// Steps that ended with the robot in contact while (nearly) stopped (< 0.05 m/s): people walking or
+  /// being pushed into a stopped robot. Not collisions; reported separately.
+  std::int64_t robot_touches() const;
+  const WalkerStats& walker_stats() const;
 
  private:
   struct Impl;
