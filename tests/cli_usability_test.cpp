@@ -88,7 +88,7 @@ TEST(CliUsability, UnknownVerbSuggestsTheClosest) {
   r = cli("suit");  // verbs added later (suite) are suggested and listed too
   EXPECT_EQ(r.exit_code, 2) << r.out;
   EXPECT_THAT(r.out, HasSubstr("(did you mean 'suite'?)"));
-  EXPECT_THAT(r.out, HasSubstr("commands: validate, run, predict, replay, batch, merge, report, suite;"));
+  EXPECT_THAT(r.out, HasSubstr("commands: validate, run, predict, replay, batch, merge, report, suite, walkers;"));
   EXPECT_EQ(cli("--version").exit_code, 0);
 }
 

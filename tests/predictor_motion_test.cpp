@@ -94,7 +94,8 @@ TEST(PredictorMotion, ClearingUsesTheScanOfThePoseItWasTakenAt) {
   // towards the obstacle *from the pose it was taken at*: the predictor, pairing each scan with that
   // pose, clears everything near the obstacle.
   auto pose = [](int k) { return Pose2{0.0, -2.2, 0.5 * k}; };
-  Predictor matched;
+  // The paper preset: v2's persistent clearing would also clear with later scans and blur the contrast.
+  Predictor matched(PredictorDef::paper());
   double near_matched = 0;
   run(
       matched, pose, [](int, const Pose2& p) { return scan_free_towards(bearing_to_obstacle(p)); },
@@ -102,7 +103,7 @@ TEST(PredictorMotion, ClearingUsesTheScanOfThePoseItWasTakenAt) {
   EXPECT_GT(near_matched, 0.5) << "an estimate next to the obstacle survived a scan that sees it free";
   // The same scans paired with the previous frame's pose (a one-frame lag: the free sector points
   // 29 deg away from the obstacle) do not clear it: estimates next to the obstacle survive.
-  Predictor lagged;
+  Predictor lagged(PredictorDef::paper());
   double near_lagged = 0;
   run(
       lagged, pose, [&](int k, const Pose2&) { return scan_free_towards(bearing_to_obstacle(pose(k - 1))); },

@@ -69,7 +69,8 @@ TEST(Replay, RecordedPeopleFollowTheirTracksAndTheMapIsStatic) {
   EXPECT_NEAR(s.duration, 2.0 * 7 + 0.4 * 14, 1e-9);
   sim::Episode ep(s, 0);
   ASSERT_EQ(ep.world().people().size(), 8u);
-  predictor::Predictor pred(x.predictor);
+  // The paper preset: it predicts around the (visible) wall; v2 explains those away by the scan.
+  predictor::Predictor pred(predictor::PredictorDef::paper());
   sim::Frame f;
   int frames = 0, tracked = 0, wall_seen = 0, near_wall = 0, labelled = 0;
   while (ep.next(f)) {

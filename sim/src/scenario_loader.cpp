@@ -625,8 +625,12 @@ std::vector<Diagnostic> validate_with_lines(const Scenario& s, const SourceLines
       sink.error(
           p.line, key + ".start",
           std::string("person starts on top of the robot") + (s.robot.has_goal ? " (robot.start)" : ""));
-    for (std::size_t j = 0; j < i; ++j)  // bodies must not overlap at the start (Box2D would shove them)
-      if (const double d = (p.start - s.people[j].start).norm(); d < p.radius + s.people[j].radius) {
+    // Bodies must not overlap at the start (Box2D would shove them); a start redrawn per seed
+    // (start_phase: random, jitter_m) is placed clear of the others by the world instead.
+    auto redrawn = [](const PersonDef& q) { return q.random_phase || q.jitter > 0.0; };
+    for (std::size_t j = 0; j < i && !redrawn(p); ++j)
+      if (const double d = (p.start - s.people[j].start).norm();
+          !redrawn(s.people[j]) && d < p.radius + s.people[j].radius) {
         sink.error(p.line, key + ".start",
                    "person starts overlapping people[" + std::to_string(j) + "] (centres " + MapReader::fmt(d) +
                        " m apart, radii sum " + MapReader::fmt(p.radius + s.people[j].radius) + " m)");
