@@ -129,6 +129,15 @@ HiddenGrid::HiddenGrid(const EvalDef& def) : def_(def) {
   window_.fill = predictor::kCostFree;
 }
 
+std::array<int, 4> HiddenGrid::window_cells(const Vec2& centre, double radius) const {
+  const double c = def_.cell;
+  auto cell = [c](double v, double origin) { return static_cast<int>(std::floor((v - origin) / c)); };
+  return {std::max(0, cell(centre.x() - radius, window_.origin_x)),
+          std::min(window_.width - 1, cell(centre.x() + radius, window_.origin_x)),
+          std::max(0, cell(centre.y() - radius, window_.origin_y)),
+          std::min(window_.height - 1, cell(centre.y() + radius, window_.origin_y))};
+}
+
 void HiddenGrid::build(const sim::Frame& frame, std::span<const sim::Obstacle> obstacles) {
   const double c = def_.cell, R = def_.max_range;
   const double rx = frame.robot.x, ry = frame.robot.y;
@@ -170,12 +179,7 @@ void HiddenGrid::build(const sim::Frame& frame, std::span<const sim::Obstacle> o
   // Truth over the window: static first, then people.
   truth_.assign(static_cast<std::size_t>(W) * static_cast<std::size_t>(H), CellTruth::Free);
   auto mark = [&](Vec2 centre, double radius, CellTruth t, auto&& inside) {
-    const int q0 = std::max(0, static_cast<int>(std::floor((centre.x() - radius - window_.origin_x) / c)));
-    const int q1 =
-        std::min(W - 1, static_cast<int>(std::floor((centre.x() + radius - window_.origin_x) / c)));
-    const int r0 = std::max(0, static_cast<int>(std::floor((centre.y() - radius - window_.origin_y) / c)));
-    const int r1 =
-        std::min(H - 1, static_cast<int>(std::floor((centre.y() + radius - window_.origin_y) / c)));
+    const auto [q0, q1, r0, r1] = window_cells(centre, radius);
     for (int r = r0; r <= r1; ++r)
       for (int q = q0; q <= q1; ++q) {
         auto& cell = truth_[static_cast<std::size_t>(r * W + q)];
@@ -228,18 +232,13 @@ void HiddenGrid::accumulate(std::span<const std::uint8_t> scores, OccupancyCount
 std::uint8_t HiddenGrid::peak(std::span<const std::uint8_t> scores, const sim::Frame& frame,
                               std::span<const sim::Obstacle> obstacles, EntityRef e) const {
   const double c = def_.cell;
-  const int W = window_.width, H = window_.height;
+  const int W = window_.width;
   std::uint8_t best = 0;
   // Max score over cells whose centre is within correct_radius of the shape `near` tests, inside the
   // box around a circle that encloses it.
   auto scan = [&](Vec2 centre, double radius, auto&& near) {
     radius += def_.correct_radius;
-    const int q0 = std::max(0, static_cast<int>(std::floor((centre.x() - radius - window_.origin_x) / c)));
-    const int q1 =
-        std::min(W - 1, static_cast<int>(std::floor((centre.x() + radius - window_.origin_x) / c)));
-    const int r0 = std::max(0, static_cast<int>(std::floor((centre.y() - radius - window_.origin_y) / c)));
-    const int r1 =
-        std::min(H - 1, static_cast<int>(std::floor((centre.y() + radius - window_.origin_y) / c)));
+    const auto [q0, q1, r0, r1] = window_cells(centre, radius);
     for (int r = r0; r <= r1; ++r)
       for (int q = q0; q <= q1; ++q) {
         const std::uint8_t s = scores[static_cast<std::size_t>(r * W + q)];

@@ -72,6 +72,8 @@ class HiddenGrid {
                     std::span<const sim::Obstacle> obstacles, EntityRef e) const;
 
  private:
+  /// Window cells [q0, q1] x [r0, r1] of the box around a disc (clamped to the window).
+  std::array<int, 4> window_cells(const Vec2& centre, double radius) const;
   EvalDef def_;
   predictor::CostmapDef window_;
   std::vector<Cell> cells_;
