@@ -82,6 +82,20 @@ TEST(V2Visible, RayTestAndPeopleFootprint) {
   EXPECT_EQ(vis.person_near({2.4, 2.4}, 0.5), -1);  // 0.57 m
 }
 
+TEST(V2Visible, DegenerateScansDoNotOverflowTheRayIndex) {
+  // Found by fuzz_predictor_update: a tiny increment made half/inc overflow a long (UBSan abort).
+  cp::Scan scan = ring(3.0f);
+  scan.angle_increment = 1e-300;
+  cp::VisibleSpace vis;
+  vis.build(scan, cp::Pose2{0, 0, 0}, {});
+  // No ray index can be formed: conservatively "not seen" (nothing is explained away by it).
+  EXPECT_FALSE(vis.lidar_sees({1.0, 0.5}, 0.2, 0.1));
+  EXPECT_TRUE(vis.lidar_sees({1.0, 0.0}, 0.2, 0.1));  // exactly along ray 0, which is free
+  scan = ring(1.0f);
+  vis.build(scan, cp::Pose2{0, 0, 1e300}, {});  // a yaw no bearing arithmetic survives
+  EXPECT_FALSE(vis.lidar_sees({2.0, 0.0}, 0.2, 0.1));
+}
+
 TEST(V2Recovery, TurningBackBelowThePeakDeviation) {
   cp::TrackWindow w;
   for (int i = 0; i < 4; ++i) {

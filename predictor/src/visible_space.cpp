@@ -27,8 +27,11 @@ bool VisibleSpace::lidar_sees(const Eigen::Vector2d& p, double footprint, double
   const double inc = std::fabs(s.angle_increment);
   const double half = dist > footprint ? std::asin(std::min(1.0, footprint / dist)) : std::numbers::pi;
   const double centre = (std::atan2(d.y(), d.x()) - robot_.yaw - s.angle_min) / s.angle_increment;
+  // A degenerate scan (a tiny increment, a huge yaw) must not overflow the ray index arithmetic.
+  if (!std::isfinite(centre) || std::fabs(centre) > 1e15) return false;
   const long k0 = std::lround(centre);
-  const long w = std::min<long>(static_cast<long>(half / inc), n / 2);
+  const double wd = half / inc;
+  const long w = std::isfinite(wd) && wd < static_cast<double>(n / 2) ? static_cast<long>(wd) : n / 2;
   const bool full_circle = inc * static_cast<double>(n) > 2.0 * std::numbers::pi - 1.5 * inc;
   for (long j = -w; j <= w; ++j) {
     long k = k0 + j;
