@@ -83,13 +83,26 @@ void noisy_estimates(const ReactionInput& in, const PredictorDef& def, std::vect
     Estimate e;
     e.kind = EstimateKind::Front;
     e.mean = in.position + rel * Eigen::Vector2d(std::cos(alpha), std::sin(alpha));
-    e.cov = rotate_covariance(c, motion ? heading + std::numbers::pi / 4.0
-                                        : rotation_angle(EstimateKind::Front, m, in.step_turn));
+    e.cov = rotate_covariance(
+        c, motion ? heading + std::numbers::pi / 4.0 : rotation_angle(EstimateKind::Front, m, in.step_turn));
     e.timestamp = in.now + rel / in.avg_speed;
     e.created = in.now;
     e.source_track = in.track_id;
     if (finite_estimate(e)) out.push_back(e);
   }
+  // A side estimate and its mirror across the path, `radius` along the unit normal `u`.
+  auto side_pair = [&](double radius, const Eigen::Vector2d& u, const Eigen::Matrix2d& cov) {
+    for (double sign : {1.0, -1.0}) {
+      Estimate e;
+      e.kind = EstimateKind::Side;
+      e.mean = in.position + sign * radius * u;
+      e.cov = cov;
+      e.timestamp = in.now;
+      e.created = in.now;
+      e.source_track = in.track_id;
+      if (finite_estimate(e)) out.push_back(e);
+    }
+  };
   if (def.enable_side && def.side_over_window) {
     // v2: the dynamic window's radius of curvature, path length / net turn, centred perpendicular to the
     // current velocity on the turn's side, and its mirror.
@@ -99,16 +112,7 @@ void noisy_estimates(const ReactionInput& in, const PredictorDef& def, std::vect
       const Eigen::Vector2d u(-in.velocity.y() / vn, in.velocity.x() / vn);
       const Eigen::Matrix2d cov = rotate_covariance(
           c, motion ? heading - std::numbers::pi / 4.0 : rotation_angle(EstimateKind::Side, m, in.step_turn));
-      for (double sign : {1.0, -1.0}) {
-        Estimate e;
-        e.kind = EstimateKind::Side;
-        e.mean = in.position + sign * radius * u;
-        e.cov = cov;
-        e.timestamp = in.now;
-        e.created = in.now;
-        e.source_track = in.track_id;
-        if (finite_estimate(e)) out.push_back(e);
-      }
+      side_pair(radius, u, cov);
     }
   } else if (def.enable_side &&
              in_range(std::fabs(side_radius((in.position - in.prev_position).norm(), in.step_turn, eps)))) {
@@ -120,16 +124,7 @@ void noisy_estimates(const ReactionInput& in, const PredictorDef& def, std::vect
     const Eigen::Vector2d u(std::cos(beta), std::sin(beta));
     const Eigen::Matrix2d cov = rotate_covariance(
         c, motion ? heading - std::numbers::pi / 4.0 : rotation_angle(EstimateKind::Side, m, in.step_turn));
-    for (double sign : {1.0, -1.0}) {
-      Estimate e;
-      e.kind = EstimateKind::Side;
-      e.mean = in.position + sign * radius * u;
-      e.cov = cov;
-      e.timestamp = in.now;
-      e.created = in.now;
-      e.source_track = in.track_id;
-      if (finite_estimate(e)) out.push_back(e);
-    }
+    side_pair(radius, u, cov);
   }
 }
 
