@@ -262,12 +262,13 @@ Aggregate write_outputs(const fs::path& dir, const std::vector<std::uint64_t>& s
   return w.finish(info);
 }
 
-/// Runs the navigation variants and writes navigation.md / navigation.csv; returns the summary object.
-std::string write_navigation(const fs::path& dir, const Experiment& experiment,
-                             const std::vector<std::uint64_t>& seeds, int jobs, std::ostream& log) {
+/// Runs the navigation variants and writes navigation.md / navigation.csv; returns their results.
+NavResults write_navigation(const fs::path& dir, const Experiment& experiment,
+                            const std::vector<std::uint64_t>& seeds, int jobs, std::ostream& log) {
   const auto t0 = Clock::now();
   const NavResults nav = run_navigation(experiment, seeds, jobs, planner_def_for(experiment.scenario));
-  sim::write_file_atomic((dir / "navigation.md").string(), navigation_markdown(nav, experiment.scenario.name));
+  sim::write_file_atomic((dir / "navigation.md").string(),
+                         navigation_markdown(nav, experiment.scenario.name));
   sim::write_file_atomic((dir / "navigation.csv").string(), navigation_csv(nav));
   sim::write_file_atomic((dir / "navigation_paths.csv").string(), navigation_paths_csv(nav));
   char buf[160];
@@ -275,7 +276,7 @@ std::string write_navigation(const fs::path& dir, const Experiment& experiment,
                 "[batch] navigation: %zu seeds x %d variants in %.2f s wall -> navigation.md\n", seeds.size(),
                 kNavVariantCount, std::chrono::duration<double>(Clock::now() - t0).count());
   log << buf;
-  return navigation_json(nav);
+  return nav;
 }
 
 void print_headline(std::ostream& log, const Aggregate& a, const EvalDef& def) {
@@ -472,8 +473,11 @@ BatchReport run_batch(const BatchOptions& o, std::ostream& log) {
   info.command_line = o.command_line;
   info.seeds_run = rep.seeds_run;
   info.seeds_reused = rep.seeds_reused;
-  if (scenario.robot.has_goal && o.shard_n == 1)  // the closed-loop benchmark (issue 12, eval/README.md)
-    info.navigation_json = write_navigation(dir, experiment, seeds, jobs, log);
+  NavResults nav;
+  if (scenario.robot.has_goal && o.shard_n == 1) {  // the closed-loop benchmark (issue 12, eval/README.md)
+    nav = write_navigation(dir, experiment, seeds, jobs, log);
+    info.navigation = &nav;
+  }
   info.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
   const Aggregate agg = write_outputs(dir, seeds, info);
   rep.result_hash = agg.result_hash;

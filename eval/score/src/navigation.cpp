@@ -1,6 +1,8 @@
 #include <crowdsight/eval/navigation.hpp>
 #include <crowdsight/predictor/predictor.hpp>
 
+#include "navigation_json.hpp"
+
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
@@ -9,6 +11,7 @@
 #include <cinttypes>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <limits>
 
 namespace crowdsight::eval {
@@ -16,6 +19,7 @@ namespace crowdsight::eval {
 namespace {
 
 using Vec2 = Eigen::Vector2d;
+using Json = nlohmann::ordered_json;
 constexpr std::int64_t kObstacleKey = 1'000'000;  ///< sighting keys: person id, or this + obstacle id
 constexpr double kOracleInflation = 0.1;  ///< m, added to a hidden person's radius in the oracle layer
 
@@ -67,8 +71,13 @@ std::string fmt(const char* f, double v) {
   return buf;
 }
 
-std::string num(const std::optional<double>& v) {
-  return v ? fmt("%.6g", *v) : "null";
+/// A number of the `navigation` object: 6 significant digits (%.6g), held as an integer when that text
+/// is one (so it prints as "1", not "1.0"); null when absent or not finite.
+Json num(const std::optional<double>& v) {
+  if (!v || !std::isfinite(*v)) return nullptr;
+  const std::string t = fmt("%.6g", *v);
+  if (t.find_first_not_of("-0123456789") == std::string::npos) return std::strtoll(t.c_str(), nullptr, 10);
+  return std::strtod(t.c_str(), nullptr);
 }
 
 struct MetricDef {
@@ -304,31 +313,30 @@ NavResults run_navigation(const Experiment& ex, const std::vector<std::uint64_t>
   return r;
 }
 
-std::string navigation_json(const NavResults& r) {
-  std::string s = "{\n";
+nlohmann::ordered_json navigation_object(const NavResults& r) {
+  Json o = Json::object();
   for (int v = 0; v < kNavVariantCount; ++v) {
     const auto& eps = r.episodes[static_cast<std::size_t>(v)];
-    s += "    \"" + std::string(kNavVariantNames[static_cast<std::size_t>(v)]) +
-         "\": {\"episodes\": " + std::to_string(eps.size());
-    std::string ci;
+    Json x{{"episodes", eps.size()}}, ci = Json::object();
     for (const auto& md : kMetrics) {
       const NavEstimate e = bootstrap_mean(column(eps, md));
-      s += ", \"" + std::string(md.name) + "\": " + num(e.mean);
-      ci +=
-          std::string(ci.empty() ? "" : ", ") + "\"" + md.name + "\": [" + num(e.lo) + ", " + num(e.hi) + "]";
+      x[md.name] = num(e.mean);
+      ci[md.name] = Json::array({num(e.lo), num(e.hi)});
     }
-    s += ", \"ci95\": {" + ci + "}},\n";
+    x["ci95"] = std::move(ci);
+    o[std::string(kNavVariantNames[static_cast<std::size_t>(v)])] = std::move(x);
   }
-  s += "    \"paired_predictor_minus_lidar_only\": {";
-  bool first = true;
+  Json diff = Json::object();
   for (const auto& md : kMetrics) {
     const NavEstimate e = bootstrap_mean(paired(r, md));
-    s += std::string(first ? "" : ", ") + "\"" + md.name + "\": {\"mean\": " + num(e.mean) + ", \"ci95\": [" +
-         num(e.lo) + ", " + num(e.hi) + "], \"n\": " + std::to_string(e.n) + "}";
-    first = false;
+    diff[md.name] = Json{{"mean", num(e.mean)}, {"ci95", Json::array({num(e.lo), num(e.hi)})}, {"n", e.n}};
   }
-  s += "}\n  }";
-  return s;
+  o["paired_predictor_minus_lidar_only"] = std::move(diff);
+  return o;
+}
+
+std::string navigation_json(const NavResults& r) {
+  return navigation_object(r).dump(2);
 }
 
 std::string navigation_markdown(const NavResults& r, const std::string& name) {

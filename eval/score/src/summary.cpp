@@ -2,6 +2,8 @@
 
 #include <crowdsight/eval/baseline.hpp>
 
+#include "navigation_json.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -275,7 +277,7 @@ std::string summary_json(const Aggregate& a, const RunInfo& info) {
                    {"include_boundary", def.include_boundary},  {"cell_m", num(def.cell)}};
   s["config_hash"] = info.config_hash;
   s["result_hash"] = a.result_hash;
-  if (!info.navigation_json.empty()) s["navigation"] = Json::parse(info.navigation_json);  // issue 12
+  if (info.navigation) s["navigation"] = navigation_object(*info.navigation);  // issue 12
   s["run"] = Json{{"wall_time_s", num(info.wall_s, 3)},
                   {"jobs", info.jobs},
                   {"seeds_run", num(info.seeds_run)},

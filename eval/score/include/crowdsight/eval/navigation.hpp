@@ -69,7 +69,7 @@ struct NavResults {
 NavResults run_navigation(const Experiment& experiment, const std::vector<std::uint64_t>& seeds, int jobs,
                           const nav::PlannerDef& def);
 
-/// navigation.md, the `navigation` object of summary.json (a JSON value) and navigation.csv.
+/// navigation.md, the `navigation` object of summary.json (its JSON text) and navigation.csv.
 std::string navigation_markdown(const NavResults& r, const std::string& scenario_name);
 std::string navigation_json(const NavResults& r);
 std::string navigation_csv(const NavResults& r);

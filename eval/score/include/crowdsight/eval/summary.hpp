@@ -11,6 +11,8 @@
 
 namespace crowdsight::eval {
 
+struct NavResults;  // navigation.hpp
+
 inline constexpr int kCostBins = 10;
 
 /// Everything the outputs are made of, accumulated over seed files in seed order.
@@ -48,7 +50,7 @@ struct RunInfo {
   int jobs = 0;
   std::string command_line;
   std::int64_t seeds_run = 0, seeds_reused = 0;
-  std::string navigation_json;  ///< the `navigation` object (a JSON value; "" = no robot goal, left out)
+  const NavResults* navigation = nullptr;  ///< the closed-loop results (nullptr = no robot goal: left out)
 };
 
 /// summary.json's text: fields in a fixed order, 2-space indentation, numbers rounded to the
