@@ -18,60 +18,48 @@ void GoalField::build(const std::vector<std::uint8_t>& blocked, int width, int h
   if (n == 0 || blocked.size() != n) return;
   const int gc = std::clamp(static_cast<int>(std::floor((goal.x() - origin.x()) / res_)), 0, w_ - 1);
   const int gr = std::clamp(static_cast<int>(std::floor((goal.y() - origin.y()) / res_)), 0, h_ - 1);
-  using Item = std::pair<double, std::size_t>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> q;
   const std::size_t g = static_cast<std::size_t>(gr) * w_ + gc;
   const Eigen::Vector2d gcentre = origin + Eigen::Vector2d(gc + 0.5, gr + 0.5) * res_;
-  d_[g] = (gcentre - goal).norm();
-  q.push({d_[g], g});
-  const int dc[8] = {1, -1, 0, 0, 1, 1, -1, -1}, dr[8] = {0, 0, 1, -1, 1, -1, 1, -1};
   const double diag = std::sqrt(2.0) * res_;
-  // Free cells from the goal (the goal's own cell is a source even when blocked).
-  while (!q.empty()) {
-    const auto [dist, i] = q.top();
-    q.pop();
-    if (dist > d_[i]) continue;
+  // Calls f(j, step) for the 8 neighbours j of cell i inside the grid, step their centre distance (m).
+  auto neighbours = [&](std::size_t i, auto&& f) {
+    const int dc[8] = {1, -1, 0, 0, 1, 1, -1, -1}, dr[8] = {0, 0, 1, -1, 1, -1, 1, -1};
     const int c = static_cast<int>(i % w_), r = static_cast<int>(i / w_);
     for (int k = 0; k < 8; ++k) {
       const int nc = c + dc[k], nr = r + dr[k];
       if (nc < 0 || nr < 0 || nc >= w_ || nr >= h_) continue;
-      const std::size_t j = static_cast<std::size_t>(nr) * w_ + nc;
-      if (blocked[j]) continue;
-      const double nd = dist + (k < 4 ? res_ : diag);
-      if (nd < d_[j]) d_[j] = nd, q.push({nd, j});
+      f(static_cast<std::size_t>(nr) * w_ + nc, k < 4 ? res_ : diag);
     }
-  }
+  };
+  using Item = std::pair<double, std::size_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> q;
+  // Dijkstra from the queued cells over the cells that are blocked (into_blocked) or free.
+  auto spread = [&](bool into_blocked) {
+    while (!q.empty()) {
+      const auto [dist, i] = q.top();
+      q.pop();
+      if (dist > d_[i]) continue;
+      neighbours(i, [&](std::size_t j, double step) {
+        if ((blocked[j] != 0) != into_blocked) return;
+        if (const double nd = dist + step; nd < d_[j]) d_[j] = nd, q.push({nd, j});
+      });
+    }
+  };
+  // Free cells from the goal (the goal's own cell is a source even when blocked).
+  d_[g] = (gcentre - goal).norm();
+  q.push({d_[g], g});
+  spread(false);
   // Blocked cells: from their reached neighbours, outwards into the obstacles.
   for (std::size_t i = 0; i < n; ++i)
     if (blocked[i] && d_[i] < inf) q.push({d_[i], i});
   for (std::size_t i = 0; i < n; ++i) {
     if (!blocked[i] || d_[i] < inf) continue;
-    const int c = static_cast<int>(i % w_), r = static_cast<int>(i / w_);
-    for (int k = 0; k < 8; ++k) {
-      const int nc = c + dc[k], nr = r + dr[k];
-      if (nc < 0 || nr < 0 || nc >= w_ || nr >= h_) continue;
-      const std::size_t j = static_cast<std::size_t>(nr) * w_ + nc;
-      if (!blocked[j] && d_[j] < inf) {
-        const double nd = d_[j] + (k < 4 ? res_ : diag);
-        if (nd < d_[i]) d_[i] = nd;
-      }
-    }
+    neighbours(i, [&](std::size_t j, double step) {
+      if (!blocked[j] && d_[j] < inf) d_[i] = std::min(d_[i], d_[j] + step);
+    });
     if (d_[i] < inf) q.push({d_[i], i});
   }
-  while (!q.empty()) {
-    const auto [dist, i] = q.top();
-    q.pop();
-    if (dist > d_[i]) continue;
-    const int c = static_cast<int>(i % w_), r = static_cast<int>(i / w_);
-    for (int k = 0; k < 8; ++k) {
-      const int nc = c + dc[k], nr = r + dr[k];
-      if (nc < 0 || nr < 0 || nc >= w_ || nr >= h_) continue;
-      const std::size_t j = static_cast<std::size_t>(nr) * w_ + nc;
-      if (!blocked[j]) continue;
-      const double nd = dist + (k < 4 ? res_ : diag);
-      if (nd < d_[j]) d_[j] = nd, q.push({nd, j});
-    }
-  }
+  spread(true);
 }
 
 double GoalField::at(int c, int r) const {
