@@ -9,6 +9,8 @@
 #include <crowdsight/sim/episode.hpp>
 #include <crowdsight/sim/scenario_loader.hpp>
 
+#include "dataset_util.hpp"
+
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -24,21 +26,10 @@
 namespace fs = std::filesystem;
 using namespace crowdsight;
 using sim::Vec2;
+using test::read;
+using test::run;
 
 namespace {
-
-std::string read(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-int run(const std::string& args, const fs::path& log) {
-  const std::string cmd = std::string(CROWDSIGHT_CLI) + " " + args + " > " + log.string() + " 2>&1";
-  const int rc = std::system(cmd.c_str());
-  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-}
 
 struct Walker {
   Vec2 start, velocity;  // m, m/s
@@ -60,18 +51,14 @@ std::vector<Walker> walkers(int n = 6) {
 /// velocity columns as ewap writes them (central differences, here exact for straight lines).
 /// `H.txt` maps 20 px per metre around the origin; no map unless written by the caller.
 fs::path write_ewap(const std::string& name, double fps, int step, const std::vector<Walker>& people) {
-  const fs::path dir = fs::temp_directory_path() / ("crowdsight_replay_datasets_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  std::ofstream(dir / "H.txt") << "0 0.05 -10\n-0.05 0 10\n0 0 1\n";
+  const fs::path dir = test::new_ewap_dir("crowdsight_replay_datasets_" + name, 10);
   std::ofstream ob(dir / "obsmat.txt");
   for (std::size_t k = 0; k < people.size(); ++k) {
     const auto& w = people[k];
     const int f0 = static_cast<int>(std::lround(w.t0 * fps / step)) * step;
     for (int f = f0; f <= f0 + static_cast<int>(8.0 * fps); f += step) {
       const Vec2 p = w.start + w.velocity * ((f - f0) / fps);
-      ob << f << ' ' << k + 1 << ' ' << p.x() << " 0 " << p.y() << ' ' << w.velocity.x() << " 0 "
-         << w.velocity.y() << '\n';
+      test::obsmat_row(ob, f, static_cast<int>(k) + 1, p.x(), p.y(), w.velocity.x(), w.velocity.y());
     }
   }
   return dir;
@@ -216,7 +203,7 @@ fs::path write_stream_with_block(const std::string& name, bool with_map = true) 
     cv::Mat map(400, 400, CV_8UC1, cv::Scalar(0));
     map(cv::Range(168, 188), cv::Range(220, 230))
         .setTo(255);  // rows = (10 - y) / 0.05, cols = (x + 10) / 0.05
-    cv::imwrite((dir / "map.png").string(), map);
+    test::write_map(dir, map);
   }
   return dir;
 }
@@ -337,7 +324,7 @@ TEST(MapComponents, EachConnectedComponentIsOneGroupOfConsecutiveConvexParts) {
 
 TEST(MapComponents, ScoredAsOneObstacleSeenWhenAnyPartIsAndAtTheNearestPart) {
   const auto dir = write_ewap("components", 25.0, 10, walkers(2));
-  cv::imwrite((dir / "map.png").string(), component_map());
+  test::write_map(dir, component_map());
   sim::Scenario s = load(dir, ", map_block_px: 1");
   ASSERT_GT(s.obstacles.size(), 10u);
   s.robot.x = 2.0, s.robot.y = 0.6;  // 0.8 m south of the disc's surface: sees its south face only
@@ -418,7 +405,7 @@ TEST(MapComponents, APhotographIsRefusedUnlessAThresholdIsGiven) {
   cv::RNG rng(7);
   rng.fill(photo, cv::RNG::UNIFORM, 0, 256);
   cv::GaussianBlur(photo, photo, cv::Size(5, 5), 0);  // smooth like a picture, not noise
-  cv::imwrite((dir / "map.png").string(), photo);
+  test::write_map(dir, photo);
   try {
     load(dir);
     FAIL() << "a photograph was accepted as an obstacle map";
@@ -431,7 +418,7 @@ TEST(MapComponents, APhotographIsRefusedUnlessAThresholdIsGiven) {
   // A two-level map with a few anti-aliased pixels (as seq_eth's) is fine without a threshold.
   cv::Mat map = component_map();
   map.at<std::uint8_t>(10, 10) = 133;
-  cv::imwrite((dir / "map.png").string(), map);
+  test::write_map(dir, map);
   EXPECT_NO_THROW(load(dir));
 }
 

@@ -6,6 +6,8 @@
 #include <crowdsight/sim/episode.hpp>
 #include <crowdsight/sim/scenario_loader.hpp>
 
+#include "dataset_util.hpp"
+
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -19,26 +21,17 @@
 namespace fs = std::filesystem;
 using namespace crowdsight;
 using sim::Vec2;
+using test::read;
 
 namespace {
-
-std::string read(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 /// World x = 0.05 col - 5, y = 5 - 0.05 row; a wall at x in [3, 3.2], y in [-1, 1]. Eight people walk
 /// along +x at y = 0 towards it, one every 2 s, and swerve up around it (a curve from x = 1.6).
 fs::path make_dataset() {
-  const fs::path dir = fs::temp_directory_path() / "crowdsight_replay_test_ewap";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = test::new_ewap_dir("crowdsight_replay_test_ewap", 5);
   cv::Mat map(200, 200, CV_8UC1, cv::Scalar(0));
   map(cv::Rect(160, 80, 4, 40)).setTo(255);  // cols 160..163, rows 80..119
-  cv::imwrite((dir / "map.png").string(), map);
-  std::ofstream(dir / "H.txt") << "0 0.05 -5\n-0.05 0 5\n0 0 1\n";
+  test::write_map(dir, map);
   std::ofstream ob(dir / "obsmat.txt");
   auto y_of = [](double x) {
     return x < 1.6 ? 0.0 : std::min(1.6, 0.9 * (x - 1.6) + 0.5 * (x - 1.6) * (x - 1.6));
@@ -49,8 +42,7 @@ fs::path make_dataset() {
       const double x = 0.2 + 0.5 * k;
       // ewap velocities are central differences over +-0.4 s
       const double vx = 0.5 / 0.4, vy = (y_of(x + 0.5) - y_of(x - 0.5)) / 0.8;
-      ob << std::lround(15 * t) << ' ' << person + 1 << ' ' << x << " 0 " << y_of(x) << ' ' << vx << " 0 "
-         << vy << '\n';
+      test::obsmat_row(ob, std::lround(15 * t), person + 1, x, y_of(x), vx, vy);
     }
   ob.close();
   std::ofstream(dir / "replay.yaml") << "dataset: {format: ewap, path: ., map_block_px: 1}\n"
@@ -103,10 +95,11 @@ TEST(Replay, RecordedPeopleFollowTheirTracksAndTheMapIsStatic) {
 TEST(Replay, CliWritesBatchOutputsPerPose) {
   const auto dir = make_dataset();
   const fs::path out = dir / "out";
-  const std::string cmd = std::string(CROWDSIGHT_CLI) + " replay " + dir.string() +
-                          " --robot 0.5,-2,90 --robot 1,2.5 --no-ablations --out " + out.string() + " > " +
-                          (dir / "log.txt").string() + " 2>&1";
-  ASSERT_EQ(std::system(cmd.c_str()), 0) << read(dir / "log.txt");
+  ASSERT_EQ(test::run("replay " + dir.string() + " --robot 0.5,-2,90 --robot 1,2.5 --no-ablations --out " +
+                          out.string(),
+                      dir / "log.txt"),
+            0)
+      << read(dir / "log.txt");
   for (const char* f : {"summary.json", "table.md", "ablations.md", "predictions.csv", "scatter.csv",
                         "cost_bins.csv", "poses.csv", "poses/pose_0/table.md", "poses/pose_1/summary.json"})
     EXPECT_TRUE(fs::exists(out / f)) << f;
@@ -114,9 +107,10 @@ TEST(Replay, CliWritesBatchOutputsPerPose) {
   EXPECT_EQ(std::count(poses.begin(), poses.end(), '\n'), 3) << poses;
   EXPECT_NE(poses.find("1,1.000,2.500,0.0,"), std::string::npos) << poses;
   // A pose inside the wall is bad input.
-  const std::string bad = std::string(CROWDSIGHT_CLI) + " replay " + dir.string() + " --robot 3.1,0 --out " +
-                          (dir / "bad").string() + " > " + (dir / "log2.txt").string() + " 2>&1";
-  EXPECT_EQ(WEXITSTATUS(std::system(bad.c_str())), 2) << read(dir / "log2.txt");
+  EXPECT_EQ(test::run("replay " + dir.string() + " --robot 3.1,0 --out " + (dir / "bad").string(),
+                      dir / "log2.txt"),
+            2)
+      << read(dir / "log2.txt");
 }
 
 TEST(Replay, EthIntegration) {
