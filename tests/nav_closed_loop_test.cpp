@@ -1,7 +1,9 @@
 // End-to-end closed loop (issue 12): sim + tracker + predictor + planner, on a scenario built so that the
 // hidden person walks into the robot's path; the oracle (which knows where they are) must never do worse
-// than the LiDAR alone. Plus: determinism, and batch writing navigation.md / summary.json.
+// than the LiDAR alone. Plus: determinism, batch writing navigation.md / summary.json, and sharded batches
+// merging to the navigation outputs of one run.
 #include <crowdsight/eval/experiment.hpp>
+#include <crowdsight/eval/hashing.hpp>
 #include <crowdsight/eval/navigation.hpp>
 #include <crowdsight/sim/scenario_loader.hpp>
 
@@ -103,4 +105,86 @@ TEST(NavClosedLoop, RunDrivesTheRobotAndRejectsAnUnknownVariant) {
   EXPECT_NEAR(std::stod(x), 4.0, 0.35);
   const int rc = std::system((base + " --nav-variant bogus > /dev/null 2>&1").c_str());
   EXPECT_EQ(WEXITSTATUS(rc), 2);
+}
+
+namespace {
+int cli(const std::string& args, const std::string& log) {
+  const int rc = std::system((std::string(CROWDSIGHT_CLI) + " " + args + " > " + log + " 2>&1").c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+}  // namespace
+
+TEST(NavClosedLoop, ShardsMergeToTheNavigationOfOneRunAndDisagreeingShardsAreRefused) {
+  namespace fs = std::filesystem;
+  const std::string d = std::string(CROWDSIGHT_BINARY_DIR) + "/tests/nav_shard_out", log = d + "/log.txt";
+  fs::remove_all(d);
+  fs::create_directories(d);
+  const std::string batch =
+      "batch " + std::string(CROWDSIGHT_SOURCE_DIR) +
+      "/scenarios/nav_doorway.yaml --seeds 3 --no-ablations --jobs 2 --no-progress --out ";
+  const std::string one = d + "/one", s0 = d + "/s0", s1 = d + "/s1", merged = d + "/merged";
+  ASSERT_EQ(cli(batch + one, log), 0) << slurp(log);
+  ASSERT_EQ(cli(batch + s0 + " --shard 0/2", log), 0) << slurp(log);
+  ASSERT_EQ(cli(batch + s1 + " --shard 1/2", log), 0) << slurp(log);
+  // Each shard scores its own seeds: 0 and 2, and 1.
+  EXPECT_NE(slurp(s0 + "/navigation.md").find("2 seeds (0–2)"), std::string::npos)
+      << slurp(s0 + "/navigation.md");
+  EXPECT_NE(slurp(s1 + "/navigation.md").find("1 seeds (1–1)"), std::string::npos)
+      << slurp(s1 + "/navigation.md");
+  EXPECT_NE(slurp(s1 + "/summary.json").find("\"navigation\": {"), std::string::npos);
+  ASSERT_EQ(cli("merge " + s0 + " " + s1 + " --out " + merged, log), 0) << slurp(log);
+  for (const char* f : {"navigation.md", "navigation.csv", "navigation_paths.csv"}) {
+    EXPECT_FALSE(slurp(one + "/" + f).empty()) << f;
+    EXPECT_EQ(slurp(one + "/" + f), slurp(merged + "/" + f)) << f;
+  }
+  // summary.json: the same bytes but for the `run` object (the last field).
+  auto without_run = [](const std::string& s) { return s.substr(0, s.find("\n  \"run\": {")); };
+  const std::string summary = slurp(one + "/summary.json");
+  ASSERT_NE(summary.find("\"paired_predictor_minus_lidar_only\""), std::string::npos);
+  EXPECT_EQ(without_run(summary), without_run(slurp(merged + "/summary.json")));
+
+  // A navigation file reads back exactly: parse + serialize is the identity.
+  const std::string mf = slurp(s1 + "/manifest.json"), key = "\"config_hash\": \"";
+  const std::string cfg = mf.substr(mf.find(key) + key.size(), 16);
+  const std::string nav1 = s1 + "/seeds/nav_00000001.txt", text = slurp(nav1);
+  const auto eps = eval::parse_nav_seed(text, cfg, 1);
+  ASSERT_TRUE(eps.has_value()) << nav1;
+  eval::NavResults r;
+  r.seeds = {1};
+  for (int v = 0; v < eval::kNavVariantCount; ++v) r.episodes[static_cast<std::size_t>(v)] = {(*eps)[v]};
+  EXPECT_EQ(eval::serialize_nav_seed(r, 0, cfg), text);
+  EXPECT_FALSE(eval::parse_nav_seed(text, cfg, 2)) << "another seed";
+  EXPECT_FALSE(eval::parse_nav_seed(text.substr(0, text.size() - 2), cfg, 1)) << "truncated";
+
+  auto refused = [&](const std::string& expect) {
+    fs::remove_all(merged);
+    EXPECT_EQ(cli("merge " + s0 + " " + s1 + " --out " + merged, log), 2) << slurp(log);
+    EXPECT_NE(slurp(log).find(expect), std::string::npos) << "expected '" << expect << "' in:\n"
+                                                          << slurp(log);
+    EXPECT_FALSE(fs::exists(merged)) << "a refused merge writes nothing";
+  };
+  // Two inputs with different (valid) results for seed 1.
+  r.episodes[1][0].metrics.surprises += 1;
+  const std::string other = s0 + "/seeds/nav_00000001.txt";
+  std::ofstream(other, std::ios::binary) << eval::serialize_nav_seed(r, 0, cfg);
+  refused(other + ": navigation: shards disagree: the navigation results of seed 1 differ from " + nav1);
+  fs::remove(other);
+  // A seed's file missing in the shard that holds the seed.
+  fs::rename(nav1, nav1 + ".away");
+  refused(nav1 + ": navigation: missing or invalid navigation results of seed 1");
+  fs::rename(nav1 + ".away", nav1);
+  // One shard ran the benchmark, the other did not (or says so); a manifest field of the wrong type.
+  auto set_flag = [&](const std::string& value) {
+    std::string m = mf;
+    m.replace(m.find("\"navigation\": true"), 18, "\"navigation\": " + value);
+    std::ofstream(s1 + "/manifest.json", std::ios::binary | std::ios::trunc) << m;
+  };
+  set_flag("false");
+  refused(s1 + "/manifest.json: navigation: shards disagree: " + s0 + " ran the navigation benchmark and " +
+          s1 + " did not");
+  set_flag("\"yes\"");
+  refused(s1 + "/manifest.json: navigation: must be true or false, got \"yes\"");
+  std::ofstream(s1 + "/manifest.json", std::ios::binary | std::ios::trunc) << mf;
+  fs::remove_all(merged);
+  EXPECT_EQ(cli("merge " + s0 + " " + s1 + " --out " + merged, log), 0) << slurp(log);
 }

@@ -50,10 +50,20 @@ std::string read_text(const fs::path& p) {
   return ss.str();
 }
 
-fs::path seed_file(const fs::path& dir, std::uint64_t seed) {
+/// DIR/seeds/<kind>_<seed, 8 digits>.txt
+fs::path seeds_entry(const fs::path& dir, const char* kind, std::uint64_t seed) {
   char buf[48];
-  std::snprintf(buf, sizeof buf, "seed_%08" PRIu64 ".txt", seed);
+  std::snprintf(buf, sizeof buf, "%s_%08" PRIu64 ".txt", kind, seed);
   return dir / "seeds" / buf;
+}
+
+fs::path seed_file(const fs::path& dir, std::uint64_t seed) {
+  return seeds_entry(dir, "seed", seed);
+}
+
+/// The seed's navigation results (written when the scenario has a robot goal; not in result_hash).
+fs::path nav_file(const fs::path& dir, std::uint64_t seed) {
+  return seeds_entry(dir, "nav", seed);
 }
 
 /// The evaluation settings as one line (manifest, config hash). cell= is written only when not the
@@ -104,6 +114,7 @@ struct Manifest {
   std::uint64_t first_seed = 0;
   std::int64_t seeds = 0;
   int shard_k = 0, shard_n = 1;
+  bool navigation = false;  ///< the closed-loop benchmark ran (seeds/nav_<n>.txt); absent = false
 };
 
 using Json = nlohmann::ordered_json;
@@ -118,7 +129,8 @@ std::string manifest_json(const Manifest& m) {
                {"eval", m.eval},
                {"first_seed", m.first_seed},
                {"seeds", m.seeds},
-               {"shard", std::to_string(m.shard_k) + "/" + std::to_string(m.shard_n)}};
+               {"shard", std::to_string(m.shard_k) + "/" + std::to_string(m.shard_n)},
+               {"navigation", m.navigation}};
   return j.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
 }
 
@@ -127,9 +139,9 @@ sim::InputError input_error(const std::string& file, const std::string& key, con
   return sim::InputError(sim::Diagnostic{file, line, key, message});
 }
 
-/// DIR/manifest.json, every field required and of the type manifest_json() writes. Throws
-/// sim::InputError naming the file (and the line, or the field) when it is absent, not JSON or
-/// incomplete.
+/// DIR/manifest.json, every field required (but `navigation`, false when absent) and of the type
+/// manifest_json() writes. Throws sim::InputError naming the file (and the line, or the field) when it
+/// is absent, not JSON or incomplete.
 Manifest read_manifest(const fs::path& dir) {
   const fs::path path = dir / "manifest.json";
   const std::string file = path.string();
@@ -185,6 +197,10 @@ Manifest read_manifest(const fs::path& dir) {
     throw input_error(file, "shard", "must be \"k/N\" with 0 <= k < N, got \"" + sh + "\"");
   m.shard_k = k;
   m.shard_n = n;
+  if (const auto it = j.find("navigation"); it != j.end()) {  // manifests before it lack the field
+    if (!it->is_boolean()) throw input_error(file, "navigation", "must be true or false, got " + it->dump());
+    m.navigation = it->get<bool>();
+  }
   return m;
 }
 
@@ -262,20 +278,59 @@ Aggregate write_outputs(const fs::path& dir, const std::vector<std::uint64_t>& s
   return w.finish(info);
 }
 
-/// Runs the navigation variants and writes navigation.md / navigation.csv; returns their results.
-NavResults write_navigation(const fs::path& dir, const Experiment& experiment,
+/// navigation.md, navigation.csv and navigation_paths.csv of `nav`.
+void write_navigation_outputs(const fs::path& dir, const NavResults& nav, const std::string& scenario_name) {
+  sim::write_file_atomic((dir / "navigation.md").string(), navigation_markdown(nav, scenario_name));
+  sim::write_file_atomic((dir / "navigation.csv").string(), navigation_csv(nav));
+  sim::write_file_atomic((dir / "navigation_paths.csv").string(), navigation_paths_csv(nav));
+}
+
+/// Runs the navigation variants on `seeds`, writes their seeds/nav_<n>.txt and the navigation outputs;
+/// returns the results.
+NavResults write_navigation(const fs::path& dir, const Experiment& experiment, const std::string& cfg,
                             const std::vector<std::uint64_t>& seeds, int jobs, std::ostream& log) {
   const auto t0 = Clock::now();
   const NavResults nav = run_navigation(experiment, seeds, jobs, planner_def_for(experiment.scenario));
-  sim::write_file_atomic((dir / "navigation.md").string(),
-                         navigation_markdown(nav, experiment.scenario.name));
-  sim::write_file_atomic((dir / "navigation.csv").string(), navigation_csv(nav));
-  sim::write_file_atomic((dir / "navigation_paths.csv").string(), navigation_paths_csv(nav));
+  for (std::size_t i = 0; i < seeds.size(); ++i)
+    sim::write_file_atomic(nav_file(dir, seeds[i]).string(), serialize_nav_seed(nav, i, cfg));
+  write_navigation_outputs(dir, nav, experiment.scenario.name);
   char buf[160];
   std::snprintf(buf, sizeof buf,
                 "[batch] navigation: %zu seeds x %d variants in %.2f s wall -> navigation.md\n", seeds.size(),
                 kNavVariantCount, std::chrono::duration<double>(Clock::now() - t0).count());
   log << buf;
+  return nav;
+}
+
+/// merge: the navigation results of `seeds` from the inputs' seeds/nav_<n>.txt, each seed's taken from
+/// the directory its seed file comes from. Throws sim::InputError when one is missing or invalid, or when
+/// two inputs hold different results for the same seed.
+NavResults gather_navigation(const std::vector<std::string>& dirs, const std::vector<std::uint64_t>& seeds,
+                             const std::vector<fs::path>& source_dirs, const std::string& cfg) {
+  NavResults nav;
+  nav.seeds = seeds;
+  for (auto& v : nav.episodes) v.resize(seeds.size());
+  for (std::size_t i = 0; i < seeds.size(); ++i) {
+    const fs::path from = nav_file(source_dirs[i], seeds[i]);
+    const std::string text = read_text(from);
+    const auto eps = parse_nav_seed(text, cfg, seeds[i]);
+    if (!eps)
+      throw input_error(from.string(), "navigation",
+                        "missing or invalid navigation results of seed " + std::to_string(seeds[i]) +
+                            " (its manifest.json says the navigation benchmark ran); rerun that batch");
+    for (const auto& d : dirs) {
+      const fs::path other = nav_file(d, seeds[i]);
+      std::error_code ec;
+      if (!fs::exists(other) || fs::equivalent(other, from, ec)) continue;
+      const std::string t = read_text(other);
+      if (t != text && parse_nav_seed(t, cfg, seeds[i]))
+        throw input_error(other.string(), "navigation",
+                          "shards disagree: the navigation results of seed " + std::to_string(seeds[i]) +
+                              " differ from " + from.string() + "; refusing to merge");
+    }
+    for (int v = 0; v < kNavVariantCount; ++v)
+      nav.episodes[static_cast<std::size_t>(v)][i] = (*eps)[static_cast<std::size_t>(v)];
+  }
   return nav;
 }
 
@@ -402,6 +457,7 @@ BatchReport run_batch(const BatchOptions& o, std::ostream& log) {
   man.seeds = o.seeds;
   man.shard_k = o.shard_k;
   man.shard_n = o.shard_n;
+  man.navigation = scenario.robot.has_goal;  // the closed-loop benchmark (issue 12, eval/README.md)
   if (fs::exists(dir / "manifest.json")) {
     Manifest old;
     try {
@@ -474,8 +530,8 @@ BatchReport run_batch(const BatchOptions& o, std::ostream& log) {
   info.seeds_run = rep.seeds_run;
   info.seeds_reused = rep.seeds_reused;
   NavResults nav;
-  if (scenario.robot.has_goal && o.shard_n == 1) {  // the closed-loop benchmark (issue 12, eval/README.md)
-    nav = write_navigation(dir, experiment, seeds, jobs, log);
+  if (man.navigation) {
+    nav = write_navigation(dir, experiment, cfg, seeds, jobs, log);
     info.navigation = &nav;
   }
   info.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
@@ -507,6 +563,11 @@ BatchReport merge_batches(const std::vector<std::string>& dirs, const std::strin
       if (m.first_seed != a.first_seed || m.seeds != a.seeds)
         throw input_error((fs::path(d) / "manifest.json").string(), "seeds",
                           "seed range differs from " + dirs.front());
+      if (m.navigation != a.navigation)
+        throw input_error((fs::path(d) / "manifest.json").string(), "navigation",
+                          std::string("shards disagree: ") + (m.navigation ? d : dirs.front()) +
+                              " ran the navigation benchmark and " + (m.navigation ? dirs.front() : d) +
+                              " did not (a crowdsight from before sharded navigation?); rerun that shard");
     }
     mans.push_back(m);
   }
@@ -528,12 +589,13 @@ BatchReport merge_batches(const std::vector<std::string>& dirs, const std::strin
   // Find every seed's source before writing anything: a refused merge leaves no files behind.
   const auto seeds = shard_seeds(man.first_seed, man.seeds, 0, 1);
   std::vector<std::uint64_t> missing;
-  std::vector<fs::path> source(seeds.size());
+  std::vector<fs::path> source(seeds.size()), source_dir(seeds.size());
   for (std::size_t i = 0; i < seeds.size(); ++i) {
     for (const auto& d : dirs) {
       const auto p = seed_file(d, seeds[i]);
       if (!fs::exists(p) || !parse_seed(read_text(p), man.config_hash, seeds[i], def)) continue;
       source[i] = p;
+      source_dir[i] = d;
       break;
     }
     if (source[i].empty()) missing.push_back(seeds[i]);
@@ -546,11 +608,21 @@ BatchReport merge_batches(const std::vector<std::string>& dirs, const std::strin
                           ".." + std::to_string(man.first_seed + static_cast<std::uint64_t>(man.seeds) - 1) +
                           " are in none of the inputs:" + list + (missing.size() > 10 ? " ..." : ""));
   }
+  NavResults nav;
+  if (man.navigation) nav = gather_navigation(dirs, seeds, source_dir, man.config_hash);
   fs::create_directories(od / "seeds");
   for (std::size_t i = 0; i < seeds.size(); ++i) {
-    const auto target = seed_file(od, seeds[i]);
     std::error_code ec;
-    if (!fs::equivalent(source[i], target, ec)) sim::write_file_atomic(target.string(), read_text(source[i]));
+    if (const auto target = seed_file(od, seeds[i]); !fs::equivalent(source[i], target, ec))
+      sim::write_file_atomic(target.string(), read_text(source[i]));
+    if (!man.navigation) continue;
+    const auto from = nav_file(source_dir[i], seeds[i]), to = nav_file(od, seeds[i]);
+    if (!fs::equivalent(from, to, ec)) sim::write_file_atomic(to.string(), read_text(from));
+  }
+  if (man.navigation) {
+    write_navigation_outputs(od, nav, man.scenario_name);
+    log << "[merge] navigation: " << seeds.size() << " seeds x " << kNavVariantCount
+        << " variants from seeds/nav_<n>.txt -> navigation.md\n";
   }
   sim::write_file_atomic((od / "manifest.json").string(), manifest_json(man));
   RunInfo info;
@@ -562,6 +634,7 @@ BatchReport merge_batches(const std::vector<std::string>& dirs, const std::strin
   info.eval = def;
   info.command_line = command_line;
   info.seeds_reused = static_cast<std::int64_t>(seeds.size());
+  if (man.navigation) info.navigation = &nav;
   info.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
   BatchReport rep;
   rep.out_dir = out;

@@ -90,4 +90,17 @@ std::string hex64(std::uint64_t v) {
   return buf;
 }
 
+void append_checksum_line(std::string& s) {
+  s += "end " + hex64(fnv1a64(s)) + "\n";
+}
+
+std::optional<std::string_view> checksummed_body(std::string_view text) {
+  const auto pos = text.rfind("end ");
+  if (pos == std::string_view::npos || text.size() < pos + 4 + 16 + 1 || text.back() != '\n')
+    return std::nullopt;
+  if (pos > 0 && text[pos - 1] != '\n') return std::nullopt;
+  if (text.substr(pos + 4, 16) != hex64(fnv1a64(text.substr(0, pos)))) return std::nullopt;
+  return text.substr(0, pos);
+}
+
 }  // namespace crowdsight::eval

@@ -1,3 +1,4 @@
+#include <crowdsight/eval/hashing.hpp>
 #include <crowdsight/eval/navigation.hpp>
 #include <crowdsight/predictor/predictor.hpp>
 
@@ -13,6 +14,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
+#include <sstream>
 
 namespace crowdsight::eval {
 
@@ -337,6 +339,81 @@ nlohmann::ordered_json navigation_object(const NavResults& r) {
 
 std::string navigation_json(const NavResults& r) {
   return navigation_object(r).dump(2);
+}
+
+std::string serialize_nav_seed(const NavResults& r, std::size_t i, const std::string& config_hash) {
+  std::string s = "crowdsight-nav " + std::to_string(kNavSeedFormatVersion) + "\nconfig " + config_hash +
+                  "\nseed " + std::to_string(r.seeds[i]) + "\n";
+  auto opt = [](const std::optional<double>& v) { return v ? fmt("%.17g", *v) : std::string("-"); };
+  char buf[512];
+  for (int v = 0; v < kNavVariantCount; ++v) {
+    const NavEpisodeResult& e = r.episodes[static_cast<std::size_t>(v)][i];
+    const EpisodeMetrics& m = e.metrics;
+    std::snprintf(buf, sizeof buf, "variant %s\nm %d %d %d %d %s %.17g %s %.17g %d %.17g\nc %d %lld %zu\n",
+                  kNavVariantNames[static_cast<std::size_t>(v)].data(), m.success, m.collision,
+                  m.collision_person, m.collision_obstacle, opt(m.time_to_goal_s).c_str(), m.path_length_m,
+                  opt(m.min_person_distance_m).c_str(), m.close_time_s, m.surprises, m.freezing_s,
+                  e.trace.contact_id, static_cast<long long>(e.trace.touches), e.trace.time.size());
+    s += buf;
+    for (std::size_t k = 0; k < e.trace.time.size(); ++k) {
+      std::snprintf(buf, sizeof buf, "p %.17g %.17g %.17g\n", e.trace.time[k], e.trace.position[k].x(),
+                    e.trace.position[k].y());
+      s += buf;
+    }
+  }
+  append_checksum_line(s);
+  return s;
+}
+
+std::optional<std::array<NavEpisodeResult, kNavVariantCount>> parse_nav_seed(const std::string& text,
+                                                                             const std::string& config_hash,
+                                                                             std::uint64_t seed) {
+  const auto body = checksummed_body(text);
+  if (!body) return std::nullopt;
+  std::istringstream in{std::string(*body)};
+  std::string word, cfg;
+  int version = 0;
+  std::uint64_t file_seed = 0;
+  if (!(in >> word >> version) || word != "crowdsight-nav" || version != kNavSeedFormatVersion)
+    return std::nullopt;
+  if (!(in >> word >> cfg) || word != "config" || cfg != config_hash) return std::nullopt;
+  if (!(in >> word >> file_seed) || word != "seed" || file_seed != seed) return std::nullopt;
+  auto opt = [](const std::string& t, std::optional<double>& v) {
+    v.reset();
+    if (t == "-") return true;
+    char* end = nullptr;
+    v = std::strtod(t.c_str(), &end);
+    return end != t.c_str() && *end == '\0';
+  };
+  std::array<NavEpisodeResult, kNavVariantCount> out;
+  for (int v = 0; v < kNavVariantCount; ++v) {
+    NavEpisodeResult& e = out[static_cast<std::size_t>(v)];
+    EpisodeMetrics& m = e.metrics;
+    e.seed = seed;
+    e.variant = static_cast<NavVariant>(v);
+    std::string name, time_to_goal, min_distance;
+    int flags[4] = {};
+    std::size_t frames = 0;
+    if (!(in >> word >> name) || word != "variant" || name != kNavVariantNames[static_cast<std::size_t>(v)])
+      return std::nullopt;
+    if (!(in >> word >> flags[0] >> flags[1] >> flags[2] >> flags[3] >> time_to_goal >> m.path_length_m >>
+          min_distance >> m.close_time_s >> m.surprises >> m.freezing_s) ||
+        word != "m" || !opt(time_to_goal, m.time_to_goal_s) || !opt(min_distance, m.min_person_distance_m))
+      return std::nullopt;
+    m.success = flags[0] != 0, m.collision = flags[1] != 0;
+    m.collision_person = flags[2] != 0, m.collision_obstacle = flags[3] != 0;
+    if (!(in >> word >> e.trace.contact_id >> e.trace.touches >> frames) || word != "c" ||
+        frames > 10'000'000)
+      return std::nullopt;
+    e.trace.time.resize(frames);
+    e.trace.position.resize(frames);
+    for (std::size_t k = 0; k < frames; ++k)
+      if (!(in >> word >> e.trace.time[k] >> e.trace.position[k].x() >> e.trace.position[k].y()) ||
+          word != "p")
+        return std::nullopt;
+  }
+  if (in >> word) return std::nullopt;  // nothing may follow the last variant
+  return out;
 }
 
 std::string navigation_markdown(const NavResults& r, const std::string& name) {

@@ -241,18 +241,16 @@ std::string serialize_seed(const SeedResult& r, const std::string& cfg, const Ev
             static_cast<int>(x.sampling), x.time, x.x, x.y, x.distance, x.band, static_cast<int>(x.cls),
             static_cast<int>(x.cls_location), x.error, x.cost, x.timestamp, static_cast<int>(x.kind),
             x.source_track, x.pred_id, x.fused_count, entity_str(x.entity).c_str());
-  appendf(s, "end %s\n", hex64(fnv1a64(s)).c_str());
+  append_checksum_line(s);
   return s;
 }
 
 std::optional<SeedResult> parse_seed(const std::string& text, const std::string& cfg, std::uint64_t seed,
                                      const EvalDef& def) {
   // Checksum first: the last line is "end <fnv1a64 of everything before it>".
-  const auto pos = text.rfind("end ");
-  if (pos == std::string::npos || text.size() < pos + 4 + 16 + 1 || text.back() != '\n') return std::nullopt;
-  if (pos > 0 && text[pos - 1] != '\n') return std::nullopt;
-  if (text.substr(pos + 4, 16) != hex64(fnv1a64(std::string_view(text).substr(0, pos)))) return std::nullopt;
-  std::istringstream in(text.substr(0, pos));
+  const auto body = checksummed_body(text);
+  if (!body) return std::nullopt;
+  std::istringstream in{std::string(*body)};
   std::string word;
   int version = 0;
   std::string file_cfg;

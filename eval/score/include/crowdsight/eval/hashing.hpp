@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -48,5 +49,11 @@ std::uint64_t fnv1a64(std::string_view bytes, std::uint64_t h = 0xcbf29ce4842223
 
 /// 16 lowercase hex digits.
 std::string hex64(std::uint64_t v);
+
+/// Closes a seed or navigation file: appends "end <hex64(fnv1a64(s))>\n".
+void append_checksum_line(std::string& s);
+/// The text before a file's closing checksum line; nullopt when that line is missing or malformed, or
+/// the bytes before it changed.
+std::optional<std::string_view> checksummed_body(std::string_view text);
 
 }  // namespace crowdsight::eval

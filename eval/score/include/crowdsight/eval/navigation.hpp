@@ -13,6 +13,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -68,6 +69,19 @@ struct NavResults {
 /// Every variant on every seed (TBB, `jobs` threads; results do not depend on it).
 NavResults run_navigation(const Experiment& experiment, const std::vector<std::uint64_t>& seeds, int jobs,
                           const nav::PlannerDef& def);
+
+/// Version of the per-seed navigation file (DIR/seeds/nav_<seed>.txt of a batch).
+inline constexpr int kNavSeedFormatVersion = 1;
+
+/// The episodes of seed r.seeds[i], every variant, as the text of its navigation file: what `merge`
+/// needs to write the navigation outputs exactly as one run would (metrics, contact id, touches and the
+/// robot's path; numbers as %.17g, which read back exactly; ends with a checksum line).
+std::string serialize_nav_seed(const NavResults& r, std::size_t i, const std::string& config_hash);
+/// Parse a navigation file; nullopt if it is truncated, corrupt, of another format/config or another
+/// seed. Of each trace only what the outputs use is restored (time, position, contact_id, touches).
+std::optional<std::array<NavEpisodeResult, kNavVariantCount>> parse_nav_seed(const std::string& text,
+                                                                             const std::string& config_hash,
+                                                                             std::uint64_t seed);
 
 /// navigation.md, the `navigation` object of summary.json (its JSON text) and navigation.csv.
 std::string navigation_markdown(const NavResults& r, const std::string& scenario_name);
