@@ -48,6 +48,7 @@ crowdsight_test(predictor_robustness_test SOURCES predictor_robustness_test.cpp 
 
 if(NOT CROWDSIGHT_PREDICTOR_ONLY)
   crowdsight_test(scenario_loader_test SOURCES scenario_loader_test.cpp LIBS crowdsight::sim LABELS sim)
+  crowdsight_test(scenario_override_test SOURCES scenario_override_test.cpp LIBS crowdsight::sim LABELS sim)
   crowdsight_test(sim_world_test SOURCES sim_world_test.cpp LIBS crowdsight::sim LABELS sim)
   crowdsight_test(sim_authored_random_test SOURCES sim_authored_random_test.cpp LIBS crowdsight::sim LABELS sim)
   crowdsight_test(sim_walkers_test SOURCES sim_walkers_test.cpp LIBS crowdsight::sim LABELS sim)
@@ -69,6 +70,8 @@ if(NOT CROWDSIGHT_PREDICTOR_ONLY)
                   LABELS eval)
   crowdsight_test(eval_motion_stats_test SOURCES eval_motion_stats_test.cpp LIBS crowdsight_eval_score LABELS eval)
   crowdsight_test(walkers_cli_test SOURCES walkers_cli_test.cpp LABELS eval)
+  crowdsight_test(suite_models_cli_test SOURCES suite_models_cli_test.cpp LIBS nlohmann_json::nlohmann_json
+                  LABELS eval)
   crowdsight_test(bad_scenarios_test SOURCES bad_scenarios_test.cpp LABELS reliability)
   crowdsight_test(predictor_paper_preset_test SOURCES predictor_paper_preset_test.cpp LIBS crowdsight_eval_score
                   crowdsight::sim crowdsight::predictor LABELS predictor)

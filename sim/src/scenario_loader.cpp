@@ -4,6 +4,7 @@
 #include "yaml_reader.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -694,8 +695,66 @@ int first_tab_indent_line(const std::string& text) {
 /// "people[2].start" -> "people", "lidar.rays" -> "lidar".
 std::string section_of(const std::string& key) { return key.substr(0, key.find_first_of(".[")); }
 
+/// A key path an override owns (its own key, or the first mapping it created) and the override.
+struct OwnedKey {
+  std::string key;
+  const Override* by;
+};
+
+bool owns(const std::string& owned, const std::string& key) {
+  return key == owned || (key.size() > owned.size() && key.compare(0, owned.size(), owned) == 0 &&
+                          (key[owned.size()] == '.' || key[owned.size()] == '['));
+}
+
+/// Write every override into the parsed file (later ones win). Problems applying one go to `ds`.
+std::vector<OwnedKey> apply_overrides(YAML::Node& root, const Overrides& overrides,
+                                      std::vector<Diagnostic>& ds) {
+  std::vector<OwnedKey> owned;
+  if (overrides.empty() || !(root.IsMap() || root.IsNull())) return owned;  // read_root reports it
+  if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  for (const auto& o : overrides) {
+    YAML::Node value;
+    try {
+      value = YAML::Load(o.value);
+    } catch (const YAML::ParserException& e) {
+      ds.push_back({o.label(), 0, o.key, "value is not valid YAML: " + e.msg});
+      continue;
+    }
+    std::vector<std::string> segs;
+    for (std::size_t a = 0;;) {
+      const auto b = o.key.find('.', a);
+      segs.push_back(o.key.substr(a, b == std::string::npos ? std::string::npos : b - a));
+      if (b == std::string::npos) break;
+      a = b + 1;
+    }
+    YAML::Node n = root;
+    std::string path, created;
+    for (std::size_t i = 0; i < segs.size(); ++i) {
+      const std::string parent = path;
+      path += (i ? "." : "") + segs[i];
+      if (!n.IsMap()) {
+        ds.push_back({o.label(), 0, parent, "is not a mapping in the file, cannot set '" + o.key + "'"});
+        break;
+      }
+      if (i + 1 == segs.size()) {
+        n[segs[i]] = value;
+        owned.push_back({created.empty() ? o.key : created, &o});
+        break;
+      }
+      const YAML::Node c = n[segs[i]];
+      if (!c.IsDefined() || c.IsNull()) {
+        n[segs[i]] = YAML::Node(YAML::NodeType::Map);
+        if (created.empty()) created = path;
+      }
+      n.reset(n[segs[i]]);  // rebind (operator= would overwrite the node's content)
+    }
+  }
+  return owned;
+}
+
 std::vector<Diagnostic> parse_into(const std::string& text, const std::string& file, Scenario& s,
-                                   const SectionParsers& sections, bool load_data = true) {
+                                   const SectionParsers& sections, bool load_data = true,
+                                   const Overrides& overrides = {}) {
   Sink sink(file);
   YAML::Node root;
   try {
@@ -707,6 +766,9 @@ std::vector<Diagnostic> parse_into(const std::string& text, const std::string& f
       sink.error(e.mark.line + 1, "", "YAML syntax error: " + e.msg);
     return std::move(sink.diagnostics());
   }
+  std::vector<Diagnostic> override_errors;
+  const auto owned = apply_overrides(root, overrides, override_errors);
+  if (!override_errors.empty()) return override_errors;
   s.path = file;
   read_root(sink, root, s, sections);
   if (s.name.empty()) s.name = std::filesystem::path(file).stem().string();
@@ -721,6 +783,14 @@ std::vector<Diagnostic> parse_into(const std::string& text, const std::string& f
         if (!broken.count(section_of(d.key))) ds.push_back(std::move(d));
     }
   }
+  // A problem with an overridden value is the command line's, not the file's (last override wins).
+  for (auto& d : ds)
+    for (auto it = owned.rbegin(); it != owned.rend(); ++it)
+      if (owns(it->key, d.key)) {
+        d.file = it->by->label();
+        d.line = 0;
+        break;
+      }
   // Report in file order (sections are read in a fixed order, not the file's).
   std::stable_sort(ds.begin(), ds.end(), [](const Diagnostic& a, const Diagnostic& b) { return a.line < b.line; });
   if (ds.empty() && load_data && s.dataset.format != DatasetFormat::None) {  // recorded people + map (dataset.hpp)
@@ -735,6 +805,36 @@ std::vector<Diagnostic> parse_into(const std::string& text, const std::string& f
 
 }  // namespace
 
+Override parse_override(const std::string& text) {
+  const auto eq = text.find('=');
+  bool ok = eq != std::string::npos && eq > 0;
+  if (ok) {
+    bool start = true;  // at the start of a name
+    for (std::size_t i = 0; i < eq && ok; ++i) {
+      const char c = text[i];
+      if (c == '.') {
+        ok = !start;
+        start = true;
+      } else {
+        ok = std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+        start = false;
+      }
+    }
+    ok = ok && !start;
+  }
+  if (!ok)
+    throw InputError(Diagnostic{
+        "--set", 0, "",
+        "expected KEY=VALUE with KEY a dotted path of names (walker.model=orca), got '" + text + "'"});
+  return {text.substr(0, eq), text.substr(eq + 1), ""};
+}
+
+std::string overrides_text(const Overrides& overrides) {
+  std::string s;
+  for (const auto& o : overrides) s += o.key + "=" + o.value + "\n";
+  return s;
+}
+
 Scenario parse_scenario(const std::string& yaml_text, const std::string& file,
                         const SectionParsers& sections, bool load_data) {
   Scenario s;
@@ -744,15 +844,16 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& file,
 }
 
 std::vector<Diagnostic> check_scenario_text(const std::string& yaml_text, const std::string& file,
-                                            Scenario* out, const SectionParsers& sections, bool load_data) {
+                                            Scenario* out, const SectionParsers& sections, bool load_data,
+                                            const Overrides& overrides) {
   Scenario s;
-  auto ds = parse_into(yaml_text, file, s, sections, load_data);
+  auto ds = parse_into(yaml_text, file, s, sections, load_data, overrides);
   if (ds.empty() && out) *out = std::move(s);
   return ds;
 }
 
 std::vector<Diagnostic> check_scenario_file(const std::string& path, Scenario* out,
-                                            const SectionParsers& sections) {
+                                            const SectionParsers& sections, const Overrides& overrides) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
     return {{path, 0, "", std::filesystem::exists(path, ec) ? "not a regular file" : "no such file"}};
@@ -760,7 +861,7 @@ std::vector<Diagnostic> check_scenario_file(const std::string& path, Scenario* o
   if (!in) return {{path, 0, "", "cannot open file for reading"}};
   std::stringstream ss;
   ss << in.rdbuf();
-  return check_scenario_text(ss.str(), path, out, sections);
+  return check_scenario_text(ss.str(), path, out, sections, true, overrides);
 }
 
 std::vector<Diagnostic> read_sections_file(const std::string& path, const SectionParsers& sections,
@@ -805,9 +906,9 @@ std::vector<Diagnostic> read_sections_file(const std::string& path, const Sectio
   return ds;
 }
 
-Scenario load_scenario(const std::string& path, const SectionParsers& sections) {
+Scenario load_scenario(const std::string& path, const SectionParsers& sections, const Overrides& overrides) {
   Scenario s;
-  auto ds = check_scenario_file(path, &s, sections);
+  auto ds = check_scenario_file(path, &s, sections, overrides);
   if (!ds.empty()) throw InputError(std::move(ds));
   return s;
 }

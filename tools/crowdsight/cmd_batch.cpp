@@ -21,6 +21,7 @@ std::string joined_command(int argc, char** argv) {
 void add_batch(CLI::App& app, int argc, char** argv) {
   auto o = std::make_shared<eval::BatchOptions>();
   auto shard = std::make_shared<std::string>();
+  auto sets = std::make_shared<std::vector<std::string>>();
   // Plain flags (CLI11 prints "!--no-x" and "--x{false}" names as "--x{false}" in --help).
   struct Flags {
     bool ablations = false, no_ablations = false, no_progress = false;
@@ -44,8 +45,12 @@ void add_batch(CLI::App& app, int argc, char** argv) {
       ->excludes(with);
   cmd->add_option("--out,-o", o->out_dir, "Output directory (default out/<scenario name>)");
   cmd->add_flag("--no-progress", flags->no_progress, "Do not print the progress line");
+  cmd->add_option(
+      "--set", *sets,
+      "KEY=VALUE: set a scenario value as if written in the file (walker.model=orca); repeatable");
   const std::string command = joined_command(argc, argv);
-  cmd->callback([o, shard, flags, command] {
+  cmd->callback([o, shard, sets, flags, command] {
+    for (const auto& t : *sets) o->overrides.push_back(sim::parse_override(t));
     o->ablations = !flags->no_ablations;
     o->progress = !flags->no_progress;
     if (!shard->empty()) {
@@ -65,6 +70,7 @@ void add_batch(CLI::App& app, int argc, char** argv) {
     const auto done = eval::run_batch(*o, std::cerr);
     eval::ReportDef report;  // plots + report.html (eval/render_report.hpp)
     report.scenario_path = o->scenario_path;
+    report.overrides = o->overrides;
     std::cerr << "[batch] report " << eval::write_report(done.out_dir, report) << "\n";
   });
 }

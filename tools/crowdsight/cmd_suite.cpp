@@ -1,12 +1,16 @@
 // crowdsight suite FILE... --seeds N --out DIR: one batch per scenario (DIR/<name>/, each resumable
 // like batch), then DIR/comparison.md + comparison.json across them (eval/suite.hpp).
+// --walker-models a,b: every scenario once per walker model (DIR/<name>/<model>/, walker.model set
+// like --set); --set KEY=VALUE applies to every scenario (sim/scenario_loader.hpp).
 #include "commands.hpp"
 
 #include <crowdsight/eval/batch.hpp>
+#include <crowdsight/eval/experiment.hpp>
 #include <crowdsight/eval/render_report.hpp>
 #include <crowdsight/eval/suite.hpp>
 #include <crowdsight/sim/diagnostics.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -22,6 +26,8 @@ void add_suite(CLI::App& app, int argc, char** argv) {
     int jobs = 0;
     bool no_ablations = false, no_progress = false;
     std::string out = "out/suite";
+    std::vector<std::string> sets;
+    std::string walker_models;
   };
   auto o = std::make_shared<Options>();
   auto* cmd = app.add_subcommand(
@@ -38,38 +44,82 @@ void add_suite(CLI::App& app, int argc, char** argv) {
   cmd->add_option("--out,-o", o->out, "Output directory: one folder per scenario + comparison.md")
       ->capture_default_str();
   cmd->add_flag("--no-progress", o->no_progress, "Do not print progress lines");
+  cmd->add_option("--set", o->sets, "KEY=VALUE: set a scenario value in every file (walker.route=astar)");
+  cmd->add_option("--walker-models", o->walker_models,
+                  "Comma-separated walker models (reactive,social_force,orca): run every scenario with each "
+                  "(walker.model), output DIR/<scenario>/<model>/, compared per model in comparison.md");
   std::string command;
   for (int i = 0; i < argc; ++i) command += (i ? " " : "") + std::string(argv[i]);
   cmd->callback([o, command] {
     if (o->seeds < 1) throw sim::InputError(sim::Diagnostic{"--seeds", 0, "", "must be >= 1"});
     if (o->first_seed < 0) throw sim::InputError(sim::Diagnostic{"--first-seed", 0, "", "must be >= 0"});
     check_out_dir(o->out);  // a file given as --out: bad input before any batch runs
-    std::vector<std::string> dirs;
+    sim::Overrides sets;
+    for (const auto& t : o->sets) sets.push_back(sim::parse_override(t));
+    std::vector<std::string> models;  // "" = the file's own walker model
+    if (o->walker_models.empty()) models.push_back("");
+    for (std::size_t a = 0; !o->walker_models.empty();) {
+      const auto b = o->walker_models.find(',', a);
+      const std::string m = o->walker_models.substr(a, b == std::string::npos ? b : b - a);
+      if (m.empty() || std::find(models.begin(), models.end(), m) != models.end())
+        throw sim::InputError(sim::Diagnostic{"--walker-models", 0, "",
+                                              (m.empty() ? "empty name in '" : "a model twice in '") +
+                                                  o->walker_models +
+                                                  "' (expected e.g. reactive,social_force,orca)"});
+      models.push_back(m);
+      if (b == std::string::npos) break;
+      a = b + 1;
+    }
+    auto overrides_for = [&](const std::string& model) {
+      sim::Overrides ov = sets;
+      if (!model.empty()) ov.push_back({"walker.model", model, "--walker-models " + model});
+      return ov;
+    };
     std::set<std::string> names;
-    for (std::size_t i = 0; i < o->files.size(); ++i) {
-      const auto& f = o->files[i];
-      if (!std::filesystem::is_regular_file(f))
-        throw sim::InputError(sim::Diagnostic{f, 0, "", "no such scenario file"});
-      std::string name = std::filesystem::path(f).stem().string();
+    std::vector<sim::Diagnostic> problems;  // every file and model checked before any batch runs
+    for (const auto& f : o->files) {
+      if (!std::filesystem::is_regular_file(f)) {
+        problems.push_back({f, 0, "", "no such scenario file"});
+        continue;
+      }
+      const std::string name = std::filesystem::path(f).stem().string();
       if (!names.insert(name).second)
-        throw sim::InputError(sim::Diagnostic{f, 0, "", "two scenarios named '" + name + "' in one suite"});
-      std::cerr << "[suite] " << (i + 1) << "/" << o->files.size() << " " << f << "\n";
+        problems.push_back({f, 0, "", "two scenarios named '" + name + "' in one suite"});
+      for (const auto& m : models)
+        for (auto& d : eval::check_experiment_file(f, nullptr, overrides_for(m)))
+          if (std::find_if(problems.begin(), problems.end(),
+                           [&](const sim::Diagnostic& p) { return p.str() == d.str(); }) == problems.end())
+            problems.push_back(std::move(d));
+    }
+    if (!problems.empty()) throw sim::InputError(std::move(problems));
+    std::vector<eval::SuiteEntry> entries;
+    const std::size_t total = o->files.size() * models.size();
+    for (std::size_t i = 0; i < total; ++i) {
+      const auto& f = o->files[i / models.size()];
+      const auto& model = models[i % models.size()];
+      const std::string name = std::filesystem::path(f).stem().string();
+      std::cerr << "[suite] " << (i + 1) << "/" << total << " " << f
+                << (model.empty() ? std::string() : " walker.model=" + model) << "\n";
       eval::BatchOptions b;
       b.scenario_path = f;
+      b.overrides = overrides_for(model);
       b.seeds = o->seeds;
       b.first_seed = static_cast<std::uint64_t>(o->first_seed);
       b.jobs = o->jobs;
       b.ablations = !o->no_ablations;
       b.progress = !o->no_progress;
-      b.out_dir = (std::filesystem::path(o->out) / name).string();
+      b.out_dir = (model.empty() ? std::filesystem::path(o->out) / name
+                                 : std::filesystem::path(o->out) / name / model)
+                      .string();
       b.command_line = command;
       const auto done = eval::run_batch(b, std::cerr);
       eval::ReportDef report;
       report.scenario_path = f;
+      report.overrides = b.overrides;
       eval::write_report(done.out_dir, report);
-      dirs.push_back(done.out_dir);
+      entries.push_back({done.out_dir, model});
     }
-    eval::write_suite_comparison(dirs, o->out);
+    eval::write_suite_comparison(entries, o->out);
     std::cerr << "[suite] comparison " << (std::filesystem::path(o->out) / "comparison.md").string() << "\n";
   });
 }

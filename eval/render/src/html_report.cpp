@@ -322,7 +322,7 @@ std::string write_report(const std::string& dir_s, const ReportDef& def) {
         break;
       }
     if (!scenario_used.empty()) {
-      experiment = load_experiment(scenario_used);
+      experiment = load_experiment(scenario_used, def.overrides);
       scenario_text = data::read_text(scenario_used);
     }
   }

@@ -380,9 +380,13 @@ BatchReport run_batch(const BatchOptions& o, std::ostream& log) {
         "must be k/N with 0 <= k < N, got " + std::to_string(o.shard_k) + "/" + std::to_string(o.shard_n));
   if (o.jobs < 0)
     throw input_error("--jobs", "", "must be >= 0 (0 = all cores), got " + std::to_string(o.jobs));
-  const Experiment experiment = load_experiment(o.scenario_path);
+  const Experiment experiment = load_experiment(o.scenario_path, o.overrides);
   const sim::Scenario& scenario = experiment.scenario;
-  const std::string bytes = read_text(o.scenario_path);
+  // --set values change the episodes like an edit of the file would: hashed with its bytes (none: the
+  // file's bytes alone, so results without overrides keep their hashes).
+  const std::string bytes =
+      read_text(o.scenario_path) +
+      (o.overrides.empty() ? std::string() : "\n# --set\n" + sim::overrides_text(o.overrides));
   const auto variants = make_variants(experiment.predictor, o.ablations);
   if (const auto w = sim::identical_seeds_warning(scenario); !w.empty())
     log << "[batch] warning: " << o.scenario_path << ": " << w << "\n";
@@ -415,7 +419,8 @@ BatchReport run_batch(const BatchOptions& o, std::ostream& log) {
       if (old.format != man.format)
         what += " format version " + std::to_string(old.format) + " -> " + std::to_string(man.format) + ";";
       if (old.scenario_hash != man.scenario_hash)
-        what += " scenario file content (" + old.scenario_path + " -> " + o.scenario_path + ");";
+        what +=
+            " scenario file content or --set values (" + old.scenario_path + " -> " + o.scenario_path + ");";
       if (old.variants != man.variants)
         what += " variants (" + old.variants + " -> " + man.variants + ", --ablations/--no-ablations);";
       if (old.eval != man.eval) what += " evaluation settings (" + old.eval + " -> " + man.eval + ");";

@@ -156,10 +156,11 @@ std::vector<sim::Diagnostic> check_experiment_text(const std::string& yaml_text,
   return ds;
 }
 
-std::vector<sim::Diagnostic> check_experiment_file(const std::string& path, Experiment* out) {
+std::vector<sim::Diagnostic> check_experiment_file(const std::string& path, Experiment* out,
+                                                   const sim::Overrides& overrides) {
   Experiment x;
   Lines lines;
-  auto ds = finish(sim::check_scenario_file(path, &x.scenario, sections(x, lines)), x, lines);
+  auto ds = finish(sim::check_scenario_file(path, &x.scenario, sections(x, lines), overrides), x, lines);
   if (ds.empty() && out) *out = std::move(x);
   return ds;
 }
@@ -173,9 +174,9 @@ Experiment parse_experiment(const std::string& yaml_text, const std::string& fil
   return x;
 }
 
-Experiment load_experiment(const std::string& path) {
+Experiment load_experiment(const std::string& path, const sim::Overrides& overrides) {
   Experiment x;
-  auto ds = check_experiment_file(path, &x);
+  auto ds = check_experiment_file(path, &x, overrides);
   if (!ds.empty()) throw sim::InputError(std::move(ds));
   return x;
 }

@@ -48,9 +48,51 @@ Json read_summary(const fs::path& dir) {
   }
 }
 
+/// The headline metrics of the walker-model comparison, their summary.json places and CI keys.
+struct Headline {
+  const char* key;    ///< comparison.json name
+  const char* title;  ///< comparison.md heading
+  int digits;
+};
+constexpr Headline kHeadlines[] = {
+    {"paper_table_incorrect_pct", "Paper-table incorrect % (once per fused obstacle, location reading)", 1},
+    {"per_frame_incorrect_pct", "Per-frame incorrect % (every prediction at every frame)", 1},
+    {"ap", "Hidden-space AP (base rate = prior)", 4},
+    {"never_seen_recall_matched", "Never-seen obstacles recalled at the full predictor's false-alarm budget",
+     3},
+};
+constexpr const char* kHeadlineVariants[] = {"full", "paper", "lidar_only", "prior"};
+
+/// {value, ci95} of headline `h` for variant `v` in summary `s` (null where the summary has none).
+std::pair<Json, Json> headline(const Json& s, const std::string& h, const std::string& v) {
+  const Json& ci = at(s, "ci95");
+  const bool full = v == "full";
+  if (h == "paper_table_incorrect_pct") {
+    if (v == "prior") return {Json(), Json()};
+    return full ? std::pair{at(at(s, "paper_table"), "incorrect_pct"), at(ci, "incorrect_pct")}
+                : std::pair{at(at(at(s, "ablations"), v), "paper_incorrect_pct"), Json()};
+  }
+  if (h == "per_frame_incorrect_pct") {
+    if (v == "prior") return {Json(), Json()};
+    return full ? std::pair{at(at(s, "per_frame"), "incorrect_pct"), at(ci, "per_frame_incorrect_pct")}
+                : std::pair{at(at(at(s, "ablations"), v), "per_frame_incorrect_pct"),
+                            at(ci, "per_frame_incorrect_pct_" + v)};
+  }
+  if (h == "ap") return {at(at(at(s, "occupancy"), v), "ap"), at(ci, "ap_" + v)};
+  return {at(at(s, "hidden_recall_matched_obstacles"), v), at(ci, "hidden_recall_matched_obstacles_" + v)};
+}
+
 }  // namespace
 
 std::string write_suite_comparison(const std::vector<std::string>& dirs, const std::string& out) {
+  std::vector<SuiteEntry> entries;
+  for (const auto& d : dirs) entries.push_back({d, ""});
+  return write_suite_comparison(entries, out);
+}
+
+std::string write_suite_comparison(const std::vector<SuiteEntry>& entries, const std::string& out) {
+  bool models = false;
+  for (const auto& e : entries) models = models || !e.walker_model.empty();
   std::string md =
       "# Scenario comparison\n\n"
       "Every variant on the same seeds of each scenario (eval/README.md sections 10-14). **AP**: average "
@@ -65,18 +107,74 @@ std::string write_suite_comparison(const std::vector<std::string>& dirs, const s
       "full | "
       "never-seen matched recall full | … lidar_only |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   std::string detail;
-  for (const auto& d : dirs) {
-    const Json s = read_summary(d);
+  std::vector<Json> summaries;
+  for (const auto& e : entries) summaries.push_back(read_summary(e.dir));
+  auto label = [&](std::size_t i) {
+    const Json& s = summaries[i];
+    std::string name =
+        at(s, "scenario_name").is_string() ? at(s, "scenario_name").get<std::string>() : entries[i].dir;
+    return entries[i].walker_model.empty() ? name : name + " · " + entries[i].walker_model;
+  };
+  Json model_rows = Json::array();
+  if (models) {
+    md +=
+        "## Walker models\n\n"
+        "The same scenarios and seeds with each walker model (`walker.model` set on the command line; "
+        "eval/README.md section 15). `reactive` swerves suddenly when something is in its way — the "
+        "predictor's assumption, built in; `social_force` and `orca` avoid smoothly and early, by "
+        "construction not like the trigger expects. What the predictor keeps against `lidar_only` and "
+        "`prior` under them is what does not come from walkers built to match it. [95 % bootstrap CI "
+        "over seeds; the paper-table incorrect % has a CI for `full` only.]\n\n";
+    for (const auto& h : kHeadlines) {
+      md += "### " + std::string(h.title) + "\n\n| scenario | walkers |";
+      for (const char* v : kHeadlineVariants) md += " " + std::string(v) + " |";
+      md += "\n|---|---|---:|---:|---:|---:|\n";
+      for (std::size_t i = 0; i < entries.size(); ++i) {
+        const Json& s = summaries[i];
+        md += "| " + (at(s, "scenario_name").is_string() ? at(s, "scenario_name").get<std::string>() : "") +
+              " | " + (entries[i].walker_model.empty() ? "(file)" : entries[i].walker_model) + " |";
+        for (const char* v : kHeadlineVariants) {
+          const auto [x, c] = headline(s, h.key, v);
+          md += " " + with_ci(x, c, h.digits) + " |";
+        }
+        md += "\n";
+      }
+      md += "\n";
+    }
+    for (std::size_t i = 0; i < entries.size(); ++i) {
+      const Json& s = summaries[i];
+      Json row{{"scenario", at(s, "scenario_name")},
+               {"walker_model", entries[i].walker_model},
+               {"dir", entries[i].dir},
+               {"seeds", at(s, "seeds")},
+               {"never_seen_eligible", at(at(s, "hidden"), "eligible_obstacles")}};
+      Json vars = Json::object();
+      for (const char* v : kHeadlineVariants) {
+        Json m = Json::object();
+        for (const auto& h : kHeadlines) {
+          auto [x, c] = headline(s, h.key, v);
+          m[h.key] = std::move(x);
+          m[std::string(h.key) + "_ci95"] = std::move(c);
+        }
+        vars[v] = std::move(m);
+      }
+      row["variants"] = std::move(vars);
+      model_rows.push_back(std::move(row));
+    }
+  }
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    const std::string& d = entries[i].dir;
+    const Json& s = summaries[i];
     const Json& occ = at(s, "occupancy");
     const Json& ci = at(s, "ci95");
     const Json& rm = at(s, "hidden_recall_matched");
     const Json& rmo = at(s, "hidden_recall_matched_obstacles");
-    const std::string name =
-        at(s, "scenario_name").is_string() ? at(s, "scenario_name").get<std::string>() : d;
-    Json row{{"scenario", name},
+    const std::string name = label(i);
+    Json row{{"scenario", at(s, "scenario_name").is_string() ? at(s, "scenario_name") : Json(d)},
              {"dir", d},
              {"seeds", at(s, "seeds")},
              {"never_seen_eligible", at(at(s, "hidden"), "eligible_obstacles")}};
+    if (models) row["walker_model"] = entries[i].walker_model;
     Json vars = Json::object();
     detail +=
         "## " + name + "\n\n`" + (at(s, "scenario").is_string() ? at(s, "scenario").get<std::string>() : "") +
@@ -121,7 +219,9 @@ std::string write_suite_comparison(const std::vector<std::string>& dirs, const s
   }
   {
     sim::AtomicFile f((fs::path(out) / "comparison.json").string());
-    f.stream() << Json{{"scenarios", all}}.dump(2) << "\n";
+    Json j{{"scenarios", all}};
+    if (models) j["walker_models"] = std::move(model_rows);
+    f.stream() << j.dump(2) << "\n";
     f.commit();
   }
   return md;

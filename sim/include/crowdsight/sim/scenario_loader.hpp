@@ -40,9 +40,28 @@ struct SectionParser {
 };
 using SectionParsers = std::vector<SectionParser>;
 
+/// One value set from the command line (`--set walker.model=orca`), applied to the file's YAML
+/// before it is read, so it is checked exactly like a value written in the file. `key` is a dotted
+/// path of mapping keys (missing mappings are created), `value` is YAML (a scalar or a flow value).
+/// Problems with it are reported as `<origin>: key: message` (no file line).
+struct Override {
+  std::string key;
+  std::string value;
+  std::string origin;  ///< what the user typed, for messages; "" = "--set KEY=VALUE"
+  std::string label() const { return origin.empty() ? "--set " + key + "=" + value : origin; }
+};
+using Overrides = std::vector<Override>;
+
+/// Parse "KEY=VALUE" (KEY: dot-separated names of letters, digits and '_'). Throws InputError
+/// (file `--set`) for anything else.
+Override parse_override(const std::string& text);
+/// The overrides as text, one "KEY=VALUE" line each ("" for none): what a configuration hash covers.
+std::string overrides_text(const Overrides& overrides);
+
 /// Parse and validate `path`; `sections` parse the top-level sections that are not the simulator's.
 /// Throws InputError listing every problem found.
-Scenario load_scenario(const std::string& path, const SectionParsers& sections = {});
+Scenario load_scenario(const std::string& path, const SectionParsers& sections = {},
+                       const Overrides& overrides = {});
 
 /// Parse and validate YAML text; `file` is used in messages. Throws InputError. With `load_data`
 /// false a `dataset:` is left unresolved: adjust it, then call load_dataset (dataset.hpp).
@@ -52,10 +71,11 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& file,
 /// Like load_scenario but returns every problem instead of throwing (for `crowdsight validate`).
 /// `out` receives the scenario when the returned list is empty.
 std::vector<Diagnostic> check_scenario_file(const std::string& path, Scenario* out = nullptr,
-                                            const SectionParsers& sections = {});
+                                            const SectionParsers& sections = {},
+                                            const Overrides& overrides = {});
 std::vector<Diagnostic> check_scenario_text(const std::string& yaml_text, const std::string& file,
                                             Scenario* out = nullptr, const SectionParsers& sections = {},
-                                            bool load_data = true);
+                                            bool load_data = true, const Overrides& overrides = {});
 
 /// Read only the given sections of a YAML file: a scenario (its other sections are not read) or a
 /// parameter file holding nothing but these sections (anything else is an unknown key). A scenario

@@ -3,6 +3,8 @@
 // `crowdsight batch` calls write_report() at the end; `crowdsight report DIR` redraws.
 #pragma once
 
+#include <crowdsight/sim/scenario_loader.hpp>
+
 #include <string>
 #include <vector>
 
@@ -23,6 +25,7 @@ std::vector<std::string> write_batch_plots(const std::string& dir, const PlotDef
 
 struct ReportDef {
   std::string scenario_path;   ///< scenario of the sample frames; "" = summary.json's "scenario"
+  sim::Overrides overrides;    ///< `--set` values the batch applied to that scenario
   bool sample_frames = true;   ///< simulate one seed again to draw frames t-dt, t, t+dt
   double sample_dt_s = 1.0;    ///< s, the dt of that sequence
   double sample_view_m = 3.6;  ///< m, half side of the sample frames' view around the robot (0 = whole world)

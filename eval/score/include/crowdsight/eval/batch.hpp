@@ -5,6 +5,7 @@
 #include <crowdsight/eval/metrics.hpp>
 #include <crowdsight/predictor/predictor_def.hpp>
 #include <crowdsight/sim/scenario.hpp>
+#include <crowdsight/sim/scenario_loader.hpp>
 
 #include <cstdint>
 #include <iosfwd>
@@ -103,6 +104,7 @@ class OutputWriter {
 
 struct BatchOptions {
   std::string scenario_path;
+  sim::Overrides overrides;  ///< `--set` values applied to the scenario file (part of the config hash)
   std::uint64_t first_seed = 0;
   std::int64_t seeds = 80;
   int jobs = 0;     ///< 0 = all cores

@@ -22,12 +22,14 @@ struct Experiment {
 };
 
 /// Parse and validate an experiment file. Throws sim::InputError listing every problem found.
-Experiment load_experiment(const std::string& path);
+/// `overrides` (`--set`, sim/scenario_loader.hpp) are applied to the file before it is read.
+Experiment load_experiment(const std::string& path, const sim::Overrides& overrides = {});
 /// Parse and validate YAML text; `file` is used in messages. Throws sim::InputError. With `load_data`
 /// false a `dataset:` is left unresolved: adjust it, then call sim::load_dataset (sim/dataset.hpp).
 Experiment parse_experiment(const std::string& yaml_text, const std::string& file, bool load_data = true);
 /// Like load_experiment but returns every problem instead of throwing (`crowdsight validate`).
-std::vector<sim::Diagnostic> check_experiment_file(const std::string& path, Experiment* out = nullptr);
+std::vector<sim::Diagnostic> check_experiment_file(const std::string& path, Experiment* out = nullptr,
+                                                   const sim::Overrides& overrides = {});
 std::vector<sim::Diagnostic> check_experiment_text(const std::string& yaml_text, const std::string& file,
                                                    Experiment* out = nullptr);
 

@@ -14,4 +14,16 @@ namespace crowdsight::eval {
 /// summary.json is missing or malformed.
 std::string write_suite_comparison(const std::vector<std::string>& dirs, const std::string& out);
 
+/// One batch of a suite run with `--walker-models`: its directory and the walker model the scenario
+/// was run with (`walker.model` set on the command line; "" = the file's own).
+struct SuiteEntry {
+  std::string dir;
+  std::string walker_model;
+};
+
+/// As above; when any entry has a walker model, comparison.md starts with the walker-model
+/// comparison (eval/README.md section 15: one table per headline metric, rows scenario x model,
+/// columns full / paper / lidar_only / prior) and comparison.json has the same under "walker_models".
+std::string write_suite_comparison(const std::vector<SuiteEntry>& entries, const std::string& out);
+
 }  // namespace crowdsight::eval
