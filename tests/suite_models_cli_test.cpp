@@ -114,6 +114,7 @@ TEST(SuiteModelsCli, OneRowPerScenarioAndModelSameBytesAnyJobs) {
     EXPECT_THAT(md, HasSubstr("## Walker models"));
     EXPECT_THAT(md, HasSubstr("| tiny | reactive |"));
     EXPECT_THAT(md, HasSubstr("| tiny | orca |"));
+    EXPECT_THAT(md, HasSubstr("### At a glance"));
     // Paths aside, the output does not depend on --jobs.
     std::string t = text;
     for (std::size_t at = 0; (at = t.find(out.string(), at)) != std::string::npos;)

@@ -125,6 +125,24 @@ std::string write_suite_comparison(const std::vector<SuiteEntry>& entries, const
         "construction not like the trigger expects. What the predictor keeps against `lidar_only` and "
         "`prior` under them is what does not come from walkers built to match it. [95 % bootstrap CI "
         "over seeds; the paper-table incorrect % has a CI for `full` only.]\n\n";
+    // One line per (scenario, model) without CIs: the README's table (copied as is).
+    md +=
+        "### At a glance\n\n| scenario | walkers | AP full | AP paper | AP lidar_only | AP prior | "
+        "never-seen "
+        "recall full | … lidar_only | per-frame incorrect % full | … paper | paper-table incorrect % full "
+        "|\n|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+    for (std::size_t i = 0; i < entries.size(); ++i) {
+      const Json& s = summaries[i];
+      md += "| " + (at(s, "scenario_name").is_string() ? at(s, "scenario_name").get<std::string>() : "") +
+            " | " + (entries[i].walker_model.empty() ? "(file)" : entries[i].walker_model) + " | ";
+      for (const char* v : kHeadlineVariants) md += fmt(headline(s, "ap", v).first, 4) + " | ";
+      md += fmt(headline(s, "never_seen_recall_matched", "full").first, 3) + " | " +
+            fmt(headline(s, "never_seen_recall_matched", "lidar_only").first, 3) + " | " +
+            fmt(headline(s, "per_frame_incorrect_pct", "full").first, 1) + " | " +
+            fmt(headline(s, "per_frame_incorrect_pct", "paper").first, 1) + " | " +
+            fmt(headline(s, "paper_table_incorrect_pct", "full").first, 1) + " |\n";
+    }
+    md += "\n";
     for (const auto& h : kHeadlines) {
       md += "### " + std::string(h.title) + "\n\n| scenario | walkers |";
       for (const char* v : kHeadlineVariants) md += " " + std::string(v) + " |";
