@@ -92,6 +92,7 @@ TEST(SuiteModelsCli, OneRowPerScenarioAndModelSameBytesAnyJobs) {
     EXPECT_EQ(rows[1]["walker_model"], "orca");
     for (const auto& row : rows) {
       EXPECT_EQ(row["seeds"], 2);
+      EXPECT_TRUE(row["full_predictions"].is_number());
       for (const char* v : {"full", "paper", "lidar_only", "prior"}) {
         ASSERT_TRUE(row["variants"].contains(v)) << v;
         const auto& m = row["variants"][v];

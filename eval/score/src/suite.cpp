@@ -127,14 +127,16 @@ std::string write_suite_comparison(const std::vector<SuiteEntry>& entries, const
         "over seeds; the paper-table incorrect % has a CI for `full` only.]\n\n";
     // One line per (scenario, model) without CIs: the README's table (copied as is).
     md +=
-        "### At a glance\n\n| scenario | walkers | AP full | AP paper | AP lidar_only | AP prior | "
+        "### At a glance\n\n| scenario | walkers | full predictions | AP full | AP paper | AP lidar_only | "
+        "AP prior | "
         "never-seen "
         "recall full | … lidar_only | per-frame incorrect % full | … paper | paper-table incorrect % full "
-        "|\n|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+        "|\n|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
     for (std::size_t i = 0; i < entries.size(); ++i) {
       const Json& s = summaries[i];
       md += "| " + (at(s, "scenario_name").is_string() ? at(s, "scenario_name").get<std::string>() : "") +
-            " | " + (entries[i].walker_model.empty() ? "(file)" : entries[i].walker_model) + " | ";
+            " | " + (entries[i].walker_model.empty() ? "(file)" : entries[i].walker_model) + " | " +
+            fmt(at(at(s, "paper_table"), "predictions"), 0) + " | ";
       for (const char* v : kHeadlineVariants) md += fmt(headline(s, "ap", v).first, 4) + " | ";
       md += fmt(headline(s, "never_seen_recall_matched", "full").first, 3) + " | " +
             fmt(headline(s, "never_seen_recall_matched", "lidar_only").first, 3) + " | " +
@@ -165,7 +167,8 @@ std::string write_suite_comparison(const std::vector<SuiteEntry>& entries, const
                {"walker_model", entries[i].walker_model},
                {"dir", entries[i].dir},
                {"seeds", at(s, "seeds")},
-               {"never_seen_eligible", at(at(s, "hidden"), "eligible_obstacles")}};
+               {"never_seen_eligible", at(at(s, "hidden"), "eligible_obstacles")},
+               {"full_predictions", at(at(s, "paper_table"), "predictions")}};
       Json vars = Json::object();
       for (const char* v : kHeadlineVariants) {
         Json m = Json::object();
