@@ -60,7 +60,9 @@ void add_suite(CLI::App& app, int argc, char** argv) {
     if (o->walker_models.empty()) models.push_back("");
     for (std::size_t a = 0; !o->walker_models.empty();) {
       const auto b = o->walker_models.find(',', a);
-      const std::string m = o->walker_models.substr(a, b == std::string::npos ? b : b - a);
+      std::string m = o->walker_models.substr(a, b == std::string::npos ? b : b - a);
+      m.erase(0, m.find_first_not_of(' '));  // "reactive, orca": names without the spaces
+      m.erase(m.find_last_not_of(' ') + 1);
       if (m.empty() || std::find(models.begin(), models.end(), m) != models.end())
         throw sim::InputError(sim::Diagnostic{"--walker-models", 0, "",
                                               (m.empty() ? "empty name in '" : "a model twice in '") +
