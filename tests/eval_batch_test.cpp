@@ -262,7 +262,8 @@ TEST(EvalBatch, CliEndToEndOutputsAndSchemas) {
                                                "run"};
   EXPECT_EQ(keys, expected_keys);
   EXPECT_EQ(js["seeds"], 3);
-  for (const char* v : {"paper", "no_clearing", "no_fusion", "no_decay", "front_only", "side_only", "lidar_only"})
+  for (const char* v :
+       {"paper", "no_clearing", "no_fusion", "no_decay", "front_only", "side_only", "lidar_only", "combined"})
     EXPECT_TRUE(js["ablations"].contains(v) && js["ablations"][v].is_object()) << v;
   // Each band's percentages sum to 100 (or the band is empty).
   int bands = 0;

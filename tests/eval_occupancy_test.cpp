@@ -1,5 +1,6 @@
 // Hand-computed cases for protocol v2: the shadow test, the location reading, the hidden-space
 // occupancy metric (tiny worlds with known answers) and the seed bootstrap. eval/README.md 3, 10-13.
+#include <crowdsight/eval/batch.hpp>
 #include <crowdsight/eval/bootstrap.hpp>
 #include <crowdsight/eval/classify.hpp>
 #include <crowdsight/eval/occupancy.hpp>
@@ -211,4 +212,99 @@ TEST(EvalBootstrap, HandCheckedIntervals) {
   EXPECT_EQ(eval::bootstrap_ci(20, frac), eval::bootstrap_ci(20, frac));
   // Undefined in most replicates -> no interval.
   EXPECT_FALSE(eval::bootstrap_ci(3, [](std::span<const int>) { return std::optional<double>(); }));
+}
+
+TEST(EvalOccupancy, PeakCountsOnlyEvaluatedCells) {
+  // The tiny world of HiddenGridOnATinyWorld. The inner cell (0.25, 0.25) is visible, and its centre is
+  // 0.4 m from hidden obstacle 0's surface: a mark there costs no false-alarm budget (only evaluated
+  // cells are counted), so it must not count as covering the hidden obstacle either (README 11).
+  eval::EvalDef def;
+  def.max_range = 1.0;
+  def.cell = 0.5;
+  def.band_width = 0.5;
+  std::vector<sim::Obstacle> obstacles{circle(0, 0.75, 0.25, 0.1)};
+  sim::Frame f;
+  f.lidar.scan = scan360(0.5f, {}, 1.0);
+  f.obstacle_seen = {false};
+  eval::HiddenGrid g(def);
+  g.build(f, obstacles);
+  std::vector<std::uint8_t> scores(25, 0);
+  scores[2 * 5 + 2] = 200;  // row 2 (y 0.25), column 2 (x 0.25): visible
+  EXPECT_EQ(g.peak(scores, f, obstacles, {eval::EntityKind::Obstacle, 0}), 0);
+  scores[2 * 5 + 3] = 90;  // column 3 (x 0.75): the hidden obstacle's own cell
+  EXPECT_EQ(g.peak(scores, f, obstacles, {eval::EntityKind::Obstacle, 0}), 90);
+}
+
+TEST(EvalOccupancy, CombinedIsTheCellMaxOfPredictorAndMemory) {
+  std::vector<std::uint8_t> out;
+  eval::combine_scores(std::vector<std::uint8_t>{0, 200, 10, 0}, std::vector<std::uint8_t>{50, 100, 254, 0},
+                       out);
+  EXPECT_EQ(out, (std::vector<std::uint8_t>{50, 200, 254, 0}));
+  EXPECT_THROW(eval::combine_scores(std::vector<std::uint8_t>{1}, std::vector<std::uint8_t>{1, 2}, out),
+               std::invalid_argument);
+
+  // Two frames of the tiny world (1 m range, 0.5 m cells, 8 hidden outer cells when every ray returns
+  // 0.5 m). A hidden static obstacle o0 sits in the outer cell (-0.75, -0.25) throughout.
+  // Frame 0 (t = 0): ray 18 (18 deg) returns 0.79 m on person p0 at (0.75, 0.25), who is tracked, so
+  //   their cell is known and left out: 7 evaluated cells, o0's positive and 6 free, all scored 0 by
+  //   every variant (the memory's hit falls in p0's cell; the predictor has no tracks, no output).
+  // Frame 1 (t = 1 s): every ray returns 0.5 m; p0 has not moved and is now hidden. 8 evaluated cells:
+  //   o0 (static), p0 (person), 6 free. The full predictor is handed one sharp prediction on o0 (its
+  //   cell 254); the memory still holds p0's cell, last hit 1 s ago: round(254 (1 - 1/5)) = 203.
+  eval::EvalDef def;
+  def.max_range = 1.0;
+  def.cell = 0.5;
+  def.band_width = 0.5;
+  sim::Scenario sc;
+  std::vector<sim::Obstacle> obstacles{circle(0, -0.75, -0.25, 0.1)};
+  const auto variants = eval::make_variants({}, false);
+  ASSERT_EQ(variants.back().name, "combined");
+  const std::size_t lidar = variants.size() - 2, comb = variants.size() - 1;
+  ASSERT_EQ(variants[lidar].name, "lidar_only");
+  eval::SeedEvaluator ev(sc, obstacles, variants, def, 0);
+  sim::PersonState ps;
+  ps.position = {0.75, 0.25};
+  sim::Frame f0;
+  f0.index = 0;
+  f0.time = 0.0;
+  f0.lidar.scan = scan360(0.5f, {{18, 0.79f}}, 1.0);
+  f0.people = {ps};
+  f0.person_visible = {true};
+  f0.obstacle_seen = {false};
+  ev.add_frame(f0);
+  sim::Frame f1 = f0;
+  f1.index = 1;
+  f1.time = 1.0;
+  f1.lidar.scan = scan360(0.5f, {}, 1.0);
+  f1.person_visible = {false};
+  predictor::Prediction p;
+  p.id = 1;
+  p.mean = {-0.75, -0.25};
+  p.cov = Eigen::Matrix2d::Identity() * 0.0025;  // 5 cm: the neighbouring cells are beyond 3 sigma
+  p.cost = 1.0;
+  const std::vector<predictor::Prediction> full{p};
+  for (std::size_t v = 0; v < variants.size(); ++v)
+    ev.score(v, f1, v == 0 ? full : std::vector<predictor::Prediction>{});
+  const auto r = ev.finish();
+  auto total = [&](std::size_t v, int truth, int s) {
+    std::int64_t n = 0;
+    for (const auto& band : r.stats[v].occupancy.n)
+      n += band[static_cast<std::size_t>(truth)][static_cast<std::size_t>(s)];
+    return n;
+  };
+  // full: o0 at 254 in frame 1, o0 (frame 0) and p0 at 0, 12 free at 0.
+  EXPECT_EQ(total(0, 1, 254), 1);
+  EXPECT_EQ(total(lidar, 2, 203), 1);
+  EXPECT_EQ(total(comb, 1, 254), 1);
+  EXPECT_EQ(total(comb, 2, 203), 1);
+  EXPECT_EQ(total(comb, 1, 0), 1);
+  EXPECT_EQ(total(comb, 0, 0), 12);
+  auto ap = [&](std::size_t v) {
+    return *eval::occupancy_metrics(r.stats[v].occupancy, eval::OccupancySplit::All, -1, 0.5, 2).ap;
+  };
+  // P = 3, N = 12. full: 1/3 * 1 (t = 254) + 2/3 * 3/15 (t = 0) = 7/15; lidar_only the same with its hit
+  // at 203; combined: 1/3 * 1 + 1/3 * 1 (t = 203: 2 tp, 0 fp) + 1/3 * 3/15 = 11/15.
+  EXPECT_NEAR(ap(0), 7.0 / 15, 1e-12);
+  EXPECT_NEAR(ap(lidar), 7.0 / 15, 1e-12);
+  EXPECT_NEAR(ap(comb), 11.0 / 15, 1e-12);
 }

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace crowdsight::eval {
 
@@ -122,6 +123,14 @@ int matched_threshold(const OccupancyCounts& c, double budget_m2, double cell, s
   return kScoreLevels;
 }
 
+void combine_scores(std::span<const std::uint8_t> a, std::span<const std::uint8_t> b,
+                    std::vector<std::uint8_t>& out) {
+  if (a.size() != b.size())
+    throw std::invalid_argument("combine_scores: the two score windows differ in size");
+  out.resize(a.size());
+  for (std::size_t i = 0; i < a.size(); ++i) out[i] = std::max(a[i], b[i]);
+}
+
 // ---- HiddenGrid ------------------------------------------------------------------------------
 
 HiddenGrid::HiddenGrid(const EvalDef& def) : def_(def) {
@@ -209,6 +218,7 @@ void HiddenGrid::build(const sim::Frame& frame, std::span<const sim::Obstacle> o
   }
 
   cells_.clear();
+  evaluated_.assign(truth_.size(), 0);
   for (const auto& g : geo_) {
     bool hidden = g.ray != -2;  // -2: the robot's own cell centre, visible
     if (g.ray >= 0) {
@@ -218,6 +228,7 @@ void HiddenGrid::build(const sim::Frame& frame, std::span<const sim::Obstacle> o
     const CellTruth t = truth_[static_cast<std::size_t>(g.index)];
     if (!hidden || t == known) continue;
     cells_.push_back({g.index, t, g.band});
+    evaluated_[static_cast<std::size_t>(g.index)] = 1;
   }
 }
 
@@ -241,8 +252,9 @@ std::uint8_t HiddenGrid::peak(std::span<const std::uint8_t> scores, const sim::F
     const auto [q0, q1, r0, r1] = window_cells(centre, radius);
     for (int r = r0; r <= r1; ++r)
       for (int q = q0; q <= q1; ++q) {
-        const std::uint8_t s = scores[static_cast<std::size_t>(r * W + q)];
-        if (s <= best) continue;
+        const auto i = static_cast<std::size_t>(r * W + q);
+        const std::uint8_t s = scores[i];
+        if (s <= best || !evaluated_[i]) continue;
         const Vec2 p{window_.origin_x + (q + 0.5) * c, window_.origin_y + (r + 0.5) * c};
         if (near(p)) best = s;
       }

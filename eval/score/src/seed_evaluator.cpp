@@ -9,22 +9,23 @@
 #include <cmath>
 #include <cstdio>
 #include <sstream>
+#include <stdexcept>
 #include <unordered_set>
 
 namespace crowdsight::eval {
 
 std::vector<Variant> make_variants(const predictor::PredictorDef& base, bool ablations) {
   std::vector<Variant> v;
-  v.push_back({"full", false, base});
+  v.push_back({"full", false, false, base});
   // The paper's pipeline as reproduced before v2 (issue 11), costmap without the entity footprint.
   {
-    Variant paper{"paper", false, predictor::PredictorDef::paper()};
+    Variant paper{"paper", false, false, predictor::PredictorDef::paper()};
     paper.costmap_footprint_m = 0.0;
     v.push_back(std::move(paper));
   }
   if (ablations) {
     auto add = [&](const char* name, auto&& change) {
-      Variant x{name, false, base};
+      Variant x{name, false, false, base};
       change(x.def);
       v.push_back(std::move(x));
     };
@@ -34,7 +35,8 @@ std::vector<Variant> make_variants(const predictor::PredictorDef& base, bool abl
     add("front_only", [](predictor::PredictorDef& d) { d.enable_side = false; });
     add("side_only", [](predictor::PredictorDef& d) { d.enable_front = false; });
   }
-  v.push_back({"lidar_only", true, base});
+  v.push_back({"lidar_only", true, false, base});
+  v.push_back({"combined", false, true, base});
   return v;
 }
 
@@ -58,6 +60,11 @@ struct SeedEvaluator::Impl {
   double grid_time = -1.0;
   std::vector<std::uint8_t> scores;
   predictor::Costmap costmap;
+  // `combined` (eval/README.md 1, 10): this frame's scores of the first variant and of lidar_only, and
+  // the union of their predictions.
+  std::vector<std::uint8_t> first_scores, lidar_scores, combined_scores;
+  double first_time = -1.0, lidar_time = -1.0;
+  std::vector<predictor::Prediction> first_preds, combined_preds;
   SeedResult result;
   explicit Impl(const EvalDef& d) : def(d), grid(d) {}
 };
@@ -87,10 +94,21 @@ void SeedEvaluator::add_frame(const sim::Frame& frame) {
   auto& m = *impl_;
   ++m.result.frames;
   for (std::size_t v = 0; v < m.variants.size(); ++v) {
-    if (m.baselines[v]) {
-      score(v, frame, m.baselines[v]->update(frame.time, frame.robot, frame.lidar.scan));
+    if (m.variants[v].combined) {
+      score(v, frame, m.combined_preds);
+    } else if (m.baselines[v]) {
+      const auto& preds = m.baselines[v]->update(frame.time, frame.robot, frame.lidar.scan);
+      score(v, frame, preds);
+      // The memory's cell ids and the predictor's obstacle ids are separate counters: keep them apart.
+      m.combined_preds = m.first_preds;
+      for (const auto& p : preds) {
+        m.combined_preds.push_back(p);
+        m.combined_preds.back().id |= std::uint64_t{1} << 63;
+      }
     } else {
-      score(v, frame, m.predictors[v].update(frame.time, frame.robot, frame.tracks, frame.lidar.scan));
+      const auto& preds = m.predictors[v].update(frame.time, frame.robot, frame.tracks, frame.lidar.scan);
+      if (v == 0) m.first_preds.assign(preds.begin(), preds.end());
+      score(v, frame, preds);
     }
   }
 }
@@ -138,7 +156,12 @@ void SeedEvaluator::score(std::size_t v, const sim::Frame& frame,
   }
   // Occupancy of the hidden space (README section 10): the variant's score of every window cell.
   std::span<const std::uint8_t> sc;
-  if (m.baselines[v]) {
+  if (m.variants[v].combined) {
+    if (m.first_time != frame.time || m.lidar_time != frame.time)
+      throw std::logic_error("combined variant scored before the first variant and lidar_only of this frame");
+    combine_scores(m.first_scores, m.lidar_scores, m.combined_scores);
+    sc = m.combined_scores;
+  } else if (m.baselines[v]) {
     m.baselines[v]->scores(m.grid.window(), frame.time, m.scores);
     sc = m.scores;
   } else {
@@ -146,6 +169,13 @@ void SeedEvaluator::score(std::size_t v, const sim::Frame& frame,
     window.footprint_radius_m = m.variants[v].costmap_footprint_m;
     predictor::rasterize_into(preds, window, m.costmap);
     sc = m.costmap.cells;
+  }
+  if (v == 0) {
+    m.first_scores.assign(sc.begin(), sc.end());
+    m.first_time = frame.time;
+  } else if (m.baselines[v]) {
+    m.lidar_scores.assign(sc.begin(), sc.end());
+    m.lidar_time = frame.time;
   }
   m.grid.accumulate(sc, stats.occupancy);
   m.recall[v].observe(frame, preds, &m.grid, sc);

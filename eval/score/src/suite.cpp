@@ -58,12 +58,18 @@ std::string write_suite_comparison(const std::vector<std::string>& dirs, const s
       "the base rate). **Per-frame incorrect**: share of wrong predictions among all predictions at all "
       "frames, Self excluded. **Matched recall**: hidden intervals recalled when every variant may mark as "
       "much free hidden space as the full predictor does (never-seen static obstacles separately). "
+      "**combined**: the full predictor beside the LiDAR memory (per-cell max of their scores), the fair "
+      "test "
+      "of what people-as-sensors add to the memory. **Never-seen recall** (unmatched): never-seen static "
+      "obstacles a prediction of the full predictor came within 0.4 m of before the LiDAR saw them. "
       "[95 % bootstrap CI over seeds].\n\n";
   Json all = Json::array();
   std::string overview =
-      "| scenario | seeds | never-seen eligible | AP full | AP lidar_only | AP prior | per-frame incorrect % "
-      "full | "
-      "never-seen matched recall full | … lidar_only |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+      "| scenario | seeds | never-seen eligible | AP full | AP lidar_only | AP combined | AP prior | "
+      "per-frame "
+      "incorrect % full | never-seen recall full | never-seen matched recall full | … lidar_only | … "
+      "combined "
+      "|\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   std::string detail;
   for (const auto& d : dirs) {
     const Json s = read_summary(d);
@@ -107,8 +113,10 @@ std::string write_suite_comparison(const std::vector<std::string>& dirs, const s
     overview += "| " + name + " | " + fmt(at(s, "seeds"), 0) + " | " +
                 fmt(at(at(s, "hidden"), "eligible_obstacles"), 0) + " | " +
                 fmt(at(at(occ, "full"), "ap"), 4) + " | " + fmt(at(at(occ, "lidar_only"), "ap"), 4) + " | " +
-                fmt(at(at(occ, "prior"), "ap"), 4) + " | " + fmt(at(at(s, "per_frame"), "incorrect_pct"), 1) +
-                " | " + fmt(at(rmo, "full"), 3) + " | " + fmt(at(rmo, "lidar_only"), 3) + " |\n";
+                fmt(at(at(occ, "combined"), "ap"), 4) + " | " + fmt(at(at(occ, "prior"), "ap"), 4) + " | " +
+                fmt(at(at(s, "per_frame"), "incorrect_pct"), 1) + " | " +
+                fmt(at(s, "hidden_recall_obstacles"), 3) + " | " + fmt(at(rmo, "full"), 3) + " | " +
+                fmt(at(rmo, "lidar_only"), 3) + " | " + fmt(at(rmo, "combined"), 3) + " |\n";
     row["variants"] = std::move(vars);
     all.push_back(std::move(row));
   }

@@ -17,18 +17,23 @@
 namespace crowdsight::eval {
 
 /// Version of the per-seed file format and of the protocol; part of the config hash.
-inline constexpr int kSeedFormatVersion = 3;
+inline constexpr int kSeedFormatVersion = 4;
 
 /// One predictor configuration evaluated in the batch (or the LiDAR-only baseline).
 struct Variant {
   std::string name;
   bool lidar_only = false;
+  /// Not a predictor of its own: the first variant (`full`) beside the `lidar_only` baseline of the same
+  /// frame (union of their predictions, per-cell max of their occupancy scores; eval/README.md 1, 10).
+  /// It must come after both in the variant list.
+  bool combined = false;
   predictor::PredictorDef def;
   /// m, entity footprint the occupancy costmap draws around each prediction (predictor/costmap.hpp).
   double costmap_footprint_m = predictor::CostmapDef{}.footprint_radius_m;
 };
 
-/// full, paper (PredictorDef::paper(), no costmap footprint), [no_clearing, no_fusion, no_decay, front_only, side_only,] lidar_only.
+/// full, paper (PredictorDef::paper(), no costmap footprint), [no_clearing, no_fusion, no_decay, front_only,
+/// side_only,] lidar_only, combined.
 std::vector<Variant> make_variants(const predictor::PredictorDef& base, bool ablations);
 
 /// One scored prediction of the first variant (a predictions.csv row).

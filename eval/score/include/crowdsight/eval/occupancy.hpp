@@ -52,6 +52,12 @@ double false_alarm_area(const OccupancyCounts& c, int t, double cell, std::int64
 /// Smallest t in [1, 254] with false_alarm_area(t) <= budget; 255 if none.
 int matched_threshold(const OccupancyCounts& c, double budget_m2, double cell, std::int64_t frames);
 
+/// The `combined` variant's score (eval/README.md sections 1, 10): out[i] = max(a[i], b[i]), a = the full
+/// predictor's costmap, b = the LiDAR memory's score of the same window. Throws std::invalid_argument
+/// when the sizes differ.
+void combine_scores(std::span<const std::uint8_t> a, std::span<const std::uint8_t> b,
+                    std::vector<std::uint8_t>& out);
+
 /// The evaluated cells of one frame, in a grid-aligned window around the robot that is also the
 /// costmap window handed to predictor::rasterize.
 class HiddenGrid {
@@ -67,7 +73,8 @@ class HiddenGrid {
   std::span<const Cell> cells() const { return cells_; }
   /// Adds the score of every evaluated cell (scores.size() == window cells) to `out`.
   void accumulate(std::span<const std::uint8_t> scores, OccupancyCounts& out) const;
-  /// Max score over window cells whose centre is within def.correct_radius of entity e's surface.
+  /// Max score over the evaluated cells of this frame (cells()) whose centre is within def.correct_radius
+  /// of entity e's surface: the same cells the false-alarm budget is counted on (eval/README.md 11).
   std::uint8_t peak(std::span<const std::uint8_t> scores, const sim::Frame& frame,
                     std::span<const sim::Obstacle> obstacles, EntityRef e) const;
 
@@ -78,6 +85,7 @@ class HiddenGrid {
   predictor::CostmapDef window_;
   std::vector<Cell> cells_;
   std::vector<CellTruth> truth_;
+  std::vector<char> evaluated_;  ///< per window cell: 1 = in cells_
   // Per-window-cell geometry relative to the robot, cached while pose and scan layout stay put.
   struct Geo {
     std::int32_t index;
