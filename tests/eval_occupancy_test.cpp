@@ -257,7 +257,8 @@ TEST(EvalOccupancy, CombinedIsTheCellMaxOfPredictorAndMemory) {
   def.band_width = 0.5;
   sim::Scenario sc;
   std::vector<sim::Obstacle> obstacles{circle(0, -0.75, -0.25, 0.1)};
-  const auto variants = eval::make_variants({}, false);
+  auto variants = eval::make_variants({}, false);
+  variants[0].costmap_error_sigma_m = 0.0;  // keep the sharp prediction inside its cell
   ASSERT_EQ(variants.back().name, "combined");
   const std::size_t lidar = variants.size() - 2, comb = variants.size() - 1;
   ASSERT_EQ(variants[lidar].name, "lidar_only");

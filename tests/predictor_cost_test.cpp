@@ -93,6 +93,7 @@ TEST(Costmap, ValueToNav2Cost) {
 TEST(Costmap, RasterisesGaussianMassTimesCost) {
   CostmapDef def;
   def.footprint_radius_m = 0.0;  // the point Gaussian (the footprint disc: predictor_v2_test)
+  def.error_sigma_m = 0.0;       // the filter covariance alone
   def.resolution = 0.1;
   def.width = 20;
   def.height = 10;

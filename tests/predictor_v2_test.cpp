@@ -194,6 +194,7 @@ TEST(V2Costmap, FootprintDiscAtFullCostThenTheUncertaintysFallOff) {
   p.cost = 1.0;
   cp::CostmapDef def;  // 0.05 m cells, origin -5: cell c has centre -4.975 + 0.05 c
   ASSERT_EQ(def.footprint_radius_m, 0.2);
+  def.error_sigma_m = 0.0;  // the filter covariance alone (the error sigma: the next test)
   const std::vector<cp::Prediction> ps{p};
   const cp::Costmap m = cp::rasterize(ps, def);
   EXPECT_EQ(m.at(102, 100), cp::kCostLethal);  // (0.125, 0.025): inside the 0.2 m disc, value 1
@@ -203,6 +204,22 @@ TEST(V2Costmap, FootprintDiscAtFullCostThenTheUncertaintysFallOff) {
   const cp::Costmap point = cp::rasterize(ps, def);
   EXPECT_EQ(point.at(102, 100), 10);  // m^2 = 6.5, exp(-3.25) = 0.0388
   EXPECT_EQ(point.at(105, 100), 0);   // m^2 = 30.5 > 9: beyond the cutoff
+}
+
+TEST(V2Costmap, ErrorSigmaWidensTheFallOffBeyondTheDisc) {
+  cp::Prediction p;
+  p.mean = {0.0, 0.0};
+  p.cov = 0.0025 * Eigen::Matrix2d::Identity();  // sigma 5 cm
+  p.cost = 1.0;
+  cp::CostmapDef def;  // the defaults: 0.2 m disc, error sigma 0.1 m -> S = (0.0025 + 0.01) I = 0.0125 I
+  ASSERT_EQ(def.error_sigma_m, 0.1);
+  const cp::Costmap m = cp::rasterize(std::vector<cp::Prediction>{p}, def);
+  EXPECT_EQ(m.at(102, 100), cp::kCostLethal);  // (0.125, 0.025): inside the disc
+  EXPECT_EQ(m.at(105, 100), 200);  // 0.07613 beyond the disc: m^2 = 0.4637, exp(-0.2319) = 0.7931 -> 200
+  EXPECT_EQ(m.at(106, 100), 134);  // 0.12596 beyond: m^2 = 1.2693, exp(-0.6346) = 0.5301 -> 134
+  EXPECT_EQ(m.at(108, 100), 33);   // (0.425, 0.025), 0.22573 beyond: m^2 = 4.0765, exp(-2.0382) = 0.1303
+  def.error_sigma_m = -1.0;        // negative or non-finite: no added error, as error_sigma_m = 0
+  EXPECT_EQ(cp::rasterize(std::vector<cp::Prediction>{p}, def).at(105, 100), 79);
 }
 
 namespace {

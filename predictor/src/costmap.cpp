@@ -31,7 +31,8 @@ void rasterize_into(std::span<const Prediction> predictions, const CostmapDef& d
   touched.assign(n, 0);
   for (const Prediction& p : predictions) {
     if (!p.mean.allFinite() || !p.cov.allFinite() || !std::isfinite(p.cost)) continue;
-    const Eigen::Matrix2d cov = 0.5 * (p.cov + p.cov.transpose());
+    const double es = std::isfinite(def.error_sigma_m) ? std::max(def.error_sigma_m, 0.0) : 0.0;
+    const Eigen::Matrix2d cov = 0.5 * (p.cov + p.cov.transpose()) + es * es * Eigen::Matrix2d::Identity();
     const Eigen::LLT<Eigen::Matrix2d> llt(cov);
     if (llt.info() != Eigen::Success) continue;
     const Eigen::Matrix2d info = llt.solve(Eigen::Matrix2d::Identity());

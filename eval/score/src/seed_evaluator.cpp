@@ -17,10 +17,12 @@ namespace crowdsight::eval {
 std::vector<Variant> make_variants(const predictor::PredictorDef& base, bool ablations) {
   std::vector<Variant> v;
   v.push_back({"full", false, false, base});
-  // The paper's pipeline as reproduced before v2 (issue 11), costmap without the entity footprint.
+  // The paper's pipeline as reproduced before v2 (issue 11), costmap without the entity footprint or the
+  // error sigma (the pre-v2 point Gaussian of the filter covariance).
   {
     Variant paper{"paper", false, false, predictor::PredictorDef::paper()};
     paper.costmap_footprint_m = 0.0;
+    paper.costmap_error_sigma_m = 0.0;
     v.push_back(std::move(paper));
   }
   if (ablations) {
@@ -167,6 +169,7 @@ void SeedEvaluator::score(std::size_t v, const sim::Frame& frame,
   } else {
     predictor::CostmapDef window = m.grid.window();
     window.footprint_radius_m = m.variants[v].costmap_footprint_m;
+    window.error_sigma_m = m.variants[v].costmap_error_sigma_m;
     predictor::rasterize_into(preds, window, m.costmap);
     sc = m.costmap.cells;
   }

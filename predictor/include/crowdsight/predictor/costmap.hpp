@@ -25,9 +25,14 @@ struct CostmapDef {
   double origin_y = -5.0;     ///< m, world y of the lower-left corner of cell (0, 0)
   double cutoff_sigma = 3.0;  ///< Mahalanobis radius beyond which a prediction adds nothing
   /// m, radius of the predicted entity's footprint (a person's 0.2 m; 0 = the pre-v2 point Gaussian). The
-  /// Gaussian of the mean's uncertainty is evaluated at the footprint disc's nearest point to the cell centre:
-  /// full cost inside the disc, the uncertainty's fall-off outside it (issue 11).
+  /// Gaussian of the mean's uncertainty is evaluated at the footprint disc's nearest point to the cell
+  /// centre: full cost inside the disc, the uncertainty's fall-off outside it (issue 11).
   double footprint_radius_m = 0.2;
+  /// m, isotropic standard deviation added to every prediction's covariance when rasterising (issue 11): the
+  /// position error of a people-as-sensors estimate beyond the filter's own uncertainty (`cov`, 4–5 cm after
+  /// fusion). 0.1 m = the mean error of correct predictions on paper.yaml (agent 0.118 m, obstacle 0.074 m,
+  /// README); 0 = the filter covariance alone (pre-v2). Measured in predictor/README.md's choices table.
+  double error_sigma_m = 0.1;
   double lethal_value =
       0.95;  ///< value (Gaussian peak-normalised mass x cost) at or above which a cell is lethal
   std::uint8_t fill = kCostFree;  ///< cost of cells no prediction touches (kCostUnknown for "no information")
@@ -44,13 +49,14 @@ struct Costmap {
 /// [0, 252] (253 "inscribed" is reserved for robot-footprint inflation, which is not the predictor's job).
 std::uint8_t value_to_cost(double v, double lethal_value);
 
-/// value(cell centre q) = max over predictions of cost * exp(-0.5 * d^T cov^-1 d), d = (q - mean) shrunk
+/// value(cell centre q) = max over predictions of cost * exp(-0.5 * d^T S^-1 d), S = cov + error_sigma_m^2 I,
+/// d = (q - mean) shrunk
 /// towards the mean by the footprint: d = (q - mean) * max(0, 1 - footprint_radius_m / |q - mean|) (the
 /// vector from the footprint disc's nearest point to q; 0 inside the disc). For an isotropic cov this is the
 /// max of the Gaussian over the disc (the disc "convolved" with the uncertainty by a max). Cells keep `fill`
-/// where no prediction reaches (Mahalanobis distance of the shrunk d > cutoff_sigma). Predictions with a non-positive-definite or
-/// non-finite covariance are skipped. Throws std::invalid_argument for a def with non-positive size or
-/// resolution.
+/// where no prediction reaches (Mahalanobis distance of the shrunk d > cutoff_sigma). Predictions with a
+/// non-positive-definite or non-finite covariance are skipped. Throws std::invalid_argument for a def with
+/// non-positive size or resolution.
 Costmap rasterize(std::span<const Prediction> predictions, const CostmapDef& def);
 /// The same into `out`, reusing its storage (for callers that rasterize every frame).
 void rasterize_into(std::span<const Prediction> predictions, const CostmapDef& def, Costmap& out);

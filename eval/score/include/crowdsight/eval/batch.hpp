@@ -30,6 +30,8 @@ struct Variant {
   predictor::PredictorDef def;
   /// m, entity footprint the occupancy costmap draws around each prediction (predictor/costmap.hpp).
   double costmap_footprint_m = predictor::CostmapDef{}.footprint_radius_m;
+  /// m, error sigma the occupancy costmap adds to each prediction's covariance (predictor/costmap.hpp).
+  double costmap_error_sigma_m = predictor::CostmapDef{}.error_sigma_m;
 };
 
 /// full, paper (PredictorDef::paper(), no costmap footprint), [no_clearing, no_fusion, no_decay, front_only,
