@@ -396,20 +396,22 @@ TEST(MapComponents, ScoredAsOneObstacleSeenWhenAnyPartIsAndAtTheNearestPart) {
   EXPECT_EQ(disc_static_cells(g), 0);
   g.obstacle_seen[static_cast<std::size_t>(disc)] = false;
   EXPECT_GT(disc_static_cells(g), 10);
-  // The peak score of the entity looks near every part, not only the first.
-  eval::HiddenGrid grid(def);
-  grid.build(f, obs);
-  const auto& w = grid.window();
-  const auto peak_with_one_cell_at = [&](Vec2 p) {
+  // The peak score of the entity looks near every part, not only the first, on the evaluated cells only
+  // (eval/README.md 11): here in frame g, where the whole disc is unseen.
+  const auto peak_with_one_cell_at = [&](const sim::Frame& fr, Vec2 p) {
+    eval::HiddenGrid grid(def);
+    grid.build(fr, obs);
+    const auto& w = grid.window();
     std::vector<std::uint8_t> scores(static_cast<std::size_t>(w.width) * w.height, 0);
     const int q = static_cast<int>(std::floor((p.x() - w.origin_x) / w.resolution));
     const int r = static_cast<int>(std::floor((p.y() - w.origin_y) / w.resolution));
     scores[static_cast<std::size_t>(r * w.width + q)] = 200;
-    return static_cast<int>(grid.peak(scores, f, obs, {eval::EntityKind::Obstacle, disc}));
+    return static_cast<int>(grid.peak(scores, fr, obs, {eval::EntityKind::Obstacle, disc}));
   };
-  EXPECT_EQ(peak_with_one_cell_at(Vec2(2.02, 2.72)), 200);  // 0.1-0.2 m north of the disc
-  EXPECT_EQ(peak_with_one_cell_at(Vec2(2.02, 1.28)), 200);  // ... south
-  EXPECT_EQ(peak_with_one_cell_at(Vec2(2.02, 3.52)), 0);    // about 0.9 m away
+  EXPECT_EQ(peak_with_one_cell_at(g, Vec2(2.02, 2.72)), 200);  // 0.1-0.2 m north of the disc, in its shadow
+  EXPECT_EQ(peak_with_one_cell_at(g, Vec2(2.02, 1.52)), 200);  // inside its south edge, behind the return
+  EXPECT_EQ(peak_with_one_cell_at(g, Vec2(2.02, 3.52)), 0);    // about 0.9 m away
+  EXPECT_EQ(peak_with_one_cell_at(g, Vec2(2.02, 1.28)), 0);    // south of it, in front: visible, no budget
 }
 
 TEST(MapComponents, APhotographIsRefusedUnlessAThresholdIsGiven) {
