@@ -4,7 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <queue>
+#include <functional>
 #include <utility>
 
 namespace crowdsight::sim::detail {
@@ -179,17 +179,25 @@ bool NavigationGrid::plan(const Vec2& start, const Vec2& goal, std::vector<Vec2>
     return static_cast<float>(kHeuristicWeight *
                               (std::max(dx, dy) + (std::sqrt(2.0) - 1.0) * std::min(dx, dy)));
   };
-  using Item = std::pair<float, int>;  // (f, cell): ties broken by cell index, deterministic
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
+  // Open list: a binary min-heap on (f, cell), ties broken by cell index (deterministic); the same
+  // std::push_heap / std::pop_heap a std::priority_queue does, on a buffer kept between searches.
+  std::vector<std::pair<float, int>>& open = open_;
+  open.clear();
+  const std::greater<std::pair<float, int>> later;
+  auto push = [&](float f, int cell) {
+    open.emplace_back(f, cell);
+    std::push_heap(open.begin(), open.end(), later);
+  };
   g_[static_cast<std::size_t>(s)] = 0.0f;
   parent_[static_cast<std::size_t>(s)] = -1;
   seen_[static_cast<std::size_t>(s)] = stamp_;
-  open.push({h(s), s});
+  push(h(s), s);
   constexpr float kDiag = 1.41421356f;
   bool found = false;
   while (!open.empty()) {
-    const int c = open.top().second;
-    open.pop();
+    std::pop_heap(open.begin(), open.end(), later);
+    const int c = open.back().second;
+    open.pop_back();
     if (closed_[static_cast<std::size_t>(c)] == stamp_) continue;
     closed_[static_cast<std::size_t>(c)] = stamp_;
     if (c == t) {
@@ -215,7 +223,7 @@ bool NavigationGrid::plan(const Vec2& start, const Vec2& goal, std::vector<Vec2>
         seen_[ju] = stamp_;
         g_[ju] = g;
         parent_[ju] = c;
-        open.push({g + h(j), j});
+        push(g + h(j), j);
       }
   }
   if (!found) return false;

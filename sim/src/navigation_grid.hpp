@@ -8,6 +8,7 @@
 #include <crowdsight/sim/world.hpp>
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace crowdsight::sim::detail {
@@ -48,6 +49,7 @@ class NavigationGrid {
   std::vector<std::uint32_t> seen_, closed_;
   std::uint32_t stamp_ = 0;
   std::vector<int> cells_;
+  std::vector<std::pair<float, int>> open_;
 };
 
 }  // namespace crowdsight::sim::detail

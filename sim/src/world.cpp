@@ -73,6 +73,30 @@ struct Walker {
   double immobile = 0.0;  // s
 };
 
+/// Reorders a[0, n) so that a[0, k) are its k smallest elements in ascending order (as
+/// std::partial_sort does: the elements are distinct); the rest is left in any order.
+void keep_smallest(std::pair<double, int>* a, std::size_t n, std::size_t k) {
+  if (k == 0) return;
+  auto less = [](const std::pair<double, int>& u, const std::pair<double, int>& v) {
+    return u.first < v.first || (u.first == v.first && u.second < v.second);
+  };
+  std::size_t m = 1;  // a[0, m) is sorted and holds the smallest of a[0, j)
+  for (std::size_t j = 1; j < n; ++j) {
+    const std::pair<double, int> x = a[j];
+    std::size_t i;
+    if (m < k) {
+      a[j] = a[m];  // a[m] (not yet in the sorted prefix) takes x's place
+      i = m++;
+    } else {
+      if (!less(x, a[k - 1])) continue;
+      a[j] = a[k - 1];
+      i = k - 1;
+    }
+    for (; i > 0 && less(x, a[i - 1]); --i) a[i] = a[i - 1];
+    a[i] = x;
+  }
+}
+
 /// Uniform grid for perception queries (faster than b2World::QueryAABB on the dynamic tree here:
 /// people are re-binned by a counting sort each step, static obstacles are binned once by extent).
 /// Results come out in a fixed order (cell by cell, then by id): deterministic.
@@ -94,7 +118,8 @@ class PerceptionGrid {
     if (static_cast<std::size_t>(obstacle) >= stamp_.size())
       stamp_.resize(static_cast<std::size_t>(obstacle) + 1, 0);
   }
-  void set_people(const std::vector<PersonState>& people) {
+  /// Bins the people; with `packed`, also copies them in cell order for the velocity models' scan.
+  void set_people(const std::vector<PersonState>& people, bool packed = false) {
     std::fill(start_.begin(), start_.end(), 0);
     cell_of_.resize(people.size());
     for (std::size_t i = 0; i < people.size(); ++i) {
@@ -106,7 +131,55 @@ class PerceptionGrid {
     items_.resize(people.size());
     fill_ = start_;
     for (std::size_t i = 0; i < people.size(); ++i) items_[fill_[cell_of_[i]]++] = static_cast<int>(i);
+    if (!packed) return;
+    const std::size_t n = people.size();
+    px_.resize(n), py_.resize(n), pr_.resize(n), standing_.resize(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      const PersonState& p = people[static_cast<std::size_t>(items_[k])];
+      px_[k] = p.position.x();
+      py_[k] = p.position.y();
+      pr_[k] = p.present ? p.radius : -1.0;
+      standing_[k] = p.stationary;
+    }
   }
+
+  // --- The velocity models' scan (gather()): the cells of a box row by row; a row's people are
+  // contiguous in cell order, [row_begin, row_end), packed in px/py/pr/id/standing (set_people with
+  // `packed`); static obstacles per cell, each reported once per query (first_visit).
+  struct CellBox {
+    int x0, y0, x1, y1;
+  };
+  CellBox cells(const Vec2& lo, const Vec2& hi, double pad) const {
+    CellBox b;
+    range(lo - Vec2(pad, pad), hi + Vec2(pad, pad), b.x0, b.y0, b.x1, b.y1);
+    return b;
+  }
+  std::size_t cell_begin(int x, int y) const { return start_[index(x, y)]; }
+  std::size_t cell_end(int x, int y) const { return start_[index(x, y) + 1]; }
+  const std::vector<int>& statics(int x, int y) const { return static_[index(x, y)]; }
+  /// The columns [x0, x1] of row y whose people may lie within `radius` of (px, py): the cells the
+  /// disc covers in the row's band (widened by a rounding margin; the border rows' bands extend to
+  /// infinity, as people outside the grid are binned into its border cells).
+  void row_span(int y, double px, double py, double radius, int& x0, int& x1) const {
+    const double band_lo = y == 0 ? -1e300 : origin_.y() + y * cell_;
+    const double band_hi = y == ny_ - 1 ? 1e300 : origin_.y() + (y + 1) * cell_;
+    const double dy = py < band_lo ? band_lo - py : py > band_hi ? py - band_hi : 0.0;
+    const double h = std::sqrt(std::max(radius * radius - dy * dy, 0.0)) * (1.0 + 1e-9) + 1e-9;
+    x0 = cx(px - h), x1 = cx(px + h);
+  }
+  void new_query() { ++query_; }
+  bool first_visit(int obstacle) {
+    auto& st = stamp_[static_cast<std::size_t>(obstacle)];
+    if (st == query_) return false;
+    st = query_;
+    return true;
+  }
+  const double* px() const { return px_.data(); }
+  const double* py() const { return py_.data(); }
+  const double* pr() const { return pr_.data(); }
+  const int* id() const { return items_.data(); }
+  const std::uint8_t* standing() const { return standing_.data(); }
+
   /// Tags of the people whose centre lies in [lo - pad, hi + pad] cells and the obstacles binned
   /// into the cells of [lo, hi].
   void query(const Vec2& lo, const Vec2& hi, double pad, std::vector<std::uintptr_t>& out) {
@@ -146,6 +219,8 @@ class PerceptionGrid {
   std::vector<std::vector<int>> static_;
   std::vector<std::size_t> start_, fill_, cell_of_;
   std::vector<int> items_;
+  std::vector<double> px_, py_, pr_;  // packed people (cell order): centre, radius (< 0: absent)
+  std::vector<std::uint8_t> standing_;
   std::vector<std::uint64_t> stamp_;
   std::uint64_t query_ = 0;
 };
@@ -174,11 +249,8 @@ struct World::Impl {
   detail::NavigationGrid nav;
   WalkerStats stats;
   std::vector<detail::Neighbor> neighbors;  // velocity models' scratch
-  std::vector<std::pair<double, int>> near;
-  struct Compact {
-    double x, y, r;
-  };
-  std::vector<Compact> compact;  // the snapshot's positions and radii, packed for gather()
+  std::vector<std::pair<double, int>> near;  // gather()'s people in range: (squared distance, id)
+  std::vector<std::pair<std::size_t, detail::ObstaclePoint>> standing_points;  // gather(), one row
   std::vector<detail::ObstaclePoint> obstacle_points;
   std::vector<detail::OrcaLine> orca_lines;
   double max_person_radius = 0.0;
@@ -711,37 +783,65 @@ struct World::Impl {
 
   /// People and obstacle surfaces within `range` of walker i (surface distance), for the velocity
   /// models: the `max_neighbors` nearest people by centre distance (ties by id), every obstacle.
+  /// The cells of the query box are scanned row by row: a row's people are contiguous in the grid's
+  /// packed arrays and filtered without branches; obstacle points (standing people with
+  /// `standing_as_obstacles`, then the static obstacles, cell by cell) come out in cell order.
   void gather(std::size_t i, double range, int max_neighbors, bool standing_as_obstacles = false) {
     const PersonState& me = snapshot[i];
     const double reach = range + me.radius;
-    query.tags.clear();
-    grid.query(me.position - Vec2(reach, reach), me.position + Vec2(reach, reach), max_person_radius,
-               query.tags);
-    near.clear();
+    const double mx = me.position.x(), my = me.position.y();
+    const int my_id = me.id;
+    const auto box =
+        grid.cells(me.position - Vec2(reach, reach), me.position + Vec2(reach, reach), max_person_radius);
+    grid.new_query();
+    const double* px = grid.px();
+    const double* py = grid.py();
+    const double* pr = grid.pr();
+    const int* pid = grid.id();
+    const std::uint8_t* standing = grid.standing();
+    if (near.size() < snapshot.size()) near.resize(snapshot.size());
+    std::pair<double, int>* out = near.data();
+    std::size_t n_near = 0;
     obstacle_points.clear();
-    for (const std::uintptr_t t : query.tags) {
-      const int id = tag_id(t);
-      if (tag_kind(t) == kTagPerson) {
-        if (id == me.id) continue;
-        const Compact& o = compact[static_cast<std::size_t>(id)];  // (x, y, radius; < 0: absent)
-        const double lim = reach + o.r;
-        const double ex = o.x - me.position.x(), ey = o.y - me.position.y();
+    // People can only be kept inside the circle of radius reach + max_person_radius: each row's
+    // people are read from the cells that circle covers in the row (the obstacles from all cells).
+    const double reach_people = reach + max_person_radius;
+    for (int y = box.y0; y <= box.y1; ++y) {
+      int px0, px1;
+      grid.row_span(y, mx, my, reach_people, px0, px1);
+      px0 = std::max(px0, box.x0), px1 = std::min(px1, box.x1);
+      const std::size_t b = grid.cell_begin(px0, y), e = px1 >= px0 ? grid.cell_end(px1, y) : b;
+      standing_points.clear();
+      for (std::size_t k = b; k < e; ++k) {
+        const double ex = px[k] - mx, ey = py[k] - my;
         const double d2 = ex * ex + ey * ey;
-        if (d2 > lim * lim || o.r < 0) continue;
-        if (standing_as_obstacles && snapshot[static_cast<std::size_t>(id)].stationary) {
+        const double lim = reach + pr[k];
+        bool keep = !(d2 > lim * lim) & !(pr[k] < 0) & (pid[k] != my_id);
+        if (keep && standing_as_obstacles && standing[k]) {
           const double dn = std::sqrt(d2);  // > 0: the same id was skipped
-          const Vec2 c(o.x, o.y);
-          obstacle_points.push_back({c + (me.position - c) * (o.r / std::max(dn, 1e-9)), -1});
-          continue;
+          const Vec2 c(px[k], py[k]);
+          standing_points.emplace_back(
+              k, detail::ObstaclePoint{c + (me.position - c) * (pr[k] / std::max(dn, 1e-9)), -1});
+          keep = false;
         }
-        near.emplace_back(d2, id);
-      } else if (tag_kind(t) == kTagObstacle) {
-        const Obstacle& o = obstacles[static_cast<std::size_t>(id)];
-        if ((o.bound_center - me.position).norm() > reach + o.bound_radius) continue;
-        detail::ObstaclePoint op;
-        if (detail::surface_distance(o.shape, o.outline, me.position, &op.surface) > reach) continue;
-        op.obstacle = id;
-        obstacle_points.push_back(op);
+        out[n_near] = {d2, pid[k]};
+        n_near += keep;
+      }
+      std::size_t next_standing = 0;
+      for (int x = box.x0; x <= box.x1; ++x) {
+        for (const std::size_t end = grid.cell_end(x, y);
+             next_standing < standing_points.size() && standing_points[next_standing].first < end;
+             ++next_standing)
+          obstacle_points.push_back(standing_points[next_standing].second);
+        for (const int id : grid.statics(x, y)) {
+          if (!grid.first_visit(id)) continue;
+          const Obstacle& o = obstacles[static_cast<std::size_t>(id)];
+          if ((o.bound_center - me.position).norm() > reach + o.bound_radius) continue;
+          detail::ObstaclePoint op;
+          if (detail::surface_distance(o.shape, o.outline, me.position, &op.surface) > reach) continue;
+          op.obstacle = id;
+          obstacle_points.push_back(op);
+        }
       }
     }
     const Vec2 d = me.position - robot_pos();
@@ -749,11 +849,11 @@ struct World::Impl {
     if (n > 1e-9 && n - scenario.robot.radius < reach)
       obstacle_points.push_back({robot_pos() + d * (scenario.robot.radius / n), -1});
     // The nearest max_neighbors by (squared distance, id): a fixed order for the models.
-    const std::size_t k = std::min(near.size(), static_cast<std::size_t>(std::max(max_neighbors, 0)));
-    std::partial_sort(near.begin(), near.begin() + static_cast<std::ptrdiff_t>(k), near.end());
+    const std::size_t k = std::min(n_near, static_cast<std::size_t>(std::max(max_neighbors, 0)));
+    keep_smallest(out, n_near, k);
     neighbors.clear();
     for (std::size_t j = 0; j < k; ++j) {
-      const PersonState& o = snapshot[static_cast<std::size_t>(near[j].second)];
+      const PersonState& o = snapshot[static_cast<std::size_t>(out[j].second)];
       neighbors.push_back({o.position, o.velocity, o.radius, o.id});
     }
   }
@@ -816,13 +916,7 @@ struct World::Impl {
   void step_once() {
     const double dt = scenario.dt;
     snapshot = people;
-    grid.set_people(snapshot);
-    if (scenario.walker.model != WalkerModelKind::Reactive) {
-      compact.resize(snapshot.size());
-      for (std::size_t k = 0; k < snapshot.size(); ++k)
-        compact[k] = {snapshot[k].position.x(), snapshot[k].position.y(),
-                      snapshot[k].present ? snapshot[k].radius : -1.0};
-    }
+    grid.set_people(snapshot, scenario.walker.model != WalkerModelKind::Reactive);
     for (std::size_t k = 0; k < replay.size(); ++k) {  // kinematic: reach the next sample point
       const std::size_t i = n_simulated + k;
       if (people[i].present) {
