@@ -133,15 +133,22 @@ class PerceptionGrid {
     for (std::size_t i = 0; i < people.size(); ++i) items_[fill_[cell_of_[i]]++] = static_cast<int>(i);
     if (!packed) return;
     const std::size_t n = people.size();
-    px_.resize(n), py_.resize(n), pr_.resize(n), standing_.resize(n);
+    px_.resize(n), py_.resize(n), pr_.resize(n), standing_.resize(n), packed_of_.resize(n);
+    any_standing_ = false;
     for (std::size_t k = 0; k < n; ++k) {
-      const PersonState& p = people[static_cast<std::size_t>(items_[k])];
-      px_[k] = p.position.x();
+      const auto i = static_cast<std::size_t>(items_[k]);
+      const PersonState& p = people[i];
+      // An absent person is parked out of every disc (its squared distance overflows to inf).
+      px_[k] = p.present ? p.position.x() : kFarAway;
       py_[k] = p.position.y();
-      pr_[k] = p.present ? p.radius : -1.0;
+      pr_[k] = p.radius;
       standing_[k] = p.stationary;
+      any_standing_ = any_standing_ || (p.present && p.stationary);
+      packed_of_[i] = k;
     }
   }
+  /// Far enough that every squared distance to it is inf: never within a query disc.
+  static constexpr double kFarAway = 1e300;
 
   // --- The velocity models' scan (gather()): the cells of a box row by row; a row's people are
   // contiguous in cell order, [row_begin, row_end), packed in px/py/pr/id/standing (set_people with
@@ -174,11 +181,13 @@ class PerceptionGrid {
     st = query_;
     return true;
   }
-  const double* px() const { return px_.data(); }
+  double* px() { return px_.data(); }
   const double* py() const { return py_.data(); }
   const double* pr() const { return pr_.data(); }
   const int* id() const { return items_.data(); }
   const std::uint8_t* standing() const { return standing_.data(); }
+  std::size_t packed_of(std::size_t person) const { return packed_of_[person]; }
+  bool any_standing() const { return any_standing_; }
 
   /// Tags of the people whose centre lies in [lo - pad, hi + pad] cells and the obstacles binned
   /// into the cells of [lo, hi].
@@ -219,8 +228,10 @@ class PerceptionGrid {
   std::vector<std::vector<int>> static_;
   std::vector<std::size_t> start_, fill_, cell_of_;
   std::vector<int> items_;
-  std::vector<double> px_, py_, pr_;  // packed people (cell order): centre, radius (< 0: absent)
+  std::vector<double> px_, py_, pr_;  // packed people (cell order): centre (absent: kFarAway), radius
   std::vector<std::uint8_t> standing_;
+  std::vector<std::size_t> packed_of_;  // person index -> packed index
+  bool any_standing_ = false;           // a present standing person among the packed
   std::vector<std::uint64_t> stamp_;
   std::uint64_t query_ = 0;
 };
@@ -790,11 +801,10 @@ struct World::Impl {
     const PersonState& me = snapshot[i];
     const double reach = range + me.radius;
     const double mx = me.position.x(), my = me.position.y();
-    const int my_id = me.id;
     const auto box =
         grid.cells(me.position - Vec2(reach, reach), me.position + Vec2(reach, reach), max_person_radius);
     grid.new_query();
-    const double* px = grid.px();
+    double* px = grid.px();
     const double* py = grid.py();
     const double* pr = grid.pr();
     const int* pid = grid.id();
@@ -802,6 +812,15 @@ struct World::Impl {
     if (near.size() < snapshot.size()) near.resize(snapshot.size());
     std::pair<double, int>* out = near.data();
     std::size_t n_near = 0;
+    // How many kept people are within two inner radii: when one holds max_neighbors, only those
+    // need to be ranked (the nearest max_neighbors are all in it).
+    const double inner1 = 0.25 * reach * reach, inner2 = 0.5 * reach * reach;
+    std::size_t n_inner1 = 0, n_inner2 = 0;
+    // The walker itself is parked far away during its own scan (restored below).
+    const std::size_t self = grid.packed_of(i);
+    const double self_x = px[self];
+    px[self] = PerceptionGrid::kFarAway;
+    const bool split_standing = standing_as_obstacles && grid.any_standing();
     obstacle_points.clear();
     // People can only be kept inside the circle of radius reach + max_person_radius: each row's
     // people are read from the cells that circle covers in the row (the obstacles from all cells).
@@ -816,8 +835,8 @@ struct World::Impl {
         const double ex = px[k] - mx, ey = py[k] - my;
         const double d2 = ex * ex + ey * ey;
         const double lim = reach + pr[k];
-        bool keep = !(d2 > lim * lim) & !(pr[k] < 0) & (pid[k] != my_id);
-        if (keep && standing_as_obstacles && standing[k]) {
+        bool keep = !(d2 > lim * lim);
+        if (split_standing && keep && standing[k]) {
           const double dn = std::sqrt(d2);  // > 0: the same id was skipped
           const Vec2 c(px[k], py[k]);
           standing_points.emplace_back(
@@ -826,6 +845,8 @@ struct World::Impl {
         }
         out[n_near] = {d2, pid[k]};
         n_near += keep;
+        n_inner1 += keep & (d2 <= inner1);
+        n_inner2 += keep & (d2 <= inner2);
       }
       std::size_t next_standing = 0;
       for (int x = box.x0; x <= box.x1; ++x) {
@@ -844,12 +865,22 @@ struct World::Impl {
         }
       }
     }
+    px[self] = self_x;
     const Vec2 d = me.position - robot_pos();
     const double n = d.norm();
     if (n > 1e-9 && n - scenario.robot.radius < reach)
       obstacle_points.push_back({robot_pos() + d * (scenario.robot.radius / n), -1});
     // The nearest max_neighbors by (squared distance, id): a fixed order for the models.
     const std::size_t k = std::min(n_near, static_cast<std::size_t>(std::max(max_neighbors, 0)));
+    if (k > 0 && n_inner2 >= k) {
+      const double inner = n_inner1 >= k ? inner1 : inner2;
+      std::size_t m = 0;
+      for (std::size_t j = 0; j < n_near; ++j) {
+        out[m] = out[j];
+        m += out[j].first <= inner;
+      }
+      n_near = m;
+    }
     keep_smallest(out, n_near, k);
     neighbors.clear();
     for (std::size_t j = 0; j < k; ++j) {
