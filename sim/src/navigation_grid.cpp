@@ -44,6 +44,12 @@ void NavigationGrid::build(const Bounds& bounds, const std::vector<Obstacle>& ob
         if (surface_distance(o.shape, o.outline, centre(y * nx_ + x)) < inflate) blocked_[i] = 1;
       }
   }
+  // A copy with a blocked border one cell wide, for line_of_sight().
+  padded_.assign(static_cast<std::size_t>(nx_ + 2) * static_cast<std::size_t>(ny_ + 2), 1);
+  for (int y = 0; y < ny_; ++y)
+    for (int x = 0; x < nx_; ++x)
+      padded_[static_cast<std::size_t>((y + 1) * (nx_ + 2) + x + 1)] =
+          blocked_[static_cast<std::size_t>(y * nx_ + x)];
   // Connected components of the free cells (8-connected like A*, same corner rule).
   label_.assign(n, -1);
   int next = 0;
@@ -139,6 +145,30 @@ bool NavigationGrid::line_of_sight(const Vec2& a, const Vec2& b) const {
   double ny = dy != 0 ? (dy > 0 ? (y + 1 - fy) : (fy - y)) * ddy : inf;
   bool leaving = true;  // still inside the blocked zone around the start
   const int max_cells = std::abs(tx - x) + std::abs(ty - y) + 1;
+  if (std::min(x, tx) >= 0 && std::max(x, tx) < nx_ && std::min(y, ty) >= 0 && std::max(y, ty) < ny_) {
+    // Both ends in the grid: every cell visited is in the padded copy (the traversal moves
+    // monotonically towards the end and overshoots it by at most one cell per axis), so no bounds
+    // tests; the index follows the steps.
+    const int w = nx_ + 2;
+    std::size_t i = static_cast<std::size_t>((y + 1) * w + (x + 1));
+    const std::size_t target = static_cast<std::size_t>((ty + 1) * w + (tx + 1));
+    const std::ptrdiff_t step_x = sx, step_y = static_cast<std::ptrdiff_t>(sy) * w;
+    for (int c = 0; c < max_cells; ++c) {
+      if (!padded_[i])
+        leaving = false;
+      else if (!leaving)
+        return false;
+      if (i == target) break;
+      if (nx < ny) {
+        nx += ddx;
+        i += static_cast<std::size_t>(step_x);
+      } else {
+        ny += ddy;
+        i += static_cast<std::size_t>(step_y);
+      }
+    }
+    return !leaving;
+  }
   for (int c = 0; c < max_cells; ++c) {
     const bool blocked =
         x < 0 || y < 0 || x >= nx_ || y >= ny_ || blocked_[static_cast<std::size_t>(y * nx_ + x)];
@@ -173,8 +203,8 @@ bool NavigationGrid::plan(const Vec2& start, const Vec2& goal, std::vector<Vec2>
     stamp_ = 1;
   }
   const int tx = t % nx_, ty = t / nx_;
-  auto h = [&](int i) {
-    const int dx = std::abs(i % nx_ - tx), dy = std::abs(i / nx_ - ty);
+  auto h = [&](int x, int y) {
+    const int dx = std::abs(x - tx), dy = std::abs(y - ty);
     // Weighted A* (x kHeuristicWeight): far fewer expansions; string-pulling removes the detours.
     return static_cast<float>(kHeuristicWeight *
                               (std::max(dx, dy) + (std::sqrt(2.0) - 1.0) * std::min(dx, dy)));
@@ -191,7 +221,7 @@ bool NavigationGrid::plan(const Vec2& start, const Vec2& goal, std::vector<Vec2>
   g_[static_cast<std::size_t>(s)] = 0.0f;
   parent_[static_cast<std::size_t>(s)] = -1;
   seen_[static_cast<std::size_t>(s)] = stamp_;
-  push(h(s), s);
+  push(h(s % nx_, s / nx_), s);
   constexpr float kDiag = 1.41421356f;
   bool found = false;
   while (!open.empty()) {
@@ -223,7 +253,7 @@ bool NavigationGrid::plan(const Vec2& start, const Vec2& goal, std::vector<Vec2>
         seen_[ju] = stamp_;
         g_[ju] = g;
         parent_[ju] = c;
-        push(g + h(j), j);
+        push(g + h(x, y), j);
       }
   }
   if (!found) return false;

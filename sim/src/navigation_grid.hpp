@@ -42,6 +42,7 @@ class NavigationGrid {
   double cell_ = 0.1;
   int nx_ = 0, ny_ = 0;
   std::vector<std::uint8_t> blocked_;
+  std::vector<std::uint8_t> padded_;  // blocked_ with a blocked border one cell wide
   std::vector<int> label_;
   // A* scratch (stamped so that nothing is cleared between searches).
   std::vector<float> g_;

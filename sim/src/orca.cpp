@@ -116,7 +116,8 @@ std::size_t orca_solve(const std::vector<OrcaLine>& lines, std::size_t hard, dou
   // violated line i (in order), maximise the progress into it subject to the hard lines and to
   // "no worse than line i" bisectors with the soft lines before it.
   double distance = 0.0;
-  std::vector<OrcaLine> proj;
+  thread_local std::vector<OrcaLine> proj;  // scratch kept between calls: no allocation per walker
+  proj.clear();
   for (std::size_t i = std::max(fail, hard); i < lines.size(); ++i) {
     const OrcaLine& L = lines[i];
     if (det(L.direction, L.point - result) <= distance) continue;

@@ -163,7 +163,19 @@ class PerceptionGrid {
   }
   std::size_t cell_begin(int x, int y) const { return start_[index(x, y)]; }
   std::size_t cell_end(int x, int y) const { return start_[index(x, y) + 1]; }
-  const std::vector<int>& statics(int x, int y) const { return static_[index(x, y)]; }
+  /// After the last add_static(): the obstacles of all cells in one array, cell by cell, so that a
+  /// row's cells [x0, x1] are the contiguous range [statics_begin(x0, y), statics_end(x1, y)).
+  void pack_statics() {
+    static_start_.assign(static_.size() + 1, 0);
+    static_items_.clear();
+    for (std::size_t c = 0; c < static_.size(); ++c) {
+      static_items_.insert(static_items_.end(), static_[c].begin(), static_[c].end());
+      static_start_[c + 1] = static_items_.size();
+    }
+  }
+  std::size_t statics_begin(int x, int y) const { return static_start_[index(x, y)]; }
+  std::size_t statics_end(int x, int y) const { return static_start_[index(x, y) + 1]; }
+  const int* statics() const { return static_items_.data(); }
   /// The columns [x0, x1] of row y whose people may lie within `radius` of (px, py): the cells the
   /// disc covers in the row's band (widened by a rounding margin; the border rows' bands extend to
   /// infinity, as people outside the grid are binned into its border cells).
@@ -226,6 +238,8 @@ class PerceptionGrid {
   double cell_ = 1.0;
   int nx_ = 1, ny_ = 1;
   std::vector<std::vector<int>> static_;
+  std::vector<std::size_t> static_start_;  // pack_statics(): static_ flattened
+  std::vector<int> static_items_;
   std::vector<std::size_t> start_, fill_, cell_of_;
   std::vector<int> items_;
   std::vector<double> px_, py_, pr_;  // packed people (cell order): centre (absent: kFarAway), radius
@@ -260,7 +274,9 @@ struct World::Impl {
   detail::NavigationGrid nav;
   WalkerStats stats;
   std::vector<detail::Neighbor> neighbors;  // velocity models' scratch
-  std::vector<std::pair<double, int>> near;  // gather()'s people in range: (squared distance, id)
+  std::vector<std::pair<double, int>> near;  // gather()'s people to rank: (squared distance, id)
+  std::vector<double> kept_d2;               // gather()'s people in range: squared distance,
+  std::vector<std::uint32_t> kept_at;        // and packed index in the grid
   std::vector<std::pair<std::size_t, detail::ObstaclePoint>> standing_points;  // gather(), one row
   std::vector<detail::ObstaclePoint> obstacle_points;
   std::vector<detail::OrcaLine> orca_lines;
@@ -717,6 +733,7 @@ struct World::Impl {
       }
       grid.add_static(o.id, lo, hi);
     }
+    grid.pack_statics();
     for (const auto& p : people) max_person_radius = std::max(max_person_radius, p.radius);
   }
 
@@ -809,13 +826,11 @@ struct World::Impl {
     const double* pr = grid.pr();
     const int* pid = grid.id();
     const std::uint8_t* standing = grid.standing();
-    if (near.size() < snapshot.size()) near.resize(snapshot.size());
-    std::pair<double, int>* out = near.data();
-    std::size_t n_near = 0;
-    // How many kept people are within two inner radii: when one holds max_neighbors, only those
-    // need to be ranked (the nearest max_neighbors are all in it).
-    const double inner1 = 0.25 * reach * reach, inner2 = 0.5 * reach * reach;
-    std::size_t n_inner1 = 0, n_inner2 = 0;
+    const int* statics = grid.statics();
+    if (kept_d2.size() < snapshot.size()) kept_d2.resize(snapshot.size()), kept_at.resize(snapshot.size());
+    double* kd2 = kept_d2.data();
+    std::uint32_t* kat = kept_at.data();
+    std::size_t n_kept = 0;
     // The walker itself is parked far away during its own scan (restored below).
     const std::size_t self = grid.packed_of(i);
     const double self_x = px[self];
@@ -830,31 +845,34 @@ struct World::Impl {
       grid.row_span(y, mx, my, reach_people, px0, px1);
       px0 = std::max(px0, box.x0), px1 = std::min(px1, box.x1);
       const std::size_t b = grid.cell_begin(px0, y), e = px1 >= px0 ? grid.cell_end(px1, y) : b;
-      standing_points.clear();
+      const std::size_t row_kept = n_kept;
       for (std::size_t k = b; k < e; ++k) {
         const double ex = px[k] - mx, ey = py[k] - my;
         const double d2 = ex * ex + ey * ey;
         const double lim = reach + pr[k];
-        bool keep = !(d2 > lim * lim);
-        if (split_standing && keep && standing[k]) {
-          const double dn = std::sqrt(d2);  // > 0: the same id was skipped
+        kd2[n_kept] = d2;
+        kat[n_kept] = static_cast<std::uint32_t>(k);
+        n_kept += !(d2 > lim * lim);
+      }
+      standing_points.clear();
+      if (split_standing) {  // standing people of this row become obstacle points (cell order)
+        std::size_t m = row_kept;
+        for (std::size_t j = row_kept; j < n_kept; ++j) {
+          const std::size_t k = kat[j];
+          if (!standing[k]) {
+            kd2[m] = kd2[j], kat[m] = kat[j], ++m;
+            continue;
+          }
+          const double dn = std::sqrt(kd2[j]);  // > 0: the walker itself is not kept
           const Vec2 c(px[k], py[k]);
           standing_points.emplace_back(
               k, detail::ObstaclePoint{c + (me.position - c) * (pr[k] / std::max(dn, 1e-9)), -1});
-          keep = false;
         }
-        out[n_near] = {d2, pid[k]};
-        n_near += keep;
-        n_inner1 += keep & (d2 <= inner1);
-        n_inner2 += keep & (d2 <= inner2);
+        n_kept = m;
       }
-      std::size_t next_standing = 0;
-      for (int x = box.x0; x <= box.x1; ++x) {
-        for (const std::size_t end = grid.cell_end(x, y);
-             next_standing < standing_points.size() && standing_points[next_standing].first < end;
-             ++next_standing)
-          obstacle_points.push_back(standing_points[next_standing].second);
-        for (const int id : grid.statics(x, y)) {
+      auto add_obstacles = [&](std::size_t from, std::size_t to) {
+        for (std::size_t j = from; j < to; ++j) {
+          const int id = statics[j];
           if (!grid.first_visit(id)) continue;
           const Obstacle& o = obstacles[static_cast<std::size_t>(id)];
           if ((o.bound_center - me.position).norm() > reach + o.bound_radius) continue;
@@ -863,6 +881,18 @@ struct World::Impl {
           op.obstacle = id;
           obstacle_points.push_back(op);
         }
+      };
+      if (standing_points.empty()) {
+        add_obstacles(grid.statics_begin(box.x0, y), grid.statics_end(box.x1, y));
+        continue;
+      }
+      std::size_t next_standing = 0;
+      for (int x = box.x0; x <= box.x1; ++x) {
+        for (const std::size_t end = grid.cell_end(x, y);
+             next_standing < standing_points.size() && standing_points[next_standing].first < end;
+             ++next_standing)
+          obstacle_points.push_back(standing_points[next_standing].second);
+        add_obstacles(grid.statics_begin(x, y), grid.statics_end(x, y));
       }
     }
     px[self] = self_x;
@@ -870,18 +900,22 @@ struct World::Impl {
     const double n = d.norm();
     if (n > 1e-9 && n - scenario.robot.radius < reach)
       obstacle_points.push_back({robot_pos() + d * (scenario.robot.radius / n), -1});
-    // The nearest max_neighbors by (squared distance, id): a fixed order for the models.
-    const std::size_t k = std::min(n_near, static_cast<std::size_t>(std::max(max_neighbors, 0)));
-    if (k > 0 && n_inner2 >= k) {
-      const double inner = n_inner1 >= k ? inner1 : inner2;
-      std::size_t m = 0;
-      for (std::size_t j = 0; j < n_near; ++j) {
-        out[m] = out[j];
-        m += out[j].first <= inner;
-      }
-      n_near = m;
+    // The nearest max_neighbors by (squared distance, id): a fixed order for the models. When a
+    // disc of 0.5 or 0.71 reach holds at least max_neighbors, only its people need ranking.
+    const std::size_t k = std::min(n_kept, static_cast<std::size_t>(std::max(max_neighbors, 0)));
+    double inner = 1e300;
+    if (k > 0) {
+      const double inner1 = 0.25 * reach * reach, inner2 = 0.5 * reach * reach;
+      std::size_t n1 = 0, n2 = 0;
+      for (std::size_t j = 0; j < n_kept; ++j) n1 += kd2[j] <= inner1, n2 += kd2[j] <= inner2;
+      inner = n1 >= k ? inner1 : n2 >= k ? inner2 : 1e300;
     }
-    keep_smallest(out, n_near, k);
+    if (near.size() < n_kept) near.resize(n_kept);
+    std::pair<double, int>* out = near.data();
+    std::size_t m = 0;
+    for (std::size_t j = 0; j < n_kept; ++j)
+      if (kd2[j] <= inner) out[m++] = {kd2[j], pid[kat[j]]};
+    keep_smallest(out, m, k);
     neighbors.clear();
     for (std::size_t j = 0; j < k; ++j) {
       const PersonState& o = snapshot[static_cast<std::size_t>(out[j].second)];
