@@ -811,9 +811,10 @@ struct World::Impl {
 
   /// People and obstacle surfaces within `range` of walker i (surface distance), for the velocity
   /// models: the `max_neighbors` nearest people by centre distance (ties by id), every obstacle.
-  /// The cells of the query box are scanned row by row: a row's people are contiguous in the grid's
-  /// packed arrays and filtered without branches; obstacle points (standing people with
-  /// `standing_as_obstacles`, then the static obstacles, cell by cell) come out in cell order.
+  /// Obstacle points (standing people with `standing_as_obstacles`, then the static obstacles, cell
+  /// by cell) come out in cell order. People are scanned row by row (a row's people are contiguous
+  /// in the grid's packed arrays) and filtered without branches, first in a disc of 0.6 reach: when
+  /// that holds max_neighbors people, they are the nearest; otherwise the whole reach is scanned.
   void gather(std::size_t i, double range, int max_neighbors, bool standing_as_obstacles = false) {
     const PersonState& me = snapshot[i];
     const double reach = range + me.radius;
@@ -831,68 +832,86 @@ struct World::Impl {
     double* kd2 = kept_d2.data();
     std::uint32_t* kat = kept_at.data();
     std::size_t n_kept = 0;
+    const std::size_t k = static_cast<std::size_t>(std::max(max_neighbors, 0));
+    auto add_obstacles = [&](std::size_t from, std::size_t to) {
+      for (std::size_t j = from; j < to; ++j) {
+        const int id = statics[j];
+        if (!grid.first_visit(id)) continue;
+        const Obstacle& o = obstacles[static_cast<std::size_t>(id)];
+        if ((o.bound_center - me.position).norm() > reach + o.bound_radius) continue;
+        detail::ObstaclePoint op;
+        if (detail::surface_distance(o.shape, o.outline, me.position, &op.surface) > reach) continue;
+        op.obstacle = id;
+        obstacle_points.push_back(op);
+      }
+    };
+    // The people of row y within `radius` of the walker's centre (a cell span that covers them),
+    // appended to kd2/kat; kept are those with d2 <= limit(pr) (the branch-free test).
+    auto scan_row = [&](int y, int x0, int x1, double radius, auto&& within) {
+      int px0, px1;
+      grid.row_span(y, mx, my, radius, px0, px1);
+      px0 = std::max(px0, x0), px1 = std::min(px1, x1);
+      if (px1 < px0) return;
+      for (std::size_t e = grid.cell_end(px1, y), j = grid.cell_begin(px0, y); j < e; ++j) {
+        const double ex = px[j] - mx, ey = py[j] - my;
+        const double d2 = ex * ex + ey * ey;
+        kd2[n_kept] = d2;
+        kat[n_kept] = static_cast<std::uint32_t>(j);
+        n_kept += within(d2, pr[j]);
+      }
+    };
+    // Kept overall: within reach of the walker's surface, !(d2 > (reach + r)^2).
+    auto in_reach = [reach](double d2, double r) { return !(d2 > (reach + r) * (reach + r)); };
     // The walker itself is parked far away during its own scan (restored below).
     const std::size_t self = grid.packed_of(i);
     const double self_x = px[self];
     px[self] = PerceptionGrid::kFarAway;
-    const bool split_standing = standing_as_obstacles && grid.any_standing();
     obstacle_points.clear();
-    // People can only be kept inside the circle of radius reach + max_person_radius: each row's
-    // people are read from the cells that circle covers in the row (the obstacles from all cells).
-    const double reach_people = reach + max_person_radius;
-    for (int y = box.y0; y <= box.y1; ++y) {
-      int px0, px1;
-      grid.row_span(y, mx, my, reach_people, px0, px1);
-      px0 = std::max(px0, box.x0), px1 = std::min(px1, box.x1);
-      const std::size_t b = grid.cell_begin(px0, y), e = px1 >= px0 ? grid.cell_end(px1, y) : b;
-      const std::size_t row_kept = n_kept;
-      for (std::size_t k = b; k < e; ++k) {
-        const double ex = px[k] - mx, ey = py[k] - my;
-        const double d2 = ex * ex + ey * ey;
-        const double lim = reach + pr[k];
-        kd2[n_kept] = d2;
-        kat[n_kept] = static_cast<std::uint32_t>(k);
-        n_kept += !(d2 > lim * lim);
-      }
-      standing_points.clear();
-      if (split_standing) {  // standing people of this row become obstacle points (cell order)
+    const double reach_people = reach + max_person_radius;  // no kept person is farther
+    bool full = true;  // n_kept holds every person in reach (else only those of the inner disc)
+    if (standing_as_obstacles && grid.any_standing()) {
+      // Standing people are obstacle points, in cell order among the obstacles: one pass per row.
+      for (int y = box.y0; y <= box.y1; ++y) {
+        const std::size_t row_kept = n_kept;
+        scan_row(y, box.x0, box.x1, reach_people, in_reach);
+        standing_points.clear();
         std::size_t m = row_kept;
         for (std::size_t j = row_kept; j < n_kept; ++j) {
-          const std::size_t k = kat[j];
-          if (!standing[k]) {
+          const std::size_t at = kat[j];
+          if (!standing[at]) {
             kd2[m] = kd2[j], kat[m] = kat[j], ++m;
             continue;
           }
           const double dn = std::sqrt(kd2[j]);  // > 0: the walker itself is not kept
-          const Vec2 c(px[k], py[k]);
+          const Vec2 c(px[at], py[at]);
           standing_points.emplace_back(
-              k, detail::ObstaclePoint{c + (me.position - c) * (pr[k] / std::max(dn, 1e-9)), -1});
+              at, detail::ObstaclePoint{c + (me.position - c) * (pr[at] / std::max(dn, 1e-9)), -1});
         }
         n_kept = m;
-      }
-      auto add_obstacles = [&](std::size_t from, std::size_t to) {
-        for (std::size_t j = from; j < to; ++j) {
-          const int id = statics[j];
-          if (!grid.first_visit(id)) continue;
-          const Obstacle& o = obstacles[static_cast<std::size_t>(id)];
-          if ((o.bound_center - me.position).norm() > reach + o.bound_radius) continue;
-          detail::ObstaclePoint op;
-          if (detail::surface_distance(o.shape, o.outline, me.position, &op.surface) > reach) continue;
-          op.obstacle = id;
-          obstacle_points.push_back(op);
+        std::size_t next_standing = 0;
+        for (int x = box.x0; x <= box.x1; ++x) {
+          for (const std::size_t end = grid.cell_end(x, y);
+               next_standing < standing_points.size() && standing_points[next_standing].first < end;
+               ++next_standing)
+            obstacle_points.push_back(standing_points[next_standing].second);
+          add_obstacles(grid.statics_begin(x, y), grid.statics_end(x, y));
         }
-      };
-      if (standing_points.empty()) {
-        add_obstacles(grid.statics_begin(box.x0, y), grid.statics_end(box.x1, y));
-        continue;
       }
-      std::size_t next_standing = 0;
-      for (int x = box.x0; x <= box.x1; ++x) {
-        for (const std::size_t end = grid.cell_end(x, y);
-             next_standing < standing_points.size() && standing_points[next_standing].first < end;
-             ++next_standing)
-          obstacle_points.push_back(standing_points[next_standing].second);
-        add_obstacles(grid.statics_begin(x, y), grid.statics_end(x, y));
+    } else {
+      for (int y = box.y0; y <= box.y1; ++y)
+        add_obstacles(grid.statics_begin(box.x0, y), grid.statics_end(box.x1, y));
+      if (k > 0) {
+        // The disc of 0.6 reach first (inside reach: its people are all kept).
+        const double r1 = 0.6 * reach, inner = r1 * r1;
+        const auto disc =
+            grid.cells(me.position - Vec2(r1, r1), me.position + Vec2(r1, r1), 1e-6 * (1.0 + r1));
+        for (int y = disc.y0; y <= disc.y1; ++y)
+          scan_row(y, disc.x0, disc.x1, r1, [inner](double d2, double) { return d2 <= inner; });
+        full = n_kept < k;
+        if (full) {
+          n_kept = 0;
+          for (int y = box.y0; y <= box.y1; ++y) scan_row(y, box.x0, box.x1, reach_people, in_reach);
+        }
       }
     }
     px[self] = self_x;
@@ -902,22 +921,22 @@ struct World::Impl {
       obstacle_points.push_back({robot_pos() + d * (scenario.robot.radius / n), -1});
     // The nearest max_neighbors by (squared distance, id): a fixed order for the models. When a
     // disc of 0.5 or 0.71 reach holds at least max_neighbors, only its people need ranking.
-    const std::size_t k = std::min(n_kept, static_cast<std::size_t>(std::max(max_neighbors, 0)));
+    const std::size_t k_out = std::min(n_kept, k);
     double inner = 1e300;
-    if (k > 0) {
+    if (full && k_out > 0) {
       const double inner1 = 0.25 * reach * reach, inner2 = 0.5 * reach * reach;
       std::size_t n1 = 0, n2 = 0;
       for (std::size_t j = 0; j < n_kept; ++j) n1 += kd2[j] <= inner1, n2 += kd2[j] <= inner2;
-      inner = n1 >= k ? inner1 : n2 >= k ? inner2 : 1e300;
+      inner = n1 >= k_out ? inner1 : n2 >= k_out ? inner2 : 1e300;
     }
     if (near.size() < n_kept) near.resize(n_kept);
     std::pair<double, int>* out = near.data();
     std::size_t m = 0;
     for (std::size_t j = 0; j < n_kept; ++j)
       if (kd2[j] <= inner) out[m++] = {kd2[j], pid[kat[j]]};
-    keep_smallest(out, m, k);
+    keep_smallest(out, m, k_out);
     neighbors.clear();
-    for (std::size_t j = 0; j < k; ++j) {
+    for (std::size_t j = 0; j < k_out; ++j) {
       const PersonState& o = snapshot[static_cast<std::size_t>(out[j].second)];
       neighbors.push_back({o.position, o.velocity, o.radius, o.id});
     }
