@@ -277,6 +277,7 @@ struct World::Impl {
   std::vector<std::pair<double, int>> near;  // gather()'s people to rank: (squared distance, id)
   std::vector<double> kept_d2;               // gather()'s people in range: squared distance,
   std::vector<std::uint32_t> kept_at;        // and packed index in the grid
+  std::vector<double> kth_hint;  // m, per person: its max_neighbors-th nearest at its last gather()
   std::vector<std::pair<std::size_t, detail::ObstaclePoint>> standing_points;  // gather(), one row
   std::vector<detail::ObstaclePoint> obstacle_points;
   std::vector<detail::OrcaLine> orca_lines;
@@ -813,8 +814,9 @@ struct World::Impl {
   /// models: the `max_neighbors` nearest people by centre distance (ties by id), every obstacle.
   /// Obstacle points (standing people with `standing_as_obstacles`, then the static obstacles, cell
   /// by cell) come out in cell order. People are scanned row by row (a row's people are contiguous
-  /// in the grid's packed arrays) and filtered without branches, first in a disc of 0.6 reach: when
-  /// that holds max_neighbors people, they are the nearest; otherwise the whole reach is scanned.
+  /// in the grid's packed arrays) and filtered without branches, first in an inner disc (sized from
+  /// the walker's last query): when that holds max_neighbors people, they are the nearest; otherwise
+  /// the whole reach is scanned. The result does not depend on the inner disc's size.
   void gather(std::size_t i, double range, int max_neighbors, bool standing_as_obstacles = false) {
     const PersonState& me = snapshot[i];
     const double reach = range + me.radius;
@@ -901,8 +903,12 @@ struct World::Impl {
       for (int y = box.y0; y <= box.y1; ++y)
         add_obstacles(grid.statics_begin(box.x0, y), grid.statics_end(box.x1, y));
       if (k > 0) {
-        // The disc of 0.6 reach first (inside reach: its people are all kept).
-        const double r1 = 0.6 * reach, inner = r1 * r1;
+        // An inner disc first (inside reach: its people are all kept), a little wider than this
+        // walker's k-th nearest person last time (0.6 reach the first time).
+        if (kth_hint.size() < snapshot.size()) kth_hint.resize(snapshot.size(), 0.0);
+        const double hint = kth_hint[i];
+        const double r1 = hint > 0.0 ? std::min(0.8 * reach, 1.1 * hint + 0.15) : 0.6 * reach;
+        const double inner = r1 * r1;
         const auto disc =
             grid.cells(me.position - Vec2(r1, r1), me.position + Vec2(r1, r1), 1e-6 * (1.0 + r1));
         for (int y = disc.y0; y <= disc.y1; ++y)
@@ -935,6 +941,7 @@ struct World::Impl {
     for (std::size_t j = 0; j < n_kept; ++j)
       if (kd2[j] <= inner) out[m++] = {kd2[j], pid[kat[j]]};
     keep_smallest(out, m, k_out);
+    if (k_out == k && k > 0 && !kth_hint.empty()) kth_hint[i] = std::sqrt(out[k - 1].first);
     neighbors.clear();
     for (std::size_t j = 0; j < k_out; ++j) {
       const PersonState& o = snapshot[static_cast<std::size_t>(out[j].second)];
