@@ -8,6 +8,7 @@
 #include <crowdsight/sim/world.hpp>
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace crowdsight::sim::detail {
@@ -41,6 +42,7 @@ class NavigationGrid {
   double cell_ = 0.1;
   int nx_ = 0, ny_ = 0;
   std::vector<std::uint8_t> blocked_;
+  std::vector<std::uint8_t> padded_;  // blocked_ with a blocked border one cell wide
   std::vector<int> label_;
   // A* scratch (stamped so that nothing is cleared between searches).
   std::vector<float> g_;
@@ -48,6 +50,7 @@ class NavigationGrid {
   std::vector<std::uint32_t> seen_, closed_;
   std::uint32_t stamp_ = 0;
   std::vector<int> cells_;
+  std::vector<std::pair<float, int>> open_;
 };
 
 }  // namespace crowdsight::sim::detail

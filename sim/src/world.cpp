@@ -73,6 +73,30 @@ struct Walker {
   double immobile = 0.0;  // s
 };
 
+/// Reorders a[0, n) so that a[0, k) are its k smallest elements in ascending order (as
+/// std::partial_sort does: the elements are distinct); the rest is left in any order.
+void keep_smallest(std::pair<double, int>* a, std::size_t n, std::size_t k) {
+  if (k == 0) return;
+  auto less = [](const std::pair<double, int>& u, const std::pair<double, int>& v) {
+    return u.first < v.first || (u.first == v.first && u.second < v.second);
+  };
+  std::size_t m = 1;  // a[0, m) is sorted and holds the smallest of a[0, j)
+  for (std::size_t j = 1; j < n; ++j) {
+    const std::pair<double, int> x = a[j];
+    std::size_t i;
+    if (m < k) {
+      a[j] = a[m];  // a[m] (not yet in the sorted prefix) takes x's place
+      i = m++;
+    } else {
+      if (!less(x, a[k - 1])) continue;
+      a[j] = a[k - 1];
+      i = k - 1;
+    }
+    for (; i > 0 && less(x, a[i - 1]); --i) a[i] = a[i - 1];
+    a[i] = x;
+  }
+}
+
 /// Uniform grid for perception queries (faster than b2World::QueryAABB on the dynamic tree here:
 /// people are re-binned by a counting sort each step, static obstacles are binned once by extent).
 /// Results come out in a fixed order (cell by cell, then by id): deterministic.
@@ -94,7 +118,8 @@ class PerceptionGrid {
     if (static_cast<std::size_t>(obstacle) >= stamp_.size())
       stamp_.resize(static_cast<std::size_t>(obstacle) + 1, 0);
   }
-  void set_people(const std::vector<PersonState>& people) {
+  /// Bins the people; with `packed`, also copies them in cell order for the velocity models' scan.
+  void set_people(const std::vector<PersonState>& people, bool packed = false) {
     std::fill(start_.begin(), start_.end(), 0);
     cell_of_.resize(people.size());
     for (std::size_t i = 0; i < people.size(); ++i) {
@@ -106,7 +131,76 @@ class PerceptionGrid {
     items_.resize(people.size());
     fill_ = start_;
     for (std::size_t i = 0; i < people.size(); ++i) items_[fill_[cell_of_[i]]++] = static_cast<int>(i);
+    if (!packed) return;
+    const std::size_t n = people.size();
+    px_.resize(n), py_.resize(n), pr_.resize(n), standing_.resize(n), packed_of_.resize(n);
+    any_standing_ = false;
+    for (std::size_t k = 0; k < n; ++k) {
+      const auto i = static_cast<std::size_t>(items_[k]);
+      const PersonState& p = people[i];
+      // An absent person is parked out of every disc (its squared distance overflows to inf).
+      px_[k] = p.present ? p.position.x() : kFarAway;
+      py_[k] = p.position.y();
+      pr_[k] = p.radius;
+      standing_[k] = p.stationary;
+      any_standing_ = any_standing_ || (p.present && p.stationary);
+      packed_of_[i] = k;
+    }
   }
+  /// Far enough that every squared distance to it is inf: never within a query disc.
+  static constexpr double kFarAway = 1e300;
+
+  // --- The velocity models' scan (gather()): the cells of a box row by row; a row's people are
+  // contiguous in cell order, [row_begin, row_end), packed in px/py/pr/id/standing (set_people with
+  // `packed`); static obstacles per cell, each reported once per query (first_visit).
+  struct CellBox {
+    int x0, y0, x1, y1;
+  };
+  CellBox cells(const Vec2& lo, const Vec2& hi, double pad) const {
+    CellBox b;
+    range(lo - Vec2(pad, pad), hi + Vec2(pad, pad), b.x0, b.y0, b.x1, b.y1);
+    return b;
+  }
+  std::size_t cell_begin(int x, int y) const { return start_[index(x, y)]; }
+  std::size_t cell_end(int x, int y) const { return start_[index(x, y) + 1]; }
+  /// After the last add_static(): the obstacles of all cells in one array, cell by cell, so that a
+  /// row's cells [x0, x1] are the contiguous range [statics_begin(x0, y), statics_end(x1, y)).
+  void pack_statics() {
+    static_start_.assign(static_.size() + 1, 0);
+    static_items_.clear();
+    for (std::size_t c = 0; c < static_.size(); ++c) {
+      static_items_.insert(static_items_.end(), static_[c].begin(), static_[c].end());
+      static_start_[c + 1] = static_items_.size();
+    }
+  }
+  std::size_t statics_begin(int x, int y) const { return static_start_[index(x, y)]; }
+  std::size_t statics_end(int x, int y) const { return static_start_[index(x, y) + 1]; }
+  const int* statics() const { return static_items_.data(); }
+  /// The columns [x0, x1] of row y whose people may lie within `radius` of (px, py): the cells the
+  /// disc covers in the row's band (widened by a rounding margin; the border rows' bands extend to
+  /// infinity, as people outside the grid are binned into its border cells).
+  void row_span(int y, double px, double py, double radius, int& x0, int& x1) const {
+    const double band_lo = y == 0 ? -1e300 : origin_.y() + y * cell_;
+    const double band_hi = y == ny_ - 1 ? 1e300 : origin_.y() + (y + 1) * cell_;
+    const double dy = py < band_lo ? band_lo - py : py > band_hi ? py - band_hi : 0.0;
+    const double h = std::sqrt(std::max(radius * radius - dy * dy, 0.0)) * (1.0 + 1e-9) + 1e-9;
+    x0 = cx(px - h), x1 = cx(px + h);
+  }
+  void new_query() { ++query_; }
+  bool first_visit(int obstacle) {
+    auto& st = stamp_[static_cast<std::size_t>(obstacle)];
+    if (st == query_) return false;
+    st = query_;
+    return true;
+  }
+  double* px() { return px_.data(); }
+  const double* py() const { return py_.data(); }
+  const double* pr() const { return pr_.data(); }
+  const int* id() const { return items_.data(); }
+  const std::uint8_t* standing() const { return standing_.data(); }
+  std::size_t packed_of(std::size_t person) const { return packed_of_[person]; }
+  bool any_standing() const { return any_standing_; }
+
   /// Tags of the people whose centre lies in [lo - pad, hi + pad] cells and the obstacles binned
   /// into the cells of [lo, hi].
   void query(const Vec2& lo, const Vec2& hi, double pad, std::vector<std::uintptr_t>& out) {
@@ -144,8 +238,14 @@ class PerceptionGrid {
   double cell_ = 1.0;
   int nx_ = 1, ny_ = 1;
   std::vector<std::vector<int>> static_;
+  std::vector<std::size_t> static_start_;  // pack_statics(): static_ flattened
+  std::vector<int> static_items_;
   std::vector<std::size_t> start_, fill_, cell_of_;
   std::vector<int> items_;
+  std::vector<double> px_, py_, pr_;  // packed people (cell order): centre (absent: kFarAway), radius
+  std::vector<std::uint8_t> standing_;
+  std::vector<std::size_t> packed_of_;  // person index -> packed index
+  bool any_standing_ = false;           // a present standing person among the packed
   std::vector<std::uint64_t> stamp_;
   std::uint64_t query_ = 0;
 };
@@ -174,11 +274,11 @@ struct World::Impl {
   detail::NavigationGrid nav;
   WalkerStats stats;
   std::vector<detail::Neighbor> neighbors;  // velocity models' scratch
-  std::vector<std::pair<double, int>> near;
-  struct Compact {
-    double x, y, r;
-  };
-  std::vector<Compact> compact;  // the snapshot's positions and radii, packed for gather()
+  std::vector<std::pair<double, int>> near;  // gather()'s people to rank: (squared distance, id)
+  std::vector<double> kept_d2;               // gather()'s people in range: squared distance,
+  std::vector<std::uint32_t> kept_at;        // and packed index in the grid
+  std::vector<double> kth_hint;  // m, per person: its max_neighbors-th nearest at its last gather()
+  std::vector<std::pair<std::size_t, detail::ObstaclePoint>> standing_points;  // gather(), one row
   std::vector<detail::ObstaclePoint> obstacle_points;
   std::vector<detail::OrcaLine> orca_lines;
   double max_person_radius = 0.0;
@@ -634,6 +734,7 @@ struct World::Impl {
       }
       grid.add_static(o.id, lo, hi);
     }
+    grid.pack_statics();
     for (const auto& p : people) max_person_radius = std::max(max_person_radius, p.radius);
   }
 
@@ -711,31 +812,33 @@ struct World::Impl {
 
   /// People and obstacle surfaces within `range` of walker i (surface distance), for the velocity
   /// models: the `max_neighbors` nearest people by centre distance (ties by id), every obstacle.
+  /// Obstacle points (standing people with `standing_as_obstacles`, then the static obstacles, cell
+  /// by cell) come out in cell order. People are scanned row by row (a row's people are contiguous
+  /// in the grid's packed arrays) and filtered without branches, first in an inner disc (sized from
+  /// the walker's last query): when that holds max_neighbors people, they are the nearest; otherwise
+  /// the whole reach is scanned. The result does not depend on the inner disc's size.
   void gather(std::size_t i, double range, int max_neighbors, bool standing_as_obstacles = false) {
     const PersonState& me = snapshot[i];
     const double reach = range + me.radius;
-    query.tags.clear();
-    grid.query(me.position - Vec2(reach, reach), me.position + Vec2(reach, reach), max_person_radius,
-               query.tags);
-    near.clear();
-    obstacle_points.clear();
-    for (const std::uintptr_t t : query.tags) {
-      const int id = tag_id(t);
-      if (tag_kind(t) == kTagPerson) {
-        if (id == me.id) continue;
-        const Compact& o = compact[static_cast<std::size_t>(id)];  // (x, y, radius; < 0: absent)
-        const double lim = reach + o.r;
-        const double ex = o.x - me.position.x(), ey = o.y - me.position.y();
-        const double d2 = ex * ex + ey * ey;
-        if (d2 > lim * lim || o.r < 0) continue;
-        if (standing_as_obstacles && snapshot[static_cast<std::size_t>(id)].stationary) {
-          const double dn = std::sqrt(d2);  // > 0: the same id was skipped
-          const Vec2 c(o.x, o.y);
-          obstacle_points.push_back({c + (me.position - c) * (o.r / std::max(dn, 1e-9)), -1});
-          continue;
-        }
-        near.emplace_back(d2, id);
-      } else if (tag_kind(t) == kTagObstacle) {
+    const double mx = me.position.x(), my = me.position.y();
+    const auto box =
+        grid.cells(me.position - Vec2(reach, reach), me.position + Vec2(reach, reach), max_person_radius);
+    grid.new_query();
+    double* px = grid.px();
+    const double* py = grid.py();
+    const double* pr = grid.pr();
+    const int* pid = grid.id();
+    const std::uint8_t* standing = grid.standing();
+    const int* statics = grid.statics();
+    if (kept_d2.size() < snapshot.size()) kept_d2.resize(snapshot.size()), kept_at.resize(snapshot.size());
+    double* kd2 = kept_d2.data();
+    std::uint32_t* kat = kept_at.data();
+    std::size_t n_kept = 0;
+    const std::size_t k = static_cast<std::size_t>(std::max(max_neighbors, 0));
+    auto add_obstacles = [&](std::size_t from, std::size_t to) {
+      for (std::size_t j = from; j < to; ++j) {
+        const int id = statics[j];
+        if (!grid.first_visit(id)) continue;
         const Obstacle& o = obstacles[static_cast<std::size_t>(id)];
         if ((o.bound_center - me.position).norm() > reach + o.bound_radius) continue;
         detail::ObstaclePoint op;
@@ -743,17 +846,105 @@ struct World::Impl {
         op.obstacle = id;
         obstacle_points.push_back(op);
       }
+    };
+    // The people of row y within `radius` of the walker's centre (a cell span that covers them),
+    // appended to kd2/kat; kept are those with d2 <= limit(pr) (the branch-free test).
+    auto scan_row = [&](int y, int x0, int x1, double radius, auto&& within) {
+      int px0, px1;
+      grid.row_span(y, mx, my, radius, px0, px1);
+      px0 = std::max(px0, x0), px1 = std::min(px1, x1);
+      if (px1 < px0) return;
+      for (std::size_t e = grid.cell_end(px1, y), j = grid.cell_begin(px0, y); j < e; ++j) {
+        const double ex = px[j] - mx, ey = py[j] - my;
+        const double d2 = ex * ex + ey * ey;
+        kd2[n_kept] = d2;
+        kat[n_kept] = static_cast<std::uint32_t>(j);
+        n_kept += within(d2, pr[j]);
+      }
+    };
+    // Kept overall: within reach of the walker's surface, !(d2 > (reach + r)^2).
+    auto in_reach = [reach](double d2, double r) { return !(d2 > (reach + r) * (reach + r)); };
+    // The walker itself is parked far away during its own scan (restored below).
+    const std::size_t self = grid.packed_of(i);
+    const double self_x = px[self];
+    px[self] = PerceptionGrid::kFarAway;
+    obstacle_points.clear();
+    const double reach_people = reach + max_person_radius;  // no kept person is farther
+    bool full = true;  // n_kept holds every person in reach (else only those of the inner disc)
+    if (standing_as_obstacles && grid.any_standing()) {
+      // Standing people are obstacle points, in cell order among the obstacles: one pass per row.
+      for (int y = box.y0; y <= box.y1; ++y) {
+        const std::size_t row_kept = n_kept;
+        scan_row(y, box.x0, box.x1, reach_people, in_reach);
+        standing_points.clear();
+        std::size_t m = row_kept;
+        for (std::size_t j = row_kept; j < n_kept; ++j) {
+          const std::size_t at = kat[j];
+          if (!standing[at]) {
+            kd2[m] = kd2[j], kat[m] = kat[j], ++m;
+            continue;
+          }
+          const double dn = std::sqrt(kd2[j]);  // > 0: the walker itself is not kept
+          const Vec2 c(px[at], py[at]);
+          standing_points.emplace_back(
+              at, detail::ObstaclePoint{c + (me.position - c) * (pr[at] / std::max(dn, 1e-9)), -1});
+        }
+        n_kept = m;
+        std::size_t next_standing = 0;
+        for (int x = box.x0; x <= box.x1; ++x) {
+          for (const std::size_t end = grid.cell_end(x, y);
+               next_standing < standing_points.size() && standing_points[next_standing].first < end;
+               ++next_standing)
+            obstacle_points.push_back(standing_points[next_standing].second);
+          add_obstacles(grid.statics_begin(x, y), grid.statics_end(x, y));
+        }
+      }
+    } else {
+      for (int y = box.y0; y <= box.y1; ++y)
+        add_obstacles(grid.statics_begin(box.x0, y), grid.statics_end(box.x1, y));
+      if (k > 0) {
+        // An inner disc first (inside reach: its people are all kept), a little wider than this
+        // walker's k-th nearest person last time (0.6 reach the first time).
+        if (kth_hint.size() < snapshot.size()) kth_hint.resize(snapshot.size(), 0.0);
+        const double hint = kth_hint[i];
+        const double r1 = hint > 0.0 ? std::min(0.8 * reach, 1.1 * hint + 0.15) : 0.6 * reach;
+        const double inner = r1 * r1;
+        const auto disc =
+            grid.cells(me.position - Vec2(r1, r1), me.position + Vec2(r1, r1), 1e-6 * (1.0 + r1));
+        for (int y = disc.y0; y <= disc.y1; ++y)
+          scan_row(y, disc.x0, disc.x1, r1, [inner](double d2, double) { return d2 <= inner; });
+        full = n_kept < k;
+        if (full) {
+          n_kept = 0;
+          for (int y = box.y0; y <= box.y1; ++y) scan_row(y, box.x0, box.x1, reach_people, in_reach);
+        }
+      }
     }
+    px[self] = self_x;
     const Vec2 d = me.position - robot_pos();
     const double n = d.norm();
     if (n > 1e-9 && n - scenario.robot.radius < reach)
       obstacle_points.push_back({robot_pos() + d * (scenario.robot.radius / n), -1});
-    // The nearest max_neighbors by (squared distance, id): a fixed order for the models.
-    const std::size_t k = std::min(near.size(), static_cast<std::size_t>(std::max(max_neighbors, 0)));
-    std::partial_sort(near.begin(), near.begin() + static_cast<std::ptrdiff_t>(k), near.end());
+    // The nearest max_neighbors by (squared distance, id): a fixed order for the models. When a
+    // disc of 0.5 or 0.71 reach holds at least max_neighbors, only its people need ranking.
+    const std::size_t k_out = std::min(n_kept, k);
+    double inner = 1e300;
+    if (full && k_out > 0) {
+      const double inner1 = 0.25 * reach * reach, inner2 = 0.5 * reach * reach;
+      std::size_t n1 = 0, n2 = 0;
+      for (std::size_t j = 0; j < n_kept; ++j) n1 += kd2[j] <= inner1, n2 += kd2[j] <= inner2;
+      inner = n1 >= k_out ? inner1 : n2 >= k_out ? inner2 : 1e300;
+    }
+    if (near.size() < n_kept) near.resize(n_kept);
+    std::pair<double, int>* out = near.data();
+    std::size_t m = 0;
+    for (std::size_t j = 0; j < n_kept; ++j)
+      if (kd2[j] <= inner) out[m++] = {kd2[j], pid[kat[j]]};
+    keep_smallest(out, m, k_out);
+    if (k_out == k && k > 0 && !kth_hint.empty()) kth_hint[i] = std::sqrt(out[k - 1].first);
     neighbors.clear();
-    for (std::size_t j = 0; j < k; ++j) {
-      const PersonState& o = snapshot[static_cast<std::size_t>(near[j].second)];
+    for (std::size_t j = 0; j < k_out; ++j) {
+      const PersonState& o = snapshot[static_cast<std::size_t>(out[j].second)];
       neighbors.push_back({o.position, o.velocity, o.radius, o.id});
     }
   }
@@ -816,13 +1007,7 @@ struct World::Impl {
   void step_once() {
     const double dt = scenario.dt;
     snapshot = people;
-    grid.set_people(snapshot);
-    if (scenario.walker.model != WalkerModelKind::Reactive) {
-      compact.resize(snapshot.size());
-      for (std::size_t k = 0; k < snapshot.size(); ++k)
-        compact[k] = {snapshot[k].position.x(), snapshot[k].position.y(),
-                      snapshot[k].present ? snapshot[k].radius : -1.0};
-    }
+    grid.set_people(snapshot, scenario.walker.model != WalkerModelKind::Reactive);
     for (std::size_t k = 0; k < replay.size(); ++k) {  // kinematic: reach the next sample point
       const std::size_t i = n_simulated + k;
       if (people[i].present) {
