@@ -169,3 +169,34 @@ TEST(SuiteModelsCli, BatchSetChangesTheConfigurationAndIsRefusedOnTheSameOut) {
   EXPECT_THAT(r.out, HasSubstr("--set values"));
   fs::remove_all(d);
 }
+
+// A batch run with --set records the overrides in manifest.json ("set", in order), so a later
+// `crowdsight report DIR` simulates its sample frames with the same scenario; a batch without them
+// writes no "set" (older manifests stay byte-identical); a corrupt "set" is refused with exit 2.
+TEST(SuiteModelsCli, BatchRecordsItsSetValuesForTheReport) {
+  const fs::path d = temp_dir("set_manifest");
+  const fs::path yaml = d / "tiny.yaml";
+  std::ofstream(yaml) << kTiny;
+  const fs::path with = d / "with", without = d / "without";
+  auto r = cli("batch " + yaml.string() +
+               " --seeds 1 --no-ablations --set walker.model=orca --set walker.route=astar --out " +
+               with.string());
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const auto m = nlohmann::json::parse(slurp(with / "manifest.json"));
+  ASSERT_TRUE(m.contains("set")) << m.dump();
+  EXPECT_EQ(m["set"], nlohmann::json::array({"walker.model=orca", "walker.route=astar"}));
+  r = cli("report " + with.string());
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+
+  r = cli("batch " + yaml.string() + " --seeds 1 --no-ablations --out " + without.string());
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_FALSE(nlohmann::json::parse(slurp(without / "manifest.json")).contains("set"));
+
+  auto bad = m;
+  bad["set"] = nlohmann::json::array({"walker.model"});  // no '='
+  std::ofstream(with / "manifest.json") << bad.dump(2);
+  r = cli("report " + with.string());
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("manifest.json"));
+  EXPECT_THAT(r.out, HasSubstr("set"));
+}

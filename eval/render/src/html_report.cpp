@@ -1,8 +1,9 @@
 // DIR/report.html: one self-contained page (images as base64 data URIs) with the scenario, our table
 // beside the paper's, the plots, a sample frame sequence t-dt, t, t+dt, the ablations, the run time
 // and the command that reproduces the batch.
-#include <crowdsight/eval/hashing.hpp>  // base64 (libcrypto)
+#include <crowdsight/eval/batch.hpp>
 #include <crowdsight/eval/experiment.hpp>
+#include <crowdsight/eval/hashing.hpp>  // base64 (libcrypto)
 #include <crowdsight/eval/render_frame.hpp>
 #include <crowdsight/eval/render_report.hpp>
 #include <crowdsight/predictor/predictor.hpp>
@@ -299,8 +300,7 @@ std::string write_report(const std::string& dir_s, const ReportDef& def) {
   const fs::path dir(dir_s);
   const auto plots = write_batch_plots(dir_s, def.plots);
   data::Json s;
-  if (fs::exists(dir / "summary.json"))
-    s = data::read_json((dir / "summary.json").string());
+  if (fs::exists(dir / "summary.json")) s = data::read_json((dir / "summary.json").string());
   const std::string scenario_field = s.string("scenario");
   const data::Json* run = s.get("run");
 
@@ -322,7 +322,9 @@ std::string write_report(const std::string& dir_s, const ReportDef& def) {
         break;
       }
     if (!scenario_used.empty()) {
-      experiment = load_experiment(scenario_used, def.overrides);
+      // The batch's own --set values (manifest.json) unless the caller gave some: same episodes.
+      experiment =
+          load_experiment(scenario_used, def.overrides.empty() ? batch_overrides(dir_s) : def.overrides);
       scenario_text = data::read_text(scenario_used);
     }
   }

@@ -114,23 +114,25 @@ struct Manifest {
   std::uint64_t first_seed = 0;
   std::int64_t seeds = 0;
   int shard_k = 0, shard_n = 1;
-  bool navigation = false;  ///< the closed-loop benchmark ran (seeds/nav_<n>.txt); absent = false
+  bool navigation = false;       ///< the closed-loop benchmark ran (seeds/nav_<n>.txt); absent = false
+  std::vector<std::string> set;  ///< the --set KEY=VALUE overrides, in order; written only when any
 };
 
 using Json = nlohmann::ordered_json;
 
 std::string manifest_json(const Manifest& m) {
-  const Json j{{"format", m.format},
-               {"config_hash", m.config_hash},
-               {"scenario", m.scenario_path},
-               {"scenario_name", m.scenario_name},
-               {"scenario_hash", m.scenario_hash},
-               {"variants", m.variants},
-               {"eval", m.eval},
-               {"first_seed", m.first_seed},
-               {"seeds", m.seeds},
-               {"shard", std::to_string(m.shard_k) + "/" + std::to_string(m.shard_n)},
-               {"navigation", m.navigation}};
+  Json j{{"format", m.format},
+         {"config_hash", m.config_hash},
+         {"scenario", m.scenario_path},
+         {"scenario_name", m.scenario_name},
+         {"scenario_hash", m.scenario_hash},
+         {"variants", m.variants},
+         {"eval", m.eval},
+         {"first_seed", m.first_seed},
+         {"seeds", m.seeds},
+         {"shard", std::to_string(m.shard_k) + "/" + std::to_string(m.shard_n)},
+         {"navigation", m.navigation}};
+  if (!m.set.empty()) j["set"] = m.set;  // absent without overrides: older manifests stay byte-identical
   return j.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
 }
 
@@ -200,6 +202,14 @@ Manifest read_manifest(const fs::path& dir) {
   if (const auto it = j.find("navigation"); it != j.end()) {  // manifests before it lack the field
     if (!it->is_boolean()) throw input_error(file, "navigation", "must be true or false, got " + it->dump());
     m.navigation = it->get<bool>();
+  }
+  if (const auto it = j.find("set"); it != j.end()) {  // only present when the batch had --set values
+    if (!it->is_array()) throw input_error(file, "set", "must be an array of \"KEY=VALUE\" strings");
+    for (const auto& v : *it) {
+      if (!v.is_string() || v.get<std::string>().find('=') == std::string::npos)
+        throw input_error(file, "set", "must be an array of \"KEY=VALUE\" strings, got " + v.dump());
+      m.set.push_back(v.get<std::string>());
+    }
   }
   return m;
 }
@@ -462,6 +472,7 @@ BatchReport run_batch(const BatchOptions& o, std::ostream& log) {
   man.shard_k = o.shard_k;
   man.shard_n = o.shard_n;
   man.navigation = scenario.robot.has_goal;  // the closed-loop benchmark (issue 12, eval/README.md)
+  for (const auto& ov : o.overrides) man.set.push_back(ov.key + "=" + ov.value);
   if (fs::exists(dir / "manifest.json")) {
     Manifest old;
     try {
@@ -550,6 +561,13 @@ BatchReport run_batch(const BatchOptions& o, std::ostream& log) {
                 seeds.size(), rep.seeds_run, rep.seeds_reused, rep.wall_s, dir.string().c_str());
   log << buf;
   return rep;
+}
+
+sim::Overrides batch_overrides(const std::string& dir) {
+  sim::Overrides out;
+  if (!fs::exists(fs::path(dir) / "manifest.json")) return out;
+  for (const auto& t : read_manifest(dir).set) out.push_back(sim::parse_override(t));
+  return out;
 }
 
 BatchReport merge_batches(const std::vector<std::string>& dirs, const std::string& out,

@@ -141,6 +141,11 @@ BatchReport run_batch(const BatchOptions& options, std::ostream& log);
 BatchReport merge_batches(const std::vector<std::string>& dirs, const std::string& out,
                           const std::string& command_line, std::ostream& log);
 
+/// The `--set` overrides a batch directory was run with (its manifest.json's "set"; none when the
+/// directory has no manifest or ran without them), so later readers simulate the same scenario.
+/// Throws sim::InputError for a corrupt manifest.
+sim::Overrides batch_overrides(const std::string& dir);
+
 /// Seeds [first, first+count) that belong to shard k of n.
 std::vector<std::uint64_t> shard_seeds(std::uint64_t first, std::int64_t count, int k, int n);
 
