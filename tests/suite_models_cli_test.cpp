@@ -200,3 +200,25 @@ TEST(SuiteModelsCli, BatchRecordsItsSetValuesForTheReport) {
   EXPECT_THAT(r.out, HasSubstr("manifest.json"));
   EXPECT_THAT(r.out, HasSubstr("set"));
 }
+
+// `validate` and `run` take the same --set: a bad value is blamed on the option, exit 2; a good one
+// is applied (run's walker summary line comes from the orca episode).
+TEST(SuiteModelsCli, ValidateAndRunTakeSet) {
+  const fs::path d = temp_dir("set_run");
+  const fs::path yaml = d / "tiny.yaml";
+  std::ofstream(yaml) << kTiny;
+  auto r = cli("validate " + yaml.string() + " --set walker.model=orcx");
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("--set walker.model=orcx"));
+  r = cli("validate " + yaml.string() + " --set walker.model=orca");
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  r = cli("run " + yaml.string() + " --duration 2 --set walker.model=orcx --out " + (d / "bad").string());
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_FALSE(fs::exists(d / "bad" / "people.csv"));
+  const auto a = cli("run " + yaml.string() + " --duration 4 --out " + (d / "reactive").string());
+  const auto b =
+      cli("run " + yaml.string() + " --duration 4 --set walker.model=orca --out " + (d / "orca").string());
+  ASSERT_EQ(a.exit_code, 0) << a.out;
+  ASSERT_EQ(b.exit_code, 0) << b.out;
+  EXPECT_NE(slurp(d / "reactive" / "people.csv"), slurp(d / "orca" / "people.csv"));
+}

@@ -30,6 +30,7 @@ namespace crowdsight::cli {
 namespace {
 
 struct RunOptions {
+  std::vector<std::string> sets;  // --set KEY=VALUE
   std::string file;
   std::uint64_t seed = 0;
   bool seed_given = false;
@@ -115,7 +116,9 @@ void write_obstacles(const std::string& path, const sim::World& world) {
 }
 
 int run(const RunOptions& opt) {
-  eval::Experiment experiment = eval::load_experiment(opt.file);
+  sim::Overrides overrides;
+  for (const auto& t : opt.sets) overrides.push_back(sim::parse_override(t));
+  eval::Experiment experiment = eval::load_experiment(opt.file, overrides);
   sim::Scenario& scenario = experiment.scenario;
   if (opt.duration) scenario.duration = *opt.duration;
   const std::uint64_t seed = opt.seed_given ? opt.seed : scenario.seed;
@@ -246,8 +249,8 @@ int run(const RunOptions& opt) {
               << " surprise(s)\n";
   const sim::WalkerStats& ws = episode.world().walker_stats();
   std::cerr << "crowdsight run: walkers: " << ws.goals_reached << " goals reached, " << ws.stuck_events
-            << " stuck (no progress for " << num(scenario.walker.stuck_time, 1) << " s -> new goal), longest immobile "
-            << num(ws.max_stuck_s, 1) << " s\n";
+            << " stuck (no progress for " << num(scenario.walker.stuck_time, 1)
+            << " s -> new goal), longest immobile " << num(ws.max_stuck_s, 1) << " s\n";
   return kOk;
 }
 
@@ -273,6 +276,9 @@ void add_run(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--costmap", opt->costmap,
                 "Draw the predictions' costmap as a translucent layer in video/frames");
+  cmd->add_option(
+      "--set", opt->sets,
+      "KEY=VALUE: set a scenario value as if written in the file (walker.model=orca); repeatable");
   cmd->callback([opt] {
     const int rc = run(*opt);
     if (rc != kOk) throw CLI::RuntimeError(rc);

@@ -10,13 +10,19 @@ namespace crowdsight::cli {
 
 void add_validate(CLI::App& app) {
   auto files = std::make_shared<std::vector<std::string>>();
-  auto* cmd = app.add_subcommand("validate", "Check scenario files; print every problem as file:line: key: message");
+  auto* cmd =
+      app.add_subcommand("validate", "Check scenario files; print every problem as file:line: key: message");
+  auto sets = std::make_shared<std::vector<std::string>>();
   cmd->add_option("FILE", *files, "Scenario YAML file(s)")->required();
-  cmd->callback([files] {
+  cmd->add_option("--set", *sets,
+                  "KEY=VALUE: check as if written in every file (walker.model=orca); repeatable");
+  cmd->callback([files, sets] {
+    sim::Overrides overrides;
+    for (const auto& t : *sets) overrides.push_back(sim::parse_override(t));
     std::size_t problems = 0;
     for (const auto& f : *files) {
       eval::Experiment x;  // the simulator's sections, predictor: and eval:
-      const auto ds = eval::check_experiment_file(f, &x);
+      const auto ds = eval::check_experiment_file(f, &x, overrides);
       const sim::Scenario& s = x.scenario;
       for (const auto& d : ds) std::cerr << d.str() << "\n";
       problems += ds.size();
