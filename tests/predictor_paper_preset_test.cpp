@@ -2,7 +2,9 @@
 // (issue 11). This test pins what it predicts: FNV-1a 64 of its serialized prediction stream (every
 // prediction of every frame, %.9g) over seeds 0-15 of scenarios/paper.yaml. The value was computed with
 // the pre-v2 defaults (PredictorDef{} at commit 9ed46fa) before any v2 change; if it moves, the paper
-// reproduction changed — that must never happen by accident.
+// reproduction changed — that must never happen by accident. Re-pinned once for a simulator fix (issue
+// 13, stuck walkers get escape goals: paper.yaml's reactive walkers no longer stand in corners for up to
+// 56 s), which changes the episodes, not the predictor: was 61833 predictions, fnv1a64 b1cd3e79da098295.
 #include <crowdsight/predictor/predictor.hpp>
 #include <crowdsight/sim/episode.hpp>
 #include <crowdsight/sim/scenario_loader.hpp>
@@ -60,7 +62,7 @@ TEST(PaperPreset, PredictionStreamOver16SeedsIsPinned) {
   }
   std::printf("paper preset: %zu predictions over 16 seeds, fnv1a64 %016" PRIx64 "\n", total, fnv.h);
   EXPECT_GT(total, 1000u);
-  EXPECT_EQ(total, 61833u);
-  EXPECT_EQ(fnv.h, 0xb1cd3e79da098295ull)
+  EXPECT_EQ(total, 63644u);
+  EXPECT_EQ(fnv.h, 0xe8e7e68fb7a5f339ull)
       << "PredictorDef::paper() no longer predicts what the pre-v2 pipeline predicted";
 }

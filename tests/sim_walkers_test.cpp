@@ -124,7 +124,8 @@ TEST(WalkerRoutes, RandomGoalsAreReachable) {
   }
 }
 
-// A waypoint inside a closed box cannot be reached: the stuck detector fires every stuck_time.
+// A waypoint inside a closed box cannot be reached: the stuck detector fires at the box, the walker
+// takes an escape detour (its end is no goal reached), comes back, is stuck again, ...
 TEST(WalkerRoutes, StuckWalkersAreCounted) {
   Scenario s = empty_room();
   s.bounds.walls = true;
@@ -136,9 +137,81 @@ TEST(WalkerRoutes, StuckWalkersAreCounted) {
   s.walker.stuck_time = 2.0;
   World w(s, 1);
   for (int k = 0; k < 400; ++k) w.step();  // 20 s
-  EXPECT_GE(w.walker_stats().stuck_events, 4);
+  EXPECT_GE(w.walker_stats().stuck_events, 2);
   EXPECT_LE(w.walker_stats().stuck_events, 10);
   EXPECT_EQ(w.walker_stats().goals_reached, 0);
+  EXPECT_LE(w.walker_stats().max_stuck_s, s.walker.stuck_time + 0.1);
+}
+
+/// Longest time (s) any walker of `w` stays within 0.5 m of one spot over `seconds`, measured here
+/// (independently of WalkerStats::max_stuck_s, which must agree).
+double longest_immobile(World& w, double seconds) {
+  std::vector<Vec2> anchor;
+  for (const auto& p : w.people()) anchor.push_back(p.position);
+  std::vector<double> still(anchor.size(), 0.0);
+  double worst = 0.0;
+  while (w.time() < seconds - 1e-9) {
+    w.step();
+    for (const auto& p : w.people()) {
+      const auto i = static_cast<std::size_t>(p.id);
+      if (p.stationary) continue;
+      if ((p.position - anchor[i]).norm() >= 0.5)
+        anchor[i] = p.position, still[i] = 0.0;
+      else
+        worst = std::max(worst, still[i] += w.scenario().dt);
+    }
+  }
+  EXPECT_NEAR(w.walker_stats().max_stuck_s, worst, 1e-6);
+  return worst;
+}
+
+// A wall from the room's left side to its right wall at y = 1 closes the corner (5, 1): a walker
+// below it whose goal is straight behind it walks into the corner. The reactive model then holds
+// still there, turning alternately left and right of its heading into the corner; the old stuck rule
+// (new random goal, or keep the waypoint) never freed it (60 s immobile). Now: an escape goal with a
+// clear straight path, on the far side from the goal it was stuck on, and the walker turns to it.
+TEST(WalkerStuck, WalkerWithAGoalBehindAWallIsNotStuckLong) {
+  for (const WalkerModelKind m : kModels)
+    for (const bool waypoint : {true, false}) {
+      Scenario s = empty_room();
+      s.bounds.walls = true;
+      s.robot.x = -4.5, s.robot.y = -4.5;
+      s.obstacles.push_back(wall({-3.0, 1.0}, {5.0, 1.0}));
+      PersonDef p = walker({4.0, -1.0}, {{4.6, 4.0}});
+      if (!waypoint) p.goal_policy = GoalPolicy::RandomGoals, p.waypoints.clear();
+      s.people.push_back(p);
+      s.walker.model = m;
+      s.walker.route = RouteMode::Straight;  // no routes: the case routes would hide
+      s.duration = 60.0;
+      for (std::uint64_t seed = 0; seed < 4; ++seed) {
+        World w(s, seed);
+        EXPECT_LE(longest_immobile(w, 60.0), 10.0)
+            << name_of(m) << (waypoint ? " waypoint" : " random") << seed;
+      }
+    }
+}
+
+// A wall across the room with a 0.9 m door: room for one at a time. Two walkers meet in it from
+// opposite sides (each walking to the other's side and back); the jam resolves (one backs off to an
+// escape detour) and both get through.
+TEST(WalkerStuck, JamOfTwoWalkersInADoorwayResolves) {
+  for (const WalkerModelKind m : kModels) {
+    Scenario s = empty_room();
+    s.bounds.walls = true;
+    s.robot.x = -4.5, s.robot.y = -4.5;
+    s.obstacles.push_back(wall({0.0, -5.0}, {0.0, -0.45}));
+    s.obstacles.push_back(wall({0.0, 0.45}, {0.0, 5.0}));
+    PersonDef a = walker({-3.0, 0.0}, {{3.0, 0.0}, {-3.0, 0.0}}),
+              b = walker({3.0, 0.02}, {{-3.0, 0.02}, {3.0, 0.02}});
+    a.loop = b.loop = true;
+    s.people = {a, b};
+    s.walker.model = m;
+    s.walker.route = RouteMode::AStar;
+    s.duration = 60.0;
+    World w(s, 1);
+    EXPECT_LE(longest_immobile(w, 60.0), 10.0) << name_of(m);
+    EXPECT_GE(w.walker_stats().goals_reached, 4) << name_of(m) << ": both got through the door and back";
+  }
 }
 
 double min_distance_head_on(WalkerModelKind m, double offset) {

@@ -216,6 +216,13 @@ void read_person(Sink& sink, const YAML::Node& item, const std::string& path, Sc
     c.get_in("radius", g.radius, 0.0, 10.0, true);
     if (read_range(c, sink, "speed", g.speed_min, g.speed_max) && !(g.speed_min > 0))
       sink.error(c.node()["speed"], c.key("speed"), "walking speed must be > 0 (use stationary: for standing people)");
+    if (Vec2 normal; c.get("speed_normal", normal)) {  // [mean, sd] m/s
+      if (!(normal.x() > 0 && normal.x() <= 20 && normal.y() >= 0 && normal.y() <= normal.x()))
+        sink.error(c.node()["speed_normal"], c.key("speed_normal"),
+                   "expected [mean, sd] with 0 < mean <= 20, 0 <= sd <= mean");
+      else
+        g.speed_mean = normal.x(), g.speed_sd = normal.y();
+    }
     c.get_in("keepout", g.keepout_radius, 0.0, 1e3);
     c.finish();
     m.finish();

@@ -45,7 +45,9 @@ constexpr double kProgress = 0.3;         // m, what counts as progress towards 
 constexpr double kRobotContactGap = 0.01;  // m, a moving robot this close to a body is in contact (Box2D's
                                            // contact solver leaves a few mm between touching bodies)
 constexpr double kRobotMovingSpeed = 0.05; // m/s, slower: a person bumping into a stopped robot, not a collision
-constexpr double kImmobileMove = 0.5;     // m, a walker that moved less than this is "immobile" (stats)
+constexpr double kImmobileMove = 0.5;      // m, a walker that moved less than this is "immobile" (stats,
+                                           // and stuck after WalkerDef::stuck_time)
+constexpr double kSweepStep = 0.1;         // m, spacing of the disc tests along a straight escape path
 constexpr double kReplanInterval = 2.0;   // s, least time between re-plans of a walker that lost its route
 constexpr int kRouteCheckSteps = 5;       // route points are advanced every this many steps (staggered)
 constexpr double kReactAngle = 0.17;      // rad (~10 deg): velocity models "react" when turned this far off
@@ -64,6 +66,10 @@ struct Walker {
   bool finished = false;  // stop-at-end waypoint list done
   double best_dist = 1e300;
   double stuck_time = 0.0;
+  double still_time = 0.0;  // s within kImmobileMove of `anchor` since it was set or the last stuck event
+  // A waypoint walker that got stuck walks to a detour goal first, then resumes its waypoint.
+  bool detour = false;
+  Vec2 resume = Vec2::Zero();
   // Global route (RouteMode::AStar): corner points, the last one is the goal.
   std::vector<Vec2> route;
   std::size_t route_index = 0;
@@ -403,7 +409,9 @@ struct World::Impl {
           if ((p - robot_pos()).norm() < std::max(g.keepout_radius, scenario.robot.radius + g.radius))
             continue;
           if (!free_point(p, g.radius, kStartClearance, people.size())) continue;
-          const double speed = standing ? 0.0 : rng.uniform(g.speed_min, g.speed_max);
+          const double speed = standing           ? 0.0
+                               : g.speed_mean > 0 ? normal_speed(g)
+                                                  : rng.uniform(g.speed_min, g.speed_max);
           add_person(p, g.radius, speed, GoalPolicy::RandomGoals, {}, true);
           placed = true;
         }
@@ -416,20 +424,80 @@ struct World::Impl {
     }
   }
 
+  /// A preferred speed ~ N(speed_mean, speed_sd), redrawn outside +-3 sd or below 0.1 m/s.
+  double normal_speed(const CrowdGeneratorDef& g) {
+    const double lo = std::max(0.1, g.speed_mean - 3 * g.speed_sd), hi = g.speed_mean + 3 * g.speed_sd;
+    for (int t = 0; t < 100; ++t)
+      if (const double v = rng.normal(g.speed_mean, g.speed_sd); v >= lo && v <= hi) return v;
+    return g.speed_mean;
+  }
+
   /// A free random goal at least goal_min_distance from the person (relaxed if none is found).
-  Vec2 draw_goal(const PersonState& p) {
+  /// `escape` (after a stuck event, `away` = the goal it was stuck on): the goal must also be reachable
+  /// without the obstacle that held the walker — in the walker's connected free space with routes, on a
+  /// clear straight path (body disc swept past obstacles and standing people) without — and lie on the
+  /// far side from `away` (the walker turns back), each requirement dropped in turn if no draw meets it.
+  Vec2 draw_goal(const PersonState& p, bool escape = false, const Vec2& away = Vec2::Zero()) {
     const double min_d = scenario.walker.goal_min_distance;
-    Vec2 fallback = p.position;
-    bool have_fallback = false;
     const int component = route_mode == RouteMode::AStar ? nav.component(p.position) : -1;
-    for (int t = 0; t < 200; ++t) {
-      const Vec2 q = random_point(p.radius + kGoalClearance);
-      if (!free_point(q, p.radius, kGoalClearance, 0)) continue;
-      if (component >= 0 && (!nav.free(q) || nav.component(q) != component)) continue;  // reachable only
-      if ((q - p.position).norm() >= min_d) return q;
-      if (!have_fallback) fallback = q, have_fallback = true;
+    const Vec2 back = away - p.position;
+    // Level 2: reachable + turn back, 1: reachable, 0: as without escape (200 draws each).
+    for (int level = escape ? 2 : 0; level >= 0; --level) {
+      Vec2 fallback = p.position;
+      bool have_fallback = false;
+      for (int t = 0; t < 200; ++t) {
+        const Vec2 q = random_point(p.radius + kGoalClearance);
+        if (!free_point(q, p.radius, kGoalClearance, 0)) continue;
+        if (component >= 0 && (!nav.free(q) || nav.component(q) != component)) continue;  // reachable only
+        if (level >= 2 && (q - p.position).dot(back) > 0) continue;
+        if (level >= 1 && component < 0 && !clear_path(p.position, q, p.radius)) continue;
+        if ((q - p.position).norm() >= min_d) return q;
+        if (!have_fallback) fallback = q, have_fallback = true;
+      }
+      if (have_fallback || level == 0) return fallback;
     }
-    return fallback;
+    return p.position;
+  }
+
+  /// Straight path a -> b clear for a disc of radius r: no obstacle, standing person or the robot (where
+  /// it is now) within r of points kSweepStep apart along it (the endpoint itself is checked by the caller).
+  bool clear_path(const Vec2& a, const Vec2& b, double r) const {
+    const double len = (b - a).norm();
+    const int n = static_cast<int>(std::ceil(len / kSweepStep));
+    for (int k = 1; k < n; ++k) {
+      const Vec2 q = a + (static_cast<double>(k) / n) * (b - a);
+      if ((q - robot_pos()).norm() < r + scenario.robot.radius) return false;
+      for (const auto& o : obstacles) {
+        if ((q - o.bound_center).norm() > o.bound_radius + r) continue;
+        if (detail::surface_distance(o.shape, o.outline, q) < r) return false;
+      }
+      for (std::size_t j = 0; j < n_simulated; ++j)
+        if (people[j].stationary && (q - people[j].position).norm() < r + people[j].radius) return false;
+    }
+    return true;
+  }
+
+  /// No progress (or not out of a kImmobileMove disc) for stuck_time: a random-goal walker gets an
+  /// escape goal, a waypoint walker an escape detour before its waypoint (a stuck detour ends it);
+  /// either turns to face where it now walks (the reactive model can hold still in a corner,
+  /// alternately turning left and right of its heading into the corner).
+  void on_stuck(std::size_t i) {
+    Walker& w = walkers[i];
+    PersonState& p = people[i];
+    ++stats.stuck_events;
+    w.still_time = 0.0;
+    if (w.policy == GoalPolicy::RandomGoals) {
+      set_goal(i, draw_goal(p, true, p.goal));
+    } else if (w.detour) {
+      w.detour = false;
+      set_goal(i, w.resume);
+    } else {
+      w.detour = true;
+      w.resume = p.goal;
+      set_goal(i, draw_goal(p, true, p.goal));
+    }
+    const Vec2 d = route_target(i, true) - p.position;
+    if (d.squaredNorm() > 1e-12) w.state.heading = d.normalized(), w.state.side = 0;
   }
 
   void set_goal(std::size_t i, const Vec2& g) {
@@ -448,11 +516,11 @@ struct World::Impl {
   }
 
   /// The point the local model walks to: the furthest route point in sight within the lookahead.
-  Vec2 route_target(std::size_t i) {
+  Vec2 route_target(std::size_t i, bool peek = false) {
     Walker& w = walkers[i];
     const PersonState& p = people[i];
     if (route_mode != RouteMode::AStar || w.route.empty()) return p.goal;
-    if ((static_cast<std::int64_t>(i) + step) % kRouteCheckSteps != 0) return w.route[w.route_index];
+    if (peek || (static_cast<std::int64_t>(i) + step) % kRouteCheckSteps != 0) return w.route[w.route_index];
     const double look2 = scenario.walker.route_lookahead * scenario.walker.route_lookahead;
     while (w.route_index + 1 < w.route.size()) {
       const Vec2& next = w.route[w.route_index + 1];
@@ -471,6 +539,11 @@ struct World::Impl {
 
   void next_goal(std::size_t i) {
     Walker& w = walkers[i];
+    if (w.detour) {  // the detour's end: not a goal of the walker's own
+      w.detour = false;
+      set_goal(i, w.resume);
+      return;
+    }
     ++stats.goals_reached;
     if (w.policy == GoalPolicy::RandomGoals) {
       set_goal(i, draw_goal(people[i]));
@@ -600,6 +673,13 @@ struct World::Impl {
         o.shape.radius = p.radius;
         o.bound_center = p.position;
         o.bound_radius = p.radius;
+        blockers.push_back(std::move(o));
+      }
+      if (!scenario.robot.has_goal) {  // a fixed robot never moves either (a moving one is avoided locally)
+        Obstacle o;
+        o.shape.type = ShapeType::Circle;
+        o.shape.center = o.bound_center = robot_pos();
+        o.shape.radius = o.bound_radius = scenario.robot.radius;
         blockers.push_back(std::move(o));
       }
       nav.build(scenario.bounds, blockers, r + scenario.walker.route_clearance, scenario.walker.route_cell);
@@ -873,21 +953,20 @@ struct World::Impl {
       if ((p.position - w.anchor).norm() >= kImmobileMove) {
         w.anchor = p.position;
         w.immobile = 0.0;
+        w.still_time = 0.0;
       } else {
         w.immobile += dt;
+        w.still_time += dt;
         stats.max_stuck_s = std::max(stats.max_stuck_s, w.immobile);
       }
       const double dist = (p.goal - p.position).norm();
       if (dist < w.best_dist - kProgress) {
         w.best_dist = dist;
         w.stuck_time = 0.0;
-      } else if ((w.stuck_time += dt) > scenario.walker.stuck_time) {
-        ++stats.stuck_events;
-        if (w.policy == GoalPolicy::RandomGoals)
-          set_goal(i, draw_goal(p));
-        else
-          w.best_dist = dist, w.stuck_time = 0.0;
+      } else {
+        w.stuck_time += dt;
       }
+      if (w.stuck_time > scenario.walker.stuck_time || w.still_time > scenario.walker.stuck_time) on_stuck(i);
     }
   }
 };

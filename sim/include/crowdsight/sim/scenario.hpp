@@ -72,6 +72,8 @@ struct CrowdGeneratorDef {
   double radius = 0.2;                 ///< m
   double speed_min = 0.8;              ///< m/s
   double speed_max = 1.3;              ///< m/s
+  double speed_mean = 0.0;             ///< m/s, > 0: preferred speeds ~ N(speed_mean, speed_sd) instead
+  double speed_sd = 0.0;               ///< m/s, truncated at +-3 sd (and >= 0.1 m/s)
   double keepout_radius = 0.8;         ///< m, no person starts closer than this to the robot
   int line = 0;
 };
