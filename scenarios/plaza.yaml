@@ -1,0 +1,25 @@
+# An open plaza for the sim-to-real check of issue 13 (`crowdsight walkers`): about seq_eth's size
+# (its tracks span 21 x 16.5 m) and crowding (6.2 people in view on average there; 8 walkers here),
+# a few planter-sized obstacles, and walkers whose preferred speeds follow the published distribution
+# of free walking speeds, N(1.34, 0.26) m/s (Helbing, Farkas & Vicsek, Nature 407, 2000, after
+# Weidmann 1993), instead of the other scenarios' uniform 0.8-1.3 m/s. Goals are drawn at least 8 m
+# apart (people cross the plaza). Nothing here is fitted to the ETH recording.
+name: plaza
+seed: 0
+dt: 0.05
+duration: 60
+world:
+  min: [-10, -8]
+  max: [10, 8]
+  walls: true
+obstacles:
+  - random: {count: [3, 6], size: [0.6, 1.5], box_fraction: 0.5, keepout: 1.5, margin: 1.0}
+people:
+  - random: {count: 8, radius: 0.2, speed_normal: [1.34, 0.26], keepout: 0.8}
+walker:
+  goal_min_distance: 8.0
+robot:
+  pose: [0, 0, 0]
+  radius: 0.25
+lidar: {rays: 360, fov_deg: 360, range_max: 3.0, rate_hz: 10}
+tracker: {min_hits: 2}
