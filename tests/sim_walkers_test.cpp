@@ -395,5 +395,41 @@ walker:
   }
 }
 
+// people.random.speed_normal: [mean, sd]: Gaussian preferred speeds, truncated at +-3 sd.
+TEST(WalkerLoader, SpeedNormalDrawsTheGaussian) {
+  const Scenario s = parse_scenario(R"(
+world: {min: [-30, -30], max: [30, 30]}
+people:
+  - random: {count: 2000, radius: 0.2, speed_normal: [1.34, 0.26]}
+)",
+                                    "t.yaml");
+  EXPECT_DOUBLE_EQ(s.crowd_generators.at(0).speed_mean, 1.34);
+  EXPECT_DOUBLE_EQ(s.crowd_generators.at(0).speed_sd, 0.26);
+  World w(s, 5);
+  double sum = 0, sum2 = 0, lo = 1e9, hi = 0;
+  for (const auto& p : w.people()) {
+    sum += p.preferred_speed, sum2 += p.preferred_speed * p.preferred_speed;
+    lo = std::min(lo, p.preferred_speed), hi = std::max(hi, p.preferred_speed);
+  }
+  const double n = static_cast<double>(w.people().size());
+  const double mean = sum / n, sd = std::sqrt(sum2 / n - mean * mean);
+  EXPECT_NEAR(mean, 1.34, 0.02);  // standard error 0.26 / sqrt(2000) = 0.006
+  EXPECT_NEAR(sd, 0.26, 0.02);
+  EXPECT_GE(lo, 1.34 - 3 * 0.26);
+  EXPECT_LE(hi, 1.34 + 3 * 0.26);
+  EXPECT_LT(lo, 0.8) << "not the uniform default [0.8, 1.3]";
+  EXPECT_GT(hi, 1.3);
+  try {
+    parse_scenario(
+        "world: {min: [-5, -5], max: [5, 5]}\npeople:\n  - random: {count: 1, speed_normal: [1.3, -1]}\n",
+        "t.yaml");
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("t.yaml:3: people[0].random.speed_normal: expected [mean, sd]"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace crowdsight::sim

@@ -201,9 +201,10 @@ TEST(SimDeterminism, PaperScenarioIsReproducible) {
 
 // Like Box2D's determinism test: this value pins the whole simulation (layout draws, walker model,
 // Box2D stepping, LiDAR, tracker noise). Changing it needs a reason: a deliberate change to one of
-// those, stated in the commit message.
+// those, stated in the commit message. Last changed by issue 13's escape goals for stuck walkers (was
+// 0xf8ac3949ecd4d4bc).
 TEST(SimDeterminism, PinnedEpisodeHash) {
-  EXPECT_EQ(episode_hash(determinism_scenario(), 42), 0xf8ac3949ecd4d4bcull);
+  EXPECT_EQ(episode_hash(determinism_scenario(), 42), 0x93b4b519e88015ccull);
 }
 
 }  // namespace
