@@ -246,7 +246,7 @@ int run(const RunOptions& opt) {
               << " surprise(s)\n";
   const sim::WalkerStats& ws = episode.world().walker_stats();
   std::cerr << "crowdsight run: walkers: " << ws.goals_reached << " goals reached, " << ws.stuck_events
-            << " stuck (no progress for " << num(scenario.walker.stuck_time, 1) << " s -> new goal), longest immobile "
+            << " stuck (no progress for " << num(scenario.walker.stuck_time, 1) << " s -> escape goal), longest immobile "
             << num(ws.max_stuck_s, 1) << " s\n";
   return kOk;
 }

@@ -126,7 +126,8 @@ struct WalkerDef {
   double route_cell = 0.1;          ///< m, cell of the A* grid
   double route_clearance = 0.1;     ///< m, extra gap kept from obstacles (beyond the body radius) by routes
   double route_lookahead = 4.0;     ///< m, the route point walked to is the furthest visible one within this
-  double stuck_time = 4.0;          ///< s without 0.3 m of progress towards the goal => a new goal
+  double stuck_time = 4.0;          ///< s without 0.3 m of progress towards the goal (or out of a 0.5 m
+                                    ///< disc) => an escape goal (scenarios/README.md)
   SocialForceDef social_force;
   OrcaDef orca;
   double reaction_distance = 1.0;   ///< m, obstacles/people within this distance in front trigger a swerve

@@ -62,7 +62,8 @@ struct RobotState {
 /// Episode statistics of the walkers (printed by `crowdsight run`).
 struct WalkerStats {
   std::int64_t goals_reached = 0;  ///< goals (random or waypoints) reached
-  std::int64_t stuck_events = 0;   ///< times a walker made no progress for WalkerDef::stuck_time (=> new goal)
+  std::int64_t stuck_events = 0;   ///< times a walker made no progress (or stayed within 0.5 m) for
+                                   ///< WalkerDef::stuck_time (=> an escape goal or detour)
   double max_stuck_s = 0.0;        ///< s, longest time any walker stayed within 0.5 m of one spot
 };
 
