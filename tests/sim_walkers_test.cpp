@@ -124,7 +124,8 @@ TEST(WalkerRoutes, RandomGoalsAreReachable) {
   }
 }
 
-// A waypoint inside a closed box cannot be reached: the stuck detector fires every stuck_time.
+// A waypoint inside a closed box cannot be reached: the stuck detector fires at the box, the walker
+// takes an escape detour (its end is no goal reached), comes back, is stuck again, ...
 TEST(WalkerRoutes, StuckWalkersAreCounted) {
   Scenario s = empty_room();
   s.bounds.walls = true;
@@ -136,9 +137,81 @@ TEST(WalkerRoutes, StuckWalkersAreCounted) {
   s.walker.stuck_time = 2.0;
   World w(s, 1);
   for (int k = 0; k < 400; ++k) w.step();  // 20 s
-  EXPECT_GE(w.walker_stats().stuck_events, 4);
+  EXPECT_GE(w.walker_stats().stuck_events, 2);
   EXPECT_LE(w.walker_stats().stuck_events, 10);
   EXPECT_EQ(w.walker_stats().goals_reached, 0);
+  EXPECT_LE(w.walker_stats().max_stuck_s, s.walker.stuck_time + 0.1);
+}
+
+/// Longest time (s) any walker of `w` stays within 0.5 m of one spot over `seconds`, measured here
+/// (independently of WalkerStats::max_stuck_s, which must agree).
+double longest_immobile(World& w, double seconds) {
+  std::vector<Vec2> anchor;
+  for (const auto& p : w.people()) anchor.push_back(p.position);
+  std::vector<double> still(anchor.size(), 0.0);
+  double worst = 0.0;
+  while (w.time() < seconds - 1e-9) {
+    w.step();
+    for (const auto& p : w.people()) {
+      const auto i = static_cast<std::size_t>(p.id);
+      if (p.stationary) continue;
+      if ((p.position - anchor[i]).norm() >= 0.5)
+        anchor[i] = p.position, still[i] = 0.0;
+      else
+        worst = std::max(worst, still[i] += w.scenario().dt);
+    }
+  }
+  EXPECT_NEAR(w.walker_stats().max_stuck_s, worst, 1e-6);
+  return worst;
+}
+
+// A wall from the room's left side to its right wall at y = 1 closes the corner (5, 1): a walker
+// below it whose goal is straight behind it walks into the corner. The reactive model then holds
+// still there, turning alternately left and right of its heading into the corner; the old stuck rule
+// (new random goal, or keep the waypoint) never freed it (60 s immobile). Now: an escape goal with a
+// clear straight path, on the far side from the goal it was stuck on, and the walker turns to it.
+TEST(WalkerStuck, WalkerWithAGoalBehindAWallIsNotStuckLong) {
+  for (const WalkerModelKind m : kModels)
+    for (const bool waypoint : {true, false}) {
+      Scenario s = empty_room();
+      s.bounds.walls = true;
+      s.robot.x = -4.5, s.robot.y = -4.5;
+      s.obstacles.push_back(wall({-3.0, 1.0}, {5.0, 1.0}));
+      PersonDef p = walker({4.0, -1.0}, {{4.6, 4.0}});
+      if (!waypoint) p.goal_policy = GoalPolicy::RandomGoals, p.waypoints.clear();
+      s.people.push_back(p);
+      s.walker.model = m;
+      s.walker.route = RouteMode::Straight;  // no routes: the case routes would hide
+      s.duration = 60.0;
+      for (std::uint64_t seed = 0; seed < 4; ++seed) {
+        World w(s, seed);
+        EXPECT_LE(longest_immobile(w, 60.0), 10.0)
+            << name_of(m) << (waypoint ? " waypoint" : " random") << seed;
+      }
+    }
+}
+
+// A wall across the room with a 0.9 m door: room for one at a time. Two walkers meet in it from
+// opposite sides (each walking to the other's side and back); the jam resolves (one backs off to an
+// escape detour) and both get through.
+TEST(WalkerStuck, JamOfTwoWalkersInADoorwayResolves) {
+  for (const WalkerModelKind m : kModels) {
+    Scenario s = empty_room();
+    s.bounds.walls = true;
+    s.robot.x = -4.5, s.robot.y = -4.5;
+    s.obstacles.push_back(wall({0.0, -5.0}, {0.0, -0.45}));
+    s.obstacles.push_back(wall({0.0, 0.45}, {0.0, 5.0}));
+    PersonDef a = walker({-3.0, 0.0}, {{3.0, 0.0}, {-3.0, 0.0}}),
+              b = walker({3.0, 0.02}, {{-3.0, 0.02}, {3.0, 0.02}});
+    a.loop = b.loop = true;
+    s.people = {a, b};
+    s.walker.model = m;
+    s.walker.route = RouteMode::AStar;
+    s.duration = 60.0;
+    World w(s, 1);
+    EXPECT_LE(longest_immobile(w, 60.0), 10.0) << name_of(m);
+    EXPECT_GE(w.walker_stats().goals_reached, 4) << name_of(m) << ": both got through the door and back";
+  }
 }
 
 double min_distance_head_on(WalkerModelKind m, double offset) {
@@ -319,6 +392,42 @@ walker:
               std::string::npos)
         << msg;
     EXPECT_NE(msg.find("walker.orca.tau: unknown key"), std::string::npos) << msg;
+  }
+}
+
+// people.random.speed_normal: [mean, sd]: Gaussian preferred speeds, truncated at +-3 sd.
+TEST(WalkerLoader, SpeedNormalDrawsTheGaussian) {
+  const Scenario s = parse_scenario(R"(
+world: {min: [-30, -30], max: [30, 30]}
+people:
+  - random: {count: 2000, radius: 0.2, speed_normal: [1.34, 0.26]}
+)",
+                                    "t.yaml");
+  EXPECT_DOUBLE_EQ(s.crowd_generators.at(0).speed_mean, 1.34);
+  EXPECT_DOUBLE_EQ(s.crowd_generators.at(0).speed_sd, 0.26);
+  World w(s, 5);
+  double sum = 0, sum2 = 0, lo = 1e9, hi = 0;
+  for (const auto& p : w.people()) {
+    sum += p.preferred_speed, sum2 += p.preferred_speed * p.preferred_speed;
+    lo = std::min(lo, p.preferred_speed), hi = std::max(hi, p.preferred_speed);
+  }
+  const double n = static_cast<double>(w.people().size());
+  const double mean = sum / n, sd = std::sqrt(sum2 / n - mean * mean);
+  EXPECT_NEAR(mean, 1.34, 0.02);  // standard error 0.26 / sqrt(2000) = 0.006
+  EXPECT_NEAR(sd, 0.26, 0.02);
+  EXPECT_GE(lo, 1.34 - 3 * 0.26);
+  EXPECT_LE(hi, 1.34 + 3 * 0.26);
+  EXPECT_LT(lo, 0.8) << "not the uniform default [0.8, 1.3]";
+  EXPECT_GT(hi, 1.3);
+  try {
+    parse_scenario(
+        "world: {min: [-5, -5], max: [5, 5]}\npeople:\n  - random: {count: 1, speed_normal: [1.3, -1]}\n",
+        "t.yaml");
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("t.yaml:3: people[0].random.speed_normal: expected [mean, sd]"),
+              std::string::npos)
+        << e.what();
   }
 }
 

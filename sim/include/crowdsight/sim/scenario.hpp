@@ -72,6 +72,8 @@ struct CrowdGeneratorDef {
   double radius = 0.2;                 ///< m
   double speed_min = 0.8;              ///< m/s
   double speed_max = 1.3;              ///< m/s
+  double speed_mean = 0.0;             ///< m/s, > 0: preferred speeds ~ N(speed_mean, speed_sd) instead
+  double speed_sd = 0.0;               ///< m/s, truncated at +-3 sd (and >= 0.1 m/s)
   double keepout_radius = 0.8;         ///< m, no person starts closer than this to the robot
   int line = 0;
 };
@@ -124,7 +126,8 @@ struct WalkerDef {
   double route_cell = 0.1;          ///< m, cell of the A* grid
   double route_clearance = 0.1;     ///< m, extra gap kept from obstacles (beyond the body radius) by routes
   double route_lookahead = 4.0;     ///< m, the route point walked to is the furthest visible one within this
-  double stuck_time = 4.0;          ///< s without 0.3 m of progress towards the goal => a new goal
+  double stuck_time = 4.0;          ///< s without 0.3 m of progress towards the goal (or out of a 0.5 m
+                                    ///< disc) => an escape goal (scenarios/README.md)
   SocialForceDef social_force;
   OrcaDef orca;
   double reaction_distance = 1.0;   ///< m, obstacles/people within this distance in front trigger a swerve
