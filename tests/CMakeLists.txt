@@ -43,6 +43,8 @@ add_test(NAME predictor_install_consumer
 set_tests_properties(predictor_install_consumer PROPERTIES LABELS predictor TIMEOUT 300)
 
 
+crowdsight_test(predictor_v2_precision_test SOURCES predictor_v2_precision_test.cpp LIBS crowdsight::predictor
+                LABELS predictor)
 crowdsight_test(predictor_robustness_test SOURCES predictor_robustness_test.cpp LIBS crowdsight::predictor
                 LABELS reliability)
 

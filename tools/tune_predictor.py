@@ -96,7 +96,7 @@ def main():
             configs += [dict(base, **{k: v}) for v in vals]
     print("scenario\tconfig\tpredictions\tincorrect_pct\tunseen_pct\thidden_recall\tincorrect_by_band"
           "\t| v2 benchmark (issue 11): per_frame_inc\ttable_n\ttable_inc\tap_full\tap_lidar\tmatched_full"
-          "\tmatched_lidar\tmatched_obst_full\tmatched_obst_lidar")
+          "\tmatched_lidar\tmatched_obst_full\tmatched_obst_lidar\ttable_inc_by_band")
     for scenario in a.scenario or ["scenarios/paper.yaml"]:
         for cfg in configs:
             name, s, unseen = run(a.cli, scenario, cfg, a.seeds, a.first_seed, a.jobs, a.out)
@@ -105,10 +105,12 @@ def main():
             if "paper_table" in s:
                 occ, m, mo = s["occupancy"], s["hidden_recall_matched"], s["hidden_recall_matched_obstacles"]
                 f = lambda x: "-" if x is None else "%.3f" % x
-                v2 = "\t| %s\t%d\t%s\t%s\t%s\t%s\t%s\t%s\t%s" % (
+                tb = " ".join("-" if b["incorrect_pct"] is None else "%.1f" % b["incorrect_pct"]
+                              for b in s["paper_table"]["bands"])
+                v2 = "\t| %s\t%d\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s" % (
                     f(s["per_frame"]["incorrect_pct"]), s["paper_table"]["predictions"],
                     f(s["paper_table"]["incorrect_pct"]), f(occ["full"]["ap"]), f(occ["lidar_only"]["ap"]),
-                    f(m.get("full")), f(m.get("lidar_only")), f(mo.get("full")), f(mo.get("lidar_only")))
+                    f(m.get("full")), f(m.get("lidar_only")), f(mo.get("full")), f(mo.get("lidar_only")), tb)
             print("%s\t%s\t%d\t%.1f\t%.1f\t%s\t%s%s" % (os.path.basename(scenario), name, s["predictions"],
                   s["incorrect_pct"], unseen, "-" if s["hidden_recall"] is None else "%.3f" % s["hidden_recall"],
                   bands, v2), flush=True)

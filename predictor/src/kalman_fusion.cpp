@@ -44,7 +44,7 @@ bool kalman_correct(FusionState& x, FusionCov& p, const FusionState& z, const Fu
   const FusionState xn = x + k * (z - x);
   const FusionCov ik = FusionCov::Identity() - k;
   FusionCov pn = ik * p * ik.transpose() + k * r * k.transpose();  // Joseph form
-  pn = (0.5 * (pn + pn.transpose())).eval();  // eval: pn.transpose() aliases pn
+  pn = (0.5 * (pn + pn.transpose())).eval();                       // eval: pn.transpose() aliases pn
   if (!xn.allFinite() || !pn.allFinite()) return false;
   x = xn;
   p = pn;
@@ -132,6 +132,13 @@ void Fusion::sync(std::size_t i) {
   p.shape = sh;
 }
 
+bool corroborated(const Prediction& p, const PredictorDef& def) {
+  if (def.confirm_min_people <= 0 && def.confirm_min_frames <= 0) return true;
+  return (def.confirm_min_people > 0 &&
+          p.supporting_tracks.size() >= static_cast<std::size_t>(def.confirm_min_people)) ||
+         (def.confirm_min_frames > 0 && p.support_frames >= def.confirm_min_frames);
+}
+
 void Fusion::create(const Estimate& e, double now, const PredictorDef& def) {
   Prediction p;
   p.id = next_id_++;
@@ -140,6 +147,8 @@ void Fusion::create(const Estimate& e, double now, const PredictorDef& def) {
   p.fused_count = 1;
   p.first_seen = now;
   p.last_support = now;
+  p.support_frames = 1;
+  p.confirmed = corroborated(p, def);
   predictions_.push_back(std::move(p));
   states_.push_back(measurement_of(e));
   covs_.push_back(measurement_noise(e, now, def));
@@ -153,7 +162,9 @@ void Fusion::fuse_into(std::size_t i, const Estimate& e, double now, const Predi
   if (it == p.supporting_tracks.end() || *it != e.source_track)
     p.supporting_tracks.insert(it, e.source_track);
   ++p.fused_count;
+  if (now != p.last_support) ++p.support_frames;
   p.last_support = now;
+  p.confirmed = p.confirmed || corroborated(p, def);
   sync(i);
 }
 

@@ -21,6 +21,7 @@ struct Predictor::Impl {
   std::vector<Track> accepted;  // this frame's accepted tracks (v2 visibility)
   std::vector<int> near;
   std::vector<char> drop;
+  std::vector<Prediction> output;  // the confirmed predictions (corroboration on)
   double last_time = -std::numeric_limits<double>::infinity();
   bool started = false;
   int scan_rays = 0;  // locked ray count (def.scan_rays, or learned from the first valid scan)
@@ -32,16 +33,46 @@ struct Predictor::Impl {
     last_time = -std::numeric_limits<double>::infinity();
     started = false;
     scan_rays = def.scan_rays;
+    output.clear();
+  }
+
+  bool corroborating() const { return def.confirm_min_people > 0 || def.confirm_min_frames > 0; }
+  /// What the predictor outputs: every fused obstacle, or only the confirmed ones (corroboration).
+  const std::vector<Prediction>& out() const { return corroborating() ? output : fusion.predictions(); }
+  void refresh_output() {
+    if (!corroborating()) return;
+    std::size_t n = 0;
+    for (const Prediction& p : fusion.predictions()) {
+      if (!p.confirmed) continue;
+      if (n < output.size())
+        output[n] = p;  // reuses the supporting_tracks storage
+      else
+        output.push_back(p);
+      ++n;
+    }
+    output.resize(n);
   }
 };
 
 namespace {
 
+/// v2 (issue 11): is the swerve of `track` explained by the robot ahead of it, on the side it turned away
+/// from (or on its path), at the current position or at the window's start?
+bool explained_by_robot(const Track& track, const TrackWindow& window, const WindowStats& st,
+                        const Pose2& robot, const PredictorDef& def) {
+  const TrackSample& start = window.samples().front();
+  const Eigen::Vector2d robot_pos(robot.x, robot.y);
+  return explains_swerve(track.position, start.velocity, st.net_turn, robot_pos, def.cause_range_m,
+                         def.cause_lateral_m) ||
+         explains_swerve(start.position, start.velocity, st.net_turn, robot_pos, def.cause_range_m,
+                         def.cause_lateral_m);
+}
+
 /// v2 (issue 11): is the swerve of `track` explained by another tracked person or by the robot, ahead of
 /// it and on the side it turned away from? Checked at the current positions and at the window's start.
-bool explained_by_visible(const VisibleSpace& visible, const TrackHistories& histories, std::vector<int>& near,
-                          const Track& track, const TrackWindow& window, const WindowStats& st,
-                          const Pose2& robot, const PredictorDef& def) {
+bool explained_by_visible(const VisibleSpace& visible, const TrackHistories& histories,
+                          std::vector<int>& near, const Track& track, const TrackWindow& window,
+                          const WindowStats& st, const Pose2& robot, const PredictorDef& def) {
   const auto samples = window.samples();
   const TrackSample& start = samples.front();
   const Eigen::Vector2d& h = start.velocity;
@@ -95,7 +126,7 @@ const std::vector<Prediction>& Predictor::update(double time, const Pose2& robot
   if (!std::isfinite(time) || time <= s.last_time || !std::isfinite(robot.x) || !std::isfinite(robot.y) ||
       !std::isfinite(robot.yaw)) {
     diag.frame_rejected = true;
-    return s.fusion.predictions();
+    return s.out();
   }
   const double frame_dt = s.started ? time - s.last_time : 0.0;
   s.last_time = time;
@@ -127,7 +158,13 @@ const std::vector<Prediction>& Predictor::update(double time, const Pose2& robot
         is_recovery(*wt.window, wt.window->reference(), def.recovery_tolerance_rad))
       continue;
     // v2: a swerve explained by a visible person or the robot reveals nothing hidden.
-    if (def.explain_visible_cause && explained_by_visible(s.visible, s.histories, s.near, *wt.track, *wt.window, st, robot, def)) continue;
+    if (def.explain_visible_cause &&
+        explained_by_visible(s.visible, s.histories, s.near, *wt.track, *wt.window, st, robot, def))
+      continue;
+    // v2: the robot alone as a visible cause (it is never hidden from itself).
+    if (def.explain_robot_cause && !def.explain_visible_cause &&
+        explained_by_robot(*wt.track, *wt.window, st, robot, def))
+      continue;
     noisy_estimates(in, def, diag.raw);
   }
 
@@ -170,11 +207,13 @@ const std::vector<Prediction>& Predictor::update(double time, const Pose2& robot
       }
     if (any) s.fusion.drop(s.drop);
   }
-  return s.fusion.predictions();
+  // v2: only corroborated obstacles are output.
+  s.refresh_output();
+  return s.out();
 }
 
 const std::vector<Prediction>& Predictor::predictions() const {
-  return impl_->fusion.predictions();
+  return impl_->out();
 }
 const FrameDiagnostics& Predictor::diagnostics() const {
   return impl_->diagnostics;

@@ -28,11 +28,14 @@ void read_predictor(sim::SectionReader& m, predictor::PredictorDef& d) {
   m.get_in("footprint_radius_m", d.footprint_radius_m, 0.0, 10.0, false);
   m.get("side_over_window", d.side_over_window);
   m.get("explain_visible_cause", d.explain_visible_cause);
+  m.get("explain_robot_cause", d.explain_robot_cause);
   m.get_in("cause_range_m", d.cause_range_m, 0.0, 100.0, false);
   m.get_in("cause_lateral_m", d.cause_lateral_m, 0.0, 100.0, false);
   m.get("ignore_recovery", d.ignore_recovery);
   m.get_in("reaction_time_s", d.reaction_time_s, 0.0, 100.0, false);
   m.get("persistent_clearing", d.persistent_clearing);
+  m.get_in("confirm_min_people", d.confirm_min_people, 0, 1000);
+  m.get_in("confirm_min_frames", d.confirm_min_frames, 0, 100000);
   std::string so;
   if (m.get("shape_orientation", so)) {
     if (so == "paper")

@@ -36,6 +36,11 @@ FusionCov process_noise(const FusionState& x, double now, double frame_dt, const
 /// innovation covariance is not positive definite or the result is not finite.
 bool kalman_correct(FusionState& x, FusionCov& p, const FusionState& z, const FusionCov& r);
 
+/// Corroboration rule (PredictorDef::confirm_min_people / confirm_min_frames): true when `p` has at least
+/// confirm_min_people distinct supporting people or at least confirm_min_frames support frames (a
+/// condition set to 0 is off; both off = always true).
+bool corroborated(const Prediction& p, const PredictorDef& def);
+
 /// Nearest neighbour within a radius over a fixed set of 2-D points (wraps a nanoflann KD-tree).
 class PointIndex {
  public:

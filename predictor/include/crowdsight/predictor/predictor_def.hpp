@@ -61,7 +61,7 @@ struct PredictorDef {
   /// of any tracked person (the source included), or not behind the scan (some ray within the estimate's
   /// angular footprint `footprint_radius_m` ends farther than d - `explain_margin_m`: LiDAR free space or a
   /// visible return).
-  bool explain_visible = false;  // measured: removes more correct than wrong estimates (README)
+  bool explain_visible = false;          // measured: removes more correct than wrong estimates (README)
   double explain_person_radius_m = 0.2;  ///< m, a visible person's footprint (0.2 m) + tracking noise
   double explain_margin_m = 0.1;         ///< m, how far behind the returns an estimate must lie
   double footprint_radius_m = 0.2;       ///< m, angular footprint of an estimate for the ray test
@@ -72,6 +72,10 @@ struct PredictorDef {
   /// person (window-start heading) within `cause_range_m`, on the side the person turned away from (or
   /// within `cause_lateral_m` of their path).
   bool explain_visible_cause = false;  // measured: halves the predictions, accuracy unchanged (README)
+  /// The robot alone as a visible cause (the robot always knows where it is): a swerve with the robot ahead
+  /// within `cause_range_m`, on the side turned away from or within `cause_lateral_m` of the path, yields
+  /// nothing. Implied by explain_visible_cause.
+  bool explain_robot_cause = false;
   double cause_range_m = 2.0;    ///< m
   double cause_lateral_m = 0.4;  ///< m
   /// Recovery turns (turning back toward the heading held before the trigger fired) yield nothing.
@@ -82,6 +86,13 @@ struct PredictorDef {
   /// Every frame, a fused prediction whose mean the current scan sees (ray test above) is dropped.
   bool persistent_clearing = true;
   ShapeOrientation shape_orientation = ShapeOrientation::Motion;  ///< patch orientation
+  /// Corroboration: a fused obstacle is output only once it is confirmed — supported by estimates of at
+  /// least `confirm_min_people` distinct people, or by estimates made in at least `confirm_min_frames`
+  /// distinct frames (one person's reaction seen consistently). Confirmation is sticky. 0 disables a
+  /// condition; both 0 = every obstacle is output at birth (the paper). Unconfirmed obstacles are fused,
+  /// gated, decayed and cleared like the others; they are only not output.
+  int confirm_min_people = 2;  ///< distinct supporting people (0 = condition off; tuned, README)
+  int confirm_min_frames = 2;  ///< distinct frames with support (0 = condition off; tuned, README)
 
   /// Today's reproduction of the paper's pipeline (every v2 rule off, the pre-v2 defaults). Pinned by
   /// tests/predictor_paper_preset_test.cpp.
@@ -116,6 +127,9 @@ struct PredictorDef {
     d.reaction_time_s = 0.0;
     d.persistent_clearing = false;
     d.shape_orientation = ShapeOrientation::Paper;
+    d.confirm_min_people = 0;
+    d.confirm_min_frames = 0;
+    d.explain_robot_cause = false;
     return d;
   }
 };

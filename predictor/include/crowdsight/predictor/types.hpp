@@ -43,6 +43,8 @@ struct Prediction {
   int fused_count = 1;                 ///< number of estimates fused into it
   double first_seen = 0.0;             ///< s, time the obstacle was created
   double last_support = 0.0;           ///< s, time of the last fused estimate
+  int support_frames = 1;              ///< number of distinct frames that contributed an estimate
+  bool confirmed = true;  ///< corroborated (PredictorDef::confirm_min_*); only confirmed ones are output
 };
 
 }  // namespace crowdsight::predictor
