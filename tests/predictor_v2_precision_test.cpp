@@ -43,6 +43,10 @@ TEST(V2Corroboration, RuleOnPeopleOrFrames) {
   p.supporting_tracks = {4, 7};
   EXPECT_TRUE(cp::corroborated(p, corroborating(2, 3)));   // 2 people
   EXPECT_FALSE(cp::corroborated(p, corroborating(0, 3)));  // people condition off, 2 frames < 3
+  p.supporting_tracks = {4};
+  cp::PredictorDef no_fusion = corroborating(2, 3);
+  no_fusion.enable_fusion = false;  // every estimate is its own prediction: nothing to corroborate it
+  EXPECT_TRUE(cp::corroborated(p, no_fusion));
 }
 
 TEST(V2Corroboration, FusionCountsDistinctFramesAndPeopleAndStaysConfirmed) {

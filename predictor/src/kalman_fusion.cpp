@@ -133,7 +133,8 @@ void Fusion::sync(std::size_t i) {
 }
 
 bool corroborated(const Prediction& p, const PredictorDef& def) {
-  if (def.confirm_min_people <= 0 && def.confirm_min_frames <= 0) return true;
+  // Off, or without fusion (every estimate is its own prediction: nothing can corroborate it).
+  if (!def.enable_fusion || (def.confirm_min_people <= 0 && def.confirm_min_frames <= 0)) return true;
   return (def.confirm_min_people > 0 &&
           p.supporting_tracks.size() >= static_cast<std::size_t>(def.confirm_min_people)) ||
          (def.confirm_min_frames > 0 && p.support_frames >= def.confirm_min_frames);
