@@ -6,7 +6,9 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include <unistd.h>
 #include <cstdlib>
+
 #include <filesystem>
 #include <fstream>
 #include <ostream>
@@ -35,7 +37,8 @@ inline int run(const std::string& args, const fs::path& log) {
 /// An empty directory `name` under the temporary directory (removed first if it exists) with the
 /// H.txt of an ewap recording at 20 px per metre: world x = 0.05 col - half, y = half - 0.05 row.
 inline fs::path new_ewap_dir(const std::string& name, int half) {
-  const fs::path dir = fs::temp_directory_path() / name;
+  const fs::path dir =
+      fs::temp_directory_path() / (name + "_" + std::to_string(::getpid()));  // parallel checkouts
   fs::remove_all(dir);
   fs::create_directories(dir);
   std::ofstream(dir / "H.txt") << "0 0.05 -" << half << "\n-0.05 0 " << half << "\n0 0 1\n";

@@ -9,9 +9,11 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -35,7 +37,8 @@ std::string read(const fs::path& p) {
 }
 
 fs::path tmp(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("crowdsight_offline_test_" + name);
+  const fs::path d =
+      fs::temp_directory_path() / ("crowdsight_offline_test_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(d);
   fs::create_directories(d);
   return d;

@@ -150,7 +150,7 @@ TEST(AuthoredRandomisation, LoaderReadsJitterAndStartPhase) {
 
 TEST(AuthoredRandomisation, ValidateAndBatchWarnWhenEverySeedIsTheSame) {
   const std::string dir = std::string(CROWDSIGHT_BINARY_DIR) + "/tests/authored_warning";
-  std::string cmd = "mkdir -p " + dir +
+  std::string cmd = "rm -rf " + dir + " && mkdir -p " + dir +  // fresh: an old run's out/ would be refused
                     " && printf 'world: {min: [-4, -4], max: [4, 4]}\\nduration: 2\\n"
                     "people:\\n  - {start: [-2, 1], waypoints: [[2, 1]]}\\n' > " +
                     dir + "/fixed.yaml";
