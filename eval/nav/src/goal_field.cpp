@@ -36,7 +36,8 @@ void GoalField::build(const std::vector<std::uint8_t>& blocked, int width, int h
   // Dijkstra from the queued cells over the cells that are blocked (into_blocked) or free.
   auto spread = [&](bool into_blocked) {
     while (!q.empty()) {
-      const auto [dist, i] = q.top();
+      const double dist = q.top().first;  // not a structured binding: clang 14 cannot capture those
+      const std::size_t i = q.top().second;
       q.pop();
       if (dist > d_[i]) continue;
       neighbours(i, [&](std::size_t j, double step) {
