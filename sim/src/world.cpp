@@ -37,21 +37,22 @@ int tag_id(std::uintptr_t t) {
 
 constexpr int kVelocityIterations = 4;
 constexpr int kPositionIterations = 1;
-constexpr double kWallThickness = 0.5;    // m, boundary walls lie just outside the bounds
-constexpr int kPlacementTries = 2000;     // rejection-sampling attempts per placed object
-constexpr double kStartClearance = 0.05;  // m, free gap around a person's random start
-constexpr double kGoalClearance = 0.25;   // m, free gap around a random goal
-constexpr double kProgress = 0.3;         // m, what counts as progress towards the goal
+constexpr double kWallThickness = 0.5;     // m, boundary walls lie just outside the bounds
+constexpr int kPlacementTries = 2000;      // rejection-sampling attempts per placed object
+constexpr double kStartClearance = 0.05;   // m, free gap around a person's random start
+constexpr double kGoalClearance = 0.25;    // m, free gap around a random goal
+constexpr double kProgress = 0.3;          // m, what counts as progress towards the goal
 constexpr double kRobotContactGap = 0.01;  // m, a moving robot this close to a body is in contact (Box2D's
                                            // contact solver leaves a few mm between touching bodies)
-constexpr double kRobotMovingSpeed = 0.05; // m/s, slower: a person bumping into a stopped robot, not a collision
-constexpr double kImmobileMove = 0.5;      // m, a walker that moved less than this is "immobile" (stats,
-                                           // and stuck after WalkerDef::stuck_time)
-constexpr double kSweepStep = 0.1;         // m, spacing of the disc tests along a straight escape path
-constexpr double kReplanInterval = 2.0;   // s, least time between re-plans of a walker that lost its route
-constexpr int kRouteCheckSteps = 5;       // route points are advanced every this many steps (staggered)
-constexpr double kReactAngle = 0.17;      // rad (~10 deg): velocity models "react" when turned this far off
-                                          // the direction to their target by the interaction terms
+constexpr double kRobotMovingSpeed =
+    0.05;                              // m/s, slower: a person bumping into a stopped robot, not a collision
+constexpr double kImmobileMove = 0.5;  // m, a walker that moved less than this is "immobile" (stats,
+                                       // and stuck after WalkerDef::stuck_time)
+constexpr double kSweepStep = 0.1;     // m, spacing of the disc tests along a straight escape path
+constexpr double kReplanInterval = 2.0;  // s, least time between re-plans of a walker that lost its route
+constexpr int kRouteCheckSteps = 5;      // route points are advanced every this many steps (staggered)
+constexpr double kReactAngle = 0.17;     // rad (~10 deg): velocity models "react" when turned this far off
+                                         // the direction to their target by the interaction terms
 
 b2Vec2 b2v(const Vec2& v) {
   return {static_cast<float>(v.x()), static_cast<float>(v.y())};
@@ -279,7 +280,7 @@ struct World::Impl {
   RouteMode route_mode = RouteMode::Straight;  // walker.route with Auto resolved
   detail::NavigationGrid nav;
   WalkerStats stats;
-  std::vector<detail::Neighbor> neighbors;  // velocity models' scratch
+  std::vector<detail::Neighbor> neighbors;   // velocity models' scratch
   std::vector<std::pair<double, int>> near;  // gather()'s people to rank: (squared distance, id)
   std::vector<double> kept_d2;               // gather()'s people in range: squared distance,
   std::vector<std::uint32_t> kept_at;        // and packed index in the grid
@@ -291,6 +292,7 @@ struct World::Impl {
   // --- replayed people (issue 5): ids [n_simulated, people.size()), kinematic, not walkers ---
   detail::Replay replay;
   std::size_t n_simulated = 0;
+  std::vector<std::size_t> standing_ids;  // simulated people that stand (fixed once the world is built)
   // --- the robot: fixed, or a kinematic unicycle (issue 12) ---
   RobotState robot_state;
   double cmd_v = 0.0, cmd_omega = 0.0;
@@ -571,8 +573,8 @@ struct World::Impl {
         if ((q - o.bound_center).norm() > o.bound_radius + r) continue;
         if (detail::surface_distance(o.shape, o.outline, q) < r) return false;
       }
-      for (std::size_t j = 0; j < n_simulated; ++j)
-        if (people[j].stationary && (q - people[j].position).norm() < r + people[j].radius) return false;
+      for (const std::size_t j : standing_ids)
+        if ((q - people[j].position).norm() < r + people[j].radius) return false;
     }
     return true;
   }
@@ -793,6 +795,9 @@ struct World::Impl {
       walkers[i].state.heading = d.squaredNorm() > 0 ? Vec2(d.normalized()) : Vec2(1.0, 0.0);
     }
     n_simulated = people.size();  // replayed people come after the simulated ones
+    standing_ids.clear();
+    for (std::size_t j = 0; j < n_simulated; ++j)
+      if (people[j].stationary) standing_ids.push_back(j);
     replay.init(scenario, n_simulated);
     for (const PersonState& p : replay.initial_states()) {
       people.push_back(p);
@@ -1159,8 +1164,9 @@ struct World::Impl {
 World::World(const Scenario& scenario, std::uint64_t seed) : impl_(std::make_unique<Impl>()) {
   if (scenario.dataset.format != DatasetFormat::None && !scenario.dataset.resolved)
     throw InputError(Diagnostic{scenario.path.empty() ? "<scenario>" : scenario.path, scenario.dataset.line,
-                                "dataset", "the dataset is not loaded: call sim::load_dataset (sim::load_scenario "
-                                           "does) on the scenario first"});
+                                "dataset",
+                                "the dataset is not loaded: call sim::load_dataset (sim::load_scenario "
+                                "does) on the scenario first"});
   impl_->scenario = scenario;
   impl_->seed = seed;
   impl_->rng = Rng::stream(seed, 0);
