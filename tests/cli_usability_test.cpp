@@ -3,6 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "cli_util.hpp"
+
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -21,31 +23,10 @@ using ::testing::Not;
 
 namespace {
 
-struct Result {
-  int exit_code = -1;
-  std::string out;  ///< stdout + stderr
-};
-
-/// Run `crowdsight ARGS` (ARGS is shell text), capturing both streams.
-Result cli(const std::string& args) {
-  const std::string cmd = std::string(CROWDSIGHT_CLI) + " " + args + " 2>&1";
-  Result r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf{};
-  std::size_t n = 0;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  const int status = pclose(p);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  return r;
-}
+using crowdsight::test::cli;
 
 fs::path temp_dir(const std::string& name) {
-  const fs::path d =
-      fs::temp_directory_path() / ("crowdsight_cli_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return crowdsight::test::temp_dir("cli_" + name);
 }
 
 std::string scenario(const std::string& name) {
@@ -88,7 +69,8 @@ TEST(CliUsability, UnknownVerbSuggestsTheClosest) {
   r = cli("suit");  // verbs added later (suite) are suggested and listed too
   EXPECT_EQ(r.exit_code, 2) << r.out;
   EXPECT_THAT(r.out, HasSubstr("(did you mean 'suite'?)"));
-  EXPECT_THAT(r.out, HasSubstr("commands: validate, run, predict, replay, batch, merge, report, suite, walkers;"));
+  EXPECT_THAT(r.out,
+              HasSubstr("commands: validate, run, predict, replay, batch, merge, report, suite, walkers;"));
   EXPECT_EQ(cli("--version").exit_code, 0);
 }
 

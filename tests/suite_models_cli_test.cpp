@@ -4,6 +4,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "cli_util.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <sys/wait.h>
@@ -22,30 +24,10 @@ using ::testing::Not;
 
 namespace {
 
-struct Result {
-  int exit_code = -1;
-  std::string out;  ///< stdout + stderr
-};
-
-Result cli(const std::string& args) {
-  const std::string cmd = std::string(CROWDSIGHT_CLI) + " " + args + " 2>&1";
-  Result r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf{};
-  std::size_t n = 0;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  const int status = pclose(p);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  return r;
-}
+using crowdsight::test::cli;
 
 fs::path temp_dir(const std::string& name) {
-  const fs::path d =
-      fs::temp_directory_path() / ("crowdsight_suite_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return crowdsight::test::temp_dir("suite_" + name);
 }
 
 std::string slurp(const fs::path& p) {

@@ -1,0 +1,43 @@
+// Shared helpers of the end-to-end CLI tests: run the real `crowdsight` binary (CROWDSIGHT_CLI)
+// capturing both streams, and a fresh per-process temporary directory.
+#pragma once
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+namespace crowdsight::test {
+
+struct CliResult {
+  int exit_code = -1;
+  std::string out;  ///< stdout + stderr
+};
+
+/// Run `crowdsight ARGS` (ARGS is shell text), capturing stdout and stderr together.
+inline CliResult cli(const std::string& args) {
+  const std::string cmd = std::string(CROWDSIGHT_CLI) + " " + args + " 2>&1";
+  CliResult r;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  std::array<char, 4096> buf{};
+  std::size_t n = 0;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+  const int status = pclose(p);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  return r;
+}
+
+/// An empty directory crowdsight_STEM_PID under the temporary directory (removed first if it exists).
+inline std::filesystem::path temp_dir(const std::string& stem) {
+  const std::filesystem::path d =
+      std::filesystem::temp_directory_path() / ("crowdsight_" + stem + "_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(d);
+  std::filesystem::create_directories(d);
+  return d;
+}
+
+}  // namespace crowdsight::test
