@@ -1,5 +1,5 @@
 // Shared helpers of the end-to-end CLI tests: run the real `crowdsight` binary (CROWDSIGHT_CLI)
-// capturing both streams, and a fresh per-process temporary directory.
+// capturing both streams, reading a file back, and a fresh per-process temporary directory.
 #pragma once
 
 #include <sys/wait.h>
@@ -8,6 +8,8 @@
 #include <array>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 namespace crowdsight::test {
@@ -29,6 +31,14 @@ inline CliResult cli(const std::string& args) {
   const int status = pclose(p);
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   return r;
+}
+
+/// The whole file ("" when it cannot be read).
+inline std::string read(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
 }
 
 /// An empty directory crowdsight_STEM_PID under the temporary directory (removed first if it exists).

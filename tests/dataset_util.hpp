@@ -2,6 +2,8 @@
 // directory, H.txt, obsmat.txt rows, map.png), reading a file back and running the CLI.
 #pragma once
 
+#include "cli_util.hpp"  // read
+
 #include <sys/wait.h>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -18,14 +20,6 @@
 namespace crowdsight::test {
 
 namespace fs = std::filesystem;
-
-/// The whole file ("" when it cannot be read).
-inline std::string read(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 /// `crowdsight ARGS > LOG 2>&1`; the exit code (-1 when it did not exit).
 inline int run(const std::string& args, const fs::path& log) {

@@ -30,13 +30,6 @@ fs::path temp_dir(const std::string& name) {
   return crowdsight::test::temp_dir("suite_" + name);
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 // A tiny scenario: paper.yaml's room, 6 people, 12 s.
 const char* kTiny =
     "name: tiny\nduration: 12\nworld: {min: [-5, -5], max: [5, 5], walls: true}\n"
@@ -64,7 +57,7 @@ TEST(SuiteModelsCli, OneRowPerScenarioAndModelSameBytesAnyJobs) {
     EXPECT_THAT(r.out, HasSubstr("[suite] 2/2 " + yaml.string() + " walker.model=orca"));
     ASSERT_TRUE(fs::exists(out / "tiny" / "reactive" / "summary.json"));
     ASSERT_TRUE(fs::exists(out / "tiny" / "orca" / "summary.json"));
-    const std::string text = slurp(out / "comparison.json");
+    const std::string text = crowdsight::test::read(out / "comparison.json");
     const auto j = nlohmann::json::parse(text);
     ASSERT_TRUE(j.contains("walker_models")) << text;
     const auto& rows = j["walker_models"];
@@ -89,11 +82,11 @@ TEST(SuiteModelsCli, OneRowPerScenarioAndModelSameBytesAnyJobs) {
           row["variants"]["prior"]["per_frame_incorrect_pct"].is_null());  // the prior predicts nothing
     }
     // The model was really applied: orca walkers give other episodes than reactive ones.
-    const auto a = nlohmann::json::parse(slurp(out / "tiny" / "reactive" / "summary.json"));
-    const auto b = nlohmann::json::parse(slurp(out / "tiny" / "orca" / "summary.json"));
+    const auto a = nlohmann::json::parse(crowdsight::test::read(out / "tiny" / "reactive" / "summary.json"));
+    const auto b = nlohmann::json::parse(crowdsight::test::read(out / "tiny" / "orca" / "summary.json"));
     EXPECT_NE(a["result_hash"], b["result_hash"]);
     EXPECT_NE(a["per_frame"]["predictions"], b["per_frame"]["predictions"]);
-    const std::string md = slurp(out / "comparison.md");
+    const std::string md = crowdsight::test::read(out / "comparison.md");
     EXPECT_THAT(md, HasSubstr("## Walker models"));
     EXPECT_THAT(md, HasSubstr("| tiny | reactive |"));
     EXPECT_THAT(md, HasSubstr("| tiny | orca |"));
@@ -164,7 +157,7 @@ TEST(SuiteModelsCli, BatchRecordsItsSetValuesForTheReport) {
                " --seeds 1 --no-ablations --set walker.model=orca --set walker.route=astar --out " +
                with.string());
   ASSERT_EQ(r.exit_code, 0) << r.out;
-  const auto m = nlohmann::json::parse(slurp(with / "manifest.json"));
+  const auto m = nlohmann::json::parse(crowdsight::test::read(with / "manifest.json"));
   ASSERT_TRUE(m.contains("set")) << m.dump();
   EXPECT_EQ(m["set"], nlohmann::json::array({"walker.model=orca", "walker.route=astar"}));
   r = cli("report " + with.string());
@@ -172,7 +165,7 @@ TEST(SuiteModelsCli, BatchRecordsItsSetValuesForTheReport) {
 
   r = cli("batch " + yaml.string() + " --seeds 1 --no-ablations --out " + without.string());
   ASSERT_EQ(r.exit_code, 0) << r.out;
-  EXPECT_FALSE(nlohmann::json::parse(slurp(without / "manifest.json")).contains("set"));
+  EXPECT_FALSE(nlohmann::json::parse(crowdsight::test::read(without / "manifest.json")).contains("set"));
 
   auto bad = m;
   bad["set"] = nlohmann::json::array({"walker.model"});  // no '='
@@ -202,5 +195,6 @@ TEST(SuiteModelsCli, ValidateAndRunTakeSet) {
       cli("run " + yaml.string() + " --duration 4 --set walker.model=orca --out " + (d / "orca").string());
   ASSERT_EQ(a.exit_code, 0) << a.out;
   ASSERT_EQ(b.exit_code, 0) << b.out;
-  EXPECT_NE(slurp(d / "reactive" / "people.csv"), slurp(d / "orca" / "people.csv"));
+  EXPECT_NE(crowdsight::test::read(d / "reactive" / "people.csv"),
+            crowdsight::test::read(d / "orca" / "people.csv"));
 }
