@@ -254,6 +254,7 @@ TEST(EvalBatch, CliEndToEndOutputsAndSchemas) {
                                                "hidden_recall_matched",
                                                "hidden_recall_matched_obstacles",
                                                "matched_threshold",
+                                               "matched_mix",
                                                "lead_time_v2",
                                                "ci95",
                                                "eval",

@@ -128,6 +128,46 @@ TEST(EvalOccupancy, MetricsFromCountsByHand) {
   EXPECT_EQ(eval::matched_threshold(c, 0.005, 0.1, 2), 1);
 }
 
+TEST(EvalOccupancy, MatchedRecallInterpolatesBetweenOperatingPointsByHand) {
+  // Free cells: 2 at score 254, 2 at 200; one positive at 254. 1 frame, 0.1 m cells (0.01 m^2 each):
+  // FA(255) = 0, FA(201..254) = 0.02, FA(1..200) = 0.04 m^2 per frame.
+  eval::OccupancyCounts c(1);
+  c.n[0][0][254] = 2;
+  c.n[0][0][200] = 2;
+  c.n[0][1][254] = 1;
+  const std::vector<std::uint8_t> peaks{254, 254, 200, 0};
+  const std::vector<char> obstacle{1, 0, 1, 0};
+  // Budget 0.01: only "nothing" (t = 255) fits; the randomized point mixes in t = 254 with probability
+  // (0.01 - 0) / (0.02 - 0) = 0.5: expected recall (0 + 0.5 * 2) / 4 = 0.25 (was 0: ties punished).
+  auto p = eval::matched_point(c, 0.01, 0.1, 1);
+  EXPECT_EQ(p.threshold, 255);
+  EXPECT_NEAR(p.mix, 0.5, 1e-12);
+  EXPECT_NEAR(*eval::matched_recall(peaks, {}, p), 0.25, 1e-12);
+  EXPECT_NEAR(*eval::matched_recall(peaks, obstacle, p), 0.25, 1e-12);  // (0.5 + 0) / 2
+  // Budget 0.03: t = 201 (FA 0.02), mix (0.03 - 0.02) / (0.04 - 0.02) = 0.5 of the score-200 level:
+  // (2 + 0.5) / 4 = 0.625; obstacles (1 + 0.5) / 2 = 0.75. The expected area is the budget.
+  p = eval::matched_point(c, 0.03, 0.1, 1);
+  EXPECT_EQ(p.threshold, 201);
+  EXPECT_NEAR(p.mix, 0.5, 1e-12);
+  EXPECT_NEAR(*eval::matched_recall(peaks, {}, p), 0.625, 1e-12);
+  EXPECT_NEAR(*eval::matched_recall(peaks, obstacle, p), 0.75, 1e-12);
+  EXPECT_NEAR(eval::false_alarm_area(c, p.threshold, 0.1, 1) +
+                  p.mix * (eval::false_alarm_area(c, p.threshold - 1, 0.1, 1) -
+                           eval::false_alarm_area(c, p.threshold, 0.1, 1)),
+              0.03, 1e-12);
+  // Budget exactly on an operating point (0.02): no mixing, recall 2 / 4.
+  p = eval::matched_point(c, 0.02, 0.1, 1);
+  EXPECT_EQ(p.threshold, 201);
+  EXPECT_EQ(p.mix, 0.0);
+  EXPECT_NEAR(*eval::matched_recall(peaks, {}, p), 0.5, 1e-12);
+  // Budget above every operating point: t = 1, nothing to mix (score 0 is "no mark"), 3 / 4.
+  p = eval::matched_point(c, 0.05, 0.1, 1);
+  EXPECT_EQ(p.threshold, 1);
+  EXPECT_EQ(p.mix, 0.0);
+  EXPECT_NEAR(*eval::matched_recall(peaks, {}, p), 0.75, 1e-12);
+  EXPECT_FALSE(eval::matched_recall(peaks, std::vector<char>{0, 0, 0, 0}, p));
+}
+
 TEST(EvalOccupancy, PerfectAndInvertedScorers) {
   eval::OccupancyCounts c(1);
   c.n[0][1][200] = 3;

@@ -2,6 +2,7 @@
 #include <crowdsight/eval/benchmark.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 
 namespace crowdsight::eval {
@@ -59,19 +60,6 @@ const VariantOccupancy* Benchmark::find(const std::string& name) const {
 
 namespace {
 
-/// Matched-budget recall of the intervals (all, or obstacles only) at threshold t.
-std::optional<double> recall_at(const std::vector<std::uint8_t>& peaks, const std::vector<char>& obstacle,
-                                int t, bool obstacles_only) {
-  double n = 0, hit = 0;
-  for (std::size_t i = 0; i < peaks.size(); ++i) {
-    if (obstacles_only && !obstacle[i]) continue;
-    n += 1;
-    if (peaks[i] >= t) hit += 1;
-  }
-  if (n <= 0) return std::nullopt;
-  return hit / n;
-}
-
 OccupancyCounts pool(const std::vector<SeedCompact>& seeds, std::size_t v, std::span<const int> w) {
   OccupancyCounts c(1);
   for (std::size_t i = 0; i < seeds.size(); ++i) {
@@ -113,25 +101,40 @@ Benchmark compute_benchmark(const std::vector<std::string>& variants, const std:
     VariantOccupancy o;
     o.variant = variants[v];
     fill(o, merged[v].occupancy, false);
-    o.matched_threshold = matched_threshold(merged[v].occupancy, b.budget_m2, cell, frames);
+    const MatchedPoint point = matched_point(merged[v].occupancy, b.budget_m2, cell, frames);
+    o.matched_threshold = point.threshold;
+    o.matched_mix = point.mix;
     std::vector<std::uint8_t> peaks;
     std::vector<char> obst;
     for (const auto& h : merged[v].recall.intervals) {
       peaks.push_back(h.peak);
       obst.push_back(h.obstacle ? 1 : 0);
     }
-    o.recall_matched = recall_at(peaks, obst, o.matched_threshold, false);
-    o.recall_matched_obstacles = recall_at(peaks, obst, o.matched_threshold, true);
+    o.recall_matched = matched_recall(peaks, {}, point);
+    o.recall_matched_obstacles = matched_recall(peaks, obst, point);
     b.occupancy.push_back(std::move(o));
   }
   {
     VariantOccupancy o;
     o.variant = "prior";
     fill(o, merged[0].occupancy, true);
-    const bool marks = o.all.recall && *o.all.recall > 0;
+    // The prior's constant score s_p has two operating points: nothing (FA 0) and every evaluated cell
+    // (FA_all). ROC interpolation between them (README 11) marks everything with probability
+    // min(1, B / FA_all), which recalls every eligible interval (each has evaluated cells near its entity).
+    const auto& n = merged[0].occupancy;
+    double pos = 0, neg = 0;
+    for (const auto& row : n.n)
+      for (int s = 0; s < kScoreLevels; ++s) {
+        neg += static_cast<double>(row[0][s]);
+        pos += static_cast<double>(row[1][s] + row[2][s]);
+      }
+    const bool scores = pos + neg > 0 && std::lround(254.0 * pos / (pos + neg)) >= 1;
+    const double fa_all = frames > 0 ? neg * cell * cell / static_cast<double>(frames) : 0.0;
+    const double mix = scores && fa_all > 0 ? std::min(1.0, b.budget_m2 / fa_all) : 0.0;
     o.matched_threshold = kScoreLevels;
-    if (merged[0].recall.eligible > 0) o.recall_matched = marks ? 1.0 : 0.0;
-    if (merged[0].recall.eligible_obstacles > 0) o.recall_matched_obstacles = marks ? 1.0 : 0.0;
+    o.matched_mix = mix;
+    if (merged[0].recall.eligible > 0) o.recall_matched = mix;
+    if (merged[0].recall.eligible_obstacles > 0) o.recall_matched_obstacles = mix;
     b.occupancy.push_back(std::move(o));
   }
 
@@ -176,14 +179,18 @@ Benchmark compute_benchmark(const std::vector<std::string>& variants, const std:
     if (n <= 0) return std::nullopt;
     return k / n;
   };
-  auto matched = [&](std::size_t v, int t, bool obstacles, std::span<const int> w) -> std::optional<double> {
+  auto matched = [&](std::size_t v, const MatchedPoint& pt, bool obstacles,
+                     std::span<const int> w) -> std::optional<double> {
     double n = 0, hit = 0;
     for (std::size_t i = 0; i < S.size(); ++i) {
       const auto& x = S[i].variants[v];
       for (std::size_t j = 0; j < x.peaks.size(); ++j) {
         if (obstacles && !x.peak_obstacle[j]) continue;
         n += w[i];
-        if (x.peaks[j] >= t) hit += w[i];
+        if (x.peaks[j] >= pt.threshold)
+          hit += w[i];
+        else if (x.peaks[j] == pt.threshold - 1)
+          hit += w[i] * pt.mix;
       }
     }
     if (n <= 0) return std::nullopt;
@@ -215,7 +222,7 @@ Benchmark compute_benchmark(const std::vector<std::string>& variants, const std:
         for (std::size_t v = 0; v < variants.size(); ++v) {
           const auto c = v == 0 ? full : pool(S, v, w);
           out.push_back(occupancy_metrics(c, OccupancySplit::All, -1, cell, f).ap);
-          const int t = matched_threshold(c, budget, cell, f);
+          const MatchedPoint t = matched_point(c, budget, cell, f);
           out.push_back(matched(v, t, false, w));
           out.push_back(matched(v, t, true, w));
           if (v > 0) out.push_back(paper_pct(classes(v, H, Sampling::Frame, w), PredClass::Incorrect));

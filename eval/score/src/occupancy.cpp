@@ -123,6 +123,32 @@ int matched_threshold(const OccupancyCounts& c, double budget_m2, double cell, s
   return kScoreLevels;
 }
 
+MatchedPoint matched_point(const OccupancyCounts& c, double budget_m2, double cell, std::int64_t frames) {
+  MatchedPoint m;
+  m.threshold = matched_threshold(c, budget_m2, cell, frames);
+  if (frames <= 0 || m.threshold <= 1) return m;
+  const double fa_lo = false_alarm_area(c, m.threshold, cell, frames);  // 0 at t = 255
+  const double fa_hi = false_alarm_area(c, m.threshold - 1, cell, frames);
+  if (fa_hi > fa_lo) m.mix = std::clamp((budget_m2 - fa_lo) / (fa_hi - fa_lo), 0.0, 1.0);
+  if (m.mix >= 1.0) m.mix = 0.0;  // FA(t - 1) within the budget cannot happen (t is the smallest); guard
+  return m;
+}
+
+std::optional<double> matched_recall(std::span<const std::uint8_t> peaks, std::span<const char> include,
+                                     const MatchedPoint& point) {
+  double n = 0, hit = 0;
+  for (std::size_t i = 0; i < peaks.size(); ++i) {
+    if (!include.empty() && !include[i]) continue;
+    n += 1;
+    if (peaks[i] >= point.threshold)
+      hit += 1;
+    else if (peaks[i] == point.threshold - 1)
+      hit += point.mix;
+  }
+  if (n <= 0) return std::nullopt;
+  return hit / n;
+}
+
 void combine_scores(std::span<const std::uint8_t> a, std::span<const std::uint8_t> b,
                     std::vector<std::uint8_t>& out) {
   if (a.size() != b.size())

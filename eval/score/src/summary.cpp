@@ -188,15 +188,17 @@ void add_benchmark(Json& s, const Aggregate& a, const EvalDef& def) {
                             {"threshold_cost", kOccupancyThreshold},
                             {"lidar_only_forget_s", num(LidarMemoryDef{}.forget_s)},
                             {"budget_m2", num(b.budget_m2, 5)}};
-  Json rm = Json::object(), rmo = Json::object(), th = Json::object();
+  Json rm = Json::object(), rmo = Json::object(), th = Json::object(), mx = Json::object();
   for (const auto& o : b.occupancy) {
     rm[o.variant] = num(o.recall_matched);
     rmo[o.variant] = num(o.recall_matched_obstacles);
     th[o.variant] = o.matched_threshold;
+    mx[o.variant] = num(o.matched_mix);
   }
   s["hidden_recall_matched"] = std::move(rm);
   s["hidden_recall_matched_obstacles"] = std::move(rmo);
   s["matched_threshold"] = std::move(th);
+  s["matched_mix"] = std::move(mx);
   Json lead{{"interval_s", quantiles_json(b.interval_s)}};
   Json lv = Json::object(), lvo = Json::object();
   for (const auto& [k, q] : b.lead_vs_lidar_only) lv[k] = quantiles_json(q);

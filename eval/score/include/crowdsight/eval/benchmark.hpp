@@ -35,6 +35,7 @@ struct VariantOccupancy {
   OccupancyMetrics all, statics, people;
   std::vector<OccupancyMetrics> bands;  ///< All split per distance band
   int matched_threshold = kScoreLevels;
+  double matched_mix = 0.0;  ///< probability of also marking score matched_threshold - 1 (README 11)
   std::optional<double> recall_matched, recall_matched_obstacles;
 };
 

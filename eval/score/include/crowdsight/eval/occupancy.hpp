@@ -52,6 +52,21 @@ double false_alarm_area(const OccupancyCounts& c, int t, double cell, std::int64
 /// Smallest t in [1, 254] with false_alarm_area(t) <= budget; 255 if none.
 int matched_threshold(const OccupancyCounts& c, double budget_m2, double cell, std::int64_t frames);
 
+/// The randomized operating point at a false-alarm budget (eval/README.md 11, ROC interpolation): mark
+/// every cell with score >= threshold, and with probability `mix` (one draw for the whole run) also the
+/// cells at score threshold - 1, so that the expected false-alarm area equals the budget whenever the
+/// budget lies between two operating points. threshold = matched_threshold(); mix = (B - FA(t)) /
+/// (FA(t - 1) - FA(t)) in [0, 1) for t > 1, else 0.
+struct MatchedPoint {
+  int threshold = kScoreLevels;
+  double mix = 0.0;
+};
+MatchedPoint matched_point(const OccupancyCounts& c, double budget_m2, double cell, std::int64_t frames);
+/// Expected share of `peaks` the randomized point marks: (#{peak >= t} + mix * #{peak == t - 1}) / n
+/// over the peaks with include[i] != 0 (all if `include` is empty); nullopt when n = 0.
+std::optional<double> matched_recall(std::span<const std::uint8_t> peaks, std::span<const char> include,
+                                     const MatchedPoint& point);
+
 /// The `combined` variant's score (eval/README.md sections 1, 10): out[i] = max(a[i], b[i]), a = the full
 /// predictor's costmap, b = the LiDAR memory's score of the same window. Throws std::invalid_argument
 /// when the sizes differ.
