@@ -136,3 +136,26 @@ TEST(Experiment, PredictorPresetPaperWithOverridesInAnyOrder) {
   EXPECT_EQ(ds[0].line, 2);
   EXPECT_THAT(ds[0].message, HasSubstr("expected paper or v2"));
 }
+
+TEST(Experiment, CostmapSectionGoesToTheCostmapDefAndIsChecked) {
+  const auto x = eval::parse_experiment(std::string(kMinimal) +
+                                            "costmap:\n  error_sigma_m: 0.05\n  footprint_radius_m: 0.3\n"
+                                            "  support_confidence: false\n  single_support_wrong: 0.4\n"
+                                            "  include_unconfirmed: false\n",
+                                        "x.yaml");
+  EXPECT_DOUBLE_EQ(x.costmap.error_sigma_m, 0.05);
+  EXPECT_DOUBLE_EQ(x.costmap.footprint_radius_m, 0.3);
+  EXPECT_FALSE(x.costmap.support_confidence);
+  EXPECT_DOUBLE_EQ(x.costmap.single_support_wrong, 0.4);
+  EXPECT_FALSE(x.costmap.include_unconfirmed);
+  EXPECT_DOUBLE_EQ(x.costmap.cutoff_sigma, predictor::CostmapDef{}.cutoff_sigma);
+  const auto d = eval::parse_experiment(kMinimal, "x.yaml");  // absent: the defaults
+  EXPECT_TRUE(d.costmap.support_confidence);
+  EXPECT_TRUE(d.costmap.include_unconfirmed);
+  EXPECT_DOUBLE_EQ(d.costmap.error_sigma_m, 0.1);
+  const auto ds =
+      problems(std::string(kMinimal) + "costmap:\n  error_sigma: 0.1\n  single_support_wrong: 2\n");
+  ASSERT_EQ(ds.size(), 2u);
+  EXPECT_EQ(ds[0].str(), "x.yaml:3: costmap.error_sigma: unknown key (did you mean 'error_sigma_m'?)");
+  EXPECT_EQ(ds[1].str(), "x.yaml:4: costmap.single_support_wrong: value 2 is out of range [0, 1]");
+}

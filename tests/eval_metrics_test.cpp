@@ -104,7 +104,7 @@ TEST(EvalSampling, FirstConfirmationCountsEachObstacleOnce) {
   ASSERT_EQ(variants.size(), 4u);
   EXPECT_EQ(variants[0].name, "full");
   EXPECT_EQ(variants[1].name, "paper");  // issue 11: the paper's pipeline beside v2, even without ablations
-  EXPECT_EQ(variants[1].costmap_footprint_m, 0.0);
+  EXPECT_EQ(variants[1].costmap.footprint_radius_m, 0.0);
   EXPECT_EQ(variants[2].name, "lidar_only");
   EXPECT_EQ(variants[3].name, "combined");  // full beside the LiDAR memory (eval/README.md 1)
   EXPECT_TRUE(variants[3].combined);

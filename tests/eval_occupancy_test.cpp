@@ -219,7 +219,9 @@ TEST(EvalOccupancy, HiddenGridOnATinyWorld) {
   p.cov = Eigen::Matrix2d::Identity() * 0.01;
   p.cost = 1.0;
   predictor::Costmap map;
-  predictor::rasterize_into(std::vector{p}, g.window(), map);
+  predictor::CostmapDef window = g.window();
+  window.support_confidence = false;  // full cost: this test is about the grid, not the confidence law
+  predictor::rasterize_into(std::vector{p}, window, map);
   eval::OccupancyCounts counts(eval::band_count(def));
   g.accumulate(map.cells, counts);
   EXPECT_EQ(counts.n[1][1][254], 1);
@@ -298,7 +300,8 @@ TEST(EvalOccupancy, CombinedIsTheCellMaxOfPredictorAndMemory) {
   sim::Scenario sc;
   std::vector<sim::Obstacle> obstacles{circle(0, -0.75, -0.25, 0.1)};
   auto variants = eval::make_variants({}, false);
-  variants[0].costmap_error_sigma_m = 0.0;  // keep the sharp prediction inside its cell
+  variants[0].costmap.error_sigma_m = 0.0;         // keep the sharp prediction inside its cell
+  variants[0].costmap.support_confidence = false;  // and at full cost (lethal)
   ASSERT_EQ(variants.back().name, "combined");
   const std::size_t lidar = variants.size() - 2, comb = variants.size() - 1;
   ASSERT_EQ(variants[lidar].name, "lidar_only");

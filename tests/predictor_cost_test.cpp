@@ -92,8 +92,9 @@ TEST(Costmap, ValueToNav2Cost) {
 
 TEST(Costmap, RasterisesGaussianMassTimesCost) {
   CostmapDef def;
-  def.footprint_radius_m = 0.0;  // the point Gaussian (the footprint disc: predictor_v2_test)
-  def.error_sigma_m = 0.0;       // the filter covariance alone
+  def.footprint_radius_m = 0.0;    // the point Gaussian (the footprint disc: predictor_v2_test)
+  def.error_sigma_m = 0.0;         // the filter covariance alone
+  def.support_confidence = false;  // full cost (the confidence law: SupportConfidence* below)
   def.resolution = 0.1;
   def.width = 20;
   def.height = 10;
@@ -188,6 +189,50 @@ LoadedMap map_server_load(const std::string& base) {
 }
 
 }  // namespace
+
+TEST(Costmap, SupportConfidenceByHand) {
+  // confidence = 1 - 0.25 / max(people, sqrt(frames)) (CostmapDef defaults: on, single_support_wrong 0.25).
+  CostmapDef def;
+  Prediction p;  // no supporting tracks listed, one frame: counts as one person, one frame
+  EXPECT_DOUBLE_EQ(support_confidence(p, def), 0.75);
+  p.supporting_tracks = {1, 2, 3};
+  EXPECT_DOUBLE_EQ(support_confidence(p, def), 1.0 - 0.25 / 3.0);
+  p.supporting_tracks = {7};
+  p.support_frames = 4;  // one person seen reacting in 4 frames: n_eff = sqrt(4) = 2
+  EXPECT_DOUBLE_EQ(support_confidence(p, def), 0.875);
+  p.supporting_tracks = {1, 2};
+  p.support_frames = 9;  // max(2, 3) = 3
+  EXPECT_DOUBLE_EQ(support_confidence(p, def), 1.0 - 0.25 / 3.0);
+  def.single_support_wrong = 0.5;
+  EXPECT_DOUBLE_EQ(support_confidence(p, def), 1.0 - 0.5 / 3.0);
+  def.single_support_wrong = 4.0;  // 1 - 4 / 3 < 0: clamped at 0
+  EXPECT_DOUBLE_EQ(support_confidence(p, def), 0.0);
+  def.support_confidence = false;
+  EXPECT_DOUBLE_EQ(support_confidence(p, def), 1.0);
+}
+
+TEST(Costmap, ConfidenceScalesTheCostAndUnconfirmedObstaclesAreDrawnOnlyWhenAsked) {
+  CostmapDef def;  // 0.2 m disc: the cell at the mean is inside it, Gaussian value 1
+  def.resolution = 0.1;
+  def.width = def.height = 10;
+  def.origin_x = def.origin_y = -0.5;
+  Prediction p;
+  p.mean = {0.05, 0.05};  // centre of cell (5, 5)
+  p.cov = 0.0025 * Eigen::Matrix2d::Identity();
+  p.cost = 1.0;
+  p.supporting_tracks = {4};
+  EXPECT_EQ(rasterize(std::vector{p}, def).at(5, 5), 189);  // 0.75 * 252 = 189
+  p.supporting_tracks = {1, 2, 3, 4};
+  EXPECT_EQ(rasterize(std::vector{p}, def).at(5, 5), 236);  // 0.9375 * 252 = 236.25
+  p.supporting_tracks = {4};
+  p.confirmed = false;
+  EXPECT_EQ(rasterize(std::vector{p}, def).at(5, 5), 189);  // drawn at its confidence (default)
+  def.include_unconfirmed = false;
+  EXPECT_EQ(rasterize(std::vector{p}, def).at(5, 5), kCostFree);  // skipped
+  p.confirmed = true;
+  def.support_confidence = false;
+  EXPECT_EQ(rasterize(std::vector{p}, def).at(5, 5), kCostLethal);  // pre-v2: full cost
+}
 
 TEST(Costmap, OccupancyOfCostValues) {
   EXPECT_EQ(cost_to_occupancy(kCostFree), 0);

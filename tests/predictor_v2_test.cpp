@@ -194,7 +194,8 @@ TEST(V2Costmap, FootprintDiscAtFullCostThenTheUncertaintysFallOff) {
   p.cost = 1.0;
   cp::CostmapDef def;  // 0.05 m cells, origin -5: cell c has centre -4.975 + 0.05 c
   ASSERT_EQ(def.footprint_radius_m, 0.2);
-  def.error_sigma_m = 0.0;  // the filter covariance alone (the error sigma: the next test)
+  def.error_sigma_m = 0.0;         // the filter covariance alone (the error sigma: the next test)
+  def.support_confidence = false;  // full cost (the confidence law: predictor_cost_test)
   const std::vector<cp::Prediction> ps{p};
   const cp::Costmap m = cp::rasterize(ps, def);
   EXPECT_EQ(m.at(102, 100), cp::kCostLethal);  // (0.125, 0.025): inside the 0.2 m disc, value 1
@@ -213,6 +214,7 @@ TEST(V2Costmap, ErrorSigmaWidensTheFallOffBeyondTheDisc) {
   p.cost = 1.0;
   cp::CostmapDef def;  // the defaults: 0.2 m disc, error sigma 0.1 m -> S = (0.0025 + 0.01) I = 0.0125 I
   ASSERT_EQ(def.error_sigma_m, 0.1);
+  def.support_confidence = false;  // full cost (the confidence law: predictor_cost_test)
   const cp::Costmap m = cp::rasterize(std::vector<cp::Prediction>{p}, def);
   EXPECT_EQ(m.at(102, 100), cp::kCostLethal);  // (0.125, 0.025): inside the disc
   EXPECT_EQ(m.at(105, 100), 200);  // 0.07613 beyond the disc: m^2 = 0.4637, exp(-0.2319) = 0.7931 -> 200

@@ -18,6 +18,14 @@ std::uint8_t value_to_cost(double v, double lethal_value) {
   return static_cast<std::uint8_t>(std::clamp(std::lround(v * 252.0), 0L, 252L));
 }
 
+double support_confidence(const Prediction& p, const CostmapDef& def) {
+  if (!def.support_confidence) return 1.0;
+  const double people = static_cast<double>(std::max<std::size_t>(p.supporting_tracks.size(), 1));
+  const double frames = static_cast<double>(std::max(p.support_frames, 1));
+  const double w = std::isfinite(def.single_support_wrong) ? def.single_support_wrong : 0.0;
+  return std::clamp(1.0 - w / std::max(people, std::sqrt(frames)), 0.0, 1.0);
+}
+
 void rasterize_into(std::span<const Prediction> predictions, const CostmapDef& def, Costmap& map) {
   if (def.width <= 0 || def.height <= 0 || !(def.resolution > 0.0) || !std::isfinite(def.origin_x) ||
       !std::isfinite(def.origin_y))
@@ -31,6 +39,7 @@ void rasterize_into(std::span<const Prediction> predictions, const CostmapDef& d
   touched.assign(n, 0);
   for (const Prediction& p : predictions) {
     if (!p.mean.allFinite() || !p.cov.allFinite() || !std::isfinite(p.cost)) continue;
+    if (!p.confirmed && !def.include_unconfirmed) continue;
     const double es = std::isfinite(def.error_sigma_m) ? std::max(def.error_sigma_m, 0.0) : 0.0;
     const Eigen::Matrix2d cov = 0.5 * (p.cov + p.cov.transpose()) + es * es * Eigen::Matrix2d::Identity();
     const Eigen::LLT<Eigen::Matrix2d> llt(cov);
@@ -50,7 +59,7 @@ void rasterize_into(std::span<const Prediction> predictions, const CostmapDef& d
     const int c1 = static_cast<int>(std::min(fc1, def.width - 1.0));
     const int r0 = static_cast<int>(std::max(fr0, 0.0));
     const int r1 = static_cast<int>(std::min(fr1, def.height - 1.0));
-    const double cost = std::clamp(p.cost, 0.0, 1.0);
+    const double cost = std::clamp(p.cost, 0.0, 1.0) * support_confidence(p, def);
     for (int r = r0; r <= r1; ++r) {
       for (int c = c0; c <= c1; ++c) {
         const Eigen::Vector2d centre(def.origin_x + (c + 0.5) * def.resolution,

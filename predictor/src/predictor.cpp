@@ -215,6 +215,9 @@ const std::vector<Prediction>& Predictor::update(double time, const Pose2& robot
 const std::vector<Prediction>& Predictor::predictions() const {
   return impl_->out();
 }
+const std::vector<Prediction>& Predictor::candidates() const {
+  return impl_->fusion.predictions();
+}
 const FrameDiagnostics& Predictor::diagnostics() const {
   return impl_->diagnostics;
 }

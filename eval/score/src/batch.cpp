@@ -453,7 +453,7 @@ BatchReport run_batch(const BatchOptions& o, std::ostream& log) {
   const std::string bytes =
       read_text(o.scenario_path) +
       (o.overrides.empty() ? std::string() : "\n# --set\n" + sim::overrides_text(o.overrides));
-  const auto variants = make_variants(experiment.predictor, o.ablations);
+  const auto variants = make_variants(experiment.predictor, o.ablations, experiment.costmap);
   if (const auto w = sim::identical_seeds_warning(scenario); !w.empty())
     log << "[batch] warning: " << o.scenario_path << ": " << w << "\n";
   const EvalDef& def = experiment.eval;  // the scenario's eval: section (defaults otherwise)

@@ -107,6 +107,18 @@ void read_eval(sim::SectionReader& m, EvalDef& d, bool& range_given) {
   m.get_in("cell_m", d.cell, 0.01, 10.0);
 }
 
+/// `costmap:` (scenarios/README.md): how predictions are drawn into the costmap (predictor/costmap.hpp); the
+/// window and resolution are the caller's (the evaluator's grid, the navigation layer).
+void read_costmap(sim::SectionReader& m, predictor::CostmapDef& d) {
+  m.get_in("footprint_radius_m", d.footprint_radius_m, 0.0, 10.0);
+  m.get_in("error_sigma_m", d.error_sigma_m, 0.0, 10.0);
+  m.get_in("cutoff_sigma", d.cutoff_sigma, 0.0, 100.0, true);
+  m.get_in("lethal_value", d.lethal_value, 0.0, 1.0, true);
+  m.get("support_confidence", d.support_confidence);
+  m.get_in("single_support_wrong", d.single_support_wrong, 0.0, 1.0);
+  m.get("include_unconfirmed", d.include_unconfirmed);
+}
+
 /// Checks that need the scenario: the range default and the sizes it implies.
 void finish_eval(Experiment& x, bool range_given, int line_band, int line_cell,
                  std::vector<sim::Diagnostic>& ds) {
@@ -135,6 +147,7 @@ struct Lines {
 sim::SectionParsers sections(Experiment& out, Lines& lines) {
   sim::SectionParsers p;
   p.push_back({"predictor", [&out](sim::SectionReader& r) { read_predictor(r, out.predictor); }});
+  p.push_back({"costmap", [&out](sim::SectionReader& r) { read_costmap(r, out.costmap); }});
   p.push_back({"eval", [&out, &lines](sim::SectionReader& r) {
                  read_eval(r, out.eval, lines.range_given);
                  lines.band = r.line("band_width_m");

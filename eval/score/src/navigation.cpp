@@ -147,6 +147,10 @@ predictor::CostmapDef layer_def_at(const predictor::Pose2& robot) {
   d.width = d.height = 70;
   d.origin_x = robot.x - 3.5;
   d.origin_y = robot.y - 3.5;
+  // The navigation benchmark was tuned and measured with full-cost confirmed predictions; the support
+  // confidence (issue 11) is not yet measured there, so the layer keeps the pre-confidence drawing.
+  d.support_confidence = false;
+  d.include_unconfirmed = false;
   return d;
 }
 

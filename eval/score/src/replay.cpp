@@ -72,7 +72,7 @@ ReplayReport run_replay(const ReplayOptions& o, std::ostream& log) {
     }
     scenarios.push_back(std::move(s));
   }
-  const auto variants = make_variants(o.experiment.predictor, o.ablations);
+  const auto variants = make_variants(o.experiment.predictor, o.ablations, o.experiment.costmap);
   std::string pose_text;
   for (const auto& p : poses) pose_text += fmt("%.17g,%.17g,%.17g\n", p.x, p.y, p.yaw);
   const std::string cfg = config_hash(o.scenario_text + "\nposes\n" + pose_text, variants, o.experiment.eval);

@@ -14,20 +14,23 @@
 
 namespace crowdsight::eval {
 
-std::vector<Variant> make_variants(const predictor::PredictorDef& base, bool ablations) {
+std::vector<Variant> make_variants(const predictor::PredictorDef& base, bool ablations,
+                                   const predictor::CostmapDef& costmap) {
   std::vector<Variant> v;
-  v.push_back({"full", false, false, base});
+  v.push_back({"full", false, false, base, costmap});
   // The paper's pipeline as reproduced before v2 (issue 11), costmap without the entity footprint or the
   // error sigma (the pre-v2 point Gaussian of the filter covariance).
   {
-    Variant paper{"paper", false, false, predictor::PredictorDef::paper()};
-    paper.costmap_footprint_m = 0.0;
-    paper.costmap_error_sigma_m = 0.0;
+    Variant paper{"paper", false, false, predictor::PredictorDef::paper(), costmap};
+    paper.costmap.footprint_radius_m = 0.0;
+    paper.costmap.error_sigma_m = 0.0;
+    paper.costmap.support_confidence = false;
+    paper.costmap.include_unconfirmed = false;
     v.push_back(std::move(paper));
   }
   if (ablations) {
     auto add = [&](const char* name, auto&& change) {
-      Variant x{name, false, false, base};
+      Variant x{name, false, false, base, costmap};
       change(x.def);
       v.push_back(std::move(x));
     };
@@ -37,8 +40,8 @@ std::vector<Variant> make_variants(const predictor::PredictorDef& base, bool abl
     add("front_only", [](predictor::PredictorDef& d) { d.enable_side = false; });
     add("side_only", [](predictor::PredictorDef& d) { d.enable_front = false; });
   }
-  v.push_back({"lidar_only", true, false, base});
-  v.push_back({"combined", false, true, base});
+  v.push_back({"lidar_only", true, false, base, costmap});
+  v.push_back({"combined", false, true, base, costmap});
   return v;
 }
 
@@ -110,13 +113,15 @@ void SeedEvaluator::add_frame(const sim::Frame& frame) {
     } else {
       const auto& preds = m.predictors[v].update(frame.time, frame.robot, frame.tracks, frame.lidar.scan);
       if (v == 0) m.first_preds.assign(preds.begin(), preds.end());
-      score(v, frame, preds);
+      score(v, frame, preds,
+            m.variants[v].costmap.include_unconfirmed ? &m.predictors[v].candidates() : nullptr);
     }
   }
 }
 
 void SeedEvaluator::score(std::size_t v, const sim::Frame& frame,
-                          std::span<const predictor::Prediction> preds) {
+                          std::span<const predictor::Prediction> preds,
+                          const std::vector<predictor::Prediction>* drawn) {
   auto& m = *impl_;
   auto& stats = m.result.stats[v];
   if (m.grid_frame != frame.index || m.grid_time != frame.time) {
@@ -167,10 +172,19 @@ void SeedEvaluator::score(std::size_t v, const sim::Frame& frame,
     m.baselines[v]->scores(m.grid.window(), frame.time, m.scores);
     sc = m.scores;
   } else {
+    const predictor::CostmapDef& style = m.variants[v].costmap;
     predictor::CostmapDef window = m.grid.window();
-    window.footprint_radius_m = m.variants[v].costmap_footprint_m;
-    window.error_sigma_m = m.variants[v].costmap_error_sigma_m;
-    predictor::rasterize_into(preds, window, m.costmap);
+    window.footprint_radius_m = style.footprint_radius_m;
+    window.error_sigma_m = style.error_sigma_m;
+    window.cutoff_sigma = style.cutoff_sigma;
+    window.lethal_value = style.lethal_value;
+    window.support_confidence = style.support_confidence;
+    window.single_support_wrong = style.single_support_wrong;
+    window.include_unconfirmed = style.include_unconfirmed;
+    // The costmap draws every fused obstacle the predictor holds (unconfirmed ones at their confidence,
+    // CostmapDef::include_unconfirmed); the predictions scored above are the confirmed ones only.
+    predictor::rasterize_into(drawn ? std::span<const predictor::Prediction>(*drawn) : preds, window,
+                              m.costmap);
     sc = m.costmap.cells;
   }
   if (v == 0) {

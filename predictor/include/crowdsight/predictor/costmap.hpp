@@ -33,10 +33,26 @@ struct CostmapDef {
   /// fusion). 0.1 m = the mean error of correct predictions on paper.yaml (agent 0.118 m, obstacle 0.074 m,
   /// README); 0 = the filter covariance alone (pre-v2). Measured in predictor/README.md's choices table.
   double error_sigma_m = 0.1;
+  /// Support confidence (issue 11): each prediction's value is multiplied by the probability that it is right
+  /// given its support, support_confidence(): 1 - single_support_wrong / n_eff, n_eff = max(people,
+  /// sqrt(frames)) — the measured wrong share of first confirmations falls as 1/people and about as
+  /// 1/sqrt(frames) (predictor/README.md). false = every prediction at its full cost (pre-v2).
+  bool support_confidence = true;
+  /// Share of obstacles supported by one person in one frame that are wrong (0..1): the law's one constant,
+  /// measured on first confirmations (paper.yaml, seeds 0-79: 24-25 %, predictor/README.md).
+  double single_support_wrong = 0.25;
+  /// Rasterise unconfirmed obstacles too (Prediction::confirmed false: not yet corroborated, not output as
+  /// predictions), at their support confidence; false = skip them (the costmap shows confirmed ones only).
+  bool include_unconfirmed = true;
   double lethal_value =
       0.95;  ///< value (Gaussian peak-normalised mass x cost) at or above which a cell is lethal
   std::uint8_t fill = kCostFree;  ///< cost of cells no prediction touches (kCostUnknown for "no information")
 };
+
+/// Probability that prediction p is right given its support (CostmapDef::support_confidence):
+/// clamp(1 - single_support_wrong / n_eff, 0, 1), n_eff = max(people, sqrt(frames)), people =
+/// max(1, |supporting_tracks|), frames = max(1, support_frames). 1 when support_confidence is off.
+double support_confidence(const Prediction& p, const CostmapDef& def);
 
 /// Row-major grid, row 0 = lowest y (ROS OccupancyGrid order).
 struct Costmap {
@@ -49,7 +65,8 @@ struct Costmap {
 /// [0, 252] (253 "inscribed" is reserved for robot-footprint inflation, which is not the predictor's job).
 std::uint8_t value_to_cost(double v, double lethal_value);
 
-/// value(cell centre q) = max over predictions of cost * exp(-0.5 * d^T S^-1 d), S = cov + error_sigma_m^2 I,
+/// value(cell centre q) = max over predictions of cost * support_confidence * exp(-0.5 * d^T S^-1 d),
+/// S = cov + error_sigma_m^2 I (unconfirmed predictions skipped unless include_unconfirmed),
 /// d = (q - mean) shrunk
 /// towards the mean by the footprint: d = (q - mean) * max(0, 1 - footprint_radius_m / |q - mean|) (the
 /// vector from the footprint disc's nearest point to q; 0 inside the disc). For an isotropic cov this is the

@@ -35,6 +35,9 @@ class Predictor {
                                         const Scan& scan);
 
   const std::vector<Prediction>& predictions() const;
+  /// Every fused obstacle held, confirmed or not (Prediction::confirmed): what the costmap may draw at low
+  /// confidence (CostmapDef::include_unconfirmed). Equal to predictions() without corroboration.
+  const std::vector<Prediction>& candidates() const;
   const FrameDiagnostics& diagnostics() const;
   const PredictorDef& def() const;
   /// Per-track trajectory histories currently held (ids not seen for window_s are dropped).

@@ -29,15 +29,17 @@ struct Variant {
   /// It must come after both in the variant list.
   bool combined = false;
   predictor::PredictorDef def;
-  /// m, entity footprint the occupancy costmap draws around each prediction (predictor/costmap.hpp).
-  double costmap_footprint_m = predictor::CostmapDef{}.footprint_radius_m;
-  /// m, error sigma the occupancy costmap adds to each prediction's covariance (predictor/costmap.hpp).
-  double costmap_error_sigma_m = predictor::CostmapDef{}.error_sigma_m;
+  /// How the occupancy costmap draws this variant's predictions (predictor/costmap.hpp): footprint, error
+  /// sigma, support confidence, unconfirmed obstacles. The window and resolution are the evaluator's.
+  predictor::CostmapDef costmap;
 };
 
 /// full, paper (PredictorDef::paper(), no costmap footprint), [no_clearing, no_fusion, no_decay, front_only,
 /// side_only,] lidar_only, combined.
-std::vector<Variant> make_variants(const predictor::PredictorDef& base, bool ablations);
+/// `costmap` (the scenario's `costmap:` section) is how every variant but `paper` is drawn; `paper` is drawn
+/// as before v2 (point Gaussian of the filter covariance, full cost, confirmed only).
+std::vector<Variant> make_variants(const predictor::PredictorDef& base, bool ablations,
+                                   const predictor::CostmapDef& costmap = {});
 
 /// One scored prediction of the first variant (a predictions.csv row).
 struct Record {
@@ -70,8 +72,10 @@ class SeedEvaluator {
                 std::vector<Variant> variants, const EvalDef& def, std::uint64_t seed);
   ~SeedEvaluator();
   void add_frame(const sim::Frame& frame);
-  void score(std::size_t variant, const sim::Frame& frame,
-             std::span<const predictor::Prediction> predictions);
+  /// `drawn`: what the occupancy costmap rasterises (the predictor's candidates(): unconfirmed obstacles
+  /// too, when the variant's CostmapDef::include_unconfirmed); nullptr = the scored predictions.
+  void score(std::size_t variant, const sim::Frame& frame, std::span<const predictor::Prediction> predictions,
+             const std::vector<predictor::Prediction>* drawn = nullptr);
   SeedResult finish();
 
  private:

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <crowdsight/eval/ground_truth.hpp>
+#include <crowdsight/predictor/costmap.hpp>
 #include <crowdsight/predictor/predictor_def.hpp>
 #include <crowdsight/sim/diagnostics.hpp>
 #include <crowdsight/sim/scenario.hpp>
@@ -18,6 +19,8 @@ namespace crowdsight::eval {
 struct Experiment {
   sim::Scenario scenario;             ///< every section the simulator reads
   predictor::PredictorDef predictor;  ///< the `predictor:` section (defaults when absent)
+  predictor::CostmapDef
+      costmap;   ///< the `costmap:` section: how predictions are drawn (defaults when absent)
   EvalDef eval;  ///< the `eval:` section (defaults when absent; range_m defaults to lidar.range_max)
 };
 
