@@ -51,8 +51,9 @@ void BM_ClosedLoopFrame(benchmark::State& state) {
   bool east = true;
   for (auto _ : state) {
     ep->next(f);
-    const auto& preds = pred.update(f.time, f.robot, f.tracks, f.lidar.scan);
-    const cs::predictor::Costmap layer = cs::predictor::rasterize(preds, cs::eval::layer_def_at(f.robot));
+    pred.update(f.time, f.robot, f.tracks, f.lidar.scan);
+    const cs::predictor::Costmap layer =
+        cs::predictor::rasterize(pred.candidates(), cs::eval::layer_def_at({}, f.robot));  // default drawing
     cs::nav::scan_points(f.robot, f.lidar.scan, returns);
     if (east && f.robot.x > 3.5) east = false;
     if (!east && f.robot.x < -3.5) east = true;

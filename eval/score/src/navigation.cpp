@@ -141,16 +141,12 @@ nav::PlannerDef planner_def_for(const sim::Scenario& s) {
   return d;
 }
 
-predictor::CostmapDef layer_def_at(const predictor::Pose2& robot) {
-  predictor::CostmapDef d;
+predictor::CostmapDef layer_def_at(const predictor::CostmapDef& style, const predictor::Pose2& robot) {
+  predictor::CostmapDef d = style;
   d.resolution = 0.1;
   d.width = d.height = 70;
   d.origin_x = robot.x - 3.5;
   d.origin_y = robot.y - 3.5;
-  // The navigation benchmark was tuned and measured with full-cost confirmed predictions; the support
-  // confidence (issue 11) is not yet measured there, so the layer keeps the pre-confidence drawing.
-  d.support_confidence = false;
-  d.include_unconfirmed = false;
   return d;
 }
 
@@ -272,10 +268,11 @@ NavEpisodeResult run_nav_episode(const Experiment& ex, std::uint64_t seed, NavVa
     const std::vector<predictor::Prediction>* preds = nullptr;
     if (variant == NavVariant::Predictor) {
       preds = &pred.update(f.time, f.robot, f.tracks, f.lidar.scan);
-      layer = predictor::rasterize(*preds, layer_def_at(f.robot));
+      const predictor::CostmapDef ld = layer_def_at(ex.costmap, f.robot);
+      layer = predictor::rasterize(ld.include_unconfirmed ? pred.candidates() : *preds, ld);
       lp = &layer;
     } else if (variant == NavVariant::Oracle) {
-      layer = oracle_layer(f, obstacles, layer_def_at(f.robot));
+      layer = oracle_layer(f, obstacles, layer_def_at(ex.costmap, f.robot));
       lp = &layer;
     }
     nav::scan_points(f.robot, f.lidar.scan, returns);

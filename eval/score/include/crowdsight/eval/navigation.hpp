@@ -28,8 +28,9 @@ inline constexpr std::array<std::string_view, kNavVariantCount> kNavVariantNames
 /// The planner settings for a scenario: the robot's limits and the LiDAR period, default weights.
 nav::PlannerDef planner_def_for(const sim::Scenario& scenario);
 
-/// The local costmap window around the robot used for the layer (10 cm cells, 7 x 7 m).
-predictor::CostmapDef layer_def_at(const predictor::Pose2& robot);
+/// The local costmap window around the robot used for the layer (10 cm cells, 7 x 7 m), drawn as `style`
+/// (the scenario's `costmap:` section: footprint, error sigma, support confidence, unconfirmed obstacles).
+predictor::CostmapDef layer_def_at(const predictor::CostmapDef& style, const predictor::Pose2& robot);
 
 /// The oracle's layer: what the robot cannot see this frame, from ground truth (eval/README.md).
 predictor::Costmap oracle_layer(const sim::Frame& frame, std::span<const sim::Obstacle> obstacles,
