@@ -214,6 +214,27 @@ TEST(WalkerStuck, JamOfTwoWalkersInADoorwayResolves) {
   }
 }
 
+// A 4 x 4 m room with 7 social-force walkers and 2 standing people round the robot: the walkers'
+// repulsions (A = 3 m/s^2 over B = 1.5 m, from up to 10 people) balance their driving terms
+// v0/tau, so groups freeze; before the jammed-walker rule (scenarios/README.md) an escape goal did not
+// free them (immobile for the whole 20 s episode). Now a jammed walker drops the social repulsion
+// between people until it has moved 0.5 m and squeezes out.
+TEST(WalkerStuck, SocialForceJamInASmallRoomResolves) {
+  const Scenario s = parse_scenario(R"(
+dt: 0.05
+duration: 20
+world: {min: [-2, -2], max: [2, 2], walls: true}
+people:
+  - random: {count: 9, stationary: 2, radius: 0.2, speed: [0.8, 1.2], keepout: 0.7}
+walker: {model: social_force}
+robot: {pose: [0, 0, 0], radius: 0.25}
+)",
+                                    "jam.yaml");
+  World w(s, 3);
+  EXPECT_LE(longest_immobile(w, 20.0), 10.0);
+  EXPECT_GE(w.walker_stats().stuck_events, 1);
+}
+
 double min_distance_head_on(WalkerModelKind m, double offset) {
   Scenario s = empty_room();
   s.people.push_back(walker({-4.0, 0.0}, {{4.0, 0.0}}, 1.2));

@@ -54,6 +54,12 @@ constexpr int kRouteCheckSteps = 5;      // route points are advanced every this
 constexpr double kReactAngle = 0.17;     // rad (~10 deg): velocity models "react" when turned this far off
                                          // the direction to their target by the interaction terms
 
+// A jammed walker (stuck event, not yet out of its kImmobileMove disc) squeezes past people: the social
+// force model drops the social repulsion between people (body force and friction stay), ORCA takes this
+// time horizon (s) for people and no personal space (scenarios/README.md, "Jammed walkers").
+constexpr double kJamSocialFactor = 0.0;  // factor on social_force.a_people while jammed
+constexpr double kJamTimeHorizon = 0.5;   // s, ORCA's time_horizon for people while jammed (at most)
+
 b2Vec2 b2v(const Vec2& v) {
   return {static_cast<float>(v.x()), static_cast<float>(v.y())};
 }
@@ -71,6 +77,9 @@ struct Walker {
   // A waypoint walker that got stuck walks to a detour goal first, then resumes its waypoint.
   bool detour = false;
   Vec2 resume = Vec2::Zero();
+  // Since its last stuck event and until it next moves kImmobileMove: velocity models squeeze past
+  // people (social force: no social repulsion from people; ORCA: short horizon, no personal space).
+  bool jammed = false;
   // Global route (RouteMode::AStar): corner points, the last one is the goal.
   std::vector<Vec2> route;
   std::size_t route_index = 0;
@@ -588,6 +597,7 @@ struct World::Impl {
     PersonState& p = people[i];
     ++stats.stuck_events;
     w.still_time = 0.0;
+    w.jammed = true;
     if (w.policy == GoalPolicy::RandomGoals) {
       set_goal(i, draw_goal(p, true, p.goal));
     } else if (w.detour) {
@@ -1050,11 +1060,24 @@ struct World::Impl {
     Vec2 v;
     if (wd.model == WalkerModelKind::SocialForce) {
       gather(i, wd.social_force.range, wd.social_force.max_neighbors);
-      v = detail::social_force_step(wd.social_force, in, neighbors, obstacle_points);
+      if (w.jammed) {
+        SocialForceDef jam = wd.social_force;
+        jam.a_people *= kJamSocialFactor;
+        v = detail::social_force_step(jam, in, neighbors, obstacle_points);
+      } else {
+        v = detail::social_force_step(wd.social_force, in, neighbors, obstacle_points);
+      }
     } else {
       // ORCA: standing people do not reciprocate; they are avoided like obstacles (whole avoidance).
       gather(i, std::max(0.0, wd.orca.neighbor_distance - p.radius), wd.orca.max_neighbors, true);
-      v = detail::orca_step(wd.orca, in, neighbors, obstacle_points, orca_lines);
+      if (w.jammed) {
+        OrcaDef jam = wd.orca;
+        jam.time_horizon = std::min(jam.time_horizon, kJamTimeHorizon);
+        jam.personal_space = 0.0;
+        v = detail::orca_step(jam, in, neighbors, obstacle_points, orca_lines);
+      } else {
+        v = detail::orca_step(wd.orca, in, neighbors, obstacle_points, orca_lines);
+      }
     }
     const double s = v.norm();
     w.state.speed = s;
@@ -1144,6 +1167,7 @@ struct World::Impl {
         w.anchor = p.position;
         w.immobile = 0.0;
         w.still_time = 0.0;
+        w.jammed = false;
       } else {
         w.immobile += dt;
         w.still_time += dt;
