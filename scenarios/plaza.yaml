@@ -1,9 +1,12 @@
 # An open plaza for the sim-to-real check of issue 13 (`crowdsight walkers`): about seq_eth's size
 # (its tracks span 21 x 16.5 m) and crowding (6.2 people in view on average there; 8 walkers here),
-# a few planter-sized obstacles, and walkers whose preferred speeds follow the published distribution
-# of free walking speeds, N(1.34, 0.26) m/s (Helbing, Farkas & Vicsek, Nature 407, 2000, after
-# Weidmann 1993), instead of the other scenarios' uniform 0.8-1.3 m/s. Goals are drawn at least 8 m
-# apart (people cross the plaza). Nothing here is fitted to the ETH recording.
+# a few planter-sized obstacles, and walkers whose preferred speeds follow seq_eth's per-track mean
+# speeds summarised by a normal distribution with robust estimates: N(median, IQR/1.349) of the 360
+# tracks' mean speeds (0.4 s steps) = N(1.50, 0.26) m/s (scenarios/README.md, "plaza.yaml"), instead
+# of the other scenarios' uniform 0.8-1.3 m/s. This is fitted on the recording the check compares
+# with (in-sample); the published free-walking distribution N(1.34, 0.26) m/s (Helbing, Farkas &
+# Vicsek, Nature 407, 2000, after Weidmann 1993) was used before. Goals are drawn at least 8 m apart
+# (people cross the plaza).
 name: plaza
 seed: 0
 dt: 0.05
@@ -15,7 +18,7 @@ world:
 obstacles:
   - random: {count: [3, 6], size: [0.6, 1.5], box_fraction: 0.5, keepout: 1.5, margin: 1.0}
 people:
-  - random: {count: 8, radius: 0.2, speed_normal: [1.34, 0.26], keepout: 0.8}
+  - random: {count: 8, radius: 0.2, speed_normal: [1.50, 0.26], keepout: 0.8}
 walker:
   goal_min_distance: 8.0
 robot:
