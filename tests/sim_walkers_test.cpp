@@ -235,6 +235,26 @@ robot: {pose: [0, 0, 0], radius: 0.25}
   EXPECT_GE(w.walker_stats().stuck_events, 1);
 }
 
+// The same for ORCA in a 4 x 4 m room with 9 walkers, 5 standing people and the robot: walkers wedged
+// between standing people, the robot and other walkers have (almost) no velocity outside their
+// neighbours' 2 s velocity obstacles and stop; before the jammed-walker rule one stayed immobile for
+// the whole 20 s episode. Now a jammed walker takes a 0.5 s horizon and no personal space for people.
+TEST(WalkerStuck, OrcaJamInASmallRoomResolves) {
+  const Scenario s = parse_scenario(R"(
+dt: 0.05
+duration: 20
+world: {min: [-2, -2], max: [2, 2], walls: true}
+people:
+  - random: {count: 14, stationary: 5, radius: 0.2, speed: [0.8, 1.2], keepout: 0.7}
+walker: {model: orca}
+robot: {pose: [0, 0, 0], radius: 0.25}
+)",
+                                    "jam.yaml");
+  World w(s, 5);
+  EXPECT_LE(longest_immobile(w, 20.0), 10.0);
+  EXPECT_GE(w.walker_stats().stuck_events, 1);
+}
+
 double min_distance_head_on(WalkerModelKind m, double offset) {
   Scenario s = empty_room();
   s.people.push_back(walker({-4.0, 0.0}, {{4.0, 0.0}}, 1.2));
