@@ -413,8 +413,8 @@ walker:
   model: orca
   route: astar
   stuck_time: 6
-  orca: {time_horizon: 3, max_neighbors: 5}
-  social_force: {tau: 0.6, a_people: 1.5}
+  orca: {time_horizon: 3, max_neighbors: 5, jammed_time_horizon: 1, jammed_personal_space: 0.05}
+  social_force: {tau: 0.6, a_people: 1.5, jammed_a_people: 0.5}
 )";
   const Scenario s = parse_scenario(yaml, "t.yaml");
   EXPECT_EQ(s.walker.model, WalkerModelKind::Orca);
@@ -424,6 +424,9 @@ walker:
   EXPECT_EQ(s.walker.orca.max_neighbors, 5);
   EXPECT_DOUBLE_EQ(s.walker.social_force.tau, 0.6);
   EXPECT_DOUBLE_EQ(s.walker.social_force.a_people, 1.5);
+  EXPECT_DOUBLE_EQ(s.walker.orca.jammed_time_horizon, 1.0);
+  EXPECT_DOUBLE_EQ(s.walker.orca.jammed_personal_space, 0.05);
+  EXPECT_DOUBLE_EQ(s.walker.social_force.jammed_a_people, 0.5);
   try {
     parse_scenario("world: {min: [-5, -5], max: [5, 5]}\nwalker: {model: sfm, orca: {tau: 1}}\n", "t.yaml");
     FAIL() << "expected an InputError";

@@ -185,6 +185,7 @@ void read_walker_models(Sink& sink, MapReader& w, WalkerDef& d) {
     m.get_in("range", f.range, 0.0, 100.0);
     m.get_in("max_neighbors", f.max_neighbors, 0, 1000);
     m.get_in("max_speed_factor", f.max_speed_factor, 0.0, 10.0, true);
+    m.get_in("jammed_a_people", f.jammed_a_people, 0.0, 1e4);
     m.finish();
   } else {
     w.child("social_force");
@@ -199,6 +200,8 @@ void read_walker_models(Sink& sink, MapReader& w, WalkerDef& d) {
     m.get_in("personal_space", o.personal_space, 0.0, 10.0);
     m.get_in("max_speed_factor", o.max_speed_factor, 0.0, 10.0, true);
     m.get_in("accel_max", o.accel_max, 0.0, 1e3, true);
+    m.get_in("jammed_time_horizon", o.jammed_time_horizon, 0.0, 100.0, true);
+    m.get_in("jammed_personal_space", o.jammed_personal_space, 0.0, 10.0);
     m.finish();
   } else {
     w.child("orca");

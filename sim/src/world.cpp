@@ -54,12 +54,6 @@ constexpr int kRouteCheckSteps = 5;      // route points are advanced every this
 constexpr double kReactAngle = 0.17;     // rad (~10 deg): velocity models "react" when turned this far off
                                          // the direction to their target by the interaction terms
 
-// A jammed walker (stuck event, not yet out of its kImmobileMove disc) squeezes past people: the social
-// force model drops the social repulsion between people (body force and friction stay), ORCA takes this
-// time horizon (s) for people and no personal space (scenarios/README.md, "Jammed walkers").
-constexpr double kJamSocialFactor = 0.0;  // factor on social_force.a_people while jammed
-constexpr double kJamTimeHorizon = 0.5;   // s, ORCA's time_horizon for people while jammed (at most)
-
 b2Vec2 b2v(const Vec2& v) {
   return {static_cast<float>(v.x()), static_cast<float>(v.y())};
 }
@@ -78,7 +72,8 @@ struct Walker {
   bool detour = false;
   Vec2 resume = Vec2::Zero();
   // Since its last stuck event and until it next moves kImmobileMove: velocity models squeeze past
-  // people (social force: no social repulsion from people; ORCA: short horizon, no personal space).
+  // people (SocialForceDef::jammed_a_people, OrcaDef::jammed_time_horizon / jammed_personal_space;
+  // scenarios/README.md, "Jammed walkers").
   bool jammed = false;
   // Global route (RouteMode::AStar): corner points, the last one is the goal.
   std::vector<Vec2> route;
@@ -1062,7 +1057,7 @@ struct World::Impl {
       gather(i, wd.social_force.range, wd.social_force.max_neighbors);
       if (w.jammed) {
         SocialForceDef jam = wd.social_force;
-        jam.a_people *= kJamSocialFactor;
+        jam.a_people = std::min(jam.a_people, jam.jammed_a_people);
         v = detail::social_force_step(jam, in, neighbors, obstacle_points);
       } else {
         v = detail::social_force_step(wd.social_force, in, neighbors, obstacle_points);
@@ -1072,8 +1067,8 @@ struct World::Impl {
       gather(i, std::max(0.0, wd.orca.neighbor_distance - p.radius), wd.orca.max_neighbors, true);
       if (w.jammed) {
         OrcaDef jam = wd.orca;
-        jam.time_horizon = std::min(jam.time_horizon, kJamTimeHorizon);
-        jam.personal_space = 0.0;
+        jam.time_horizon = std::min(jam.time_horizon, jam.jammed_time_horizon);
+        jam.personal_space = std::min(jam.personal_space, jam.jammed_personal_space);
         v = detail::orca_step(jam, in, neighbors, obstacle_points, orca_lines);
       } else {
         v = detail::orca_step(wd.orca, in, neighbors, obstacle_points, orca_lines);

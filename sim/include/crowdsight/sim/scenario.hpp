@@ -106,6 +106,7 @@ struct SocialForceDef {
   double range = 2.0;          ///< m, interactions beyond this surface distance are ignored
   int max_neighbors = 10;      ///< nearest people considered
   double max_speed_factor = 1.3;  ///< speeds are capped at this times the preferred speed
+  double jammed_a_people = 0.0;   ///< m/s^2, A while jammed (stuck event, not yet 0.5 m away)
 };
 
 /// ORCA parameters (van den Berg et al. 2011).
@@ -117,6 +118,8 @@ struct OrcaDef {
   double personal_space = 0.1;        ///< m, extra gap kept between people (added to r_A + r_B)
   double max_speed_factor = 1.3;      ///< max speed = this times the preferred speed
   double accel_max = 1.5;             ///< m/s^2, the new velocity moves at most this much per second
+  double jammed_time_horizon = 0.5;   ///< s, people's horizon while jammed (at most time_horizon)
+  double jammed_personal_space = 0.0; ///< m, personal_space while jammed (at most personal_space)
 };
 
 /// The walking model (see sim/walker.hpp; social_force.hpp, orca.hpp for the other models).
