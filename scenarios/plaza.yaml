@@ -6,7 +6,8 @@
 # of the other scenarios' uniform 0.8-1.3 m/s. This is fitted on the recording the check compares
 # with (in-sample); the published free-walking distribution N(1.34, 0.26) m/s (Helbing, Farkas &
 # Vicsek, Nature 407, 2000, after Weidmann 1993) was used before. Goals are drawn at least 8 m apart
-# (people cross the plaza).
+# (people cross the plaza). ORCA walkers sway (walker.orca.sway_deg, 4 deg over 1 s, chosen against
+# seq_eth's turning angles on this scenario; scenarios/README.md, "ORCA's sway").
 name: plaza
 seed: 0
 dt: 0.05
@@ -21,6 +22,7 @@ people:
   - random: {count: 8, radius: 0.2, speed_normal: [1.50, 0.26], keepout: 0.8}
 walker:
   goal_min_distance: 8.0
+  orca: {sway_deg: 4.0, sway_time: 1.0}
 robot:
   pose: [0, 0, 0]
   radius: 0.25

@@ -255,6 +255,34 @@ robot: {pose: [0, 0, 0], radius: 0.25}
   EXPECT_GE(w.walker_stats().stuck_events, 1);
 }
 
+/// Largest distance (m) of person 0 from the line y = 0 over `steps` steps.
+double max_lateral(World& w, int steps) {
+  double worst = 0.0;
+  for (int k = 0; k < steps; ++k) {
+    w.step();
+    worst = std::max(worst, std::fabs(w.people()[0].position.y()));
+  }
+  return worst;
+}
+
+// walker.orca.sway_deg: a free ORCA walker walks dead straight without it and sways with it (an
+// Ornstein-Uhlenbeck angle of sd 4 deg, correlation 1 s, turns its preferred direction), the same
+// way for the same seed.
+TEST(Orca, SwayTurnsTheFreeWalkerReproducibly) {
+  Scenario s = empty_room();
+  s.people.push_back(walker({-4.0, 0.0}, {{4.0, 0.0}}, 1.2));
+  s.walker.model = WalkerModelKind::Orca;
+  s.walker.route = RouteMode::Straight;
+  World straight(s, 1);
+  EXPECT_LT(max_lateral(straight, 100), 1e-6);
+  s.walker.orca.sway_deg = 4.0;
+  World a(s, 1), b(s, 1);
+  const double sway = max_lateral(a, 100);
+  EXPECT_GT(sway, 0.01);  // 4 deg over ~2 m walked is ~0.1 m
+  EXPECT_LT(sway, 0.6);
+  EXPECT_DOUBLE_EQ(max_lateral(b, 100), sway);
+}
+
 double min_distance_head_on(WalkerModelKind m, double offset) {
   Scenario s = empty_room();
   s.people.push_back(walker({-4.0, 0.0}, {{4.0, 0.0}}, 1.2));

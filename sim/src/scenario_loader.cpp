@@ -202,6 +202,8 @@ void read_walker_models(Sink& sink, MapReader& w, WalkerDef& d) {
     m.get_in("accel_max", o.accel_max, 0.0, 1e3, true);
     m.get_in("jammed_time_horizon", o.jammed_time_horizon, 0.0, 100.0, true);
     m.get_in("jammed_personal_space", o.jammed_personal_space, 0.0, 10.0);
+    m.get_in("sway_deg", o.sway_deg, 0.0, 90.0);
+    m.get_in("sway_time", o.sway_time, 0.0, 1e3, true);
     m.finish();
   } else {
     w.child("orca");

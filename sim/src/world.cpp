@@ -267,6 +267,8 @@ struct World::Impl {
   Scenario scenario;
   std::uint64_t seed = 0;
   Rng rng;
+  Rng sway_rng;              // OrcaDef::sway_deg draws (its own stream: goals and layout unchanged)
+  std::vector<double> sway;  // rad, each walker's current fluctuation angle
   b2World world{b2Vec2(0.0f, 0.0f)};
   std::vector<Obstacle> obstacles;
   std::vector<PersonState> people;
@@ -1040,10 +1042,23 @@ struct World::Impl {
   }
 
   /// One step of the social force or ORCA model for walker i.
-  void velocity_model_step(std::size_t i, const Vec2& target, double speed) {
+  void velocity_model_step(std::size_t i, const Vec2& target_in, double speed) {
     PersonState& p = people[i];
     Walker& w = walkers[i];
     const WalkerDef& wd = scenario.walker;
+    Vec2 target = target_in;
+    if (wd.model == WalkerModelKind::Orca && wd.orca.sway_deg > 0.0) {
+      // Fluctuation of the preferred direction: an Ornstein-Uhlenbeck angle (stationary sd sway_deg,
+      // correlation time sway_time), the target turned by it about the walker.
+      if (sway.size() < people.size()) sway.resize(people.size(), 0.0);
+      const double a = std::exp(-scenario.dt / wd.orca.sway_time);
+      double& th = sway[i];
+      th =
+          a * th + wd.orca.sway_deg * (std::numbers::pi / 180.0) * std::sqrt(1.0 - a * a) * sway_rng.normal();
+      const double c = std::cos(th), sn = std::sin(th);
+      const Vec2 d = target - p.position;
+      target = p.position + Vec2(c * d.x() - sn * d.y(), sn * d.x() + c * d.y());
+    }
     detail::AgentInput in;
     in.position = p.position;
     in.velocity = p.velocity;
@@ -1189,6 +1204,7 @@ World::World(const Scenario& scenario, std::uint64_t seed) : impl_(std::make_uni
   impl_->scenario = scenario;
   impl_->seed = seed;
   impl_->rng = Rng::stream(seed, 0);
+  impl_->sway_rng = Rng::stream(seed, 3);  // streams 1, 2: the episode's LiDAR and tracker noise
   impl_->build();
 }
 World::~World() = default;

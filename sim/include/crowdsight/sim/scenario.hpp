@@ -120,6 +120,8 @@ struct OrcaDef {
   double accel_max = 1.5;             ///< m/s^2, the new velocity moves at most this much per second
   double jammed_time_horizon = 0.5;   ///< s, people's horizon while jammed (at most time_horizon)
   double jammed_personal_space = 0.0; ///< m, personal_space while jammed (at most personal_space)
+  double sway_deg = 0.0;              ///< deg, sd of the preferred direction's fluctuation (0 = off)
+  double sway_time = 1.0;             ///< s, correlation time of that fluctuation
 };
 
 /// The walking model (see sim/walker.hpp; social_force.hpp, orca.hpp for the other models).
