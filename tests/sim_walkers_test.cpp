@@ -214,6 +214,75 @@ TEST(WalkerStuck, JamOfTwoWalkersInADoorwayResolves) {
   }
 }
 
+// A 4 x 4 m room with 7 social-force walkers and 2 standing people round the robot: the walkers'
+// repulsions (A = 3 m/s^2 over B = 1.5 m, from up to 10 people) balance their driving terms
+// v0/tau, so groups freeze; before the jammed-walker rule (scenarios/README.md) an escape goal did not
+// free them (immobile for the whole 20 s episode). Now a jammed walker drops the social repulsion
+// between people until it has moved 0.5 m and squeezes out.
+TEST(WalkerStuck, SocialForceJamInASmallRoomResolves) {
+  const Scenario s = parse_scenario(R"(
+dt: 0.05
+duration: 20
+world: {min: [-2, -2], max: [2, 2], walls: true}
+people:
+  - random: {count: 9, stationary: 2, radius: 0.2, speed: [0.8, 1.2], keepout: 0.7}
+walker: {model: social_force}
+robot: {pose: [0, 0, 0], radius: 0.25}
+)",
+                                    "jam.yaml");
+  World w(s, 3);
+  EXPECT_LE(longest_immobile(w, 20.0), 10.0);
+  EXPECT_GE(w.walker_stats().stuck_events, 1);
+}
+
+// The same for ORCA in a 4 x 4 m room with 9 walkers, 5 standing people and the robot: walkers wedged
+// between standing people, the robot and other walkers have (almost) no velocity outside their
+// neighbours' 2 s velocity obstacles and stop; before the jammed-walker rule one stayed immobile for
+// the whole 20 s episode. Now a jammed walker takes a 0.5 s horizon and no personal space for people.
+TEST(WalkerStuck, OrcaJamInASmallRoomResolves) {
+  const Scenario s = parse_scenario(R"(
+dt: 0.05
+duration: 20
+world: {min: [-2, -2], max: [2, 2], walls: true}
+people:
+  - random: {count: 14, stationary: 5, radius: 0.2, speed: [0.8, 1.2], keepout: 0.7}
+walker: {model: orca}
+robot: {pose: [0, 0, 0], radius: 0.25}
+)",
+                                    "jam.yaml");
+  World w(s, 5);
+  EXPECT_LE(longest_immobile(w, 20.0), 10.0);
+  EXPECT_GE(w.walker_stats().stuck_events, 1);
+}
+
+/// Largest distance (m) of person 0 from the line y = 0 over `steps` steps.
+double max_lateral(World& w, int steps) {
+  double worst = 0.0;
+  for (int k = 0; k < steps; ++k) {
+    w.step();
+    worst = std::max(worst, std::fabs(w.people()[0].position.y()));
+  }
+  return worst;
+}
+
+// walker.orca.sway_deg: a free ORCA walker walks dead straight without it and sways with it (an
+// Ornstein-Uhlenbeck angle of sd 4 deg, correlation 1 s, turns its preferred direction), the same
+// way for the same seed.
+TEST(Orca, SwayTurnsTheFreeWalkerReproducibly) {
+  Scenario s = empty_room();
+  s.people.push_back(walker({-4.0, 0.0}, {{4.0, 0.0}}, 1.2));
+  s.walker.model = WalkerModelKind::Orca;
+  s.walker.route = RouteMode::Straight;
+  World straight(s, 1);
+  EXPECT_LT(max_lateral(straight, 100), 1e-6);
+  s.walker.orca.sway_deg = 4.0;
+  World a(s, 1), b(s, 1);
+  const double sway = max_lateral(a, 100);
+  EXPECT_GT(sway, 0.01);  // 4 deg over ~2 m walked is ~0.1 m
+  EXPECT_LT(sway, 0.6);
+  EXPECT_DOUBLE_EQ(max_lateral(b, 100), sway);
+}
+
 double min_distance_head_on(WalkerModelKind m, double offset) {
   Scenario s = empty_room();
   s.people.push_back(walker({-4.0, 0.0}, {{4.0, 0.0}}, 1.2));
@@ -372,8 +441,8 @@ walker:
   model: orca
   route: astar
   stuck_time: 6
-  orca: {time_horizon: 3, max_neighbors: 5}
-  social_force: {tau: 0.6, a_people: 1.5}
+  orca: {time_horizon: 3, max_neighbors: 5, jammed_time_horizon: 1, jammed_personal_space: 0.05}
+  social_force: {tau: 0.6, a_people: 1.5, jammed_a_people: 0.5}
 )";
   const Scenario s = parse_scenario(yaml, "t.yaml");
   EXPECT_EQ(s.walker.model, WalkerModelKind::Orca);
@@ -383,6 +452,9 @@ walker:
   EXPECT_EQ(s.walker.orca.max_neighbors, 5);
   EXPECT_DOUBLE_EQ(s.walker.social_force.tau, 0.6);
   EXPECT_DOUBLE_EQ(s.walker.social_force.a_people, 1.5);
+  EXPECT_DOUBLE_EQ(s.walker.orca.jammed_time_horizon, 1.0);
+  EXPECT_DOUBLE_EQ(s.walker.orca.jammed_personal_space, 0.05);
+  EXPECT_DOUBLE_EQ(s.walker.social_force.jammed_a_people, 0.5);
   try {
     parse_scenario("world: {min: [-5, -5], max: [5, 5]}\nwalker: {model: sfm, orca: {tau: 1}}\n", "t.yaml");
     FAIL() << "expected an InputError";

@@ -71,6 +71,10 @@ struct Walker {
   // A waypoint walker that got stuck walks to a detour goal first, then resumes its waypoint.
   bool detour = false;
   Vec2 resume = Vec2::Zero();
+  // Since its last stuck event and until it next moves kImmobileMove: velocity models squeeze past
+  // people (SocialForceDef::jammed_a_people, OrcaDef::jammed_time_horizon / jammed_personal_space;
+  // scenarios/README.md, "Jammed walkers").
+  bool jammed = false;
   // Global route (RouteMode::AStar): corner points, the last one is the goal.
   std::vector<Vec2> route;
   std::size_t route_index = 0;
@@ -263,6 +267,8 @@ struct World::Impl {
   Scenario scenario;
   std::uint64_t seed = 0;
   Rng rng;
+  Rng sway_rng;              // OrcaDef::sway_deg draws (its own stream: goals and layout unchanged)
+  std::vector<double> sway;  // rad, each walker's current fluctuation angle
   b2World world{b2Vec2(0.0f, 0.0f)};
   std::vector<Obstacle> obstacles;
   std::vector<PersonState> people;
@@ -588,6 +594,7 @@ struct World::Impl {
     PersonState& p = people[i];
     ++stats.stuck_events;
     w.still_time = 0.0;
+    w.jammed = true;
     if (w.policy == GoalPolicy::RandomGoals) {
       set_goal(i, draw_goal(p, true, p.goal));
     } else if (w.detour) {
@@ -1035,10 +1042,23 @@ struct World::Impl {
   }
 
   /// One step of the social force or ORCA model for walker i.
-  void velocity_model_step(std::size_t i, const Vec2& target, double speed) {
+  void velocity_model_step(std::size_t i, const Vec2& target_in, double speed) {
     PersonState& p = people[i];
     Walker& w = walkers[i];
     const WalkerDef& wd = scenario.walker;
+    Vec2 target = target_in;
+    if (wd.model == WalkerModelKind::Orca && wd.orca.sway_deg > 0.0) {
+      // Fluctuation of the preferred direction: an Ornstein-Uhlenbeck angle (stationary sd sway_deg,
+      // correlation time sway_time), the target turned by it about the walker.
+      if (sway.size() < people.size()) sway.resize(people.size(), 0.0);
+      const double a = std::exp(-scenario.dt / wd.orca.sway_time);
+      double& th = sway[i];
+      th =
+          a * th + wd.orca.sway_deg * (std::numbers::pi / 180.0) * std::sqrt(1.0 - a * a) * sway_rng.normal();
+      const double c = std::cos(th), sn = std::sin(th);
+      const Vec2 d = target - p.position;
+      target = p.position + Vec2(c * d.x() - sn * d.y(), sn * d.x() + c * d.y());
+    }
     detail::AgentInput in;
     in.position = p.position;
     in.velocity = p.velocity;
@@ -1050,11 +1070,24 @@ struct World::Impl {
     Vec2 v;
     if (wd.model == WalkerModelKind::SocialForce) {
       gather(i, wd.social_force.range, wd.social_force.max_neighbors);
-      v = detail::social_force_step(wd.social_force, in, neighbors, obstacle_points);
+      if (w.jammed) {
+        SocialForceDef jam = wd.social_force;
+        jam.a_people = std::min(jam.a_people, jam.jammed_a_people);
+        v = detail::social_force_step(jam, in, neighbors, obstacle_points);
+      } else {
+        v = detail::social_force_step(wd.social_force, in, neighbors, obstacle_points);
+      }
     } else {
       // ORCA: standing people do not reciprocate; they are avoided like obstacles (whole avoidance).
       gather(i, std::max(0.0, wd.orca.neighbor_distance - p.radius), wd.orca.max_neighbors, true);
-      v = detail::orca_step(wd.orca, in, neighbors, obstacle_points, orca_lines);
+      if (w.jammed) {
+        OrcaDef jam = wd.orca;
+        jam.time_horizon = std::min(jam.time_horizon, jam.jammed_time_horizon);
+        jam.personal_space = std::min(jam.personal_space, jam.jammed_personal_space);
+        v = detail::orca_step(jam, in, neighbors, obstacle_points, orca_lines);
+      } else {
+        v = detail::orca_step(wd.orca, in, neighbors, obstacle_points, orca_lines);
+      }
     }
     const double s = v.norm();
     w.state.speed = s;
@@ -1144,6 +1177,7 @@ struct World::Impl {
         w.anchor = p.position;
         w.immobile = 0.0;
         w.still_time = 0.0;
+        w.jammed = false;
       } else {
         w.immobile += dt;
         w.still_time += dt;
@@ -1170,6 +1204,7 @@ World::World(const Scenario& scenario, std::uint64_t seed) : impl_(std::make_uni
   impl_->scenario = scenario;
   impl_->seed = seed;
   impl_->rng = Rng::stream(seed, 0);
+  impl_->sway_rng = Rng::stream(seed, 3);  // streams 1, 2: the episode's LiDAR and tracker noise
   impl_->build();
 }
 World::~World() = default;
