@@ -207,5 +207,57 @@ TEST(SimDeterminism, PinnedEpisodeHash) {
   EXPECT_EQ(episode_hash(determinism_scenario(), 42), 0x93b4b519e88015ccull);
 }
 
+// The same pin for the velocity models (issue 13): the determinism scenario walked by social force
+// and by ORCA (A* routes, standing people as ORCA obstacles), and a dense crowd (300 people, 10 or
+// none standing, among 20 boxes, as BM_SimStep*) stepped 60 times, hashing every person's position, velocity
+// and "reacting" flag each step. Pure speed-ups of the models, the neighbour search or the linear programs
+// must leave them unchanged; a change of behaviour must say so in its commit message.
+std::uint64_t crowd_hash(WalkerModelKind model, int standing) {
+  Scenario s;
+  s.bounds.min = {-10.0, -10.0};
+  s.bounds.max = {10.0, 10.0};
+  s.bounds.walls = true;
+  ObstacleGeneratorDef boxes;
+  boxes.count_min = boxes.count_max = 20;
+  boxes.box_fraction = 1.0;
+  boxes.size_min = 0.4;
+  boxes.size_max = 1.0;
+  boxes.keepout_radius = 1.0;
+  boxes.margin = 0.5;
+  s.obstacle_generators.push_back(boxes);
+  CrowdGeneratorDef crowd;
+  crowd.count = 300;
+  crowd.stationary_count = standing;
+  crowd.speed_min = crowd.speed_max = 1.3;
+  crowd.keepout_radius = 0.5;
+  s.crowd_generators.push_back(crowd);
+  s.walker.model = model;
+  World w(s, 5);
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  for (int k = 0; k < 60; ++k) {
+    w.step();
+    for (const auto& p : w.people()) {
+      h = fnv(h, p.position.data(), 2 * sizeof(double));
+      h = fnv(h, p.velocity.data(), 2 * sizeof(double));
+      h = fnv(h, &p.reacting, sizeof p.reacting);
+      h = fnv(h, &p.reacting_to_person, sizeof p.reacting_to_person);
+      h = fnv(h, &p.reacting_to_obstacle, sizeof p.reacting_to_obstacle);
+    }
+  }
+  return h;
+}
+
+TEST(SimDeterminism, PinnedEpisodeHashVelocityModels) {
+  Scenario s = determinism_scenario();
+  s.walker.model = WalkerModelKind::SocialForce;
+  EXPECT_EQ(episode_hash(s, 42), 0x539cb800ca228180ull) << "social force";
+  s.walker.model = WalkerModelKind::Orca;
+  EXPECT_EQ(episode_hash(s, 42), 0xa5d10081d05e901aull) << "orca";
+  EXPECT_EQ(crowd_hash(WalkerModelKind::SocialForce, 10), 0x804526d477634dfbull) << "social force crowd";
+  EXPECT_EQ(crowd_hash(WalkerModelKind::Orca, 10), 0x9665f1152a44ef07ull) << "orca crowd";
+  // Without standing people ORCA's neighbour search takes its inner-disc path (as in BM_SimStepOrca).
+  EXPECT_EQ(crowd_hash(WalkerModelKind::Orca, 0), 0x8a54978f642ba3d2ull) << "orca crowd, nobody standing";
+}
+
 }  // namespace
 }  // namespace crowdsight::sim
