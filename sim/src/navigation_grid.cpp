@@ -3,6 +3,7 @@
 #include "geometry.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <functional>
 #include <utility>
@@ -211,11 +212,14 @@ bool NavigationGrid::plan(const Vec2& start, const Vec2& goal, std::vector<Vec2>
   };
   // Open list: a binary min-heap on (f, cell), ties broken by cell index (deterministic); the same
   // std::push_heap / std::pop_heap a std::priority_queue does, on a buffer kept between searches.
-  std::vector<std::pair<float, int>>& open = open_;
+  // An entry is one integer, f's bits above the cell's: f >= +0 is finite, and such floats order
+  // like their bit patterns, so the integers order exactly like the (f, cell) pairs (cheaper compares).
+  std::vector<std::uint64_t>& open = open_;
   open.clear();
-  const std::greater<std::pair<float, int>> later;
+  const std::greater<std::uint64_t> later;
   auto push = [&](float f, int cell) {
-    open.emplace_back(f, cell);
+    open.push_back(static_cast<std::uint64_t>(std::bit_cast<std::uint32_t>(f)) << 32 |
+                   static_cast<std::uint32_t>(cell));
     std::push_heap(open.begin(), open.end(), later);
   };
   g_[static_cast<std::size_t>(s)] = 0.0f;
@@ -226,7 +230,7 @@ bool NavigationGrid::plan(const Vec2& start, const Vec2& goal, std::vector<Vec2>
   bool found = false;
   while (!open.empty()) {
     std::pop_heap(open.begin(), open.end(), later);
-    const int c = open.back().second;
+    const int c = static_cast<int>(open.back() & 0xffffffffu);
     open.pop_back();
     if (closed_[static_cast<std::size_t>(c)] == stamp_) continue;
     closed_[static_cast<std::size_t>(c)] = stamp_;

@@ -50,7 +50,7 @@ class NavigationGrid {
   std::vector<std::uint32_t> seen_, closed_;
   std::uint32_t stamp_ = 0;
   std::vector<int> cells_;
-  std::vector<std::pair<float, int>> open_;
+  std::vector<std::uint64_t> open_;  // (f bits << 32 | cell), see plan()
 };
 
 }  // namespace crowdsight::sim::detail

@@ -32,11 +32,12 @@ bool solve_on_line(const std::vector<OrcaLine>& lines, std::size_t i, double rad
       if (numer < 0) return false;  // parallel and on the wrong side
       continue;
     }
+    // Both bounds computed, one kept: a select instead of an unpredictable branch on c's sign.
     const double t = -numer / c;
-    if (c > 0)
-      t_lo = std::max(t_lo, t);
-    else
-      t_hi = std::min(t_hi, t);
+    const bool lower = c > 0;
+    const double lo = std::max(t_lo, t), hi = std::min(t_hi, t);
+    t_lo = lower ? lo : t_lo;
+    t_hi = lower ? t_hi : hi;
     if (t_lo > t_hi) return false;
   }
   double t;
@@ -117,11 +118,13 @@ std::size_t orca_solve(const std::vector<OrcaLine>& lines, std::size_t hard, dou
   // "no worse than line i" bisectors with the soft lines before it.
   double distance = 0.0;
   thread_local std::vector<OrcaLine> proj;  // scratch kept between calls: no allocation per walker
-  proj.clear();
+  // The hard lines lead every projected program; solve_2d() does not change them, so they are copied
+  // once and each violated line only replaces the bisectors after them.
+  proj.assign(lines.begin(), lines.begin() + static_cast<std::ptrdiff_t>(hard));
   for (std::size_t i = std::max(fail, hard); i < lines.size(); ++i) {
     const OrcaLine& L = lines[i];
     if (det(L.direction, L.point - result) <= distance) continue;
-    proj.assign(lines.begin(), lines.begin() + static_cast<std::ptrdiff_t>(hard));
+    proj.resize(hard);
     for (std::size_t j = hard; j < i; ++j) {
       const OrcaLine& M = lines[j];
       OrcaLine b;

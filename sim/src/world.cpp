@@ -925,7 +925,11 @@ struct World::Impl {
         const int id = statics[j];
         if (!grid.first_visit(id)) continue;
         const Obstacle& o = obstacles[static_cast<std::size_t>(id)];
-        if ((o.bound_center - me.position).norm() > reach + o.bound_radius) continue;
+        // |c - p| > reach + r_bound, with the square root only near the edge (exactly the same test:
+        // the relative margins are far above sqrt's rounding).
+        const double lim = reach + o.bound_radius, c2 = (o.bound_center - me.position).squaredNorm();
+        if (c2 > lim * lim * (1.0 + 1e-9)) continue;
+        if (c2 >= lim * lim * (1.0 - 1e-9) && std::sqrt(c2) > lim) continue;
         detail::ObstaclePoint op;
         if (detail::surface_distance(o.shape, o.outline, me.position, &op.surface) > reach) continue;
         op.obstacle = id;
