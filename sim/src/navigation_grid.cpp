@@ -240,18 +240,18 @@ bool NavigationGrid::plan(const Vec2& start, const Vec2& goal, std::vector<Vec2>
     }
     const int cx = c % nx_, cy = c / nx_;
     const float gc = g_[static_cast<std::size_t>(c)];
+    // Blocked tests on the padded copy (its border is blocked): no bounds tests per neighbour.
+    const std::ptrdiff_t pw = nx_ + 2;
+    const std::uint8_t* pc = padded_.data() + (cy + 1) * pw + (cx + 1);
     for (int dy = -1; dy <= 1; ++dy)
       for (int dx = -1; dx <= 1; ++dx) {
         if (!dx && !dy) continue;
+        if (pc[dy * pw + dx]) continue;  // blocked or outside the grid
         const int x = cx + dx, y = cy + dy;
-        if (x < 0 || y < 0 || x >= nx_ || y >= ny_) continue;
         const int j = y * nx_ + x;
         const auto ju = static_cast<std::size_t>(j);
-        if (blocked_[ju] || closed_[ju] == stamp_) continue;
-        if (dx && dy &&
-            (blocked_[static_cast<std::size_t>(cy * nx_ + x)] ||
-             blocked_[static_cast<std::size_t>(y * nx_ + cx)]))
-          continue;
+        if (closed_[ju] == stamp_) continue;
+        if (dx && dy && (pc[dx] || pc[dy * pw])) continue;  // no corner cutting
         const float g = gc + (dx && dy ? kDiag : 1.0f);
         if (seen_[ju] == stamp_ && g >= g_[ju]) continue;
         seen_[ju] = stamp_;
