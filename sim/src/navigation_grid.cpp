@@ -160,13 +160,12 @@ bool NavigationGrid::line_of_sight(const Vec2& a, const Vec2& b) const {
       else if (!leaving)
         return false;
       if (i == target) break;
-      if (nx < ny) {
-        nx += ddx;
-        i += static_cast<std::size_t>(step_x);
-      } else {
-        ny += ddy;
-        i += static_cast<std::size_t>(step_y);
-      }
+      // The same step as below, by selects (the axis alternates unpredictably along a slanted line).
+      const bool along_x = nx < ny;
+      const double nx1 = nx + ddx, ny1 = ny + ddy;
+      nx = along_x ? nx1 : nx;
+      ny = along_x ? ny : ny1;
+      i += static_cast<std::size_t>(along_x ? step_x : step_y);
     }
     return !leaving;
   }
