@@ -285,6 +285,12 @@ struct World::Impl {
   std::vector<double> kept_d2;               // gather()'s people in range: squared distance,
   std::vector<std::uint32_t> kept_at;        // and packed index in the grid
   std::vector<double> kth_hint;  // m, per person: its max_neighbors-th nearest at its last gather()
+  struct BoxObstacles {          // gather(): the obstacles binned into a box of cells, in cell order
+    bool valid = false;
+    PerceptionGrid::CellBox box{};
+    std::vector<int> ids;
+  };
+  std::vector<BoxObstacles> box_cache;                                         // per person, its last box
   std::vector<std::pair<std::size_t, detail::ObstaclePoint>> standing_points;  // gather(), one row
   std::vector<detail::ObstaclePoint> obstacle_points;
   std::vector<detail::OrcaLine> orca_lines;
@@ -920,21 +926,21 @@ struct World::Impl {
     std::uint32_t* kat = kept_at.data();
     std::size_t n_kept = 0;
     const std::size_t k = static_cast<std::size_t>(std::max(max_neighbors, 0));
+    auto add_obstacle = [&](int id) {  // obstacle id, if its surface is within reach
+      const Obstacle& o = obstacles[static_cast<std::size_t>(id)];
+      // |c - p| > reach + r_bound, with the square root only near the edge (exactly the same test:
+      // the relative margins are far above sqrt's rounding).
+      const double lim = reach + o.bound_radius, c2 = (o.bound_center - me.position).squaredNorm();
+      if (c2 > lim * lim * (1.0 + 1e-9)) return;
+      if (c2 >= lim * lim * (1.0 - 1e-9) && std::sqrt(c2) > lim) return;
+      detail::ObstaclePoint op;
+      if (detail::surface_distance(o.shape, o.outline, me.position, &op.surface) > reach) return;
+      op.obstacle = id;
+      obstacle_points.push_back(op);
+    };
     auto add_obstacles = [&](std::size_t from, std::size_t to) {
-      for (std::size_t j = from; j < to; ++j) {
-        const int id = statics[j];
-        if (!grid.first_visit(id)) continue;
-        const Obstacle& o = obstacles[static_cast<std::size_t>(id)];
-        // |c - p| > reach + r_bound, with the square root only near the edge (exactly the same test:
-        // the relative margins are far above sqrt's rounding).
-        const double lim = reach + o.bound_radius, c2 = (o.bound_center - me.position).squaredNorm();
-        if (c2 > lim * lim * (1.0 + 1e-9)) continue;
-        if (c2 >= lim * lim * (1.0 - 1e-9) && std::sqrt(c2) > lim) continue;
-        detail::ObstaclePoint op;
-        if (detail::surface_distance(o.shape, o.outline, me.position, &op.surface) > reach) continue;
-        op.obstacle = id;
-        obstacle_points.push_back(op);
-      }
+      for (std::size_t j = from; j < to; ++j)
+        if (grid.first_visit(statics[j])) add_obstacle(statics[j]);
     };
     // The people of row y within `radius` of the walker's centre (a cell span that covers them),
     // appended to kd2/kat; kept are those with d2 <= limit(pr) (the branch-free test).
@@ -989,8 +995,21 @@ struct World::Impl {
         }
       }
     } else {
-      for (int y = box.y0; y <= box.y1; ++y)
-        add_obstacles(grid.statics_begin(box.x0, y), grid.statics_end(box.x1, y));
+      // The box's obstacles in cell order, each once: the same list as long as the walker's box of
+      // cells is the same (the obstacles are static), so it is kept per walker and rescanned only
+      // when the box changes (every few steps).
+      if (box_cache.size() < snapshot.size()) box_cache.resize(snapshot.size());
+      BoxObstacles& cache = box_cache[i];
+      if (!cache.valid || cache.box.x0 != box.x0 || cache.box.y0 != box.y0 || cache.box.x1 != box.x1 ||
+          cache.box.y1 != box.y1) {
+        cache.valid = true;
+        cache.box = box;
+        cache.ids.clear();
+        for (int y = box.y0; y <= box.y1; ++y)
+          for (std::size_t j = grid.statics_begin(box.x0, y), e = grid.statics_end(box.x1, y); j < e; ++j)
+            if (grid.first_visit(statics[j])) cache.ids.push_back(statics[j]);
+      }
+      for (const int id : cache.ids) add_obstacle(id);
       if (k > 0) {
         // An inner disc first (inside reach: its people are all kept), a little wider than this
         // walker's k-th nearest person last time (0.6 reach the first time).
