@@ -290,7 +290,14 @@ struct World::Impl {
     PerceptionGrid::CellBox box{};
     std::vector<int> ids;
   };
-  std::vector<BoxObstacles> box_cache;                                         // per person, its last box
+  // gather(), per person: its last box of cells; its nearest people at its last gather() (k each).
+  std::vector<BoxObstacles> box_cache;
+  std::vector<int> prev_nb;
+  std::vector<std::size_t> prev_n;
+  // gather(), per packed index: kept this query (== kept_query; + 1: kept and already taken), where.
+  std::vector<std::uint64_t> kept_stamp;
+  std::vector<std::uint32_t> kept_slot;
+  std::uint64_t kept_query = 0;
   std::vector<std::pair<std::size_t, detail::ObstaclePoint>> standing_points;  // gather(), one row
   std::vector<detail::ObstaclePoint> obstacle_points;
   std::vector<detail::OrcaLine> orca_lines;
@@ -1046,10 +1053,31 @@ struct World::Impl {
     if (near.size() < n_kept) near.resize(n_kept);
     std::pair<double, int>* out = near.data();
     std::size_t m = 0;
+    // The people to rank, this walker's nearest of last time first (in last time's order: nearly
+    // sorted, so the insertion below mostly appends), then the others. The ranking does not depend
+    // on the order (the pairs are distinct), only its work does.
+    if (kept_stamp.size() < snapshot.size())
+      kept_stamp.resize(snapshot.size(), 0), kept_slot.resize(snapshot.size());
+    if (prev_nb.size() < snapshot.size() * k)
+      prev_nb.resize(snapshot.size() * k), prev_n.resize(snapshot.size(), 0);
+    kept_query += 2;
     for (std::size_t j = 0; j < n_kept; ++j)
-      if (kd2[j] <= inner) out[m++] = {kd2[j], pid[kat[j]]};
+      kept_stamp[kat[j]] = kept_query, kept_slot[kat[j]] = static_cast<std::uint32_t>(j);
+    int* prev = prev_nb.data() + i * k;
+    for (std::size_t q = 0; q < prev_n[i]; ++q) {
+      const std::size_t at = grid.packed_of(static_cast<std::size_t>(prev[q]));
+      if (kept_stamp[at] != kept_query) continue;
+      const std::uint32_t j = kept_slot[at];
+      if (!(kd2[j] <= inner)) continue;
+      out[m++] = {kd2[j], pid[kat[j]]};
+      kept_stamp[at] = kept_query + 1;
+    }
+    for (std::size_t j = 0; j < n_kept; ++j)
+      if (kd2[j] <= inner && kept_stamp[kat[j]] == kept_query) out[m++] = {kd2[j], pid[kat[j]]};
     keep_smallest(out, m, k_out);
     if (k_out == k && k > 0 && !kth_hint.empty()) kth_hint[i] = std::sqrt(out[k - 1].first);
+    prev_n[i] = k_out;
+    for (std::size_t j = 0; j < k_out; ++j) prev[j] = out[j].second;
     neighbors.clear();
     for (std::size_t j = 0; j < k_out; ++j) {
       const PersonState& o = snapshot[static_cast<std::size_t>(out[j].second)];
