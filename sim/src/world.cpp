@@ -1050,7 +1050,7 @@ struct World::Impl {
       for (std::size_t j = 0; j < n_kept; ++j) n1 += kd2[j] <= inner1, n2 += kd2[j] <= inner2;
       inner = n1 >= k_out ? inner1 : n2 >= k_out ? inner2 : 1e300;
     }
-    if (near.size() < n_kept) near.resize(n_kept);
+    if (near.size() < n_kept + 1) near.resize(n_kept + 1);  // + 1: the last store below
     std::pair<double, int>* out = near.data();
     std::size_t m = 0;
     // The people to rank, this walker's nearest of last time first (in last time's order: nearly
@@ -1072,8 +1072,10 @@ struct World::Impl {
       out[m++] = {kd2[j], pid[kat[j]]};
       kept_stamp[at] = kept_query + 1;
     }
-    for (std::size_t j = 0; j < n_kept; ++j)
-      if (kd2[j] <= inner && kept_stamp[kat[j]] == kept_query) out[m++] = {kd2[j], pid[kat[j]]};
+    for (std::size_t j = 0; j < n_kept; ++j) {  // stored always, counted when it is to be ranked
+      out[m] = {kd2[j], pid[kat[j]]};
+      m += (kd2[j] <= inner) & (kept_stamp[kat[j]] == kept_query);
+    }
     keep_smallest(out, m, k_out);
     if (k_out == k && k > 0 && !kth_hint.empty()) kth_hint[i] = std::sqrt(out[k - 1].first);
     prev_n[i] = k_out;
