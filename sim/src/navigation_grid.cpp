@@ -3,6 +3,7 @@
 #include "geometry.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <functional>
 #include <utility>
@@ -159,13 +160,12 @@ bool NavigationGrid::line_of_sight(const Vec2& a, const Vec2& b) const {
       else if (!leaving)
         return false;
       if (i == target) break;
-      if (nx < ny) {
-        nx += ddx;
-        i += static_cast<std::size_t>(step_x);
-      } else {
-        ny += ddy;
-        i += static_cast<std::size_t>(step_y);
-      }
+      // The same step as below, by selects (the axis alternates unpredictably along a slanted line).
+      const bool along_x = nx < ny;
+      const double nx1 = nx + ddx, ny1 = ny + ddy;
+      nx = along_x ? nx1 : nx;
+      ny = along_x ? ny : ny1;
+      i += static_cast<std::size_t>(along_x ? step_x : step_y);
     }
     return !leaving;
   }
@@ -211,11 +211,14 @@ bool NavigationGrid::plan(const Vec2& start, const Vec2& goal, std::vector<Vec2>
   };
   // Open list: a binary min-heap on (f, cell), ties broken by cell index (deterministic); the same
   // std::push_heap / std::pop_heap a std::priority_queue does, on a buffer kept between searches.
-  std::vector<std::pair<float, int>>& open = open_;
+  // An entry is one integer, f's bits above the cell's: f >= +0 is finite, and such floats order
+  // like their bit patterns, so the integers order exactly like the (f, cell) pairs (cheaper compares).
+  std::vector<std::uint64_t>& open = open_;
   open.clear();
-  const std::greater<std::pair<float, int>> later;
+  const std::greater<std::uint64_t> later;
   auto push = [&](float f, int cell) {
-    open.emplace_back(f, cell);
+    open.push_back(static_cast<std::uint64_t>(std::bit_cast<std::uint32_t>(f)) << 32 |
+                   static_cast<std::uint32_t>(cell));
     std::push_heap(open.begin(), open.end(), later);
   };
   g_[static_cast<std::size_t>(s)] = 0.0f;
@@ -226,7 +229,7 @@ bool NavigationGrid::plan(const Vec2& start, const Vec2& goal, std::vector<Vec2>
   bool found = false;
   while (!open.empty()) {
     std::pop_heap(open.begin(), open.end(), later);
-    const int c = open.back().second;
+    const int c = static_cast<int>(open.back() & 0xffffffffu);
     open.pop_back();
     if (closed_[static_cast<std::size_t>(c)] == stamp_) continue;
     closed_[static_cast<std::size_t>(c)] = stamp_;
@@ -236,18 +239,18 @@ bool NavigationGrid::plan(const Vec2& start, const Vec2& goal, std::vector<Vec2>
     }
     const int cx = c % nx_, cy = c / nx_;
     const float gc = g_[static_cast<std::size_t>(c)];
+    // Blocked tests on the padded copy (its border is blocked): no bounds tests per neighbour.
+    const std::ptrdiff_t pw = nx_ + 2;
+    const std::uint8_t* pc = padded_.data() + (cy + 1) * pw + (cx + 1);
     for (int dy = -1; dy <= 1; ++dy)
       for (int dx = -1; dx <= 1; ++dx) {
         if (!dx && !dy) continue;
+        if (pc[dy * pw + dx]) continue;  // blocked or outside the grid
         const int x = cx + dx, y = cy + dy;
-        if (x < 0 || y < 0 || x >= nx_ || y >= ny_) continue;
         const int j = y * nx_ + x;
         const auto ju = static_cast<std::size_t>(j);
-        if (blocked_[ju] || closed_[ju] == stamp_) continue;
-        if (dx && dy &&
-            (blocked_[static_cast<std::size_t>(cy * nx_ + x)] ||
-             blocked_[static_cast<std::size_t>(y * nx_ + cx)]))
-          continue;
+        if (closed_[ju] == stamp_) continue;
+        if (dx && dy && (pc[dx] || pc[dy * pw])) continue;  // no corner cutting
         const float g = gc + (dx && dy ? kDiag : 1.0f);
         if (seen_[ju] == stamp_ && g >= g_[ju]) continue;
         seen_[ju] = stamp_;

@@ -291,6 +291,19 @@ struct World::Impl {
   std::vector<double> kept_d2;               // gather()'s people in range: squared distance,
   std::vector<std::uint32_t> kept_at;        // and packed index in the grid
   std::vector<double> kth_hint;  // m, per person: its max_neighbors-th nearest at its last gather()
+  struct BoxObstacles {          // gather(): the obstacles binned into a box of cells, in cell order
+    bool valid = false;
+    PerceptionGrid::CellBox box{};
+    std::vector<int> ids;
+  };
+  // gather(), per person: its last box of cells; its nearest people at its last gather() (k each).
+  std::vector<BoxObstacles> box_cache;
+  std::vector<int> prev_nb;
+  std::vector<std::size_t> prev_n;
+  // gather(), per packed index: kept this query (== kept_query; + 1: kept and already taken), where.
+  std::vector<std::uint64_t> kept_stamp;
+  std::vector<std::uint32_t> kept_slot;
+  std::uint64_t kept_query = 0;
   std::vector<std::pair<std::size_t, detail::ObstaclePoint>> standing_points;  // gather(), one row
   std::vector<detail::ObstaclePoint> obstacle_points;
   std::vector<detail::OrcaLine> orca_lines;
@@ -927,17 +940,21 @@ struct World::Impl {
     std::uint32_t* kat = kept_at.data();
     std::size_t n_kept = 0;
     const std::size_t k = static_cast<std::size_t>(std::max(max_neighbors, 0));
+    auto add_obstacle = [&](int id) {  // obstacle id, if its surface is within reach
+      const Obstacle& o = obstacles[static_cast<std::size_t>(id)];
+      // |c - p| > reach + r_bound, with the square root only near the edge (exactly the same test:
+      // the relative margins are far above sqrt's rounding).
+      const double lim = reach + o.bound_radius, c2 = (o.bound_center - me.position).squaredNorm();
+      if (c2 > lim * lim * (1.0 + 1e-9)) return;
+      if (c2 >= lim * lim * (1.0 - 1e-9) && std::sqrt(c2) > lim) return;
+      detail::ObstaclePoint op;
+      if (detail::surface_distance(o.shape, o.outline, me.position, &op.surface) > reach) return;
+      op.obstacle = id;
+      obstacle_points.push_back(op);
+    };
     auto add_obstacles = [&](std::size_t from, std::size_t to) {
-      for (std::size_t j = from; j < to; ++j) {
-        const int id = statics[j];
-        if (!grid.first_visit(id)) continue;
-        const Obstacle& o = obstacles[static_cast<std::size_t>(id)];
-        if ((o.bound_center - me.position).norm() > reach + o.bound_radius) continue;
-        detail::ObstaclePoint op;
-        if (detail::surface_distance(o.shape, o.outline, me.position, &op.surface) > reach) continue;
-        op.obstacle = id;
-        obstacle_points.push_back(op);
-      }
+      for (std::size_t j = from; j < to; ++j)
+        if (grid.first_visit(statics[j])) add_obstacle(statics[j]);
     };
     // The people of row y within `radius` of the walker's centre (a cell span that covers them),
     // appended to kd2/kat; kept are those with d2 <= limit(pr) (the branch-free test).
@@ -992,8 +1009,21 @@ struct World::Impl {
         }
       }
     } else {
-      for (int y = box.y0; y <= box.y1; ++y)
-        add_obstacles(grid.statics_begin(box.x0, y), grid.statics_end(box.x1, y));
+      // The box's obstacles in cell order, each once: the same list as long as the walker's box of
+      // cells is the same (the obstacles are static), so it is kept per walker and rescanned only
+      // when the box changes (every few steps).
+      if (box_cache.size() < snapshot.size()) box_cache.resize(snapshot.size());
+      BoxObstacles& cache = box_cache[i];
+      if (!cache.valid || cache.box.x0 != box.x0 || cache.box.y0 != box.y0 || cache.box.x1 != box.x1 ||
+          cache.box.y1 != box.y1) {
+        cache.valid = true;
+        cache.box = box;
+        cache.ids.clear();
+        for (int y = box.y0; y <= box.y1; ++y)
+          for (std::size_t j = grid.statics_begin(box.x0, y), e = grid.statics_end(box.x1, y); j < e; ++j)
+            if (grid.first_visit(statics[j])) cache.ids.push_back(statics[j]);
+      }
+      for (const int id : cache.ids) add_obstacle(id);
       if (k > 0) {
         // An inner disc first (inside reach: its people are all kept), a little wider than this
         // walker's k-th nearest person last time (0.6 reach the first time).
@@ -1027,13 +1057,36 @@ struct World::Impl {
       for (std::size_t j = 0; j < n_kept; ++j) n1 += kd2[j] <= inner1, n2 += kd2[j] <= inner2;
       inner = n1 >= k_out ? inner1 : n2 >= k_out ? inner2 : 1e300;
     }
-    if (near.size() < n_kept) near.resize(n_kept);
+    if (near.size() < n_kept + 1) near.resize(n_kept + 1);  // + 1: the last store below
     std::pair<double, int>* out = near.data();
     std::size_t m = 0;
+    // The people to rank, this walker's nearest of last time first (in last time's order: nearly
+    // sorted, so the insertion below mostly appends), then the others. The ranking does not depend
+    // on the order (the pairs are distinct), only its work does.
+    if (kept_stamp.size() < snapshot.size())
+      kept_stamp.resize(snapshot.size(), 0), kept_slot.resize(snapshot.size());
+    if (prev_nb.size() < snapshot.size() * k)
+      prev_nb.resize(snapshot.size() * k), prev_n.resize(snapshot.size(), 0);
+    kept_query += 2;
     for (std::size_t j = 0; j < n_kept; ++j)
-      if (kd2[j] <= inner) out[m++] = {kd2[j], pid[kat[j]]};
+      kept_stamp[kat[j]] = kept_query, kept_slot[kat[j]] = static_cast<std::uint32_t>(j);
+    int* prev = prev_nb.data() + i * k;
+    for (std::size_t q = 0; q < prev_n[i]; ++q) {
+      const std::size_t at = grid.packed_of(static_cast<std::size_t>(prev[q]));
+      if (kept_stamp[at] != kept_query) continue;
+      const std::uint32_t j = kept_slot[at];
+      if (!(kd2[j] <= inner)) continue;
+      out[m++] = {kd2[j], pid[kat[j]]};
+      kept_stamp[at] = kept_query + 1;
+    }
+    for (std::size_t j = 0; j < n_kept; ++j) {  // stored always, counted when it is to be ranked
+      out[m] = {kd2[j], pid[kat[j]]};
+      m += (kd2[j] <= inner) & (kept_stamp[kat[j]] == kept_query);
+    }
     keep_smallest(out, m, k_out);
     if (k_out == k && k > 0 && !kth_hint.empty()) kth_hint[i] = std::sqrt(out[k - 1].first);
+    prev_n[i] = k_out;
+    for (std::size_t j = 0; j < k_out; ++j) prev[j] = out[j].second;
     neighbors.clear();
     for (std::size_t j = 0; j < k_out; ++j) {
       const PersonState& o = snapshot[static_cast<std::size_t>(out[j].second)];
@@ -1256,3 +1309,15 @@ std::int64_t World::robot_touches() const {
 }
 
 }  // namespace crowdsight::sim
+
+// Box2D's step profiler, off. b2World::Step times its phases for b2World::GetProfile() with a b2Timer
+// (gettimeofday) per island and phase, ~4 system-clock reads per moving person per step: ~10 % of a
+// 1000-walker step (BM_SimStepOrca/1000). crowdsight never reads the profile, and the timers feed
+// nothing else, so these definitions (which take the place of the shared library's: its own calls
+// go through the PLT) make them no-ops; the simulation is unchanged. With a static Box2D they would
+// clash at link time: delete them then.
+b2Timer::b2Timer() = default;
+void b2Timer::Reset() {}
+float b2Timer::GetMilliseconds() const {
+  return 0.0f;
+}
