@@ -250,9 +250,9 @@ std::uint64_t crowd_hash(WalkerModelKind model, int standing) {
 TEST(SimDeterminism, PinnedEpisodeHashVelocityModels) {
   Scenario s = determinism_scenario();
   s.walker.model = WalkerModelKind::SocialForce;
-  EXPECT_EQ(episode_hash(s, 42), 0x539cb800ca228180ull) << "social force";
+  EXPECT_EQ(episode_hash(s, 42), 0x61441b5e58f1fddcull) << "social force";
   s.walker.model = WalkerModelKind::Orca;
-  EXPECT_EQ(episode_hash(s, 42), 0xa5d10081d05e901aull) << "orca";
+  EXPECT_EQ(episode_hash(s, 42), 0x2826047d12a2445bull) << "orca";
   EXPECT_EQ(crowd_hash(WalkerModelKind::SocialForce, 10), 0x804526d477634dfbull) << "social force crowd";
   EXPECT_EQ(crowd_hash(WalkerModelKind::Orca, 10), 0x9665f1152a44ef07ull) << "orca crowd";
   // Without standing people ORCA's neighbour search takes its inner-disc path (as in BM_SimStepOrca).

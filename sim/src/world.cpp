@@ -1309,15 +1309,3 @@ std::int64_t World::robot_touches() const {
 }
 
 }  // namespace crowdsight::sim
-
-// Box2D's step profiler, off. b2World::Step times its phases for b2World::GetProfile() with a b2Timer
-// (gettimeofday) per island and phase, ~4 system-clock reads per moving person per step: ~10 % of a
-// 1000-walker step (BM_SimStepOrca/1000). crowdsight never reads the profile, and the timers feed
-// nothing else, so these definitions (which take the place of the shared library's: its own calls
-// go through the PLT) make them no-ops; the simulation is unchanged. With a static Box2D they would
-// clash at link time: delete them then.
-b2Timer::b2Timer() = default;
-void b2Timer::Reset() {}
-float b2Timer::GetMilliseconds() const {
-  return 0.0f;
-}
