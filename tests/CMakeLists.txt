@@ -45,6 +45,8 @@ set_tests_properties(predictor_install_consumer PROPERTIES LABELS predictor TIME
 
 crowdsight_test(predictor_v2_precision_test SOURCES predictor_v2_precision_test.cpp LIBS crowdsight::predictor
                 LABELS predictor)
+crowdsight_test(predictor_v2_shadow_test SOURCES predictor_v2_shadow_test.cpp LIBS crowdsight::predictor
+                LABELS predictor)
 crowdsight_test(predictor_robustness_test SOURCES predictor_robustness_test.cpp LIBS crowdsight::predictor
                 LABELS reliability)
 

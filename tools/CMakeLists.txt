@@ -22,3 +22,8 @@ endif()
 
 # `cmake --install` installs the CLI too (component crowdsight_cli; the library is crowdsight_predictor).
 install(TARGETS crowdsight RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT crowdsight_cli)
+
+# Measurement tool (issue 11): where the wrong predictions come from (tools/diag/diag_incorrect.cpp).
+add_executable(crowdsight-diag-incorrect diag/diag_incorrect.cpp)
+target_link_libraries(crowdsight-diag-incorrect PRIVATE crowdsight::eval crowdsight::sim crowdsight::predictor
+                      crowdsight_warnings)

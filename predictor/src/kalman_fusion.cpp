@@ -228,8 +228,13 @@ void Fusion::erase_if_flagged(const std::vector<char>& drop) {
 void Fusion::decay(double now, const PredictorDef& def) {
   std::vector<char> drop(predictions_.size(), 0);
   bool any = false;
+  // v2: a front obstacle only one person supports lives window_s after its last support (PredictorDef).
+  const bool single_window = def.enable_decay && def.single_support_window_retention;
   for (std::size_t i = 0; i < predictions_.size(); ++i)
-    if (is_expired(predictions_[i], now, def)) {
+    if (is_expired(predictions_[i], now, def) ||
+        (single_window && predictions_[i].supporting_tracks.size() < 2 &&
+         predictions_[i].kind == EstimateKind::Front &&
+         now - predictions_[i].last_support > std::min(def.window_s, def.retention_s))) {
       drop[i] = 1;
       any = true;
     }

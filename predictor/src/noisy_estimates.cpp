@@ -91,8 +91,14 @@ void noisy_estimates(const ReactionInput& in, const PredictorDef& def, std::vect
     if (finite_estimate(e)) out.push_back(e);
   }
   // A side estimate and its mirror across the path, `radius` along the unit normal `u`.
-  auto side_pair = [&](double radius, const Eigen::Vector2d& u, const Eigen::Matrix2d& cov) {
+  // sign +1 with the signed window radius (v2) is the centre of curvature (the side turned toward), -1 its
+  // mirror (the side turned away from); the paper's one-step pair has no such order and keeps both.
+  auto side_pair = [&](double radius, const Eigen::Vector2d& u, const Eigen::Matrix2d& cov,
+                       SideEstimates which = SideEstimates::Both) {
     for (double sign : {1.0, -1.0}) {
+      if ((which == SideEstimates::TurnedAway && sign > 0) ||
+          (which == SideEstimates::TurnCentre && sign < 0))
+        continue;
       Estimate e;
       e.kind = EstimateKind::Side;
       e.mean = in.position + sign * radius * u;
@@ -112,7 +118,7 @@ void noisy_estimates(const ReactionInput& in, const PredictorDef& def, std::vect
       const Eigen::Vector2d u(-in.velocity.y() / vn, in.velocity.x() / vn);
       const Eigen::Matrix2d cov = rotate_covariance(
           c, motion ? heading - std::numbers::pi / 4.0 : rotation_angle(EstimateKind::Side, m, in.step_turn));
-      side_pair(radius, u, cov);
+      side_pair(radius, u, cov, def.side_estimates);
     }
   } else if (def.enable_side &&
              in_range(std::fabs(side_radius((in.position - in.prev_position).norm(), in.step_turn, eps)))) {

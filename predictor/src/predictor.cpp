@@ -132,7 +132,8 @@ const std::vector<Prediction>& Predictor::update(double time, const Pose2& robot
   s.last_time = time;
   s.started = true;
 
-  const bool v2_visible = def.explain_visible || def.explain_visible_cause || def.persistent_clearing;
+  const bool v2_visible =
+      def.explain_visible || def.explain_visible_cause || def.persistent_clearing || def.explain_own_shadow;
   const ScanStatus scan_status = check_scan(scan, s.scan_rays);
   const auto& windowed = s.histories.update(time, tracks, def, diag.skipped_tracks);
   if (v2_visible) {
@@ -188,6 +189,16 @@ const std::vector<Prediction>& Predictor::update(double time, const Pose2& robot
     std::erase_if(diag.kept, [&](const Estimate& e) {
       return s.visible.person_near(e.mean, def.explain_person_radius_m) >= 0 ||
              s.visible.lidar_sees(e.mean, def.footprint_radius_m, def.explain_margin_m);
+    });
+  }
+
+  // v2: an estimate hidden by its own source person alone cannot be checked by the LiDAR.
+  if (def.explain_own_shadow && scan_status == ScanStatus::Ok) {
+    std::erase_if(diag.kept, [&](const Estimate& e) {
+      const TrackWindow* w = s.histories.find(e.source_track);
+      if (w == nullptr || w->empty()) return false;
+      return s.visible.hidden_by(e.mean, w->samples().back().position,
+                                 def.footprint_radius_m + def.explain_margin_m, def.explain_margin_m);
     });
   }
 

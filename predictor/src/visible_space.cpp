@@ -49,6 +49,32 @@ bool VisibleSpace::lidar_sees(const Eigen::Vector2d& p, double footprint, double
   return false;
 }
 
+bool VisibleSpace::hidden_by(const Eigen::Vector2d& p, const Eigen::Vector2d& q, double radius,
+                             double margin) const {
+  if (!rays_ok_) return false;
+  const Scan& s = *scan_;
+  const Eigen::Vector2d o(robot_.x, robot_.y);
+  const Eigen::Vector2d d = p - o;
+  const double dist = d.norm();
+  if (!(dist < s.range_max)) return false;
+  const double centre = (std::atan2(d.y(), d.x()) - robot_.yaw - s.angle_min) / s.angle_increment;
+  if (!std::isfinite(centre) || std::fabs(centre) > 1e15) return false;
+  const auto n = static_cast<long>(s.ranges.size());
+  long k = std::lround(centre);
+  const double inc = std::fabs(s.angle_increment);
+  if (inc * static_cast<double>(n) > 2.0 * std::numbers::pi - 1.5 * inc) {
+    k %= n;
+    if (k < 0) k += n;
+  } else if (k < 0 || k >= n) {
+    return false;
+  }
+  const double r = s.ranges[static_cast<std::size_t>(k)];
+  if (std::isnan(r) || r < 0.0 || !(r < dist - margin)) return false;
+  const double bearing = s.angle_min + static_cast<double>(k) * s.angle_increment + robot_.yaw;
+  const Eigen::Vector2d hit = o + r * Eigen::Vector2d(std::cos(bearing), std::sin(bearing));
+  return (hit - q).norm() <= radius;
+}
+
 int VisibleSpace::person_near(const Eigen::Vector2d& p, double radius) const {
   return index_.nearest_within(p, radius);
 }

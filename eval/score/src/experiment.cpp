@@ -29,6 +29,8 @@ void read_predictor(sim::SectionReader& m, predictor::PredictorDef& d) {
   m.get("side_over_window", d.side_over_window);
   m.get("explain_visible_cause", d.explain_visible_cause);
   m.get("explain_robot_cause", d.explain_robot_cause);
+  m.get("explain_own_shadow", d.explain_own_shadow);
+  m.get("single_support_window_retention", d.single_support_window_retention);
   m.get_in("cause_range_m", d.cause_range_m, 0.0, 100.0, false);
   m.get_in("cause_lateral_m", d.cause_lateral_m, 0.0, 100.0, false);
   m.get("ignore_recovery", d.ignore_recovery);
@@ -36,6 +38,17 @@ void read_predictor(sim::SectionReader& m, predictor::PredictorDef& d) {
   m.get("persistent_clearing", d.persistent_clearing);
   m.get_in("confirm_min_people", d.confirm_min_people, 0, 1000);
   m.get_in("confirm_min_frames", d.confirm_min_frames, 0, 100000);
+  std::string se;
+  if (m.get("side_estimates", se)) {
+    if (se == "both")
+      d.side_estimates = predictor::SideEstimates::Both;
+    else if (se == "turned_away")
+      d.side_estimates = predictor::SideEstimates::TurnedAway;
+    else if (se == "turn_centre")
+      d.side_estimates = predictor::SideEstimates::TurnCentre;
+    else
+      m.error("side_estimates", "expected both, turned_away or turn_centre, got '" + se + "'");
+  }
   std::string so;
   if (m.get("shape_orientation", so)) {
     if (so == "paper")

@@ -18,6 +18,12 @@ enum class TurnSource { Step, Window };
 ///  Motion = the paper's prose: side patches elongate along the moving direction, front patches across it.)
 enum class ShapeOrientation { Paper, Motion };
 
+/// Which of the two side estimates (v2 window radius, issue 11) are made.
+/// (Both = the paper: the centre of curvature of the turn and its mirror across the path;
+///  TurnedAway = only the mirror, on the side the person turned away from;
+///  TurnCentre = only the centre of curvature, on the side the person turned toward — measurement only.)
+enum class SideEstimates { Both, TurnedAway, TurnCentre };
+
 struct PredictorDef {
   // --- 1. window & trigger -------------------------------------------------------------------
   double window_s = 1.0;                ///< s, length of the per-track trajectory window (paper: 1 s)
@@ -93,6 +99,23 @@ struct PredictorDef {
   /// gated, decayed and cleared like the others; they are only not output.
   int confirm_min_people = 2;  ///< distinct supporting people (0 = condition off; tuned, README)
   int confirm_min_frames = 2;  ///< distinct frames with support (0 = condition off; tuned, README)
+  /// Side estimates (with side_over_window): the paper makes the turn's centre of curvature and its mirror.
+  /// The centre lies on the side the person turns toward — the person's own path curves round it, so on a
+  /// steady turn it stays put frame after frame and corroborates itself; an avoider turns *away* from what
+  /// it avoids. TurnedAway keeps the mirror only. No unit, no constant.
+  SideEstimates side_estimates = SideEstimates::Both;
+  /// Own shadow: an estimate hidden from the LiDAR by its own source person alone (the scan ray through it
+  /// ends on that person: within footprint_radius_m + explain_margin_m of their tracked position) is
+  /// dropped. Clearing can never check it, and a person near the robot hides a wide sector: their side and
+  /// front estimates 0.6-1 m beyond them land there. Uses the existing footprint and margin, no new constant.
+  bool explain_own_shadow = false;
+  /// Retention by support: a *front* obstacle (created by a front estimate: the paper's dynamic occlusion,
+  /// "the time taken by the agent to reach the avoided regions") that only one person supports expires
+  /// `window_s` after its last support — once that person's reaction has left their dynamic window nothing
+  /// supports it, and a hidden person it may have been has walked on. Side obstacles (the paper: "mostly
+  /// static") and obstacles two or more people support keep `retention_s`. Uses window_s (the paper's 1 s)
+  /// and retention_s, no new constant. Off by default: measured (predictor/README.md).
+  bool single_support_window_retention = false;
 
   /// Today's reproduction of the paper's pipeline (every v2 rule off, the pre-v2 defaults). Pinned by
   /// tests/predictor_paper_preset_test.cpp.
@@ -130,6 +153,9 @@ struct PredictorDef {
     d.confirm_min_people = 0;
     d.confirm_min_frames = 0;
     d.explain_robot_cause = false;
+    d.side_estimates = SideEstimates::Both;
+    d.explain_own_shadow = false;
+    d.single_support_window_retention = false;
     return d;
   }
 };

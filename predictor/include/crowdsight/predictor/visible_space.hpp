@@ -23,6 +23,9 @@ class VisibleSpace {
   /// (free space through p, or a return at p). Points beyond range_max, or with no ray evidence, are not
   /// seen.
   bool lidar_sees(const Eigen::Vector2d& p, double footprint, double margin) const;
+  /// True if p is hidden by the person at q alone: the ray nearest p's bearing ends before d - margin
+  /// (d = |p - robot| < range_max), at a point within `radius` of q. False without ray evidence.
+  bool hidden_by(const Eigen::Vector2d& p, const Eigen::Vector2d& q, double radius, double margin) const;
   /// Index (into the tracks given to build) of the nearest tracked person within radius of p, or -1.
   int person_near(const Eigen::Vector2d& p, double radius) const;
   /// Tracks within radius of p (indices into the tracks given to build, sorted by distance).
