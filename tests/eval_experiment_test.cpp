@@ -136,3 +136,22 @@ TEST(Experiment, PredictorPresetPaperWithOverridesInAnyOrder) {
   EXPECT_EQ(ds[0].line, 2);
   EXPECT_THAT(ds[0].message, HasSubstr("expected paper or v2"));
 }
+
+TEST(Experiment, PredictorIssue11MeasuredSwitches) {
+  // The switches measured in predictor/README.md (off by default) load from YAML; a bad choice names its key.
+  const auto s =
+      eval::parse_experiment(std::string(kMinimal) +
+                                 "predictor: {explain_own_shadow: true, single_support_window_retention: "
+                                 "true, side_estimates: turned_away}\n",
+                             "t.yaml");
+  EXPECT_TRUE(s.predictor.explain_own_shadow);
+  EXPECT_TRUE(s.predictor.single_support_window_retention);
+  EXPECT_EQ(s.predictor.side_estimates, crowdsight::predictor::SideEstimates::TurnedAway);
+  const auto d = eval::parse_experiment(std::string(kMinimal) + "predictor: {preset: v2}\n", "t.yaml");
+  EXPECT_FALSE(d.predictor.explain_own_shadow);
+  EXPECT_EQ(d.predictor.side_estimates, crowdsight::predictor::SideEstimates::Both);
+  const auto ds = problems(std::string(kMinimal) + "predictor: {side_estimates: left}\n");
+  ASSERT_EQ(ds.size(), 1u);
+  EXPECT_EQ(ds[0].key, "predictor.side_estimates");
+  EXPECT_THAT(ds[0].message, HasSubstr("expected both, turned_away or turn_centre"));
+}
