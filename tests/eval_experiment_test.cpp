@@ -161,17 +161,19 @@ TEST(Experiment, CostmapSectionGoesToTheCostmapDefAndIsChecked) {
 }
 
 TEST(Experiment, PredictorIssue11MeasuredSwitches) {
-  // The switches measured in predictor/README.md (off by default) load from YAML; a bad choice names its key.
+  // The switches measured in predictor/README.md load from YAML (v2 turns the first two on); a bad choice
+  // names its key.
   const auto s =
       eval::parse_experiment(std::string(kMinimal) +
-                                 "predictor: {explain_own_shadow: true, single_support_window_retention: "
-                                 "true, side_estimates: turned_away}\n",
+                                 "predictor: {explain_own_shadow: false, single_support_window_retention: "
+                                 "false, side_estimates: turned_away}\n",
                              "t.yaml");
-  EXPECT_TRUE(s.predictor.explain_own_shadow);
-  EXPECT_TRUE(s.predictor.single_support_window_retention);
+  EXPECT_FALSE(s.predictor.explain_own_shadow);
+  EXPECT_FALSE(s.predictor.single_support_window_retention);
   EXPECT_EQ(s.predictor.side_estimates, crowdsight::predictor::SideEstimates::TurnedAway);
   const auto d = eval::parse_experiment(std::string(kMinimal) + "predictor: {preset: v2}\n", "t.yaml");
-  EXPECT_FALSE(d.predictor.explain_own_shadow);
+  EXPECT_TRUE(d.predictor.explain_own_shadow);  // v2 defaults
+  EXPECT_TRUE(d.predictor.single_support_window_retention);
   EXPECT_EQ(d.predictor.side_estimates, crowdsight::predictor::SideEstimates::Both);
   const auto ds = problems(std::string(kMinimal) + "predictor: {side_estimates: left}\n");
   ASSERT_EQ(ds.size(), 1u);

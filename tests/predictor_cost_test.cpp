@@ -47,7 +47,8 @@ TEST(Cost, MonotoneInTimeToOccupancyAndAge) {
 }
 
 TEST(Cost, ExpiryAfterRetention) {
-  PredictorDef def;  // retention 3 s
+  PredictorDef def;                             // retention 3 s
+  def.single_support_window_retention = false;  // one person's front obstacle would expire after window_s
   Fusion f;
   Estimate e;
   e.mean = {1, 1};

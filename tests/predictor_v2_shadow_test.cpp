@@ -82,7 +82,7 @@ TEST(V2RetentionBySupport, SinglePersonFrontObstacleExpiresAfterOneWindow) {
   EXPECT_EQ(alive_at(false, 1.1), (std::vector<double>{0.0, 5.0, 10.0}));
   // 3.1 s: retention_s is over for all.
   EXPECT_TRUE(alive_at(true, 3.1).empty());
-  EXPECT_FALSE(cp::PredictorDef{}.single_support_window_retention);
+  EXPECT_TRUE(cp::PredictorDef{}.single_support_window_retention);  // v2 default
   EXPECT_FALSE(cp::PredictorDef::paper().single_support_window_retention);
 }
 

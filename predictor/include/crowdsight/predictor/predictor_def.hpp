@@ -108,14 +108,16 @@ struct PredictorDef {
   /// ends on that person: within footprint_radius_m + explain_margin_m of their tracked position) is
   /// dropped. Clearing can never check it, and a person near the robot hides a wide sector: their side and
   /// front estimates 0.6-1 m beyond them land there. Uses the existing footprint and margin, no new constant.
-  bool explain_own_shadow = false;
+  /// On by default: hidden-space AP up or equal in all eight shipped scenarios (predictor/README.md).
+  bool explain_own_shadow = true;
   /// Retention by support: a *front* obstacle (created by a front estimate: the paper's dynamic occlusion,
   /// "the time taken by the agent to reach the avoided regions") that only one person supports expires
   /// `window_s` after its last support — once that person's reaction has left their dynamic window nothing
   /// supports it, and a hidden person it may have been has walked on. Side obstacles (the paper: "mostly
   /// static") and obstacles two or more people support keep `retention_s`. Uses window_s (the paper's 1 s)
-  /// and retention_s, no new constant. Off by default: measured (predictor/README.md).
-  bool single_support_window_retention = false;
+  /// and retention_s, no new constant. On by default with explain_own_shadow: per-frame incorrect <= 15 % in
+  /// three of the four measured scenarios, for ~4 % of AP on static obstacles (predictor/README.md).
+  bool single_support_window_retention = true;
 
   /// Today's reproduction of the paper's pipeline (every v2 rule off, the pre-v2 defaults). Pinned by
   /// tests/predictor_paper_preset_test.cpp.
