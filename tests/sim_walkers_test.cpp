@@ -214,45 +214,45 @@ TEST(WalkerStuck, JamOfTwoWalkersInADoorwayResolves) {
   }
 }
 
-// A 4 x 4 m room with 7 social-force walkers and 2 standing people round the robot: the walkers'
-// repulsions (A = 3 m/s^2 over B = 1.5 m, from up to 10 people) balance their driving terms
-// v0/tau, so groups freeze; before the jammed-walker rule (scenarios/README.md) an escape goal did not
-// free them (immobile for the whole 20 s episode). Now a jammed walker drops the social repulsion
-// between people until it has moved 0.5 m and squeezes out.
-TEST(WalkerStuck, SocialForceJamInASmallRoomResolves) {
-  const Scenario s = parse_scenario(R"(
-dt: 0.05
-duration: 20
-world: {min: [-2, -2], max: [2, 2], walls: true}
-people:
-  - random: {count: 9, stationary: 2, radius: 0.2, speed: [0.8, 1.2], keepout: 0.7}
-walker: {model: social_force}
-robot: {pose: [0, 0, 0], radius: 0.25}
-)",
-                                    "jam.yaml");
-  World w(s, 3);
-  EXPECT_LE(longest_immobile(w, 20.0), 10.0);
-  EXPECT_GE(w.walker_stats().stuck_events, 1);
+/// A 4 x 4 m walled room round the robot at the origin, `count` random walkers of `model` (`standing`
+/// of them standing), 20 s: the jam cases below.
+struct JamRun {
+  double longest_immobile = 0.0;  // s
+  int stuck_events = 0;
+};
+JamRun jam_in_small_room(const char* model, int count, int standing, std::uint64_t seed) {
+  const std::string yaml =
+      "dt: 0.05\nduration: 20\nworld: {min: [-2, -2], max: [2, 2], walls: true}\n"
+      "people:\n  - random: {count: " +
+      std::to_string(count) + ", stationary: " + std::to_string(standing) +
+      ", radius: 0.2, speed: [0.8, 1.2], keepout: 0.7}\nwalker: {model: " + model +
+      "}\nrobot: {pose: [0, 0, 0], radius: 0.25}\n";
+  World w(parse_scenario(yaml, "jam.yaml"), seed);
+  JamRun r;
+  r.longest_immobile = longest_immobile(w, 20.0);
+  r.stuck_events = w.walker_stats().stuck_events;
+  return r;
 }
 
-// The same for ORCA in a 4 x 4 m room with 9 walkers, 5 standing people and the robot: walkers wedged
-// between standing people, the robot and other walkers have (almost) no velocity outside their
-// neighbours' 2 s velocity obstacles and stop; before the jammed-walker rule one stayed immobile for
-// the whole 20 s episode. Now a jammed walker takes a 0.5 s horizon and no personal space for people.
+// 7 social-force walkers and 2 standing people: the walkers' repulsions (A = 3 m/s^2 over B = 1.5 m,
+// from up to 10 people) balance their driving terms v0/tau, so groups freeze; before the jammed-walker
+// rule (scenarios/README.md) an escape goal did not free them (immobile for the whole 20 s episode).
+// Now a jammed walker drops the social repulsion between people until it has moved 0.5 m and squeezes
+// out.
+TEST(WalkerStuck, SocialForceJamInASmallRoomResolves) {
+  const JamRun r = jam_in_small_room("social_force", 9, 2, 3);
+  EXPECT_LE(r.longest_immobile, 10.0);
+  EXPECT_GE(r.stuck_events, 1);
+}
+
+// The same for ORCA with 9 walkers, 5 standing people and the robot: walkers wedged between standing
+// people, the robot and other walkers have (almost) no velocity outside their neighbours' 2 s velocity
+// obstacles and stop; before the jammed-walker rule one stayed immobile for the whole 20 s episode. Now
+// a jammed walker takes a 0.5 s horizon and no personal space for people.
 TEST(WalkerStuck, OrcaJamInASmallRoomResolves) {
-  const Scenario s = parse_scenario(R"(
-dt: 0.05
-duration: 20
-world: {min: [-2, -2], max: [2, 2], walls: true}
-people:
-  - random: {count: 14, stationary: 5, radius: 0.2, speed: [0.8, 1.2], keepout: 0.7}
-walker: {model: orca}
-robot: {pose: [0, 0, 0], radius: 0.25}
-)",
-                                    "jam.yaml");
-  World w(s, 5);
-  EXPECT_LE(longest_immobile(w, 20.0), 10.0);
-  EXPECT_GE(w.walker_stats().stuck_events, 1);
+  const JamRun r = jam_in_small_room("orca", 14, 5, 5);
+  EXPECT_LE(r.longest_immobile, 10.0);
+  EXPECT_GE(r.stuck_events, 1);
 }
 
 /// Largest distance (m) of person 0 from the line y = 0 over `steps` steps.

@@ -1,6 +1,8 @@
 // The reaction-based walkers in the Box2D world: swerves, no overlaps, determinism.
 #include "sim_test_util.hpp"
 
+#include "../tools/bench/bench_room.hpp"  // the benchmarks' world, pinned below
+
 #include <crowdsight/sim/episode.hpp>
 #include <crowdsight/sim/scenario_loader.hpp>
 
@@ -209,28 +211,11 @@ TEST(SimDeterminism, PinnedEpisodeHash) {
 
 // The same pin for the velocity models (issue 13): the determinism scenario walked by social force
 // and by ORCA (A* routes, standing people as ORCA obstacles), and a dense crowd (300 people, 10 or
-// none standing, among 20 boxes, as BM_SimStep*) stepped 60 times, hashing every person's position, velocity
-// and "reacting" flag each step. Pure speed-ups of the models, the neighbour search or the linear programs
-// must leave them unchanged; a change of behaviour must say so in its commit message.
+// none standing: the BM_SimStep* room, bench_room.hpp) stepped 60 times, hashing every person's position,
+// velocity and "reacting" flag each step. Pure speed-ups of the models, the neighbour search or the linear
+// programs must leave them unchanged; a change of behaviour must say so in its commit message.
 std::uint64_t crowd_hash(WalkerModelKind model, int standing) {
-  Scenario s;
-  s.bounds.min = {-10.0, -10.0};
-  s.bounds.max = {10.0, 10.0};
-  s.bounds.walls = true;
-  ObstacleGeneratorDef boxes;
-  boxes.count_min = boxes.count_max = 20;
-  boxes.box_fraction = 1.0;
-  boxes.size_min = 0.4;
-  boxes.size_max = 1.0;
-  boxes.keepout_radius = 1.0;
-  boxes.margin = 0.5;
-  s.obstacle_generators.push_back(boxes);
-  CrowdGeneratorDef crowd;
-  crowd.count = 300;
-  crowd.stationary_count = standing;
-  crowd.speed_min = crowd.speed_max = 1.3;
-  crowd.keepout_radius = 0.5;
-  s.crowd_generators.push_back(crowd);
+  Scenario s = bench::bench_room(300, standing);
   s.walker.model = model;
   World w(s, 5);
   std::uint64_t h = 0xcbf29ce484222325ull;

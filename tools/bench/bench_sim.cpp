@@ -6,34 +6,15 @@
 #include <crowdsight/sim/lidar.hpp>
 #include <crowdsight/sim/world.hpp>
 
+#include "bench_room.hpp"
+
 #include <benchmark/benchmark.h>
 
 namespace {
 
 using namespace crowdsight;
 
-sim::Scenario bench_room(int people) {
-  sim::Scenario s;
-  s.name = "bench_room";
-  s.bounds.min = {-10.0, -10.0};
-  s.bounds.max = {10.0, 10.0};
-  s.bounds.walls = true;
-  sim::ObstacleGeneratorDef boxes;
-  boxes.count_min = boxes.count_max = 20;
-  boxes.box_fraction = 1.0;
-  boxes.size_min = 0.4;
-  boxes.size_max = 1.0;
-  boxes.keepout_radius = 1.0;
-  boxes.margin = 0.5;
-  s.obstacle_generators.push_back(boxes);
-  sim::CrowdGeneratorDef crowd;
-  crowd.count = people;
-  crowd.speed_min = crowd.speed_max = 1.3;
-  crowd.keepout_radius = 0.5;
-  s.crowd_generators.push_back(crowd);
-  s.dt = 0.05;
-  return s;
-}
+using bench::bench_room;
 
 void BM_SimStep(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
