@@ -26,4 +26,4 @@ install(TARGETS crowdsight RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT
 # Measurement tool (issue 11): where the wrong predictions come from (tools/diag/diag_incorrect.cpp).
 add_executable(crowdsight-diag-incorrect diag/diag_incorrect.cpp)
 target_link_libraries(crowdsight-diag-incorrect PRIVATE crowdsight::eval crowdsight::sim crowdsight::predictor
-                      crowdsight_warnings)
+                      CLI11::CLI11 crowdsight_warnings)

@@ -17,6 +17,8 @@
 #include <crowdsight/predictor/predictor.hpp>
 #include <crowdsight/sim/episode.hpp>
 
+#include <CLI/CLI.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -121,26 +123,26 @@ void print(const char* title, const Tally& t) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 2) {
-    std::fprintf(stderr, "usage: %s SCENARIO [--seeds N] [--first-seed S] [--set KEY=VALUE ...]\n", argv[0]);
-    return 2;
-  }
-  std::string path = argv[1];
+  CLI::App app{"Where do the full predictor's wrong predictions come from? (a measurement tool, issue 11)"};
+  std::string path;
   int seeds = 80;
   std::uint64_t first_seed = 0;
+  std::vector<std::string> sets;
+  app.add_option("SCENARIO", path, "scenario YAML")->required()->check(CLI::ExistingFile);
+  app.add_option("--seeds", seeds, "number of seeds")->check(CLI::Range(1, 100000));
+  app.add_option("--first-seed", first_seed, "first seed");
+  app.add_option("--set", sets, "KEY=VALUE override, as in crowdsight batch");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
   cs::Overrides overrides;
-  for (int i = 2; i + 1 < argc; i += 2) {
-    const std::string a = argv[i];
-    if (a == "--seeds")
-      seeds = std::atoi(argv[i + 1]);
-    else if (a == "--first-seed")
-      first_seed = std::strtoull(argv[i + 1], nullptr, 10);
-    else if (a == "--set")
-      overrides.push_back(cs::parse_override(argv[i + 1]));
-    else {
-      std::fprintf(stderr, "unknown option %s\n", a.c_str());
-      return 2;
-    }
+  try {
+    for (const auto& t : sets) overrides.push_back(cs::parse_override(t));
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 2;
   }
   ce::Experiment ex;
   try {
