@@ -1,6 +1,8 @@
 // The bad-input catalogue: every file in tests/bad_scenarios/ is a malformed scenario whose leading
 // `# expect: LINE: key: message` comments state the diagnostics `crowdsight validate` must print.
 // Each file is run through the real CLI (exit code 2, stderr names file, line and key).
+#include "cli_util.hpp"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -39,15 +41,10 @@ std::string shell_quote(const std::string& s) {
 CliResult validate(const std::vector<std::string>& args) {
   std::string cmd = shell_quote(CROWDSIGHT_CLI) + " validate";
   for (const auto& a : args) cmd += " " + shell_quote(a);
-  cmd += " 2>&1 1>/dev/null";
+  const crowdsight::test::CliResult run = crowdsight::test::run_shell(cmd + " 2>&1 1>/dev/null");
   CliResult r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf{};
-  std::size_t n = 0;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.err.append(buf.data(), n);
-  const int status = pclose(p);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  r.exit_code = run.exit_code;
+  r.err = run.out;
   return r;
 }
 

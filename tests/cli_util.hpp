@@ -19,9 +19,8 @@ struct CliResult {
   std::string out;  ///< stdout + stderr
 };
 
-/// Run `crowdsight ARGS` (ARGS is shell text), capturing stdout and stderr together.
-inline CliResult cli(const std::string& args) {
-  const std::string cmd = std::string(CROWDSIGHT_CLI) + " " + args + " 2>&1";
+/// Run the shell command `cmd`, capturing what it writes to stdout (redirect inside `cmd` for stderr).
+inline CliResult run_shell(const std::string& cmd) {
   CliResult r;
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return r;
@@ -31,6 +30,11 @@ inline CliResult cli(const std::string& args) {
   const int status = pclose(p);
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   return r;
+}
+
+/// Run `crowdsight ARGS` (ARGS is shell text), capturing stdout and stderr together.
+inline CliResult cli(const std::string& args) {
+  return run_shell(std::string(CROWDSIGHT_CLI) + " " + args + " 2>&1");
 }
 
 /// The whole file ("" when it cannot be read).
