@@ -10,11 +10,29 @@ void VisibleSpace::build(const Scan& scan, const Pose2& robot, std::span<const T
   scan_ = &scan;
   rays_ok_ = !scan.ranges.empty() && std::isfinite(scan.angle_increment) && scan.angle_increment != 0.0 &&
              std::isfinite(scan.angle_min) && std::isfinite(scan.range_max) && scan.range_max > 0.0;
+  full_circle_ = rays_ok_ && std::fabs(scan.angle_increment) * static_cast<double>(scan.ranges.size()) >
+                                 2.0 * std::numbers::pi - 1.5 * std::fabs(scan.angle_increment);
   robot_ = robot;
   tracks_ = tracks;
   points_.clear();
   for (const Track& t : tracks) points_.push_back(t.position);
   index_.build(points_);
+}
+
+std::optional<long> VisibleSpace::nearest_ray(const Eigen::Vector2d& d) const {
+  const double centre = (std::atan2(d.y(), d.x()) - robot_.yaw - scan_->angle_min) / scan_->angle_increment;
+  // A degenerate scan (a tiny increment, a huge yaw) must not overflow the ray index arithmetic.
+  if (!std::isfinite(centre) || std::fabs(centre) > 1e15) return std::nullopt;
+  return std::lround(centre);
+}
+
+long VisibleSpace::ray_at(long k) const {
+  const auto n = static_cast<long>(scan_->ranges.size());
+  if (full_circle_) {
+    k %= n;
+    return k < 0 ? k + n : k;
+  }
+  return k < 0 || k >= n ? kNoRay : k;
 }
 
 bool VisibleSpace::lidar_sees(const Eigen::Vector2d& p, double footprint, double margin) const {
@@ -23,24 +41,15 @@ bool VisibleSpace::lidar_sees(const Eigen::Vector2d& p, double footprint, double
   const Eigen::Vector2d d = p - Eigen::Vector2d(robot_.x, robot_.y);
   const double dist = d.norm();
   if (!(dist < s.range_max)) return false;
+  const std::optional<long> k0 = nearest_ray(d);
+  if (!k0) return false;
   const auto n = static_cast<long>(s.ranges.size());
-  const double inc = std::fabs(s.angle_increment);
   const double half = dist > footprint ? std::asin(std::min(1.0, footprint / dist)) : std::numbers::pi;
-  const double centre = (std::atan2(d.y(), d.x()) - robot_.yaw - s.angle_min) / s.angle_increment;
-  // A degenerate scan (a tiny increment, a huge yaw) must not overflow the ray index arithmetic.
-  if (!std::isfinite(centre) || std::fabs(centre) > 1e15) return false;
-  const long k0 = std::lround(centre);
-  const double wd = half / inc;
+  const double wd = half / std::fabs(s.angle_increment);
   const long w = std::isfinite(wd) && wd < static_cast<double>(n / 2) ? static_cast<long>(wd) : n / 2;
-  const bool full_circle = inc * static_cast<double>(n) > 2.0 * std::numbers::pi - 1.5 * inc;
   for (long j = -w; j <= w; ++j) {
-    long k = k0 + j;
-    if (full_circle) {
-      k %= n;
-      if (k < 0) k += n;
-    } else if (k < 0 || k >= n) {
-      continue;
-    }
+    const long k = ray_at(*k0 + j);
+    if (k == kNoRay) continue;
     double r = s.ranges[static_cast<std::size_t>(k)];
     if (std::isnan(r) || r < 0.0) continue;
     r = std::min(r, s.range_max);
@@ -57,17 +66,9 @@ bool VisibleSpace::hidden_by(const Eigen::Vector2d& p, const Eigen::Vector2d& q,
   const Eigen::Vector2d d = p - o;
   const double dist = d.norm();
   if (!(dist < s.range_max)) return false;
-  const double centre = (std::atan2(d.y(), d.x()) - robot_.yaw - s.angle_min) / s.angle_increment;
-  if (!std::isfinite(centre) || std::fabs(centre) > 1e15) return false;
-  const auto n = static_cast<long>(s.ranges.size());
-  long k = std::lround(centre);
-  const double inc = std::fabs(s.angle_increment);
-  if (inc * static_cast<double>(n) > 2.0 * std::numbers::pi - 1.5 * inc) {
-    k %= n;
-    if (k < 0) k += n;
-  } else if (k < 0 || k >= n) {
-    return false;
-  }
+  const std::optional<long> k0 = nearest_ray(d);
+  const long k = k0 ? ray_at(*k0) : kNoRay;
+  if (k == kNoRay) return false;
   const double r = s.ranges[static_cast<std::size_t>(k)];
   if (std::isnan(r) || r < 0.0 || !(r < dist - margin)) return false;
   const double bearing = s.angle_min + static_cast<double>(k) * s.angle_increment + robot_.yaw;

@@ -7,6 +7,7 @@
 #include <crowdsight/predictor/types.hpp>
 
 #include <Eigen/Core>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -34,8 +35,15 @@ class VisibleSpace {
   const Pose2& robot() const { return robot_; }
 
  private:
+  static constexpr long kNoRay = -1;
+  /// Index of the ray nearest the bearing of d (p - robot), unwrapped; none for a degenerate scan.
+  std::optional<long> nearest_ray(const Eigen::Vector2d& d) const;
+  /// Ray k wrapped onto a full-circle scan; kNoRay outside a partial one.
+  long ray_at(long k) const;
+
   const Scan* scan_ = nullptr;
   bool rays_ok_ = false;
+  bool full_circle_ = false;  // the rays span the whole circle (index arithmetic wraps)
   Pose2 robot_;
   std::span<const Track> tracks_;
   std::vector<Eigen::Vector2d> points_;
