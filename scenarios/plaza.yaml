@@ -7,7 +7,10 @@
 # with (in-sample); the published free-walking distribution N(1.34, 0.26) m/s (Helbing, Farkas &
 # Vicsek, Nature 407, 2000, after Weidmann 1993) was used before. Goals are drawn at least 8 m apart
 # (people cross the plaza). ORCA walkers sway (walker.orca.sway_deg, 4 deg over 1 s, chosen against
-# seq_eth's turning angles on this scenario; scenarios/README.md, "ORCA's sway").
+# seq_eth's turning angles on this scenario; scenarios/README.md, "ORCA's sway") and keep their
+# obstacle half-planes for 1 s instead of 2 s (walker.orca.time_horizon_obstacle: the time to stop
+# from the preferred speed at accel_max, 1.5 / 1.5 m/s^2; with 2 s they slowed near every planter and
+# wall; scenarios/README.md, "ORCA's obstacle horizon on the plaza"; in-sample on seq_eth too).
 name: plaza
 seed: 0
 dt: 0.05
@@ -22,7 +25,7 @@ people:
   - random: {count: 8, radius: 0.2, speed_normal: [1.50, 0.26], keepout: 0.8}
 walker:
   goal_min_distance: 8.0
-  orca: {sway_deg: 4.0, sway_time: 1.0}
+  orca: {sway_deg: 4.0, sway_time: 1.0, time_horizon_obstacle: 1.0}
 robot:
   pose: [0, 0, 0]
   radius: 0.25
