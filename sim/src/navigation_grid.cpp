@@ -80,10 +80,7 @@ void NavigationGrid::build(const Bounds& bounds, const std::vector<Obstacle>& ob
     }
     ++next;
   }
-  g_.assign(n, 0.0f);
-  parent_.assign(n, -1);
-  seen_.assign(n, 0);
-  closed_.assign(n, 0);
+  node_.assign(n, SearchNode{});
   stamp_ = 0;
 }
 
@@ -197,11 +194,14 @@ bool NavigationGrid::plan(const Vec2& start, const Vec2& goal, std::vector<Vec2>
     route.push_back(goal);
     return true;
   }
-  if (++stamp_ == 0) {  // wrapped: clear the stamps once
-    std::fill(seen_.begin(), seen_.end(), 0);
-    std::fill(closed_.begin(), closed_.end(), 0);
+  // A node is open in this search when its mark is 2 stamp_, closed when 2 stamp_ + 1 (older marks:
+  // not seen yet).
+  if (++stamp_ >= 0x7fffffffu) {  // about to wrap: clear the marks once
+    for (SearchNode& nd : node_) nd.mark = 0;
     stamp_ = 1;
   }
+  const std::uint32_t open_mark = 2 * stamp_, closed_mark = open_mark + 1;
+  SearchNode* const node = node_.data();
   const int tx = t % nx_, ty = t / nx_;
   auto h = [&](int x, int y) {
     const int dx = std::abs(x - tx), dy = std::abs(y - ty);
@@ -221,9 +221,7 @@ bool NavigationGrid::plan(const Vec2& start, const Vec2& goal, std::vector<Vec2>
                    static_cast<std::uint32_t>(cell));
     std::push_heap(open.begin(), open.end(), later);
   };
-  g_[static_cast<std::size_t>(s)] = 0.0f;
-  parent_[static_cast<std::size_t>(s)] = -1;
-  seen_[static_cast<std::size_t>(s)] = stamp_;
+  node[s] = {0.0f, -1, open_mark};
   push(h(s % nx_, s / nx_), s);
   constexpr float kDiag = 1.41421356f;
   bool found = false;
@@ -231,14 +229,14 @@ bool NavigationGrid::plan(const Vec2& start, const Vec2& goal, std::vector<Vec2>
     std::pop_heap(open.begin(), open.end(), later);
     const int c = static_cast<int>(open.back() & 0xffffffffu);
     open.pop_back();
-    if (closed_[static_cast<std::size_t>(c)] == stamp_) continue;
-    closed_[static_cast<std::size_t>(c)] = stamp_;
+    if (node[c].mark == closed_mark) continue;
+    node[c].mark = closed_mark;
     if (c == t) {
       found = true;
       break;
     }
     const int cx = c % nx_, cy = c / nx_;
-    const float gc = g_[static_cast<std::size_t>(c)];
+    const float gc = node[c].g;
     // Blocked tests on the padded copy (its border is blocked): no bounds tests per neighbour.
     const std::ptrdiff_t pw = nx_ + 2;
     const std::uint8_t* pc = padded_.data() + (cy + 1) * pw + (cx + 1);
@@ -248,28 +246,27 @@ bool NavigationGrid::plan(const Vec2& start, const Vec2& goal, std::vector<Vec2>
         if (pc[dy * pw + dx]) continue;  // blocked or outside the grid
         const int x = cx + dx, y = cy + dy;
         const int j = y * nx_ + x;
-        const auto ju = static_cast<std::size_t>(j);
-        if (closed_[ju] == stamp_) continue;
+        SearchNode& nj = node[j];
+        if (nj.mark == closed_mark) continue;
         if (dx && dy && (pc[dx] || pc[dy * pw])) continue;  // no corner cutting
         const float g = gc + (dx && dy ? kDiag : 1.0f);
-        if (seen_[ju] == stamp_ && g >= g_[ju]) continue;
-        seen_[ju] = stamp_;
-        g_[ju] = g;
-        parent_[ju] = c;
+        if (nj.mark == open_mark && g >= nj.g) continue;
+        nj = {g, c, open_mark};
         push(g + h(x, y), j);
       }
   }
   if (!found) return false;
   cells_.clear();
-  for (int c = t; c >= 0; c = parent_[static_cast<std::size_t>(c)]) cells_.push_back(c);
+  for (int c = t; c >= 0; c = node[c].parent) cells_.push_back(c);
   std::reverse(cells_.begin(), cells_.end());
   // String-pulling: from the anchor, keep the furthest cell centre still in sight.
   Vec2 anchor = start;
   std::size_t k = 1;
   while (k < cells_.size()) {
+    // The goal in sight ends the route (tested before the scan below, whose result it would discard).
+    if (line_of_sight(anchor, goal)) break;
     std::size_t last = k;
     while (last + 1 < cells_.size() && line_of_sight(anchor, centre(cells_[last + 1]))) ++last;
-    if (line_of_sight(anchor, goal)) break;
     anchor = centre(cells_[last]);
     route.push_back(anchor);
     k = last + 1;

@@ -44,10 +44,14 @@ class NavigationGrid {
   std::vector<std::uint8_t> blocked_;
   std::vector<std::uint8_t> padded_;  // blocked_ with a blocked border one cell wide
   std::vector<int> label_;
-  // A* scratch (stamped so that nothing is cleared between searches).
-  std::vector<float> g_;
-  std::vector<int> parent_;
-  std::vector<std::uint32_t> seen_, closed_;
+  // A* scratch (stamped so that nothing is cleared between searches), one record per cell so that an
+  // expansion touches one cache line per neighbour instead of one per array.
+  struct SearchNode {
+    float g = 0.0f;          // cost from the start
+    int parent = -1;         // cell, -1 = the start
+    std::uint32_t mark = 0;  // 2 stamp_: open in this search, 2 stamp_ + 1: closed; else unseen
+  };
+  std::vector<SearchNode> node_;
   std::uint32_t stamp_ = 0;
   std::vector<int> cells_;
   std::vector<std::uint64_t> open_;  // (f bits << 32 | cell), see plan()
