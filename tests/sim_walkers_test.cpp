@@ -5,6 +5,7 @@
 #include <crowdsight/sim/scenario_loader.hpp>
 
 // The models are private to sim/: tested directly, without Box2D, through their headers.
+#include "navigation_grid.hpp"
 #include "orca.hpp"
 #include "social_force.hpp"
 
@@ -65,6 +66,32 @@ TEST(WalkerRoutes, PersonReachesAGoalBehindAWall) {
       EXPECT_EQ(time_to_reach(straight, {3.0, 0.0}, 40.0), INFINITY);
     }
   }
+}
+
+// NavigationGrid::plan keeps its A* scratch between searches (per-cell records marked open/closed per
+// search): a route planned after other searches on the same grid is the one a fresh grid plans, and it
+// goes round the wall (a corner point above the wall's end at y = 3, then the goal).
+TEST(WalkerRoutes, ReusedRouteGridPlansLikeAFreshOne) {
+  Scenario s = empty_room();
+  s.bounds.walls = true;
+  s.obstacles.push_back(wall({0.0, -5.0}, {0.0, 3.0}));
+  const World w(s, 1);
+  detail::NavigationGrid used, fresh;
+  used.build(s.bounds, w.obstacles(), 0.3, 0.1);
+  fresh.build(s.bounds, w.obstacles(), 0.3, 0.1);
+  std::vector<Vec2> route, expected;
+  for (int k = 0; k < 5; ++k) {  // other searches first, both directions
+    ASSERT_TRUE(used.plan({-3.0, -4.0 + k}, {3.0, -3.0 + k}, route));
+    ASSERT_TRUE(used.plan({4.0, 1.0 - k}, {-4.0, -k}, route));
+  }
+  ASSERT_TRUE(used.plan({-3.0, 0.0}, {3.0, 0.0}, route));
+  ASSERT_TRUE(fresh.plan({-3.0, 0.0}, {3.0, 0.0}, expected));
+  ASSERT_EQ(route.size(), expected.size());
+  for (std::size_t i = 0; i < route.size(); ++i) EXPECT_EQ(route[i], expected[i]) << i;
+  ASSERT_GE(route.size(), 2u);
+  EXPECT_EQ(route.back(), Vec2(3.0, 0.0));
+  EXPECT_GT(route.front().y(), 3.0);  // round the wall's end, 0.3 m inflated
+  EXPECT_LT(route.front().y(), 3.8);
 }
 
 // A wall across the room with a 1 m door near the top; start and goal low on either side.
