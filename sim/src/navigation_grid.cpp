@@ -151,20 +151,28 @@ bool NavigationGrid::line_of_sight(const Vec2& a, const Vec2& b) const {
     std::size_t i = static_cast<std::size_t>((y + 1) * w + (x + 1));
     const std::size_t target = static_cast<std::size_t>((ty + 1) * w + (tx + 1));
     const std::ptrdiff_t step_x = sx, step_y = static_cast<std::ptrdiff_t>(sy) * w;
-    for (int c = 0; c < max_cells; ++c) {
-      if (!padded_[i])
-        leaving = false;
-      else if (!leaving)
-        return false;
-      if (i == target) break;
-      // The same step as below, by selects (the axis alternates unpredictably along a slanted line).
+    // The same step as below, by selects (the axis alternates unpredictably along a slanted line).
+    auto advance = [&] {
       const bool along_x = nx < ny;
       const double nx1 = nx + ddx, ny1 = ny + ddy;
       nx = along_x ? nx1 : nx;
       ny = along_x ? ny : ny1;
       i += static_cast<std::size_t>(along_x ? step_x : step_y);
+    };
+    // The loop below in two phases (the same cells, the same answer): the blocked cells at the
+    // start, then the rest, which must all be free.
+    int c = 0;
+    for (; c < max_cells && padded_[i]; ++c) {
+      if (i == target) return false;  // never left the blocked zone
+      advance();
     }
-    return !leaving;
+    if (c == max_cells) return false;  // every cell visited blocked
+    for (; c < max_cells; ++c) {
+      if (padded_[i]) return false;
+      if (i == target) return true;
+      advance();
+    }
+    return true;
   }
   for (int c = 0; c < max_cells; ++c) {
     const bool blocked =
