@@ -115,3 +115,5 @@ endif()
 if(CROWDSIGHT_FUZZ)
   add_subdirectory(fuzz)  # libFuzzer targets, see tools/fuzz
 endif()
+crowdsight_test(predictor_v2_mean_ray_test SOURCES predictor_v2_mean_ray_test.cpp LIBS crowdsight::predictor
+                LABELS predictor)

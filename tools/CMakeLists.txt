@@ -27,3 +27,9 @@ install(TARGETS crowdsight RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT
 add_executable(crowdsight-diag-incorrect diag/diag_incorrect.cpp)
 target_link_libraries(crowdsight-diag-incorrect PRIVATE crowdsight::eval crowdsight::sim crowdsight::predictor
                       CLI11::CLI11 crowdsight_warnings)
+
+# Measurement tool (issue 11, ETH): where the turning-angle triggers go, stage by stage, on a simulated
+# scenario or a replay (tools/diag/diag_triggers.cpp).
+add_executable(crowdsight-diag-triggers diag/diag_triggers.cpp)
+target_link_libraries(crowdsight-diag-triggers PRIVATE crowdsight::eval crowdsight::sim crowdsight::predictor
+                      CLI11::CLI11 crowdsight_warnings)

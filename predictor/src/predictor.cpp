@@ -211,8 +211,11 @@ const std::vector<Prediction>& Predictor::update(double time, const Pose2& robot
     const auto& preds = s.fusion.predictions();
     s.drop.assign(preds.size(), 0);
     bool any = false;
+    // v2 (ETH): the mean's own ray only (footprint 0, margin 0), or any ray within the footprint.
+    const double footprint = def.persistent_clearing_mean_ray ? 0.0 : def.footprint_radius_m;
+    const double margin = def.persistent_clearing_mean_ray ? 0.0 : def.explain_margin_m;
     for (std::size_t i = 0; i < preds.size(); ++i)
-      if (s.visible.lidar_sees(preds[i].mean, def.footprint_radius_m, def.explain_margin_m)) {
+      if (s.visible.lidar_sees(preds[i].mean, footprint, margin)) {
         s.drop[i] = 1;
         any = true;
       }

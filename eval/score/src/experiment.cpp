@@ -31,6 +31,7 @@ void read_predictor(sim::SectionReader& m, predictor::PredictorDef& d) {
   m.get("explain_robot_cause", d.explain_robot_cause);
   m.get("explain_own_shadow", d.explain_own_shadow);
   m.get("single_support_window_retention", d.single_support_window_retention);
+  m.get("persistent_clearing_mean_ray", d.persistent_clearing_mean_ray);
   m.get_in("cause_range_m", d.cause_range_m, 0.0, 100.0, false);
   m.get_in("cause_lateral_m", d.cause_lateral_m, 0.0, 100.0, false);
   m.get("ignore_recovery", d.ignore_recovery);

@@ -118,6 +118,15 @@ struct PredictorDef {
   /// and retention_s, no new constant. On by default with explain_own_shadow: per-frame incorrect <= 15 % in
   /// three of the four measured scenarios, for ~4 % of AP on static obstacles (predictor/README.md).
   bool single_support_window_retention = true;
+  /// Persistent clearing by the mean's own ray (issue 11, ETH): with persistent_clearing, a fused prediction
+  /// is dropped only when the scan ray nearest its mean's bearing reaches the mean (ends at or beyond it:
+  /// free space through the mean, or a return at it) — the shadow test the evaluator calls visible
+  /// (eval/README.md section 3) — instead of when any ray within footprint_radius_m of it ends beyond
+  /// d - explain_margin_m. A prediction is correct within correct_radius (0.4 m) of what it predicts, so a
+  /// ray grazing its footprint past an occluder does not show the predicted thing absent. Drops the two
+  /// constants from this test, adds none. Off by default (measured, eval/README.md "Replaying real
+  /// pedestrians").
+  bool persistent_clearing_mean_ray = false;
 
   /// Today's reproduction of the paper's pipeline (every v2 rule off, the pre-v2 defaults). Pinned by
   /// tests/predictor_paper_preset_test.cpp.
@@ -158,6 +167,7 @@ struct PredictorDef {
     d.side_estimates = SideEstimates::Both;
     d.explain_own_shadow = false;
     d.single_support_window_retention = false;
+    d.persistent_clearing_mean_ray = false;
     return d;
   }
 };
