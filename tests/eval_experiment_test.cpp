@@ -160,6 +160,15 @@ TEST(Experiment, CostmapSectionGoesToTheCostmapDefAndIsChecked) {
   EXPECT_EQ(ds[1].str(), "x.yaml:4: costmap.single_support_wrong: value 2 is out of range [0, 1]");
 }
 
+TEST(Experiment, PredictorMeanRayClearingSwitch) {
+  // persistent_clearing_mean_ray (ETH diagnosis, eval/README.md) loads from YAML; off in v2.
+  const auto s = eval::parse_experiment(
+      std::string(kMinimal) + "predictor: {persistent_clearing_mean_ray: true}\n", "t.yaml");
+  EXPECT_TRUE(s.predictor.persistent_clearing_mean_ray);
+  EXPECT_FALSE(
+      eval::parse_experiment(std::string(kMinimal), "t.yaml").predictor.persistent_clearing_mean_ray);
+}
+
 TEST(Experiment, PredictorIssue11MeasuredSwitches) {
   // The switches measured in predictor/README.md load from YAML (v2 turns the first two on); a bad choice
   // names its key.
