@@ -31,6 +31,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <numbers>
 #include <set>
@@ -160,8 +161,14 @@ int main(int argc, char** argv) {
       std::vector<double> v;
       std::stringstream ss(robots[k]);
       std::string tok;
-      while (std::getline(ss, tok, ',')) v.push_back(std::stod(tok));
-      if (v.size() != 3) {
+      bool ok = true;
+      while (ok && std::getline(ss, tok, ',')) {
+        char* end = nullptr;
+        const double d = std::strtod(tok.c_str(), &end);
+        ok = !tok.empty() && *end == '\0' && std::isfinite(d);
+        v.push_back(d);
+      }
+      if (!ok || v.size() != 3) {
         std::fprintf(stderr, "--robot %s: expected X,Y,YAW_DEG\n", robots[k].c_str());
         return 2;
       }
