@@ -47,6 +47,8 @@ crowdsight_test(predictor_v2_precision_test SOURCES predictor_v2_precision_test.
                 LABELS predictor)
 crowdsight_test(predictor_v2_shadow_test SOURCES predictor_v2_shadow_test.cpp LIBS crowdsight::predictor
                 LABELS predictor)
+crowdsight_test(predictor_v2_fusion_test SOURCES predictor_v2_fusion_test.cpp LIBS crowdsight::predictor
+                LABELS predictor)
 crowdsight_test(predictor_robustness_test SOURCES predictor_robustness_test.cpp LIBS crowdsight::predictor
                 LABELS reliability)
 

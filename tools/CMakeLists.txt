@@ -27,3 +27,8 @@ install(TARGETS crowdsight RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT
 add_executable(crowdsight-diag-incorrect diag/diag_incorrect.cpp)
 target_link_libraries(crowdsight-diag-incorrect PRIVATE crowdsight::eval crowdsight::sim crowdsight::predictor
                       CLI11::CLI11 crowdsight_warnings)
+
+# Measurement tool (issue 11): why fusion loses hidden-space AP and recall (tools/diag/diag_fusion.cpp).
+add_executable(crowdsight-diag-fusion diag/diag_fusion.cpp)
+target_link_libraries(crowdsight-diag-fusion PRIVATE crowdsight::eval crowdsight::sim crowdsight::predictor
+                      CLI11::CLI11 crowdsight_warnings)

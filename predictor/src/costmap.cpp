@@ -41,7 +41,8 @@ void rasterize_into(std::span<const Prediction> predictions, const CostmapDef& d
     if (!p.mean.allFinite() || !p.cov.allFinite() || !std::isfinite(p.cost)) continue;
     if (!p.confirmed && !def.include_unconfirmed) continue;
     const double es = std::isfinite(def.error_sigma_m) ? std::max(def.error_sigma_m, 0.0) : 0.0;
-    const Eigen::Matrix2d cov = 0.5 * (p.cov + p.cov.transpose()) + es * es * Eigen::Matrix2d::Identity();
+    Eigen::Matrix2d cov = 0.5 * (p.cov + p.cov.transpose()) + es * es * Eigen::Matrix2d::Identity();
+    if (def.draw_spread && p.spread.allFinite()) cov += 0.5 * (p.spread + p.spread.transpose());
     const Eigen::LLT<Eigen::Matrix2d> llt(cov);
     if (llt.info() != Eigen::Success) continue;
     const Eigen::Matrix2d info = llt.solve(Eigen::Matrix2d::Identity());

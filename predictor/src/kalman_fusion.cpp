@@ -110,10 +110,13 @@ void Fusion::clear() {
   predictions_.clear();
   states_.clear();
   covs_.clear();
+  fresh_.clear();
+  moments_.clear();
   next_id_ = 1;
 }
 
 void Fusion::predict(double now, double frame_dt, const PredictorDef& def) {
+  fresh_time_ = def.fresh_occupancy_time;
   if (frame_dt <= 0.0) return;
   for (std::size_t i = 0; i < states_.size(); ++i) {
     covs_[i] += process_noise(states_[i], now, frame_dt, def);
@@ -124,12 +127,20 @@ void Fusion::predict(double now, double frame_dt, const PredictorDef& def) {
 void Fusion::sync(std::size_t i) {
   Prediction& p = predictions_[i];
   const FusionState& x = states_[i];
-  p.timestamp = x(0);
+  p.timestamp = fresh_time_ ? fresh_[i] : x(0);
   p.mean = x.segment<2>(5);
   p.cov = covs_[i].block<2, 2>(5, 5);
   Eigen::Matrix2d sh;
   sh << x(1), 0.5 * (x(2) + x(3)), 0.5 * (x(2) + x(3)), x(4);
   p.shape = sh;
+  // Witness spread about the current mean: (1/n) sum (d_k - c)(d_k - c)^T, d_k = z_k - anchor, c = mean -
+  // anchor, n = fused_count (estimates whose correction was accepted).
+  const Moments& m = moments_[i];
+  const double n = static_cast<double>(std::max(p.fused_count, 1));
+  const Eigen::Vector2d c = p.mean - m.anchor, mean = m.sum / n;
+  Eigen::Matrix2d sp = m.sum2 / n - mean * c.transpose() - c * mean.transpose() + c * c.transpose();
+  sp = (0.5 * (sp + sp.transpose())).eval();
+  p.spread = sp.allFinite() ? sp : Eigen::Matrix2d::Zero();
 }
 
 bool corroborated(const Prediction& p, const PredictorDef& def) {
@@ -153,6 +164,8 @@ void Fusion::create(const Estimate& e, double now, const PredictorDef& def) {
   predictions_.push_back(std::move(p));
   states_.push_back(measurement_of(e));
   covs_.push_back(measurement_noise(e, now, def));
+  fresh_.push_back(e.timestamp);
+  moments_.push_back({e.mean, Eigen::Vector2d::Zero(), Eigen::Matrix2d::Zero()});
   sync(predictions_.size() - 1);
 }
 
@@ -163,6 +176,10 @@ void Fusion::fuse_into(std::size_t i, const Estimate& e, double now, const Predi
   if (it == p.supporting_tracks.end() || *it != e.source_track)
     p.supporting_tracks.insert(it, e.source_track);
   ++p.fused_count;
+  moments_[i].add(e.mean);
+  // The freshest witnesses' occupancy time: reset by the first estimate of a new support frame, then the
+  // earliest of that frame's estimates.
+  fresh_[i] = now != p.last_support ? e.timestamp : std::min(fresh_[i], e.timestamp);
   if (now != p.last_support) ++p.support_frames;
   p.last_support = now;
   p.confirmed = p.confirmed || corroborated(p, def);
@@ -170,6 +187,7 @@ void Fusion::fuse_into(std::size_t i, const Estimate& e, double now, const Predi
 }
 
 void Fusion::correct(std::span<const Estimate> kept, double now, const PredictorDef& def) {
+  fresh_time_ = def.fresh_occupancy_time;
   if (!def.enable_fusion) {
     for (const Estimate& e : kept) create(e, now, def);
     return;
@@ -217,15 +235,20 @@ void Fusion::erase_if_flagged(const std::vector<char>& drop) {
       predictions_[w] = std::move(predictions_[r]);
       states_[w] = states_[r];
       covs_[w] = covs_[r];
+      fresh_[w] = fresh_[r];
+      moments_[w] = moments_[r];
     }
     ++w;
   }
   predictions_.resize(w);
   states_.resize(w);
   covs_.resize(w);
+  fresh_.resize(w);
+  moments_.resize(w);
 }
 
 void Fusion::decay(double now, const PredictorDef& def) {
+  fresh_time_ = def.fresh_occupancy_time;
   std::vector<char> drop(predictions_.size(), 0);
   bool any = false;
   // v2: a front obstacle only one person supports lives window_s after its last support (PredictorDef).

@@ -31,6 +31,7 @@ void read_predictor(sim::SectionReader& m, predictor::PredictorDef& d) {
   m.get("explain_robot_cause", d.explain_robot_cause);
   m.get("explain_own_shadow", d.explain_own_shadow);
   m.get("single_support_window_retention", d.single_support_window_retention);
+  m.get("fresh_occupancy_time", d.fresh_occupancy_time);
   m.get_in("cause_range_m", d.cause_range_m, 0.0, 100.0, false);
   m.get_in("cause_lateral_m", d.cause_lateral_m, 0.0, 100.0, false);
   m.get("ignore_recovery", d.ignore_recovery);
@@ -130,6 +131,7 @@ void read_costmap(sim::SectionReader& m, predictor::CostmapDef& d) {
   m.get("support_confidence", d.support_confidence);
   m.get_in("single_support_wrong", d.single_support_wrong, 0.0, 1.0);
   m.get("include_unconfirmed", d.include_unconfirmed);
+  m.get("draw_spread", d.draw_spread);
 }
 
 /// Checks that need the scenario: the range default and the sizes it implies.

@@ -26,6 +26,7 @@ std::vector<Variant> make_variants(const predictor::PredictorDef& base, bool abl
     paper.costmap.error_sigma_m = 0.0;
     paper.costmap.support_confidence = false;
     paper.costmap.include_unconfirmed = false;
+    paper.costmap.draw_spread = false;
     v.push_back(std::move(paper));
   }
   if (ablations) {
@@ -181,6 +182,7 @@ void SeedEvaluator::score(std::size_t v, const sim::Frame& frame,
     window.support_confidence = style.support_confidence;
     window.single_support_wrong = style.single_support_wrong;
     window.include_unconfirmed = style.include_unconfirmed;
+    window.draw_spread = style.draw_spread;
     // The costmap draws every fused obstacle the predictor holds (unconfirmed ones at their confidence,
     // CostmapDef::include_unconfirmed); the predictions scored above are the confirmed ones only.
     predictor::rasterize_into(drawn ? std::span<const predictor::Prediction>(*drawn) : preds, window,

@@ -44,6 +44,13 @@ struct CostmapDef {
   /// Rasterise unconfirmed obstacles too (Prediction::confirmed false: not yet corroborated, not output as
   /// predictions), at their support confidence; false = skip them (the costmap shows confirmed ones only).
   bool include_unconfirmed = true;
+  /// Draw each prediction where its witnesses put it (issue 11, "fusion loses recall"): the rasteriser adds
+  /// Prediction::spread (the mean outer product of the fused estimates' offsets from the mean) to the
+  /// covariance. The filter covariance shrinks as estimates arrive (4-5 cm) while correct estimates of one
+  /// entity lie 0.3-0.5 m apart (predictor/README.md), so a fused obstacle was drawn smaller than the
+  /// evidence for it. Measured from the obstacle's own estimates: no constant. false = cov + error sigma
+  /// only.
+  bool draw_spread = true;
   double lethal_value =
       0.95;  ///< value (Gaussian peak-normalised mass x cost) at or above which a cell is lethal
   std::uint8_t fill = kCostFree;  ///< cost of cells no prediction touches (kCostUnknown for "no information")
@@ -66,7 +73,8 @@ struct Costmap {
 std::uint8_t value_to_cost(double v, double lethal_value);
 
 /// value(cell centre q) = max over predictions of cost * support_confidence * exp(-0.5 * d^T S^-1 d),
-/// S = cov + error_sigma_m^2 I (unconfirmed predictions skipped unless include_unconfirmed),
+/// S = cov + error_sigma_m^2 I (+ Prediction::spread with draw_spread; unconfirmed predictions skipped unless
+/// include_unconfirmed),
 /// d = (q - mean) shrunk
 /// towards the mean by the footprint: d = (q - mean) * max(0, 1 - footprint_radius_m / |q - mean|) (the
 /// vector from the footprint disc's nearest point to q; 0 inside the disc). For an isotropic cov this is the

@@ -88,6 +88,23 @@ class Fusion {
   std::vector<Prediction> predictions_;
   std::vector<FusionState> states_;
   std::vector<FusionCov> covs_;
+  /// Earliest occupancy time among the estimates of each obstacle's latest support frame
+  /// (PredictorDef::fresh_occupancy_time); Prediction::timestamp when fresh_time_ is set.
+  std::vector<double> fresh_;
+  /// Witness moments per obstacle (Prediction::spread): positions relative to the first estimate's (no
+  /// cancellation far from the origin), their sum and sum of outer products.
+  struct Moments {
+    Eigen::Vector2d anchor = Eigen::Vector2d::Zero();
+    Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+    Eigen::Matrix2d sum2 = Eigen::Matrix2d::Zero();
+    void add(const Eigen::Vector2d& z) {
+      const Eigen::Vector2d d = z - anchor;
+      sum += d;
+      sum2 += d * d.transpose();
+    }
+  };
+  std::vector<Moments> moments_;
+  bool fresh_time_ = false;
   std::uint64_t next_id_ = 1;
   PointIndex index_;
   std::vector<Eigen::Vector2d> points_;

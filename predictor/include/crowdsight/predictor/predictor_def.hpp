@@ -118,6 +118,15 @@ struct PredictorDef {
   /// and retention_s, no new constant. On by default with explain_own_shadow: per-frame incorrect <= 15 % in
   /// three of the four measured scenarios, for ~4 % of AP on static obstacles (predictor/README.md).
   bool single_support_window_retention = true;
+  /// Occupancy time of a fused obstacle (issue 11, "fusion loses recall"): the earliest occupancy time
+  /// among the estimates of its latest support frame — what its freshest witnesses say — instead of the
+  /// Kalman-fused absolute timestamp. Absolute times made at different frames are not repeated measurements
+  /// of one quantity: a person still swerving round a hidden obstacle re-predicts "occupied now" each frame,
+  /// and the filter's gain (P shrinks to ~R/n, Q adds 1e-4 s^2 a frame) lets the fused time fall ~1–2 s
+  /// behind (measured 0.6-0.7 s for right obstacles supported in the frame, predictor/README.md). Mean,
+  /// covariance, gating, corroboration and retention are unchanged: only Prediction::timestamp and ::cost
+  /// move. No constant. Off by default: measured, hidden-space AP does not improve (README).
+  bool fresh_occupancy_time = false;
 
   /// Today's reproduction of the paper's pipeline (every v2 rule off, the pre-v2 defaults). Pinned by
   /// tests/predictor_paper_preset_test.cpp.
@@ -158,6 +167,7 @@ struct PredictorDef {
     d.side_estimates = SideEstimates::Both;
     d.explain_own_shadow = false;
     d.single_support_window_retention = false;
+    d.fresh_occupancy_time = false;
     return d;
   }
 };

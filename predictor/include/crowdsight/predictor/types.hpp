@@ -45,6 +45,11 @@ struct Prediction {
   double last_support = 0.0;           ///< s, time of the last fused estimate
   int support_frames = 1;              ///< number of distinct frames that contributed an estimate
   bool confirmed = true;  ///< corroborated (PredictorDef::confirm_min_*); only confirmed ones are output
+  /// m^2, where its witnesses put it: the mean outer product (1/n) sum_k (z_k - mean)(z_k - mean)^T of the
+  /// positions z_k of the n estimates fused into it, about the current mean (0 for one estimate). Unlike
+  /// `cov` (the uncertainty of the mean given the estimates) it does not shrink as estimates agree less
+  /// than their noise says. The costmap adds it (CostmapDef::draw_spread).
+  Eigen::Matrix2d spread = Eigen::Matrix2d::Zero();
 };
 
 }  // namespace crowdsight::predictor
