@@ -141,17 +141,19 @@ TEST(Experiment, CostmapSectionGoesToTheCostmapDefAndIsChecked) {
   const auto x = eval::parse_experiment(std::string(kMinimal) +
                                             "costmap:\n  error_sigma_m: 0.05\n  footprint_radius_m: 0.3\n"
                                             "  support_confidence: false\n  single_support_wrong: 0.4\n"
-                                            "  include_unconfirmed: false\n",
+                                            "  include_unconfirmed: false\n  draw_spread: false\n",
                                         "x.yaml");
   EXPECT_DOUBLE_EQ(x.costmap.error_sigma_m, 0.05);
   EXPECT_DOUBLE_EQ(x.costmap.footprint_radius_m, 0.3);
   EXPECT_FALSE(x.costmap.support_confidence);
   EXPECT_DOUBLE_EQ(x.costmap.single_support_wrong, 0.4);
   EXPECT_FALSE(x.costmap.include_unconfirmed);
+  EXPECT_FALSE(x.costmap.draw_spread);
   EXPECT_DOUBLE_EQ(x.costmap.cutoff_sigma, predictor::CostmapDef{}.cutoff_sigma);
   const auto d = eval::parse_experiment(kMinimal, "x.yaml");  // absent: the defaults
   EXPECT_TRUE(d.costmap.support_confidence);
   EXPECT_TRUE(d.costmap.include_unconfirmed);
+  EXPECT_TRUE(d.costmap.draw_spread);
   EXPECT_DOUBLE_EQ(d.costmap.error_sigma_m, 0.1);
   const auto ds =
       problems(std::string(kMinimal) + "costmap:\n  error_sigma: 0.1\n  single_support_wrong: 2\n");
@@ -166,15 +168,17 @@ TEST(Experiment, PredictorIssue11MeasuredSwitches) {
   const auto s =
       eval::parse_experiment(std::string(kMinimal) +
                                  "predictor: {explain_own_shadow: false, single_support_window_retention: "
-                                 "false, side_estimates: turned_away}\n",
+                                 "false, side_estimates: turned_away, fresh_occupancy_time: true}\n",
                              "t.yaml");
   EXPECT_FALSE(s.predictor.explain_own_shadow);
   EXPECT_FALSE(s.predictor.single_support_window_retention);
   EXPECT_EQ(s.predictor.side_estimates, crowdsight::predictor::SideEstimates::TurnedAway);
+  EXPECT_TRUE(s.predictor.fresh_occupancy_time);
   const auto d = eval::parse_experiment(std::string(kMinimal) + "predictor: {preset: v2}\n", "t.yaml");
   EXPECT_TRUE(d.predictor.explain_own_shadow);  // v2 defaults
   EXPECT_TRUE(d.predictor.single_support_window_retention);
   EXPECT_EQ(d.predictor.side_estimates, crowdsight::predictor::SideEstimates::Both);
+  EXPECT_FALSE(d.predictor.fresh_occupancy_time);  // measured, off (predictor/README.md)
   const auto ds = problems(std::string(kMinimal) + "predictor: {side_estimates: left}\n");
   ASSERT_EQ(ds.size(), 1u);
   EXPECT_EQ(ds[0].key, "predictor.side_estimates");
