@@ -127,6 +127,15 @@ struct PredictorDef {
   /// constants from this test, adds none. Off by default (measured, eval/README.md "Replaying real
   /// pedestrians").
   bool persistent_clearing_mean_ray = false;
+  /// Occupancy time of a fused obstacle (issue 11, "fusion loses recall"): the earliest occupancy time
+  /// among the estimates of its latest support frame — what its freshest witnesses say — instead of the
+  /// Kalman-fused absolute timestamp. Absolute times made at different frames are not repeated measurements
+  /// of one quantity: a person still swerving round a hidden obstacle re-predicts "occupied now" each frame,
+  /// and the filter's gain (P shrinks to ~R/n, Q adds 1e-4 s^2 a frame) lets the fused time fall ~1–2 s
+  /// behind (measured 0.6-0.7 s for right obstacles supported in the frame, predictor/README.md). Mean,
+  /// covariance, gating, corroboration and retention are unchanged: only Prediction::timestamp and ::cost
+  /// move. No constant. Off by default: measured, hidden-space AP does not improve (README).
+  bool fresh_occupancy_time = false;
 
   /// Today's reproduction of the paper's pipeline (every v2 rule off, the pre-v2 defaults). Pinned by
   /// tests/predictor_paper_preset_test.cpp.
@@ -168,6 +177,7 @@ struct PredictorDef {
     d.explain_own_shadow = false;
     d.single_support_window_retention = false;
     d.persistent_clearing_mean_ray = false;
+    d.fresh_occupancy_time = false;
     return d;
   }
 };
