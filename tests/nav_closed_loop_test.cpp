@@ -1,7 +1,7 @@
 // End-to-end closed loop (issue 12): sim + tracker + predictor + planner, on a scenario built so that the
 // hidden person walks into the robot's path; the oracle (which knows where they are) must never do worse
-// than the LiDAR alone. Plus: determinism, batch writing navigation.md / summary.json, and sharded batches
-// merging to the navigation outputs of one run.
+// than the LiDAR alone. Plus: determinism, batch writing navigation.md / summary.json, sharded batches
+// merging to the navigation outputs of one run, and the contact diagnostic crowdsight-diag-nav.
 #include <crowdsight/eval/experiment.hpp>
 #include <crowdsight/eval/hashing.hpp>
 #include <crowdsight/eval/navigation.hpp>
@@ -11,6 +11,7 @@
 
 #include <sys/wait.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -77,10 +78,11 @@ TEST(NavClosedLoop, BatchWritesNavigationOutputs) {
   const std::string md = slurp(out + "/navigation.md"), js = slurp(out + "/summary.json");
   EXPECT_NE(md.find("| success |"), std::string::npos);
   EXPECT_NE(md.find("predictor − lidar_only"), std::string::npos);
-  for (const char* k :
-       {"\"navigation\"", "\"lidar_only\"", "\"predictor\"", "\"oracle\"", "\"success_rate\"",
-        "\"collision_rate\"", "\"time_to_goal_s\"", "\"path_length_m\"", "\"min_person_distance_m\"",
-        "\"surprises_per_run\"", "\"freezing_s\"", "\"ci95\"", "\"paired_predictor_minus_lidar_only\""})
+  EXPECT_NE(md.find("oracle − lidar_only"), std::string::npos);
+  for (const char* k : {"\"navigation\"", "\"lidar_only\"", "\"predictor\"", "\"oracle\"", "\"success_rate\"",
+                        "\"collision_rate\"", "\"time_to_goal_s\"", "\"path_length_m\"",
+                        "\"min_person_distance_m\"", "\"surprises_per_run\"", "\"freezing_s\"", "\"ci95\"",
+                        "\"paired_predictor_minus_lidar_only\"", "\"paired_oracle_minus_lidar_only\""})
     EXPECT_NE(js.find(k), std::string::npos) << k;
   EXPECT_NE(slurp(out + "/navigation.csv").find("seed,variant,success"), std::string::npos);
 }
@@ -141,6 +143,7 @@ TEST(NavClosedLoop, ShardsMergeToTheNavigationOfOneRunAndDisagreeingShardsAreRef
   auto without_run = [](const std::string& s) { return s.substr(0, s.find("\n  \"run\": {")); };
   const std::string summary = slurp(one + "/summary.json");
   ASSERT_NE(summary.find("\"paired_predictor_minus_lidar_only\""), std::string::npos);
+  ASSERT_NE(summary.find("\"paired_oracle_minus_lidar_only\""), std::string::npos);
   EXPECT_EQ(without_run(summary), without_run(slurp(merged + "/summary.json")));
 
   // A navigation file reads back exactly: parse + serialize is the identity.
@@ -188,3 +191,48 @@ TEST(NavClosedLoop, ShardsMergeToTheNavigationOfOneRunAndDisagreeingShardsAreRef
   fs::remove_all(merged);
   EXPECT_EQ(cli("merge " + s0 + " " + s1 + " --out " + merged, log), 0) << slurp(log);
 }
+
+#ifdef CROWDSIGHT_DIAG_NAV
+TEST(NavClosedLoop, DiagNavPrintsTheCollisionOfTheEpisodeAndRejectsBadInput) {
+  const std::string log = std::string(CROWDSIGHT_BINARY_DIR) + "/tests/nav_diag_out.txt";
+  // With a 0.5 m LiDAR range the robot sees the crossing person too late and drives into them.
+  const std::string set = " --set lidar.range_max=0.5";
+  const eval::Experiment ex = eval::load_experiment(kHidden, {sim::parse_override(set.substr(7))});
+  const auto ep =
+      eval::run_nav_episode(ex, 0, eval::NavVariant::LidarOnly, eval::planner_def_for(ex.scenario));
+  ASSERT_TRUE(ep.trace.collided && ep.trace.collided_person);
+  auto diag = [&](const std::string& args) {
+    const int rc =
+        std::system((std::string(CROWDSIGHT_DIAG_NAV) + " " + args + " > " + log + " 2>&1").c_str());
+    return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+  };
+  ASSERT_EQ(diag(kHidden + " --seeds 1 --variant lidar_only" + set), 0) << slurp(log);
+  const std::string out = slurp(log);
+  char at[64];
+  std::snprintf(at, sizeof at, "seed 0: person 0 at %.2f s, tracked ", ep.trace.contact_time);
+  EXPECT_NE(out.find(at), std::string::npos) << out;
+  // The hidden person steps out in front of the robot: first tracked well under 2 s before, ahead of
+  // the robot (|bearing| < 30 deg), closing.
+  const auto b = out.find("bearing ");
+  ASSERT_NE(b, std::string::npos) << out;
+  EXPECT_LT(std::abs(std::stod(out.substr(b + 8))), 30.0) << out;
+  const auto c = out.find("closing ");
+  ASSERT_NE(c, std::string::npos) << out;
+  EXPECT_GT(std::stod(out.substr(c + 8)), 0.0) << out;
+  EXPECT_NE(out.find("collisions 1 / 1 (person 1, obstacle 0), reached 0, timeout 0; person contacts first "
+                     "tracked < 2 s before (or never): 1;"),
+            std::string::npos)
+      << out;
+  // Without the short range the LiDAR robot gets through: no collision line.
+  ASSERT_EQ(diag(kHidden + " --seeds 1 --variant lidar_only"), 0) << slurp(log);
+  EXPECT_EQ(slurp(log).find("seed 0:"), std::string::npos) << slurp(log);
+  EXPECT_NE(slurp(log).find("collisions 0 / 1"), std::string::npos) << slurp(log);
+  // Bad input: exit 2, the option named.
+  EXPECT_EQ(diag(kHidden + " --seeds 1 --variant bogus"), 2);
+  EXPECT_NE(slurp(log).find("--variant"), std::string::npos) << slurp(log);
+  EXPECT_EQ(diag(kHidden + " --seeds 0 --variant oracle"), 2);
+  EXPECT_NE(slurp(log).find("--seeds"), std::string::npos) << slurp(log);
+  EXPECT_EQ(diag(std::string(CROWDSIGHT_SOURCE_DIR) + "/scenarios/paper.yaml --seeds 1 --variant oracle"), 2);
+  EXPECT_NE(slurp(log).find("goal"), std::string::npos) << slurp(log);
+}
+#endif

@@ -1,8 +1,10 @@
 // Navigation metrics (eval/README.md "Navigation", issue 12), each against hand-computed values on tiny
-// trajectories, and the percentile bootstrap.
+// trajectories, the percentile bootstrap and the paired differences of the aggregates.
 #include <crowdsight/eval/nav_metrics.hpp>
+#include <crowdsight/eval/navigation.hpp>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <limits>
@@ -121,4 +123,64 @@ TEST(NavMetrics, BootstrapIsDeterministicAndBracketsTheMean) {
   EXPECT_NEAR(*a.hi - *a.lo, 2 * 1.96 * 0.0484, 0.03);
   const auto none = bootstrap_mean(std::vector<std::optional<double>>{std::nullopt});
   EXPECT_FALSE(none.mean.has_value());
+}
+
+namespace {
+EpisodeMetrics outcome(bool collision, std::optional<double> time_to_goal) {
+  EpisodeMetrics m;
+  m.collision = m.collision_person = collision;
+  m.success = time_to_goal.has_value();
+  m.time_to_goal_s = time_to_goal;
+  return m;
+}
+}  // namespace
+
+TEST(NavMetrics, PairedOracleMinusLidarOnlyIsPerSeedWithItsOwnBootstrapStream) {
+  // Three seeds. lidar_only: collides on 0 and 1, reaches the goal on 2 in 20 s. oracle: reaches on 0
+  // (18 s) and 2 (21 s), collides on 1. predictor: lidar_only's episodes.
+  NavResults r;
+  r.seeds = {0, 1, 2};
+  const EpisodeMetrics lidar[] = {outcome(true, {}), outcome(true, {}), outcome(false, 20.0)};
+  const EpisodeMetrics oracle[] = {outcome(false, 18.0), outcome(true, {}), outcome(false, 21.0)};
+  for (std::size_t s = 0; s < 3; ++s) {
+    NavEpisodeResult l, o;
+    l.seed = o.seed = s;
+    l.metrics = lidar[s], o.metrics = oracle[s];
+    r.episodes[static_cast<int>(NavVariant::LidarOnly)].push_back(l);
+    r.episodes[static_cast<int>(NavVariant::Predictor)].push_back(l);
+    r.episodes[static_cast<int>(NavVariant::Oracle)].push_back(o);
+  }
+  const auto j = nlohmann::json::parse(navigation_json(r));
+  const auto& d = j.at("paired_oracle_minus_lidar_only");
+  // Collision: d = (−1, 0, 0), mean −1/3. Resample means lie in {−1, −2/3, −1/3, 0}; P(−1) = 1/27 and
+  // P(0) = 8/27 are both above 2.5 %, so the CI is [−1, 0].
+  EXPECT_NEAR(d.at("collision_rate").at("mean").get<double>(), -1.0 / 3.0, 1e-6);
+  EXPECT_EQ(d.at("collision_rate").at("ci95"), nlohmann::json::array({-1, 0}));
+  EXPECT_EQ(d.at("collision_rate").at("n"), 3);
+  // The same numbers as a bootstrap restarted from the protocol's seed on d alone: its own stream.
+  const std::vector<std::optional<double>> dc = {-1.0, 0.0, 0.0};
+  const NavEstimate e = bootstrap_mean(dc);
+  EXPECT_EQ(*e.lo, -1.0);
+  EXPECT_EQ(*e.hi, 0.0);
+  // Time to goal: only seed 2 has both successful: d = 21 − 20 = +1 over n = 1.
+  EXPECT_EQ(d.at("time_to_goal_s").at("mean"), 1);
+  EXPECT_EQ(d.at("time_to_goal_s").at("ci95"), nlohmann::json::array({1, 1}));
+  EXPECT_EQ(d.at("time_to_goal_s").at("n"), 1);
+  // Success: d = (+1, 0, 0).
+  EXPECT_NEAR(d.at("success_rate").at("mean").get<double>(), 1.0 / 3.0, 1e-6);
+  // The predictor's pair is next to it and is 0 (its episodes are lidar_only's).
+  EXPECT_EQ(j.at("paired_predictor_minus_lidar_only").at("collision_rate").at("mean"), 0);
+  // navigation.md: both paired columns, the oracle's last.
+  const std::string md = navigation_markdown(r, "tiny");
+  EXPECT_NE(
+      md.find(
+          "| predictor − lidar_only (paired) | oracle − lidar_only (paired) |\n|---|---|---|---|---|---|\n"),
+      std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| time to goal (s) | 20.000 [20.000, 20.000] | 20.000 [20.000, 20.000] | 19.500 "),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| 0.000 [0.000, 0.000] | 1.000 [1.000, 1.000] |\n"), std::string::npos) << md;
+  EXPECT_NE(md.find("| collision |"), std::string::npos);
+  EXPECT_NE(md.find("| -0.333 [-1.000, 0.000] |\n| collision (person)"), std::string::npos) << md;
 }

@@ -173,8 +173,11 @@ std::string navigation_html(const fs::path& dir, const data::Json& s, const sim:
        "(eval/README.md, Navigation). Mean [95 % percentile-bootstrap CI over seeds].</p>\n";
   h << "<table class=\"abl\"><thead><tr><th>metric</th>";
   for (const char* v : kVariants) h << "<th>" << v << "</th>";
-  h << "<th>predictor &minus; lidar_only (paired)</th></tr></thead><tbody>\n";
-  const data::Json* paired = nav->get("paired_predictor_minus_lidar_only");
+  const std::pair<const char*, const char*> kPaired[] = {
+      {"paired_predictor_minus_lidar_only", "predictor &minus; lidar_only (paired)"},
+      {"paired_oracle_minus_lidar_only", "oracle &minus; lidar_only (paired)"}};
+  for (const auto& [key, heading] : kPaired) h << "<th>" << heading << "</th>";
+  h << "</tr></thead><tbody>\n";
   for (const auto& r : kRows) {
     h << "<tr><td>" << r.label << "</td>";
     for (const char* v : kVariants) {
@@ -187,16 +190,20 @@ std::string navigation_html(const fs::path& dir, const data::Json& s, const sim:
       h << "<td>" << fmt_opt(j->number(r.key), r.decimals) << " [" << fmt_opt(lo, r.decimals) << ", "
         << fmt_opt(hi, r.decimals) << "]</td>";
     }
-    const data::Json* p = paired ? paired->get(r.key) : nullptr;
-    if (p) {
-      const data::Json* c = p->get("ci95");
-      const bool ok = c && c->arr.size() == 2 && c->arr[0].type == data::Json::Type::Number;
-      h << "<td>" << fmt_opt(p->number("mean"), r.decimals) << " ["
-        << (ok ? draw::fmt(c->arr[0].n, r.decimals) : "&ndash;") << ", "
-        << (ok && c->arr[1].type == data::Json::Type::Number ? draw::fmt(c->arr[1].n, r.decimals) : "&ndash;")
-        << "]</td>";
-    } else {
-      h << "<td>&ndash;</td>";
+    for (const auto& [key, heading] : kPaired) {
+      const data::Json* paired = nav->get(key);  // a summary.json from before the oracle pair: none
+      const data::Json* p = paired ? paired->get(r.key) : nullptr;
+      if (p) {
+        const data::Json* c = p->get("ci95");
+        const bool ok = c && c->arr.size() == 2 && c->arr[0].type == data::Json::Type::Number;
+        h << "<td>" << fmt_opt(p->number("mean"), r.decimals) << " ["
+          << (ok ? draw::fmt(c->arr[0].n, r.decimals) : "&ndash;") << ", "
+          << (ok && c->arr[1].type == data::Json::Type::Number ? draw::fmt(c->arr[1].n, r.decimals)
+                                                               : "&ndash;")
+          << "]</td>";
+      } else {
+        h << "<td>&ndash;</td>";
+      }
     }
     h << "</tr>\n";
   }

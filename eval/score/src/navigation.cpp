@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <iterator>
 #include <limits>
 #include <sstream>
 
@@ -118,8 +119,20 @@ std::vector<std::optional<double>> column(const std::vector<NavEpisodeResult>& e
   return v;
 }
 
-std::vector<std::optional<double>> paired(const NavResults& r, const MetricDef& md) {
-  const auto a = column(r.episodes[static_cast<int>(NavVariant::Predictor)], md);
+/// The paired differences reported (eval/README.md, Navigation): variant − lidar_only, per seed.
+struct PairedDef {
+  NavVariant variant;
+  const char* json_key;
+  const char* heading;
+};
+const PairedDef kPaired[] = {
+    {NavVariant::Predictor, "paired_predictor_minus_lidar_only", "predictor − lidar_only (paired)"},
+    {NavVariant::Oracle, "paired_oracle_minus_lidar_only", "oracle − lidar_only (paired)"},
+};
+
+/// Per seed m_variant(s) − m_lidar_only(s); no value where either has none.
+std::vector<std::optional<double>> paired(const NavResults& r, const MetricDef& md, NavVariant variant) {
+  const auto a = column(r.episodes[static_cast<int>(variant)], md);
   const auto b = column(r.episodes[static_cast<int>(NavVariant::LidarOnly)], md);
   std::vector<std::optional<double>> d(a.size());
   for (std::size_t i = 0; i < a.size(); ++i)
@@ -329,12 +342,14 @@ nlohmann::ordered_json navigation_object(const NavResults& r) {
     x["ci95"] = std::move(ci);
     o[std::string(kNavVariantNames[static_cast<std::size_t>(v)])] = std::move(x);
   }
-  Json diff = Json::object();
-  for (const auto& md : kMetrics) {
-    const NavEstimate e = bootstrap_mean(paired(r, md));
-    diff[md.name] = Json{{"mean", num(e.mean)}, {"ci95", Json::array({num(e.lo), num(e.hi)})}, {"n", e.n}};
+  for (const auto& pd : kPaired) {
+    Json diff = Json::object();
+    for (const auto& md : kMetrics) {
+      const NavEstimate e = bootstrap_mean(paired(r, md, pd.variant));  // the RNG restarts per call
+      diff[md.name] = Json{{"mean", num(e.mean)}, {"ci95", Json::array({num(e.lo), num(e.hi)})}, {"n", e.n}};
+    }
+    o[pd.json_key] = std::move(diff);
   }
-  o["paired_predictor_minus_lidar_only"] = std::move(diff);
   return o;
 }
 
@@ -425,8 +440,9 @@ std::string navigation_markdown(const NavResults& r, const std::string& name) {
   s += ", every variant on the same seeds. Mean [95 % percentile-bootstrap CI over seeds]; time to goal and "
        "path length over successful episodes (eval/README.md, Navigation).\n\n| metric |";
   for (const auto& n : kNavVariantNames) s += " " + std::string(n) + " |";
-  s += " predictor − lidar_only (paired) |\n|---|";
-  for (int v = 0; v <= kNavVariantCount; ++v) s += "---|";
+  for (const auto& pd : kPaired) s += " " + std::string(pd.heading) + " |";
+  s += "\n|---|";
+  for (std::size_t c = 0; c < kNavVariantCount + std::size(kPaired); ++c) s += "---|";
   s += "\n";
   auto cell = [](const NavEstimate& e) {
     if (!e.mean) return std::string("–");
@@ -437,7 +453,8 @@ std::string navigation_markdown(const NavResults& r, const std::string& name) {
     s += "| " + std::string(md.label) + " |";
     for (int v = 0; v < kNavVariantCount; ++v)
       s += " " + cell(bootstrap_mean(column(r.episodes[static_cast<std::size_t>(v)], md))) + " |";
-    s += " " + cell(bootstrap_mean(paired(r, md))) + " |\n";
+    for (const auto& pd : kPaired) s += " " + cell(bootstrap_mean(paired(r, md, pd.variant))) + " |";
+    s += "\n";
   }
   return s;
 }

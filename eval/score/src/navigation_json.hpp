@@ -8,8 +8,8 @@
 
 namespace crowdsight::eval {
 
-/// {variant -> {episodes, metric means, ci95}, paired_predictor_minus_lidar_only} (eval/README.md,
-/// Navigation).
+/// {variant -> {episodes, metric means, ci95}, paired_predictor_minus_lidar_only,
+/// paired_oracle_minus_lidar_only} (eval/README.md, Navigation).
 nlohmann::ordered_json navigation_object(const NavResults& r);
 
 }  // namespace crowdsight::eval
