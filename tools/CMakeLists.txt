@@ -27,3 +27,9 @@ install(TARGETS crowdsight RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT
 add_executable(crowdsight-diag-incorrect diag/diag_incorrect.cpp)
 target_link_libraries(crowdsight-diag-incorrect PRIVATE crowdsight::eval crowdsight::sim crowdsight::predictor
                       CLI11::CLI11 crowdsight_warnings)
+
+# Measurement tool (issue 12): who, when and how the navigation benchmark's robot collides
+# (tools/diag/diag_nav.cpp).
+add_executable(crowdsight-diag-nav diag/diag_nav.cpp)
+target_link_libraries(crowdsight-diag-nav PRIVATE crowdsight::eval crowdsight::sim crowdsight::predictor
+                      CLI11::CLI11 crowdsight_warnings)
