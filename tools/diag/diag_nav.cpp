@@ -8,7 +8,8 @@
 // collision with person i at contact time t_c, everything is read at the last planned frame k before the
 // contact (t_k < t_c <= t_k + one LiDAR period; the episode ends at the frame after it):
 //   tracked      t_c − the first frame of the unbroken run of frames up to k in which i is tracked
-//                (Frame::person_visible); "not in view" when i is not tracked at frame k;
+//                (Frame::person_visible); "not in view" (0 s in the summary) when i is not tracked at
+//                frame k;
 //   first        t_c − the first frame of the episode in which i is tracked ("never" if none);
 //   bearing      angle of i's centre − the robot's centre from the robot's heading (deg, left > 0);
 //   closing      −d/dt of the centre distance, −(v_i − v_robot)·u with u the unit vector from the robot
