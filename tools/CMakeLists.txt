@@ -38,3 +38,9 @@ target_link_libraries(crowdsight-diag-triggers PRIVATE crowdsight::eval crowdsig
 add_executable(crowdsight-diag-fusion diag/diag_fusion.cpp)
 target_link_libraries(crowdsight-diag-fusion PRIVATE crowdsight::eval crowdsight::sim crowdsight::predictor
                       CLI11::CLI11 crowdsight_warnings)
+
+# Measurement tool (issue 12): who, when and how the navigation benchmark's robot collides
+# (tools/diag/diag_nav.cpp).
+add_executable(crowdsight-diag-nav diag/diag_nav.cpp)
+target_link_libraries(crowdsight-diag-nav PRIVATE crowdsight::eval crowdsight::sim crowdsight::predictor
+                      CLI11::CLI11 crowdsight_warnings)
