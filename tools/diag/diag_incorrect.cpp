@@ -17,6 +17,8 @@
 #include <crowdsight/predictor/predictor.hpp>
 #include <crowdsight/sim/episode.hpp>
 
+#include "diag_options.hpp"
+
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -25,6 +27,7 @@
 #include <cstdlib>
 #include <deque>
 #include <map>
+#include <optional>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -124,33 +127,15 @@ void print(const char* title, const Tally& t) {
 
 int main(int argc, char** argv) {
   CLI::App app{"Where do the full predictor's wrong predictions come from? (a measurement tool, issue 11)"};
-  std::string path;
-  int seeds = 80;
-  std::uint64_t first_seed = 0;
-  std::vector<std::string> sets;
-  app.add_option("SCENARIO", path, "scenario YAML")->required()->check(CLI::ExistingFile);
-  app.add_option("--seeds", seeds, "number of seeds")->check(CLI::Range(1, 100000));
-  app.add_option("--first-seed", first_seed, "first seed");
-  app.add_option("--set", sets, "KEY=VALUE override, as in crowdsight batch");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
-  }
-  cs::Overrides overrides;
-  try {
-    for (const auto& t : sets) overrides.push_back(cs::parse_override(t));
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "%s\n", e.what());
-    return 2;
-  }
-  ce::Experiment ex;
-  try {
-    ex = ce::load_experiment(path, overrides);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "%s\n", e.what());
-    return 2;
-  }
+  crowdsight::diag::ScenarioOptions opt;
+  crowdsight::diag::add_scenario_options(app, opt, "scenario YAML", "number of seeds");
+  if (const auto rc = crowdsight::diag::parse(app, argc, argv)) return *rc;
+  const std::optional<ce::Experiment> loaded = crowdsight::diag::load(opt);
+  if (!loaded) return 2;
+  const ce::Experiment& ex = *loaded;
+  const std::string& path = opt.path;
+  const int seeds = opt.seeds;
+  const std::uint64_t first_seed = opt.first_seed;
   const ce::EvalDef& edef = ex.eval;
   Tally first, frame;
   for (int k = 0; k < seeds; ++k) {

@@ -24,12 +24,15 @@
 #include <crowdsight/eval/navigation.hpp>
 #include <crowdsight/sim/scenario_loader.hpp>
 
+#include "diag_options.hpp"
+
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -64,37 +67,21 @@ int main(int argc, char** argv) {
   CLI::App app{
       "Who, when and how does the robot collide in the navigation benchmark? (a measurement tool, "
       "issue 12)"};
-  std::string path, variant_name;
-  int seeds = 0;
-  std::uint64_t first_seed = 0;
-  std::vector<std::string> sets;
-  app.add_option("SCENARIO", path, "scenario YAML with a robot goal")->required()->check(CLI::ExistingFile);
-  app.add_option("--seeds", seeds, "number of seeds")->required()->check(CLI::Range(1, 100000));
-  app.add_option("--first-seed", first_seed, "first seed");
+  crowdsight::diag::ScenarioOptions opt;
+  std::string variant_name;
+  crowdsight::diag::add_scenario_options(app, opt, "scenario YAML with a robot goal", "number of seeds");
+  opt.seeds_option->required();
   app.add_option("--variant", variant_name, "navigation variant")
       ->required()
       ->check(
           CLI::IsMember(std::vector<std::string>(ce::kNavVariantNames.begin(), ce::kNavVariantNames.end())));
-  app.add_option("--set", sets, "KEY=VALUE override, as in crowdsight batch");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
-  }
-  cs::Overrides overrides;
-  try {
-    for (const auto& t : sets) overrides.push_back(cs::parse_override(t));
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "%s\n", e.what());
-    return 2;
-  }
-  ce::Experiment ex;
-  try {
-    ex = ce::load_experiment(path, overrides);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "%s\n", e.what());
-    return 2;
-  }
+  if (const auto rc = crowdsight::diag::parse(app, argc, argv)) return *rc;
+  const std::optional<ce::Experiment> loaded = crowdsight::diag::load(opt);
+  if (!loaded) return 2;
+  const ce::Experiment& ex = *loaded;
+  const std::string& path = opt.path;
+  const int seeds = opt.seeds;
+  const std::uint64_t first_seed = opt.first_seed;
   if (!ex.scenario.robot.has_goal) {
     std::fprintf(stderr, "%s: robot: goal: missing; the navigation benchmark needs a robot goal\n",
                  path.c_str());

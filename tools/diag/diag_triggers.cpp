@@ -26,6 +26,8 @@
 #include <crowdsight/sim/dataset.hpp>
 #include <crowdsight/sim/episode.hpp>
 
+#include "diag_options.hpp"
+
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -34,6 +36,7 @@
 #include <cstdlib>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <string>
@@ -129,31 +132,18 @@ struct Episodes {
 
 int main(int argc, char** argv) {
   CLI::App app{"Where do the predictor's triggers go, stage by stage? (a measurement tool, issue 11)"};
-  std::string path;
-  int seeds = 80;
-  std::uint64_t first_seed = 0;
-  std::vector<std::string> sets, robots;
-  app.add_option("SCENARIO", path, "scenario YAML (simulated, or with a dataset: section)")
-      ->required()
-      ->check(CLI::ExistingFile);
-  app.add_option("--seeds", seeds, "number of seeds (simulated scenarios)")->check(CLI::Range(1, 100000));
-  app.add_option("--first-seed", first_seed, "first seed");
-  app.add_option("--set", sets, "KEY=VALUE override, as in crowdsight batch");
+  crowdsight::diag::ScenarioOptions opt;
+  std::vector<std::string> robots;
+  crowdsight::diag::add_scenario_options(app, opt, "scenario YAML (simulated, or with a dataset: section)",
+                                         "number of seeds (simulated scenarios)");
   app.add_option("--robot", robots, "replay: robot pose X,Y,YAW_DEG (repeatable; one episode each)");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
-  }
-  cs::Overrides overrides;
-  ce::Experiment ex;
-  try {
-    for (const auto& t : sets) overrides.push_back(cs::parse_override(t));
-    ex = ce::load_experiment(path, overrides);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "%s\n", e.what());
-    return 2;
-  }
+  if (const auto rc = crowdsight::diag::parse(app, argc, argv)) return *rc;
+  const std::optional<ce::Experiment> loaded = crowdsight::diag::load(opt);
+  if (!loaded) return 2;
+  const ce::Experiment& ex = *loaded;
+  const std::string& path = opt.path;
+  const int seeds = opt.seeds;
+  const std::uint64_t first_seed = opt.first_seed;
   std::vector<cs::Scenario> runs;
   std::vector<std::uint64_t> run_seeds;
   if (!robots.empty()) {
