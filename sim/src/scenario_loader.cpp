@@ -151,22 +151,12 @@ void read_obstacle(Sink& sink, const YAML::Node& item, const std::string& path, 
 
 /// walker.model, walker.route and the models' sub-sections (issue 13).
 void read_walker_models(Sink& sink, MapReader& w, WalkerDef& d) {
-  std::string model;
-  if (w.get("model", model)) {
-    if (model == "reactive") d.model = WalkerModelKind::Reactive;
-    else if (model == "social_force") d.model = WalkerModelKind::SocialForce;
-    else if (model == "orca") d.model = WalkerModelKind::Orca;
-    else
-      sink.error(w.node()["model"], w.key("model"), "expected reactive, social_force or orca, got '" + model + "'");
-  }
-  std::string route;
-  if (w.get("route", route)) {
-    if (route == "auto") d.route = RouteMode::Auto;
-    else if (route == "straight") d.route = RouteMode::Straight;
-    else if (route == "astar") d.route = RouteMode::AStar;
-    else
-      sink.error(w.node()["route"], w.key("route"), "expected auto, straight or astar, got '" + route + "'");
-  }
+  w.get_choice("model", d.model,
+               {{"reactive", WalkerModelKind::Reactive},
+                {"social_force", WalkerModelKind::SocialForce},
+                {"orca", WalkerModelKind::Orca}});
+  w.get_choice("route", d.route,
+               {{"auto", RouteMode::Auto}, {"straight", RouteMode::Straight}, {"astar", RouteMode::AStar}});
   w.get_in("route_cell", d.route_cell, 0.02, 2.0);
   w.get_in("route_clearance", d.route_clearance, 0.0, 5.0);
   w.get_in("route_lookahead", d.route_lookahead, 0.0, 1e3, true);
@@ -247,13 +237,7 @@ void read_person(Sink& sink, const YAML::Node& item, const std::string& path, Sc
   }
   m.get("loop", p.loop);
   m.get_in("jitter_m", p.jitter, 0.0, 100.0);
-  std::string phase;
-  if (m.get("start_phase", phase)) {
-    if (phase == "random")
-      p.random_phase = true;
-    else if (phase != "start")
-      sink.error(m.node()["start_phase"], m.key("start_phase"),
-                 "expected start or random, got '" + phase + "'");
+  if (m.get_choice("start_phase", p.random_phase, {{"start", false}, {"random", true}})) {
     if (p.random_phase && p.goal_policy != GoalPolicy::Waypoints)
       sink.error(m.node()["start_phase"], m.key("start_phase"), "start_phase: random needs waypoints:");
   }

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <crowdsight/sim/diagnostics.hpp>
+#include <crowdsight/sim/scenario_loader.hpp>
 
 #include <yaml-cpp/yaml.h>
 
@@ -175,6 +176,16 @@ class MapReader {
       return false;
     }
     return get(k, out);
+  }
+
+  /// Optional enum key (pick_choice): a name not in `choices` is reported and leaves `out` unchanged.
+  template <class E>
+  bool get_choice(const std::string& k, E& out, Choices<E> choices) {
+    std::string name, message;
+    if (!get(k, name)) return false;
+    if (pick_choice(name, choices, out, message)) return true;
+    sink_.error(node_[k], key(k), message);
+    return false;
   }
 
   /// Number with a range check: lo <= v (or lo < v when strict_lo), v <= hi.

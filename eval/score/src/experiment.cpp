@@ -13,15 +13,7 @@ constexpr long long kMaxEvalCells = 4000000;  ///< cells of the per-frame occupa
 
 void read_predictor(sim::SectionReader& m, predictor::PredictorDef& d) {
   // `preset: paper | v2` first (issue 11); keys given beside it override the preset.
-  std::string preset;
-  if (m.get("preset", preset)) {
-    if (preset == "paper")
-      d = predictor::PredictorDef::paper();
-    else if (preset == "v2")
-      d = predictor::PredictorDef{};
-    else
-      m.error("preset", "expected paper or v2, got '" + preset + "'");
-  }
+  m.get_choice("preset", d, {{"paper", predictor::PredictorDef::paper()}, {"v2", predictor::PredictorDef{}}});
   m.get("explain_visible", d.explain_visible);
   m.get_in("explain_person_radius_m", d.explain_person_radius_m, 0.0, 10.0, false);
   m.get_in("explain_margin_m", d.explain_margin_m, -10.0, 10.0, false);
@@ -40,26 +32,13 @@ void read_predictor(sim::SectionReader& m, predictor::PredictorDef& d) {
   m.get("persistent_clearing", d.persistent_clearing);
   m.get_in("confirm_min_people", d.confirm_min_people, 0, 1000);
   m.get_in("confirm_min_frames", d.confirm_min_frames, 0, 100000);
-  std::string se;
-  if (m.get("side_estimates", se)) {
-    if (se == "both")
-      d.side_estimates = predictor::SideEstimates::Both;
-    else if (se == "turned_away")
-      d.side_estimates = predictor::SideEstimates::TurnedAway;
-    else if (se == "turn_centre")
-      d.side_estimates = predictor::SideEstimates::TurnCentre;
-    else
-      m.error("side_estimates", "expected both, turned_away or turn_centre, got '" + se + "'");
-  }
-  std::string so;
-  if (m.get("shape_orientation", so)) {
-    if (so == "paper")
-      d.shape_orientation = predictor::ShapeOrientation::Paper;
-    else if (so == "motion")
-      d.shape_orientation = predictor::ShapeOrientation::Motion;
-    else
-      m.error("shape_orientation", "expected paper or motion, got '" + so + "'");
-  }
+  m.get_choice("side_estimates", d.side_estimates,
+               {{"both", predictor::SideEstimates::Both},
+                {"turned_away", predictor::SideEstimates::TurnedAway},
+                {"turn_centre", predictor::SideEstimates::TurnCentre}});
+  m.get_choice(
+      "shape_orientation", d.shape_orientation,
+      {{"paper", predictor::ShapeOrientation::Paper}, {"motion", predictor::ShapeOrientation::Motion}});
   m.get_in("window_s", d.window_s, 0.0, 60.0, true);
   m.get_in("trigger_mean_turn_rad", d.trigger_mean_turn_rad, 0.0, 3.2);
   m.get_in("trigger_max_turn_rad", d.trigger_max_turn_rad, 0.0, 3.2);
@@ -87,28 +66,13 @@ void read_predictor(sim::SectionReader& m, predictor::PredictorDef& d) {
   m.get_in("cost_min", d.cost_min, 0.0, 1.0);
   m.get_in("cost_decay_s", d.cost_decay_s, 0.0, 1e6, true);
   m.get_in("max_predictions", d.max_predictions, 1, 10000000);
-  std::string vs;
-  if (m.get("velocity_source", vs)) {
-    if (vs == "current")
-      d.velocity_source = predictor::VelocitySource::Current;
-    else if (vs == "previous")
-      d.velocity_source = predictor::VelocitySource::Previous;
-    else if (vs == "window_mean")
-      d.velocity_source = predictor::VelocitySource::WindowMean;
-    else if (vs == "window_start")
-      d.velocity_source = predictor::VelocitySource::WindowStart;
-    else
-      m.error("velocity_source", "expected current, previous, window_mean or window_start, got '" + vs + "'");
-  }
-  std::string ts;
-  if (m.get("front_turn_source", ts)) {
-    if (ts == "step")
-      d.front_turn_source = predictor::TurnSource::Step;
-    else if (ts == "window")
-      d.front_turn_source = predictor::TurnSource::Window;
-    else
-      m.error("front_turn_source", "expected step or window, got '" + ts + "'");
-  }
+  m.get_choice("velocity_source", d.velocity_source,
+               {{"current", predictor::VelocitySource::Current},
+                {"previous", predictor::VelocitySource::Previous},
+                {"window_mean", predictor::VelocitySource::WindowMean},
+                {"window_start", predictor::VelocitySource::WindowStart}});
+  m.get_choice("front_turn_source", d.front_turn_source,
+               {{"step", predictor::TurnSource::Step}, {"window", predictor::TurnSource::Window}});
   if (d.trigger_max_turn_rad < d.trigger_mean_turn_rad)
     m.error("trigger_max_turn_rad", "must be >= predictor.trigger_mean_turn_rad");
 }

@@ -6,10 +6,34 @@
 #include <crowdsight/sim/scenario.hpp>
 
 #include <functional>
+#include <initializer_list>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace crowdsight::sim {
+
+/// The names a YAML key may take and what each selects (an enum key such as `walker.model`).
+template <class E>
+using Choices = std::initializer_list<std::pair<const char*, E>>;
+
+/// `name` looked up in `choices`: true with `out` set, or false with `message` = "expected a, b or c, got
+/// 'name'" (`out` unchanged). The one rule for every enum key of a scenario file.
+template <class E>
+bool pick_choice(const std::string& name, Choices<E> choices, E& out, std::string& message) {
+  std::string names;
+  std::size_t k = 0;
+  for (const auto& [n, value] : choices) {
+    if (name == n) {
+      out = value;
+      return true;
+    }
+    names += (k == 0 ? "" : k + 1 == choices.size() ? " or " : ", ") + std::string(n);
+    ++k;
+  }
+  message = "expected " + names + ", got '" + name + "'";
+  return false;
+}
 
 /// Read access to one extra top-level section of a scenario file (`predictor:`, `eval:`), for the
 /// library that owns that section's struct. Same checks and messages as the simulator's own
@@ -30,6 +54,16 @@ class SectionReader {
   virtual bool get_in(const std::string& key, int& out, int lo, int hi) = 0;
   /// Report a problem with `key` of this section at its line (`key` "" = the section itself).
   virtual void error(const std::string& key, const std::string& message) = 0;
+  /// Optional enum key: absent leaves `out` unchanged and returns false; a name not in `choices` is
+  /// reported (pick_choice's message) and leaves `out` unchanged.
+  template <class E>
+  bool get_choice(const std::string& key, E& out, Choices<E> choices) {
+    std::string name, message;
+    if (!get(key, name)) return false;
+    if (pick_choice(name, choices, out, message)) return true;
+    error(key, message);
+    return false;
+  }
 };
 
 /// A parser for one extra top-level section. Sections without a registered parser are unknown keys.
