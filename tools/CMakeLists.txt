@@ -41,6 +41,12 @@ if(CROWDSIGHT_BUILD_DIAG)
   target_link_libraries(crowdsight-diag-fusion PRIVATE crowdsight::eval crowdsight::sim crowdsight::predictor
                         CLI11::CLI11 crowdsight_warnings)
 
+  # Measurement tool (issue 11): where kept estimates land relative to the true cause of the swerve
+  # (tools/diag/diag_geometry.cpp).
+  add_executable(crowdsight-diag-geometry diag/diag_geometry.cpp)
+  target_link_libraries(crowdsight-diag-geometry PRIVATE crowdsight::eval crowdsight::sim crowdsight::predictor
+                        CLI11::CLI11 crowdsight_warnings)
+
   # Measurement tool (issue 12): who, when and how the navigation benchmark's robot collides
   # (tools/diag/diag_nav.cpp).
   add_executable(crowdsight-diag-nav diag/diag_nav.cpp)
