@@ -69,6 +69,12 @@ if(NOT CROWDSIGHT_PREDICTOR_ONLY)
     target_compile_definitions(nav_closed_loop_test PRIVATE CROWDSIGHT_DIAG_NAV="$<TARGET_FILE:crowdsight-diag-nav>")
     add_dependencies(nav_closed_loop_test crowdsight-diag-nav)
   endif()
+  if(TARGET crowdsight-diag-geometry)  # the estimate-geometry diagnostic's end-to-end test
+    crowdsight_test(diag_geometry_test SOURCES diag_geometry_test.cpp LABELS eval)
+    target_compile_definitions(diag_geometry_test PRIVATE
+                               CROWDSIGHT_DIAG_GEOMETRY="$<TARGET_FILE:crowdsight-diag-geometry>")
+    add_dependencies(diag_geometry_test crowdsight-diag-geometry)
+  endif()
   crowdsight_test(eval_classify_test SOURCES eval_classify_test.cpp LIBS crowdsight_eval_score LABELS eval)
   crowdsight_test(eval_metrics_test SOURCES eval_metrics_test.cpp LIBS crowdsight_eval_score LABELS eval)
   crowdsight_test(eval_experiment_test SOURCES eval_experiment_test.cpp LIBS crowdsight_eval_score LABELS eval)

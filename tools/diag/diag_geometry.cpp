@@ -9,13 +9,14 @@
 // the error to the cause's surface, and what share would lie within correct_radius of the cause if the
 // estimate were pulled toward (or pushed away from) the person by a factor; and, in the frame of the
 // person's heading at the window's start with `across` > 0 on the side they turned away from over the
-// window (the simulator's velocities), where the estimates and the cause centres lie, and how often a side
-// estimate on the turned-away side (the mirror) or the turned-toward side (the centre of curvature) is
+// window (the predictor's own track window), where the estimates and the cause centres lie, and how often a
+// side estimate on the turned-away side (the mirror) or the turned-toward side (the centre of curvature) is
 // within correct_radius of the cause. Used for predictor/README.md's `side_estimates` row. A measurement
 // tool, not part of the protocol.
 #include <crowdsight/eval/experiment.hpp>
 #include <crowdsight/eval/ground_truth.hpp>
 #include <crowdsight/predictor/predictor.hpp>
+#include <crowdsight/predictor/track_window.hpp>
 #include <crowdsight/sim/episode.hpp>
 
 #include "diag_options.hpp"
@@ -82,24 +83,24 @@ int main(int argc, char** argv) {
     cs::Episode episode(ex.scenario, opt.first_seed + static_cast<std::uint64_t>(k));
     const auto& obstacles = episode.world().obstacles();
     cp::Predictor predictor(ex.predictor);
-    std::unordered_map<int, Cause> last;                                    // per person, the latest reaction
-    std::unordered_map<int, std::vector<std::pair<double, cs::Vec2>>> vel;  // per person, (time, velocity)
+    std::unordered_map<int, Cause> last;  // per person, the latest reaction
+    cp::TrackHistories windows;           // the predictor's own windows, fed the same tracks
+    std::vector<int> skipped;
     cs::Frame f;
     while (episode.next(f)) {
       for (const auto& p : f.people) {
         if (!p.reacting || (p.reacting_to_person < 0 && p.reacting_to_obstacle < 0)) continue;
         last[p.id] = Cause{f.time, p.reacting_to_person, p.reacting_to_obstacle};
       }
-      for (const auto& p : f.people) {
-        auto& v = vel[p.id];
-        v.emplace_back(f.time, p.velocity);
-        while (v.size() > 1 && v.front().first < f.time - ex.predictor.window_s - 1e-9) v.erase(v.begin());
-      }
       predictor.update(f.time, f.robot, f.tracks, f.lidar.scan);
+      skipped.clear();
+      windows.update(f.time, f.tracks, ex.predictor, skipped);
       for (const cp::Estimate& e : predictor.diagnostics().kept) {
         const int kind = e.kind == cp::EstimateKind::Front ? 0 : 1;
         const auto it = last.find(e.source_track);
-        if (it == last.end() || it->second.time < f.time - ex.predictor.window_s - 1e-9) {
+        const cp::TrackWindow* w = windows.find(e.source_track);
+        if (w == nullptr || w->samples().size() < 2 || it == last.end() ||
+            it->second.time < f.time - ex.predictor.window_s - 1e-9) {
           ++no_cause[kind];
           continue;
         }
@@ -108,7 +109,6 @@ int main(int argc, char** argv) {
           ++no_cause[kind];
           continue;
         }
-        const auto& src = f.people[static_cast<std::size_t>(e.source_track)];
         auto surface = [&](const cs::Vec2& q) {
           if (c.person >= 0) {
             const auto& o = f.people[static_cast<std::size_t>(c.person)];
@@ -116,36 +116,39 @@ int main(int argc, char** argv) {
           }
           return ce::distance_to_obstacle(obstacles[static_cast<std::size_t>(c.obstacle)].shape, q);
         };
+        // The person as the predictor saw them: tracked position and velocity, the window's start heading
+        // and net turn (> 0: turned left).
+        const cp::TrackSample& cur = w->samples().back();
+        const cs::Vec2 v0 = w->samples().front().velocity;
+        const double turn = w->stats().net_turn;
         Stats& s = by_kind[kind][c.person >= 0 ? 0 : 1];
         ++s.n;
-        const cs::Vec2 r = e.mean - src.position;
+        const cs::Vec2 r = e.mean - cur.position;
         s.est_dist.push_back(r.norm());
-        s.cause_dist.push_back(surface(src.position));
+        s.cause_dist.push_back(surface(cur.position));
         s.err.push_back(surface(e.mean));
-        const double vn = src.velocity.norm();
-        if (vn > 0.05) {
-          s.along.push_back(r.dot(src.velocity) / vn);
-          s.across.push_back((src.velocity.x() * r.y() - src.velocity.y() * r.x()) / vn);
+        const double vn = cur.velocity.norm();
+        if (vn > 0.0) {
+          s.along.push_back(r.dot(cur.velocity) / vn);
+          s.across.push_back((cur.velocity.x() * r.y() - cur.velocity.y() * r.x()) / vn);
         }
-        const cs::Vec2 v0 = vel[e.source_track].front().second;
-        const double turn = v0.x() * src.velocity.y() - v0.y() * src.velocity.x();  // > 0: turned left
-        if (vn > 0.05 && v0.norm() > 0.05) {
+        if (vn > 0.0 && v0.norm() > 0.0) {
           const cs::Vec2 fw = v0.normalized();  // heading at the window's start
           const cs::Vec2 away_dir = turn > 0 ? cs::Vec2(fw.y(), -fw.x()) : cs::Vec2(-fw.y(), fw.x());
-          cs::Vec2 cc = e.mean;
-          if (c.person >= 0) {
-            cc = f.people[static_cast<std::size_t>(c.person)].position;
-          } else {
-            cc = obstacles[static_cast<std::size_t>(c.obstacle)].bound_center;
-          }
-          const cs::Vec2 rc = cc - src.position;
+          const cs::Vec2 cc = c.person >= 0 ? f.people[static_cast<std::size_t>(c.person)].position
+                                            : obstacles[static_cast<std::size_t>(c.obstacle)].bound_center;
+          const cs::Vec2 rc = cc - cur.position;
           s.e_along.push_back(r.dot(fw));
           s.e_across.push_back(r.dot(away_dir));
           s.c_along.push_back(rc.dot(fw));
           s.c_across.push_back(rc.dot(away_dir));
           if (kind == 1) {
+            // As noisy_estimates places them: the centre of curvature lies along the current velocity's
+            // left normal when the net turn is to the left; the mirror on the other side.
+            const double left = cur.velocity.x() * r.y() - cur.velocity.y() * r.x();
+            const bool centre = (left > 0) == (turn + ex.predictor.epsilon > 0);
             const bool hit = surface(e.mean) <= radius;
-            if (r.dot(away_dir) > 0) {
+            if (!centre) {
               ++s.away;
               s.away_hit += hit;
             } else {
@@ -155,7 +158,7 @@ int main(int argc, char** argv) {
           }
         }
         for (int j = 0; j < kScaleCount; ++j)
-          if (surface(src.position + kScales[j] * r) <= radius) ++s.hit[j];
+          if (surface(cur.position + kScales[j] * r) <= radius) ++s.hit[j];
       }
     }
   }
