@@ -18,7 +18,7 @@ function(crowdsight_test name)
 endfunction()
 
 # --- predictor: builds and tests alone (CROWDSIGHT_PREDICTOR_ONLY=ON) ---------------------------
-foreach(stage window estimates clearing fusion cost pipeline v2 motion)
+foreach(stage window estimates clearing fusion cost pipeline v2 motion diagnostics)
   crowdsight_test(predictor_${stage}_test SOURCES predictor_${stage}_test.cpp LIBS crowdsight::predictor
                   LABELS predictor)
 endforeach()

@@ -186,8 +186,8 @@ TEST(CliUsability, PredictSaysWhyEveryEstimateWasCleared) {
   EXPECT_EQ(r.exit_code, 0) << r.out;
   std::smatch m;
   ASSERT_TRUE(std::regex_search(r.out, m,
-                                std::regex(R"(stages: 50 of 50 frames with tracks, (\d+) triggers, )"
-                                           R"((\d+) estimates made, (\d+) cleared .*, 0 kept)")))
+                                std::regex(R"(stages: 50 of 50 frames with tracks, (\d+) triggers \(.*\), )"
+                                           R"((\d+) estimates made, (\d+) cleared .*, 0 kept; )")))
       << r.out;
   EXPECT_GT(std::stoi(m[2]), 0);
   EXPECT_EQ(m[2], m[3]);
@@ -196,6 +196,17 @@ TEST(CliUsability, PredictSaysWhyEveryEstimateWasCleared) {
   const auto ok = cli(predict("scans.csv", "", d / "out2"));
   EXPECT_THAT(ok.out, Not(HasSubstr("no predictions")));
   EXPECT_THAT(ok.out, Not(HasSubstr(", 0 kept")));
+  // Estimates reach fusion but no obstacle can be corroborated: that is what the excuse says, and the
+  // stage line counts the obstacle-frames held back.
+  write(d / "strict.yaml", "predictor: {confirm_min_people: 50, confirm_min_frames: 0}\n");
+  const auto strict = cli(predict("scans.csv", "--params " + (d / "strict.yaml").string(), d / "out3"));
+  EXPECT_EQ(strict.exit_code, 0) << strict.out;
+  ASSERT_TRUE(
+      std::regex_search(strict.out, m, std::regex(R"(, (\d+) kept; .*, (\d+) obstacle-frames unconfirmed)")))
+      << strict.out;
+  EXPECT_GT(std::stoi(m[1]), 0);
+  EXPECT_GT(std::stoi(m[2]), 0);
+  EXPECT_THAT(strict.out, HasSubstr("no predictions: no fused obstacle was corroborated"));
 }
 
 TEST(CliUsability, PredictRefusesAScanWithAnotherRayCount) {

@@ -59,13 +59,13 @@ TEST(Cost, ExpiryAfterRetention) {
   f.correct(v, 0.0, def);
   for (int i = 1; i <= 29; ++i) {
     f.predict(0.1 * i, 0.1, def);
-    f.decay(0.1 * i, def);
+    ASSERT_EQ(f.decay(0.1 * i, def), 0u) << i;
     ASSERT_EQ(f.predictions().size(), 1u) << i;
   }
-  f.decay(3.0, def);  // exactly retention_s after the last support: still alive
+  EXPECT_EQ(f.decay(3.0, def), 0u);  // exactly retention_s after the last support: still alive
   ASSERT_EQ(f.predictions().size(), 1u);
   EXPECT_NEAR(f.predictions()[0].cost, 0.1, 1e-9);  // aged 3 s > cost_decay_s
-  f.decay(3.05, def);
+  EXPECT_EQ(f.decay(3.05, def), 1u);  // the count of what it dropped (FrameDiagnostics::expired)
   EXPECT_TRUE(f.predictions().empty());
   // Without decay: kept forever, cost 1, but still capped.
   def.enable_decay = false;
@@ -75,7 +75,7 @@ TEST(Cost, ExpiryAfterRetention) {
     e.mean = {3.0 * i, 0};
     v = {e};
     g.correct(v, i, def);
-    g.decay(i, def);
+    EXPECT_EQ(g.decay(i, def), i < 2 ? 0u : 1u) << i;  // the cap drops the oldest support, one a frame
   }
   ASSERT_EQ(g.predictions().size(), 2u);
   EXPECT_EQ(g.predictions()[0].id, 4u);  // the most recently supported survive

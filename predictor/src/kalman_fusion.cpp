@@ -247,7 +247,7 @@ void Fusion::erase_if_flagged(const std::vector<char>& drop) {
   moments_.resize(w);
 }
 
-void Fusion::decay(double now, const PredictorDef& def) {
+std::size_t Fusion::decay(double now, const PredictorDef& def) {
   fresh_time_ = def.fresh_occupancy_time;
   std::vector<char> drop(predictions_.size(), 0);
   bool any = false;
@@ -275,6 +275,7 @@ void Fusion::decay(double now, const PredictorDef& def) {
   }
   if (any) erase_if_flagged(drop);
   for (Prediction& p : predictions_) p.cost = occupancy_cost(p.timestamp, now, def);
+  return any ? static_cast<std::size_t>(std::count(drop.begin(), drop.end(), 1)) : 0;
 }
 
 }  // namespace crowdsight::predictor

@@ -57,7 +57,7 @@ struct Funnel {
   long raw = 0, clearing_dropped = 0, explain_visible_dropped = 0, own_shadow_dropped = 0, kept = 0;
   long born = 0, born_front = 0, born_side = 0, confirmed = 0, persistent_dropped = 0,
        persistent_dropped_unconfirmed = 0, expired_unconfirmed = 0;
-  long mismatch_frames = 0, frames = 0;
+  long mismatch_frames = 0, stage_mismatch_frames = 0, frames = 0;
   // Estimates within correct_radius of a hidden (present, untracked) person's surface, per stage.
   long good_unlimited = 0, good_ranged = 0, good_cleared = 0, good_kept = 0;
   long hidden_person_frames = 0;
@@ -203,6 +203,7 @@ int main(int argc, char** argv) {
     cs::Frame f;
     while (episode.next(f)) {
       ++F.frames;
+      const Funnel before = F;  // this frame's stage counts, to check against FrameDiagnostics
       const double time = f.time;
       const double frame_dt = started ? time - last_time : 0.0;
       last_time = time;
@@ -430,11 +431,21 @@ int main(int argc, char** argv) {
       for (const auto& p : fusion.predictions())
         if (!corroborating || p.confirmed) b.push_back(p.id);
       if (a != b) ++F.mismatch_frames;
+      // ... and its stage counts against the real predictor's (FrameDiagnostics).
+      const cp::FrameDiagnostics& dg = real.diagnostics();
+      if (F.recovery - before.recovery != dg.recovery_turns ||
+          F.visible_cause + F.robot_cause - before.visible_cause - before.robot_cause != dg.visible_causes ||
+          F.clearing_dropped - before.clearing_dropped != dg.sector_cleared ||
+          F.explain_visible_dropped - before.explain_visible_dropped != dg.explained_visible ||
+          F.own_shadow_dropped - before.own_shadow_dropped != dg.own_shadow ||
+          F.persistent_dropped - before.persistent_dropped != dg.persistent_cleared)
+        ++F.stage_mismatch_frames;
     }
   }
   std::printf("# %s, %zu episode(s)%s\n\n", path.c_str(), runs.size(),
               robots.empty() ? "" : " (one per --robot pose)");
-  std::printf("frames %ld, replica mismatches %ld frames\n\n", F.frames, F.mismatch_frames);
+  std::printf("frames %ld, replica mismatches %ld frames (outputs), %ld frames (stage counts)\n\n", F.frames,
+              F.mismatch_frames, F.stage_mismatch_frames);
   std::printf("| stage (pipeline order) | count | dropped here |\n|---|---:|---:|\n");
   std::printf("| track-frames windowed | %ld | |\n", F.track_frames);
   std::printf("| trigger fires (track-frames) | %ld | |\n", F.fires);

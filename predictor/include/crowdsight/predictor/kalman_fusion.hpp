@@ -69,7 +69,8 @@ class Fusion {
   void correct(std::span<const Estimate> kept, double now, const PredictorDef& def);
   /// Drops obstacles whose last support is older than retention_s (if enable_decay), caps the count at
   /// max_predictions (oldest support first), and refreshes every cost.
-  void decay(double now, const PredictorDef& def);
+  /// Returns how many obstacles it dropped.
+  std::size_t decay(double now, const PredictorDef& def);
 
   /// Drops every obstacle i with drop[i] != 0 (drop.size() == predictions().size()); order is kept.
   void drop(const std::vector<char>& drop) { erase_if_flagged(drop); }

@@ -20,6 +20,18 @@ struct FrameDiagnostics {
   bool scan_rejected = false;   ///< scan unusable for clearing (empty, bad geometry, wrong size): this
                                 ///< frame's estimates were all dropped (clearing cannot validate them)
   int triggered_tracks = 0;     ///< tracks whose trigger fired this frame
+  /// What each stage removed this frame, in pipeline order (0 while its rule is off), so a caller can say
+  /// why nothing came out. Triggered tracks that yield no estimate:
+  int recovery_turns = 0;  ///< a recovery turn back toward the pre-reaction heading (ignore_recovery)
+  int visible_causes = 0;  ///< a swerve a visible person or the robot explains (explain_*_cause)
+  /// Estimates (of `raw`) that do not reach fusion; raw.size() minus these three is kept.size():
+  int sector_cleared = 0;     ///< the paper's sector clearing, or every estimate of a rejected scan
+  int explained_visible = 0;  ///< in space the robot sees (explain_visible)
+  int own_shadow = 0;         ///< hidden from the LiDAR by their own source person only (explain_own_shadow)
+  /// Fused obstacles:
+  int expired = 0;             ///< dropped by retention or the max_predictions cap
+  int persistent_cleared = 0;  ///< dropped because the current scan sees them (persistent_clearing)
+  int unconfirmed = 0;         ///< held after this frame but not output, not yet corroborated (confirm_min_*)
 };
 
 class Predictor {
