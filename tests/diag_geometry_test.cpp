@@ -1,34 +1,23 @@
 // End-to-end test of the measurement tool crowdsight-diag-geometry (tools/diag/diag_geometry.cpp): its
 // mirror / centre split of the side estimates must agree with how noisy_estimates places them, since
 // predictor/README.md's side_estimates row rests on it.
+#include "cli_util.hpp"
+
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-#include <cstdio>
-#include <cstdlib>
-#include <fstream>
 #include <regex>
-#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
 
 namespace {
 
+using crowdsight::test::run_shell;
+
 const std::string kPaper = std::string(CROWDSIGHT_SOURCE_DIR) + "/scenarios/paper.yaml";
-const std::string kLog = std::string(CROWDSIGHT_BINARY_DIR) + "/tests/diag_geometry_out.txt";
 
-std::string slurp(const std::string& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-int diag(const std::string& args) {
-  const int rc =
-      std::system((std::string(CROWDSIGHT_DIAG_GEOMETRY) + " " + args + " > " + kLog + " 2>&1").c_str());
-  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+crowdsight::test::CliResult diag(const std::string& args) {
+  return run_shell(std::string(CROWDSIGHT_DIAG_GEOMETRY) + " " + args + " 2>&1");
 }
 
 /// (mirror, centre) counts of the side rows, person cause then obstacle cause.
@@ -43,13 +32,15 @@ std::vector<std::pair<long, long>> side_counts(const std::string& out) {
 }  // namespace
 
 TEST(DiagGeometry, SplitsSideEstimatesAsTheyAreMadeAndRejectsBadInput) {
-  ASSERT_EQ(diag(kPaper + " --seeds 2"), 0) << slurp(kLog);
-  const auto both = side_counts(slurp(kLog));
-  ASSERT_EQ(both.size(), 2u) << slurp(kLog);
-  ASSERT_EQ(diag(kPaper + " --seeds 2 --set predictor.side_estimates=turned_away"), 0) << slurp(kLog);
-  const auto away = side_counts(slurp(kLog));
-  ASSERT_EQ(diag(kPaper + " --seeds 2 --set predictor.side_estimates=turn_centre"), 0) << slurp(kLog);
-  const auto centre = side_counts(slurp(kLog));
+  const auto run = [](const std::string& extra) {
+    const auto r = diag(kPaper + " --seeds 2" + extra);
+    EXPECT_EQ(r.exit_code, 0) << r.out;
+    return side_counts(r.out);
+  };
+  const auto both = run("");
+  ASSERT_EQ(both.size(), 2u);
+  const auto away = run(" --set predictor.side_estimates=turned_away");
+  const auto centre = run(" --set predictor.side_estimates=turn_centre");
   ASSERT_EQ(away.size(), 2u);
   ASSERT_EQ(centre.size(), 2u);
   for (int cause = 0; cause < 2; ++cause) {
@@ -63,9 +54,13 @@ TEST(DiagGeometry, SplitsSideEstimatesAsTheyAreMadeAndRejectsBadInput) {
     EXPECT_GT(both[cause].first + both[cause].second, 0) << cause;
   }
   // Bad input: exit 2, what was wrong named.
-  EXPECT_EQ(diag(kPaper + " --seeds 0"), 2);
-  EXPECT_NE(slurp(kLog).find("--seeds"), std::string::npos) << slurp(kLog);
-  EXPECT_EQ(diag(kPaper + " --seeds 1 --set predictor.bogus=1"), 2);
-  EXPECT_NE(slurp(kLog).find("predictor.bogus"), std::string::npos) << slurp(kLog);
-  EXPECT_EQ(diag(std::string(CROWDSIGHT_SOURCE_DIR) + "/no/such.yaml"), 2);
+  const auto zero = diag(kPaper + " --seeds 0");
+  EXPECT_EQ(zero.exit_code, 2);
+  EXPECT_NE(zero.out.find("--seeds"), std::string::npos) << zero.out;
+  const auto key = diag(kPaper + " --seeds 1 --set predictor.bogus=1");
+  EXPECT_EQ(key.exit_code, 2);
+  EXPECT_NE(key.out.find("predictor.bogus: unknown key"), std::string::npos) << key.out;
+  const auto missing = diag(std::string(CROWDSIGHT_SOURCE_DIR) + "/no/such.yaml");
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.out.find("no/such.yaml"), std::string::npos) << missing.out;
 }
