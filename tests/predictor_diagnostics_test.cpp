@@ -20,6 +20,19 @@ cp::Scan ring(float range, int rays = 360) {
   return s;
 }
 
+/// Person 3 at frame k of the walk below (straight, then turning left at 0.2 rad a frame from frame 10).
+cp::Track walker_at(int frame) {
+  const double heading = frame < 10 ? 0.0 : 0.2 * (frame - 10);
+  return {3, {-2.0 + 0.1 * frame, 1.0}, {std::cos(heading), std::sin(heading)}};
+}
+
+/// The scan with a wall 0.8 m to the robot's left (rays 30-149) and nothing else within 3 m.
+cp::Scan wall_scan() {
+  cp::Scan s = ring(3.0f);
+  for (int i = 30; i < 150; ++i) s.ranges[static_cast<std::size_t>(i)] = 0.8f;
+  return s;
+}
+
 /// The README example's walker: person 3 walks +x from (-2, 1) and turns left at 0.2 rad a frame from frame
 /// 10, behind a wall 0.8 m to the robot's left (rays 30-149). With `back`, they turn right again from
 /// frame 20 (back toward their first heading: a recovery). `extra` tracks move with their velocity.
@@ -31,8 +44,7 @@ struct Totals {
 Totals walk(const cp::PredictorDef& def, bool back = false, std::vector<cp::Track> extra = {},
             int frames = 30) {
   cp::Predictor predictor(def);
-  cp::Scan scan = ring(3.0f);
-  for (int i = 30; i < 150; ++i) scan.ranges[static_cast<std::size_t>(i)] = 0.8f;
+  const cp::Scan scan = wall_scan();
   Totals t;
   Eigen::Vector2d pos(-2.0, 1.0);
   for (int frame = 0; frame < frames; ++frame) {
@@ -104,9 +116,7 @@ TEST(FrameDiagnostics, ARejectedScanClearsEveryEstimate) {
   cp::Predictor predictor(cp::PredictorDef::paper());
   long raw = 0;
   for (int frame = 0; frame < 30; ++frame) {
-    const double heading = frame < 10 ? 0.0 : 0.2 * (frame - 10);
-    const std::vector<cp::Track> tracks = {
-        {3, {-2.0 + 0.1 * frame, 1.0}, {std::cos(heading), std::sin(heading)}}};
+    const std::vector<cp::Track> tracks = {walker_at(frame)};
     predictor.update(0.1 * frame, cp::Pose2{0.0, 0.0, 0.0}, tracks, cp::Scan{});  // empty: unusable
     const cp::FrameDiagnostics& d = predictor.diagnostics();
     EXPECT_TRUE(d.scan_rejected);
@@ -122,12 +132,10 @@ TEST(FrameDiagnostics, PersistentClearingAndExpiryCountWhatTheyDrop) {
   cp::PredictorDef def = cp::PredictorDef::paper();
   def.persistent_clearing = true;
   cp::Predictor predictor(def);
-  cp::Scan wall = ring(3.0f);
-  for (int i = 30; i < 150; ++i) wall.ranges[static_cast<std::size_t>(i)] = 0.8f;
+  const cp::Scan wall = wall_scan();
   std::vector<cp::Track> tracks;
   for (int frame = 0; frame < 30; ++frame) {
-    const double heading = frame < 10 ? 0.0 : 0.2 * (frame - 10);
-    tracks = {{3, {-2.0 + 0.1 * frame, 1.0}, {std::cos(heading), std::sin(heading)}}};
+    tracks = {walker_at(frame)};
     predictor.update(0.1 * frame, cp::Pose2{0.0, 0.0, 0.0}, tracks, wall);
   }
   const std::size_t held = predictor.candidates().size();
@@ -142,8 +150,7 @@ TEST(FrameDiagnostics, PersistentClearingAndExpiryCountWhatTheyDrop) {
   // With no tracks, nothing supports them: all expire retention_s after their last support.
   cp::Predictor p2(cp::PredictorDef::paper());
   for (int frame = 0; frame < 30; ++frame) {
-    const double heading = frame < 10 ? 0.0 : 0.2 * (frame - 10);
-    tracks = {{3, {-2.0 + 0.1 * frame, 1.0}, {std::cos(heading), std::sin(heading)}}};
+    tracks = {walker_at(frame)};
     p2.update(0.1 * frame, cp::Pose2{0.0, 0.0, 0.0}, tracks, wall);
   }
   const std::size_t n = p2.candidates().size();
