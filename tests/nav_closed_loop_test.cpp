@@ -5,12 +5,14 @@
 #include <crowdsight/eval/experiment.hpp>
 #include <crowdsight/eval/hashing.hpp>
 #include <crowdsight/eval/navigation.hpp>
+#include <crowdsight/nav/distance_grid.hpp>
 #include <crowdsight/sim/scenario_loader.hpp>
 
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -57,6 +59,49 @@ TEST(NavClosedLoop, OracleNeverWorseThanLidarOnlyWhenTheHiddenPersonWouldHit) {
   EXPECT_LT(oracle.trace.position[48].y(), lidar.trace.position[48].y() - 0.03);
 }
 
+TEST(NavClosedLoop, MemoryLayerMarksWhatTheLidarHitsNowAndRemembersIt) {
+  const eval::Experiment ex = eval::load_experiment(kHidden);
+  const auto def = eval::planner_def_for(ex.scenario);
+  long checked = 0, remembered = 0;
+  std::vector<Eigen::Vector2d> returns, earlier;
+  const eval::NavObserver observer = [&](const eval::NavFrameView& v) {
+    ASSERT_NE(v.layer, nullptr);
+    const predictor::Costmap& m = *v.layer;
+    const auto cell = [&](const Eigen::Vector2d& p) -> int {
+      const int c = static_cast<int>(std::floor((p.x() - m.def.origin_x) / m.def.resolution));
+      const int r = static_cast<int>(std::floor((p.y() - m.def.origin_y) / m.def.resolution));
+      return c < 0 || r < 0 || c >= m.def.width || r >= m.def.height ? -1 : r * m.def.width + c;
+    };
+    // A return of this frame lies in a 0.2 m memory cell hit now: age 0, cost round(254 (1 - 0 / 5)) = 254.
+    // The 0.1 m layer samples the memory at its cell centres, and every 0.2 m square holds some of them,
+    // all within 0.2 sqrt(2) < 0.3 m of the return: the highest of those is 254.
+    nav::scan_points(v.frame.robot, v.frame.lidar.scan, returns);
+    for (const auto& p : returns) {
+      if (cell(p + Eigen::Vector2d(-0.3, -0.3)) < 0 || cell(p + Eigen::Vector2d(0.3, 0.3)) < 0) continue;
+      std::uint8_t best = 0;
+      for (double dx = -0.3; dx <= 0.3 + 1e-9; dx += 0.05)
+        for (double dy = -0.3; dy <= 0.3 + 1e-9; dy += 0.05) {
+          const Eigen::Vector2d q = p + Eigen::Vector2d(dx, dy);
+          const int i = cell(q);
+          const double cx = m.def.origin_x + (i % m.def.width + 0.5) * m.def.resolution;
+          const double cy = m.def.origin_y + (i / m.def.width + 0.5) * m.def.resolution;
+          if (std::hypot(cx - p.x(), cy - p.y()) <= 0.3)
+            best = std::max(best, m.cells[static_cast<std::size_t>(i)]);
+        }
+      EXPECT_EQ(best, predictor::kCostLethal) << p.transpose();
+      ++checked;
+    }
+    // Returns of up to 1 s ago are still marked unless a ray has passed through them since: the memory the
+    // planner gets beyond the current scan.
+    for (const auto& p : earlier)
+      if (const int i = cell(p); i >= 0 && m.cells[static_cast<std::size_t>(i)] > 0) ++remembered;
+    if (v.path.size() % 10 == 0) earlier = returns;
+  };
+  eval::run_nav_episode(ex, 0, eval::NavVariant::Memory, def, &observer);
+  EXPECT_GT(checked, 100);
+  EXPECT_GT(remembered, 0);
+}
+
 TEST(NavClosedLoop, EpisodesAreDeterministicForAnyThreadCount) {
   const eval::Experiment ex =
       eval::load_experiment(std::string(CROWDSIGHT_SOURCE_DIR) + "/scenarios/nav_doorway.yaml");
@@ -79,10 +124,11 @@ TEST(NavClosedLoop, BatchWritesNavigationOutputs) {
   EXPECT_NE(md.find("| success |"), std::string::npos);
   EXPECT_NE(md.find("predictor − lidar_only"), std::string::npos);
   EXPECT_NE(md.find("oracle − lidar_only"), std::string::npos);
-  for (const char* k : {"\"navigation\"", "\"lidar_only\"", "\"predictor\"", "\"oracle\"", "\"success_rate\"",
-                        "\"collision_rate\"", "\"time_to_goal_s\"", "\"path_length_m\"",
+  for (const char* k : {"\"navigation\"", "\"lidar_only\"", "\"predictor\"", "\"oracle\"", "\"memory\"",
+                        "\"success_rate\"", "\"collision_rate\"", "\"time_to_goal_s\"", "\"path_length_m\"",
                         "\"min_person_distance_m\"", "\"surprises_per_run\"", "\"freezing_s\"", "\"ci95\"",
-                        "\"paired_predictor_minus_lidar_only\"", "\"paired_oracle_minus_lidar_only\""})
+                        "\"paired_predictor_minus_lidar_only\"", "\"paired_oracle_minus_lidar_only\"",
+                        "\"paired_memory_minus_lidar_only\"", "\"paired_predictor_minus_memory\""})
     EXPECT_NE(js.find(k), std::string::npos) << k;
   EXPECT_NE(slurp(out + "/navigation.csv").find("seed,variant,success"), std::string::npos);
 }

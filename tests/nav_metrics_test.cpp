@@ -137,7 +137,7 @@ EpisodeMetrics outcome(bool collision, std::optional<double> time_to_goal) {
 
 TEST(NavMetrics, PairedOracleMinusLidarOnlyIsPerSeedWithItsOwnBootstrapStream) {
   // Three seeds. lidar_only: collides on 0 and 1, reaches the goal on 2 in 20 s. oracle: reaches on 0
-  // (18 s) and 2 (21 s), collides on 1. predictor: lidar_only's episodes.
+  // (18 s) and 2 (21 s), collides on 1. predictor: lidar_only's episodes; memory: the oracle's.
   NavResults r;
   r.seeds = {0, 1, 2};
   const EpisodeMetrics lidar[] = {outcome(true, {}), outcome(true, {}), outcome(false, 20.0)};
@@ -149,6 +149,7 @@ TEST(NavMetrics, PairedOracleMinusLidarOnlyIsPerSeedWithItsOwnBootstrapStream) {
     r.episodes[static_cast<int>(NavVariant::LidarOnly)].push_back(l);
     r.episodes[static_cast<int>(NavVariant::Predictor)].push_back(l);
     r.episodes[static_cast<int>(NavVariant::Oracle)].push_back(o);
+    r.episodes[static_cast<int>(NavVariant::Memory)].push_back(o);
   }
   const auto j = nlohmann::json::parse(navigation_json(r));
   const auto& d = j.at("paired_oracle_minus_lidar_only");
@@ -168,19 +169,33 @@ TEST(NavMetrics, PairedOracleMinusLidarOnlyIsPerSeedWithItsOwnBootstrapStream) {
   EXPECT_EQ(d.at("time_to_goal_s").at("n"), 1);
   // Success: d = (+1, 0, 0).
   EXPECT_NEAR(d.at("success_rate").at("mean").get<double>(), 1.0 / 3.0, 1e-6);
-  // The predictor's pair is next to it and is 0 (its episodes are lidar_only's).
+  // The predictor's pair is next to it and is 0 (its episodes are lidar_only's); the memory's is computed
+  // from the memory's own episodes (here the oracle's).
   EXPECT_EQ(j.at("paired_predictor_minus_lidar_only").at("collision_rate").at("mean"), 0);
-  // navigation.md: both paired columns, the oracle's last.
+  EXPECT_EQ(j.at("paired_memory_minus_lidar_only"), d);
+  // predictor − memory = lidar_only − oracle here: collision d = (+1, 0, 0), its CI the mirror of the
+  // oracle's.
+  EXPECT_NEAR(j.at("paired_predictor_minus_memory").at("collision_rate").at("mean").get<double>(), 1.0 / 3.0,
+              1e-6);
+  EXPECT_EQ(j.at("paired_predictor_minus_memory").at("collision_rate").at("ci95"),
+            nlohmann::json::array({0, 1}));
+  // navigation.md: the four paired columns, predictor, oracle and memory against lidar_only, then predictor
+  // against memory.
   const std::string md = navigation_markdown(r, "tiny");
-  EXPECT_NE(
-      md.find(
-          "| predictor − lidar_only (paired) | oracle − lidar_only (paired) |\n|---|---|---|---|---|---|\n"),
-      std::string::npos)
+  EXPECT_NE(md.find("| predictor − lidar_only (paired) | oracle − lidar_only (paired) | memory − lidar_only "
+                    "(paired) | predictor − memory (paired) |\n|---|---|---|---|---|---|---|---|---|\n"),
+            std::string::npos)
       << md;
   EXPECT_NE(md.find("| time to goal (s) | 20.000 [20.000, 20.000] | 20.000 [20.000, 20.000] | 19.500 "),
             std::string::npos)
       << md;
-  EXPECT_NE(md.find("| 0.000 [0.000, 0.000] | 1.000 [1.000, 1.000] |\n"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 0.000 [0.000, 0.000] | 1.000 [1.000, 1.000] | 1.000 [1.000, 1.000] | -1.000 [-1.000, "
+                    "-1.000] |\n"),
+            std::string::npos)
+      << md;
   EXPECT_NE(md.find("| collision |"), std::string::npos);
-  EXPECT_NE(md.find("| -0.333 [-1.000, 0.000] |\n| collision (person)"), std::string::npos) << md;
+  EXPECT_NE(md.find("| -0.333 [-1.000, 0.000] | -0.333 [-1.000, 0.000] | 0.333 [0.000, 1.000] |\n| collision "
+                    "(person)"),
+            std::string::npos)
+      << md;
 }

@@ -191,7 +191,7 @@ int run(const RunOptions& opt) {
     if (variant < 0)
       throw sim::InputError(
           sim::Diagnostic{"--nav-variant", 0, "nav-variant",
-                          "expected lidar_only, predictor or oracle, got '" + opt.nav_variant + "'"});
+                          "expected lidar_only, predictor, oracle or memory, got '" + opt.nav_variant + "'"});
     const eval::NavObserver observer = [&](const eval::NavFrameView& view) {
       if (recorder) {
         eval::NavOverlay o;
@@ -272,7 +272,7 @@ void add_run(CLI::App& app) {
   cmd->add_flag("--frames", opt->frames, "Also write every frame as DIR/frames/frame_NNNNNN.png (1920x1080)");
   cmd->add_flag("--no-progress", opt->no_progress, "With --video/--frames: no progress line on stderr");
   cmd->add_option("--nav-variant", opt->nav_variant,
-                  "Scenario with a robot goal: the planner that drives it (lidar_only, predictor, oracle)")
+                  "Scenario with a robot goal: the planner that drives it (lidar_only, predictor, oracle, memory)")
       ->capture_default_str();
   cmd->add_flag("--costmap", opt->costmap,
                 "Draw the predictions' costmap as a translucent layer in video/frames");

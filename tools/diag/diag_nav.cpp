@@ -1,6 +1,6 @@
 // crowdsight-diag-nav: what are the closed-loop navigation benchmark's collisions? (issue 12)
 //
-//   crowdsight-diag-nav SCENARIO --seeds N [--first-seed K] --variant lidar_only|predictor|oracle
+//   crowdsight-diag-nav SCENARIO --seeds N [--first-seed K] --variant lidar_only|predictor|oracle|memory
 //                       [--set KEY=VALUE ...]
 //
 // Runs the navigation episode of one variant on seeds K..K+N-1 exactly as `crowdsight batch` does

@@ -20,9 +20,10 @@ namespace fs = std::filesystem;
 namespace {
 
 const cv::Scalar kInk = draw::rgb(30, 33, 38);
-const std::array<const char*, 3> kVariants{"lidar_only", "predictor", "oracle"};
-const std::array<cv::Scalar, 3> kColours{draw::rgb(120, 120, 120), draw::rgb(40, 110, 200),
-                                         draw::rgb(60, 160, 90)};
+const std::array<const char*, 4> kVariants{"lidar_only", "predictor", "oracle", "memory"};
+constexpr int kN = static_cast<int>(kVariants.size());
+const std::array<cv::Scalar, 4> kColours{draw::rgb(120, 120, 120), draw::rgb(40, 110, 200),
+                                         draw::rgb(60, 160, 90), draw::rgb(200, 140, 40)};
 
 struct MetricRow {
   const char* key;
@@ -69,7 +70,7 @@ std::string bars(const fs::path& dir, const data::Json& nav) {
                               {"time_to_goal_s", "time to goal (s)", 1}};
   const int W = 1600, H = 520;
   plot::Figure f(W, H, "Navigation: mean per variant with 95 % bootstrap CIs over seeds",
-                 "grey lidar_only, blue predictor, green oracle");
+                 "grey lidar_only, blue predictor, green oracle, orange memory");
   const int pw = (W - 40) / 4;
   for (int k = 0; k < 4; ++k) {
     double ymax = 0.0;
@@ -80,9 +81,10 @@ std::string bars(const fs::path& dir, const data::Json& nav) {
       }
     const auto yt = plot::nice_ticks(0, std::max(ymax * 1.1, 1e-3), 5);
     const plot::Axes a =
-        f.axes(cv::Rect(20 + k * pw, f.top(), pw - 10, H - f.top() - 10), -0.5, 2.5, 0, yt.back());
-    f.frame(a, "", panels[k].label, {0, 1, 2}, yt, {"lidar_only", "predictor", "oracle"}, panels[k].label);
-    for (int i = 0; i < 3; ++i) {
+        f.axes(cv::Rect(20 + k * pw, f.top(), pw - 10, H - f.top() - 10), -0.5, kN - 0.5, 0, yt.back());
+    f.frame(a, "", panels[k].label, {0, 1, 2, 3}, yt, {"lidar_only", "predictor", "oracle", "memory"},
+            panels[k].label);
+    for (int i = 0; i < kN; ++i) {
       const data::Json* j = nav.get(kVariants[static_cast<std::size_t>(i)]);
       if (!j) continue;
       const auto m = j->number(panels[k].key);
@@ -118,10 +120,11 @@ std::string overlays(const fs::path& dir, const sim::Scenario& sc, std::uint64_t
       "of seed " +
           std::to_string(first_seed));
   const double wx = sc.bounds.max.x() - sc.bounds.min.x(), wy = sc.bounds.max.y() - sc.bounds.min.y();
-  const int pw = W / 3 - 20, ph = H - f.top() - 40;
+  const int pw = W / kN - 20, ph = H - f.top() - 40;
   const double scale = std::min(pw / wx, ph / wy);
-  for (int i = 0; i < 3; ++i) {
-    const double ox = 10 + i * (W / 3) + 0.5 * (pw - scale * wx), oy = f.top() + 30 + 0.5 * (ph - scale * wy);
+  for (int i = 0; i < kN; ++i) {
+    const double ox = 10 + i * (W / kN) + 0.5 * (pw - scale * wx),
+                 oy = f.top() + 30 + 0.5 * (ph - scale * wy);
     auto px = [&](double x, double y) {
       return cv::Point2d(ox + (x - sc.bounds.min.x()) * scale, oy + (sc.bounds.max.y() - y) * scale);
     };
@@ -175,7 +178,9 @@ std::string navigation_html(const fs::path& dir, const data::Json& s, const sim:
   for (const char* v : kVariants) h << "<th>" << v << "</th>";
   const std::pair<const char*, const char*> kPaired[] = {
       {"paired_predictor_minus_lidar_only", "predictor &minus; lidar_only (paired)"},
-      {"paired_oracle_minus_lidar_only", "oracle &minus; lidar_only (paired)"}};
+      {"paired_oracle_minus_lidar_only", "oracle &minus; lidar_only (paired)"},
+      {"paired_memory_minus_lidar_only", "memory &minus; lidar_only (paired)"},
+      {"paired_predictor_minus_memory", "predictor &minus; memory (paired)"}};
   for (const auto& [key, heading] : kPaired) h << "<th>" << heading << "</th>";
   h << "</tr></thead><tbody>\n";
   for (const auto& r : kRows) {

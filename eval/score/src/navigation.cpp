@@ -1,3 +1,4 @@
+#include <crowdsight/eval/baseline.hpp>
 #include <crowdsight/eval/hashing.hpp>
 #include <crowdsight/eval/navigation.hpp>
 #include <crowdsight/predictor/predictor.hpp>
@@ -119,21 +120,27 @@ std::vector<std::optional<double>> column(const std::vector<NavEpisodeResult>& e
   return v;
 }
 
-/// The paired differences reported (eval/README.md, Navigation): variant − lidar_only, per seed.
+/// The paired differences reported (eval/README.md, Navigation): variant − base, per seed.
 struct PairedDef {
-  NavVariant variant;
+  NavVariant variant, base;
   const char* json_key;
   const char* heading;
 };
 const PairedDef kPaired[] = {
-    {NavVariant::Predictor, "paired_predictor_minus_lidar_only", "predictor − lidar_only (paired)"},
-    {NavVariant::Oracle, "paired_oracle_minus_lidar_only", "oracle − lidar_only (paired)"},
+    {NavVariant::Predictor, NavVariant::LidarOnly, "paired_predictor_minus_lidar_only",
+     "predictor − lidar_only (paired)"},
+    {NavVariant::Oracle, NavVariant::LidarOnly, "paired_oracle_minus_lidar_only",
+     "oracle − lidar_only (paired)"},
+    {NavVariant::Memory, NavVariant::LidarOnly, "paired_memory_minus_lidar_only",
+     "memory − lidar_only (paired)"},
+    {NavVariant::Predictor, NavVariant::Memory, "paired_predictor_minus_memory",
+     "predictor − memory (paired)"},
 };
 
-/// Per seed m_variant(s) − m_lidar_only(s); no value where either has none.
-std::vector<std::optional<double>> paired(const NavResults& r, const MetricDef& md, NavVariant variant) {
-  const auto a = column(r.episodes[static_cast<int>(variant)], md);
-  const auto b = column(r.episodes[static_cast<int>(NavVariant::LidarOnly)], md);
+/// Per seed m_variant(s) − m_base(s); no value where either has none.
+std::vector<std::optional<double>> paired(const NavResults& r, const MetricDef& md, const PairedDef& pd) {
+  const auto a = column(r.episodes[static_cast<int>(pd.variant)], md);
+  const auto b = column(r.episodes[static_cast<int>(pd.base)], md);
   std::vector<std::optional<double>> d(a.size());
   for (std::size_t i = 0; i < a.size(); ++i)
     if (a[i] && b[i]) d[i] = *a[i] - *b[i];
@@ -240,6 +247,7 @@ NavEpisodeResult run_nav_episode(const Experiment& ex, std::uint64_t seed, NavVa
   std::vector<Vec2> returns;
   std::vector<Sighting> seen;
   predictor::Costmap layer;
+  LidarMemoryBaseline memory(sc.bounds, sc.lidar.range_max);  // variant memory (eval/README.md section 6)
   const double R = sc.robot.radius;
   const auto& obstacles = ep.world().obstacles();
   const nav::GoalField route = route_for(sc, obstacles);
@@ -286,6 +294,11 @@ NavEpisodeResult run_nav_episode(const Experiment& ex, std::uint64_t seed, NavVa
       lp = &layer;
     } else if (variant == NavVariant::Oracle) {
       layer = oracle_layer(f, obstacles, layer_def_at(ex.costmap, f.robot));
+      lp = &layer;
+    } else if (variant == NavVariant::Memory) {
+      memory.update(f.time, f.robot, f.lidar.scan);
+      layer.def = layer_def_at(ex.costmap, f.robot);
+      memory.scores(layer.def, f.time, layer.cells);
       lp = &layer;
     }
     nav::scan_points(f.robot, f.lidar.scan, returns);
@@ -345,7 +358,7 @@ nlohmann::ordered_json navigation_object(const NavResults& r) {
   for (const auto& pd : kPaired) {
     Json diff = Json::object();
     for (const auto& md : kMetrics) {
-      const NavEstimate e = bootstrap_mean(paired(r, md, pd.variant));  // the RNG restarts per call
+      const NavEstimate e = bootstrap_mean(paired(r, md, pd));  // the RNG restarts per call
       diff[md.name] = Json{{"mean", num(e.mean)}, {"ci95", Json::array({num(e.lo), num(e.hi)})}, {"n", e.n}};
     }
     o[pd.json_key] = std::move(diff);
@@ -453,7 +466,7 @@ std::string navigation_markdown(const NavResults& r, const std::string& name) {
     s += "| " + std::string(md.label) + " |";
     for (int v = 0; v < kNavVariantCount; ++v)
       s += " " + cell(bootstrap_mean(column(r.episodes[static_cast<std::size_t>(v)], md))) + " |";
-    for (const auto& pd : kPaired) s += " " + cell(bootstrap_mean(paired(r, md, pd.variant))) + " |";
+    for (const auto& pd : kPaired) s += " " + cell(bootstrap_mean(paired(r, md, pd))) + " |";
     s += "\n";
   }
   return s;

@@ -1,6 +1,6 @@
 // The closed-loop navigation benchmark (issue 12): a robot drives from robot.start to robot.goal with the
-// local planner of crowdsight::nav, once per seed and variant (lidar_only, predictor, oracle), scored by
-// the metrics of nav_metrics.hpp. Protocol: eval/README.md "Navigation".
+// local planner of crowdsight::nav, once per seed and variant (lidar_only, predictor, oracle, memory),
+// scored by the metrics of nav_metrics.hpp. Protocol: eval/README.md "Navigation".
 #pragma once
 
 #include <crowdsight/eval/experiment.hpp>
@@ -20,10 +20,11 @@
 
 namespace crowdsight::eval {
 
-enum class NavVariant { LidarOnly = 0, Predictor = 1, Oracle = 2 };
-inline constexpr int kNavVariantCount = 3;
+/// The layer the planner gets (eval/README.md, Navigation → Variants). Memory = the LiDAR-memory baseline.
+enum class NavVariant { LidarOnly = 0, Predictor = 1, Oracle = 2, Memory = 3 };
+inline constexpr int kNavVariantCount = 4;
 inline constexpr std::array<std::string_view, kNavVariantCount> kNavVariantNames{"lidar_only", "predictor",
-                                                                                 "oracle"};
+                                                                                 "oracle", "memory"};
 
 /// The planner settings for a scenario: the robot's limits and the LiDAR period, default weights.
 nav::PlannerDef planner_def_for(const sim::Scenario& scenario);
@@ -72,7 +73,7 @@ NavResults run_navigation(const Experiment& experiment, const std::vector<std::u
                           const nav::PlannerDef& def);
 
 /// Version of the per-seed navigation file (DIR/seeds/nav_<seed>.txt of a batch).
-inline constexpr int kNavSeedFormatVersion = 1;
+inline constexpr int kNavSeedFormatVersion = 2;  // 2: the memory variant
 
 /// The episodes of seed r.seeds[i], every variant, as the text of its navigation file: what `merge`
 /// needs to write the navigation outputs exactly as one run would (metrics, contact id, touches and the
