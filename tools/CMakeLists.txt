@@ -23,33 +23,17 @@ endif()
 # `cmake --install` installs the CLI too (component crowdsight_cli; the library is crowdsight_predictor).
 install(TARGETS crowdsight RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT crowdsight_cli)
 
-# The measurement tools (not part of the protocol; off in the asan preset, which only runs the suite).
+# The measurement tools (not part of the protocol; off in the asan preset, which only runs the suite), one
+# source each in tools/diag/ sharing diag_options.hpp:
+#   incorrect - where the wrong predictions come from (issue 11)
+#   triggers  - where the turning-angle triggers go, stage by stage, on a scenario or a replay (issue 11, ETH)
+#   fusion    - why fusion loses hidden-space AP and recall (issue 11)
+#   geometry  - where kept estimates land relative to the true cause of the swerve (issue 11)
+#   nav       - who, when and how the navigation benchmark's robot collides (issue 12)
 if(CROWDSIGHT_BUILD_DIAG)
-  # Measurement tool (issue 11): where the wrong predictions come from (tools/diag/diag_incorrect.cpp).
-  add_executable(crowdsight-diag-incorrect diag/diag_incorrect.cpp)
-  target_link_libraries(crowdsight-diag-incorrect PRIVATE crowdsight::eval crowdsight::sim crowdsight::predictor
-                        CLI11::CLI11 crowdsight_warnings)
-
-  # Measurement tool (issue 11, ETH): where the turning-angle triggers go, stage by stage, on a simulated
-  # scenario or a replay (tools/diag/diag_triggers.cpp).
-  add_executable(crowdsight-diag-triggers diag/diag_triggers.cpp)
-  target_link_libraries(crowdsight-diag-triggers PRIVATE crowdsight::eval crowdsight::sim crowdsight::predictor
-                        CLI11::CLI11 crowdsight_warnings)
-
-  # Measurement tool (issue 11): why fusion loses hidden-space AP and recall (tools/diag/diag_fusion.cpp).
-  add_executable(crowdsight-diag-fusion diag/diag_fusion.cpp)
-  target_link_libraries(crowdsight-diag-fusion PRIVATE crowdsight::eval crowdsight::sim crowdsight::predictor
-                        CLI11::CLI11 crowdsight_warnings)
-
-  # Measurement tool (issue 11): where kept estimates land relative to the true cause of the swerve
-  # (tools/diag/diag_geometry.cpp).
-  add_executable(crowdsight-diag-geometry diag/diag_geometry.cpp)
-  target_link_libraries(crowdsight-diag-geometry PRIVATE crowdsight::eval crowdsight::sim crowdsight::predictor
-                        CLI11::CLI11 crowdsight_warnings)
-
-  # Measurement tool (issue 12): who, when and how the navigation benchmark's robot collides
-  # (tools/diag/diag_nav.cpp).
-  add_executable(crowdsight-diag-nav diag/diag_nav.cpp)
-  target_link_libraries(crowdsight-diag-nav PRIVATE crowdsight::eval crowdsight::sim crowdsight::predictor
-                        CLI11::CLI11 crowdsight_warnings)
+  foreach(tool incorrect triggers fusion geometry nav)
+    add_executable(crowdsight-diag-${tool} diag/diag_${tool}.cpp)
+    target_link_libraries(crowdsight-diag-${tool} PRIVATE crowdsight::eval crowdsight::sim crowdsight::predictor
+                          CLI11::CLI11 crowdsight_warnings)
+  endforeach()
 endif()

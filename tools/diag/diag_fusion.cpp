@@ -28,6 +28,7 @@
 #include <optional>
 #include <string>
 #include <unordered_map>
+#include <variant>
 #include <vector>
 
 namespace ce = crowdsight::eval;
@@ -57,17 +58,13 @@ int main(int argc, char** argv) {
   CLI::App app{"Why does fusion lose AP and recall? (a measurement tool, issue 11)"};
   crowdsight::diag::ScenarioOptions opt;
   crowdsight::diag::add_scenario_options(app, opt, "scenario YAML", "number of seeds");
-  if (const auto rc = crowdsight::diag::parse(app, argc, argv)) return *rc;
-  const std::optional<ce::Experiment> loaded = crowdsight::diag::load(opt);
-  if (!loaded) return 2;
-  const ce::Experiment& ex = *loaded;
-  const std::string& path = opt.path;
-  const int seeds = opt.seeds;
-  const std::uint64_t first_seed = opt.first_seed;
+  const auto loaded = crowdsight::diag::start(app, argc, argv, opt);
+  if (const int* rc = std::get_if<int>(&loaded)) return *rc;
+  const ce::Experiment& ex = std::get<ce::Experiment>(loaded);
   const ce::EvalDef& edef = ex.eval;
   const cp::PredictorDef& def = ex.predictor;
-  for (int k = 0; k < seeds; ++k) {
-    const std::uint64_t seed = first_seed + static_cast<std::uint64_t>(k);
+  for (int k = 0; k < opt.seeds; ++k) {
+    const std::uint64_t seed = opt.seed(k);
     cs::Episode episode(ex.scenario, seed);
     const auto& obstacles = episode.world().obstacles();
     cp::Predictor predictor(def);
@@ -165,9 +162,8 @@ int main(int argc, char** argv) {
       prev.assign(cand.begin(), cand.end());
     }
   }
-  std::printf("# %s, seeds %llu-%llu\n\n| row | n | mean |\n|---|---:|---:|\n", path.c_str(),
-              static_cast<unsigned long long>(first_seed),
-              static_cast<unsigned long long>(first_seed + static_cast<std::uint64_t>(seeds) - 1));
+  std::printf("# %s, %s\n\n| row | n | mean |\n|---|---:|---:|\n", opt.path.c_str(),
+              opt.seed_range().c_str());
   for (const auto& [key, a] : rows) std::printf("| %s | %.0f | %.4f |\n", key.c_str(), a.n, a.mean());
   return 0;
 }

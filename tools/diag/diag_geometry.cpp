@@ -28,6 +28,7 @@
 #include <cstdio>
 #include <optional>
 #include <unordered_map>
+#include <variant>
 #include <vector>
 
 namespace ce = crowdsight::eval;
@@ -72,15 +73,14 @@ int main(int argc, char** argv) {
   CLI::App app{"Where do kept estimates land relative to the true cause? (a measurement tool, issue 11)"};
   crowdsight::diag::ScenarioOptions opt;
   crowdsight::diag::add_scenario_options(app, opt, "scenario YAML", "number of seeds");
-  if (const auto rc = crowdsight::diag::parse(app, argc, argv)) return *rc;
-  const std::optional<ce::Experiment> loaded = crowdsight::diag::load(opt);
-  if (!loaded) return 2;
-  const ce::Experiment& ex = *loaded;
+  const auto loaded = crowdsight::diag::start(app, argc, argv, opt);
+  if (const int* rc = std::get_if<int>(&loaded)) return *rc;
+  const ce::Experiment& ex = std::get<ce::Experiment>(loaded);
   const double radius = ex.eval.correct_radius;
   Stats by_kind[2][2];  // [front/side][person/obstacle cause]
   long no_cause[2] = {};
   for (int k = 0; k < opt.seeds; ++k) {
-    cs::Episode episode(ex.scenario, opt.first_seed + static_cast<std::uint64_t>(k));
+    cs::Episode episode(ex.scenario, opt.seed(k));
     const auto& obstacles = episode.world().obstacles();
     cp::Predictor predictor(ex.predictor);
     std::unordered_map<int, Cause> last;  // per person, the latest reaction
@@ -162,9 +162,8 @@ int main(int argc, char** argv) {
       }
     }
   }
-  std::printf("# %s, seeds %llu-%llu: kept estimates against the cause the simulator names\n\n",
-              opt.path.c_str(), static_cast<unsigned long long>(opt.first_seed),
-              static_cast<unsigned long long>(opt.first_seed + static_cast<std::uint64_t>(opt.seeds) - 1));
+  std::printf("# %s, %s: kept estimates against the cause the simulator names\n\n", opt.path.c_str(),
+              opt.seed_range().c_str());
   std::printf("no person/obstacle cause in the window: front %ld, side %ld\n\n", no_cause[0], no_cause[1]);
   std::printf(
       "| kind | cause | n | |est - person| median (p25-p75) | cause surface from person median | "

@@ -34,6 +34,7 @@
 #include <numbers>
 #include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
 namespace ce = crowdsight::eval;
@@ -75,16 +76,12 @@ int main(int argc, char** argv) {
       ->required()
       ->check(
           CLI::IsMember(std::vector<std::string>(ce::kNavVariantNames.begin(), ce::kNavVariantNames.end())));
-  if (const auto rc = crowdsight::diag::parse(app, argc, argv)) return *rc;
-  const std::optional<ce::Experiment> loaded = crowdsight::diag::load(opt);
-  if (!loaded) return 2;
-  const ce::Experiment& ex = *loaded;
-  const std::string& path = opt.path;
-  const int seeds = opt.seeds;
-  const std::uint64_t first_seed = opt.first_seed;
+  const auto loaded = crowdsight::diag::start(app, argc, argv, opt);
+  if (const int* rc = std::get_if<int>(&loaded)) return *rc;
+  const ce::Experiment& ex = std::get<ce::Experiment>(loaded);
   if (!ex.scenario.robot.has_goal) {
     std::fprintf(stderr, "%s: robot: goal: missing; the navigation benchmark needs a robot goal\n",
-                 path.c_str());
+                 opt.path.c_str());
     return 2;
   }
   const auto variant = static_cast<ce::NavVariant>(
@@ -96,11 +93,10 @@ int main(int argc, char** argv) {
   int collisions = 0, with_person = 0, reached = 0, early = 0;
   std::vector<double> tracked_runs;
   Range bearing, closing, v_cmd;
-  std::printf("%s, variant %s, seeds %llu-%llu\n", ex.scenario.name.c_str(), variant_name.c_str(),
-              static_cast<unsigned long long>(first_seed),
-              static_cast<unsigned long long>(first_seed + static_cast<std::uint64_t>(seeds) - 1));
-  for (int n = 0; n < seeds; ++n) {
-    const std::uint64_t seed = first_seed + static_cast<std::uint64_t>(n);
+  std::printf("%s, variant %s, %s\n", ex.scenario.name.c_str(), variant_name.c_str(),
+              opt.seed_range().c_str());
+  for (int n = 0; n < opt.seeds; ++n) {
+    const std::uint64_t seed = opt.seed(n);
     std::vector<FrameRow> rows;
     ce::NavObserver obs = [&](const ce::NavFrameView& fv) {
       const cs::Frame& f = fv.frame;
@@ -166,7 +162,7 @@ int main(int argc, char** argv) {
   std::printf(
       "collisions %d / %d (person %d, obstacle %d), reached %d, timeout %d; person contacts first "
       "tracked < %.0f s before (or never): %d",
-      collisions, seeds, with_person, collisions - with_person, reached, seeds - reached - collisions,
+      collisions, opt.seeds, with_person, collisions - with_person, reached, opt.seeds - reached - collisions,
       kEarlyTracked, early);
   if (!tracked_runs.empty())
     std::printf(

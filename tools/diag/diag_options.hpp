@@ -12,6 +12,7 @@
 #include <exception>
 #include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
 namespace crowdsight::diag {
@@ -22,6 +23,13 @@ struct ScenarioOptions {
   std::uint64_t first_seed = 0;         ///< first seed
   std::vector<std::string> sets;        ///< KEY=VALUE overrides, as in crowdsight batch
   CLI::Option* seeds_option = nullptr;  ///< --seeds, for a tool that requires it
+
+  /// The k-th seed of the run (0 <= k < seeds).
+  std::uint64_t seed(int k) const { return first_seed + static_cast<std::uint64_t>(k); }
+  /// "seeds S-E", for the tools' report headings.
+  std::string seed_range() const {
+    return "seeds " + std::to_string(first_seed) + "-" + std::to_string(seed(seeds - 1));
+  }
 };
 
 inline void add_scenario_options(CLI::App& app, ScenarioOptions& o,
@@ -53,6 +61,16 @@ inline std::optional<eval::Experiment> load(const ScenarioOptions& o) {
     std::fprintf(stderr, "%s\n", e.what());
     return std::nullopt;
   }
+}
+
+/// Parses the command line and loads the scenario: the experiment, or the exit code to return (0 after
+/// --help, 2 for a bad option or bad input, the message printed).
+inline std::variant<int, eval::Experiment> start(CLI::App& app, int argc, char** argv,
+                                                 const ScenarioOptions& o) {
+  if (const auto rc = parse(app, argc, argv)) return *rc;
+  std::optional<eval::Experiment> ex = load(o);
+  if (!ex) return 2;
+  return std::move(*ex);
 }
 
 }  // namespace crowdsight::diag

@@ -41,6 +41,7 @@
 #include <sstream>
 #include <string>
 #include <unordered_map>
+#include <variant>
 #include <vector>
 
 namespace ce = crowdsight::eval;
@@ -137,13 +138,9 @@ int main(int argc, char** argv) {
   crowdsight::diag::add_scenario_options(app, opt, "scenario YAML (simulated, or with a dataset: section)",
                                          "number of seeds (simulated scenarios)");
   app.add_option("--robot", robots, "replay: robot pose X,Y,YAW_DEG (repeatable; one episode each)");
-  if (const auto rc = crowdsight::diag::parse(app, argc, argv)) return *rc;
-  const std::optional<ce::Experiment> loaded = crowdsight::diag::load(opt);
-  if (!loaded) return 2;
-  const ce::Experiment& ex = *loaded;
-  const std::string& path = opt.path;
-  const int seeds = opt.seeds;
-  const std::uint64_t first_seed = opt.first_seed;
+  const auto loaded = crowdsight::diag::start(app, argc, argv, opt);
+  if (const int* rc = std::get_if<int>(&loaded)) return *rc;
+  const ce::Experiment& ex = std::get<ce::Experiment>(loaded);
   std::vector<cs::Scenario> runs;
   std::vector<std::uint64_t> run_seeds;
   if (!robots.empty()) {
@@ -172,9 +169,9 @@ int main(int argc, char** argv) {
       run_seeds.push_back(k);
     }
   } else {
-    for (int k = 0; k < seeds; ++k) {
+    for (int k = 0; k < opt.seeds; ++k) {
       runs.push_back(ex.scenario);
-      run_seeds.push_back(first_seed + static_cast<std::uint64_t>(k));
+      run_seeds.push_back(opt.seed(k));
     }
   }
   const cp::PredictorDef& def = ex.predictor;
@@ -442,7 +439,7 @@ int main(int argc, char** argv) {
         ++F.stage_mismatch_frames;
     }
   }
-  std::printf("# %s, %zu episode(s)%s\n\n", path.c_str(), runs.size(),
+  std::printf("# %s, %zu episode(s)%s\n\n", opt.path.c_str(), runs.size(),
               robots.empty() ? "" : " (one per --robot pose)");
   std::printf("frames %ld, replica mismatches %ld frames (outputs), %ld frames (stage counts)\n\n", F.frames,
               F.mismatch_frames, F.stage_mismatch_frames);
