@@ -62,21 +62,22 @@ Totals walk(const cp::PredictorDef& def, bool back = false, std::vector<cp::Trac
     const cp::FrameDiagnostics& d = predictor.diagnostics();
     // Every frame: what reaches fusion is what was made minus what the three estimate stages removed,
     // and what is held but not output is the unconfirmed.
-    EXPECT_EQ(static_cast<int>(d.raw.size()) - d.sector_cleared - d.explained_visible - d.own_shadow,
+    EXPECT_EQ(static_cast<int>(d.raw.size()) - d.stages.sector_cleared - d.stages.explained_visible -
+                  d.stages.own_shadow,
               static_cast<int>(d.kept.size()))
         << frame;
-    EXPECT_EQ(d.unconfirmed, static_cast<int>(predictor.candidates().size() - out.size())) << frame;
-    EXPECT_LE(d.recovery_turns + d.visible_causes, d.triggered_tracks) << frame;
+    EXPECT_EQ(d.stages.unconfirmed, static_cast<int>(predictor.candidates().size() - out.size())) << frame;
+    EXPECT_LE(d.stages.recovery_turns + d.stages.visible_causes, d.triggered_tracks) << frame;
     t.triggered += d.triggered_tracks;
-    t.recovery += d.recovery_turns;
-    t.causes += d.visible_causes;
+    t.recovery += d.stages.recovery_turns;
+    t.causes += d.stages.visible_causes;
     t.raw += static_cast<long>(d.raw.size());
-    t.sector += d.sector_cleared;
-    t.visible += d.explained_visible;
-    t.shadow += d.own_shadow;
+    t.sector += d.stages.sector_cleared;
+    t.visible += d.stages.explained_visible;
+    t.shadow += d.stages.own_shadow;
     t.kept += static_cast<long>(d.kept.size());
-    t.expired += d.expired;
-    t.persistent += d.persistent_cleared;
+    t.expired += d.stages.expired;
+    t.persistent += d.stages.persistent_cleared;
   }
   return t;
 }
@@ -120,7 +121,7 @@ TEST(FrameDiagnostics, ARejectedScanClearsEveryEstimate) {
     predictor.update(0.1 * frame, cp::Pose2{0.0, 0.0, 0.0}, tracks, cp::Scan{});  // empty: unusable
     const cp::FrameDiagnostics& d = predictor.diagnostics();
     EXPECT_TRUE(d.scan_rejected);
-    EXPECT_EQ(d.sector_cleared, static_cast<int>(d.raw.size())) << frame;
+    EXPECT_EQ(d.stages.sector_cleared, static_cast<int>(d.raw.size())) << frame;
     EXPECT_TRUE(d.kept.empty());
     raw += static_cast<long>(d.raw.size());
   }
@@ -144,8 +145,8 @@ TEST(FrameDiagnostics, PersistentClearingAndExpiryCountWhatTheyDrop) {
   predictor.update(3.0, cp::Pose2{0.0, 0.0, 0.0}, tracks, ring(3.0f));
   const cp::FrameDiagnostics& d = predictor.diagnostics();
   EXPECT_TRUE(d.kept.empty());
-  EXPECT_EQ(static_cast<std::size_t>(d.expired + d.persistent_cleared), held);
-  EXPECT_GT(d.persistent_cleared, 0);
+  EXPECT_EQ(static_cast<std::size_t>(d.stages.expired + d.stages.persistent_cleared), held);
+  EXPECT_GT(d.stages.persistent_cleared, 0);
   EXPECT_TRUE(predictor.candidates().empty());
   // With no tracks, nothing supports them: all expire retention_s after their last support.
   cp::Predictor p2(cp::PredictorDef::paper());
@@ -158,7 +159,7 @@ TEST(FrameDiagnostics, PersistentClearingAndExpiryCountWhatTheyDrop) {
   long expired = 0;
   for (int frame = 30; frame < 80; ++frame) {
     p2.update(0.1 * frame, cp::Pose2{0.0, 0.0, 0.0}, {}, wall);
-    expired += p2.diagnostics().expired;
+    expired += p2.diagnostics().stages.expired;
   }
   EXPECT_EQ(static_cast<std::size_t>(expired), n);
   EXPECT_TRUE(p2.candidates().empty());

@@ -121,9 +121,7 @@ const std::vector<Prediction>& Predictor::update(double time, const Pose2& robot
   diag.frame_rejected = false;
   diag.scan_rejected = false;
   diag.triggered_tracks = 0;
-  diag.recovery_turns = diag.visible_causes = 0;
-  diag.sector_cleared = diag.explained_visible = diag.own_shadow = 0;
-  diag.expired = diag.persistent_cleared = diag.unconfirmed = 0;
+  diag.stages = {};
 
   // Whole-frame rejection: the state is left exactly as it was.
   if (!std::isfinite(time) || time <= s.last_time || !std::isfinite(robot.x) || !std::isfinite(robot.y) ||
@@ -160,19 +158,19 @@ const std::vector<Prediction>& Predictor::update(double time, const Pose2& robot
     // v2: turning back toward the pre-reaction heading is recovery, not avoidance.
     if (def.ignore_recovery && wt.window->has_reference() &&
         is_recovery(*wt.window, wt.window->reference(), def.recovery_tolerance_rad)) {
-      ++diag.recovery_turns;
+      ++diag.stages.recovery_turns;
       continue;
     }
     // v2: a swerve explained by a visible person or the robot reveals nothing hidden.
     if (def.explain_visible_cause &&
         explained_by_visible(s.visible, s.histories, s.near, *wt.track, *wt.window, st, robot, def)) {
-      ++diag.visible_causes;
+      ++diag.stages.visible_causes;
       continue;
     }
     // v2: the robot alone as a visible cause (it is never hidden from itself).
     if (def.explain_robot_cause && !def.explain_visible_cause &&
         explained_by_robot(*wt.track, *wt.window, st, robot, def)) {
-      ++diag.visible_causes;
+      ++diag.stages.visible_causes;
       continue;
     }
     noisy_estimates(in, def, diag.raw);
@@ -183,13 +181,13 @@ const std::vector<Prediction>& Predictor::update(double time, const Pose2& robot
     const ScanStatus status = scan_status;
     if (status != ScanStatus::Ok) {
       diag.scan_rejected = true;
-      diag.sector_cleared = static_cast<int>(diag.raw.size());
+      diag.stages.sector_cleared = static_cast<std::int64_t>(diag.raw.size());
     } else {
       if (s.scan_rays == 0) s.scan_rays = static_cast<int>(scan.ranges.size());
       compute_sector_thresholds(scan, def.sector_count, s.sectors);
       for (const Estimate& e : diag.raw)
         if (clearing_keeps(s.sectors, robot, e.mean)) diag.kept.push_back(e);
-      diag.sector_cleared = static_cast<int>(diag.raw.size() - diag.kept.size());
+      diag.stages.sector_cleared = static_cast<std::int64_t>(diag.raw.size() - diag.kept.size());
     }
   } else {
     diag.kept = diag.raw;
@@ -197,15 +195,16 @@ const std::vector<Prediction>& Predictor::update(double time, const Pose2& robot
   // v2: explain away estimates in space the robot sees (a tracked person's footprint, LiDAR free space or
   // a visible return).
   if (def.explain_visible) {
-    diag.explained_visible = static_cast<int>(std::erase_if(diag.kept, [&](const Estimate& e) {
-      return s.visible.person_near(e.mean, def.explain_person_radius_m) >= 0 ||
-             s.visible.lidar_sees(e.mean, def.footprint_radius_m, def.explain_margin_m);
-    }));
+    diag.stages.explained_visible =
+        static_cast<std::int64_t>(std::erase_if(diag.kept, [&](const Estimate& e) {
+          return s.visible.person_near(e.mean, def.explain_person_radius_m) >= 0 ||
+                 s.visible.lidar_sees(e.mean, def.footprint_radius_m, def.explain_margin_m);
+        }));
   }
 
   // v2: an estimate hidden by its own source person alone cannot be checked by the LiDAR.
   if (def.explain_own_shadow && scan_status == ScanStatus::Ok) {
-    diag.own_shadow = static_cast<int>(std::erase_if(diag.kept, [&](const Estimate& e) {
+    diag.stages.own_shadow = static_cast<std::int64_t>(std::erase_if(diag.kept, [&](const Estimate& e) {
       const TrackWindow* w = s.histories.find(e.source_track);
       if (w == nullptr || w->empty()) return false;
       return s.visible.hidden_by(e.mean, w->samples().back().position,
@@ -216,7 +215,7 @@ const std::vector<Prediction>& Predictor::update(double time, const Pose2& robot
   // 5. Fusion, 6. decay & cost.
   s.fusion.predict(time, frame_dt, def);
   s.fusion.correct(diag.kept, time, def);
-  diag.expired = static_cast<int>(s.fusion.decay(time, def));
+  diag.stages.expired = static_cast<std::int64_t>(s.fusion.decay(time, def));
   // v2: persistence is re-checked against the current scan every frame.
   if (def.persistent_clearing && scan_status == ScanStatus::Ok) {
     const auto& preds = s.fusion.predictions();
@@ -228,14 +227,14 @@ const std::vector<Prediction>& Predictor::update(double time, const Pose2& robot
     for (std::size_t i = 0; i < preds.size(); ++i)
       if (s.visible.lidar_sees(preds[i].mean, footprint, margin)) {
         s.drop[i] = 1;
-        ++diag.persistent_cleared;
+        ++diag.stages.persistent_cleared;
         any = true;
       }
     if (any) s.fusion.drop(s.drop);
   }
   // v2: only corroborated obstacles are output.
   s.refresh_output();
-  diag.unconfirmed = static_cast<int>(s.fusion.predictions().size() - s.out().size());
+  diag.stages.unconfirmed = static_cast<std::int64_t>(s.fusion.predictions().size() - s.out().size());
   return s.out();
 }
 

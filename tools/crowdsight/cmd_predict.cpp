@@ -63,14 +63,14 @@ void add_predict(CLI::App& app) {
     std::cout << opt->out << ": " << sum.frames << " frames, " << sum.prediction_rows << " prediction rows, "
               << sum.costmaps << " costmaps, predictor " << sum.seconds << " s\n";
     std::cerr << "crowdsight predict: stages: " << sum.frames_with_tracks << " of " << sum.frames
-              << " frames with tracks, " << sum.triggers << " triggers (" << sum.recovery_turns
-              << " recovery turns, " << sum.visible_causes << " with a visible cause), " << sum.estimates_made
-              << " estimates made, " << sum.sector_cleared << " cleared (" << sum.estimates_dropped_bad_scan
-              << " with " << sum.scans_rejected << " unusable scans), " << sum.explained_visible
-              << " in visible space, " << sum.own_shadow << " in their own person's shadow, "
-              << sum.estimates_kept << " kept; obstacles: " << sum.expired << " expired, "
-              << sum.persistent_cleared << " cleared by a later scan, " << sum.unconfirmed_frames
-              << " obstacle-frames unconfirmed\n";
+              << " frames with tracks, " << sum.triggers << " triggers (" << sum.stages.recovery_turns
+              << " recovery turns, " << sum.stages.visible_causes << " with a visible cause), "
+              << sum.estimates_made << " estimates made, " << sum.stages.sector_cleared << " cleared ("
+              << sum.estimates_dropped_bad_scan << " with " << sum.scans_rejected << " unusable scans), "
+              << sum.stages.explained_visible << " in visible space, " << sum.stages.own_shadow
+              << " in their own person's shadow, " << sum.estimates_kept
+              << " kept; obstacles: " << sum.stages.expired << " expired, " << sum.stages.persistent_cleared
+              << " cleared by a later scan, " << sum.stages.unconfirmed << " obstacle-frames unconfirmed\n";
     if (sum.prediction_rows == 0) {
       std::string why;
       if (sum.frames_rejected == sum.frames)
@@ -79,7 +79,8 @@ void add_predict(CLI::App& app) {
         why = "no scan had a track: check that the tracks' t lies within the scans' times";
       else if (sum.triggers == 0)
         why = "no tracked person turned sharply enough to trigger an estimate (predictor.trigger_*)";
-      else if (sum.estimates_made == 0 && sum.recovery_turns + sum.visible_causes == sum.triggers)
+      else if (sum.estimates_made == 0 &&
+               sum.stages.recovery_turns + sum.stages.visible_causes == sum.triggers)
         why =
             "every trigger was a recovery turn or had a visible cause (predictor.ignore_recovery, "
             "explain_visible_cause, explain_robot_cause)";
@@ -89,13 +90,13 @@ void add_predict(CLI::App& app) {
         why =
             "every scan was unusable for clearing (ray count vs angle_increment/fov?), so every estimate "
             "was dropped";
-      else if (sum.estimates_kept == 0 && sum.sector_cleared == sum.estimates_made)
+      else if (sum.estimates_kept == 0 && sum.stages.sector_cleared == sum.estimates_made)
         why = "clearing removed every estimate: each lay where the LiDAR saw free space";
       else if (sum.estimates_kept == 0)
         why =
             "no estimate reached fusion: clearing, visible space (predictor.explain_visible) and the own "
             "person's shadow (predictor.explain_own_shadow) removed them all";
-      else if (sum.unconfirmed_frames > 0)
+      else if (sum.stages.unconfirmed > 0)
         why =
             "no fused obstacle was corroborated (predictor.confirm_min_people / confirm_min_frames) before "
             "it expired or a later scan cleared it";

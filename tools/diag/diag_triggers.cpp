@@ -430,12 +430,13 @@ int main(int argc, char** argv) {
       if (a != b) ++F.mismatch_frames;
       // ... and its stage counts against the real predictor's (FrameDiagnostics).
       const cp::FrameDiagnostics& dg = real.diagnostics();
-      if (F.recovery - before.recovery != dg.recovery_turns ||
-          F.visible_cause + F.robot_cause - before.visible_cause - before.robot_cause != dg.visible_causes ||
-          F.clearing_dropped - before.clearing_dropped != dg.sector_cleared ||
-          F.explain_visible_dropped - before.explain_visible_dropped != dg.explained_visible ||
-          F.own_shadow_dropped - before.own_shadow_dropped != dg.own_shadow ||
-          F.persistent_dropped - before.persistent_dropped != dg.persistent_cleared)
+      if (F.recovery - before.recovery != dg.stages.recovery_turns ||
+          F.visible_cause + F.robot_cause - before.visible_cause - before.robot_cause !=
+              dg.stages.visible_causes ||
+          F.clearing_dropped - before.clearing_dropped != dg.stages.sector_cleared ||
+          F.explain_visible_dropped - before.explain_visible_dropped != dg.stages.explained_visible ||
+          F.own_shadow_dropped - before.own_shadow_dropped != dg.stages.own_shadow ||
+          F.persistent_dropped - before.persistent_dropped != dg.stages.persistent_cleared)
         ++F.stage_mismatch_frames;
     }
   }

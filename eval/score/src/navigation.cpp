@@ -16,6 +16,7 @@
 #include <cstdlib>
 #include <iterator>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 namespace crowdsight::eval {
@@ -247,7 +248,8 @@ NavEpisodeResult run_nav_episode(const Experiment& ex, std::uint64_t seed, NavVa
   std::vector<Vec2> returns;
   std::vector<Sighting> seen;
   predictor::Costmap layer;
-  LidarMemoryBaseline memory(sc.bounds, sc.lidar.range_max);  // variant memory (eval/README.md section 6)
+  std::optional<LidarMemoryBaseline> memory;  // variant memory only (eval/README.md section 6)
+  if (variant == NavVariant::Memory) memory.emplace(sc.bounds, sc.lidar.range_max);
   const double R = sc.robot.radius;
   const auto& obstacles = ep.world().obstacles();
   const nav::GoalField route = route_for(sc, obstacles);
@@ -296,9 +298,9 @@ NavEpisodeResult run_nav_episode(const Experiment& ex, std::uint64_t seed, NavVa
       layer = oracle_layer(f, obstacles, layer_def_at(ex.costmap, f.robot));
       lp = &layer;
     } else if (variant == NavVariant::Memory) {
-      memory.update(f.time, f.robot, f.lidar.scan);
+      memory->update(f.time, f.robot, f.lidar.scan);
       layer.def = layer_def_at(ex.costmap, f.robot);
-      memory.scores(layer.def, f.time, layer.cells);
+      memory->scores(layer.def, f.time, layer.cells);
       lp = &layer;
     }
     nav::scan_points(f.robot, f.lidar.scan, returns);

@@ -252,14 +252,7 @@ OfflineRunSummary run_offline(const std::vector<OfflineFrame>& frames, const pre
       sum.estimates_dropped_bad_scan += static_cast<std::int64_t>(dg.raw.size() - dg.kept.size());
     }
     sum.frames_rejected += dg.frame_rejected ? 1 : 0;
-    sum.recovery_turns += dg.recovery_turns;
-    sum.visible_causes += dg.visible_causes;
-    sum.sector_cleared += dg.sector_cleared;
-    sum.explained_visible += dg.explained_visible;
-    sum.own_shadow += dg.own_shadow;
-    sum.expired += dg.expired;
-    sum.persistent_cleared += dg.persistent_cleared;
-    sum.unconfirmed_frames += dg.unconfirmed;
+    sum.stages += dg.stages;
     const std::string rows = format_prediction_rows(f, p);
     csv.stream() << rows;
     sum.prediction_rows += static_cast<std::int64_t>(p.size());

@@ -4,11 +4,44 @@
 #include <crowdsight/predictor/predictor_def.hpp>
 #include <crowdsight/predictor/types.hpp>
 
+#include <cstdint>
 #include <memory>
 #include <span>
 #include <vector>
 
 namespace crowdsight::predictor {
+
+/// What each stage removed, in pipeline order (0 while its rule is off), so a caller can say why nothing came
+/// out: per frame in FrameDiagnostics::stages, summed over a log with +=.
+struct StageCounts {
+  // Triggered tracks that yield no estimate:
+  std::int64_t recovery_turns =
+      0;  ///< a recovery turn back toward the pre-reaction heading (ignore_recovery)
+  std::int64_t visible_causes = 0;  ///< a swerve a visible person or the robot explains (explain_*_cause)
+  // Estimates (of FrameDiagnostics::raw) that do not reach fusion; raw.size() minus these three is
+  // kept.size():
+  std::int64_t sector_cleared = 0;     ///< the paper's sector clearing, or every estimate of a rejected scan
+  std::int64_t explained_visible = 0;  ///< in space the robot sees (explain_visible)
+  std::int64_t own_shadow =
+      0;  ///< hidden from the LiDAR by their own source person only (explain_own_shadow)
+  // Fused obstacles:
+  std::int64_t expired = 0;             ///< dropped by retention or the max_predictions cap
+  std::int64_t persistent_cleared = 0;  ///< dropped because the current scan sees them (persistent_clearing)
+  std::int64_t unconfirmed =
+      0;  ///< held after the frame but not output, not yet corroborated (confirm_min_*)
+
+  StageCounts& operator+=(const StageCounts& o) {
+    recovery_turns += o.recovery_turns;
+    visible_causes += o.visible_causes;
+    sector_cleared += o.sector_cleared;
+    explained_visible += o.explained_visible;
+    own_shadow += o.own_shadow;
+    expired += o.expired;
+    persistent_cleared += o.persistent_cleared;
+    unconfirmed += o.unconfirmed;
+    return *this;
+  }
+};
 
 /// Per-frame diagnostics, for evaluation and rendering.
 struct FrameDiagnostics {
@@ -20,18 +53,7 @@ struct FrameDiagnostics {
   bool scan_rejected = false;   ///< scan unusable for clearing (empty, bad geometry, wrong size): this
                                 ///< frame's estimates were all dropped (clearing cannot validate them)
   int triggered_tracks = 0;     ///< tracks whose trigger fired this frame
-  /// What each stage removed this frame, in pipeline order (0 while its rule is off), so a caller can say
-  /// why nothing came out. Triggered tracks that yield no estimate:
-  int recovery_turns = 0;  ///< a recovery turn back toward the pre-reaction heading (ignore_recovery)
-  int visible_causes = 0;  ///< a swerve a visible person or the robot explains (explain_*_cause)
-  /// Estimates (of `raw`) that do not reach fusion; raw.size() minus these three is kept.size():
-  int sector_cleared = 0;     ///< the paper's sector clearing, or every estimate of a rejected scan
-  int explained_visible = 0;  ///< in space the robot sees (explain_visible)
-  int own_shadow = 0;         ///< hidden from the LiDAR by their own source person only (explain_own_shadow)
-  /// Fused obstacles:
-  int expired = 0;             ///< dropped by retention or the max_predictions cap
-  int persistent_cleared = 0;  ///< dropped because the current scan sees them (persistent_clearing)
-  int unconfirmed = 0;         ///< held after this frame but not output, not yet corroborated (confirm_min_*)
+  StageCounts stages;           ///< what each stage removed this frame (StageCounts)
 };
 
 class Predictor {

@@ -12,6 +12,7 @@
 #pragma once
 
 #include <crowdsight/predictor/costmap.hpp>
+#include <crowdsight/predictor/predictor.hpp>
 #include <crowdsight/predictor/predictor_def.hpp>
 #include <crowdsight/predictor/types.hpp>
 
@@ -61,16 +62,9 @@ struct OfflineRunSummary {
   std::int64_t estimates_kept = 0;      ///< estimates that survived clearing (then fused)
   std::int64_t scans_rejected = 0;      ///< scans unusable for clearing (wrong size, bad geometry)
   std::int64_t estimates_dropped_bad_scan = 0;  ///< of the cleared estimates, dropped with a rejected scan
-  // v2 rules (FrameDiagnostics; 0 while a rule is off):
-  std::int64_t recovery_turns = 0;       ///< triggers that were recovery turns (no estimate)
-  std::int64_t visible_causes = 0;       ///< triggers whose swerve a visible person or the robot explains
-  std::int64_t sector_cleared = 0;       ///< estimates removed by sector clearing (incl. rejected scans)
-  std::int64_t explained_visible = 0;    ///< estimates removed as lying in visible space
-  std::int64_t own_shadow = 0;           ///< estimates removed as hidden by their own person only
-  std::int64_t expired = 0;              ///< fused obstacles dropped by retention or the cap
-  std::int64_t persistent_cleared = 0;   ///< fused obstacles dropped because a later scan saw them
-  std::int64_t unconfirmed_frames = 0;   ///< obstacle-frames held but not output (not yet corroborated)
-  double seconds = 0.0;                         ///< wall time of the predictor loop
+  predictor::StageCounts stages;  ///< what each v2 stage removed (FrameDiagnostics::stages, summed);
+                                  ///< stages.unconfirmed counts obstacle-frames held but not output
+  double seconds = 0.0;           ///< wall time of the predictor loop
 };
 
 /// predictions.csv header (one row per prediction per frame):
