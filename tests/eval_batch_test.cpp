@@ -263,9 +263,16 @@ TEST(EvalBatch, CliEndToEndOutputsAndSchemas) {
                                                "run"};
   EXPECT_EQ(keys, expected_keys);
   EXPECT_EQ(js["seeds"], 3);
-  for (const char* v :
-       {"paper", "no_clearing", "no_fusion", "no_decay", "front_only", "side_only", "lidar_only", "combined"})
+  for (const char* v : {"paper", "no_clearing", "no_fusion", "no_decay", "front_only", "side_only",
+                        "lidar_only", "combined", "reaction_oracle", "reaction_oracle_window"})
     EXPECT_TRUE(js["ablations"].contains(v) && js["ablations"][v].is_object()) << v;
+  // The ceiling of people-as-sensors (eval/README.md 10) marks only where something is, and recalls every
+  // interval a tracked person's swerve made eligible.
+  ASSERT_GT(js["hidden"]["eligible"].get<int>(), 0);
+  for (const char* v : {"reaction_oracle", "reaction_oracle_window"}) {
+    EXPECT_EQ(js["occupancy"][v]["false_alarm_m2"].get<double>(), 0.0) << v;
+    EXPECT_EQ(js["ablations"][v]["hidden_recall"].get<double>(), 1.0) << v;
+  }
   // Each band's percentages sum to 100 (or the band is empty).
   int bands = 0;
   for (const Json* list :

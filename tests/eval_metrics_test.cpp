@@ -101,13 +101,15 @@ TEST(EvalSampling, FirstConfirmationCountsEachObstacleOnce) {
   Script s;
   sim::Scenario sc;
   auto variants = eval::make_variants({}, false);
-  ASSERT_EQ(variants.size(), 4u);
+  ASSERT_EQ(variants.size(), 6u);
   EXPECT_EQ(variants[0].name, "full");
   EXPECT_EQ(variants[1].name, "paper");  // issue 11: the paper's pipeline beside v2, even without ablations
   EXPECT_EQ(variants[1].costmap.footprint_radius_m, 0.0);
   EXPECT_EQ(variants[2].name, "lidar_only");
   EXPECT_EQ(variants[3].name, "combined");  // full beside the LiDAR memory (eval/README.md 1)
   EXPECT_TRUE(variants[3].combined);
+  EXPECT_EQ(variants[4].name, "reaction_oracle");  // the ceiling of people-as-sensors (eval/README.md 10)
+  EXPECT_EQ(variants[5].name, "reaction_oracle_window");
   eval::SeedEvaluator ev(sc, s.obstacles, variants, {}, 7);
   const std::vector<predictor::Prediction> a{at(1.6, 0.0, 11)};
   const std::vector<predictor::Prediction> ab{at(1.6, 0.0, 11), at(4.0, 0.0, 12)};
@@ -140,7 +142,7 @@ TEST(EvalSeedFile, RoundTripAndRejectsDamage) {
   const auto back = eval::parse_seed(text, "cfg1", 3, {});
   ASSERT_TRUE(back.has_value());
   EXPECT_EQ(eval::serialize_seed(*back, "cfg1", {}), text);  // byte-identical
-  EXPECT_EQ(back->variants.size(), 9u);
+  EXPECT_EQ(back->variants.size(), 11u);
   EXPECT_EQ(back->stats[0].recall.lead_times.size(), 1u);
   EXPECT_FALSE(eval::parse_seed(text, "cfg2", 3, {}));                             // other config
   EXPECT_FALSE(eval::parse_seed(text, "cfg1", 4, {}));                             // other seed

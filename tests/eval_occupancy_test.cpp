@@ -302,8 +302,8 @@ TEST(EvalOccupancy, CombinedIsTheCellMaxOfPredictorAndMemory) {
   auto variants = eval::make_variants({}, false);
   variants[0].costmap.error_sigma_m = 0.0;         // keep the sharp prediction inside its cell
   variants[0].costmap.support_confidence = false;  // and at full cost (lethal)
-  ASSERT_EQ(variants.back().name, "combined");
-  const std::size_t lidar = variants.size() - 2, comb = variants.size() - 1;
+  const std::size_t lidar = 2, comb = 3;
+  ASSERT_EQ(variants[comb].name, "combined");
   ASSERT_EQ(variants[lidar].name, "lidar_only");
   eval::SeedEvaluator ev(sc, obstacles, variants, def, 0);
   sim::PersonState ps;

@@ -10,6 +10,7 @@ add_library(crowdsight_eval_score STATIC
   src/suite.cpp
   src/metrics.cpp
   src/baseline.cpp
+  src/reaction_oracle.cpp
   src/hashing.cpp
   src/seed_evaluator.cpp
   src/summary.cpp

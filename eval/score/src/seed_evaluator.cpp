@@ -43,6 +43,9 @@ std::vector<Variant> make_variants(const predictor::PredictorDef& base, bool abl
   }
   v.push_back({"lidar_only", true, false, base, costmap});
   v.push_back({"combined", false, true, base, costmap});
+  // The ceiling of people-as-sensors (eval/README.md 10), with and without a memory of static obstacles.
+  v.push_back({"reaction_oracle", false, false, base, costmap, ReactionOracle::Memory::Remember});
+  v.push_back({"reaction_oracle_window", false, false, base, costmap, ReactionOracle::Memory::Window});
   return v;
 }
 
@@ -59,6 +62,7 @@ struct SeedEvaluator::Impl {
   std::vector<Variant> variants;
   std::vector<predictor::Predictor> predictors;  // one per non-baseline variant (empty slot for baseline)
   std::vector<std::unique_ptr<LidarMemoryBaseline>> baselines;
+  std::vector<std::unique_ptr<ReactionOracle>> oracles;  // one per reaction_oracle variant (else empty)
   std::vector<HiddenRecallTracker> recall;
   std::vector<std::unordered_set<std::uint64_t>> seen_ids;
   HiddenGrid grid;
@@ -87,6 +91,10 @@ SeedEvaluator::SeedEvaluator(const sim::Scenario& scenario, std::span<const sim:
     m.baselines.push_back(
         v.lidar_only ? std::make_unique<LidarMemoryBaseline>(scenario.bounds, scenario.lidar.range_max)
                      : nullptr);
+    m.oracles.push_back(
+        v.reaction_oracle != ReactionOracle::Memory::None
+            ? std::make_unique<ReactionOracle>(m.obstacles, def, v.def.window_s, v.reaction_oracle)
+            : nullptr);
     m.recall.emplace_back(m.obstacles, def);
     m.seen_ids.emplace_back();
     m.result.variants.push_back(v.name);
@@ -102,6 +110,8 @@ void SeedEvaluator::add_frame(const sim::Frame& frame) {
   for (std::size_t v = 0; v < m.variants.size(); ++v) {
     if (m.variants[v].combined) {
       score(v, frame, m.combined_preds);
+    } else if (m.oracles[v]) {
+      score(v, frame, m.oracles[v]->update(frame));
     } else if (m.baselines[v]) {
       const auto& preds = m.baselines[v]->update(frame.time, frame.robot, frame.lidar.scan);
       score(v, frame, preds);
@@ -169,6 +179,9 @@ void SeedEvaluator::score(std::size_t v, const sim::Frame& frame,
       throw std::logic_error("combined variant scored before the first variant and lidar_only of this frame");
     combine_scores(m.first_scores, m.lidar_scores, m.combined_scores);
     sc = m.combined_scores;
+  } else if (m.oracles[v]) {
+    m.oracles[v]->scores(m.grid.window(), frame, m.scores);
+    sc = m.scores;
   } else if (m.baselines[v]) {
     m.baselines[v]->scores(m.grid.window(), frame.time, m.scores);
     sc = m.scores;

@@ -104,14 +104,17 @@ std::string write_suite_comparison(const std::vector<SuiteEntry>& entries, const
       "test "
       "of what people-as-sensors add to the memory. **Never-seen recall** (unmatched): never-seen static "
       "obstacles a prediction of the full predictor came within 0.4 m of before the LiDAR saw them. "
+      "**reaction_oracle**: the ceiling of people-as-sensors — every entity a tracked person swerved from "
+      "in the last window, drawn exactly, revealed static obstacles remembered; **reaction_oracle_window**: "
+      "the same, static obstacles only while a swerve round them is in the window (eval/README.md 10). "
       "[95 % bootstrap CI over seeds].\n\n";
   Json all = Json::array();
   std::string overview =
       "| scenario | seeds | never-seen eligible | AP full | AP lidar_only | AP combined | AP prior | "
       "per-frame "
       "incorrect % full | never-seen recall full | never-seen matched recall full | … lidar_only | … "
-      "combined "
-      "|\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+      "combined | AP reaction_oracle | AP reaction_oracle_window "
+      "|\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   std::string detail;
   std::vector<Json> summaries;
   for (const auto& e : entries) summaries.push_back(read_summary(e.dir));
@@ -235,7 +238,9 @@ std::string write_suite_comparison(const std::vector<SuiteEntry>& entries, const
                 fmt(at(at(occ, "combined"), "ap"), 4) + " | " + fmt(at(at(occ, "prior"), "ap"), 4) + " | " +
                 fmt(at(at(s, "per_frame"), "incorrect_pct"), 1) + " | " +
                 fmt(at(s, "hidden_recall_obstacles"), 3) + " | " + fmt(at(rmo, "full"), 3) + " | " +
-                fmt(at(rmo, "lidar_only"), 3) + " | " + fmt(at(rmo, "combined"), 3) + " |\n";
+                fmt(at(rmo, "lidar_only"), 3) + " | " + fmt(at(rmo, "combined"), 3) + " | " +
+                fmt(at(at(occ, "reaction_oracle"), "ap"), 4) + " | " +
+                fmt(at(at(occ, "reaction_oracle_window"), "ap"), 4) + " |\n";
     row["variants"] = std::move(vars);
     all.push_back(std::move(row));
   }

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <crowdsight/eval/metrics.hpp>
+#include <crowdsight/eval/reaction_oracle.hpp>
 #include <crowdsight/predictor/predictor_def.hpp>
 #include <crowdsight/sim/scenario.hpp>
 #include <crowdsight/sim/scenario_loader.hpp>
@@ -32,10 +33,14 @@ struct Variant {
   /// How the occupancy costmap draws this variant's predictions (predictor/costmap.hpp): footprint, error
   /// sigma, support confidence, unconfirmed obstacles. The window and resolution are the evaluator's.
   predictor::CostmapDef costmap;
+  /// Not a predictor: the ceiling of people-as-sensors from the simulator's reaction labels (ReactionOracle,
+  /// eval/README.md 10), its window = def.window_s. Remember: revealed static obstacles stay revealed;
+  /// Window: they, like people, only while a reaction to them is < window_s old.
+  ReactionOracle::Memory reaction_oracle = ReactionOracle::Memory::None;
 };
 
 /// full, paper (PredictorDef::paper(), no costmap footprint), [no_clearing, no_fusion, no_decay, front_only,
-/// side_only,] lidar_only, combined.
+/// side_only,] lidar_only, combined, reaction_oracle, reaction_oracle_window.
 /// `costmap` (the scenario's `costmap:` section) is how every variant but `paper` is drawn; `paper` is drawn
 /// as before v2 (point Gaussian of the filter covariance, full cost, confirmed only).
 std::vector<Variant> make_variants(const predictor::PredictorDef& base, bool ablations,

@@ -1,0 +1,123 @@
+#include <crowdsight/eval/reaction_oracle.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace crowdsight::eval {
+
+namespace {
+
+/// A point inside a convex part: the centre of a box or circle, the vertex mean of a polygon.
+Vec2 inner_point(const sim::ObstacleDef& shape) {
+  if (shape.type != sim::ShapeType::Polygon || shape.vertices.empty()) return shape.center;
+  Vec2 m = Vec2::Zero();
+  for (const auto& v : shape.vertices) m += v;
+  return m / static_cast<double>(shape.vertices.size());
+}
+
+void insert_sorted(std::vector<int>& v, int x) {
+  if (const auto it = std::lower_bound(v.begin(), v.end(), x); it == v.end() || *it != x) v.insert(it, x);
+}
+
+}  // namespace
+
+ReactionOracle::ReactionOracle(std::span<const sim::Obstacle> obstacles, const EvalDef& def, double window_s,
+                               Memory memory)
+    : obstacles_(obstacles.begin(), obstacles.end()),
+      def_(def),
+      window_s_(window_s),
+      obstacle_reactions_(obstacles.size()),
+      obstacle_witnesses_(obstacles.size()),
+      obstacle_since_(obstacles.size(), -1.0),
+      memory_(memory) {}
+
+bool ReactionOracle::revealed_obstacle(std::size_t group) const {
+  return memory_ == Memory::Remember ? obstacle_since_[group] >= 0.0 : !obstacle_reactions_[group].empty();
+}
+
+const std::vector<predictor::Prediction>& ReactionOracle::update(const sim::Frame& frame) {
+  if (person_reactions_.size() < frame.people.size()) person_reactions_.resize(frame.people.size());
+  const auto old = [&](const Reaction& r) { return !(frame.time - r.time < window_s_); };
+  for (auto& log : person_reactions_) std::erase_if(log, old);
+  for (auto& log : obstacle_reactions_) std::erase_if(log, old);
+  // This frame's reactions of tracked people (eval/README.md 4's eligibility rule).
+  for (std::size_t p = 0; p < frame.people.size(); ++p) {
+    if (p >= frame.person_visible.size() || !frame.person_visible[p]) continue;
+    const auto& ps = frame.people[p];
+    if (!ps.reacting) continue;
+    const Reaction r{frame.time, static_cast<int>(p)};
+    const int o = ps.reacting_to_obstacle;
+    if (o >= 0 && static_cast<std::size_t>(o) < obstacles_.size()) {
+      const auto& part = obstacles_[static_cast<std::size_t>(o)];
+      if (is_scored_obstacle(part, def_)) {
+        const auto g = static_cast<std::size_t>(part.entity_id());
+        obstacle_reactions_[g].push_back(r);
+        insert_sorted(obstacle_witnesses_[g], r.witness);
+        if (obstacle_since_[g] < 0.0) obstacle_since_[g] = frame.time;
+      }
+    }
+    const int q = ps.reacting_to_person;
+    if (q >= 0 && q != r.witness && static_cast<std::size_t>(q) < person_reactions_.size())
+      person_reactions_[static_cast<std::size_t>(q)].push_back(r);
+  }
+  out_.clear();
+  // One prediction per revealed entity: at it, cost 1, supported by the people who reacted to it.
+  auto emit = [&](std::uint64_t id, const Vec2& mean, std::vector<int> witnesses,
+                  const std::vector<Reaction>& log, double since) {
+    predictor::Prediction pr;
+    pr.id = id;
+    pr.mean = mean;
+    pr.cov = Eigen::Matrix2d::Identity() * 1e-4;
+    pr.shape = pr.cov;
+    pr.timestamp = frame.time;
+    pr.cost = 1.0;
+    pr.supporting_tracks = std::move(witnesses);
+    pr.fused_count = std::max<int>(1, static_cast<int>(log.size()));
+    pr.first_seen = since;
+    pr.last_support = log.empty() ? since : log.back().time;
+    out_.push_back(std::move(pr));
+  };
+  for (std::size_t k = 0; k < obstacle_reactions_.size(); ++k)
+    if (revealed_obstacle(k))
+      emit(2 * k + 1, inner_point(obstacles_[k].shape), obstacle_witnesses_[k], obstacle_reactions_[k],
+           memory_ == Memory::Remember ? obstacle_since_[k] : obstacle_reactions_[k].front().time);
+  for (std::size_t k = 0; k < person_reactions_.size() && k < frame.people.size(); ++k) {
+    const auto& log = person_reactions_[k];
+    if (log.empty() || !frame.people[k].present) continue;
+    std::vector<int> w;
+    for (const auto& r : log) insert_sorted(w, r.witness);
+    emit(2 * k + 2, frame.people[k].position, std::move(w), log, log.front().time);
+  }
+  return out_;
+}
+
+void ReactionOracle::scores(const predictor::CostmapDef& w, const sim::Frame& frame,
+                            std::vector<std::uint8_t>& out) const {
+  out.assign(static_cast<std::size_t>(w.width) * static_cast<std::size_t>(w.height), 0);
+  const double c = w.resolution;
+  auto mark = [&](const Vec2& centre, double radius, auto&& inside) {
+    auto cell = [c](double v, double origin) { return static_cast<int>(std::floor((v - origin) / c)); };
+    const int q0 = std::max(0, cell(centre.x() - radius, w.origin_x));
+    const int q1 = std::min(w.width - 1, cell(centre.x() + radius, w.origin_x));
+    const int r0 = std::max(0, cell(centre.y() - radius, w.origin_y));
+    const int r1 = std::min(w.height - 1, cell(centre.y() + radius, w.origin_y));
+    for (int r = r0; r <= r1; ++r)
+      for (int q = q0; q <= q1; ++q)
+        if (inside(Vec2{w.origin_x + (q + 0.5) * c, w.origin_y + (r + 0.5) * c}))
+          out[static_cast<std::size_t>(r) * static_cast<std::size_t>(w.width) + static_cast<std::size_t>(q)] =
+              254;
+  };
+  for (const auto& o : obstacles_) {
+    if (!revealed_obstacle(static_cast<std::size_t>(o.entity_id()))) continue;
+    mark(o.bound_center, o.bound_radius,
+         [&](const Vec2& p) { return distance_to_obstacle(o.shape, p) <= 0.0; });
+  }
+  for (std::size_t k = 0; k < person_reactions_.size() && k < frame.people.size(); ++k) {
+    const auto& ps = frame.people[k];
+    if (person_reactions_[k].empty() || !ps.present) continue;
+    mark(ps.position, def_.person_radius,
+         [&](const Vec2& p) { return (p - ps.position).norm() <= def_.person_radius; });
+  }
+}
+
+}  // namespace crowdsight::eval

@@ -1,0 +1,174 @@
+// The ceiling of people-as-sensors (eval/README.md section 10, `reaction_oracle`): hand-built frames.
+#include <crowdsight/eval/batch.hpp>
+#include <crowdsight/eval/reaction_oracle.hpp>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <numeric>
+
+using namespace crowdsight;
+
+namespace {
+
+sim::Obstacle circle(int id, double x, double y, double r, bool boundary = false) {
+  sim::Obstacle o;
+  o.id = id;
+  o.shape.type = sim::ShapeType::Circle;
+  o.shape.center = {x, y};
+  o.shape.radius = r;
+  o.bound_center = {x, y};
+  o.bound_radius = r;
+  o.boundary = boundary;
+  return o;
+}
+
+sim::PersonState person(int id, double x, double y, int to_obstacle = -1, int to_person = -1) {
+  sim::PersonState p;
+  p.id = id;
+  p.position = {x, y};
+  p.reacting = to_obstacle >= 0 || to_person >= 0;
+  p.reacting_to_obstacle = to_obstacle;
+  p.reacting_to_person = to_person;
+  return p;
+}
+
+// 0.1 m cells over [0, 4] x [-1, 1]: cell centres at 0.05 + 0.1 k.
+predictor::CostmapDef window() {
+  predictor::CostmapDef w;
+  w.resolution = 0.1;
+  w.width = 40;
+  w.height = 20;
+  w.origin_x = 0.0;
+  w.origin_y = -1.0;
+  return w;
+}
+
+int marked(const std::vector<std::uint8_t>& s) {
+  return static_cast<int>(std::count(s.begin(), s.end(), std::uint8_t{254}));
+}
+
+std::vector<std::uint64_t> ids(const std::vector<predictor::Prediction>& ps) {
+  std::vector<std::uint64_t> v;
+  for (const auto& p : ps) v.push_back(p.id);
+  return v;
+}
+
+// o0 (r 0.12 at a cell centre: that cell and its 4 neighbours, 0.1 m away, are inside: 5 cells), o1 (the
+// same), o2 a boundary wall (not scored). p0 tracked; p1, p2 hidden. person_radius 0.15: a person at a cell
+// centre covers it, its 4 neighbours (0.1 m) and 4 diagonals (0.141 m): 9 cells.
+struct World {
+  std::vector<sim::Obstacle> obstacles{circle(0, 1.05, 0.05, 0.12), circle(1, 3.05, 0.05, 0.12),
+                                       circle(2, 2.05, -0.55, 0.12, true)};
+  eval::EvalDef def;
+  World() { def.person_radius = 0.15; }
+  // t = 0: p0 (tracked) swerves from o0, p2 (hidden) from o1. t = 0.5: p0 swerves from the wall o2 and from
+  // p1. t = 1.4: nobody swerves, p1 has moved 0.2 m. t = 1.5: the same.
+  std::vector<sim::Frame> frames() const {
+    std::vector<sim::Frame> f(4);
+    const double times[] = {0.0, 0.5, 1.4, 1.5};
+    for (std::size_t k = 0; k < f.size(); ++k) {
+      f[k].index = static_cast<std::int64_t>(k);
+      f[k].time = times[k];
+      f[k].person_visible = {true, false, false};
+      f[k].obstacle_seen = {false, false, false};
+      const double p1x = k >= 2 ? 2.25 : 2.05;
+      f[k].people = {person(0, 0.55, 0.05), person(1, p1x, 0.55), person(2, 3.55, 0.05)};
+    }
+    f[0].people[0] = person(0, 0.55, 0.05, 0);
+    f[0].people[2] = person(2, 3.55, 0.05, 1);
+    f[1].people[0] = person(0, 0.55, 0.05, 2, 1);
+    return f;
+  }
+};
+
+}  // namespace
+
+TEST(EvalReactionOracle, RevealsWhatTrackedPeopleSwerveFromAndRemembersStaticObstacles) {
+  const World w;
+  eval::ReactionOracle oracle(w.obstacles, w.def, 1.0);
+  std::vector<std::uint8_t> s;
+  const auto f = w.frames();
+  // t = 0: o0 (group 0 -> id 1); o1's swerver is not tracked: nothing.
+  auto p = oracle.update(f[0]);
+  EXPECT_EQ(ids(p), (std::vector<std::uint64_t>{1}));
+  EXPECT_EQ(p[0].mean, Eigen::Vector2d(1.05, 0.05));
+  EXPECT_EQ(p[0].supporting_tracks, std::vector<int>{0});
+  EXPECT_EQ(p[0].cost, 1.0);
+  oracle.scores(window(), f[0], s);
+  EXPECT_EQ(marked(s), 5);
+  EXPECT_EQ(s[10 * 40 + 10], 254);  // o0's own cell (1.05, 0.05)
+  // t = 0.5: the wall is no scored entity; p1 (person 1 -> id 2 * 1 + 2 = 4) joins: 5 + 9 cells.
+  p = oracle.update(f[1]);
+  EXPECT_EQ(ids(p), (std::vector<std::uint64_t>{1, 4}));
+  oracle.scores(window(), f[1], s);
+  EXPECT_EQ(marked(s), 14);
+  // t = 1.4: p1's reaction is 0.9 s old (< 1 s): drawn where p1 is now.
+  p = oracle.update(f[2]);
+  ASSERT_EQ(ids(p), (std::vector<std::uint64_t>{1, 4}));
+  EXPECT_EQ(p[1].mean, Eigen::Vector2d(2.25, 0.55));
+  oracle.scores(window(), f[2], s);
+  EXPECT_EQ(marked(s), 14);
+  EXPECT_EQ(s[15 * 40 + 22], 254);  // p1's cell now
+  EXPECT_EQ(s[15 * 40 + 19], 0);    // p1's cell at t = 0.5, 0.2 m behind: outside the 0.15 m disc now
+  // t = 1.5: 1 s since the swerve round p1: forgotten; o0 stays (static, remembered since t = 0).
+  p = oracle.update(f[3]);
+  ASSERT_EQ(ids(p), (std::vector<std::uint64_t>{1}));
+  EXPECT_EQ(p[0].first_seen, 0.0);
+  oracle.scores(window(), f[3], s);
+  EXPECT_EQ(marked(s), 5);
+}
+
+TEST(EvalReactionOracle, WindowMemoryForgetsStaticObstaclesLikePeople) {
+  const World w;
+  eval::ReactionOracle oracle(w.obstacles, w.def, 1.0, eval::ReactionOracle::Memory::Window);
+  std::vector<std::uint8_t> s;
+  const auto f = w.frames();
+  EXPECT_EQ(ids(oracle.update(f[0])), (std::vector<std::uint64_t>{1}));
+  EXPECT_EQ(ids(oracle.update(f[1])), (std::vector<std::uint64_t>{1, 4}));
+  EXPECT_EQ(ids(oracle.update(f[2])), (std::vector<std::uint64_t>{4}));  // o0's swerve is 1.4 s old
+  oracle.scores(window(), f[2], s);
+  EXPECT_EQ(marked(s), 9);
+  EXPECT_TRUE(oracle.update(f[3]).empty());
+  oracle.scores(window(), f[3], s);
+  EXPECT_EQ(marked(s), 0);
+}
+
+TEST(EvalReactionOracle, BatchVariantsScoreItsCellsAndRecallEveryEligibleInterval) {
+  // The same frames through the batch's evaluator: every hidden cell the oracle marks is a positive (its
+  // false-alarm area is 0), and it recalls both eligible intervals (o0 never seen, p1 hidden).
+  const World w;
+  eval::EvalDef def = w.def;
+  def.max_range = 4.0;
+  sim::Scenario sc;
+  const auto variants = eval::make_variants({}, false);
+  ASSERT_GE(variants.size(), 2u);
+  const std::size_t remember = variants.size() - 2, window_only = variants.size() - 1;
+  ASSERT_EQ(variants[remember].name, "reaction_oracle");
+  ASSERT_EQ(variants[window_only].name, "reaction_oracle_window");
+  eval::SeedEvaluator ev(sc, w.obstacles, variants, def, 0);
+  for (auto f : w.frames()) {
+    f.robot = {0.05, 0.05, 0.0};
+    f.lidar.scan.angle_min = 0.0;
+    f.lidar.scan.angle_increment = 2 * 3.14159265358979323846 / 360;
+    f.lidar.scan.range_max = 4.0;
+    f.lidar.scan.ranges.assign(360,
+                               0.3f);  // a wall of returns 0.3 m round the robot: everything beyond hidden
+    ev.add_frame(f);
+  }
+  const auto r = ev.finish();
+  for (std::size_t v : {remember, window_only}) {
+    const auto& occ = r.stats[v].occupancy;
+    std::int64_t free_marked = 0, positive_marked = 0;
+    for (const auto& band : occ.n) {
+      free_marked += band[static_cast<std::size_t>(eval::CellTruth::Free)][254];
+      positive_marked += band[static_cast<std::size_t>(eval::CellTruth::Static)][254] +
+                         band[static_cast<std::size_t>(eval::CellTruth::Person)][254];
+    }
+    EXPECT_EQ(free_marked, 0) << r.variants[v];
+    // p1's 9 cells at t = 0.5 and 1.4; o0's 5 cells at all 4 frames (remembered) or at t = 0 and 0.5 only.
+    EXPECT_EQ(positive_marked, v == remember ? 5 * 4 + 9 * 2 : 5 * 2 + 9 * 2) << r.variants[v];
+    EXPECT_EQ(r.stats[v].recall.eligible, 2) << r.variants[v];
+    EXPECT_EQ(r.stats[v].recall.recalled, 2) << r.variants[v];
+  }
+}
