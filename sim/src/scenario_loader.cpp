@@ -52,8 +52,10 @@ bool read_range(MapReader& m, Sink& sink, const std::string& k, T& lo, T& hi) {
       return false;
     }
     T a{}, b{};
-    if (!(detail::decode(sink, n[0], m.key(k) + "[0]", a) & detail::decode(sink, n[1], m.key(k) + "[1]", b)))
-      return false;
+    // Both ends are decoded (and both errors reported) before either failure returns.
+    const bool ok_a = detail::decode(sink, n[0], m.key(k) + "[0]", a);
+    const bool ok_b = detail::decode(sink, n[1], m.key(k) + "[1]", b);
+    if (!ok_a || !ok_b) return false;
     if (b < a) {
       sink.error(n, m.key(k), "range [min, max] has max < min");
       return false;
@@ -106,7 +108,9 @@ void read_obstacle(Sink& sink, const YAML::Node& item, const std::string& path, 
     MapReader c(sink, m.child(kind), kp);
     Vec2 a = Vec2::Zero(), b = Vec2::Zero();
     double thickness = 0.15;
-    const bool ok = c.require("from", a) & c.require("to", b);
+    const bool ok_from = c.require("from", a);  // both read: a wall missing both ends gets both errors
+    const bool ok_to = c.require("to", b);
+    const bool ok = ok_from && ok_to;
     c.get_in("thickness", thickness, 0.0, 10.0, true);
     c.finish();
     if (!ok) return;
@@ -417,8 +421,9 @@ void read_root(Sink& sink, const YAML::Node& root, Scenario& s, const SectionPar
         sink.error(goal, "robot.goal", "expected [x, y]");
       } else {
         double gx = 0, gy = 0;
-        if (detail::decode(sink, goal[0], "robot.goal[0]", gx) &
-            detail::decode(sink, goal[1], "robot.goal[1]", gy)) {
+        const bool ok_x = detail::decode(sink, goal[0], "robot.goal[0]", gx);  // both errors reported
+        const bool ok_y = detail::decode(sink, goal[1], "robot.goal[1]", gy);
+        if (ok_x && ok_y) {
           s.robot.goal = {gx, gy};
           s.robot.has_goal = true;
         }

@@ -116,7 +116,9 @@ inline bool decode(Sink& sink, const YAML::Node& n, const std::string& key, Eige
     return false;
   }
   double x = 0, y = 0;
-  const bool ok = decode(sink, n[0], key + "[0]", x) & decode(sink, n[1], key + "[1]", y);
+  const bool ok_x = decode(sink, n[0], key + "[0]", x);  // both decoded: both errors reported
+  const bool ok_y = decode(sink, n[1], key + "[1]", y);
+  const bool ok = ok_x && ok_y;
   if (ok) out = {x, y};
   return ok;
 }
