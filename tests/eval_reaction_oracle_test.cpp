@@ -134,6 +134,36 @@ TEST(EvalReactionOracle, WindowMemoryForgetsStaticObstaclesLikePeople) {
   EXPECT_EQ(marked(s), 0);
 }
 
+TEST(EvalReactionOracle, WindowMemoryCanHoldStaticObstaclesLongerThanPeople) {
+  // static_hold_s 2 s (crowdsight-diag-ceiling: the predictor's retention): o0's swerve at t = 0 holds it to
+  // t < 2, p1 still goes 1 s after the swerve round them.
+  const World w;
+  eval::ReactionOracle oracle(w.obstacles, w.def, 1.0, eval::ReactionOracle::Memory::Window, 2.0);
+  const auto f = w.frames();
+  EXPECT_EQ(ids(oracle.update(f[0])), (std::vector<std::uint64_t>{1}));
+  EXPECT_EQ(ids(oracle.update(f[1])), (std::vector<std::uint64_t>{1, 4}));
+  EXPECT_EQ(ids(oracle.update(f[2])), (std::vector<std::uint64_t>{1, 4}));
+  EXPECT_EQ(ids(oracle.update(f[3])), (std::vector<std::uint64_t>{1}));
+  sim::Frame later = f[3];
+  later.time = 2.0;
+  EXPECT_TRUE(oracle.update(later).empty());
+}
+
+TEST(EvalReactionOracle, OnlyTheGivenWitnessesCount) {
+  // The filter of crowdsight-diag-ceiling: p0's swerves do not count when p0 is not a witness.
+  // p2 is a witness but not tracked: still nothing.
+  const World w;
+  const auto f = w.frames();
+  eval::ReactionOracle without(w.obstacles, w.def, 1.0);
+  const std::vector<char> not_p0{0, 1, 1};
+  EXPECT_TRUE(without.update(f[0], not_p0).empty());
+  EXPECT_TRUE(without.update(f[1], not_p0).empty());
+  eval::ReactionOracle with(w.obstacles, w.def, 1.0);
+  const std::vector<char> p0_only{1};  // shorter than the people: the others are no witnesses
+  EXPECT_EQ(ids(with.update(f[0], p0_only)), (std::vector<std::uint64_t>{1}));
+  EXPECT_EQ(ids(with.update(f[1], p0_only)), (std::vector<std::uint64_t>{1, 4}));
+}
+
 TEST(EvalReactionOracle, BatchVariantsScoreItsCellsAndRecallEveryEligibleInterval) {
   // The same frames through the batch's evaluator: every hidden cell the oracle marks is a positive (its
   // false-alarm area is 0), and it recalls both eligible intervals (o0 never seen, p1 hidden).

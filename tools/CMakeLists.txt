@@ -31,7 +31,7 @@ install(TARGETS crowdsight RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT
 #   geometry  - where kept estimates land relative to the true cause of the swerve (issue 11)
 #   nav       - who, when and how the navigation benchmark's robot collides (issue 12)
 if(CROWDSIGHT_BUILD_DIAG)
-  foreach(tool incorrect triggers fusion geometry nav)
+  foreach(tool incorrect triggers fusion geometry nav ceiling)
     add_executable(crowdsight-diag-${tool} diag/diag_${tool}.cpp)
     target_link_libraries(crowdsight-diag-${tool} PRIVATE crowdsight::eval crowdsight::sim crowdsight::predictor
                           CLI11::CLI11 crowdsight_warnings)

@@ -22,10 +22,11 @@ void insert_sorted(std::vector<int>& v, int x) {
 }  // namespace
 
 ReactionOracle::ReactionOracle(std::span<const sim::Obstacle> obstacles, const EvalDef& def, double window_s,
-                               Memory memory)
+                               Memory memory, double static_hold_s)
     : obstacles_(obstacles.begin(), obstacles.end()),
       def_(def),
       window_s_(window_s),
+      static_hold_s_(static_hold_s < 0.0 ? window_s : static_hold_s),
       obstacle_reactions_(obstacles.size()),
       obstacle_witnesses_(obstacles.size()),
       obstacle_since_(obstacles.size(), -1.0),
@@ -35,16 +36,19 @@ bool ReactionOracle::revealed_obstacle(std::size_t group) const {
   return memory_ == Memory::Remember ? obstacle_since_[group] >= 0.0 : !obstacle_reactions_[group].empty();
 }
 
-const std::vector<predictor::Prediction>& ReactionOracle::update(const sim::Frame& frame) {
+const std::vector<predictor::Prediction>& ReactionOracle::update(const sim::Frame& frame,
+                                                                 std::span<const char> witnesses) {
   if (person_reactions_.size() < frame.people.size()) person_reactions_.resize(frame.people.size());
-  const auto old = [&](const Reaction& r) { return !(frame.time - r.time < window_s_); };
-  for (auto& log : person_reactions_) std::erase_if(log, old);
-  for (auto& log : obstacle_reactions_) std::erase_if(log, old);
+  const auto older = [&](double limit) {
+    return [&frame, limit](const Reaction& r) { return !(frame.time - r.time < limit); };
+  };
+  for (auto& log : person_reactions_) std::erase_if(log, older(window_s_));
+  for (auto& log : obstacle_reactions_) std::erase_if(log, older(static_hold_s_));
   // This frame's reactions of tracked people (eval/README.md 4's eligibility rule).
   for (std::size_t p = 0; p < frame.people.size(); ++p) {
     if (p >= frame.person_visible.size() || !frame.person_visible[p]) continue;
     const auto& ps = frame.people[p];
-    if (!ps.reacting) continue;
+    if (!ps.reacting || (!witnesses.empty() && (p >= witnesses.size() || !witnesses[p]))) continue;
     const Reaction r{frame.time, static_cast<int>(p)};
     const int o = ps.reacting_to_obstacle;
     if (o >= 0 && static_cast<std::size_t>(o) < obstacles_.size()) {
@@ -62,7 +66,7 @@ const std::vector<predictor::Prediction>& ReactionOracle::update(const sim::Fram
   }
   out_.clear();
   // One prediction per revealed entity: at it, cost 1, supported by the people who reacted to it.
-  auto emit = [&](std::uint64_t id, const Vec2& mean, std::vector<int> witnesses,
+  auto emit = [&](std::uint64_t id, const Vec2& mean, std::vector<int> supporters,
                   const std::vector<Reaction>& log, double since) {
     predictor::Prediction pr;
     pr.id = id;
@@ -71,7 +75,7 @@ const std::vector<predictor::Prediction>& ReactionOracle::update(const sim::Fram
     pr.shape = pr.cov;
     pr.timestamp = frame.time;
     pr.cost = 1.0;
-    pr.supporting_tracks = std::move(witnesses);
+    pr.supporting_tracks = std::move(supporters);
     pr.fused_count = std::max<int>(1, static_cast<int>(log.size()));
     pr.first_seen = since;
     pr.last_support = log.empty() ? since : log.back().time;

@@ -19,15 +19,18 @@ class ReactionOracle {
   enum class Memory : std::uint8_t { None, Remember, Window };
 
   /// `window_s`: how long after a tracked person's reaction its cause counts as revealed (the predictor's
-  /// dynamic window). Remember: a revealed static obstacle stays revealed to the end; Window: like a
-  /// person, only while a reaction to it is < window_s old. Obstacles are the episode's
-  /// (World::obstacles()); boundary walls follow `def`.
+  /// dynamic window). Remember: a revealed static obstacle stays revealed to the end; Window: only while a
+  /// reaction to it is < `static_hold_s` old (default, < 0: window_s, like a person). Obstacles are the
+  /// episode's (World::obstacles()); boundary walls follow `def`.
   ReactionOracle(std::span<const sim::Obstacle> obstacles, const EvalDef& def, double window_s,
-                 Memory memory = Memory::Remember);
+                 Memory memory = Memory::Remember, double static_hold_s = -1.0);
 
   /// Reads this frame's reactions (frames in time order) and returns one prediction per revealed entity:
   /// static obstacles from their first reveal on, people while a reaction to them is < window_s old.
-  const std::vector<predictor::Prediction>& update(const sim::Frame& frame);
+  /// `witnesses` (indexed by person id; empty = everyone): only the reactions of people marked non-zero
+  /// count — e.g. the people a predictor made estimates from (tools/diag/diag_ceiling.cpp).
+  const std::vector<predictor::Prediction>& update(const sim::Frame& frame,
+                                                   std::span<const char> witnesses = {});
 
   /// 254 on every cell of `window` (row-major) whose centre is inside a revealed obstacle or within
   /// def.person_radius of a revealed person at `frame` (the frame of the last update), else 0.
@@ -38,6 +41,7 @@ class ReactionOracle {
   std::vector<sim::Obstacle> obstacles_;
   EvalDef def_;
   double window_s_;
+  double static_hold_s_;
   struct Reaction {
     double time;
     int witness;

@@ -1,0 +1,143 @@
+// crowdsight-diag-ceiling: where between the ceiling of people-as-sensors and the full predictor is the
+// hidden-space AP lost? (issue 11)
+//
+//   crowdsight-diag-ceiling SCENARIO [--seeds N] [--first-seed S] [--set KEY=VALUE ...]
+//
+// Scores (eval/README.md section 10) the `reaction_oracle` ceiling — every entity a tracked person swerved
+// from in the last window_s, drawn exactly, static obstacles remembered — and the same oracle restricted to
+// the swerves of people the scenario's predictor made estimates from in that window: estimates at all
+// (`Predictor::diagnostics().raw`: the trigger fired and the swerve was not explained as a recovery turn or
+// a visible cause), and estimates that survived clearing, visible space and the own shadow (`kept`) — the
+// latter also with the predictor's memory instead of a perfect one (a static obstacle held retention_s
+// after the last such swerve, as fusion holds an obstacle after its last support). Beside
+// them the batch's own `full`, `lidar_only` and `reaction_oracle` from the same seeds (eval::SeedEvaluator),
+// and a check that this tool's unrestricted oracle scores exactly the batch's (exit 1 otherwise). The gaps
+// say what is lost at the trigger, at clearing, and in where the estimates land (fusion, corroboration,
+// the costmap). A measurement tool, not part of the protocol.
+#include <crowdsight/eval/batch.hpp>
+#include <crowdsight/eval/classify.hpp>
+#include <crowdsight/eval/experiment.hpp>
+#include <crowdsight/eval/occupancy.hpp>
+#include <crowdsight/eval/reaction_oracle.hpp>
+#include <crowdsight/predictor/predictor.hpp>
+#include <crowdsight/sim/episode.hpp>
+
+#include "diag_options.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <cstdio>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace ce = crowdsight::eval;
+namespace cp = crowdsight::predictor;
+namespace cs = crowdsight::sim;
+
+namespace {
+
+enum Level { Ceiling, Estimated, Kept, KeptRetention, kLevels };
+constexpr const char* kLevelNames[kLevels] = {
+    "ceiling: every swerve of a tracked person (reaction_oracle)",
+    "... of people the predictor made estimates from (trigger, recovery, visible cause passed)",
+    "... of people with estimates kept (clearing, visible space, own shadow passed)",
+    "... the same, static obstacles held only retention_s after their last such swerve (the predictor's "
+    "memory)"};
+
+/// Per person id: 1 if `t` is less than window_s after their last estimate of this kind.
+void mark_recent(std::vector<double>& last, const std::vector<cp::Estimate>& estimates, double time,
+                 double window, std::vector<char>& out) {
+  for (const auto& e : estimates) {
+    if (e.source_track < 0) continue;
+    const auto id = static_cast<std::size_t>(e.source_track);
+    if (last.size() <= id) last.resize(id + 1, -1e300);
+    last[id] = time;
+  }
+  out.assign(last.size(), 0);
+  for (std::size_t i = 0; i < last.size(); ++i) out[i] = time - last[i] < window ? 1 : 0;
+  if (out.empty()) out.push_back(0);  // an empty filter would mean "everyone"
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "Where is the hidden-space AP lost between the ceiling and the predictor? (a measurement tool, "
+      "issue 11)"};
+  crowdsight::diag::ScenarioOptions opt;
+  crowdsight::diag::add_scenario_options(app, opt, "scenario YAML", "number of seeds");
+  const auto loaded = crowdsight::diag::start(app, argc, argv, opt);
+  if (const int* rc = std::get_if<int>(&loaded)) return *rc;
+  const ce::Experiment& ex = std::get<ce::Experiment>(loaded);
+  const auto variants = ce::make_variants(ex.predictor, false, ex.costmap);
+  auto index_of = [&](const std::string& name) {
+    return static_cast<std::size_t>(
+        std::find_if(variants.begin(), variants.end(), [&](const ce::Variant& v) { return v.name == name; }) -
+        variants.begin());
+  };
+  const std::size_t full = index_of("full"), memory = index_of("lidar_only"),
+                    oracle = index_of("reaction_oracle");
+  std::vector<ce::OccupancyCounts> counts(kLevels, ce::OccupancyCounts(ce::band_count(ex.eval)));
+  std::vector<ce::OccupancyCounts> batch(variants.size(), ce::OccupancyCounts(ce::band_count(ex.eval)));
+  std::int64_t frames = 0;
+  for (int k = 0; k < opt.seeds; ++k) {
+    cs::Episode episode(ex.scenario, opt.seed(k));
+    const auto& obstacles = episode.world().obstacles();
+    ce::SeedEvaluator ev(ex.scenario, obstacles, variants, ex.eval, opt.seed(k));
+    cp::Predictor predictor(ex.predictor);  // the same definition as `full`: the same estimates
+    std::vector<ce::ReactionOracle> oracles;
+    for (int l = 0; l < KeptRetention; ++l) oracles.emplace_back(obstacles, ex.eval, ex.predictor.window_s);
+    oracles.emplace_back(obstacles, ex.eval, ex.predictor.window_s, ce::ReactionOracle::Memory::Window,
+                         ex.predictor.retention_s);
+    ce::HiddenGrid grid(ex.eval);
+    std::vector<double> last_raw, last_kept;
+    std::vector<char> raw_filter, kept_filter;
+    std::vector<std::uint8_t> scores;
+    cs::Frame f;
+    while (episode.next(f)) {
+      ++frames;
+      ev.add_frame(f);
+      predictor.update(f.time, f.robot, f.tracks, f.lidar.scan);
+      const auto& d = predictor.diagnostics();
+      mark_recent(last_raw, d.raw, f.time, ex.predictor.window_s, raw_filter);
+      mark_recent(last_kept, d.kept, f.time, ex.predictor.window_s, kept_filter);
+      grid.build(f, obstacles);
+      for (int l = 0; l < kLevels; ++l) {
+        const std::span<const char> filter = l == Ceiling     ? std::span<const char>()
+                                             : l == Estimated ? std::span<const char>(raw_filter)
+                                                              : std::span<const char>(kept_filter);
+        oracles[static_cast<std::size_t>(l)].update(f, filter);
+        oracles[static_cast<std::size_t>(l)].scores(grid.window(), f, scores);
+        grid.accumulate(scores, counts[static_cast<std::size_t>(l)]);
+      }
+    }
+    const ce::SeedResult r = ev.finish();
+    for (std::size_t v = 0; v < variants.size(); ++v) batch[v].merge(r.stats[v].occupancy);
+  }
+  if (counts[Ceiling] != batch[oracle]) {
+    std::fprintf(stderr,
+                 "crowdsight-diag-ceiling: this tool's ceiling differs from the batch's reaction_oracle\n");
+    return 1;
+  }
+  auto metrics = [&](const ce::OccupancyCounts& c, ce::OccupancySplit s) {
+    return ce::occupancy_metrics(c, s, -1, ex.eval.cell, frames).ap.value_or(0.0);
+  };
+  const double m = metrics(batch[memory], ce::OccupancySplit::All);
+  const double top = metrics(counts[Ceiling], ce::OccupancySplit::All);
+  std::printf("# %s, %s, %lld frames: hidden-space AP (eval/README.md 10)\n\n", ex.scenario.name.c_str(),
+              opt.seed_range().c_str(), static_cast<long long>(frames));
+  std::printf("| what | AP | AP static | AP people | share of the ceiling's margin over the memory |\n");
+  std::printf("|---|---:|---:|---:|---:|\n");
+  auto row = [&](const char* name, const ce::OccupancyCounts& c) {
+    const double ap = metrics(c, ce::OccupancySplit::All);
+    std::printf("| %s | %.4f | %.4f | %.4f | %.1f %% |\n", name, ap, metrics(c, ce::OccupancySplit::Static),
+                metrics(c, ce::OccupancySplit::People), top > m ? 100.0 * (ap - m) / (top - m) : 0.0);
+  };
+  for (int l = 0; l < kLevels; ++l) row(kLevelNames[l], counts[static_cast<std::size_t>(l)]);
+  row("the predictor's costmap (full)", batch[full]);
+  row("the LiDAR memory (lidar_only)", batch[memory]);
+  return 0;
+}
