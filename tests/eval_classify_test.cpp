@@ -1,6 +1,8 @@
 // Classification of hand-made frames: one prediction of each class, band edges, the 0.4 m boundary.
 #include <crowdsight/eval/classify.hpp>
 
+#include "eval_test_util.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,15 +14,7 @@ using eval::PredClass;
 
 namespace {
 
-sim::Obstacle circle(int id, double x, double y, double r, bool boundary = false) {
-  sim::Obstacle o;
-  o.id = id;
-  o.shape.type = sim::ShapeType::Circle;
-  o.shape.center = {x, y};
-  o.shape.radius = r;
-  o.boundary = boundary;
-  return o;
-}
+using eval::test::circle;
 
 sim::PersonState person(int id, double x, double y) {
   sim::PersonState p;

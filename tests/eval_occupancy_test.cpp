@@ -6,6 +6,8 @@
 #include <crowdsight/eval/occupancy.hpp>
 #include <crowdsight/eval/shadow.hpp>
 
+#include "eval_test_util.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -30,16 +32,7 @@ predictor::Scan scan360(float r, std::vector<std::pair<int, float>> rays = {}, d
   return s;
 }
 
-sim::Obstacle circle(int id, double x, double y, double r) {
-  sim::Obstacle o;
-  o.id = id;
-  o.shape.type = sim::ShapeType::Circle;
-  o.shape.center = {x, y};
-  o.shape.radius = r;
-  o.bound_center = {x, y};
-  o.bound_radius = r;
-  return o;
-}
+using eval::test::circle;
 
 }  // namespace
 

@@ -2,6 +2,8 @@
 #include <crowdsight/eval/batch.hpp>
 #include <crowdsight/eval/reaction_oracle.hpp>
 
+#include "eval_test_util.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -11,17 +13,7 @@ using namespace crowdsight;
 
 namespace {
 
-sim::Obstacle circle(int id, double x, double y, double r, bool boundary = false) {
-  sim::Obstacle o;
-  o.id = id;
-  o.shape.type = sim::ShapeType::Circle;
-  o.shape.center = {x, y};
-  o.shape.radius = r;
-  o.bound_center = {x, y};
-  o.bound_radius = r;
-  o.boundary = boundary;
-  return o;
-}
+using eval::test::circle;
 
 sim::PersonState person(int id, double x, double y, int to_obstacle = -1, int to_person = -1) {
   sim::PersonState p;
