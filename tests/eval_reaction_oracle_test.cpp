@@ -78,7 +78,7 @@ struct World {
 
 TEST(EvalReactionOracle, RevealsWhatTrackedPeopleSwerveFromAndRemembersStaticObstacles) {
   const World w;
-  eval::ReactionOracle oracle(w.obstacles, w.def, 1.0);
+  eval::ReactionOracle oracle(w.obstacles, w.def, {.window_s = 1.0});
   std::vector<std::uint8_t> s;
   const auto f = w.frames();
   // t = 0: o0 (group 0 -> id 1); o1's swerver is not tracked: nothing.
@@ -113,7 +113,8 @@ TEST(EvalReactionOracle, RevealsWhatTrackedPeopleSwerveFromAndRemembersStaticObs
 
 TEST(EvalReactionOracle, WindowMemoryForgetsStaticObstaclesLikePeople) {
   const World w;
-  eval::ReactionOracle oracle(w.obstacles, w.def, 1.0, eval::ReactionOracle::Memory::Window);
+  eval::ReactionOracle oracle(w.obstacles, w.def,
+                              {.window_s = 1.0, .memory = eval::ReactionOracle::Memory::Window});
   std::vector<std::uint8_t> s;
   const auto f = w.frames();
   EXPECT_EQ(ids(oracle.update(f[0])), (std::vector<std::uint64_t>{1}));
@@ -130,7 +131,9 @@ TEST(EvalReactionOracle, WindowMemoryCanHoldStaticObstaclesLongerThanPeople) {
   // static_hold_s 2 s (crowdsight-diag-ceiling: the predictor's retention): o0's swerve at t = 0 holds it to
   // t < 2, p1 still goes 1 s after the swerve round them.
   const World w;
-  eval::ReactionOracle oracle(w.obstacles, w.def, 1.0, eval::ReactionOracle::Memory::Window, 2.0);
+  eval::ReactionOracle oracle(
+      w.obstacles, w.def,
+      {.window_s = 1.0, .memory = eval::ReactionOracle::Memory::Window, .static_hold_s = 2.0});
   const auto f = w.frames();
   EXPECT_EQ(ids(oracle.update(f[0])), (std::vector<std::uint64_t>{1}));
   EXPECT_EQ(ids(oracle.update(f[1])), (std::vector<std::uint64_t>{1, 4}));
@@ -146,11 +149,11 @@ TEST(EvalReactionOracle, OnlyTheGivenWitnessesCount) {
   // p2 is a witness but not tracked: still nothing.
   const World w;
   const auto f = w.frames();
-  eval::ReactionOracle without(w.obstacles, w.def, 1.0);
+  eval::ReactionOracle without(w.obstacles, w.def, {.window_s = 1.0});
   const std::vector<char> not_p0{0, 1, 1};
   EXPECT_TRUE(without.update(f[0], not_p0).empty());
   EXPECT_TRUE(without.update(f[1], not_p0).empty());
-  eval::ReactionOracle with(w.obstacles, w.def, 1.0);
+  eval::ReactionOracle with(w.obstacles, w.def, {.window_s = 1.0});
   const std::vector<char> p0_only{1};  // shorter than the people: the others are no witnesses
   EXPECT_EQ(ids(with.update(f[0], p0_only)), (std::vector<std::uint64_t>{1}));
   EXPECT_EQ(ids(with.update(f[1], p0_only)), (std::vector<std::uint64_t>{1, 4}));
@@ -193,4 +196,39 @@ TEST(EvalReactionOracle, BatchVariantsScoreItsCellsAndRecallEveryEligibleInterva
     EXPECT_EQ(r.stats[v].recall.eligible, 2) << r.variants[v];
     EXPECT_EQ(r.stats[v].recall.recalled, 2) << r.variants[v];
   }
+}
+
+TEST(EvalReactionOracle, ContactRadiusDrawsOnlyThePartNearTheWitness) {
+  // A 2.1 x 0.3 m box (63 cell centres inside); p0 swerves from it at (1.55, 0.75), later at (2.55, 0.75).
+  // The obstacle cell nearest to p0 is (1.55, 0.15); within 0.25 m of it and inside: 5 + 5 + 3 cells (rows
+  // y = 0.15, 0.05, -0.05). The second contact adds 13 more; drawn whole, all 63.
+  sim::Obstacle box;
+  box.shape.type = sim::ShapeType::Box;
+  box.shape.center = {2.05, 0.05};
+  box.shape.half_extents = {1.05, 0.15};
+  box.bound_center = box.shape.center;
+  box.bound_radius = std::hypot(1.05, 0.15);
+  const std::vector<sim::Obstacle> obstacles{box};
+  eval::EvalDef def;
+  auto frame = [](double t, double x) {
+    sim::Frame f;
+    f.time = t;
+    f.people = {person(0, x, 0.75, 0)};
+    f.person_visible = {true};
+    f.obstacle_seen = {false};
+    return f;
+  };
+  eval::ReactionOracle near(obstacles, def, {.window_s = 1.0, .contact_radius_m = 0.25});
+  eval::ReactionOracle whole(obstacles, def, {.window_s = 1.0});
+  std::vector<std::uint8_t> s;
+  for (auto* o : {&near, &whole}) o->update(frame(0.0, 1.55));
+  near.scores(window(), frame(0.0, 1.55), s);
+  EXPECT_EQ(marked(s), 13);
+  EXPECT_EQ(s[11 * 40 + 15], 254);  // the contact cell (1.55, 0.15)
+  EXPECT_EQ(s[11 * 40 + 18], 0);    // (1.85, 0.15): inside, 0.3 m from the contact
+  whole.scores(window(), frame(0.0, 1.55), s);
+  EXPECT_EQ(marked(s), 63);
+  near.update(frame(0.1, 2.55));
+  near.scores(window(), frame(0.1, 2.55), s);
+  EXPECT_EQ(marked(s), 26);
 }

@@ -9,7 +9,9 @@
 // (`Predictor::diagnostics().raw`: the trigger fired and the swerve was not explained as a recovery turn or
 // a visible cause), and estimates that survived clearing, visible space and the own shadow (`kept`) — the
 // latter also with the predictor's memory instead of a perfect one (a static obstacle held retention_s
-// after the last such swerve, as fusion holds an obstacle after its last support). Beside
+// after the last such swerve, as fusion holds an obstacle after its last support), and then with only the
+// part of an obstacle a point prediction could claim (its cells within correct_radius of its cell nearest
+// to the witness: a whole obstacle is more than any footprint covers). Beside
 // them the batch's own `full`, `lidar_only` and `reaction_oracle` from the same seeds (eval::SeedEvaluator),
 // and a check that this tool's unrestricted oracle scores exactly the batch's (exit 1 otherwise). The gaps
 // say what is lost at the trigger, at clearing, and in where the estimates land (fusion, corroboration,
@@ -39,13 +41,14 @@ namespace cs = crowdsight::sim;
 
 namespace {
 
-enum Level { Ceiling, Estimated, Kept, KeptRetention, kLevels };
+enum Level { Ceiling, Estimated, Kept, KeptRetention, KeptContact, kLevels };
 constexpr const char* kLevelNames[kLevels] = {
     "ceiling: every swerve of a tracked person (reaction_oracle)",
     "... of people the predictor made estimates from (trigger, recovery, visible cause passed)",
     "... of people with estimates kept (clearing, visible space, own shadow passed)",
     "... the same, static obstacles held only retention_s after their last such swerve (the predictor's "
-    "memory)"};
+    "memory)",
+    "... the same, of an obstacle only the cells within correct_radius of its cell nearest to the witness"};
 
 /// Per person id: 1 if `t` is less than window_s after their last estimate of this kind.
 void mark_recent(std::vector<double>& last, const std::vector<cp::Estimate>& estimates, double time,
@@ -89,9 +92,13 @@ int main(int argc, char** argv) {
     ce::SeedEvaluator ev(ex.scenario, obstacles, variants, ex.eval, opt.seed(k));
     cp::Predictor predictor(ex.predictor);  // the same definition as `full`: the same estimates
     std::vector<ce::ReactionOracle> oracles;
-    for (int l = 0; l < KeptRetention; ++l) oracles.emplace_back(obstacles, ex.eval, ex.predictor.window_s);
-    oracles.emplace_back(obstacles, ex.eval, ex.predictor.window_s, ce::ReactionOracle::Memory::Window,
-                         ex.predictor.retention_s);
+    ce::ReactionOracle::Def def{.window_s = ex.predictor.window_s};
+    for (int l = 0; l < KeptRetention; ++l) oracles.emplace_back(obstacles, ex.eval, def);
+    def.memory = ce::ReactionOracle::Memory::Window;
+    def.static_hold_s = ex.predictor.retention_s;
+    oracles.emplace_back(obstacles, ex.eval, def);
+    def.contact_radius_m = ex.eval.correct_radius;
+    oracles.emplace_back(obstacles, ex.eval, def);
     ce::HiddenGrid grid(ex.eval);
     std::vector<double> last_raw, last_kept;
     std::vector<char> raw_filter, kept_filter;

@@ -21,19 +21,45 @@ void insert_sorted(std::vector<int>& v, int x) {
 
 }  // namespace
 
-ReactionOracle::ReactionOracle(std::span<const sim::Obstacle> obstacles, const EvalDef& def, double window_s,
-                               Memory memory, double static_hold_s)
+ReactionOracle::ReactionOracle(std::span<const sim::Obstacle> obstacles, const EvalDef& def,
+                               const Def& oracle)
     : obstacles_(obstacles.begin(), obstacles.end()),
       def_(def),
-      window_s_(window_s),
-      static_hold_s_(static_hold_s < 0.0 ? window_s : static_hold_s),
+      oracle_(oracle),
+      contacts_(obstacles.size()),
       obstacle_reactions_(obstacles.size()),
       obstacle_witnesses_(obstacles.size()),
-      obstacle_since_(obstacles.size(), -1.0),
-      memory_(memory) {}
+      obstacle_since_(obstacles.size(), -1.0) {
+  if (oracle_.static_hold_s < 0.0) oracle_.static_hold_s = oracle_.window_s;
+}
 
 bool ReactionOracle::revealed_obstacle(std::size_t group) const {
-  return memory_ == Memory::Remember ? obstacle_since_[group] >= 0.0 : !obstacle_reactions_[group].empty();
+  return oracle_.memory == Memory::Remember ? obstacle_since_[group] >= 0.0
+                                            : !obstacle_reactions_[group].empty();
+}
+
+Vec2 ReactionOracle::contact(std::size_t group, const Vec2& witness) const {
+  // The centre of the world-aligned def.cell cell inside a part of the group that is nearest to the witness.
+  const double c = def_.cell;
+  Vec2 best = obstacles_[group].bound_center;
+  double best_d = 1e300;
+  for (std::size_t j = group; j < obstacles_.size() && obstacles_[j].entity_id() == static_cast<int>(group);
+       ++j) {
+    const auto& o = obstacles_[j];
+    const auto lo = [c](double v) { return static_cast<long>(std::floor(v / c)); };
+    for (long iy = lo(o.bound_center.y() - o.bound_radius); iy <= lo(o.bound_center.y() + o.bound_radius);
+         ++iy)
+      for (long ix = lo(o.bound_center.x() - o.bound_radius); ix <= lo(o.bound_center.x() + o.bound_radius);
+           ++ix) {
+        const Vec2 q{(static_cast<double>(ix) + 0.5) * c, (static_cast<double>(iy) + 0.5) * c};
+        const double d = (q - witness).squaredNorm();
+        if (d < best_d && distance_to_obstacle(o.shape, q) <= 0.0) {
+          best_d = d;
+          best = q;
+        }
+      }
+  }
+  return best;
 }
 
 const std::vector<predictor::Prediction>& ReactionOracle::update(const sim::Frame& frame,
@@ -42,8 +68,11 @@ const std::vector<predictor::Prediction>& ReactionOracle::update(const sim::Fram
   const auto older = [&](double limit) {
     return [&frame, limit](const Reaction& r) { return !(frame.time - r.time < limit); };
   };
-  for (auto& log : person_reactions_) std::erase_if(log, older(window_s_));
-  for (auto& log : obstacle_reactions_) std::erase_if(log, older(static_hold_s_));
+  for (auto& log : person_reactions_) std::erase_if(log, older(oracle_.window_s));
+  for (auto& log : obstacle_reactions_) std::erase_if(log, older(oracle_.static_hold_s));
+  if (oracle_.memory == Memory::Window)
+    for (auto& list : contacts_)
+      std::erase_if(list, [&](const Contact& k) { return !(frame.time - k.time < oracle_.static_hold_s); });
   // This frame's reactions of tracked people (eval/README.md 4's eligibility rule).
   for (std::size_t p = 0; p < frame.people.size(); ++p) {
     if (p >= frame.person_visible.size() || !frame.person_visible[p]) continue;
@@ -58,6 +87,17 @@ const std::vector<predictor::Prediction>& ReactionOracle::update(const sim::Fram
         obstacle_reactions_[g].push_back(r);
         insert_sorted(obstacle_witnesses_[g], r.witness);
         if (obstacle_since_[g] < 0.0) obstacle_since_[g] = frame.time;
+        if (oracle_.contact_radius_m > 0.0) {
+          const Vec2 at = contact(g, ps.position);
+          auto& list = contacts_[g];
+          const auto same = std::find_if(list.begin(), list.end(), [&](const Contact& k) {
+            return (k.point - at).norm() < 0.5 * def_.cell;
+          });
+          if (same == list.end())
+            list.push_back({frame.time, at});
+          else
+            same->time = frame.time;
+        }
       }
     }
     const int q = ps.reacting_to_person;
@@ -84,7 +124,7 @@ const std::vector<predictor::Prediction>& ReactionOracle::update(const sim::Fram
   for (std::size_t k = 0; k < obstacle_reactions_.size(); ++k)
     if (revealed_obstacle(k))
       emit(2 * k + 1, inner_point(obstacles_[k].shape), obstacle_witnesses_[k], obstacle_reactions_[k],
-           memory_ == Memory::Remember ? obstacle_since_[k] : obstacle_reactions_[k].front().time);
+           oracle_.memory == Memory::Remember ? obstacle_since_[k] : obstacle_reactions_[k].front().time);
   for (std::size_t k = 0; k < person_reactions_.size() && k < frame.people.size(); ++k) {
     const auto& log = person_reactions_[k];
     if (log.empty() || !frame.people[k].present) continue;
@@ -111,10 +151,19 @@ void ReactionOracle::scores(const predictor::CostmapDef& w, const sim::Frame& fr
           out[static_cast<std::size_t>(r) * static_cast<std::size_t>(w.width) + static_cast<std::size_t>(q)] =
               254;
   };
+  const double contact_r = oracle_.contact_radius_m;
   for (const auto& o : obstacles_) {
-    if (!revealed_obstacle(static_cast<std::size_t>(o.entity_id()))) continue;
-    mark(o.bound_center, o.bound_radius,
-         [&](const Vec2& p) { return distance_to_obstacle(o.shape, p) <= 0.0; });
+    const auto g = static_cast<std::size_t>(o.entity_id());
+    if (!revealed_obstacle(g)) continue;
+    if (contact_r <= 0.0) {
+      mark(o.bound_center, o.bound_radius,
+           [&](const Vec2& p) { return distance_to_obstacle(o.shape, p) <= 0.0; });
+      continue;
+    }
+    for (const auto& k : contacts_[g])
+      mark(k.point, contact_r, [&](const Vec2& p) {
+        return (p - k.point).norm() <= contact_r && distance_to_obstacle(o.shape, p) <= 0.0;
+      });
   }
   for (std::size_t k = 0; k < person_reactions_.size() && k < frame.people.size(); ++k) {
     const auto& ps = frame.people[k];

@@ -93,7 +93,9 @@ SeedEvaluator::SeedEvaluator(const sim::Scenario& scenario, std::span<const sim:
                      : nullptr);
     m.oracles.push_back(
         v.reaction_oracle != ReactionOracle::Memory::None
-            ? std::make_unique<ReactionOracle>(m.obstacles, def, v.def.window_s, v.reaction_oracle)
+            ? std::make_unique<ReactionOracle>(
+                  m.obstacles, def,
+                  ReactionOracle::Def{.window_s = v.def.window_s, .memory = v.reaction_oracle})
             : nullptr);
     m.recall.emplace_back(m.obstacles, def);
     m.seen_ids.emplace_back();

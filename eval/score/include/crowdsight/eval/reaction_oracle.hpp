@@ -18,12 +18,19 @@ class ReactionOracle {
   /// What the oracle remembers of a revealed static obstacle. None: not an oracle (batch::Variant).
   enum class Memory : std::uint8_t { None, Remember, Window };
 
-  /// `window_s`: how long after a tracked person's reaction its cause counts as revealed (the predictor's
-  /// dynamic window). Remember: a revealed static obstacle stays revealed to the end; Window: only while a
-  /// reaction to it is < `static_hold_s` old (default, < 0: window_s, like a person). Obstacles are the
-  /// episode's (World::obstacles()); boundary walls follow `def`.
-  ReactionOracle(std::span<const sim::Obstacle> obstacles, const EvalDef& def, double window_s,
-                 Memory memory = Memory::Remember, double static_hold_s = -1.0);
+  struct Def {
+    double window_s = 1.0;  ///< s, how long after a tracked person's reaction its cause counts as revealed
+    Memory memory = Memory::Remember;  ///< Remember: a revealed static obstacle stays revealed to the end;
+                                       ///< Window: only while a reaction to it is < static_hold_s old
+    double static_hold_s = -1.0;       ///< s, Window's hold for static obstacles (< 0: window_s, like people)
+    /// m, 0: a revealed obstacle is drawn whole; > 0: only its cells within this distance of a contact —
+    /// the obstacle cell nearest to a witness at a reaction (held like the reaction) — the part of it a
+    /// point prediction within this distance of its surface could claim (crowdsight-diag-ceiling).
+    double contact_radius_m = 0.0;
+  };
+
+  /// Obstacles are the episode's (World::obstacles()); boundary walls follow `def`.
+  ReactionOracle(std::span<const sim::Obstacle> obstacles, const EvalDef& def, const Def& oracle);
 
   /// Reads this frame's reactions (frames in time order) and returns one prediction per revealed entity:
   /// static obstacles from their first reveal on, people while a reaction to them is < window_s old.
@@ -40,12 +47,17 @@ class ReactionOracle {
  private:
   std::vector<sim::Obstacle> obstacles_;
   EvalDef def_;
-  double window_s_;
-  double static_hold_s_;
+  Def oracle_;
   struct Reaction {
     double time;
     int witness;
   };
+  struct Contact {
+    double time;  ///< s, latest reaction with this contact
+    Vec2 point;   ///< m, centre of the obstacle cell nearest to the witness
+  };
+  std::vector<std::vector<Contact>> contacts_;  ///< per obstacle group id, with contact_radius_m > 0
+  Vec2 contact(std::size_t group, const Vec2& witness) const;
   /// Per obstacle group id (entity_id()): its tracked reactions < window_s old, the people who ever reacted
   /// to it (sorted) and when it was first revealed (< 0: never).
   std::vector<std::vector<Reaction>> obstacle_reactions_;
@@ -53,7 +65,6 @@ class ReactionOracle {
   std::vector<double> obstacle_since_;
   bool revealed_obstacle(std::size_t group) const;
   std::vector<std::vector<Reaction>> person_reactions_;  ///< per person: tracked reactions < window_s old
-  Memory memory_;
   std::vector<predictor::Prediction> out_;
 };
 
