@@ -84,7 +84,10 @@ std::string occlusion_html(const data::Json& s) {
        fmt(def ? def->number("lidar_only_forget_s") : std::nullopt, 0) +
        " s; matched budget = the full predictor's false-alarm area, " +
        fmt(def ? def->number("budget_m2") : std::nullopt, 4) +
-       " m&sup2; per frame. The prior's AP is the base rate.</p>\n";
+       " m&sup2; per frame. The prior's AP is the base rate. <code>reaction_oracle</code> is the ceiling of "
+       "people-as-sensors (every entity a tracked person swerved from, drawn exactly, from the simulator's "
+       "reaction labels; <code>_window</code>: static obstacles forgotten a window after the last swerve): "
+       "not a method, a bound (eval/README.md section 10).</p>\n";
   h += "<div class=\"scroll\"><table><thead><tr><th>variant</th><th>AP</th><th>AUROC</th><th>Brier</th>"
        "<th>precision</th><th>recall</th><th>false alarm (m&sup2;/frame)</th><th>AP static</th><th>AP "
        "people</th>"

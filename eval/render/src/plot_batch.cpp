@@ -57,7 +57,6 @@ std::string with_count(const std::string& label, std::size_t n) {
   return label + "  (n = " + std::to_string(n) + ")";
 }
 
-
 void plot_scatter(const fs::path& dir, const PlotDef& def, std::vector<std::string>& out) {
   const auto csv = data::read_csv((dir / "scatter.csv").string());
   const int ce = csv.col("error"), cc = csv.col("cost"), ck = csv.col("class");
@@ -355,9 +354,13 @@ void plot_ablations(const fs::path& dir, const data::Json& s, const PlotDef& def
   if (!ab->get("full"))
     rows.push_back({"full", s.number("incorrect_pct").value_or(NAN), s.number("hidden_recall").value_or(NAN),
                     s.number("unseen_pct").value_or(NAN)});
-  for (const auto& [name, j] : ab->obj)
+  for (const auto& [name, j] : ab->obj) {
+    // The reaction oracles bound the method, they ablate nothing (hidden recall 1 by construction,
+    // eval/README 10): the report's occupancy table has them.
+    if (name.rfind("reaction_oracle", 0) == 0) continue;
     rows.push_back({name, j.number("incorrect_pct").value_or(NAN), j.number("hidden_recall").value_or(NAN),
                     j.number("unseen_pct").value_or(NAN)});
+  }
   Figure f(def.width, def.height, "Ablations: what each stage contributes",
            "same seeds and frames for every variant; lidar_only = the LiDAR-only baseline");
   const int half = (def.width - 40) / 2;
