@@ -75,14 +75,18 @@ int main(int argc, char** argv) {
   const auto loaded = crowdsight::diag::start(app, argc, argv, opt);
   if (const int* rc = std::get_if<int>(&loaded)) return *rc;
   const ce::Experiment& ex = std::get<ce::Experiment>(loaded);
-  const auto variants = ce::make_variants(ex.predictor, false, ex.costmap);
-  auto index_of = [&](const std::string& name) {
-    return static_cast<std::size_t>(
-        std::find_if(variants.begin(), variants.end(), [&](const ce::Variant& v) { return v.name == name; }) -
-        variants.begin());
-  };
-  const std::size_t full = index_of("full"), memory = index_of("lidar_only"),
-                    oracle = index_of("reaction_oracle");
+  // Only the batch variants this tool reports, as the batch defines them (full first).
+  std::vector<ce::Variant> variants = ce::make_variants(ex.predictor, false, ex.costmap);
+  std::erase_if(variants, [](const ce::Variant& v) {
+    return v.name != "full" && v.name != "lidar_only" && v.name != "reaction_oracle";
+  });
+  const std::size_t full = 0, memory = 1, oracle = 2;
+  if (variants.size() != 3 || variants[full].name != "full" || variants[memory].name != "lidar_only" ||
+      variants[oracle].name != "reaction_oracle") {
+    std::fprintf(stderr,
+                 "crowdsight-diag-ceiling: the batch's variants are not full, lidar_only, reaction_oracle\n");
+    return 1;
+  }
   std::vector<ce::OccupancyCounts> counts(kLevels, ce::OccupancyCounts(ce::band_count(ex.eval)));
   std::vector<ce::OccupancyCounts> batch(variants.size(), ce::OccupancyCounts(ce::band_count(ex.eval)));
   std::int64_t frames = 0;
