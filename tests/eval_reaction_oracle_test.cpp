@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 
 using namespace crowdsight;
@@ -231,4 +232,44 @@ TEST(EvalReactionOracle, ContactRadiusDrawsOnlyThePartNearTheWitness) {
   near.update(frame(0.1, 2.55));
   near.scores(window(), frame(0.1, 2.55), s);
   EXPECT_EQ(marked(s), 26);
+}
+
+TEST(EvalReactionOracle, DisplacementTranslatesEveryPictureByAFixedOffsetPerEntity) {
+  // crowdsight-diag-ceiling's "displaced" rows: the same oracle, each entity drawn displacement_m away in a
+  // direction fixed per entity id (the golden angle apart: never the same for two consecutive ids).
+  for (std::uint64_t id = 1; id <= 8; ++id) {
+    const Eigen::Vector2d a = eval::ReactionOracle::offset(id, 0.5),
+                          b = eval::ReactionOracle::offset(id + 1, 0.5);
+    EXPECT_NEAR(a.norm(), 0.5, 1e-12) << id;
+    EXPECT_NEAR(std::acos(a.dot(b) / 0.25), 2.399963229728653, 1e-9) << id;  // pi (3 - sqrt 5)
+  }
+  EXPECT_EQ(eval::ReactionOracle::offset(3, 0.0), Eigen::Vector2d::Zero());
+  const World w;
+  const auto f = w.frames();
+  eval::ReactionOracle exact(w.obstacles, w.def, {.window_s = 1.0});
+  eval::ReactionOracle moved(w.obstacles, w.def, {.window_s = 1.0, .displacement_m = 0.5});
+  exact.update(f[0]);
+  moved.update(f[0]);
+  const auto e = exact.update(f[1]);
+  const auto m = moved.update(f[1]);  // o0 (id 1) and p1 (id 4)
+  ASSERT_EQ(ids(m), (std::vector<std::uint64_t>{1, 4}));
+  for (std::size_t k = 0; k < m.size(); ++k)
+    EXPECT_LT((m[k].mean - e[k].mean - eval::ReactionOracle::offset(m[k].id, 0.5)).norm(), 1e-12);
+  std::vector<std::uint8_t> se, sm;
+  exact.scores(window(), f[1], se);
+  moved.scores(window(), f[1], sm);
+  ASSERT_EQ(marked(se), 14);
+  const Eigen::Vector2d o0 = Eigen::Vector2d(1.05, 0.05) + eval::ReactionOracle::offset(1, 0.5);
+  const Eigen::Vector2d p1 = Eigen::Vector2d(2.05, 0.55) + eval::ReactionOracle::offset(4, 0.5);
+  int n = 0;
+  for (int r = 0; r < 20; ++r)
+    for (int q = 0; q < 40; ++q) {
+      const std::size_t i = static_cast<std::size_t>(r * 40 + q);
+      if (sm[i] != 254) continue;
+      ++n;
+      EXPECT_NE(se[i], 254) << q << " " << r;  // 0.5 m is more than either entity's diameter
+      const Eigen::Vector2d c(0.05 + 0.1 * q, -0.95 + 0.1 * r);
+      EXPECT_TRUE((c - o0).norm() <= 0.12 + 1e-9 || (c - p1).norm() <= 0.15 + 1e-9) << q << " " << r;
+    }
+  EXPECT_GE(n, 2);  // a disc of radius >= 0.1 / sqrt 2 covers a cell centre of a 0.1 m grid wherever it is
 }

@@ -11,7 +11,9 @@
 // latter also with the predictor's memory instead of a perfect one (a static obstacle held retention_s
 // after the last such swerve, as fusion holds an obstacle after its last support), and then with only the
 // part of an obstacle a point prediction could claim (its cells within correct_radius of its cell nearest
-// to the witness: a whole obstacle is more than any footprint covers). Beside
+// to the witness: a whole obstacle is more than any footprint covers), and that last picture translated by
+// 0.1, 0.2 and 0.3 m (ReactionOracle::Def::displacement_m: what a placement error of that size costs, to set
+// beside the estimates' own errors, crowdsight-diag-geometry). Beside
 // them the batch's own `full`, `lidar_only` and `reaction_oracle` from the same seeds (eval::SeedEvaluator),
 // and a check that this tool's unrestricted oracle scores exactly the batch's (exit 1 otherwise). The gaps
 // say what is lost at the trigger, at clearing, and in where the estimates land (fusion, corroboration,
@@ -41,8 +43,10 @@ namespace cs = crowdsight::sim;
 
 namespace {
 
-enum Level { Ceiling, Estimated, Kept, KeptRetention, KeptContact, kLevels };
-constexpr const char* kLevelNames[kLevels] = {
+constexpr double kDisplacements[] = {0.1, 0.2, 0.3};  // m
+constexpr int kDisplaced = sizeof(kDisplacements) / sizeof(kDisplacements[0]);
+enum Level { Ceiling, Estimated, Kept, KeptRetention, KeptContact, kLevels = KeptContact + 1 + kDisplaced };
+constexpr const char* kLevelNames[KeptContact + 1] = {
     "ceiling: every swerve of a tracked person (reaction_oracle)",
     "... of people the predictor made estimates from (trigger, recovery, visible cause passed)",
     "... of people with estimates kept (clearing, visible space, own shadow passed)",
@@ -103,6 +107,10 @@ int main(int argc, char** argv) {
     oracles.emplace_back(obstacles, ex.eval, def);
     def.contact_radius_m = ex.eval.correct_radius;
     oracles.emplace_back(obstacles, ex.eval, def);
+    for (const double d : kDisplacements) {
+      def.displacement_m = d;
+      oracles.emplace_back(obstacles, ex.eval, def);
+    }
     ce::HiddenGrid grid(ex.eval);
     std::vector<double> last_raw, last_kept;
     std::vector<char> raw_filter, kept_filter;
@@ -147,7 +155,12 @@ int main(int argc, char** argv) {
     std::printf("| %s | %.4f | %.4f | %.4f | %.1f %% |\n", name, ap, metrics(c, ce::OccupancySplit::Static),
                 metrics(c, ce::OccupancySplit::People), top > m ? 100.0 * (ap - m) / (top - m) : 0.0);
   };
-  for (int l = 0; l < kLevels; ++l) row(kLevelNames[l], counts[static_cast<std::size_t>(l)]);
+  for (int l = 0; l < kLevels; ++l) {
+    char name[128];
+    if (l > KeptContact)
+      std::snprintf(name, sizeof name, "... the same, displaced %.1f m", kDisplacements[l - KeptContact - 1]);
+    row(l > KeptContact ? name : kLevelNames[l], counts[static_cast<std::size_t>(l)]);
+  }
   row("the predictor's costmap (full)", batch[full]);
   row("the LiDAR memory (lidar_only)", batch[memory]);
   return 0;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace crowdsight::eval {
 
@@ -31,6 +32,13 @@ ReactionOracle::ReactionOracle(std::span<const sim::Obstacle> obstacles, const E
       obstacle_witnesses_(obstacles.size()),
       obstacle_since_(obstacles.size(), -1.0) {
   if (oracle_.static_hold_s < 0.0) oracle_.static_hold_s = oracle_.window_s;
+}
+
+Vec2 ReactionOracle::offset(std::uint64_t id, double displacement) {
+  if (displacement == 0.0) return Vec2::Zero();
+  const double golden = std::numbers::pi * (3.0 - std::sqrt(5.0));
+  const double a = std::remainder(static_cast<double>(id) * golden, 2.0 * std::numbers::pi);
+  return displacement * Vec2{std::cos(a), std::sin(a)};
 }
 
 bool ReactionOracle::revealed_obstacle(std::size_t group) const {
@@ -110,7 +118,7 @@ const std::vector<predictor::Prediction>& ReactionOracle::update(const sim::Fram
                   const std::vector<Reaction>& log, double since) {
     predictor::Prediction pr;
     pr.id = id;
-    pr.mean = mean;
+    pr.mean = mean + offset(id, oracle_.displacement_m);
     pr.cov = Eigen::Matrix2d::Identity() * 1e-4;
     pr.shape = pr.cov;
     pr.timestamp = frame.time;
@@ -139,7 +147,9 @@ void ReactionOracle::scores(const predictor::CostmapDef& w, const sim::Frame& fr
                             std::vector<std::uint8_t>& out) const {
   out.assign(static_cast<std::size_t>(w.width) * static_cast<std::size_t>(w.height), 0);
   const double c = w.resolution;
-  auto mark = [&](const Vec2& centre, double radius, auto&& inside) {
+  // `inside` is the undisplaced rule; the picture is translated by `off` (Def::displacement_m).
+  auto mark = [&](const Vec2& at, double radius, const Vec2& off, auto&& inside) {
+    const Vec2 centre = at + off;
     auto cell = [c](double v, double origin) { return static_cast<int>(std::floor((v - origin) / c)); };
     const int q0 = std::max(0, cell(centre.x() - radius, w.origin_x));
     const int q1 = std::min(w.width - 1, cell(centre.x() + radius, w.origin_x));
@@ -147,7 +157,7 @@ void ReactionOracle::scores(const predictor::CostmapDef& w, const sim::Frame& fr
     const int r1 = std::min(w.height - 1, cell(centre.y() + radius, w.origin_y));
     for (int r = r0; r <= r1; ++r)
       for (int q = q0; q <= q1; ++q)
-        if (inside(Vec2{w.origin_x + (q + 0.5) * c, w.origin_y + (r + 0.5) * c}))
+        if (inside(Vec2{w.origin_x + (q + 0.5) * c, w.origin_y + (r + 0.5) * c} - off))
           out[static_cast<std::size_t>(r) * static_cast<std::size_t>(w.width) + static_cast<std::size_t>(q)] =
               254;
   };
@@ -155,20 +165,21 @@ void ReactionOracle::scores(const predictor::CostmapDef& w, const sim::Frame& fr
   for (const auto& o : obstacles_) {
     const auto g = static_cast<std::size_t>(o.entity_id());
     if (!revealed_obstacle(g)) continue;
+    const Vec2 off = offset(2 * g + 1, oracle_.displacement_m);
     if (contact_r <= 0.0) {
-      mark(o.bound_center, o.bound_radius,
+      mark(o.bound_center, o.bound_radius, off,
            [&](const Vec2& p) { return distance_to_obstacle(o.shape, p) <= 0.0; });
       continue;
     }
     for (const auto& k : contacts_[g])
-      mark(k.point, contact_r, [&](const Vec2& p) {
+      mark(k.point, contact_r, off, [&](const Vec2& p) {
         return (p - k.point).norm() <= contact_r && distance_to_obstacle(o.shape, p) <= 0.0;
       });
   }
   for (std::size_t k = 0; k < person_reactions_.size() && k < frame.people.size(); ++k) {
     const auto& ps = frame.people[k];
     if (person_reactions_[k].empty() || !ps.present) continue;
-    mark(ps.position, def_.person_radius,
+    mark(ps.position, def_.person_radius, offset(2 * k + 2, oracle_.displacement_m),
          [&](const Vec2& p) { return (p - ps.position).norm() <= def_.person_radius; });
   }
 }

@@ -27,7 +27,16 @@ class ReactionOracle {
     /// the obstacle cell nearest to a witness at a reaction (held like the reaction) — the part of it a
     /// point prediction within this distance of its surface could claim (crowdsight-diag-ceiling).
     double contact_radius_m = 0.0;
+    /// m, 0: drawn where it is; > 0: every revealed entity's picture (and prediction mean) translated by
+    /// this distance, in a direction fixed per entity (offset()) — what a given placement error costs
+    /// (crowdsight-diag-ceiling). The batch never sets it.
+    double displacement_m = 0.0;
   };
+
+  /// The translation of the entity whose prediction id is `id` (2k + 1: obstacle group k, 2k + 2: person
+  /// k): `displacement` m at angle id x the golden angle pi (3 - sqrt 5), directions spread evenly over the
+  /// entities without a random generator.
+  static Vec2 offset(std::uint64_t id, double displacement);
 
   /// Obstacles are the episode's (World::obstacles()); boundary walls follow `def`.
   ReactionOracle(std::span<const sim::Obstacle> obstacles, const EvalDef& def, const Def& oracle);
