@@ -164,13 +164,13 @@ HiddenGrid::HiddenGrid(const EvalDef& def) : def_(def) {
   window_.fill = predictor::kCostFree;
 }
 
-std::array<int, 4> HiddenGrid::window_cells(const Vec2& centre, double radius) const {
-  const double c = def_.cell;
+std::array<int, 4> window_cells(const predictor::CostmapDef& w, const Vec2& centre, double radius) {
+  const double c = w.resolution;
   auto cell = [c](double v, double origin) { return static_cast<int>(std::floor((v - origin) / c)); };
-  return {std::max(0, cell(centre.x() - radius, window_.origin_x)),
-          std::min(window_.width - 1, cell(centre.x() + radius, window_.origin_x)),
-          std::max(0, cell(centre.y() - radius, window_.origin_y)),
-          std::min(window_.height - 1, cell(centre.y() + radius, window_.origin_y))};
+  return {std::max(0, cell(centre.x() - radius, w.origin_x)),
+          std::min(w.width - 1, cell(centre.x() + radius, w.origin_x)),
+          std::max(0, cell(centre.y() - radius, w.origin_y)),
+          std::min(w.height - 1, cell(centre.y() + radius, w.origin_y))};
 }
 
 void HiddenGrid::build(const sim::Frame& frame, std::span<const sim::Obstacle> obstacles) {
@@ -214,7 +214,7 @@ void HiddenGrid::build(const sim::Frame& frame, std::span<const sim::Obstacle> o
   // Truth over the window: static first, then people.
   truth_.assign(static_cast<std::size_t>(W) * static_cast<std::size_t>(H), CellTruth::Free);
   auto mark = [&](Vec2 centre, double radius, CellTruth t, auto&& inside) {
-    const auto [q0, q1, r0, r1] = window_cells(centre, radius);
+    const auto [q0, q1, r0, r1] = window_cells(window_, centre, radius);
     for (int r = r0; r <= r1; ++r)
       for (int q = q0; q <= q1; ++q) {
         auto& cell = truth_[static_cast<std::size_t>(r * W + q)];
@@ -275,7 +275,7 @@ std::uint8_t HiddenGrid::peak(std::span<const std::uint8_t> scores, const sim::F
   // box around a circle that encloses it.
   auto scan = [&](Vec2 centre, double radius, auto&& near) {
     radius += def_.correct_radius;
-    const auto [q0, q1, r0, r1] = window_cells(centre, radius);
+    const auto [q0, q1, r0, r1] = window_cells(window_, centre, radius);
     for (int r = r0; r <= r1; ++r)
       for (int q = q0; q <= q1; ++q) {
         const auto i = static_cast<std::size_t>(r * W + q);

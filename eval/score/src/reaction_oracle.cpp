@@ -1,3 +1,4 @@
+#include <crowdsight/eval/occupancy.hpp>
 #include <crowdsight/eval/reaction_oracle.hpp>
 
 #include <algorithm>
@@ -149,12 +150,7 @@ void ReactionOracle::scores(const predictor::CostmapDef& w, const sim::Frame& fr
   const double c = w.resolution;
   // `inside` is the undisplaced rule; the picture is translated by `off` (Def::displacement_m).
   auto mark = [&](const Vec2& at, double radius, const Vec2& off, auto&& inside) {
-    const Vec2 centre = at + off;
-    auto cell = [c](double v, double origin) { return static_cast<int>(std::floor((v - origin) / c)); };
-    const int q0 = std::max(0, cell(centre.x() - radius, w.origin_x));
-    const int q1 = std::min(w.width - 1, cell(centre.x() + radius, w.origin_x));
-    const int r0 = std::max(0, cell(centre.y() - radius, w.origin_y));
-    const int r1 = std::min(w.height - 1, cell(centre.y() + radius, w.origin_y));
+    const auto [q0, q1, r0, r1] = window_cells(w, at + off, radius);
     for (int r = r0; r <= r1; ++r)
       for (int q = q0; q <= q1; ++q)
         if (inside(Vec2{w.origin_x + (q + 0.5) * c, w.origin_y + (r + 0.5) * c} - off))

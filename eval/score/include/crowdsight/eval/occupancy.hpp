@@ -25,6 +25,10 @@ inline constexpr int kTruthCount = 3;
 /// free, person cells left out), People (person vs free, static cells left out).
 enum class OccupancySplit : std::uint8_t { All = 0, Static = 1, People = 2 };
 
+/// Cells [q0, q1] x [r0, r1] of `window` (row-major, cell centres at origin + (index + 0.5) resolution) in
+/// the box around a disc, clamped to the window: where a disc's cells can be (HiddenGrid, ReactionOracle).
+std::array<int, 4> window_cells(const predictor::CostmapDef& window, const Vec2& centre, double radius);
+
 /// N[band][truth][score] over evaluated cells.
 struct OccupancyCounts {
   std::vector<std::array<std::array<std::int64_t, kScoreLevels>, kTruthCount>> n;
@@ -94,8 +98,6 @@ class HiddenGrid {
                     std::span<const sim::Obstacle> obstacles, EntityRef e) const;
 
  private:
-  /// Window cells [q0, q1] x [r0, r1] of the box around a disc (clamped to the window).
-  std::array<int, 4> window_cells(const Vec2& centre, double radius) const;
   EvalDef def_;
   predictor::CostmapDef window_;
   std::vector<Cell> cells_;
