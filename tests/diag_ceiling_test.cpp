@@ -34,22 +34,23 @@ TEST(DiagCeiling, RowsFallInOrderAndNoEstimatesLeaveTheBaseRate) {
   const auto r = diag(kCorner + " --seeds 2");
   ASSERT_EQ(r.exit_code, 0) << r.out;  // exit 1 would mean its ceiling differs from the batch's
   const auto v = aps(r.out);
-  ASSERT_EQ(v.size(), 10u) << r.out;   // 5 oracle rows, 3 displaced, full, lidar_only
-  EXPECT_GT(v[0], 2 * v[9]) << r.out;  // the corner's ceiling is far above the memory
+  ASSERT_EQ(v.size(), 13u) << r.out;    // 5 oracle rows, 3 displaced, 3 as posteriors, full, lidar_only
+  EXPECT_GT(v[0], 2 * v[12]) << r.out;  // the corner's ceiling is far above the memory
   for (int k = 1; k < 5; ++k) EXPECT_LE(v[k], v[k - 1]) << k << "\n" << r.out;
-  EXPECT_LT(v[4], v[3]) << r.out;  // the corner is bigger than its contacts' 0.4 m discs
-  EXPECT_LT(v[7], v[4]) << r.out;  // 0.3 m off, most of a contact's cells are missed
+  EXPECT_LT(v[4], v[3]) << r.out;   // the corner is bigger than its contacts' 0.4 m discs
+  EXPECT_LT(v[7], v[4]) << r.out;   // 0.3 m off, most of a contact's cells are missed
+  EXPECT_GT(v[10], v[7]) << r.out;  // drawing the posterior instead recovers some
   EXPECT_NE(r.out.find("| 100.0 % |"), std::string::npos) << r.out;
   // Nothing estimated: the restricted oracles mark nothing, AP = the base rate (the same for both).
   const auto none =
       diag(kCorner + " --seeds 2 --set predictor.enable_front=false --set predictor.enable_side=false");
   ASSERT_EQ(none.exit_code, 0) << none.out;
   const auto w = aps(none.out);
-  ASSERT_EQ(w.size(), 10u) << none.out;
+  ASSERT_EQ(w.size(), 13u) << none.out;
   EXPECT_DOUBLE_EQ(w[0], v[0]);  // the ceiling does not depend on the predictor
   EXPECT_DOUBLE_EQ(w[1], w[2]);
   EXPECT_DOUBLE_EQ(w[1], w[3]);
-  for (int k = 4; k < 8; ++k) EXPECT_DOUBLE_EQ(w[1], w[k]) << k;
+  for (int k = 4; k < 11; ++k) EXPECT_DOUBLE_EQ(w[1], w[k]) << k;
   EXPECT_LT(w[1], 0.2 * w[0]);
   // Bad input: exit 2, what was wrong named.
   const auto key = diag(kCorner + " --seeds 1 --set predictor.bogus=1");

@@ -273,3 +273,28 @@ TEST(EvalReactionOracle, DisplacementTranslatesEveryPictureByAFixedOffsetPerEnti
     }
   EXPECT_GE(n, 2);  // a disc of radius >= 0.1 / sqrt 2 covers a cell centre of a 0.1 m grid wherever it is
 }
+
+TEST(EvalReactionOracle, RingPosteriorScoresEachCellByTheShareOfDirectionsThatCoverIt) {
+  // A reader that knows its error is 0.5 m but not its direction (ring_directions 4: +x, +y, -x, -y).
+  // p1 (id 4, at the cell centre (2.05, 0.55), radius 0.15) is drawn displaced by offset(4, 0.5) =
+  // 0.5 (cos 3.3166, sin 3.3166) = (-0.4923, -0.0873); of the 4 translations offset - 0.5 u_k only
+  // k = 2 (u = -x) brings the picture back within 0.15 m of p1 (it is (0.0077, -0.0873) away): p1's own
+  // cell scores round(254 / 4) = 64. o0's pictures stay > 0.8 m from it.
+  const World w;
+  const auto f = w.frames();
+  eval::ReactionOracle ring(w.obstacles, w.def,
+                            {.window_s = 1.0, .displacement_m = 0.5, .ring_directions = 4});
+  ring.update(f[0]);
+  ring.update(f[1]);
+  std::vector<std::uint8_t> s;
+  ring.scores(window(), f[1], s);
+  EXPECT_EQ(s[15 * 40 + 20], 64);
+  for (const std::uint8_t v : s) EXPECT_TRUE(v == 0 || v == 64 || v == 127 || v == 191 || v == 254) << int(v);
+  // Without the ring (ring_directions 0) the same displacement draws the crisp picture only: p1's cell is
+  // 0.5 m from it.
+  eval::ReactionOracle crisp(w.obstacles, w.def, {.window_s = 1.0, .displacement_m = 0.5});
+  crisp.update(f[0]);
+  crisp.update(f[1]);
+  crisp.scores(window(), f[1], s);
+  EXPECT_EQ(s[15 * 40 + 20], 0);
+}

@@ -13,7 +13,8 @@
 // part of an obstacle a point prediction could claim (its cells within correct_radius of its cell nearest
 // to the witness: a whole obstacle is more than any footprint covers), and that last picture translated by
 // 0.1, 0.2 and 0.3 m (ReactionOracle::Def::displacement_m: what a placement error of that size costs, to set
-// beside the estimates' own errors, crowdsight-diag-geometry). Beside
+// beside the estimates' own errors, crowdsight-diag-geometry), crisp and as the posterior of a reader that
+// knows the size of its error but not its direction (Def::ring_directions). Beside
 // them the batch's own `full`, `lidar_only` and `reaction_oracle` from the same seeds (eval::SeedEvaluator),
 // and a check that this tool's unrestricted oracle scores exactly the batch's (exit 1 otherwise). The gaps
 // say what is lost at the trigger, at clearing, and in where the estimates land (fusion, corroboration,
@@ -45,7 +46,15 @@ namespace {
 
 constexpr double kDisplacements[] = {0.1, 0.2, 0.3};  // m
 constexpr int kDisplaced = sizeof(kDisplacements) / sizeof(kDisplacements[0]);
-enum Level { Ceiling, Estimated, Kept, KeptRetention, KeptContact, kLevels = KeptContact + 1 + kDisplaced };
+constexpr int kRingDirections = 16;
+enum Level {
+  Ceiling,
+  Estimated,
+  Kept,
+  KeptRetention,
+  KeptContact,
+  kLevels = KeptContact + 1 + 2 * kDisplaced
+};
 constexpr const char* kLevelNames[KeptContact + 1] = {
     "ceiling: every swerve of a tracked person (reaction_oracle)",
     "... of people the predictor made estimates from (trigger, recovery, visible cause passed)",
@@ -107,10 +116,12 @@ int main(int argc, char** argv) {
     oracles.emplace_back(obstacles, ex.eval, def);
     def.contact_radius_m = ex.eval.correct_radius;
     oracles.emplace_back(obstacles, ex.eval, def);
-    for (const double d : kDisplacements) {
-      def.displacement_m = d;
-      oracles.emplace_back(obstacles, ex.eval, def);
-    }
+    for (const int ring : {0, kRingDirections})
+      for (const double d : kDisplacements) {
+        def.displacement_m = d;
+        def.ring_directions = ring;
+        oracles.emplace_back(obstacles, ex.eval, def);
+      }
     ce::HiddenGrid grid(ex.eval);
     std::vector<double> last_raw, last_kept;
     std::vector<char> raw_filter, kept_filter;
@@ -157,7 +168,11 @@ int main(int argc, char** argv) {
   };
   for (int l = 0; l < kLevels; ++l) {
     char name[128];
-    if (l > KeptContact)
+    if (l > KeptContact + kDisplaced)
+      std::snprintf(name, sizeof name,
+                    "... the same, displaced %.1f m, drawn as the reader's posterior (%d directions)",
+                    kDisplacements[l - KeptContact - 1 - kDisplaced], kRingDirections);
+    else if (l > KeptContact)
       std::snprintf(name, sizeof name, "... the same, displaced %.1f m", kDisplacements[l - KeptContact - 1]);
     row(l > KeptContact ? name : kLevelNames[l], counts[static_cast<std::size_t>(l)]);
   }

@@ -148,14 +148,33 @@ void ReactionOracle::scores(const predictor::CostmapDef& w, const sim::Frame& fr
                             std::vector<std::uint8_t>& out) const {
   out.assign(static_cast<std::size_t>(w.width) * static_cast<std::size_t>(w.height), 0);
   const double c = w.resolution;
-  // `inside` is the undisplaced rule; the picture is translated by `off` (Def::displacement_m).
+  // The reader's posterior over the entity's true place (Def::ring_directions): the K translations
+  // off - displacement u_k, u_k = (cos 2 pi k / K, sin 2 pi k / K); K = 0: the one translation off.
+  const int ring = oracle_.displacement_m > 0.0 ? std::max(oracle_.ring_directions, 0) : 0;
+  std::vector<Vec2> back(static_cast<std::size_t>(ring));
+  for (int k = 0; k < ring; ++k) {
+    const double a = 2.0 * std::numbers::pi * k / ring;
+    back[static_cast<std::size_t>(k)] = oracle_.displacement_m * Vec2{std::cos(a), std::sin(a)};
+  }
+  // `inside` is the undisplaced rule; the picture is translated by `off` (Def::displacement_m), or scored
+  // 254 n / K for the n of the K ring translations under which the cell satisfies it (the max is kept).
   auto mark = [&](const Vec2& at, double radius, const Vec2& off, auto&& inside) {
-    const auto [q0, q1, r0, r1] = window_cells(w, at + off, radius);
+    const auto [q0, q1, r0, r1] =
+        window_cells(w, at + off, radius + (ring > 0 ? oracle_.displacement_m : 0.0));
     for (int r = r0; r <= r1; ++r)
-      for (int q = q0; q <= q1; ++q)
-        if (inside(Vec2{w.origin_x + (q + 0.5) * c, w.origin_y + (r + 0.5) * c} - off))
-          out[static_cast<std::size_t>(r) * static_cast<std::size_t>(w.width) + static_cast<std::size_t>(q)] =
-              254;
+      for (int q = q0; q <= q1; ++q) {
+        const Vec2 p{w.origin_x + (q + 0.5) * c, w.origin_y + (r + 0.5) * c};
+        int n = 0;
+        if (ring == 0)
+          n = inside(p - off) ? 1 : 0;
+        else
+          for (const Vec2& b : back) n += inside(p - off + b) ? 1 : 0;
+        if (n == 0) continue;
+        auto& cell = out[static_cast<std::size_t>(r) * static_cast<std::size_t>(w.width) +
+                         static_cast<std::size_t>(q)];
+        const auto v = static_cast<std::uint8_t>(ring == 0 ? 254 : std::lround(254.0 * n / ring));
+        cell = std::max(cell, v);
+      }
   };
   const double contact_r = oracle_.contact_radius_m;
   for (const auto& o : obstacles_) {

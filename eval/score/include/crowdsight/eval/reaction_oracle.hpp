@@ -31,6 +31,11 @@ class ReactionOracle {
     /// this distance, in a direction fixed per entity (offset()) — what a given placement error costs
     /// (crowdsight-diag-ceiling). The batch never sets it.
     double displacement_m = 0.0;
+    /// With displacement_m > 0: 0 = the displaced picture at 254; K > 0 = what a reader that knows its
+    /// error is displacement_m but not its direction would draw: each cell scored 254 n / K (rounded), n of
+    /// the K translations offset() - displacement_m (cos 2 pi k / K, sin 2 pi k / K) under which it satisfies
+    /// the undisplaced rule (the max over an entity's parts and contacts, and over entities).
+    int ring_directions = 0;
   };
 
   /// The translation of the entity whose prediction id is `id` (2k + 1: obstacle group k, 2k + 2: person
