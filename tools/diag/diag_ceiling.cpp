@@ -16,7 +16,9 @@
 // beside the estimates' own errors, crowdsight-diag-geometry), crisp and as the posterior of a reader that
 // knows the size of its error but not its direction (Def::ring_directions). Beside
 // them the batch's own `full`, `lidar_only` and `reaction_oracle` from the same seeds (eval::SeedEvaluator),
-// and a check that this tool's unrestricted oracle scores exactly the batch's (exit 1 otherwise). The gaps
+// and a check that this tool's unrestricted oracle and its own drawing of the predictor score exactly the
+// batch's (exit 1 otherwise); and the predictor's costmap without the obstacles it draws that are Incorrect
+// at the frame (eval/README.md section 3, location reading): what its wrong marks cost. The gaps
 // say what is lost at the trigger, at clearing, and in where the estimates land (fusion, corroboration,
 // the costmap). A measurement tool, not part of the protocol.
 #include <crowdsight/eval/batch.hpp>
@@ -102,6 +104,7 @@ int main(int argc, char** argv) {
   }
   std::vector<ce::OccupancyCounts> counts(kLevels, ce::OccupancyCounts(ce::band_count(ex.eval)));
   std::vector<ce::OccupancyCounts> batch(variants.size(), ce::OccupancyCounts(ce::band_count(ex.eval)));
+  ce::OccupancyCounts own_full(ce::band_count(ex.eval)), filtered(ce::band_count(ex.eval));
   std::int64_t frames = 0;
   for (int k = 0; k < opt.seeds; ++k) {
     cs::Episode episode(ex.scenario, opt.seed(k));
@@ -123,6 +126,8 @@ int main(int argc, char** argv) {
         oracles.emplace_back(obstacles, ex.eval, def);
       }
     ce::HiddenGrid grid(ex.eval);
+    cp::Costmap drawn;
+    std::vector<cp::Prediction> right;
     std::vector<double> last_raw, last_kept;
     std::vector<char> raw_filter, kept_filter;
     std::vector<std::uint8_t> scores;
@@ -143,13 +148,25 @@ int main(int argc, char** argv) {
         oracles[static_cast<std::size_t>(l)].scores(grid.window(), f, scores);
         grid.accumulate(scores, counts[static_cast<std::size_t>(l)]);
       }
+      // The predictor's costmap as the batch draws it, and the same without its Incorrect obstacles.
+      const cp::CostmapDef style = ce::styled_window(grid.window(), ex.costmap);
+      const auto& all = style.include_unconfirmed ? predictor.candidates() : predictor.predictions();
+      cp::rasterize_into(all, style, drawn);
+      grid.accumulate(drawn.cells, own_full);
+      right.clear();
+      for (const auto& p : all)
+        if (ce::score_prediction(f, obstacles, p, ex.eval).cls_location != ce::PredClass::Incorrect)
+          right.push_back(p);
+      cp::rasterize_into(right, style, drawn);
+      grid.accumulate(drawn.cells, filtered);
     }
     const ce::SeedResult r = ev.finish();
     for (std::size_t v = 0; v < variants.size(); ++v) batch[v].merge(r.stats[v].occupancy);
   }
-  if (counts[Ceiling] != batch[oracle]) {
+  if (counts[Ceiling] != batch[oracle] || own_full != batch[full]) {
     std::fprintf(stderr,
-                 "crowdsight-diag-ceiling: this tool's ceiling differs from the batch's reaction_oracle\n");
+                 "crowdsight-diag-ceiling: this tool's ceiling or costmap differs from the batch's "
+                 "reaction_oracle or full\n");
     return 1;
   }
   auto metrics = [&](const ce::OccupancyCounts& c, ce::OccupancySplit s) {
@@ -177,6 +194,7 @@ int main(int argc, char** argv) {
     row(l > KeptContact ? name : kLevelNames[l], counts[static_cast<std::size_t>(l)]);
   }
   row("the predictor's costmap (full)", batch[full]);
+  row("... without the obstacles it draws that are Incorrect at the frame (an oracle filter)", filtered);
   row("the LiDAR memory (lidar_only)", batch[memory]);
   return 0;
 }

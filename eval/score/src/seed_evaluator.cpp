@@ -14,6 +14,19 @@
 
 namespace crowdsight::eval {
 
+predictor::CostmapDef styled_window(const predictor::CostmapDef& window, const predictor::CostmapDef& style) {
+  predictor::CostmapDef w = window;
+  w.footprint_radius_m = style.footprint_radius_m;
+  w.error_sigma_m = style.error_sigma_m;
+  w.cutoff_sigma = style.cutoff_sigma;
+  w.lethal_value = style.lethal_value;
+  w.support_confidence = style.support_confidence;
+  w.single_support_wrong = style.single_support_wrong;
+  w.include_unconfirmed = style.include_unconfirmed;
+  w.draw_spread = style.draw_spread;
+  return w;
+}
+
 std::vector<Variant> make_variants(const predictor::PredictorDef& base, bool ablations,
                                    const predictor::CostmapDef& costmap) {
   std::vector<Variant> v;
@@ -188,16 +201,7 @@ void SeedEvaluator::score(std::size_t v, const sim::Frame& frame,
     m.baselines[v]->scores(m.grid.window(), frame.time, m.scores);
     sc = m.scores;
   } else {
-    const predictor::CostmapDef& style = m.variants[v].costmap;
-    predictor::CostmapDef window = m.grid.window();
-    window.footprint_radius_m = style.footprint_radius_m;
-    window.error_sigma_m = style.error_sigma_m;
-    window.cutoff_sigma = style.cutoff_sigma;
-    window.lethal_value = style.lethal_value;
-    window.support_confidence = style.support_confidence;
-    window.single_support_wrong = style.single_support_wrong;
-    window.include_unconfirmed = style.include_unconfirmed;
-    window.draw_spread = style.draw_spread;
+    const predictor::CostmapDef window = styled_window(m.grid.window(), m.variants[v].costmap);
     // The costmap draws every fused obstacle the predictor holds (unconfirmed ones at their confidence,
     // CostmapDef::include_unconfirmed); the predictions scored above are the confirmed ones only.
     predictor::rasterize_into(drawn ? std::span<const predictor::Prediction>(*drawn) : preds, window,

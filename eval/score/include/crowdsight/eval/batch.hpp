@@ -39,6 +39,10 @@ struct Variant {
   ReactionOracle::Memory reaction_oracle = ReactionOracle::Memory::None;
 };
 
+/// The evaluator's occupancy `window` (origin, size, resolution, fill) drawn in a variant's `style` (its
+/// footprint, error sigma, cutoff, lethal value, confidence, unconfirmed obstacles, spread).
+predictor::CostmapDef styled_window(const predictor::CostmapDef& window, const predictor::CostmapDef& style);
+
 /// full, paper (PredictorDef::paper(), no costmap footprint), [no_clearing, no_fusion, no_decay, front_only,
 /// side_only,] lidar_only, combined, reaction_oracle, reaction_oracle_window.
 /// `costmap` (the scenario's `costmap:` section) is how every variant but `paper` is drawn; `paper` is drawn
