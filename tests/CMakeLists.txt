@@ -5,6 +5,11 @@ function(crowdsight_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main GTest::gmock crowdsight_warnings)
+  if(CROWDSIGHT_SANITIZE)
+    # The test sources themselves at -Og under the sanitizers (the last -O wins): they are half of that
+    # build's compile time and run little; the libraries and the CLI the tests drive keep the preset's -O1.
+    target_compile_options(${name} PRIVATE -Og)
+  endif()
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     CROWDSIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
