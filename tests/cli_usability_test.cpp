@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -231,6 +232,75 @@ TEST(CliUsability, PredictRefusesAHugeCostmap) {
       cli(predict("scans.csv", "--costmap-rate 0 --costmap-resolution 0.001 --costmap-size 100", d / "o2"))
           .exit_code,
       0);
+}
+
+TEST(CliUsability, MistypedOptionsGetADidYouMean) {
+  const fs::path d = temp_dir("options");
+  auto r = cli("batch " + scenario("paper.yaml") + " --seed 4 -o " + (d / "b").string());
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("crowdsight batch: unknown option '--seed' (did you mean '--seeds'?)"));
+  EXPECT_FALSE(fs::exists(d / "b"));
+  r = cli("batch " + scenario("paper.yaml") + " --frist-seed=3 --seeds 2 -o " + (d / "b").string());
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("unknown option '--frist-seed' (did you mean '--first-seed'?)"));
+  // A number's range is said plainly, not as CLI11's range up to DBL_MAX.
+  r = cli("run " + scenario("paper.yaml") + " --duration 0 -o " + (d / "r").string());
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("--duration: must be > 0, got '0'"));
+  EXPECT_THAT(r.out, Not(HasSubstr("1797693")));
+  // --costmap draws into a video or frames: alone it would do nothing.
+  r = cli("run " + scenario("paper.yaml") + " --duration 1 --costmap -o " + (d / "c").string());
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("--costmap: draws into the video or the frames: add --video or --frames"));
+  EXPECT_FALSE(fs::exists(d / "c"));
+  r = cli("report " + (d / "no_such").string());
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("no such directory"));
+}
+
+// Ctrl-C during a run: exit status 130, a message, and none of the CSVs it was writing, neither whole
+// (they are not) nor as temporaries. (A run of paper.yaml drawing frames takes well over the 1.5 s.)
+TEST(CliUsability, InterruptedRunLeavesNoTemporaries) {
+  const fs::path d = temp_dir("interrupt");
+  const auto r = crowdsight::test::run_shell(
+      "timeout --preserve-status -s INT 1.5 " + std::string(CROWDSIGHT_CLI) + " run " +
+      scenario("paper.yaml") + " --seed 3 --frames --no-progress -o " + (d / "o").string() + " 2>&1");
+  EXPECT_EQ(r.exit_code, 130) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("crowdsight: interrupted; partial outputs removed"));
+  for (const auto& e : fs::recursive_directory_iterator(d))
+    EXPECT_EQ(e.path().filename().string().find(".tmp."), std::string::npos) << e.path();
+  EXPECT_FALSE(fs::exists(d / "o" / "people.csv"));
+}
+
+// Frames of an earlier run in DIR/frames are replaced, not mixed with this run's.
+TEST(CliUsability, RunFramesReplacesAnEarlierRunsFrames) {
+  const fs::path d = temp_dir("frames");
+  fs::create_directories(d / "o" / "frames");
+  write(d / "o" / "frames" / "frame_000099.png", "old");
+  write(d / "o" / "frames" / "notes.txt", "mine");
+  const auto r = cli("run " + scenario("paper.yaml") + " --seed 0 --duration 0.3 --frames --no-progress -o " +
+                     (d / "o").string());
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  std::vector<std::string> files;
+  for (const auto& e : fs::directory_iterator(d / "o" / "frames"))
+    files.push_back(e.path().filename().string());
+  std::sort(files.begin(), files.end());
+  EXPECT_EQ(files, (std::vector<std::string>{"frame_000000.png", "frame_000001.png", "frame_000002.png",
+                                             "notes.txt"}));
+}
+
+TEST(CliUsability, PredictChecksTheWholeScenarioItTakesParametersFrom) {
+  const fs::path d = temp_dir("predict_bad_scenario");
+  std::string y = crowdsight::test::read(scenario("paper.yaml"));
+  const auto at = y.find("range_max:");
+  ASSERT_NE(at, std::string::npos);
+  y.replace(at, 10, "rnage_max:");
+  write(d / "typo.yaml", y);
+  const auto r = cli(predict("scans.csv", "--params " + (d / "typo.yaml").string(), d / "out"));
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("typo.yaml:"));
+  EXPECT_THAT(r.out, HasSubstr("rnage_max: unknown key (did you mean 'range_max'?)"));
+  EXPECT_FALSE(fs::exists(d / "out" / "predictions.csv"));
 }
 
 }  // namespace

@@ -190,7 +190,13 @@ TEST(EvalBatch, RefusesAChangedConfiguration) {
   short_scenario(d, 6);  // same path, different content
   EXPECT_EQ(run("batch " + sc.string() + " --seeds 2 --out " + out.string(), d / "log.txt"), 2);
   EXPECT_NE(slurp(d / "log.txt").find("different configuration"), std::string::npos) << slurp(d / "log.txt");
-  EXPECT_NE(slurp(d / "log.txt").find("scenario file content"), std::string::npos);
+  EXPECT_NE(slurp(d / "log.txt").find("the content of " + sc.string() + " (hash "), std::string::npos)
+      << slurp(d / "log.txt");
+  // The same file with another --set: the message names the --set values.
+  EXPECT_EQ(run("batch " + sc.string() + " --seeds 2 --set duration=2 --out " + out.string(), d / "log.txt"),
+            2);
+  EXPECT_NE(slurp(d / "log.txt").find("--set values (none -> duration=2)"), std::string::npos)
+      << slurp(d / "log.txt");
   short_scenario(d, 5);  // back to the original: accepted again, nothing to run
   ASSERT_EQ(run("batch " + sc.string() + " --seeds 2 --out " + out.string(), d / "log.txt"), 0);
   EXPECT_EQ(run("batch " + sc.string() + " --seeds 2 --no-ablations --out " + out.string(), d / "log.txt"),

@@ -866,7 +866,8 @@ std::vector<Diagnostic> check_scenario_file(const std::string& path, Scenario* o
 }
 
 std::vector<Diagnostic> read_sections_file(const std::string& path, const SectionParsers& sections,
-                                           std::vector<std::string>* defaulted) {
+                                           std::vector<std::string>* defaulted, bool* is_scenario) {
+  if (is_scenario) *is_scenario = false;
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
     return {{path, 0, "", std::filesystem::exists(path, ec) ? "not a regular file" : "no such file"}};
@@ -893,6 +894,7 @@ std::vector<Diagnostic> read_sections_file(const std::string& path, const Sectio
                    (sections.size() == 1 ? " section" : " sections"));
   } else {
     const bool scenario = r.has("world") || r.has("dataset");
+    if (is_scenario) *is_scenario = scenario;
     for (const auto& name : read_extra_sections(sink, r, sections)) {
       if (scenario && defaulted)
         defaulted->push_back(name);  // a scenario without it: the defaults (issue 15)

@@ -4,8 +4,11 @@
 #include <crowdsight/sim/diagnostics.hpp>
 
 #include <algorithm>
+#include <cctype>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <string>
 #include <system_error>
 
 namespace crowdsight::cli {
@@ -19,6 +22,33 @@ CLI::Validator non_negative_integer() {
         return "expected a non-negative integer, got '" + s + "'";
       },
       "UINT");
+}
+
+namespace {
+CLI::Validator number_check(bool allow_zero) {
+  return CLI::Validator(
+      [allow_zero](std::string& s) -> std::string {
+        double v = 0.0;
+        std::size_t used = 0;
+        try {
+          v = std::stod(s, &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        if (used == 0 || used != s.size() || !std::isfinite(v)) return "expected a number, got '" + s + "'";
+        if (allow_zero ? v < 0.0 : v <= 0.0)
+          return std::string(allow_zero ? "must be >= 0" : "must be > 0") + ", got '" + s + "'";
+        return {};
+      },
+      allow_zero ? "NUMBER>=0" : "NUMBER>0");
+}
+}  // namespace
+
+CLI::Validator positive_number() {
+  return number_check(false);
+}
+CLI::Validator non_negative_number() {
+  return number_check(true);
 }
 
 std::size_t edit_distance(const std::string& a, const std::string& b) {
@@ -58,6 +88,31 @@ int check_verb(const CLI::App& app, int argc, char** argv) {
             << (best.empty() ? "" : " (did you mean '" + best + "'?)") << "\ncommands: " << all
             << "; see crowdsight --help\n";
   return kBadInput;
+}
+
+void suggest_options(const CLI::App& app, int argc, char** argv) {
+  if (argc < 2) return;
+  const CLI::App* verb = nullptr;
+  for (const auto* sub : app.get_subcommands([](const CLI::App*) { return true; }))
+    if (sub->get_name() == argv[1]) verb = sub;
+  if (verb == nullptr) return;
+  std::vector<std::string> names;  // --long and -s spellings of the verb's options
+  for (const auto* o : verb->get_options()) {
+    for (const auto& l : o->get_lnames()) names.push_back("--" + l);
+    for (const auto& n : o->get_snames()) names.push_back("-" + n);
+  }
+  for (int i = 2; i < argc; ++i) {
+    std::string word = argv[i];
+    if (word == "--") break;
+    if (word.size() < 2 || word[0] != '-' ||
+        (word[1] != '-' && std::isdigit(static_cast<unsigned char>(word[1]))))
+      continue;  // a value, or a negative number
+    word = word.substr(0, word.find('='));
+    if (std::find(names.begin(), names.end(), word) != names.end()) continue;
+    const std::string best = closest(word, names);
+    std::cerr << "crowdsight " << verb->get_name() << ": unknown option '" << word << "'"
+              << (best.empty() ? "" : " (did you mean '" + best + "'?)") << "\n";
+  }
 }
 
 void check_out_dir(const std::string& dir, const std::string& option) {

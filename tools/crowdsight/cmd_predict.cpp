@@ -37,16 +37,16 @@ void add_predict(CLI::App& app) {
                   "YAML file with a predictor: section, or a scenario (without predictor: the defaults)");
   cmd->add_option("--costmap-rate", opt->run.costmap_rate_hz, "Costmaps per second (0 = none)")
       ->default_val(1.0)
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative_number());
   cmd->add_option("--costmap-size", opt->run.costmap_size_m, "Side of the robot-centred costmap (m)")
       ->default_val(10.0)
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
   cmd->add_option("--costmap-resolution", opt->run.costmap.resolution, "Costmap cell size (m)")
       ->default_val(0.05)
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
   cmd->add_option("--range-max", opt->range_max,
                   "LiDAR range (m); default: the scans' range_max column, else the largest range in the file")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative_number());
   cmd->add_option("--out,-o", opt->out, "Output directory")->required();
   cmd->callback([opt] {
     check_out_dir(opt->out);

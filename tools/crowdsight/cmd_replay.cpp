@@ -67,7 +67,7 @@ void add_replay(CLI::App& app, int argc, char** argv) {
   cmd->add_option(
          "--frame-rate", o->frame_rate,
          "ewap frames per second (default: dataset.frame_rate, else fitted from the velocity columns)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
   cmd->add_option("--jobs,-j", o->jobs, "Parallel poses (0 = all cores)");
   cmd->add_flag("--no-ablations", o->no_ablations, "Only the full predictor and the LiDAR-only baseline");
   cmd->callback([o] {

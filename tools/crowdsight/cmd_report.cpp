@@ -27,13 +27,15 @@ void add_report(CLI::App& app) {
                   "Scenario file for the sample frames (default: summary.json's \"scenario\")");
   cmd->add_flag("--no-frames", o->no_frames, "Do not simulate a seed again to draw the sample frames");
   cmd->add_option("--dt", o->def.sample_dt_s, "Seconds between the sample frames t-dt, t, t+dt")
-      ->check(CLI::PositiveNumber)
+      ->check(positive_number())
       ->capture_default_str();
   cmd->add_option("--view", o->def.sample_view_m,
                   "Half side (m) of the sample frames' view around the robot; 0 = whole world")
-      ->check(CLI::NonNegativeNumber)
+      ->check(non_negative_number())
       ->capture_default_str();
   cmd->callback([o] {
+    if (!std::filesystem::exists(o->dir))
+      throw sim::InputError(sim::Diagnostic{o->dir, 0, "DIR", "no such directory"});
     if (!std::filesystem::is_directory(o->dir))
       throw sim::InputError(sim::Diagnostic{o->dir, 0, "DIR", "not a directory"});
     if (!std::filesystem::exists(std::filesystem::path(o->dir) / "summary.json") &&

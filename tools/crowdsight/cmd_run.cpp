@@ -118,6 +118,9 @@ void write_obstacles(const std::string& path, const sim::World& world) {
 int run(const RunOptions& opt) {
   sim::Overrides overrides;
   for (const auto& t : opt.sets) overrides.push_back(sim::parse_override(t));
+  if (opt.costmap && !opt.video && !opt.frames)
+    throw sim::InputError(
+        sim::Diagnostic{"--costmap", 0, "", "draws into the video or the frames: add --video or --frames"});
   eval::Experiment experiment = eval::load_experiment(opt.file, overrides);
   sim::Scenario& scenario = experiment.scenario;
   if (opt.duration) scenario.duration = *opt.duration;
@@ -266,7 +269,7 @@ void add_run(CLI::App& app) {
       ->each([opt](const std::string&) { opt->seed_given = true; });
   cmd->add_option("--out,-o", opt->out, "Output directory (created if missing)")->required();
   cmd->add_option("--duration", opt->duration, "Episode length in seconds (default: the scenario's)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
   cmd->add_flag("--video", opt->video,
                 "Also write DIR/episode.mp4 (H.264 avc1; MJPG episode.avi if unavailable)");
   cmd->add_flag("--frames", opt->frames, "Also write every frame as DIR/frames/frame_NNNNNN.png (1920x1080)");

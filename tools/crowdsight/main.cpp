@@ -1,12 +1,14 @@
 // crowdsight — people-as-sensors occlusion prediction: simulate, predict, evaluate, report.
 #include "commands.hpp"
 
+#include <crowdsight/sim/atomic_file.hpp>
 #include <crowdsight/sim/diagnostics.hpp>
 
 #include <iostream>
 
 int main(int argc, char** argv) {
   using namespace crowdsight;
+  sim::remove_temporaries_on_signal("crowdsight");  // Ctrl-C leaves no *.tmp.* files
   CLI::App app{"crowdsight: predict obstacles hidden from a robot's LiDAR by watching people swerve"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("crowdsight 0.1.0"));
@@ -32,6 +34,7 @@ int main(int argc, char** argv) {
     return e.get_exit_code();
   } catch (const CLI::ParseError& e) {
     app.exit(e);
+    cli::suggest_options(app, argc, argv);
     return cli::kBadInput;
   } catch (const sim::InputError& e) {
     std::cerr << e.what() << "\n";

@@ -1,4 +1,5 @@
 #include <crowdsight/eval/render_video.hpp>
+#include <crowdsight/sim/atomic_file.hpp>
 
 #include <tbb/info.h>
 #include <tbb/parallel_for.h>
@@ -36,6 +37,7 @@ struct EpisodeRecorder::Impl {
   FrameRenderer renderer;
   predictor::Predictor predictor;
   cv::VideoWriter writer;
+  std::optional<sim::TemporaryPath> video_tmp;  ///< the video is written here, renamed by finish()
   bool writer_tried = false;
   bool finished = false;
   std::string video_path, message;
@@ -49,7 +51,10 @@ struct EpisodeRecorder::Impl {
         renderer(s, std::move(obstacles), def.render),
         predictor(def.predictor) {
     fps = def.fps > 0 ? def.fps : s.lidar.rate_hz / std::max(1, def.stride);
-    if (def.frames) std::filesystem::create_directories(std::filesystem::path(def.out_dir) / "frames");
+    if (def.frames) {
+      std::filesystem::create_directories(std::filesystem::path(def.out_dir) / "frames");
+      remove_old_frames();
+    }
     batch = static_cast<std::size_t>(std::clamp(2 * tbb::info::default_concurrency(), 2, 32));
   }
 
@@ -57,19 +62,33 @@ struct EpisodeRecorder::Impl {
     writer_tried = true;
     const auto dir = std::filesystem::path(def.out_dir);
     const std::string mp4 = (dir / "episode.mp4").string();
+    video_tmp.emplace(mp4);
     // Silence FFmpeg's own complaints while probing: we report the outcome ourselves.
-    writer.open(mp4, cv::VideoWriter::fourcc('a', 'v', 'c', '1'), fps, cv::Size(w, h), true);
+    writer.open(video_tmp->path(), cv::VideoWriter::fourcc('a', 'v', 'c', '1'), fps, cv::Size(w, h), true);
     if (writer.isOpened()) {
       video_path = mp4;
       return;
     }
-    std::error_code ec;
-    std::filesystem::remove(mp4, ec);
     const std::string avi = (dir / "episode.avi").string();
-    writer.open(avi, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), fps, cv::Size(w, h), true);
-    if (!writer.isOpened()) throw std::runtime_error("cannot open a video writer for " + mp4 + " or " + avi);
+    video_tmp.emplace(avi);  // removes the failed .mp4 temporary
+    writer.open(video_tmp->path(), cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), fps, cv::Size(w, h), true);
+    if (!writer.isOpened()) {
+      video_tmp.reset();
+      throw std::runtime_error("cannot open a video writer for " + mp4 + " or " + avi);
+    }
     video_path = avi;
     message = "H.264 (avc1) encoder unavailable in OpenCV's video backend; wrote MJPG " + avi + " instead";
+  }
+
+  /// frame_*.png files an earlier run left in DIR/frames: removed before this run writes its own, so
+  /// the directory never mixes two episodes.
+  void remove_old_frames() {
+    const auto frames_dir = std::filesystem::path(def.out_dir) / "frames";
+    std::error_code ec;
+    for (const auto& e : std::filesystem::directory_iterator(frames_dir, ec)) {
+      const std::string name = e.path().filename().string();
+      if (name.rfind("frame_", 0) == 0 && e.path().extension() == ".png") std::filesystem::remove(e.path(), ec);
+    }
   }
 };
 
@@ -78,10 +97,7 @@ EpisodeRecorder::EpisodeRecorder(const sim::Scenario& scenario, std::vector<sim:
     : impl_(std::make_unique<Impl>(scenario, std::move(obstacles), std::move(def))) {}
 
 EpisodeRecorder::~EpisodeRecorder() {
-  try {
-    finish();
-  } catch (...) {
-  }
+  if (impl_->writer.isOpened()) impl_->writer.release();  // the temporary goes with video_tmp
 }
 
 namespace {
@@ -176,6 +192,10 @@ void EpisodeRecorder::finish() {
   flush();
   impl_->finished = true;
   if (impl_->writer.isOpened()) impl_->writer.release();
+  if (impl_->video_tmp) {
+    impl_->video_tmp->commit();
+    impl_->video_tmp.reset();
+  }
 }
 
 const std::string& EpisodeRecorder::video_path() const {

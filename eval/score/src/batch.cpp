@@ -346,15 +346,24 @@ NavResults gather_navigation(const std::vector<std::string>& dirs, const std::ve
 
 void print_headline(std::ostream& log, const Aggregate& a, const EvalDef& def) {
   if (a.stats.empty()) return;
-  const auto& t = a.stats[0].table[0];
+  // The paper table's reading (table.md, summary.json -> paper_table): first confirmation, Self
+  // excluded, location reading.
+  const auto& t = a.stats[0].table_location[0];
   const auto& r = a.stats[0].recall;
-  char buf[256];
+  const auto pct = [](std::optional<double> v) {
+    char b[32];
+    if (!v) return std::string("-");
+    std::snprintf(b, sizeof b, "%.1f %%", *v);
+    return std::string(b);
+  };
+  char buf[320];
   std::snprintf(buf, sizeof buf,
-                "[batch] %" PRId64
-                " predictions within %.1f m (first confirmation), incorrect %.1f %%, unseen %.1f %%, "
-                "hidden recall %.3f (%" PRId64 "/%" PRId64 "), lead time median %.2f s\n",
-                t.in_range(), def.max_range, t.overall_pct(PredClass::Incorrect).value_or(0.0),
-                t.overall_pct(PredClass::Unseen).value_or(0.0), r.recall().value_or(0.0), r.recalled,
+                "[batch] %" PRId64 " predictions within %.1f m (first confirmation, %" PRId64
+                " Self excluded): incorrect %s, unseen %s (location reading); hidden recall %.3f (%" PRId64
+                "/%" PRId64 "), lead time median %.2f s\n",
+                t.in_range_paper(), def.max_range, t.self(),
+                pct(t.overall_pct_paper(PredClass::Incorrect)).c_str(),
+                pct(t.overall_pct_paper(PredClass::Unseen)).c_str(), r.recall().value_or(0.0), r.recalled,
                 r.eligible, quantile(r.lead_times, 0.5).value_or(0.0));
   log << buf << "[batch] result_hash " << a.result_hash << "\n";
 }
@@ -486,9 +495,20 @@ BatchReport run_batch(const BatchOptions& o, std::ostream& log) {
       std::string what;
       if (old.format != man.format)
         what += " format version " + std::to_string(old.format) + " -> " + std::to_string(man.format) + ";";
-      if (old.scenario_hash != man.scenario_hash)
-        what +=
-            " scenario file content or --set values (" + old.scenario_path + " -> " + o.scenario_path + ");";
+      if (old.scenario_hash != man.scenario_hash) {
+        const auto joined = [](const std::vector<std::string>& v) {
+          std::string t;
+          for (const auto& x : v) t += (t.empty() ? "" : " ") + x;
+          return t.empty() ? std::string("none") : t;
+        };
+        if (old.set != man.set)
+          what += " --set values (" + joined(old.set) + " -> " + joined(man.set) + ");";
+        else if (old.scenario_path != o.scenario_path)
+          what += " scenario file (" + old.scenario_path + " -> " + o.scenario_path + ", different content);";
+        else
+          what += " the content of " + o.scenario_path + " (hash " + old.scenario_hash + " -> " +
+                  man.scenario_hash + "; any edit counts, even a comment);";
+      }
       if (old.variants != man.variants)
         what += " variants (" + old.variants + " -> " + man.variants + ", --ablations/--no-ablations);";
       if (old.eval != man.eval) what += " evaluation settings (" + old.eval + " -> " + man.eval + ");";

@@ -2,6 +2,8 @@
 #include <crowdsight/eval/experiment.hpp>
 
 #include <cmath>
+#include <fstream>
+#include <sstream>
 
 namespace crowdsight::eval {
 
@@ -182,8 +184,17 @@ predictor::PredictorDef load_predictor_params(const std::string& path, std::stri
   sim::SectionParsers p;
   p.push_back({"predictor", [&d](sim::SectionReader& r) { read_predictor(r, d); }, true});
   std::vector<std::string> defaulted;
-  auto ds = sim::read_sections_file(path, p, &defaulted);  // a scenario without it: the defaults
+  bool scenario = false;
+  auto ds = sim::read_sections_file(path, p, &defaulted, &scenario);  // a scenario without it: the defaults
   if (!ds.empty()) throw sim::InputError(std::move(ds));
+  if (scenario) {
+    // A scenario: the whole file is checked as `crowdsight validate` would (its dataset: is not loaded;
+    // only the predictor: section is used), so a typo elsewhere in it is not silently ignored.
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream text;
+    text << in.rdbuf();
+    (void)parse_experiment(text.str(), path, /*load_data=*/false);
+  }
   if (note && !defaulted.empty())
     *note = path + ": a scenario without a predictor: section; using the default predictor parameters";
   return d;

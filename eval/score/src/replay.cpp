@@ -127,12 +127,15 @@ ReplayReport run_replay(const ReplayOptions& o, std::ostream& log) {
   const Aggregate all = writer.finish(info);
   rep.result_hash = all.result_hash;
   if (!all.stats.empty()) {
-    const auto& t = all.stats[0].table[0];
+    const auto& t = all.stats[0].table_location[0];  // the paper table's reading, as batch prints it
     const auto& rc = all.stats[0].recall;
     std::string scored = "nothing scored (no prediction within range)";
-    if (t.in_range() > 0)
-      scored = fmt("%" PRId64 " predictions within range (first confirmation), incorrect %.1f %%",
-                   t.in_range(), t.overall_pct(PredClass::Incorrect).value_or(0.0));
+    if (t.in_range_paper() > 0)
+      scored = fmt("%" PRId64 " predictions within range (first confirmation, %" PRId64
+                   " Self excluded), incorrect %.1f %%",
+                   t.in_range_paper(), t.self(), t.overall_pct_paper(PredClass::Incorrect).value_or(0.0));
+    else if (t.self() > 0)
+      scored = fmt("nothing scored but %" PRId64 " Self predictions (on the person who swerved)", t.self());
     std::string recall = "no hidden entity anyone reacted to (recall not scored)";
     if (rc.eligible > 0)
       recall = fmt("hidden recall %.3f (%" PRId64 "/%" PRId64 ")", rc.recall().value_or(0.0), rc.recalled,

@@ -115,8 +115,10 @@ std::vector<Diagnostic> check_scenario_text(const std::string& yaml_text, const 
 /// parameter file holding nothing but these sections (anything else is an unknown key). A scenario
 /// (it has world: or dataset:) lacking a required section is not an error when `defaulted` is given:
 /// the section's name is appended to it instead (its defaults apply; the caller may say so).
+/// `*is_scenario` (if given) tells whether the file is a scenario.
 std::vector<Diagnostic> read_sections_file(const std::string& path, const SectionParsers& sections,
-                                           std::vector<std::string>* defaulted = nullptr);
+                                           std::vector<std::string>* defaulted = nullptr,
+                                           bool* is_scenario = nullptr);
 
 /// "" when different seeds give different episodes; otherwise a warning saying that every seed is
 /// the same episode (no random generators, no random goals, no jitter_m / start_phase: random, no

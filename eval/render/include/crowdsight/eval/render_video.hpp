@@ -40,7 +40,9 @@ struct NavOverlay {
 class EpisodeRecorder {
  public:
   EpisodeRecorder(const sim::Scenario& scenario, std::vector<sim::Obstacle> obstacles, RecordDef def);
-  ~EpisodeRecorder();  ///< calls finish()
+  /// Without finish() (an exception, an error) the video is discarded: it is written to a temporary
+  /// that only finish() renames to DIR/episode.mp4. Frames already written stay (each one whole).
+  ~EpisodeRecorder();
   EpisodeRecorder(const EpisodeRecorder&) = delete;
   EpisodeRecorder& operator=(const EpisodeRecorder&) = delete;
 
@@ -55,7 +57,8 @@ class EpisodeRecorder {
   /// Draw `overlay` on top of the next frame added (then forget it).
   void set_nav_overlay(NavOverlay overlay);
 
-  /// Close the video. Idempotent. Throws std::runtime_error if a frame could not be written.
+  /// Write the buffered frames and close the video (renamed into place). Idempotent. Throws
+  /// std::runtime_error if a frame could not be written.
   void finish();
 
   const std::string& video_path() const;  ///< "" when no video was asked for

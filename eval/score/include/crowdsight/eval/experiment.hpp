@@ -38,7 +38,9 @@ std::vector<sim::Diagnostic> check_experiment_text(const std::string& yaml_text,
 
 /// Read only the `predictor:` section of a YAML file (an experiment, or a parameter file holding just
 /// that section), with the same checks as in an experiment. Throws sim::InputError. A scenario (it has
-/// world: or dataset:) without a predictor: section gives the defaults, and `*note` (if given) says so.
+/// world: or dataset:) is checked whole, as an experiment (without loading its dataset:), so a typo
+/// anywhere in it is an error; without a predictor: section it gives the defaults, and `*note` (if
+/// given) says so.
 predictor::PredictorDef load_predictor_params(const std::string& path, std::string* note = nullptr);
 
 }  // namespace crowdsight::eval

@@ -1,0 +1,102 @@
+// Outputs appear whole or not at all (sim/atomic_file.hpp): the temporary names, commit and discard,
+// and the signal handler that removes the temporaries an interrupted process still has open.
+#include <crowdsight/sim/atomic_file.hpp>
+
+#include <gtest/gtest.h>
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+namespace cs = crowdsight::sim;
+
+namespace {
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d =
+      fs::temp_directory_path() / ("crowdsight_atomic_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+std::vector<std::string> names(const fs::path& d) {
+  std::vector<std::string> out;
+  for (const auto& e : fs::directory_iterator(d)) out.push_back(e.path().filename().string());
+  return out;
+}
+
+TEST(AtomicFile, CommitRenamesAndAnUncommittedFileLeavesNothing) {
+  const fs::path d = fresh_dir("commit");
+  const int before = cs::open_temporaries();
+  {
+    cs::AtomicFile f((d / "a.csv").string());
+    f.stream() << "x\n";
+    EXPECT_EQ(cs::open_temporaries(), before + 1);
+    ASSERT_EQ(names(d).size(), 1u);
+    EXPECT_EQ(names(d)[0].rfind("a.csv.tmp." + std::to_string(::getpid()) + ".", 0), 0u) << names(d)[0];
+    f.commit();
+    EXPECT_EQ(cs::open_temporaries(), before);
+  }
+  EXPECT_EQ(names(d), std::vector<std::string>{"a.csv"});
+  {
+    cs::AtomicFile g((d / "b.csv").string());
+    g.stream() << "half";
+  }  // no commit: discarded
+  EXPECT_EQ(names(d), std::vector<std::string>{"a.csv"});
+  EXPECT_EQ(cs::open_temporaries(), before);
+}
+
+TEST(TemporaryPath, KeepsTheExtensionLastAndRenamesOnCommit) {
+  const fs::path d = fresh_dir("tmppath");
+  {
+    cs::TemporaryPath t((d / "episode.mp4").string());
+    const std::string name = fs::path(t.path()).filename().string();
+    EXPECT_EQ(name.rfind("episode.tmp." + std::to_string(::getpid()) + ".", 0), 0u) << name;
+    EXPECT_EQ(fs::path(t.path()).extension(), ".mp4");
+    std::ofstream(t.path()) << "video";
+    t.commit();
+  }
+  EXPECT_EQ(names(d), std::vector<std::string>{"episode.mp4"});
+  {
+    cs::TemporaryPath t((d / "other.avi").string());
+    std::ofstream(t.path()) << "video";
+  }
+  EXPECT_EQ(names(d), std::vector<std::string>{"episode.mp4"});
+}
+
+// A child process with open temporaries (one committed file beside them) is interrupted: it dies of the
+// signal (exit status 128 + signal to a shell), and only the committed file is left.
+void expect_signal_removes_temporaries(int sig) {
+  const fs::path d = fresh_dir("signal_" + std::to_string(sig));
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    cs::remove_temporaries_on_signal("atomic_file_test");
+    cs::write_file_atomic((d / "done.csv").string(), "whole\n");
+    cs::AtomicFile a((d / "people.csv").string());
+    a.stream() << "partial" << std::flush;
+    cs::TemporaryPath v((d / "episode.mp4").string());
+    std::ofstream(v.path()) << "partial video";
+    ::raise(sig);
+    ::_exit(0);  // not reached
+  }
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFSIGNALED(status)) << status;
+  EXPECT_EQ(WTERMSIG(status), sig);
+  EXPECT_EQ(names(d), std::vector<std::string>{"done.csv"});
+}
+
+TEST(AtomicFile, InterruptRemovesTheOpenTemporaries) {
+  expect_signal_removes_temporaries(SIGINT);
+  expect_signal_removes_temporaries(SIGTERM);
+}
+
+}  // namespace
