@@ -259,11 +259,11 @@ TEST(CliUsability, MistypedOptionsGetADidYouMean) {
 }
 
 // Ctrl-C during a run: exit status 130, a message, and none of the CSVs it was writing, neither whole
-// (they are not) nor as temporaries. (A run of paper.yaml drawing frames takes well over the 1.5 s.)
+// (they are not) nor as temporaries. (A run of paper.yaml drawing frames takes well over the 3 s.)
 TEST(CliUsability, InterruptedRunLeavesNoTemporaries) {
   const fs::path d = temp_dir("interrupt");
   const auto r = crowdsight::test::run_shell(
-      "timeout --preserve-status -s INT 1.5 " + std::string(CROWDSIGHT_CLI) + " run " +
+      "timeout --preserve-status -s INT 3 " + std::string(CROWDSIGHT_CLI) + " run " +
       scenario("paper.yaml") + " --seed 3 --frames --no-progress -o " + (d / "o").string() + " 2>&1");
   EXPECT_EQ(r.exit_code, 130) << r.out;
   EXPECT_THAT(r.out, HasSubstr("crowdsight: interrupted; partial outputs removed"));
