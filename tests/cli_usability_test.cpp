@@ -263,8 +263,8 @@ TEST(CliUsability, MistypedOptionsGetADidYouMean) {
 TEST(CliUsability, InterruptedRunLeavesNoTemporaries) {
   const fs::path d = temp_dir("interrupt");
   const auto r = crowdsight::test::run_shell(
-      "timeout --preserve-status -s INT 3 " + std::string(CROWDSIGHT_CLI) + " run " +
-      scenario("paper.yaml") + " --seed 3 --frames --no-progress -o " + (d / "o").string() + " 2>&1");
+      "timeout --preserve-status -s INT 3 " + std::string(CROWDSIGHT_CLI) + " run " + scenario("paper.yaml") +
+      " --seed 3 --frames --no-progress -o " + (d / "o").string() + " 2>&1");
   EXPECT_EQ(r.exit_code, 130) << r.out;
   EXPECT_THAT(r.out, HasSubstr("crowdsight: interrupted; partial outputs removed"));
   for (const auto& e : fs::recursive_directory_iterator(d))
