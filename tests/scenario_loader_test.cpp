@@ -116,6 +116,32 @@ TEST(ScenarioLoader, UnknownKeyNamesFileLineAndKeyWithSuggestion) {
   EXPECT_EQ(ds[0].str(), "t.yaml:4: lidar.rnage_max: " + ds[0].message);
 }
 
+// Obstacles and people are named by their index in the file's list (a random: entry before them is
+// an index too), and one broken entry does not hide the geometry problems of the others.
+TEST(ScenarioLoader, ListEntriesKeepTheirFileIndexAndABrokenOneHidesNoOther) {
+  const std::string head = std::string(kMinimal) + "robot: {pose: [0, 0, 0], radius: 0.25}\n";
+  const std::string obstacles =
+      "obstacles:\n"
+      "  - random: {count: [1, 2], size: [0.4, 1.0]}\n"  // line 4
+      "  - circle: {center: [0, 0], radius: 0.5}\n"      // line 5: the robot is inside
+      "  - circle: {centre: [2, 2], radius: 0.5}\n";     // line 6: a typo
+  auto ds = problems(head + obstacles);
+  std::vector<std::string> got;
+  for (const auto& d : ds) got.push_back(d.str());
+  EXPECT_THAT(got, ::testing::UnorderedElementsAre(
+                       "t.yaml:5: obstacles[1]: the robot is inside (or touching) this obstacle",
+                       "t.yaml:6: obstacles[2].circle.center: required key is missing",
+                       "t.yaml:6: obstacles[2].circle.centre: unknown key (did you mean 'center'?)"));
+  // A person starting inside an obstacle names the obstacle by its file index.
+  ds = problems(
+      head +
+      "obstacles:\n  - random: {count: [1, 2], size: [0.4, 1.0]}\n  - circle: {center: [3, 3], radius: 0.5}\n"
+      "people:\n  - random: {count: 2}\n  - {start: [3, 3], goals: random}\n");
+  ASSERT_EQ(ds.size(), 1u) << ds[0].str();
+  EXPECT_EQ(ds[0].key, "people[1].start");
+  EXPECT_EQ(ds[0].message, "person starts inside obstacles[1]");
+}
+
 TEST(ScenarioLoader, WrongTypeIsReported) {
   const auto ds = problems(std::string(kMinimal) + "lidar: {rays: many}\n");
   ASSERT_EQ(ds.size(), 1u);
@@ -140,8 +166,8 @@ TEST(ScenarioLoader, SyntaxErrorHasALine) {
 }
 
 TEST(ScenarioLoader, ReportsAllProblemsInOnePass) {
-  const auto ds = problems(std::string(kMinimal) +
-                           "lidar: {rays: 0, range_max: -1}\nrobot: {radius: abc}\nbogus: 1\n");
+  const auto ds =
+      problems(std::string(kMinimal) + "lidar: {rays: 0, range_max: -1}\nrobot: {radius: abc}\nbogus: 1\n");
   EXPECT_EQ(ds.size(), 4u);
 }
 

@@ -23,6 +23,7 @@ std::string unique_suffix() {
 constexpr int kSlots = 1024;
 std::atomic<const char*> g_open[kSlots];
 const char* g_program = "crowdsight";
+std::atomic<const char*> g_note{nullptr};
 static_assert(std::atomic<const char*>::is_always_lock_free);
 
 int register_temp(const char* path) {
@@ -53,6 +54,12 @@ extern "C" void on_terminating_signal(int sig) {
   write_stderr("\n");
   write_stderr(g_program);
   write_stderr(": interrupted; partial outputs removed\n");
+  if (const char* note = g_note.load()) {
+    write_stderr(g_program);
+    write_stderr(": ");
+    write_stderr(note);
+    write_stderr("\n");
+  }
   ::signal(sig, SIG_DFL);
   ::raise(sig);
 }
@@ -117,6 +124,10 @@ void remove_temporaries_on_signal(const char* program) {
   sigemptyset(&sa.sa_mask);
   for (int sig : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&sa.sa_mask, sig);
   for (int sig : {SIGINT, SIGTERM, SIGHUP}) ::sigaction(sig, &sa, nullptr);
+}
+
+void set_interrupt_note(const char* note) {
+  g_note.store(note);
 }
 
 int open_temporaries() {

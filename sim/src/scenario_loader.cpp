@@ -372,12 +372,20 @@ void read_root(Sink& sink, const YAML::Node& root, Scenario& s, const SectionPar
   if (YAML::Node obs = r.child("obstacles"); obs.IsDefined() && !obs.IsNull()) {
     if (!obs.IsSequence()) sink.error(obs, "obstacles", "expected a list");
     else
-      for (std::size_t i = 0; i < obs.size(); ++i) read_obstacle(sink, obs[i], "obstacles[" + std::to_string(i) + "]", s);
+      for (std::size_t i = 0; i < obs.size(); ++i) {
+        const std::size_t before = s.obstacles.size();
+        read_obstacle(sink, obs[i], "obstacles[" + std::to_string(i) + "]", s);
+        for (std::size_t k = before; k < s.obstacles.size(); ++k) s.obstacles[k].source_index = static_cast<int>(i);
+      }
   }
   if (YAML::Node ppl = r.child("people"); ppl.IsDefined() && !ppl.IsNull()) {
     if (!ppl.IsSequence()) sink.error(ppl, "people", "expected a list");
     else
-      for (std::size_t i = 0; i < ppl.size(); ++i) read_person(sink, ppl[i], "people[" + std::to_string(i) + "]", s);
+      for (std::size_t i = 0; i < ppl.size(); ++i) {
+        const std::size_t before = s.people.size();
+        read_person(sink, ppl[i], "people[" + std::to_string(i) + "]", s);
+        for (std::size_t k = before; k < s.people.size(); ++k) s.people[k].source_index = static_cast<int>(i);
+      }
   }
   if (r.has("walker")) {
     MapReader w(sink, r.child("walker"), "walker");
@@ -557,6 +565,13 @@ std::string identical_seeds_warning(const Scenario& s) {
 
 namespace {
 
+/// "obstacles[k]" with k the obstacle's index in the file's list (authored obstacles after a `random:`
+/// entry are not at their index in Scenario::obstacles).
+std::string obstacle_key(const Scenario& s, std::size_t i) {
+  const int k = s.obstacles[i].source_index;
+  return "obstacles[" + std::to_string(k >= 0 ? k : static_cast<int>(i)) + "]";
+}
+
 std::vector<Diagnostic> validate_with_lines(const Scenario& s, const SourceLines& lines) {
   Sink sink(s.path.empty() ? "<scenario>" : s.path);
   const Bounds& b = s.bounds;
@@ -564,7 +579,7 @@ std::vector<Diagnostic> validate_with_lines(const Scenario& s, const SourceLines
   if (!inside_bounds(b, robot, s.robot.radius)) sink.error(lines.robot_pose, "robot.pose", "robot is outside the world bounds");
   for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
     const auto& o = s.obstacles[i];
-    const std::string key = "obstacles[" + std::to_string(i) + "]";
+    const std::string key = obstacle_key(s, i);
     if (o.type == ShapeType::Polygon) {
       const auto& v = o.vertices;
       if (v.size() < 3 || v.size() > 8) {
@@ -615,12 +630,14 @@ std::vector<Diagnostic> validate_with_lines(const Scenario& s, const SourceLines
   }
   for (std::size_t i = 0; i < s.people.size(); ++i) {
     const auto& p = s.people[i];
-    const std::string key = "people[" + std::to_string(i) + "]";
+    const std::string key = "people[" + std::to_string(s.people[i].source_index >= 0 ? s.people[i].source_index
+                                                                                  : static_cast<int>(i)) +
+                            "]";
     if (!inside_bounds(b, p.start, p.radius)) sink.error(p.line, key + ".start", "person starts outside the world");
     for (std::size_t j = 0; j < s.obstacles.size(); ++j)
       if (s.obstacles[j].vertices.size() >= 3 || s.obstacles[j].type != ShapeType::Polygon)
         if (obstacle_distance(s.obstacles[j], p.start) < p.radius) {
-          sink.error(p.line, key + ".start", "person starts inside obstacles[" + std::to_string(j) + "]");
+          sink.error(p.line, key + ".start", "person starts inside " + obstacle_key(s, j));
           break;
         }
     if ((p.start - robot).norm() < p.radius + s.robot.radius)
@@ -777,11 +794,25 @@ std::vector<Diagnostic> parse_into(const std::string& text, const std::string& f
   {
     // Semantic checks also run next to syntax/key errors (so "robot outside the world" is not hidden
     // by a typo elsewhere), except for sections that had errors: their values may be defaults.
-    std::set<std::string> broken;
-    for (const auto& d : ds) broken.insert(section_of(d.key));
+    // In the obstacles: and people: lists only the broken entries are left out (a broken obstacle does
+    // not hide that the robot stands inside the next one).
+    std::set<std::string> broken, broken_items;
+    for (const auto& d : ds) {
+      const std::string sec = section_of(d.key);
+      if ((sec == "obstacles" || sec == "people") && d.key.size() > sec.size() && d.key[sec.size()] == '[')
+        broken_items.insert(d.key.substr(0, d.key.find(']') + 1));
+      else
+        broken.insert(sec);
+    }
+    const auto names_broken_item = [&](const Diagnostic& d) {
+      if (broken_items.count(d.key.substr(0, d.key.find(']') + 1))) return true;
+      for (const auto& item : broken_items)  // "person starts inside obstacles[2]"
+        if (d.message.find(item) != std::string::npos) return true;
+      return false;
+    };
     if (!broken.count("world") && !broken.count("") && !broken.count("(top level)")) {
       for (auto& d : validate_with_lines(s, source_lines(root)))
-        if (!broken.count(section_of(d.key))) ds.push_back(std::move(d));
+        if (!broken.count(section_of(d.key)) && !names_broken_item(d)) ds.push_back(std::move(d));
     }
   }
   // A problem with an overridden value is the command line's, not the file's (last override wins).

@@ -1,6 +1,8 @@
 // crowdsight batch FILE --seeds N: every predictor variant over N seeds, table + CSVs in --out.
 #include "commands.hpp"
 
+#include <crowdsight/sim/atomic_file.hpp>
+
 #include <crowdsight/eval/batch.hpp>
 #include <crowdsight/eval/render_report.hpp>
 #include <crowdsight/sim/diagnostics.hpp>
@@ -50,6 +52,7 @@ void add_batch(CLI::App& app, int argc, char** argv) {
       "KEY=VALUE: set a scenario value as if written in the file (walker.model=orca); repeatable");
   const std::string command = joined_command(argc, argv);
   cmd->callback([o, shard, sets, flags, command] {
+    sim::set_interrupt_note("finished seeds are kept: rerun the same command to resume");
     for (const auto& t : *sets) o->overrides.push_back(sim::parse_override(t));
     o->ablations = !flags->no_ablations;
     o->progress = !flags->no_progress;

@@ -4,6 +4,8 @@
 // like --set); --set KEY=VALUE applies to every scenario (sim/scenario_loader.hpp).
 #include "commands.hpp"
 
+#include <crowdsight/sim/atomic_file.hpp>
+
 #include <crowdsight/eval/batch.hpp>
 #include <crowdsight/eval/experiment.hpp>
 #include <crowdsight/eval/render_report.hpp>
@@ -51,6 +53,7 @@ void add_suite(CLI::App& app, int argc, char** argv) {
   std::string command;
   for (int i = 0; i < argc; ++i) command += (i ? " " : "") + std::string(argv[i]);
   cmd->callback([o, command] {
+    sim::set_interrupt_note("finished seeds are kept: rerun the same command to resume");
     if (o->seeds < 1) throw sim::InputError(sim::Diagnostic{"--seeds", 0, "", "must be >= 1"});
     if (o->first_seed < 0) throw sim::InputError(sim::Diagnostic{"--first-seed", 0, "", "must be >= 0"});
     check_out_dir(o->out);  // a file given as --out: bad input before any batch runs

@@ -59,6 +59,10 @@ void write_file_atomic(const std::string& path, const std::string& content);
 /// not covered (a batch's resume removes those of dead processes).
 void remove_temporaries_on_signal(const char* program);
 
+/// A line the handler prints after its own (`rerun the same command to resume`); null for none.
+/// `note` must outlive the process (a string literal).
+void set_interrupt_note(const char* note);
+
 /// How many temporaries are open now (for tests).
 int open_temporaries();
 

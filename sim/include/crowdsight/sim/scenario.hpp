@@ -34,6 +34,7 @@ struct ObstacleDef {
   int group = -1;                     ///< >= 0: consecutive parts with the same group are ONE obstacle (a map
                                       ///< object decomposed into convex parts); -1: an obstacle of its own
   int line = 0;                       ///< YAML source line, for messages
+  int source_index = -1;              ///< index in the YAML obstacles: list, for messages (-1: none)
 };
 
 /// Random obstacle generator: count in [count_min, count_max], each a circle or a box.
@@ -63,6 +64,7 @@ struct PersonDef {
   bool random_phase = false;          ///< start at a uniform random point along the waypoint path, redrawn
                                       ///< every seed (`start_phase: random`; needs waypoints)
   int line = 0;
+  int source_index = -1;              ///< index in the YAML people: list, for messages (-1: none)
 };
 
 /// Random pedestrian generator.
