@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "cli_util.hpp"
+
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -19,11 +21,7 @@ namespace cs = crowdsight::sim;
 namespace {
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path d =
-      fs::temp_directory_path() / ("crowdsight_atomic_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return crowdsight::test::temp_dir("atomic_" + name);
 }
 
 std::vector<std::string> names(const fs::path& d) {
