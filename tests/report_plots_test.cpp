@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <string>
 
@@ -190,6 +191,24 @@ TEST(ReportPlots, CliBatchThenReportWithSampleFrames) {
   const std::string html = slurp(d / "report.html");
   EXPECT_NE(html.find("<table class=\"bands\">"), std::string::npos);
   EXPECT_NE(html.find("Sample frames: t &minus; &delta;t"), std::string::npos);
+  // The headline is the paper table's (Self excluded, location reading), as table.md and batch's line.
+  std::smatch sm;
+  const std::string summary = slurp(d / "summary.json");
+  ASSERT_TRUE(std::regex_search(
+      summary, sm,
+      std::regex(
+          R"re("paper_table":\s*\{\s*"predictions":\s*(\d+),\s*"self":\s*(\d+),\s*"incorrect_pct":\s*([0-9.]+))re")))
+      << summary;
+  char pct[32];
+  std::snprintf(pct, sizeof pct, "%.1f %%", std::stod(sm[3]));
+  EXPECT_NE(html.find(sm[1].str() + " scored predictions"), std::string::npos) << sm[1];
+  EXPECT_NE(html.find("; " + sm[2].str() + " more lie on the very person who swerved"), std::string::npos);
+  EXPECT_NE(html.find("<tr><td>Incorrect predictions (error &gt; 0.4 m)</td><td>" + std::string(pct)),
+            std::string::npos)
+      << pct;
+  EXPECT_NE(html.find("<th rowspan=\"2\">Self (excluded)</th>"), std::string::npos);
+  EXPECT_NE(slurp(d / "table.md").find(std::string(pct).substr(0, std::string(pct).size() - 2) + " ("),
+            std::string::npos);
   for (const char* f : {"t_minus_dt.png", "t.png", "t_plus_dt.png"}) {
     const cv::Mat m = cv::imread((d / "frames_sample" / f).string());
     ASSERT_FALSE(m.empty()) << f;

@@ -171,11 +171,15 @@ int better(int cls, double d) {
 }
 
 std::string table_html(const data::Json& s) {
-  const data::Json* bands = s.get("bands");
+  // The paper table (Self excluded, location reading, as table.md); summaries from before it: the bands.
+  const data::Json* paper_table = s.get("paper_table");
+  const data::Json* bands = paper_table ? paper_table->get("bands") : s.get("bands");
+  const bool self_col = paper_table != nullptr;
   const bool paper_cols = is_paper_scenario(s.string("scenario_name"), s.string("scenario"));
   std::ostringstream h;
   h << "<div class=\"scroll\"><table class=\"bands\"><thead><tr><th rowspan=\"2\">Distance (m)</th><th "
        "rowspan=\"2\">n</th><th colspan=\"4\">Ours (%)</th>";
+  if (self_col) h << "<th rowspan=\"2\">Self (excluded)</th>";
   if (paper_cols)
     h << "<th colspan=\"4\">Paper Table 1 (%)</th><th colspan=\"4\">Ours &minus; paper (points)</th>";
   h << "</tr><tr>";
@@ -201,6 +205,7 @@ std::string table_html(const data::Json& s) {
       }
     }
     for (int k = 0; k < 4; ++k) h << "<td>" << num_or_dash(ours[k], 1) << "</td>";
+    if (self_col) h << "<td>" << (j ? num_or_dash(j->number("self"), 0) : "&ndash;") << "</td>";
     if (paper_cols) {
       for (int k = 0; k < 4; ++k) h << "<td class=\"paper\">" << num_or_dash(theirs[k], 2) << "</td>";
       for (int k = 0; k < 4; ++k) {
@@ -233,8 +238,11 @@ std::string table_html(const data::Json& s) {
 }
 
 /// Overall share of a class over the bands (first confirmation), from the counts; else summary.json's value.
+/// The paper table's (Self excluded, location reading) when summary.json has it, else the top level's.
 std::optional<double> overall_pct(const data::Json& s, const std::string& cls) {
-  if (const data::Json* bands = s.get("bands"); bands && bands->type == data::Json::Type::Array) {
+  const data::Json* paper_table = s.get("paper_table");
+  const data::Json& t = paper_table ? *paper_table : s;
+  if (const data::Json* bands = t.get("bands"); bands && bands->type == data::Json::Type::Array) {
     double n = 0, k = 0;
     bool counts = true;  // older summaries have only the rounded shares
     for (const auto& b : bands->arr) {
@@ -245,31 +253,44 @@ std::optional<double> overall_pct(const data::Json& s, const std::string& cls) {
     }
     if (counts && n > 0) return 100.0 * k / n;
   }
-  return s.number(cls + "_pct");
+  return t.number(cls + "_pct");
 }
 
 std::string ablation_html(const data::Json& s) {
   const data::Json* ab = s.get("ablations");
   if (!ab || !ab->is_object() || ab->obj.empty()) return "<p>No ablations in this batch.</p>\n";
   std::ostringstream h;
-  h << "<div class=\"scroll\"><table class=\"abl\"><thead><tr><th>Variant</th><th>Predictions</th><th>"
-       "Incorrect (%)</th><th>Unseen (%)</th><th>Hidden recall</th><th>Lead time median (s)</th><th>Mean "
-       "error unseen (m)</th></tr></thead><tbody>\n";
+  h << "<div class=\"scroll\"><table class=\"abl\"><thead><tr><th>Variant</th><th>Predictions (Self "
+       "excluded)</th><th>Incorrect (%)</th><th>Unseen (%)</th><th>Incorrect, every frame (%)</th><th>Hidden "
+       "recall</th><th>Lead time median (s)</th><th>Mean error unseen (m)</th></tr></thead><tbody>\n";
   // The full predictor's numbers are summary.json's top level (its bands give exact percentages).
-  auto row = [&](const std::string& name, const data::Json& j, std::optional<double> inc,
-                 std::optional<double> uns) {
+  auto row = [&](const std::string& name, const data::Json& j, std::optional<double> n,
+                 std::optional<double> inc, std::optional<double> uns, std::optional<double> frame) {
     const data::Json* me = j.get("mean_error_m");
-    h << "<tr><td>" << esc(name) << "</td><td>" << num_or_dash(j.number("predictions"), 0) << "</td><td>"
-      << num_or_dash(inc, 1) << "</td><td>" << num_or_dash(uns, 1) << "</td><td>"
+    h << "<tr><td>" << esc(name) << "</td><td>" << num_or_dash(n, 0) << "</td><td>" << num_or_dash(inc, 1)
+      << "</td><td>" << num_or_dash(uns, 1) << "</td><td>" << num_or_dash(frame, 1) << "</td><td>"
       << num_or_dash(j.number("hidden_recall"), 3) << "</td><td>"
       << num_or_dash(j.number("lead_time_s_median"), 2) << "</td><td>"
       << (me ? num_or_dash(me->number("unseen"), 3) : "&ndash;") << "</td></tr>\n";
   };
-  if (!ab->get("full")) row("full", s, overall_pct(s, "incorrect"), overall_pct(s, "unseen"));
+  const auto minus = [](std::optional<double> a, std::optional<double> b) {
+    return a && b ? std::optional(*a - *b) : std::nullopt;
+  };
+  if (!ab->get("full")) {
+    const data::Json* pt = s.get("paper_table");
+    const data::Json* pf = s.get("per_frame");
+    row("full", s, pt ? pt->number("predictions") : s.number("predictions"), overall_pct(s, "incorrect"),
+        overall_pct(s, "unseen"), pf ? pf->number("incorrect_pct") : std::nullopt);
+  }
   for (const auto& [name, j] : ab->obj) {
+    if (j.number("paper_incorrect_pct")) {  // the paper table's reading (summaries since issue 11)
+      row(name, j, minus(j.number("predictions"), j.number("self_predictions")), j.number("paper_incorrect_pct"),
+          j.number("paper_unseen_pct"), j.number("per_frame_incorrect_pct"));
+      continue;
+    }
     const auto n = j.number("predictions"), ni = j.number("incorrect"), nu = j.number("unseen");
-    row(name, j, n && ni && *n > 0 ? std::optional(100.0 * *ni / *n) : j.number("incorrect_pct"),
-        n && nu && *n > 0 ? std::optional(100.0 * *nu / *n) : j.number("unseen_pct"));
+    row(name, j, n, n && ni && *n > 0 ? std::optional(100.0 * *ni / *n) : j.number("incorrect_pct"),
+        n && nu && *n > 0 ? std::optional(100.0 * *nu / *n) : j.number("unseen_pct"), std::nullopt);
   }
   h << "</tbody></table></div>\n";
   return h.str();
@@ -361,20 +382,33 @@ std::string write_report(const std::string& dir_s, const ReportDef& def) {
     << esc(name)
     << "</title>\n<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n<style>" << kStyle
     << "</style></head>\n<body><main>\n";
+  const data::Json* paper_table = s.get("paper_table");
+  const data::Json* eval_def = s.get("eval");
   h << "<h1>crowdsight report: " << esc(name)
     << "</h1>\n<p class=\"lead\">People as sensors: obstacles hidden from the "
        "robot's LiDAR predicted from how visible people swerve. "
     << num_or_dash(s.number("seeds"), 0) << " seeds from " << num_or_dash(s.number("first_seed"), 0) << ", "
-    << num_or_dash(s.number("predictions"), 0)
-    << " scored predictions (first confirmation, within 3 m).</p>\n";
+    << num_or_dash(paper_table ? paper_table->number("predictions") : s.number("predictions"), 0)
+    << " scored predictions (first confirmation, within "
+    << num_or_dash(eval_def ? eval_def->number("max_range_m") : std::optional<double>(3.0), 1) << " m)";
+  if (paper_table)
+    h << "; " << num_or_dash(paper_table->number("self"), 0)
+      << " more lie on the very person who swerved (<b>Self</b>) and are left out, as in the paper";
+  h << ".</p>\n";
 
-  // Headline numbers.
+  // Headline numbers: the paper table's reading (Self excluded, location reading), as table.md.
   const data::Json* me = s.get("mean_error_m");
   h << "<table class=\"kv\"><tbody>\n";
   h << "<tr><td>Incorrect predictions (error &gt; 0.4 m)</td><td>"
     << num_or_dash(overall_pct(s, "incorrect"), 1, " %") << "</td></tr>\n";
+  if (const data::Json* pf = s.get("per_frame"))
+    h << "<tr><td>Incorrect, every prediction at every frame (what a planner is handed)</td><td>"
+      << num_or_dash(pf->number("incorrect_pct"), 1, " %") << "</td></tr>\n";
+  if (paper_table)
+    h << "<tr><td>Unseen: the prediction lies where the LiDAR cannot see (location reading)</td><td>"
+      << num_or_dash(overall_pct(s, "unseen"), 1, " %") << "</td></tr>\n";
   if (me)
-    h << "<tr><td>Mean error: agent / obstacle / unseen</td><td>" << num_or_dash(me->number("agent"), 3)
+    h << "<tr><td>Mean error: agent / obstacle / unseen (strict)</td><td>" << num_or_dash(me->number("agent"), 3)
       << " / " << num_or_dash(me->number("obstacle"), 3) << " / " << num_or_dash(me->number("unseen"), 3)
       << " m</td></tr>\n";
   h << "<tr><td>Hidden recall (hidden entities predicted within 0.4 m before the LiDAR saw them)</td><td>"
@@ -400,11 +434,11 @@ std::string write_report(const std::string& dir_s, const ReportDef& def) {
             : "<h2>Predictions by distance band</h2>\n")
     << table_html(s);
   h << occlusion_html(s);
-  h << "<p>Classes (eval/README.md): <b>Incorrect</b> error &gt; 0.4 m; else <b>Unseen</b> the nearest "
-       "entity is "
-       "hidden from the LiDAR (a true occlusion prediction); else <b>Agent</b> a visible person other than "
-       "the "
-       "source; else <b>Obstacle</b>.</p>\n";
+  h << "<p>Classes (eval/README.md section 3, protocol v2): <b>Incorrect</b> error &gt; 0.4 m; else "
+       "<b>Self</b> the nearest entity is a visible person whose swerve supports the prediction (left out of "
+       "the shares); else <b>Unseen</b> the prediction lies where the LiDAR cannot see (location reading; "
+       "table.md has the strict reading, the nearest entity hidden, beside it); else <b>Agent</b> a "
+       "person; else <b>Obstacle</b>.</p>\n";
 
   // Plots.
   h << "<h2>Plots</h2>\n";

@@ -175,7 +175,9 @@ void plot_cost_bins(const fs::path& dir, const PlotDef& def, std::vector<std::st
 }
 
 void plot_bands(const fs::path& dir, const data::Json& s, const PlotDef& def, std::vector<std::string>& out) {
-  const data::Json* bands = s.get("bands");
+  // The paper table's bands (Self excluded, location reading: table.md's); older summaries: the top level's.
+  const data::Json* paper_table = s.get("paper_table");
+  const data::Json* bands = paper_table ? paper_table->get("bands") : s.get("bands");
   if (!bands || bands->type != data::Json::Type::Array) return;
   // The paper's bars only for the paper's scenario (by name or file) where our bands are the paper's
   // (six of 0.5 m up to 3 m; eval: section), as in table.md (eval::paper_comparable).
@@ -351,15 +353,20 @@ void plot_ablations(const fs::path& dir, const data::Json& s, const PlotDef& def
   };
   std::vector<Row> rows;
   // The full predictor is the batch's headline; ablations.* are the variants.
-  if (!ab->get("full"))
-    rows.push_back({"full", s.number("incorrect_pct").value_or(NAN), s.number("hidden_recall").value_or(NAN),
-                    s.number("unseen_pct").value_or(NAN)});
+  // Shares in the paper table's reading (Self excluded, location reading) when the summary has them.
+  if (!ab->get("full")) {
+    const data::Json& t = s.get("paper_table") ? *s.get("paper_table") : s;
+    rows.push_back({"full", t.number("incorrect_pct").value_or(NAN), s.number("hidden_recall").value_or(NAN),
+                    t.number("unseen_pct").value_or(NAN)});
+  }
   for (const auto& [name, j] : ab->obj) {
     // The reaction oracles bound the method, they ablate nothing (hidden recall 1 by construction,
     // eval/README 10): the report's occupancy table has them.
     if (name.rfind("reaction_oracle", 0) == 0) continue;
-    rows.push_back({name, j.number("incorrect_pct").value_or(NAN), j.number("hidden_recall").value_or(NAN),
-                    j.number("unseen_pct").value_or(NAN)});
+    const bool paper = j.number("paper_incorrect_pct").has_value();
+    rows.push_back({name, j.number(paper ? "paper_incorrect_pct" : "incorrect_pct").value_or(NAN),
+                    j.number("hidden_recall").value_or(NAN),
+                    j.number(paper ? "paper_unseen_pct" : "unseen_pct").value_or(NAN)});
   }
   Figure f(def.width, def.height, "Ablations: what each stage contributes",
            "same seeds and frames for every variant; lidar_only = the LiDAR-only baseline");

@@ -154,11 +154,14 @@ Json paper_json(const TableCounts& t, const TableCounts& strict, const EvalDef& 
   Json bands = Json::array();
   for (int b = 0; b < t.bands(); ++b) {
     Json x{{"min_m", num(b * def.band_width, 2)},
-           {"max_m", num((b + 1) * def.band_width, 2)},
+           {"max_m", num(std::min((b + 1) * def.band_width, def.max_range), 2)},
            {"count", num(t.band_total_paper(b))},
            {"self", num(t.counts[static_cast<std::size_t>(b)][static_cast<std::size_t>(PredClass::Self)])}};
-    for (auto c : {PredClass::Agent, PredClass::Obstacle, PredClass::Incorrect, PredClass::Unseen})
+    for (auto c : {PredClass::Agent, PredClass::Obstacle, PredClass::Incorrect, PredClass::Unseen}) {
       x[std::string(kClassNames[static_cast<int>(c)]) + "_pct"] = num(t.pct_paper(b, c), 2);
+      x[std::string(kClassNames[static_cast<int>(c)])] =  // counts: exact shares for a reader (the report)
+          num(t.counts[static_cast<std::size_t>(b)][static_cast<std::size_t>(c)]);
+    }
     x["unseen_strict_pct"] = num(strict.pct_paper(b, PredClass::Unseen), 2);
     bands.push_back(std::move(x));
   }
@@ -269,6 +272,7 @@ std::string summary_json(const Aggregate& a, const RunInfo& info) {
         {"lead_time_s_median", num(quantile(st.recall.lead_times, 0.5), 3)},
         {"mean_error_m", mean_errors_json(st.table[0])},
         {"paper_incorrect_pct", num(st.table_location[0].overall_pct_paper(PredClass::Incorrect), 2)},
+        {"paper_unseen_pct", num(st.table_location[0].overall_pct_paper(PredClass::Unseen), 2)},
         {"per_frame_incorrect_pct", num(st.table_location[1].overall_pct_paper(PredClass::Incorrect), 2)},
         {"self_predictions", num(st.table_location[0].self())}};
   }
