@@ -135,6 +135,24 @@ TEST(EvalBatch, ShardsMergedEqualOneRun) {
   EXPECT_EQ(summary_sans_run(d / "merged"), summary_sans_run(d / "one"));
   for (const char* f : {"predictions.csv", "scatter.csv", "cost_bins.csv", "table.md", "ablations.md"})
     EXPECT_EQ(slurp(d / "merged" / f), slurp(d / "one" / f)) << f;
+  // Like batch, merge draws the report.
+  EXPECT_TRUE(fs::exists(d / "merged" / "report.html"));
+  EXPECT_TRUE(fs::exists(d / "merged" / "plots" / "bands.png"));
+  // Overlapping inputs are merged, with a note.
+  ASSERT_EQ(
+      run("merge" + dirs + " " + (d / "s0").string() + " --out " + (d / "merged2").string(), d / "log.txt"),
+      0);
+  EXPECT_NE(slurp(d / "log.txt").find("is given twice"), std::string::npos) << slurp(d / "log.txt");
+  EXPECT_EQ(result_hash(d / "merged2"), result_hash(d / "one"));
+  // A damaged seed file is named, not reported as absent.
+  std::ofstream(d / "s1" / "seeds" / "seed_00000001.txt") << "damaged\n";
+  EXPECT_EQ(run("merge" + dirs + " --out " + (d / "bad2").string(), d / "log.txt"), 2);
+  EXPECT_NE(slurp(d / "log.txt")
+                .find("damaged or of another configuration (rerun its shard to redo it): " +
+                      (d / "s1" / "seeds" / "seed_00000001.txt").string()),
+            std::string::npos)
+      << slurp(d / "log.txt");
+  EXPECT_FALSE(fs::exists(d / "bad2"));
 }
 
 TEST(EvalBatch, ResumeAfterSigkillGivesTheUninterruptedResult) {

@@ -266,9 +266,11 @@ TEST(ReplayPoses, ChosenNearTheObstacleThePeoplePassAndOutOfTheirWay) {
 TEST(ReplayPoses, NothingScoredIsSaidSo) {
   const auto dir = write_stream_with_block("nothing");
   const fs::path log = dir / "log.txt";
-  // 6 m from the stream: nobody in range, no prediction.
+  // 3.5 m from the stream (nobody in range, no prediction) but within the LiDAR's 3 m of the recording's
+  // area (the data, +1 m): a pose farther out is refused instead (replay_test).
   ASSERT_EQ(
-      run("replay " + dir.string() + " --robot -4,-6 --no-ablations --out " + (dir / "out").string(), log), 0)
+      run("replay " + dir.string() + " --robot -4,-3.5 --no-ablations --out " + (dir / "out").string(), log),
+      0)
       << read(log);
   const std::string text = read(log);
   EXPECT_NE(text.find("nothing scored"), std::string::npos) << text;
@@ -434,7 +436,7 @@ TEST(ReplayMessages, ErrorsAndSummaryNameTheDatasetGivenNotAGeneratedFile) {
       << read(log);
   std::string text = read(log);
   EXPECT_EQ(text.find(".yaml"), std::string::npos) << text;
-  EXPECT_NE(text.find(dir.string() + ": --robot 0: "), std::string::npos) << text;
+  EXPECT_NE(text.find(dir.string() + ": --robot 0 (1.25, 1.1): "), std::string::npos) << text;
   // A broken obsmat names obsmat.txt and its line.
   std::ofstream(dir / "obsmat.txt", std::ios::app) << "1 2 3\n";
   EXPECT_EQ(run("replay " + dir.string() + " --robot 0,3 --out " + (dir / "bad2").string(), log), 2);

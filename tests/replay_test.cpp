@@ -111,6 +111,27 @@ TEST(Replay, CliWritesBatchOutputsPerPose) {
                       dir / "log2.txt"),
             2)
       << read(dir / "log2.txt");
+  EXPECT_NE(read(dir / "log2.txt").find("--robot 0 (3.1, 0): "), std::string::npos) << read(dir / "log2.txt");
+  // So is a pose from which the LiDAR (3 m) reaches nothing recorded (the world from the data, +1 m, ends at
+  // x = 8.2).
+  EXPECT_EQ(
+      test::run("replay " + dir.string() + " --robot 12,0 --out " + (dir / "far").string(), dir / "log3.txt"),
+      2)
+      << read(dir / "log3.txt");
+  EXPECT_NE(read(dir / "log3.txt").find("pose 0 at (12, 0) is 3.8 m from the recording's area"),
+            std::string::npos)
+      << read(dir / "log3.txt");
+  EXPECT_FALSE(fs::exists(dir / "far"));
+  // A rerun into the same directory with one pose leaves no pose_1 of the first run behind, and a yaw is
+  // taken modulo 360 degrees.
+  ASSERT_EQ(test::run("replay " + dir.string() + " --robot 0.5,-2,450 --no-ablations --out " + out.string(),
+                      dir / "log4.txt"),
+            0)
+      << read(dir / "log4.txt");
+  EXPECT_TRUE(fs::exists(out / "poses" / "pose_0"));
+  EXPECT_FALSE(fs::exists(out / "poses" / "pose_1"));
+  EXPECT_NE(read(out / "poses.csv").find("0,0.500,-2.000,90.0,"), std::string::npos)
+      << read(out / "poses.csv");
 }
 
 TEST(Replay, EthIntegration) {

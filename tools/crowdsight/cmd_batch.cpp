@@ -43,7 +43,9 @@ void add_batch(CLI::App& app, int argc, char** argv) {
   cmd->add_option("--shard", *shard, "k/N: run only the seeds first+i with i mod N == k (0 <= k < N)");
   auto* with = cmd->add_flag("--ablations", flags->ablations,
                              "Also run no_clearing/no_fusion/no_decay/front_only/side_only (the default)");
-  cmd->add_flag("--no-ablations", flags->no_ablations, "Only the full predictor and the LiDAR-only baseline")
+  cmd->add_flag("--no-ablations", flags->no_ablations,
+                "Skip the ablations (no_clearing, no_fusion, ...); the baselines, the paper pipeline and the "
+                "oracles still run")
       ->excludes(with);
   cmd->add_option("--out,-o", o->out_dir, "Output directory (default out/<scenario name>)");
   cmd->add_flag("--no-progress", flags->no_progress, "Do not print the progress line");

@@ -2,6 +2,7 @@
 #include "commands.hpp"
 
 #include <crowdsight/eval/batch.hpp>
+#include <crowdsight/eval/render_report.hpp>
 
 #include <iostream>
 #include <memory>
@@ -19,7 +20,9 @@ void add_merge(CLI::App& app, int argc, char** argv) {
   for (int i = 0; i < argc; ++i) command += (i ? " " : "") + std::string(argv[i]);
   cmd->callback([dirs, out, command] {
     check_out_dir(*out);
-    eval::merge_batches(*dirs, *out, command, std::cerr);
+    const auto done = eval::merge_batches(*dirs, *out, command, std::cerr);
+    // plots + report.html, as batch draws them (the scenario and --set values from the manifest)
+    std::cerr << "[merge] report " << eval::write_report(done.out_dir, eval::ReportDef{}) << "\n";
   });
 }
 

@@ -12,6 +12,7 @@
 #include <crowdsight/sim/diagnostics.hpp>
 #include <crowdsight/sim/scenario_loader.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -46,7 +47,8 @@ eval::ReplayPose parse_pose(const std::string& s) {
   }
   if (v.size() != 2 && v.size() != 3)
     throw sim::InputError(sim::Diagnostic{"--robot", 0, s, "expected X,Y or X,Y,YAW_DEG"});
-  return {v[0], v[1], v.size() == 3 ? v[2] * std::numbers::pi / 180.0 : 0.0};
+  // The yaw is taken modulo 360 degrees (poses.csv then holds it in [-180, 180]).
+  return {v[0], v[1], v.size() == 3 ? std::remainder(v[2], 360.0) * std::numbers::pi / 180.0 : 0.0};
 }
 }  // namespace
 
@@ -63,13 +65,16 @@ void add_replay(CLI::App& app, int argc, char** argv) {
                   "Choose N robot poses from the data (default without --robot: 3, or a YAML's own pose)")
       ->check(CLI::Range(1, 100));
   cmd->add_option("--out,-o", o->out, "Output directory")->required();
-  cmd->add_option("--duration", o->duration, "Seconds of the recording to play (default: all)");
+  cmd->add_option("--duration", o->duration, "Seconds of the recording to play (default: all)")
+      ->check(positive_number());
   cmd->add_option(
          "--frame-rate", o->frame_rate,
          "ewap frames per second (default: dataset.frame_rate, else fitted from the velocity columns)")
       ->check(positive_number());
   cmd->add_option("--jobs,-j", o->jobs, "Parallel poses (0 = all cores)");
-  cmd->add_flag("--no-ablations", o->no_ablations, "Only the full predictor and the LiDAR-only baseline");
+  cmd->add_flag("--no-ablations", o->no_ablations,
+                "Skip the ablations (no_clearing, no_fusion, ...); the baselines, the paper pipeline and the "
+                "oracles still run");
   cmd->callback([o] {
     check_out_dir(o->out);
     namespace fs = std::filesystem;

@@ -42,7 +42,9 @@ void add_suite(CLI::App& app, int argc, char** argv) {
       ->capture_default_str()
       ->check(non_negative_integer());
   cmd->add_option("--jobs,-j", o->jobs, "Parallel seeds (0 = all cores)")->capture_default_str();
-  cmd->add_flag("--no-ablations", o->no_ablations, "Only the full predictor and the baselines");
+  cmd->add_flag("--no-ablations", o->no_ablations,
+                "Skip the ablations (no_clearing, no_fusion, ...); the baselines, the paper pipeline and the "
+                "oracles still run");
   cmd->add_option("--out,-o", o->out, "Output directory: one folder per scenario + comparison.md")
       ->capture_default_str();
   cmd->add_flag("--no-progress", o->no_progress, "Do not print progress lines");

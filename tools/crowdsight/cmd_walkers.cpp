@@ -25,7 +25,7 @@ void add_walkers(CLI::App& app, int argc, char** argv) {
   cmd->add_option("--seeds", o->seeds, "Seeds per scenario and model")->check(positive_number());
   cmd->add_option("--first-seed", o->first_seed, "First seed");
   cmd->add_option("--jobs,-j", o->jobs, "Threads (0 = all cores; results do not depend on it)");
-  cmd->add_option("--out", o->out_dir, "Output directory")->required();
+  cmd->add_option("--out,-o", o->out_dir, "Output directory")->required();
   cmd->callback([o] {
     const eval::WalkerCheckResult r = eval::run_walker_check(*o);
     const std::string md = eval::write_walker_check(r, *o);

@@ -631,26 +631,50 @@ BatchReport merge_batches(const std::vector<std::string>& dirs, const std::strin
   const EvalDef def = *parsed;
   // Find every seed's source before writing anything: a refused merge leaves no files behind.
   const auto seeds = shard_seeds(man.first_seed, man.seeds, 0, 1);
+  for (std::size_t i = 0; i < dirs.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j) {
+      std::error_code ec;
+      if (fs::equivalent(dirs[i], dirs[j], ec))
+        log << "[merge] note: " << dirs[i] << " is given twice (as " << dirs[j] << "); it is read once\n";
+    }
   std::vector<std::uint64_t> missing;
+  std::vector<fs::path> damaged;  // seed files that exist but do not parse for this configuration
+  std::int64_t in_several = 0;    // seeds found in more than one input (overlapping shards)
   std::vector<fs::path> source(seeds.size()), source_dir(seeds.size());
   for (std::size_t i = 0; i < seeds.size(); ++i) {
     for (const auto& d : dirs) {
       const auto p = seed_file(d, seeds[i]);
-      if (!fs::exists(p) || !parse_seed(read_text(p), man.config_hash, seeds[i], def)) continue;
+      if (!fs::exists(p)) continue;
+      if (!source[i].empty()) {
+        std::error_code ec;
+        if (!fs::equivalent(source_dir[i], d, ec)) ++in_several;
+        break;
+      }
+      if (!parse_seed(read_text(p), man.config_hash, seeds[i], def)) {
+        damaged.push_back(p);
+        continue;
+      }
       source[i] = p;
       source_dir[i] = d;
-      break;
     }
     if (source[i].empty()) missing.push_back(seeds[i]);
   }
   if (!missing.empty()) {
     std::string list;
     for (std::size_t i = 0; i < missing.size() && i < 10; ++i) list += " " + std::to_string(missing[i]);
+    std::string why;
+    for (std::size_t i = 0; i < damaged.size() && i < 5; ++i)
+      why += (i ? ", " : "; damaged or of another configuration (rerun its shard to redo it): ") +
+             damaged[i].string();
+    if (damaged.size() > 5) why += ", ...";
     throw input_error("merge", "seeds",
                       std::to_string(missing.size()) + " seed(s) of " + std::to_string(man.first_seed) +
                           ".." + std::to_string(man.first_seed + static_cast<std::uint64_t>(man.seeds) - 1) +
-                          " are in none of the inputs:" + list + (missing.size() > 10 ? " ..." : ""));
+                          " are in none of the inputs:" + list + (missing.size() > 10 ? " ..." : "") + why);
   }
+  if (in_several > 0)
+    log << "[merge] note: " << in_several
+        << " seed(s) are in more than one input (overlapping shards?); each is taken from the first\n";
   NavResults nav;
   if (man.navigation) nav = gather_navigation(dirs, seeds, source_dir, man.config_hash);
   fs::create_directories(od / "seeds");

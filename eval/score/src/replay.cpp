@@ -56,6 +56,23 @@ ReplayReport run_replay(const ReplayOptions& o, std::ostream& log) {
     poses.push_back(
         {o.experiment.scenario.robot.x, o.experiment.scenario.robot.y, o.experiment.scenario.robot.yaw});
   sim::Bounds bounds = o.experiment.scenario.bounds;
+  // A pose from which the LiDAR could reach nothing recorded (nor the map) would score nothing: refuse
+  // it before the world grows to hold it.
+  {
+    const double reach = o.experiment.scenario.lidar.range_max;
+    for (std::size_t k = 0; k < poses.size(); ++k) {
+      const auto& p = poses[k];
+      const double dx = std::max({bounds.min.x() - p.x, 0.0, p.x - bounds.max.x()});
+      const double dy = std::max({bounds.min.y() - p.y, 0.0, p.y - bounds.max.y()});
+      if (std::hypot(dx, dy) > reach)
+        throw sim::InputError(sim::Diagnostic{"--robot", 0, "",
+                                              fmt("pose %zu at (%.6g, %.6g) is %.3g m from the recording's "
+                                                  "area [%.2f, %.2f] x [%.2f, %.2f] m, beyond the "
+                                                  "LiDAR's %.3g m: nothing could be seen or scored",
+                                                  k, p.x, p.y, std::hypot(dx, dy), bounds.min.x(),
+                                                  bounds.max.x(), bounds.min.y(), bounds.max.y(), reach)});
+    }
+  }
   if (o.experiment.scenario.dataset.auto_bounds)  // bounds from the data: make room for every pose too
     for (const auto& p : poses) {
       bounds.min = bounds.min.cwiseMin(Eigen::Vector2d(p.x - 1.0, p.y - 1.0));
@@ -67,7 +84,7 @@ ReplayReport run_replay(const ReplayOptions& o, std::ostream& log) {
     s.robot.x = poses[k].x, s.robot.y = poses[k].y, s.robot.yaw = poses[k].yaw;
     auto ds = sim::validate_scenario(s);
     if (!ds.empty()) {
-      for (auto& d : ds) d.key = "--robot " + std::to_string(k) + ": " + d.key;
+      for (auto& d : ds) d.key = fmt("--robot %zu (%.6g, %.6g): ", k, poses[k].x, poses[k].y) + d.key;
       throw sim::InputError(std::move(ds));
     }
     scenarios.push_back(std::move(s));
@@ -89,6 +106,18 @@ ReplayReport run_replay(const ReplayOptions& o, std::ostream& log) {
   });
 
   const fs::path dir(o.out_dir);
+  // A rerun into the same directory replaces what an earlier replay left (its poses/pose_k, and the
+  // report drawn from it): nothing of two runs is mixed.
+  {
+    std::error_code ec;
+    bool old_report = false;
+    for (const char* stale : {"report.html", "plots", "frames_sample"})
+      if (fs::exists(dir / stale, ec)) old_report = fs::remove_all(dir / stale, ec) > 0 || old_report;
+    if (fs::exists(dir / "poses", ec)) fs::remove_all(dir / "poses", ec);
+    if (old_report)
+      log << "[replay] removed the report of an earlier run in " << dir.string() << " (crowdsight report "
+          << dir.string() << " draws this run's)\n";
+  }
   fs::create_directories(dir / "poses");
   RunInfo info;
   info.scenario_path = o.experiment.scenario.path;
