@@ -303,4 +303,28 @@ TEST(CliUsability, PredictChecksTheWholeScenarioItTakesParametersFrom) {
   EXPECT_FALSE(fs::exists(d / "out" / "predictions.csv"));
 }
 
+// A goal the static obstacles wall off is said so (validate warns, run says why the robot never moved),
+// and a navigation run reports what its walkers did (it runs its own world).
+TEST(CliUsability, WalledOffGoalIsSaidAndNavigationRunsCountTheirWalkers) {
+  const fs::path d = temp_dir("walled");
+  write(d / "walled.yaml",
+        "duration: 3\nworld: {min: [-5, -4], max: [5, 4], walls: true}\nobstacles:\n"
+        "  - wall: {from: [2, -4], to: [2, 4]}\nrobot: {pose: [-4, 0, 0], goal: [4, 0]}\n");
+  auto r = cli("validate " + (d / "walled.yaml").string());
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_THAT(r.out,
+              HasSubstr("walled.yaml:5: robot.goal: warning: the static obstacles of seed 0 leave no path "
+                        "from the robot's start to its goal"));
+  r = cli("run " + (d / "walled.yaml").string() + " --nav-variant lidar_only -o " + (d / "w").string());
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_THAT(r.out,
+              HasSubstr("warning: the static obstacles leave no path from the robot's start to its goal"));
+  r = cli("run " + scenario("paper.yaml") +
+          " --seed 0 --duration 20 --set robot.goal=[4,4] --nav-variant lidar_only -o " + (d / "n").string());
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("crowdsight run: walkers: "));
+  EXPECT_THAT(r.out, Not(HasSubstr("walkers: 0 goals reached, 0 stuck")));
+  EXPECT_THAT(r.out, Not(HasSubstr("no path from the robot's start")));
+}
+
 }  // namespace

@@ -620,11 +620,19 @@ std::vector<Diagnostic> validate_with_lines(const Scenario& s, const SourceLines
       sink.error(o.line, key, "the robot is inside (or touching) this obstacle");
     if (s.robot.has_goal && (o.type != ShapeType::Polygon || o.vertices.size() >= 3) &&
         obstacle_distance(o, s.robot.goal) < s.robot.radius)
-      sink.error(s.robot.goal_line, "robot.goal", "the goal is inside (or touching) " + key);
+      sink.error(s.robot.goal_line, "robot.goal",
+                 "the robot at the goal would touch " + key + " (the goal must be at least the robot's radius, " +
+                     MapReader::fmt(s.robot.radius) + " m, from every obstacle)");
   }
   if (s.robot.has_goal) {
     if (!inside_bounds(b, s.robot.goal, s.robot.radius))
-      sink.error(s.robot.goal_line, "robot.goal", "the goal is outside the world bounds");
+      sink.error(s.robot.goal_line, "robot.goal",
+                 "the robot at the goal would leave the world (the goal must be at least the robot's radius, " +
+                     MapReader::fmt(s.robot.radius) + " m, inside the bounds)");
+    if ((s.robot.goal - robot).norm() <= s.robot.goal_tolerance)
+      sink.error(s.robot.goal_line, "robot.goal",
+                 "the goal is within goal_tolerance (" + MapReader::fmt(s.robot.goal_tolerance) +
+                     " m) of the robot's start: the episode would end before it began");
     if (s.dataset.format != DatasetFormat::None)
       sink.error(s.robot.goal_line, "robot.goal", "a moving robot is not supported with a dataset: section");
   }

@@ -250,7 +250,11 @@ int run(const RunOptions& opt) {
                                            : std::string("time limit"))
               << ", path " << num(nav->metrics.path_length_m, 2) << " m, " << nav->metrics.surprises
               << " surprise(s)\n";
-  const sim::WalkerStats& ws = episode.world().walker_stats();
+  if (nav && !nav->goal_reachable)
+    std::cerr << "crowdsight run: warning: the static obstacles leave no path from the robot's start to its "
+                 "goal (walled off?): the planner cannot reach it\n";
+  // With a goal the navigation episode ran its own world (eval/navigation.hpp): its walkers' numbers.
+  const sim::WalkerStats& ws = nav ? nav->walkers : episode.world().walker_stats();
   std::cerr << "crowdsight run: walkers: " << ws.goals_reached << " goals reached, " << ws.stuck_events
             << " stuck (no progress for " << num(scenario.walker.stuck_time, 1)
             << " s -> escape goal), longest immobile " << num(ws.max_stuck_s, 1) << " s\n";

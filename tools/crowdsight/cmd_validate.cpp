@@ -2,7 +2,10 @@
 #include "commands.hpp"
 
 #include <crowdsight/eval/experiment.hpp>
+#include <crowdsight/eval/navigation.hpp>
+#include <crowdsight/sim/episode.hpp>
 
+#include <cmath>
 #include <iostream>
 #include <memory>
 
@@ -26,6 +29,26 @@ void add_validate(CLI::App& app) {
       const sim::Scenario& s = x.scenario;
       for (const auto& d : ds) std::cerr << d.str() << "\n";
       problems += ds.size();
+      if (ds.empty() && s.dataset.format == sim::DatasetFormat::None) {
+        // Build the world of the scenario's own seed: what only placement finds (500 random obstacles in
+        // a small room) is reported here rather than by the first run. Other seeds may still fail.
+        try {
+          sim::Episode episode(s, s.seed);
+          if (s.robot.has_goal &&
+              !std::isfinite(
+                  eval::route_for(s, episode.world().obstacles()).distance(sim::Vec2(s.robot.x, s.robot.y))))
+            std::cerr << f << ":" << s.robot.goal_line
+                      << ": robot.goal: warning: the static obstacles of seed " << s.seed
+                      << " leave no path from the robot's start to its goal (walled off?)\n";
+        } catch (const sim::InputError& e) {
+          for (auto d : e.diagnostics()) {
+            d.message += " (building seed " + std::to_string(s.seed) + "; other seeds draw other layouts)";
+            std::cerr << d.str() << "\n";
+            ++problems;
+          }
+          continue;
+        }
+      }
       if (ds.empty()) {
         std::cout << f << ": ok (" << s.obstacles.size() << " authored obstacles, " << s.people.size()
                   << " authored people, " << s.duration << " s)\n";

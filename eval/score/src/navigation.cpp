@@ -253,6 +253,7 @@ NavEpisodeResult run_nav_episode(const Experiment& ex, std::uint64_t seed, NavVa
   const double R = sc.robot.radius;
   const auto& obstacles = ep.world().obstacles();
   const nav::GoalField route = route_for(sc, obstacles);
+  res.goal_reachable = std::isfinite(route.distance(Vec2(sc.robot.x, sc.robot.y)));
   tr.frame_dt = std::max(1, static_cast<int>(std::lround(1.0 / (sc.lidar.rate_hz * sc.dt)))) * sc.dt;
   while (ep.next(f)) {
     const sim::RobotState& rs = ep.world().robot_state();
@@ -319,6 +320,7 @@ NavEpisodeResult run_nav_episode(const Experiment& ex, std::uint64_t seed, NavVa
   }
   tr.surprises = surprises.count();
   tr.touches = ep.world().robot_touches();
+  res.walkers = ep.world().walker_stats();
   res.metrics = episode_metrics(tr);
   return res;
 }

@@ -58,6 +58,8 @@ struct NavEpisodeResult {
   NavVariant variant = NavVariant::LidarOnly;
   NavTrace trace;
   EpisodeMetrics metrics;
+  bool goal_reachable = true;  ///< the robot's prior map (static obstacles) has a path from start to goal
+  sim::WalkerStats walkers;    ///< what the episode's walkers did (goals reached, stuck events)
 };
 
 NavEpisodeResult run_nav_episode(const Experiment& experiment, std::uint64_t seed, NavVariant variant,
