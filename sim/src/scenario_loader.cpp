@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <cstdlib>
 #include <set>
 #include <sstream>
 
@@ -340,6 +341,26 @@ void read_dataset(Sink& sink, MapReader& root, Scenario& s) {
   m.finish();
 }
 
+/// The entries of a YAML list (obstacles:, people:), each read by `read` into `out` (a random: entry adds
+/// nothing there); what an entry adds remembers its index in the file's list, for messages.
+template <class T, class Read>
+void read_list(Sink& sink, const YAML::Node& list, const std::string& name, Scenario& s, std::vector<T>& out,
+               Read&& read) {
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::size_t before = out.size();
+    read(sink, list[i], name + "[" + std::to_string(i) + "]", s);
+    for (std::size_t k = before; k < out.size(); ++k) out[k].source_index = static_cast<int>(i);
+  }
+}
+
+/// "obstacles[k]" / "people[k]" with k the entry's index in the file's list (authored entries after a
+/// `random:` one are not at their index in Scenario::obstacles / people).
+template <class T>
+std::string list_key(const char* name, const std::vector<T>& items, std::size_t i) {
+  const int k = items[i].source_index;
+  return std::string(name) + "[" + std::to_string(k >= 0 ? k : static_cast<int>(i)) + "]";
+}
+
 void read_root(Sink& sink, const YAML::Node& root, Scenario& s, const SectionParsers& sections) {
   MapReader r(sink, root, "");
   if (!r.ok()) {
@@ -372,20 +393,12 @@ void read_root(Sink& sink, const YAML::Node& root, Scenario& s, const SectionPar
   if (YAML::Node obs = r.child("obstacles"); obs.IsDefined() && !obs.IsNull()) {
     if (!obs.IsSequence()) sink.error(obs, "obstacles", "expected a list");
     else
-      for (std::size_t i = 0; i < obs.size(); ++i) {
-        const std::size_t before = s.obstacles.size();
-        read_obstacle(sink, obs[i], "obstacles[" + std::to_string(i) + "]", s);
-        for (std::size_t k = before; k < s.obstacles.size(); ++k) s.obstacles[k].source_index = static_cast<int>(i);
-      }
+      read_list(sink, obs, "obstacles", s, s.obstacles, read_obstacle);
   }
   if (YAML::Node ppl = r.child("people"); ppl.IsDefined() && !ppl.IsNull()) {
     if (!ppl.IsSequence()) sink.error(ppl, "people", "expected a list");
     else
-      for (std::size_t i = 0; i < ppl.size(); ++i) {
-        const std::size_t before = s.people.size();
-        read_person(sink, ppl[i], "people[" + std::to_string(i) + "]", s);
-        for (std::size_t k = before; k < s.people.size(); ++k) s.people[k].source_index = static_cast<int>(i);
-      }
+      read_list(sink, ppl, "people", s, s.people, read_person);
   }
   if (r.has("walker")) {
     MapReader w(sink, r.child("walker"), "walker");
@@ -539,7 +552,14 @@ SourceLines source_lines(const YAML::Node& root) {
   return l;
 }
 
-std::vector<Diagnostic> validate_with_lines(const Scenario& s, const SourceLines& lines);
+/// List entries (their index in the file's obstacles: / people: list) whose own keys had errors: their
+/// values may be defaults, so the semantic checks leave them out, and check nothing against them.
+struct BrokenEntries {
+  std::set<int> obstacles, people;
+};
+
+std::vector<Diagnostic> validate_with_lines(const Scenario& s, const SourceLines& lines,
+                                            const BrokenEntries& broken = {});
 
 }  // namespace
 
@@ -565,21 +585,19 @@ std::string identical_seeds_warning(const Scenario& s) {
 
 namespace {
 
-/// "obstacles[k]" with k the obstacle's index in the file's list (authored obstacles after a `random:`
-/// entry are not at their index in Scenario::obstacles).
-std::string obstacle_key(const Scenario& s, std::size_t i) {
-  const int k = s.obstacles[i].source_index;
-  return "obstacles[" + std::to_string(k >= 0 ? k : static_cast<int>(i)) + "]";
-}
-
-std::vector<Diagnostic> validate_with_lines(const Scenario& s, const SourceLines& lines) {
+std::vector<Diagnostic> validate_with_lines(const Scenario& s, const SourceLines& lines,
+                                            const BrokenEntries& broken) {
   Sink sink(s.path.empty() ? "<scenario>" : s.path);
+  const auto broken_obstacle = [&](std::size_t j) {
+    return broken.obstacles.count(s.obstacles[j].source_index) > 0;
+  };
   const Bounds& b = s.bounds;
   const Vec2 robot{s.robot.x, s.robot.y};
   if (!inside_bounds(b, robot, s.robot.radius)) sink.error(lines.robot_pose, "robot.pose", "robot is outside the world bounds");
   for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
+    if (broken_obstacle(i)) continue;
     const auto& o = s.obstacles[i];
-    const std::string key = obstacle_key(s, i);
+    const std::string key = list_key("obstacles", s.obstacles, i);
     if (o.type == ShapeType::Polygon) {
       const auto& v = o.vertices;
       if (v.size() < 3 || v.size() > 8) {
@@ -638,14 +656,14 @@ std::vector<Diagnostic> validate_with_lines(const Scenario& s, const SourceLines
   }
   for (std::size_t i = 0; i < s.people.size(); ++i) {
     const auto& p = s.people[i];
-    const std::string key = "people[" + std::to_string(s.people[i].source_index >= 0 ? s.people[i].source_index
-                                                                                  : static_cast<int>(i)) +
-                            "]";
+    if (broken.people.count(p.source_index)) continue;
+    const std::string key = list_key("people", s.people, i);
     if (!inside_bounds(b, p.start, p.radius)) sink.error(p.line, key + ".start", "person starts outside the world");
     for (std::size_t j = 0; j < s.obstacles.size(); ++j)
-      if (s.obstacles[j].vertices.size() >= 3 || s.obstacles[j].type != ShapeType::Polygon)
+      if (!broken_obstacle(j) &&
+          (s.obstacles[j].vertices.size() >= 3 || s.obstacles[j].type != ShapeType::Polygon))
         if (obstacle_distance(s.obstacles[j], p.start) < p.radius) {
-          sink.error(p.line, key + ".start", "person starts inside " + obstacle_key(s, j));
+          sink.error(p.line, key + ".start", "person starts inside " + list_key("obstacles", s.obstacles, j));
           break;
         }
     if ((p.start - robot).norm() < p.radius + s.robot.radius)
@@ -804,23 +822,19 @@ std::vector<Diagnostic> parse_into(const std::string& text, const std::string& f
     // by a typo elsewhere), except for sections that had errors: their values may be defaults.
     // In the obstacles: and people: lists only the broken entries are left out (a broken obstacle does
     // not hide that the robot stands inside the next one).
-    std::set<std::string> broken, broken_items;
+    std::set<std::string> broken;
+    BrokenEntries entries;
     for (const auto& d : ds) {
       const std::string sec = section_of(d.key);
       if ((sec == "obstacles" || sec == "people") && d.key.size() > sec.size() && d.key[sec.size()] == '[')
-        broken_items.insert(d.key.substr(0, d.key.find(']') + 1));
+        (sec == "obstacles" ? entries.obstacles : entries.people)
+            .insert(std::atoi(d.key.c_str() + sec.size() + 1));
       else
         broken.insert(sec);
     }
-    const auto names_broken_item = [&](const Diagnostic& d) {
-      if (broken_items.count(d.key.substr(0, d.key.find(']') + 1))) return true;
-      for (const auto& item : broken_items)  // "person starts inside obstacles[2]"
-        if (d.message.find(item) != std::string::npos) return true;
-      return false;
-    };
     if (!broken.count("world") && !broken.count("") && !broken.count("(top level)")) {
-      for (auto& d : validate_with_lines(s, source_lines(root)))
-        if (!broken.count(section_of(d.key)) && !names_broken_item(d)) ds.push_back(std::move(d));
+      for (auto& d : validate_with_lines(s, source_lines(root), entries))
+        if (!broken.count(section_of(d.key))) ds.push_back(std::move(d));
     }
   }
   // A problem with an overridden value is the command line's, not the file's (last override wins).

@@ -172,9 +172,8 @@ int better(int cls, double d) {
 
 std::string table_html(const data::Json& s) {
   // The paper table (Self excluded, location reading, as table.md); summaries from before it: the bands.
-  const data::Json* paper_table = s.get("paper_table");
-  const data::Json* bands = paper_table ? paper_table->get("bands") : s.get("bands");
-  const bool self_col = paper_table != nullptr;
+  const data::Json* bands = data::paper_reading(s).get("bands");
+  const bool self_col = s.get("paper_table") != nullptr;
   const bool paper_cols = is_paper_scenario(s.string("scenario_name"), s.string("scenario"));
   std::ostringstream h;
   h << "<div class=\"scroll\"><table class=\"bands\"><thead><tr><th rowspan=\"2\">Distance (m)</th><th "
@@ -240,8 +239,7 @@ std::string table_html(const data::Json& s) {
 /// Overall share of a class over the bands (first confirmation), from the counts; else summary.json's value.
 /// The paper table's (Self excluded, location reading) when summary.json has it, else the top level's.
 std::optional<double> overall_pct(const data::Json& s, const std::string& cls) {
-  const data::Json* paper_table = s.get("paper_table");
-  const data::Json& t = paper_table ? *paper_table : s;
+  const data::Json& t = data::paper_reading(s);
   if (const data::Json* bands = t.get("bands"); bands && bands->type == data::Json::Type::Array) {
     double n = 0, k = 0;
     bool counts = true;  // older summaries have only the rounded shares
@@ -277,9 +275,8 @@ std::string ablation_html(const data::Json& s) {
     return a && b ? std::optional(*a - *b) : std::nullopt;
   };
   if (!ab->get("full")) {
-    const data::Json* pt = s.get("paper_table");
     const data::Json* pf = s.get("per_frame");
-    row("full", s, pt ? pt->number("predictions") : s.number("predictions"), overall_pct(s, "incorrect"),
+    row("full", s, data::paper_reading(s).number("predictions"), overall_pct(s, "incorrect"),
         overall_pct(s, "unseen"), pf ? pf->number("incorrect_pct") : std::nullopt);
   }
   for (const auto& [name, j] : ab->obj) {
@@ -388,7 +385,7 @@ std::string write_report(const std::string& dir_s, const ReportDef& def) {
     << "</h1>\n<p class=\"lead\">People as sensors: obstacles hidden from the "
        "robot's LiDAR predicted from how visible people swerve. "
     << num_or_dash(s.number("seeds"), 0) << " seeds from " << num_or_dash(s.number("first_seed"), 0) << ", "
-    << num_or_dash(paper_table ? paper_table->number("predictions") : s.number("predictions"), 0)
+    << num_or_dash(data::paper_reading(s).number("predictions"), 0)
     << " scored predictions (first confirmation, within "
     << num_or_dash(eval_def ? eval_def->number("max_range_m") : std::optional<double>(3.0), 1) << " m)";
   if (paper_table)

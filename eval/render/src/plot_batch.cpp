@@ -175,9 +175,7 @@ void plot_cost_bins(const fs::path& dir, const PlotDef& def, std::vector<std::st
 }
 
 void plot_bands(const fs::path& dir, const data::Json& s, const PlotDef& def, std::vector<std::string>& out) {
-  // The paper table's bands (Self excluded, location reading: table.md's); older summaries: the top level's.
-  const data::Json* paper_table = s.get("paper_table");
-  const data::Json* bands = paper_table ? paper_table->get("bands") : s.get("bands");
+  const data::Json* bands = data::paper_reading(s).get("bands");
   if (!bands || bands->type != data::Json::Type::Array) return;
   // The paper's bars only for the paper's scenario (by name or file) where our bands are the paper's
   // (six of 0.5 m up to 3 m; eval: section), as in table.md (eval::paper_comparable).
@@ -355,7 +353,7 @@ void plot_ablations(const fs::path& dir, const data::Json& s, const PlotDef& def
   // The full predictor is the batch's headline; ablations.* are the variants.
   // Shares in the paper table's reading (Self excluded, location reading) when the summary has them.
   if (!ab->get("full")) {
-    const data::Json& t = s.get("paper_table") ? *s.get("paper_table") : s;
+    const data::Json& t = data::paper_reading(s);
     rows.push_back({"full", t.number("incorrect_pct").value_or(NAN), s.number("hidden_recall").value_or(NAN),
                     t.number("unseen_pct").value_or(NAN)});
   }

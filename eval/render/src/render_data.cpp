@@ -14,6 +14,11 @@
 
 namespace crowdsight::eval::data {
 
+const Json& paper_reading(const Json& summary) {
+  const Json* t = summary.get("paper_table");
+  return t ? *t : summary;
+}
+
 std::string read_text(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error("cannot read " + path);

@@ -45,6 +45,11 @@ struct Json {
 /// Read and parse a JSON file (nlohmann-json). Throws std::runtime_error if it cannot be read and
 /// sim::InputError `path:line: json: not valid JSON (...)` on a syntax error.
 Json read_json(const std::string& path);
+
+/// The reading the report and its plots show: summary.json's `paper_table` (first confirmation, Self
+/// excluded, location reading: table.md's and the README's), or the top level (issue 3's fields, Self
+/// included) for a summary written before it. Its `bands`, `predictions`, `incorrect_pct`, `unseen_pct`.
+const Json& paper_reading(const Json& summary);
 std::string read_text(const std::string& path);
 
 }  // namespace crowdsight::eval::data

@@ -33,6 +33,12 @@ ReactionOracle::ReactionOracle(std::span<const sim::Obstacle> obstacles, const E
       obstacle_witnesses_(obstacles.size()),
       obstacle_since_(obstacles.size(), -1.0) {
   if (oracle_.static_hold_s < 0.0) oracle_.static_hold_s = oracle_.window_s;
+  // The reader's posterior over the entity's true place: u_k = (cos 2 pi k / K, sin 2 pi k / K).
+  const int ring = oracle_.displacement_m > 0.0 ? std::max(oracle_.ring_directions, 0) : 0;
+  for (int k = 0; k < ring; ++k) {
+    const double a = 2.0 * std::numbers::pi * k / ring;
+    ring_.push_back(oracle_.displacement_m * Vec2{std::cos(a), std::sin(a)});
+  }
 }
 
 Vec2 ReactionOracle::offset(std::uint64_t id, double displacement) {
@@ -149,13 +155,8 @@ void ReactionOracle::scores(const predictor::CostmapDef& w, const sim::Frame& fr
   out.assign(static_cast<std::size_t>(w.width) * static_cast<std::size_t>(w.height), 0);
   const double c = w.resolution;
   // The reader's posterior over the entity's true place (Def::ring_directions): the K translations
-  // off - displacement u_k, u_k = (cos 2 pi k / K, sin 2 pi k / K); K = 0: the one translation off.
-  const int ring = oracle_.displacement_m > 0.0 ? std::max(oracle_.ring_directions, 0) : 0;
-  std::vector<Vec2> back(static_cast<std::size_t>(ring));
-  for (int k = 0; k < ring; ++k) {
-    const double a = 2.0 * std::numbers::pi * k / ring;
-    back[static_cast<std::size_t>(k)] = oracle_.displacement_m * Vec2{std::cos(a), std::sin(a)};
-  }
+  // off - ring_[k] (the constructor's); K = 0: the one translation off.
+  const int ring = static_cast<int>(ring_.size());
   // `inside` is the undisplaced rule; the picture is translated by `off` (Def::displacement_m), or scored
   // 254 n / K for the n of the K ring translations under which the cell satisfies it (the max is kept).
   auto mark = [&](const Vec2& at, double radius, const Vec2& off, auto&& inside) {
@@ -168,7 +169,7 @@ void ReactionOracle::scores(const predictor::CostmapDef& w, const sim::Frame& fr
         if (ring == 0)
           n = inside(p - off) ? 1 : 0;
         else
-          for (const Vec2& b : back) n += inside(p - off + b) ? 1 : 0;
+          for (const Vec2& b : ring_) n += inside(p - off + b) ? 1 : 0;
         if (n == 0) continue;
         auto& cell = out[static_cast<std::size_t>(r) * static_cast<std::size_t>(w.width) +
                          static_cast<std::size_t>(q)];

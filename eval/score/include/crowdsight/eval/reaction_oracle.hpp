@@ -62,6 +62,8 @@ class ReactionOracle {
   std::vector<sim::Obstacle> obstacles_;
   EvalDef def_;
   Def oracle_;
+  /// The posterior's K translations displacement_m u_k (Def::ring_directions; empty when off).
+  std::vector<Vec2> ring_;
   struct Reaction {
     double time;
     int witness;
