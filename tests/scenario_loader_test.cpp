@@ -140,6 +140,11 @@ TEST(ScenarioLoader, ListEntriesKeepTheirFileIndexAndABrokenOneHidesNoOther) {
   ASSERT_EQ(ds.size(), 1u) << ds[0].str();
   EXPECT_EQ(ds[0].key, "people[1].start");
   EXPECT_EQ(ds[0].message, "person starts inside obstacles[1]");
+  // Two people overlapping after a random: entry are named by their file indices too.
+  ds = problems(head + "people:\n  - random: {count: 2}\n  - {start: [3, 3]}\n  - {start: [3.1, 3]}\n");
+  ASSERT_EQ(ds.size(), 1u) << ds[0].str();
+  EXPECT_EQ(ds[0].key, "people[2].start");
+  EXPECT_THAT(ds[0].message, HasSubstr("person starts overlapping people[1] "));
 }
 
 TEST(ScenarioLoader, WrongTypeIsReported) {

@@ -677,7 +677,8 @@ std::vector<Diagnostic> validate_with_lines(const Scenario& s, const SourceLines
       if (const double d = (p.start - s.people[j].start).norm();
           !redrawn(s.people[j]) && d < p.radius + s.people[j].radius) {
         sink.error(p.line, key + ".start",
-                   "person starts overlapping people[" + std::to_string(j) + "] (centres " + MapReader::fmt(d) +
+                   "person starts overlapping " + list_key("people", s.people, j) + " (centres " +
+                       MapReader::fmt(d) +
                        " m apart, radii sum " + MapReader::fmt(p.radius + s.people[j].radius) + " m)");
         break;
       }
