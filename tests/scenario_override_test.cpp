@@ -38,11 +38,15 @@ TEST(ScenarioOverride, ParsesKeyAndValue) {
   EXPECT_EQ(eq.value, "a=b");
   EXPECT_EQ(parse_override("duration=").value, "");
   EXPECT_EQ(parse_override("walker.social_force.tau=0.5").key, "walker.social_force.tau");
+  EXPECT_EQ(parse_override("obstacles[12].circle.radius=0.5").key, "obstacles[12].circle.radius");
+  EXPECT_EQ(parse_override("people[0]={start: [1, 2], goal: [3, 4]}").value, "{start: [1, 2], goal: [3, 4]}");
 }
 
 TEST(ScenarioOverride, MalformedIsRefusedNamingTheOption) {
-  for (const char* bad : {"walker.model", "=orca", ".model=orca", "walker.=orca", "walker..model=orca",
-                          "walker model=orca", "people[0].speed=1"}) {
+  for (const char* bad :
+       {"walker.model", "=orca", ".model=orca", "walker.=orca", "walker..model=orca", "walker model=orca",
+        "people[].speed=1", "people[a].speed=1", "[0].speed=1", "people[0]speed=1", "people[0=1",
+        "people.[0]=1", "people[0].=1", "people[-1]=1", "people[1234567890]=1"}) {
     const Diagnostic d = parse_error(bad);
     EXPECT_EQ(d.file, "--set") << bad;
     EXPECT_THAT(d.message, HasSubstr("expected KEY=VALUE")) << bad;
@@ -122,4 +126,48 @@ TEST(ScenarioOverride, TextIsStableForHashing) {
   EXPECT_EQ(overrides_text({}), "");
   EXPECT_EQ(overrides_text({parse_override("walker.model=orca"), parse_override("duration=4")}),
             "walker.model=orca\nduration=4\n");
+}
+
+namespace {
+const char* kTwoObstacles =
+    "world: {min: [-5, -5], max: [5, 5]}\n"
+    "obstacles:\n"
+    "  - circle: {center: [2, 2], radius: 0.3}\n"
+    "  - box: {center: [-2, 2], size: [0.4, 0.4]}\n";
+}  // namespace
+
+TEST(ScenarioOverride, SetsAListEntryByItsIndexInTheFile) {
+  Scenario s;
+  ASSERT_TRUE(load(kTwoObstacles, {parse_override("obstacles[0].circle.radius=0.7")}, &s).empty());
+  ASSERT_EQ(s.obstacles.size(), 2u);
+  EXPECT_DOUBLE_EQ(s.obstacles[0].radius, 0.7);
+  EXPECT_DOUBLE_EQ(s.obstacles[1].half_extents.x(), 0.2);  // the other entry is the file's
+  // A whole entry, as a flow value: the box becomes a circle.
+  ASSERT_TRUE(
+      load(kTwoObstacles, {parse_override("obstacles[1]={circle: {center: [-2, 2], radius: 0.5}}")}, &s)
+          .empty());
+  EXPECT_EQ(s.obstacles[1].type, ShapeType::Circle);
+  EXPECT_DOUBLE_EQ(s.obstacles[1].radius, 0.5);
+}
+
+TEST(ScenarioOverride, AListEntryMustExistAndItsProblemsAreTheCommandLines) {
+  const auto beyond = load(kTwoObstacles, {parse_override("obstacles[2].circle.radius=0.7")});
+  ASSERT_EQ(beyond.size(), 1u);
+  EXPECT_EQ(beyond[0].file, "--set obstacles[2].circle.radius=0.7");
+  EXPECT_EQ(beyond[0].key, "obstacles");
+  EXPECT_THAT(beyond[0].message, HasSubstr("has 2 entries in the file, no [2]"));
+  const auto absent = load(kMinimal, {parse_override("people[0].speed=1")});
+  ASSERT_EQ(absent.size(), 1u);
+  EXPECT_EQ(absent[0].key, "people");
+  EXPECT_THAT(absent[0].message, HasSubstr("is not in the file"));
+  const auto not_list = load(kTwoObstacles, {parse_override("world[0]=1")});
+  ASSERT_EQ(not_list.size(), 1u);
+  EXPECT_EQ(not_list[0].key, "world");
+  EXPECT_THAT(not_list[0].message, HasSubstr("is not a list in the file"));
+  // A bad value in an entry is checked like the file's and blamed on the --set, with the entry's key.
+  const auto bad = load(kTwoObstacles, {parse_override("obstacles[1].box.size=[0.4, -1]")});
+  ASSERT_EQ(bad.size(), 1u);
+  EXPECT_EQ(bad[0].file, "--set obstacles[1].box.size=[0.4, -1]");
+  EXPECT_EQ(bad[0].line, 0);
+  EXPECT_THAT(bad[0].key, ::testing::StartsWith("obstacles[1]"));
 }

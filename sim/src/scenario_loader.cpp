@@ -751,6 +751,32 @@ bool owns(const std::string& owned, const std::string& key) {
                           (key[owned.size()] == '.' || key[owned.size()] == '['));
 }
 
+/// One step of an override's key path: a mapping key (name), or a list entry (no name, index).
+struct KeyStep {
+  std::string name;
+  std::size_t index = 0;
+  bool is_index() const { return name.empty(); }
+};
+
+/// "obstacles[2].random.size" -> obstacles, [2], random, size. The key was checked by parse_override.
+std::vector<KeyStep> key_steps(const std::string& key) {
+  std::vector<KeyStep> steps;
+  for (std::size_t i = 0; i < key.size();) {
+    if (key[i] == '.') {
+      ++i;
+    } else if (key[i] == '[') {
+      const auto close = key.find(']', i);
+      steps.push_back({"", static_cast<std::size_t>(std::stoul(key.substr(i + 1, close - i - 1)))});
+      i = close + 1;
+    } else {
+      const auto end = key.find_first_of(".[", i);
+      steps.push_back({key.substr(i, end == std::string::npos ? std::string::npos : end - i)});
+      i = end == std::string::npos ? key.size() : end;
+    }
+  }
+  return steps;
+}
+
 /// Write every override into the parsed file (later ones win). Problems applying one go to `ds`.
 std::vector<OwnedKey> apply_overrides(YAML::Node& root, const Overrides& overrides,
                                       std::vector<Diagnostic>& ds) {
@@ -765,33 +791,52 @@ std::vector<OwnedKey> apply_overrides(YAML::Node& root, const Overrides& overrid
       ds.push_back({o.label(), 0, o.key, "value is not valid YAML: " + e.msg});
       continue;
     }
-    std::vector<std::string> segs;
-    for (std::size_t a = 0;;) {
-      const auto b = o.key.find('.', a);
-      segs.push_back(o.key.substr(a, b == std::string::npos ? std::string::npos : b - a));
-      if (b == std::string::npos) break;
-      a = b + 1;
-    }
+    const std::vector<KeyStep> steps = key_steps(o.key);
     YAML::Node n = root;
     std::string path, created;
-    for (std::size_t i = 0; i < segs.size(); ++i) {
+    for (std::size_t i = 0; i < steps.size(); ++i) {
+      const KeyStep& st = steps[i];
       const std::string parent = path;
-      path += (i ? "." : "") + segs[i];
+      path += st.is_index() ? "[" + std::to_string(st.index) + "]" : (i ? "." : "") + st.name;
+      const bool last = i + 1 == steps.size();
+      if (st.is_index()) {  // an existing list entry: lists are never grown from the command line
+        if (!n.IsSequence()) {
+          ds.push_back({o.label(), 0, parent, "is not a list in the file, cannot set '" + o.key + "'"});
+          break;
+        }
+        if (st.index >= n.size()) {
+          ds.push_back({o.label(), 0, parent,
+                        "has " + std::to_string(n.size()) + " entries in the file, no [" + std::to_string(st.index) +
+                            "]: cannot set '" + o.key + "'"});
+          break;
+        }
+        if (last) {
+          n[st.index] = value;
+          owned.push_back({created.empty() ? o.key : created, &o});
+          break;
+        }
+        n.reset(n[st.index]);
+        continue;
+      }
       if (!n.IsMap()) {
         ds.push_back({o.label(), 0, parent, "is not a mapping in the file, cannot set '" + o.key + "'"});
         break;
       }
-      if (i + 1 == segs.size()) {
-        n[segs[i]] = value;
+      if (last) {
+        n[st.name] = value;
         owned.push_back({created.empty() ? o.key : created, &o});
         break;
       }
-      const YAML::Node c = n[segs[i]];
+      const YAML::Node c = n[st.name];
       if (!c.IsDefined() || c.IsNull()) {
-        n[segs[i]] = YAML::Node(YAML::NodeType::Map);
+        if (steps[i + 1].is_index()) {
+          ds.push_back({o.label(), 0, path, "is not in the file, cannot set '" + o.key + "'"});
+          break;
+        }
+        n[st.name] = YAML::Node(YAML::NodeType::Map);
         if (created.empty()) created = path;
       }
-      n.reset(n[segs[i]]);  // rebind (operator= would overwrite the node's content)
+      n.reset(n[st.name]);  // rebind (operator= would overwrite the node's content)
     }
   }
   return owned;
@@ -861,26 +906,31 @@ std::vector<Diagnostic> parse_into(const std::string& text, const std::string& f
 }  // namespace
 
 Override parse_override(const std::string& text) {
+  // KEY = step ('.' step)*, step = name ('[' digits ']')*, name = [A-Za-z0-9_]+
   const auto eq = text.find('=');
   bool ok = eq != std::string::npos && eq > 0;
-  if (ok) {
-    bool start = true;  // at the start of a name
-    for (std::size_t i = 0; i < eq && ok; ++i) {
-      const char c = text[i];
-      if (c == '.') {
-        ok = !start;
-        start = true;
-      } else {
-        ok = std::isalnum(static_cast<unsigned char>(c)) || c == '_';
-        start = false;
-      }
+  const auto name_char = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+  const auto digit = [](char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; };
+  for (std::size_t i = 0; ok && i < eq;) {
+    const std::size_t name_start = i;
+    while (i < eq && name_char(text[i])) ++i;
+    ok = i > name_start;
+    while (ok && i < eq && text[i] == '[') {
+      const std::size_t digits_start = ++i;
+      while (i < eq && digit(text[i])) ++i;
+      ok = i > digits_start && i - digits_start <= 9 && i < eq && text[i] == ']';
+      ++i;
     }
-    ok = ok && !start;
+    if (ok && i < eq) {
+      ok = text[i] == '.' && i + 1 < eq;
+      ++i;
+    }
   }
   if (!ok)
-    throw InputError(Diagnostic{
-        "--set", 0, "",
-        "expected KEY=VALUE with KEY a dotted path of names (walker.model=orca), got '" + text + "'"});
+    throw InputError(Diagnostic{"--set", 0, "",
+                                "expected KEY=VALUE with KEY a dotted path of names and list indices "
+                                "(walker.model=orca, obstacles[2].radius=0.5), got '" +
+                                    text + "'"});
   return {text.substr(0, eq), text.substr(eq + 1), ""};
 }
 

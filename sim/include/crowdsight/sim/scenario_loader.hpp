@@ -76,8 +76,9 @@ using SectionParsers = std::vector<SectionParser>;
 
 /// One value set from the command line (`--set walker.model=orca`), applied to the file's YAML
 /// before it is read, so it is checked exactly like a value written in the file. `key` is a dotted
-/// path of mapping keys (missing mappings are created), `value` is YAML (a scalar or a flow value).
-/// Problems with it are reported as `<origin>: key: message` (no file line).
+/// path of mapping keys and list indices (`obstacles[2].random.size`; missing mappings are created, list
+/// entries must exist in the file), `value` is YAML (a scalar or a flow value). Problems with it are
+/// reported as `<origin>: key: message` (no file line).
 struct Override {
   std::string key;
   std::string value;
@@ -86,7 +87,8 @@ struct Override {
 };
 using Overrides = std::vector<Override>;
 
-/// Parse "KEY=VALUE" (KEY: dot-separated names of letters, digits and '_'). Throws InputError
+/// Parse "KEY=VALUE" (KEY: dot-separated names of letters, digits and '_', each optionally followed by
+/// list indices `[k]`). Throws InputError
 /// (file `--set`) for anything else.
 Override parse_override(const std::string& text);
 /// The overrides as text, one "KEY=VALUE" line each ("" for none): what a configuration hash covers.
