@@ -25,6 +25,7 @@ using ::testing::Not;
 namespace {
 
 using crowdsight::test::cli;
+using crowdsight::test::run_shell;
 
 fs::path temp_dir(const std::string& name) {
   return crowdsight::test::temp_dir("cli_" + name);
@@ -93,6 +94,30 @@ TEST(CliUsability, OutThatIsAFileIsBadInput) {
   std::ifstream in(file);
   std::string content((std::istreambuf_iterator<char>(in)), {});
   EXPECT_EQ(content, "x\n");
+}
+
+TEST(CliUsability, OutThatCannotBeWrittenIsBadInput) {
+  const fs::path d = temp_dir("readonly");
+  const fs::path ro = d / "ro";
+  fs::create_directories(ro);
+  fs::permissions(ro, fs::perms::owner_read | fs::perms::owner_exec | fs::perms::group_read |
+                          fs::perms::group_exec | fs::perms::others_read | fs::perms::others_exec);
+  // Root writes anywhere: run as nobody then (setpriv, util-linux), or skip.
+  std::string as = "";
+  if (::geteuid() == 0) {
+    if (run_shell("setpriv --reuid=65534 --regid=65534 --clear-groups true 2>&1").exit_code != 0)
+      GTEST_SKIP() << "running as root without setpriv: cannot drop the right to write";
+    as = "setpriv --reuid=65534 --regid=65534 --clear-groups ";
+  }
+  for (const fs::path& target : {ro, ro / "sub"}) {
+    const auto r = run_shell(as + CROWDSIGHT_CLI + " predict --tracks t.csv --scans s.csv --out " +
+                             target.string() + " 2>&1");
+    EXPECT_EQ(r.exit_code, 2) << r.out;
+    EXPECT_THAT(r.out, HasSubstr("--out: ")) << r.out;
+    EXPECT_THAT(r.out, HasSubstr("is not writable")) << r.out;
+    EXPECT_THAT(r.out, Not(HasSubstr("filesystem error"))) << r.out;
+  }
+  fs::permissions(ro, fs::perms::owner_all);
 }
 
 TEST(CliUsability, FailedMergeLeavesNothingBehind) {

@@ -16,6 +16,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 namespace fs = std::filesystem;
@@ -147,4 +148,137 @@ TEST(OfflineLogs, PredictCliMatchesTheLibrary) {
   EXPECT_EQ(WEXITSTATUS(rc), 2);
   EXPECT_NE(read(dir / "log2.txt").find("p.yaml:1: predictor.window: unknown key"), std::string::npos)
       << read(dir / "log2.txt");
+}
+
+namespace {
+
+eval::OfflineFrame offline(const sim::Frame& f) {
+  eval::OfflineFrame of;
+  of.index = f.index;
+  of.time = f.time;
+  of.robot = f.robot;
+  of.scan = f.lidar.scan;
+  of.tracks = f.tracks;
+  return of;
+}
+
+std::string error_of(const fs::path& tracks, const fs::path& scans) {
+  try {
+    eval::read_offline_logs(tracks.string(), scans.string());
+  } catch (const sim::InputError& e) {
+    return e.what();
+  }
+  return "(accepted)";
+}
+
+}  // namespace
+
+TEST(OfflineLogs, InvalidReadingsStayNaNAndNoReturnIsRangeMax) {
+  const auto dir = tmp("rays");
+  std::ofstream(dir / "tracks.csv") << "t,id,x,y\n0.1,1,0,0\n";
+  std::ofstream(dir / "scans.csv")
+      << "t,robot_x,robot_y,robot_yaw,angle_min,angle_increment,r0,r1,r2,r3,r4,r5,r6\n"
+         "0.1,0,0,0,0,0.1,nan,-inf,0,inf,,2.5,9\n";
+  const auto frames =
+      eval::read_offline_logs((dir / "tracks.csv").string(), (dir / "scans.csv").string(), 3.0);
+  ASSERT_EQ(frames.at(0).scan.ranges.size(), 7u);
+  const auto& r = frames[0].scan.ranges;
+  EXPECT_TRUE(std::isnan(r[0]));  // nan: an invalid reading (REP 117), left out by the predictor
+  EXPECT_TRUE(std::isnan(r[1]));  // -inf: too close to measure
+  EXPECT_FLOAT_EQ(r[2], 3.0f);    // 0: no echo
+  EXPECT_FLOAT_EQ(r[3], 3.0f);    // inf: no return
+  EXPECT_FLOAT_EQ(r[4], 3.0f);    // empty: no return
+  EXPECT_FLOAT_EQ(r[5], 2.5f);
+  EXPECT_FLOAT_EQ(r[6], 3.0f);  // beyond range_max
+}
+
+TEST(OfflineLogs, MistakesInTheLogsNameTheLineAndKey) {
+  const auto dir = tmp("mistakes");
+  const std::string scan_header = "t,robot_x,robot_y,robot_yaw,angle_min,angle_increment,r0,r1,r2,r3\n";
+  std::ofstream(dir / "scans.csv") << scan_header << "0.1,0,0,0,0,0.1,1,1,1,1\n";
+  std::ofstream(dir / "tracks.csv") << "t,id,x,y\n0.1,7,0,0\n0.2,7,0.1,0\n0.1,8,1,1\n0.2,7,0.2,0\n";
+  // A duplicate (id, t) names the second sample's line, and the first one's.
+  EXPECT_NE(error_of(dir / "tracks.csv", dir / "scans.csv")
+                .find("tracks.csv:5: t: id 7 has a second sample at t = 0.2 (the first is on line 3)"),
+            std::string::npos)
+      << error_of(dir / "tracks.csv", dir / "scans.csv");
+  std::ofstream(dir / "tracks.csv") << "t,id,x,y\n0.1,7,0,0\n";
+  std::ofstream(dir / "scans.csv") << scan_header << "0.1,0,0,0,0,2,1,1,1,1\n";
+  // Degrees for radians: 4 rays x 2 rad is more than a turn; every scan would be rejected.
+  EXPECT_NE(
+      error_of(dir / "tracks.csv", dir / "scans.csv").find("scans.csv:2: angle_increment: 4 rays x 2 rad"),
+      std::string::npos)
+      << error_of(dir / "tracks.csv", dir / "scans.csv");
+  std::ofstream(dir / "scans.csv") << scan_header << "0.1,0,0,0,0,0.1,1,1,1,1\n";
+  std::ofstream(dir / "empty.csv") << "t,id,x,y\n";
+  EXPECT_NE(error_of(dir / "empty.csv", dir / "scans.csv").find("empty.csv: no track samples in the file"),
+            std::string::npos);
+  std::ofstream(dir / "semi.csv") << "t;id;x;y\n0.1;7;0;0\n";
+  EXPECT_NE(error_of(dir / "semi.csv", dir / "scans.csv").find("fields must be separated by commas"),
+            std::string::npos);
+  // A spreadsheet's UTF-8 byte-order mark before the header is not part of the first column's name.
+  std::ofstream(dir / "bom.csv") << "\xEF\xBB\xBFt,id,x,y\n0.1,7,0,0\n";
+  EXPECT_EQ(error_of(dir / "bom.csv", dir / "scans.csv"), "(accepted)");
+}
+
+TEST(OfflineLogs, TimesKeepMicrosecondsOnAUnixClock) {
+  eval::OfflineFrame f;
+  f.index = 3;
+  f.time = 1700000000.123456;
+  predictor::Prediction p;
+  p.timestamp = 1700000001.5;
+  p.first_seen = 1700000000.0;
+  p.last_support = 1700000000.123456;
+  const std::string row = eval::format_prediction_rows(f, {p});
+  EXPECT_EQ(row.rfind("3,1700000000.123456,", 0), 0u) << row;
+  EXPECT_NE(row.find(",1700000001.500000,"), std::string::npos) << row;
+  EXPECT_NE(row.find(",1700000000.000000,1700000000.123456,"), std::string::npos) << row;
+}
+
+TEST(OfflineLogs, CostmapsAreTheBenchmarksAndARerunReplacesThem) {
+  const auto dir = tmp("maps");
+  eval::Experiment x = eval::load_experiment(std::string(CROWDSIGHT_SOURCE_DIR) + "/scenarios/paper.yaml");
+  x.scenario.duration = 20.0;
+  sim::Episode ep(x.scenario, 3);
+  sim::Frame f;
+  std::vector<eval::OfflineFrame> frames;
+  while (ep.next(f)) frames.push_back(offline(f));
+  const auto files = [](const fs::path& d) {
+    std::set<std::string> names;
+    for (const auto& e : fs::directory_iterator(d / "costmaps")) names.insert(e.path().filename().string());
+    return names;
+  };
+  eval::OfflineRunDef run;
+  run.costmap_rate_hz = 10.0;  // every frame
+  run.costmap_size_m = 8.0;
+  run.costmap.resolution = 0.1;
+  const auto all = eval::run_offline(frames, x.predictor, run, (dir / "a").string());
+  ASSERT_GT(all.stages.unconfirmed, 0) << "this episode should hold unconfirmed obstacles";
+  run.costmap.include_unconfirmed = false;
+  eval::run_offline(frames, x.predictor, run, (dir / "b").string());
+  // The maps draw candidates(): unconfirmed obstacles appear with include_unconfirmed, not without it.
+  int differ = 0;
+  for (const auto& name : files(dir / "a"))
+    if (name.ends_with(".pgm") && read(dir / "a" / "costmaps" / name) != read(dir / "b" / "costmaps" / name))
+      ++differ;
+  EXPECT_GT(differ, 0);
+  // A rerun at a lower rate into the same directory leaves only its own maps.
+  run.costmap_rate_hz = 1.0;
+  const auto fewer = eval::run_offline(frames, x.predictor, run, (dir / "a").string());
+  EXPECT_EQ(files(dir / "a").size(), 2u * static_cast<std::size_t>(fewer.costmaps));  // .pgm + .yaml each
+  run.costmap_rate_hz = 0.0;
+  eval::run_offline(frames, x.predictor, run, (dir / "a").string());
+  EXPECT_TRUE(files(dir / "a").empty());
+  EXPECT_FALSE(fs::exists(dir / "a" / "costmaps.csv"));
+}
+
+TEST(OfflineLogs, ParamsFileMayCarryTheCostmapDrawing) {
+  const auto dir = tmp("params");
+  std::ofstream(dir / "p.yaml") << "predictor: {retention_s: 2}\ncostmap: {include_unconfirmed: false}\n";
+  predictor::CostmapDef drawing;
+  const auto def = eval::load_predictor_params((dir / "p.yaml").string(), nullptr, &drawing);
+  EXPECT_DOUBLE_EQ(def.retention_s, 2.0);
+  EXPECT_FALSE(drawing.include_unconfirmed);
+  // Without a CostmapDef to fill, a parameter file holds only predictor: (as before).
+  EXPECT_THROW(eval::load_predictor_params((dir / "p.yaml").string()), sim::InputError);
 }

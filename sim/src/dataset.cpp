@@ -36,29 +36,32 @@ bool parse_double(const std::string& s, double& out) {
   return end == t.c_str() + t.size() && std::isfinite(out);
 }
 
+std::string fmt_num(double v, int prec = 3) {
+  std::ostringstream ss;
+  ss.precision(prec);
+  ss << v;
+  return ss.str();
+}
+
 /// Sort samples, reject duplicate times.
-void finish_tracks(std::map<int, RecordedTrack>& by_id, std::map<int, int>& first_line,
-                   const std::string& file, std::vector<RecordedTrack>& out) {
+void finish_tracks(std::map<int, RecordedTrack>& by_id, const std::string& file,
+                   std::vector<RecordedTrack>& out) {
   std::vector<Diagnostic> problems;
   for (auto& [id, tr] : by_id) {
     std::stable_sort(tr.samples.begin(), tr.samples.end(),
                      [](const TrackSample& a, const TrackSample& b) { return a.t < b.t; });
     for (std::size_t i = 1; i < tr.samples.size(); ++i)
       if (tr.samples[i].t == tr.samples[i - 1].t) {
-        problems.push_back({file, first_line[id], "id " + std::to_string(id),
-                            "two samples at the same time t = " + std::to_string(tr.samples[i].t)});
+        // The stable sort keeps file order among equal times: sample i is the later line.
+        problems.push_back({file, tr.samples[i].line, "t",
+                            "id " + std::to_string(id) +
+                                " has a second sample at t = " + fmt_num(tr.samples[i].t, 9) +
+                                " (the first is on line " + std::to_string(tr.samples[i - 1].line) + ")"});
         break;
       }
     out.push_back(std::move(tr));
   }
   if (!problems.empty()) throw InputError(std::move(problems));
-}
-
-std::string fmt_num(double v, int prec = 3) {
-  std::ostringstream ss;
-  ss.precision(prec);
-  ss << v;
-  return ss.str();
 }
 
 }  // namespace
@@ -117,7 +120,6 @@ std::vector<RecordedTrack> read_ewap_obsmat(const std::string& path, double fram
   if (!(frame_rate > 0)) throw std::invalid_argument("frame_rate must be > 0");
   auto in = open_or_throw(path, "the ewap annotation obsmat.txt");
   std::map<int, RecordedTrack> by_id;
-  std::map<int, int> first_line;
   std::string line;
   int lineno = 0;
   while (std::getline(in, line)) {
@@ -142,11 +144,10 @@ std::vector<RecordedTrack> read_ewap_obsmat(const std::string& path, double fram
     const int id = static_cast<int>(v[1]);
     auto& tr = by_id[id];
     tr.id = id;
-    first_line.emplace(id, lineno);
-    tr.samples.push_back({v[0] / frame_rate, Vec2(v[2], v[4]), Vec2(v[5], v[7])});
+    tr.samples.push_back({v[0] / frame_rate, Vec2(v[2], v[4]), Vec2(v[5], v[7]), lineno});
   }
   std::vector<RecordedTrack> out;
-  finish_tracks(by_id, first_line, path, out);
+  finish_tracks(by_id, path, out);
   if (out.empty()) throw InputError(Diagnostic{path, 0, "", "no samples in the file"});
   return out;
 }
@@ -181,26 +182,27 @@ std::vector<RecordedTrack> read_tracks_csv(const std::string& path) {
   std::string line;
   int lineno = 0;
   std::map<std::string, std::size_t> col;
+  std::vector<std::string> names;
   while (std::getline(in, line)) {
     ++lineno;
     const std::string t = trim(line);
     if (t.empty() || t[0] == '#') continue;
-    const auto names = split_csv(t);
+    names = split_csv_header(t);
     for (std::size_t i = 0; i < names.size(); ++i) col[names[i]] = i;
     break;
   }
   if (!col.count("t") && col.count("time")) col["t"] = col["time"];  // `crowdsight run` writes time
   for (const char* need : {"t", "id", "x", "y"})
     if (!col.count(need))
-      throw InputError(Diagnostic{
-          path, lineno, "", std::string("header lacks column '") + need + "' (expected t,id,x,y[,vx,vy])"});
+      throw InputError(Diagnostic{path, lineno, "",
+                                  std::string("header lacks column '") + need +
+                                      "' (expected t,id,x,y[,vx,vy]; " + header_found(names) + ")"});
   const bool has_v = col.count("vx") && col.count("vy");
   if (col.count("vx") != col.count("vy"))
     throw InputError(Diagnostic{path, lineno, "", "give both vx and vy, or neither"});
   std::size_t needed = std::max({col["t"], col["id"], col["x"], col["y"]});
   if (has_v) needed = std::max({needed, col["vx"], col["vy"]});
   std::map<int, RecordedTrack> by_id;
-  std::map<int, int> first_line;
   while (std::getline(in, line)) {
     ++lineno;
     const std::string t = trim(line);
@@ -226,11 +228,11 @@ std::vector<RecordedTrack> read_tracks_csv(const std::string& path) {
     const int id = static_cast<int>(idd);
     auto& tr = by_id[id];
     tr.id = id;
-    first_line.emplace(id, lineno);
+    s.line = lineno;
     tr.samples.push_back(s);
   }
   std::vector<RecordedTrack> out;
-  finish_tracks(by_id, first_line, path, out);
+  finish_tracks(by_id, path, out);
   if (!has_v)
     for (auto& tr : out) fill_velocities(tr);
   return out;

@@ -11,6 +11,8 @@
 #include <string>
 #include <system_error>
 
+#include <unistd.h>
+
 namespace crowdsight::cli {
 
 CLI::Validator non_negative_integer() {
@@ -123,17 +125,29 @@ void check_out_dir(const std::string& dir, const std::string& option) {
   const auto st = fs::status(p, ec);
   if (fs::exists(st) && !fs::is_directory(st))
     throw sim::InputError(sim::Diagnostic{option, 0, "", "'" + dir + "' exists and is not a directory"});
-  // The nearest existing ancestor must be a directory, too (`--out file.txt/sub`).
+  if (fs::exists(st)) {
+    if (::access(p.c_str(), W_OK | X_OK) != 0)
+      throw sim::InputError(sim::Diagnostic{option, 0, "", "'" + dir + "' is not writable"});
+    return;
+  }
+  // The nearest existing ancestor must be a writable directory, too (`--out file.txt/sub`).
   for (fs::path a = p.parent_path(); !a.empty(); a = a.parent_path()) {
     const auto ast = fs::status(a, ec);
     if (fs::exists(ast)) {
       if (!fs::is_directory(ast))
         throw sim::InputError(sim::Diagnostic{
             option, 0, "", "cannot create '" + dir + "': '" + a.string() + "' is not a directory"});
-      break;
+      if (::access(a.c_str(), W_OK | X_OK) != 0)
+        throw sim::InputError(sim::Diagnostic{
+            option, 0, "", "cannot create '" + dir + "': '" + a.string() + "' is not writable"});
+      return;
     }
     if (a == a.parent_path()) break;
   }
+  // A relative path with no existing ancestor is created in the working directory.
+  if (p.is_relative() && ::access(".", W_OK | X_OK) != 0)
+    throw sim::InputError(
+        sim::Diagnostic{option, 0, "", "cannot create '" + dir + "': the working directory is not writable"});
 }
 
 void prepare_out_dir(const std::string& dir, const std::string& option) {

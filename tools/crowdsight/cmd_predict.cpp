@@ -11,6 +11,9 @@
 #include <crowdsight/eval/experiment.hpp>
 #include <crowdsight/eval/offline_logs.hpp>
 
+#include <crowdsight/sim/atomic_file.hpp>
+
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -34,7 +37,8 @@ void add_predict(CLI::App& app) {
                   "Scans CSV: t,robot_x,robot_y,robot_yaw,angle_min,angle_increment,r0,r1,... [range_max]")
       ->required();
   cmd->add_option("--params", opt->params,
-                  "YAML file with a predictor: section, or a scenario (without predictor: the defaults)");
+                  "YAML file with a predictor: section (and optionally costmap:), or a scenario (without "
+                  "predictor: the defaults)");
   cmd->add_option("--costmap-rate", opt->run.costmap_rate_hz, "Costmaps per second (0 = none)")
       ->default_val(1.0)
       ->check(non_negative_number());
@@ -52,16 +56,29 @@ void add_predict(CLI::App& app) {
     check_out_dir(opt->out);
     if (opt->run.costmap_rate_hz > 0) eval::check_costmap_limits(opt->run);
     std::string note;
-    const predictor::PredictorDef def =
-        opt->params.empty() ? predictor::PredictorDef{} : eval::load_predictor_params(opt->params, &note);
+    predictor::PredictorDef def;
+    if (!opt->params.empty()) {  // the costmap: section's drawing rules; size and resolution are the options'
+      predictor::CostmapDef drawing = opt->run.costmap;
+      def = eval::load_predictor_params(opt->params, &note, &drawing);
+      drawing.resolution = opt->run.costmap.resolution;
+      opt->run.costmap = drawing;
+    }
     if (!note.empty()) std::cerr << "crowdsight predict: " << note << "\n";
     const auto frames = eval::read_offline_logs(opt->tracks, opt->scans, opt->range_max);
+    prepare_out_dir(opt->out);          // only now: bad input leaves no directory behind
+    static std::string interrupt_note;  // set_interrupt_note keeps the pointer
+    interrupt_note =
+        "predictions.csv and costmaps.csv are written at the end; the costmaps written so far are "
+        "kept in " +
+        (std::filesystem::path(opt->out) / "costmaps").string();
+    if (opt->run.costmap_rate_hz > 0) sim::set_interrupt_note(interrupt_note.c_str());
     const auto sum = eval::run_offline(frames, def, opt->run, opt->out,
                                        [](const predictor::Costmap& map, const std::string& base) {
                                          eval::write_costmap_preview(map, base + ".png");
                                        });
     std::cout << opt->out << ": " << sum.frames << " frames, " << sum.prediction_rows << " prediction rows, "
-              << sum.costmaps << " costmaps, predictor " << sum.seconds << " s\n";
+              << sum.costmaps << " costmaps; predictor " << sum.predictor_seconds << " s, total "
+              << sum.seconds << " s\n";
     std::cerr << "crowdsight predict: stages: " << sum.frames_with_tracks << " of " << sum.frames
               << " frames with tracks, " << sum.triggers << " triggers (" << sum.stages.recovery_turns
               << " recovery turns, " << sum.stages.visible_causes << " with a visible cause), "

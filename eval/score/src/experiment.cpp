@@ -179,10 +179,13 @@ Experiment load_experiment(const std::string& path, const sim::Overrides& overri
   return x;
 }
 
-predictor::PredictorDef load_predictor_params(const std::string& path, std::string* note) {
+predictor::PredictorDef load_predictor_params(const std::string& path, std::string* note,
+                                              predictor::CostmapDef* costmap) {
   predictor::PredictorDef d;
   sim::SectionParsers p;
   p.push_back({"predictor", [&d](sim::SectionReader& r) { read_predictor(r, d); }, true});
+  if (costmap)
+    p.push_back({"costmap", [costmap](sim::SectionReader& r) { read_costmap(r, *costmap); }, false});
   std::vector<std::string> defaulted;
   bool scenario = false;
   auto ds = sim::read_sections_file(path, p, &defaulted, &scenario);  // a scenario without it: the defaults

@@ -11,7 +11,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
+#include <numbers>
 #include <sstream>
 
 namespace crowdsight::eval {
@@ -23,6 +25,7 @@ const char* const kOfflinePredictionsHeader =
 namespace {
 
 using sim::split_csv;
+using sim::split_csv_header;
 using sim::trim;
 
 bool to_double(const std::string& s, double& v) {
@@ -36,7 +39,7 @@ struct RawScan {
   double t = 0.0;
   predictor::Pose2 robot;
   double angle_min = 0.0, angle_increment = 0.0, range_max = 0.0;
-  std::vector<double> ranges;  ///< NaN = no return
+  std::vector<double> ranges;  ///< +inf = no return, NaN = invalid (ignored by the predictor)
   int line = 0;
 };
 
@@ -53,11 +56,12 @@ std::vector<RawScan> read_scans(const std::string& path, double& file_max) {
   std::vector<std::size_t> ray_cols;
   std::size_t header_fields = 0;
   int header_line = 0;
+  std::vector<std::string> names;
   while (std::getline(in, line)) {
     ++lineno;
     const std::string t = trim(line);
     if (t.empty() || t[0] == '#') continue;
-    const auto names = split_csv(t);
+    names = split_csv_header(t);
     header_fields = names.size();
     header_line = lineno;
     std::vector<std::pair<long, std::size_t>> rays;
@@ -82,7 +86,8 @@ std::vector<RawScan> read_scans(const std::string& path, double& file_max) {
       throw sim::InputError(sim::Diagnostic{path, lineno, "",
                                             std::string("header lacks column '") + need +
                                                 "' (expected t,robot_x,robot_y,robot_yaw,angle_min,"
-                                                "angle_increment,r0,r1,...)"});
+                                                "angle_increment,r0,r1,...; " +
+                                                sim::header_found(names) + ")"});
   if (ray_cols.empty())
     throw sim::InputError(sim::Diagnostic{path, lineno, "", "header has no ray columns r0, r1, ..."});
   const bool has_max = col.count("range_max") > 0;
@@ -118,6 +123,18 @@ std::vector<RawScan> read_scans(const std::string& path, double& file_max) {
     s.robot = {num("robot_x"), num("robot_y"), num("robot_yaw")};
     s.angle_min = num("angle_min");
     s.angle_increment = num("angle_increment");
+    // The predictor rejects such scans (predictor/README.md, input validation): every frame would lose its
+    // clearing and so all its estimates. Almost always a unit mistake, so refuse the file.
+    const double span = std::fabs(s.angle_increment) * static_cast<double>(ray_cols.size());
+    if (s.angle_increment == 0.0 || span > 2.0 * std::numbers::pi + 1e-6) {
+      char buf[200];
+      std::snprintf(buf, sizeof buf,
+                    "%zu rays x %g rad span %.4g rad, more than a full turn (2 pi): angle_increment is in "
+                    "radians per ray",
+                    ray_cols.size(), s.angle_increment, span);
+      throw sim::InputError(sim::Diagnostic{path, lineno, "angle_increment",
+                                            s.angle_increment == 0.0 ? std::string("must not be 0") : buf});
+    }
     if (has_max) {
       s.range_max = num("range_max");
       if (!(s.range_max > 0))
@@ -125,12 +142,15 @@ std::vector<RawScan> read_scans(const std::string& path, double& file_max) {
     }
     for (std::size_t k = 0; k < ray_cols.size(); ++k) {
       const std::size_t c = ray_cols[k];
-      double v = std::nan("");
+      double v = std::numeric_limits<double>::infinity();  // an empty field: no return
       if (c < f.size() && !f[c].empty()) {
-        if (!to_double(f[c], v) && f[c] != "inf" && f[c] != "nan")
+        if (!to_double(f[c], v))
           throw sim::InputError(
               sim::Diagnostic{path, lineno, "r" + std::to_string(k), "not a number: '" + f[c] + "'"});
-        if (!std::isfinite(v) || v <= 0) v = std::nan("");
+        if (std::isnan(v) || v == -std::numeric_limits<double>::infinity())
+          v = std::nan("");  // ROS REP 117: NaN is an invalid reading, -inf one too close to measure
+        else if (v <= 0)
+          v = std::numeric_limits<double>::infinity();  // many drivers write 0 for "no echo"
       }
       if (std::isfinite(v)) file_max = std::max(file_max, v);
       s.ranges.push_back(v);
@@ -151,6 +171,14 @@ std::string g(double v) {
   return buf;
 }
 
+/// Times keep microseconds whatever their magnitude: a robot's clock is often Unix time (1.7e9 s), which
+/// %.9g would round to 1.7e+09.
+std::string time_text(double t) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.6f", t);
+  return buf;
+}
+
 }  // namespace
 
 std::vector<OfflineFrame> read_offline_logs(const std::string& tracks_csv, const std::string& scans_csv,
@@ -158,6 +186,8 @@ std::vector<OfflineFrame> read_offline_logs(const std::string& tracks_csv, const
   double file_max = 0.0;
   const auto raw = read_scans(scans_csv, file_max);
   const auto tracks = sim::read_tracks_csv(tracks_csv);
+  if (tracks.empty())
+    throw sim::InputError(sim::Diagnostic{tracks_csv, 0, "", "no track samples in the file"});
   std::vector<OfflineFrame> frames(raw.size());
   for (std::size_t i = 0; i < raw.size(); ++i) {
     auto& f = frames[i];
@@ -170,8 +200,9 @@ std::vector<OfflineFrame> read_offline_logs(const std::string& tracks_csv, const
     if (!(rmax > 0)) rmax = 1.0;
     f.scan.range_max = rmax;
     f.scan.ranges.reserve(raw[i].ranges.size());
-    for (double v : raw[i].ranges)
-      f.scan.ranges.push_back(static_cast<float>(std::isfinite(v) && v < rmax ? v : rmax));
+    for (double v : raw[i].ranges)  // invalid stays NaN: the predictor leaves it out of its sector's mean
+      f.scan.ranges.push_back(std::isnan(v) ? std::numeric_limits<float>::quiet_NaN()
+                                            : static_cast<float>(v < rmax ? v : rmax));
   }
   constexpr double kTol = 1e-6;
   for (const auto& tr : tracks) {  // tracks are in id order, so each frame's tracks end up sorted by id
@@ -198,11 +229,12 @@ std::string format_prediction_rows(const OfflineFrame& frame,
   for (const auto& p : preds) {
     std::string sup;
     for (int id : p.supporting_tracks) sup += (sup.empty() ? "" : ";") + std::to_string(id);
-    out += std::to_string(frame.index) + ',' + g(frame.time) + ',' + g(frame.robot.x) + ',' +
+    out += std::to_string(frame.index) + ',' + time_text(frame.time) + ',' + g(frame.robot.x) + ',' +
            g(frame.robot.y) + ',' + std::to_string(p.id) + ',' + g(p.mean.x()) + ',' + g(p.mean.y()) + ',' +
-           g(p.cov(0, 0)) + ',' + g(p.cov(0, 1)) + ',' + g(p.cov(1, 1)) + ',' + g(p.timestamp) + ',' +
+           g(p.cov(0, 0)) + ',' + g(p.cov(0, 1)) + ',' + g(p.cov(1, 1)) + ',' + time_text(p.timestamp) + ',' +
            g(p.cost) + ',' + (p.kind == predictor::EstimateKind::Front ? "front" : "side") + ',' +
-           std::to_string(p.fused_count) + ',' + g(p.first_seen) + ',' + g(p.last_support) + ',' + sup + '\n';
+           std::to_string(p.fused_count) + ',' + time_text(p.first_seen) + ',' + time_text(p.last_support) +
+           ',' + sup + '\n';
   }
   return out;
 }
@@ -225,6 +257,22 @@ void check_costmap_limits(const OfflineRunDef& run) {
   }
 }
 
+void remove_costmaps(const std::string& out_dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::remove(fs::path(out_dir) / "costmaps.csv", ec);
+  const fs::path dir = fs::path(out_dir) / "costmaps";
+  if (!fs::is_directory(dir, ec)) return;
+  std::vector<fs::path> old;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    const std::string ext = e.path().extension().string();
+    if (name.rfind("costmap_", 0) == 0 && (ext == ".pgm" || ext == ".yaml" || ext == ".png"))
+      old.push_back(e.path());
+  }
+  for (const auto& p : old) fs::remove(p, ec);
+}
+
 OfflineRunSummary run_offline(const std::vector<OfflineFrame>& frames, const predictor::PredictorDef& def,
                               const OfflineRunDef& run, const std::string& out_dir,
                               const CostmapHook& on_costmap) {
@@ -232,6 +280,7 @@ OfflineRunSummary run_offline(const std::vector<OfflineFrame>& frames, const pre
   if (run.costmap_rate_hz > 0) check_costmap_limits(run);
   fs::create_directories(out_dir);
   const bool maps = run.costmap_rate_hz > 0;
+  remove_costmaps(out_dir);  // an earlier run's maps would mix with this run's
   if (maps) fs::create_directories(fs::path(out_dir) / "costmaps");
   OfflineRunSummary sum;
   predictor::Predictor pred(def);
@@ -240,8 +289,11 @@ OfflineRunSummary run_offline(const std::vector<OfflineFrame>& frames, const pre
   std::string index = "frame,time,file\n";
   double next_map = -1e300;
   const auto t0 = std::chrono::steady_clock::now();
+  double predictor_seconds = 0.0;
   for (const auto& f : frames) {
+    const auto u0 = std::chrono::steady_clock::now();
     const auto& p = pred.update(f.time, f.robot, f.tracks, f.scan);
+    predictor_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - u0).count();
     const auto& dg = pred.diagnostics();
     sum.frames_with_tracks += f.tracks.empty() ? 0 : 1;
     sum.triggers += dg.triggered_tracks;
@@ -266,15 +318,19 @@ OfflineRunSummary run_offline(const std::vector<OfflineFrame>& frames, const pre
       cd.origin_y = f.robot.y - 0.5 * cd.height * cd.resolution;
       char name[64];
       std::snprintf(name, sizeof name, "costmap_%06lld", static_cast<long long>(f.index));
-      const auto map = predictor::rasterize(p, cd);
+      // candidates(): the map a planner gets is the one the benchmark scores (CostmapDef::include_unconfirmed
+      // draws the obstacles still waiting for corroboration at their confidence; rasterize skips them
+      // otherwise).
+      const auto map = predictor::rasterize(pred.candidates(), cd);
       const std::string base = (fs::path(out_dir) / "costmaps" / name).string();
       predictor::write_map_server(map, base);
       if (on_costmap) on_costmap(map, base);
-      index += std::to_string(f.index) + ',' + g(f.time) + ",costmaps/" + name + ".yaml\n";
+      index += std::to_string(f.index) + ',' + time_text(f.time) + ",costmaps/" + name + ".yaml\n";
       ++sum.costmaps;
     }
   }
   sum.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  sum.predictor_seconds = predictor_seconds;
   csv.commit();
   if (maps) sim::write_file_atomic((fs::path(out_dir) / "costmaps.csv").string(), index);
   return sum;

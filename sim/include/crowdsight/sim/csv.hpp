@@ -24,4 +24,20 @@ inline std::vector<std::string> split_csv(const std::string& line) {
   return out;
 }
 
+/// The fields of a header line: split_csv without a leading UTF-8 byte-order mark (spreadsheets write one).
+inline std::vector<std::string> split_csv_header(const std::string& line) {
+  const bool bom = line.size() >= 3 && line.compare(0, 3, "\xEF\xBB\xBF") == 0;
+  return split_csv(bom ? trim(line.substr(3)) : line);
+}
+
+/// "found: a, b, c" for a message about a header that lacks a column (a lone field holding ';' or tabs says
+/// the file is not comma-separated).
+inline std::string header_found(const std::vector<std::string>& names) {
+  std::string s;
+  for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
+  if (names.size() == 1 && names[0].find_first_of(";\t") != std::string::npos)
+    return "found one field '" + s + "': fields must be separated by commas";
+  return "found: " + s;
+}
+
 }  // namespace crowdsight::sim

@@ -181,6 +181,7 @@ struct TrackSample {
   double t = 0.0;                    ///< s, on the scenario clock (recording time minus DatasetDef::start)
   Vec2 position = Vec2::Zero();      ///< m, world frame
   Vec2 velocity = Vec2::Zero();      ///< m/s (from the file, or finite differences; see dataset.hpp)
+  int line = 0;                      ///< line in the source file, for messages (0: none)
 };
 
 /// A recorded person: replayed kinematically (not by the walker model). Samples sorted by t.

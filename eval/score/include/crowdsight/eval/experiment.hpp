@@ -40,7 +40,9 @@ std::vector<sim::Diagnostic> check_experiment_text(const std::string& yaml_text,
 /// that section), with the same checks as in an experiment. Throws sim::InputError. A scenario (it has
 /// world: or dataset:) is checked whole, as an experiment (without loading its dataset:), so a typo
 /// anywhere in it is an error; without a predictor: section it gives the defaults, and `*note` (if
-/// given) says so.
-predictor::PredictorDef load_predictor_params(const std::string& path, std::string* note = nullptr);
+/// given) says so. With `costmap`, the file's `costmap:` section (optional, also in a parameter file) is
+/// read into it too; without, a parameter file may not hold one.
+predictor::PredictorDef load_predictor_params(const std::string& path, std::string* note = nullptr,
+                                              predictor::CostmapDef* costmap = nullptr);
 
 }  // namespace crowdsight::eval

@@ -4,8 +4,11 @@
 //   tracks.csv  t,id,x,y[,vx,vy]   world frame, metres, m/s; any column order, extra columns ignored
 //               (`time` is accepted for `t`). Without vx,vy velocities are finite differences per id.
 //   scans.csv   t,robot_x,robot_y,robot_yaw,angle_min,angle_increment,r0,r1,...   (radians, metres)
-//               ranges r<i> in ray order; an empty, non-finite, <= 0 or >= range_max value is "no
-//               return" and becomes range_max. Optional column range_max (per scan).
+//               ranges r<i> in ray order; an empty field, inf, a value <= 0 or >= range_max is "no
+//               return" and becomes range_max; nan or -inf is an invalid reading (ROS REP 117: erroneous,
+//               or too close to measure), passed on as NaN, which the predictor leaves out of its
+//               sector's mean and its ray tests. Optional column range_max (per scan).
+//               |angle_increment| x rays must not exceed 2 pi (radians!).
 //
 // Frames are the scans: a scan at time t gets, for every track id, its last sample in
 // (t_previous_scan, t] (+1e-6 s tolerance). Samples after the last scan are unused.
@@ -62,9 +65,10 @@ struct OfflineRunSummary {
   std::int64_t estimates_kept = 0;      ///< estimates that survived clearing (then fused)
   std::int64_t scans_rejected = 0;      ///< scans unusable for clearing (wrong size, bad geometry)
   std::int64_t estimates_dropped_bad_scan = 0;  ///< of the cleared estimates, dropped with a rejected scan
-  predictor::StageCounts stages;  ///< what each v2 stage removed (FrameDiagnostics::stages, summed);
-                                  ///< stages.unconfirmed counts obstacle-frames held but not output
-  double seconds = 0.0;           ///< wall time of the predictor loop
+  predictor::StageCounts stages;   ///< what each v2 stage removed (FrameDiagnostics::stages, summed);
+                                   ///< stages.unconfirmed counts obstacle-frames held but not output
+  double seconds = 0.0;            ///< s, wall time of the whole loop (predictor, costmaps, files)
+  double predictor_seconds = 0.0;  ///< s, of which in Predictor::update
 };
 
 /// predictions.csv header (one row per prediction per frame):
@@ -81,7 +85,13 @@ std::string format_prediction_rows(const OfflineFrame& frame,
 /// eval/render; scoring links no OpenCV).
 using CostmapHook = std::function<void(const predictor::Costmap& map, const std::string& base)>;
 
-/// Run the predictor over the frames and write DIR/predictions.csv and the costmaps.
+/// Remove what run_offline writes besides predictions.csv: DIR/costmaps.csv and DIR/costmaps/costmap_*.{pgm,
+/// yaml,png} (other files are left alone).
+void remove_costmaps(const std::string& out_dir);
+
+/// Run the predictor over the frames and write DIR/predictions.csv and the costmaps, after removing an
+/// earlier run's costmaps (remove_costmaps). The costmaps draw Predictor::candidates() with `run.costmap`
+/// (so CostmapDef::include_unconfirmed decides whether unconfirmed obstacles appear, as in the benchmark).
 OfflineRunSummary run_offline(const std::vector<OfflineFrame>& frames, const predictor::PredictorDef& def,
                               const OfflineRunDef& run, const std::string& out_dir,
                               const CostmapHook& on_costmap = {});
