@@ -1,69 +1,91 @@
 #!/usr/bin/env python3
-"""Sweep the predictor's open parameters with the evaluator (python3 stdlib only).
+r"""Sweep the predictor's open parameters with the evaluator (python3 stdlib only).
 
-Each configuration is a set of PredictorDef overrides written into a copy of the scenario's
-`predictor:` section; `crowdsight batch COPY --seeds N --no-ablations` scores it and one line per
-configuration is printed (predictions, incorrect %, unseen %, hidden recall, incorrect % per band).
-Tune ONLY on seeds 0-79 (the protocol's tuning seeds); seeds >= 80 are kept for checking.
+Each configuration is a set of PredictorDef overrides passed to
+`crowdsight batch SCENARIO --seeds N --no-ablations --set predictor.KEY=VALUE ...` (checked exactly like a
+value written in the scenario's `predictor:` section; the scenario file itself is never copied or modified)
+and one line per configuration is printed (predictions, incorrect %, unseen %, hidden recall, incorrect % per
+band). Every configuration is first checked with `crowdsight validate`, so a typo'd key stops the sweep before
+any batch runs, with the CLI's own message. Tune ONLY on seeds 0-79 (the protocol's tuning seeds); seeds >= 80
+are kept for checking.
 
   python3 tools/tune_predictor.py --cli build/release/tools/crowdsight --scenario scenarios/paper.yaml \
       --sweep trigger_max_turn_rad=0.15,0.2,0.25 --sweep obstacle_clearance_m=0.3,0.4,0.5 \
       [--base min_speed_mps=0.3] [--grid] [--seeds 80] [--out /tmp/tune]
 
-Without --grid every --sweep is varied one at a time around --base; with --grid all combinations run.
+Keys are `predictor:` keys, with or without the `predictor.` prefix. Without --grid every --sweep is varied one
+at a time around --base; with --grid all combinations run. Bad arguments exit 2. A validate or batch the CLI
+refuses prints the CLI's message, then the failing command and its exit status, and exits with that status
+(2 for a bad key or value).
 """
 import argparse
 import itertools
 import json
 import os
 import re
+import shlex
+import shutil
 import subprocess
 import sys
 
-
-def parse_kv(text):
-    key, _, values = text.partition("=")
-    return key.strip(), [v.strip() for v in values.split(",") if v.strip()]
+PROG = "tune_predictor"
 
 
-def scenario_with(scenario_text, overrides):
-    """The scenario text with `overrides` merged into (or appended as) its top-level predictor: map."""
-    lines = [ln for ln in scenario_text.splitlines()]
-    kept, existing, i = [], {}, 0
-    while i < len(lines):
-        if re.match(r"^predictor:\s*(#.*)?$", lines[i]):
-            i += 1
-            while i < len(lines) and (lines[i].startswith(" ") or not lines[i].strip()):
-                m = re.match(r"^\s+(\w+):\s*(.*?)\s*(#.*)?$", lines[i])
-                if m:
-                    existing[m.group(1)] = m.group(2)
-                i += 1
-            continue
-        kept.append(lines[i])
-        i += 1
-    existing.update(overrides)
-    if existing:
-        kept.append("predictor:")
-        kept += ["  %s: %s" % (k, v) for k, v in existing.items()]
-    return "\n".join(kept) + "\n"
+def parse_kv(ap, option, text, single=False):
+    """`key=v1,v2,...` -> (key, [v1, v2, ...]); anything malformed is an argparse error (exit 2)."""
+    key, eq, values = text.partition("=")
+    key = key.strip()
+    if key.startswith("predictor."):
+        key = key[len("predictor."):]
+    vals = [v.strip() for v in values.split(",")]
+    example = "retention_s=2" if single else "retention_s=1,2,3"
+    if not eq or not key:
+        ap.error("%s %r: expected KEY=%s (a predictor: key, e.g. %s)"
+                 % (option, text, "VALUE" if single else "V1,V2,...", example))
+    if not all(vals):
+        ap.error("%s %r: empty value (expected KEY=%s, e.g. %s)"
+                 % (option, text, "VALUE" if single else "V1,V2,...", example))
+    if single and len(vals) > 1:
+        ap.error("%s %r: takes one value (sweep several with --sweep)" % (option, text))
+    return key, vals
+
+
+def resolve_cli(ap, cli):
+    """The crowdsight binary to run, or an argparse error that says how to get one."""
+    hint = ("build it first (from the repository root: cmake --preset release && cmake --build --preset release) "
+            "or pass --cli PATH/TO/crowdsight")
+    if os.sep not in cli and not os.path.exists(cli):
+        if shutil.which(cli) is None:
+            ap.error("--cli %s: not found on PATH; %s" % (cli, hint))
+        return cli
+    if not os.path.isfile(cli):
+        ap.error("--cli %s: no such file; %s" % (cli, hint))
+    if not os.access(cli, os.X_OK):
+        ap.error("--cli %s: not executable; %s" % (cli, hint))
+    return cli
+
+
+def sets(overrides):
+    return [arg for k, v in overrides.items() for arg in ("--set", "predictor.%s=%s" % (k, v))]
+
+
+def check(cmd):
+    """Run a CLI command quietly; on failure print its stderr and one line naming it, and exit."""
+    p = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    if p.returncode == 0:
+        return
+    if p.stderr:
+        sys.stderr.write(p.stderr if p.stderr.endswith("\n") else p.stderr + "\n")
+    how = "exit status %d" % p.returncode if p.returncode > 0 else "killed by signal %d" % -p.returncode
+    print("%s: command failed (%s): %s" % (PROG, how, shlex.join(cmd)), file=sys.stderr, flush=True)
+    sys.exit(p.returncode if p.returncode > 0 else 128 - p.returncode)  # a signal: 128 + its number, as a shell
 
 
 def run(cli, scenario, overrides, seeds, first_seed, jobs, out):
     name = "_".join("%s=%s" % kv for kv in sorted(overrides.items())) or "defaults"
-    os.makedirs(out, exist_ok=True)
-    # Keep the copy next to the original so relative paths in it (datasets, maps) still resolve.
-    copy = os.path.join(os.path.dirname(os.path.abspath(scenario)), ".tune_%d.yaml" % os.getpid())
-    with open(scenario) as f:
-        text = f.read()
-    with open(copy, "w") as f:
-        f.write(scenario_with(text, overrides))
     outdir = os.path.join(out, re.sub(r"[^\w=.,-]", "_", os.path.basename(scenario) + "__" + name))
-    try:
-        subprocess.run([cli, "batch", copy, "--seeds", str(seeds), "--first-seed", str(first_seed),
-                        "--no-ablations", "--jobs", str(jobs), "--out", outdir],
-                       check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    finally:
-        os.remove(copy)
+    check([cli, "batch", scenario, "--seeds", str(seeds), "--first-seed", str(first_seed),
+           "--no-ablations", "--no-progress", "--jobs", str(jobs), "--out", outdir] + sets(overrides))
     with open(os.path.join(outdir, "summary.json")) as f:
         s = json.load(f)
     total = sum(b["count"] for b in s["bands"]) or 1
@@ -72,34 +94,56 @@ def run(cli, scenario, overrides, seeds, first_seed, jobs, out):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--cli", default="build/release/tools/crowdsight")
-    ap.add_argument("--scenario", action="append", default=[])
+    ap = argparse.ArgumentParser(prog=PROG, description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--cli", default="build/release/tools/crowdsight", help="the crowdsight binary (default: %(default)s)")
+    ap.add_argument("--scenario", action="append", default=[], help="scenario YAML, repeatable (default: scenarios/paper.yaml)")
     ap.add_argument("--sweep", action="append", default=[], help="key=v1,v2,...")
     ap.add_argument("--base", action="append", default=[], help="key=value applied to every run")
     ap.add_argument("--grid", action="store_true", help="all combinations instead of one at a time")
     ap.add_argument("--seeds", type=int, default=80)
     ap.add_argument("--first-seed", type=int, default=0)
-    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--jobs", type=int, default=2, help="parallel seeds per batch (0 = all cores)")
     ap.add_argument("--out", default="/tmp/tune")
     a = ap.parse_args()
+    if a.seeds < 1:
+        ap.error("--seeds must be >= 1, got %d" % a.seeds)
+    if a.first_seed < 0:
+        ap.error("--first-seed must be >= 0, got %d" % a.first_seed)
+    if a.jobs < 0:
+        ap.error("--jobs must be >= 0 (0 = all cores), got %d" % a.jobs)
     if a.first_seed + a.seeds > 80:
-        sys.exit("refusing to tune on seeds >= 80 (they are the held-out check seeds)")
-    base = {k: v[0] for k, v in map(parse_kv, a.base)}
-    sweeps = [parse_kv(s) for s in a.sweep]
+        ap.error("refusing to tune on seeds >= 80 (they are the held-out check seeds): "
+                 "--first-seed %d + --seeds %d > 80" % (a.first_seed, a.seeds))
+    cli = resolve_cli(ap, a.cli)
+    scenarios = a.scenario or ["scenarios/paper.yaml"]
+    for scenario in scenarios:
+        if not os.path.isfile(scenario):
+            ap.error("--scenario %s: no such file" % scenario)
+    base = {k: v[0] for k, v in (parse_kv(ap, "--base", b, single=True) for b in a.base)}
+    sweeps = [parse_kv(ap, "--sweep", s) for s in a.sweep]
     configs = [dict(base)]
     if a.grid and sweeps:
         keys = [k for k, _ in sweeps]
+        twice = sorted({k for k in keys if keys.count(k) > 1})
+        if twice:
+            ap.error("--grid: --sweep %s given more than once (list all its values in one --sweep)" % twice[0])
         configs = [dict(base, **dict(zip(keys, vals))) for vals in itertools.product(*[v for _, v in sweeps])]
     else:
         for k, vals in sweeps:
             configs += [dict(base, **{k: v}) for v in vals]
+    try:
+        os.makedirs(a.out, exist_ok=True)
+    except OSError as e:
+        ap.error("--out %s: %s" % (a.out, e.strerror or e))
+    # Check every configuration on every scenario before the first (long) batch starts.
+    for cfg in configs:
+        check([cli, "validate"] + scenarios + sets(cfg))
     print("scenario\tconfig\tpredictions\tincorrect_pct\tunseen_pct\thidden_recall\tincorrect_by_band"
           "\t| v2 benchmark (issue 11): per_frame_inc\ttable_n\ttable_inc\tap_full\tap_lidar\tmatched_full"
           "\tmatched_lidar\tmatched_obst_full\tmatched_obst_lidar\ttable_inc_by_band")
-    for scenario in a.scenario or ["scenarios/paper.yaml"]:
+    for scenario in scenarios:
         for cfg in configs:
-            name, s, unseen = run(a.cli, scenario, cfg, a.seeds, a.first_seed, a.jobs, a.out)
+            name, s, unseen = run(cli, scenario, cfg, a.seeds, a.first_seed, a.jobs, a.out)
             bands = " ".join("%.0f" % (b["incorrect_pct"] or 0) for b in s["bands"])
             v2 = ""
             if "paper_table" in s:
@@ -117,4 +161,8 @@ def main():
 
 
 if __name__ == "__main__":
-    main()
+    try:
+        main()
+    except KeyboardInterrupt:  # the batch got the Ctrl-C too; it removes its partial outputs and resumes later
+        print("%s: interrupted" % PROG, file=sys.stderr)
+        sys.exit(130)
