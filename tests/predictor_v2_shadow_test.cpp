@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <numbers>
 #include <vector>
 
 namespace cp = crowdsight::predictor;
@@ -126,4 +128,40 @@ TEST(V2SideEstimates, TurnedAwayKeepsTheMirrorOfTheTurnCentre) {
   ASSERT_EQ(centre.size(), 1u);
   EXPECT_NEAR(centre[0], r, 1e-12);
   EXPECT_EQ(cp::PredictorDef{}.side_estimates, cp::SideEstimates::Both);
+}
+
+// A 270-deg LiDAR (ray 0 at -135 deg, 1 deg per ray) on a robot facing 2.5 rad. The point 200 deg past ray 0
+// lies at world bearing 2.5 - 135 deg + 200 deg = 3.63 rad, which atan2 gives as -2.65 rad: unwrapped, its
+// ray index came out negative and the point was "not seen", so clearing and the explain-away rules missed
+// it.
+TEST(VisibleSpace, PartialScanFindsItsRaysWhateverTheYaw) {
+  const double deg = std::numbers::pi / 180.0, yaw = 2.5;
+  cp::Scan scan;
+  scan.angle_min = -135 * deg;
+  scan.angle_increment = deg;
+  scan.range_max = 3.0;
+  scan.ranges.assign(270, 3.0f);
+  const std::vector<cp::Track> none;
+  cp::VisibleSpace v;
+  const auto at = [&](double world_bearing) {
+    return Vector2d(1.5 * std::cos(world_bearing), 1.5 * std::sin(world_bearing));
+  };
+  const Vector2d p = at(yaw + scan.angle_min + 200 * deg);
+  v.build(scan, cp::Pose2{0, 0, yaw}, none);
+  EXPECT_TRUE(v.lidar_sees(p, 0.0, 0.1));
+  scan.ranges[200] = 1.0f;  // p's ray ends before it
+  EXPECT_FALSE(v.lidar_sees(p, 0.0, 0.1));
+  // Behind the robot, in the 90-deg gap, no ray looks: not seen (and not hidden by anyone).
+  const Vector2d behind = at(yaw + std::numbers::pi);
+  EXPECT_FALSE(v.lidar_sees(behind, 0.0, 0.1));
+  EXPECT_FALSE(v.hidden_by(behind, Vector2d(0.0, 0.0), 10.0, 0.1));
+  // A clockwise scan (ray 0 at +135 deg, -1 deg per ray): ray 60 looks at +75 deg, world 2.5 + 75 deg.
+  scan.angle_min = 135 * deg;
+  scan.angle_increment = -deg;
+  scan.ranges.assign(270, 3.0f);
+  const Vector2d q = at(yaw + 75 * deg);
+  v.build(scan, cp::Pose2{0, 0, yaw}, none);
+  EXPECT_TRUE(v.lidar_sees(q, 0.0, 0.1));
+  scan.ranges[60] = 1.0f;
+  EXPECT_FALSE(v.lidar_sees(q, 0.0, 0.1));
 }

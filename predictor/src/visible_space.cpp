@@ -20,8 +20,14 @@ void VisibleSpace::build(const Scan& scan, const Pose2& robot, std::span<const T
 }
 
 std::optional<long> VisibleSpace::nearest_ray(const Eigen::Vector2d& d) const {
-  const double centre = (std::atan2(d.y(), d.x()) - robot_.yaw - scan_->angle_min) / scan_->angle_increment;
+  double centre = (std::atan2(d.y(), d.x()) - robot_.yaw - scan_->angle_min) / scan_->angle_increment;
   // A degenerate scan (a tiny increment, a huge yaw) must not overflow the ray index arithmetic.
+  if (!std::isfinite(centre) || std::fabs(centre) > 1e15) return std::nullopt;
+  // The bearing is known modulo a turn: take the index nearest the scan's middle ray, so that a scan
+  // narrower than 360 deg finds its rays whatever the yaw (a full circle wraps in ray_at anyway).
+  const double turn = 2.0 * std::numbers::pi / std::fabs(scan_->angle_increment);
+  const double mid = 0.5 * static_cast<double>(scan_->ranges.size() - 1);
+  centre -= std::floor((centre - mid) / turn + 0.5) * turn;
   if (!std::isfinite(centre) || std::fabs(centre) > 1e15) return std::nullopt;
   return std::lround(centre);
 }

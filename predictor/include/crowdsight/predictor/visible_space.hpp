@@ -36,7 +36,8 @@ class VisibleSpace {
 
  private:
   static constexpr long kNoRay = -1;
-  /// Index of the ray nearest the bearing of d (p - robot), unwrapped; none for a degenerate scan.
+  /// Index of the ray nearest the bearing of d (p - robot), the one of the bearing's turns nearest the scan's
+  /// middle ray (so outside [0, n) only beyond a partial scan's ends); none for a degenerate scan.
   std::optional<long> nearest_ray(const Eigen::Vector2d& d) const;
   /// Ray k wrapped onto a full-circle scan; kNoRay outside a partial one.
   long ray_at(long k) const;
