@@ -111,6 +111,14 @@ TEST(EvalClassify, BandEdges) {
   EXPECT_EQ(eval::band_label(0, def), "0.0-0.5");
   EXPECT_EQ(eval::band_label(5, def), "2.5-3.0");
   EXPECT_EQ(eval::band_label(6, def), ">3.0");
+  // Edges that need more than one decimal keep them (0.25 m bands were labelled 0.2-0.5, 0.5-0.8, ...).
+  eval::EvalDef quarter = def;
+  quarter.band_width = 0.25;
+  EXPECT_EQ(eval::band_label(0, quarter), "0.0-0.25");
+  EXPECT_EQ(eval::band_label(1, quarter), "0.25-0.5");
+  EXPECT_EQ(eval::band_label(11, quarter), "2.75-3.0");
+  quarter.max_range = 2.9;  // the last band is narrower
+  EXPECT_EQ(eval::band_label(11, quarter), "2.75-2.9");
   Scene s;
   EXPECT_EQ(s.score(pred(0.0, 0.5)).band, 1);
   EXPECT_EQ(s.score(pred(3.5, 0.0)).band, 6);
@@ -136,6 +144,20 @@ TEST(EvalClassify, TiesGoToObstacleThenLowerId) {
   const auto sc = s.score(pred(1.2, 0.0, {0}));
   EXPECT_EQ(sc.entity, (eval::EntityRef{EntityKind::Obstacle, 0}));
   EXPECT_EQ(sc.cls, PredClass::Unseen);
+}
+
+TEST(EvalClassify, PeopleOutsideTheirRecordingAreNoEntities) {
+  Scene s;
+  // Person 1 (hidden, at (0, -2)) leaves the recording: replays park such people far away, but they are
+  // not there to be predicted at all. A prediction on the spot now names obstacle 0, the nearest present
+  // entity: its surface is hypot(1.2, 2) - 0.3 = 2.03 m away.
+  s.frame.people[1].present = false;
+  const auto sc = s.score(pred(0.0, -2.0));
+  EXPECT_EQ(sc.entity, (eval::EntityRef{EntityKind::Obstacle, 0}));
+  EXPECT_NEAR(sc.error, std::hypot(1.2, 2.0) - 0.3, 1e-12);
+  EXPECT_EQ(sc.cls, PredClass::Incorrect);
+  s.frame.people[1].present = true;
+  EXPECT_EQ(s.score(pred(0.0, -2.0)).entity, (eval::EntityRef{EntityKind::Person, 1}));
 }
 
 TEST(EvalGroundTruth, ShapeDistances) {

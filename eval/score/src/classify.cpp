@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 namespace crowdsight::eval {
 
@@ -19,14 +20,21 @@ int band_of(double distance, const EvalDef& def) {
   return std::clamp(k, 0, n - 1);
 }
 
+namespace {
+/// A band edge with one decimal, or as many more (up to 6) as it needs: 0.5 -> "0.5", 0.25 -> "0.25".
+std::string edge_text(double x) {
+  char buf[40];
+  for (int decimals = 1;; ++decimals) {
+    std::snprintf(buf, sizeof buf, "%.*f", decimals, x);
+    if (decimals == 6 || std::fabs(std::strtod(buf, nullptr) - x) <= 1e-9) return buf;
+  }
+}
+}  // namespace
+
 std::string band_label(int band, const EvalDef& def) {
-  char buf[48];
-  if (band >= band_count(def))
-    std::snprintf(buf, sizeof buf, ">%.1f", def.max_range);
-  else
-    std::snprintf(buf, sizeof buf, "%.1f-%.1f", band * def.band_width,
-                  std::min((band + 1) * def.band_width, def.max_range));
-  return buf;
+  if (band >= band_count(def)) return ">" + edge_text(def.max_range);
+  return edge_text(band * def.band_width) + "-" +
+         edge_text(std::min((band + 1) * def.band_width, def.max_range));
 }
 
 Score score_prediction(const sim::Frame& frame, std::span<const sim::Obstacle> obstacles,

@@ -83,6 +83,7 @@ NearestEntity nearest_entity(const sim::Frame& frame, std::span<const sim::Obsta
     if (d < best.distance) best = {{EntityKind::Obstacle, obstacles[i].entity_id()}, d};
   }
   for (std::size_t i = 0; i < frame.people.size(); ++i) {
+    if (!frame.people[i].present) continue;  // a replayed person outside their recording is parked far away
     const double d = distance_to_disc(frame.people[i].position, def.person_radius, p);
     if (d < best.distance) best = {{EntityKind::Person, static_cast<int>(i)}, d};
   }

@@ -47,7 +47,8 @@ double distance_to_disc(const Vec2& center, double radius, const Vec2& p);
 double distance_to_entity(const sim::Frame& frame, std::span<const sim::Obstacle> obstacles, EntityRef e,
                           const Vec2& p, const EvalDef& def);
 
-/// The entity whose surface is nearest to `p` (ties: obstacles before people, lower id first).
+/// The entity whose surface is nearest to `p` (ties: obstacles before people, lower id first). People not
+/// present (a replayed person outside their recording) are not entities.
 NearestEntity nearest_entity(const sim::Frame& frame, std::span<const sim::Obstacle> obstacles, const Vec2& p,
                              const EvalDef& def);
 
