@@ -1,5 +1,25 @@
 include(GoogleTest)
 
+# One precompiled header for every test: GoogleTest, Eigen and the standard headers the tests share cost
+# ~2 s per test source to parse, and there are ~50 sources. Only system headers, so a change to our own
+# headers never rebuilds it. crowdsight_test_pch carries the tests' compile flags (REUSE_FROM needs them).
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/test_pch_anchor.cpp "// anchors the tests' precompiled header\n")
+add_library(crowdsight_test_pch OBJECT ${CMAKE_CURRENT_BINARY_DIR}/test_pch_anchor.cpp)
+target_link_libraries(crowdsight_test_pch PRIVATE GTest::gtest GTest::gmock Eigen3::Eigen crowdsight_warnings)
+if(CROWDSIGHT_SANITIZE)
+  target_compile_options(crowdsight_test_pch PRIVATE -Og)
+endif()
+# With std::string from a precompiled header GCC 12 inlines differently and raises its known false positives
+# on char_traits' memcpy (the family of GCC bug 105329, as in tools/CMakeLists.txt).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  set(CROWDSIGHT_PCH_WARNINGS -Wno-array-bounds -Wno-stringop-overflow)
+endif()
+target_compile_options(crowdsight_test_pch PRIVATE ${CROWDSIGHT_PCH_WARNINGS})
+target_precompile_headers(crowdsight_test_pch PRIVATE
+  <gtest/gtest.h> <gmock/gmock.h> <Eigen/Core>
+  <algorithm> <array> <cmath> <cstdint> <cstdio> <cstdlib> <filesystem> <fstream> <map> <memory> <optional>
+  <set> <sstream> <string> <vector>)
+
 # crowdsight_test(NAME SOURCES a.cpp b.cpp LIBS lib...)
 function(crowdsight_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
@@ -10,6 +30,8 @@ function(crowdsight_test name)
     # build's compile time and run little; the libraries and the CLI the tests drive keep the preset's -O1.
     target_compile_options(${name} PRIVATE -Og)
   endif()
+  target_precompile_headers(${name} REUSE_FROM crowdsight_test_pch)
+  target_compile_options(${name} PRIVATE ${CROWDSIGHT_PCH_WARNINGS})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     CROWDSIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

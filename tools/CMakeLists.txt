@@ -13,6 +13,13 @@ add_executable(crowdsight
   crowdsight/cmd_walkers.cpp
 )
 target_include_directories(crowdsight PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/crowdsight)
+# CLI11 2.1 is header-only and costs ~8 s per source that includes it (every verb, every diag tool).
+# Precompiled, GCC 12 inlines std::string differently and raises its known false positives on
+# char_traits' memcpy (GCC bug 105329's family): off for these thin front ends only.
+target_precompile_headers(crowdsight PRIVATE <CLI/CLI.hpp> <Eigen/Core> <filesystem> <string> <vector>)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(crowdsight PRIVATE -Wno-array-bounds -Wno-stringop-overflow)
+endif()
 target_link_libraries(crowdsight PRIVATE crowdsight::eval crowdsight::sim crowdsight::predictor CLI11::CLI11
                       crowdsight_warnings)
 
@@ -35,5 +42,9 @@ if(CROWDSIGHT_BUILD_DIAG)
     add_executable(crowdsight-diag-${tool} diag/diag_${tool}.cpp)
     target_link_libraries(crowdsight-diag-${tool} PRIVATE crowdsight::eval crowdsight::sim crowdsight::predictor
                           CLI11::CLI11 crowdsight_warnings)
+    target_precompile_headers(crowdsight-diag-${tool} REUSE_FROM crowdsight)
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+      target_compile_options(crowdsight-diag-${tool} PRIVATE -Wno-array-bounds -Wno-stringop-overflow)
+    endif()
   endforeach()
 endif()
