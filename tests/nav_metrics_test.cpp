@@ -123,6 +123,13 @@ TEST(NavMetrics, BootstrapIsDeterministicAndBracketsTheMean) {
   EXPECT_NEAR(*a.hi - *a.lo, 2 * 1.96 * 0.0484, 0.03);
   const auto none = bootstrap_mean(std::vector<std::optional<double>>{std::nullopt});
   EXPECT_FALSE(none.mean.has_value());
+  // One present value (say one successful seed of four): its mean, but no interval rather than [x, x].
+  const auto one =
+      bootstrap_mean(std::vector<std::optional<double>>{std::nullopt, 37.3, std::nullopt, std::nullopt});
+  EXPECT_EQ(one.n, 1);
+  EXPECT_DOUBLE_EQ(*one.mean, 37.3);
+  EXPECT_FALSE(one.lo.has_value());
+  EXPECT_FALSE(one.hi.has_value());
 }
 
 namespace {
@@ -165,7 +172,7 @@ TEST(NavMetrics, PairedOracleMinusLidarOnlyIsPerSeedWithItsOwnBootstrapStream) {
   EXPECT_EQ(*e.hi, 0.0);
   // Time to goal: only seed 2 has both successful: d = 21 − 20 = +1 over n = 1.
   EXPECT_EQ(d.at("time_to_goal_s").at("mean"), 1);
-  EXPECT_EQ(d.at("time_to_goal_s").at("ci95"), nlohmann::json::array({1, 1}));
+  EXPECT_EQ(d.at("time_to_goal_s").at("ci95"), nlohmann::json::array({nullptr, nullptr}));  // one value
   EXPECT_EQ(d.at("time_to_goal_s").at("n"), 1);
   // Success: d = (+1, 0, 0).
   EXPECT_NEAR(d.at("success_rate").at("mean").get<double>(), 1.0 / 3.0, 1e-6);
@@ -186,16 +193,44 @@ TEST(NavMetrics, PairedOracleMinusLidarOnlyIsPerSeedWithItsOwnBootstrapStream) {
                     "(paired) | predictor − memory (paired) |\n|---|---|---|---|---|---|---|---|---|\n"),
             std::string::npos)
       << md;
-  EXPECT_NE(md.find("| time to goal (s) | 20.000 [20.000, 20.000] | 20.000 [20.000, 20.000] | 19.500 "),
-            std::string::npos)
+  // A cell over fewer seeds than the run's says so; one value has no interval.
+  EXPECT_NE(
+      md.find(
+          "| time to goal (s) | 20.000 [–, –] (n = 1) | 20.000 [–, –] (n = 1) | 19.500 [18.000, "
+          "21.000] (n = 2) | 19.500 [18.000, 21.000] (n = 2) | 0.000 [–, –] (n = 1) | 1.000 [–, –] (n = 1) "
+          "| 1.000 [–, –] (n = 1) | -1.000 [–, –] (n = 1) |\n"),
+      std::string::npos)
       << md;
-  EXPECT_NE(md.find("| 0.000 [0.000, 0.000] | 1.000 [1.000, 1.000] | 1.000 [1.000, 1.000] | -1.000 [-1.000, "
-                    "-1.000] |\n"),
-            std::string::npos)
-      << md;
+  // Timeouts: neither goal nor collision (none here); overlap: a person's disc overlapping the robot's at any
+  // speed (no person distances here, so none).
+  EXPECT_NE(md.find("| timeout | 0.000 [0.000, 0.000] |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| overlap with a person (any speed) | 0.000 [0.000, 0.000] |"), std::string::npos) << md;
   EXPECT_NE(md.find("| collision |"), std::string::npos);
   EXPECT_NE(md.find("| -0.333 [-1.000, 0.000] | -0.333 [-1.000, 0.000] | 0.333 [0.000, 1.000] |\n| collision "
                     "(person)"),
             std::string::npos)
       << md;
+}
+
+TEST(NavMetrics, TimeoutAndOverlapRates) {
+  // lidar_only's three seeds: reaches the goal although a person's disc overlapped the robot's while it
+  // stood (gap -0.01 m: no collision, which needs the robot moving); times out 0.3 m from everyone;
+  // collides. Timeout = neither goal nor collision: 1/3. Overlap = any negative gap: 1/3 (the collision's
+  // gap is not known here).
+  NavResults r;
+  r.seeds = {0, 1, 2};
+  EpisodeMetrics m[3] = {outcome(false, 20.0), outcome(false, {}), outcome(true, {})};
+  m[0].min_person_distance_m = -0.01;
+  m[1].min_person_distance_m = 0.3;
+  for (std::size_t s = 0; s < 3; ++s) {
+    NavEpisodeResult e;
+    e.seed = s;
+    e.metrics = m[s];
+    for (auto& v : r.episodes) v.push_back(e);
+  }
+  const auto j = nlohmann::json::parse(navigation_json(r));
+  EXPECT_NEAR(j.at("lidar_only").at("timeout_rate").get<double>(), 1.0 / 3.0, 1e-6);
+  EXPECT_NEAR(j.at("lidar_only").at("overlap_rate").get<double>(), 1.0 / 3.0, 1e-6);
+  EXPECT_NEAR(j.at("lidar_only").at("success_rate").get<double>(), 1.0 / 3.0, 1e-6);
+  EXPECT_NEAR(j.at("lidar_only").at("collision_rate").get<double>(), 1.0 / 3.0, 1e-6);
 }

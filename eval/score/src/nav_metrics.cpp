@@ -72,6 +72,7 @@ NavEstimate bootstrap_mean(std::span<const std::optional<double>> v, int resampl
     if (x) sum += *x, ++e.n;
   if (e.n == 0) return e;
   e.mean = sum / static_cast<double>(e.n);
+  if (e.n < 2) return e;  // one value has no spread to resample: no interval (not a zero-width one)
   sim::Rng rng(seed);
   std::vector<double> means;
   means.reserve(static_cast<std::size_t>(resamples));

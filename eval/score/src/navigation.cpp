@@ -99,6 +99,12 @@ const MetricDef kMetrics[] = {
      [](const EpisodeMetrics& m) -> std::optional<double> { return m.collision_person ? 1.0 : 0.0; }},
     {"collision_rate_obstacle", "collision (obstacle)",
      [](const EpisodeMetrics& m) -> std::optional<double> { return m.collision_obstacle ? 1.0 : 0.0; }},
+    {"timeout_rate", "timeout",
+     [](const EpisodeMetrics& m) -> std::optional<double> { return !m.success && !m.collision ? 1.0 : 0.0; }},
+    {"overlap_rate", "overlap with a person (any speed)",
+     [](const EpisodeMetrics& m) -> std::optional<double> {
+       return m.min_person_distance_m && *m.min_person_distance_m < 0.0 ? 1.0 : 0.0;
+     }},
     {"time_to_goal_s", "time to goal (s)", [](const EpisodeMetrics& m) { return m.time_to_goal_s; }},
     {"path_length_m", "path length (m)",
      [](const EpisodeMetrics& m) -> std::optional<double> {
@@ -455,16 +461,20 @@ std::string navigation_markdown(const NavResults& r, const std::string& name) {
   if (!r.seeds.empty())
     s += " (" + std::to_string(r.seeds.front()) + "–" + std::to_string(r.seeds.back()) + ")";
   s += ", every variant on the same seeds. Mean [95 % percentile-bootstrap CI over seeds]; time to goal and "
-       "path length over successful episodes (eval/README.md, Navigation).\n\n| metric |";
+       "path length over successful episodes, paired differences over the seeds where both have a value; (n "
+       "= K) "
+       "when a cell has fewer seeds (eval/README.md, Navigation).\n\n| metric |";
   for (const auto& n : kNavVariantNames) s += " " + std::string(n) + " |";
   for (const auto& pd : kPaired) s += " " + std::string(pd.heading) + " |";
   s += "\n|---|";
   for (std::size_t c = 0; c < kNavVariantCount + std::size(kPaired); ++c) s += "---|";
   s += "\n";
-  auto cell = [](const NavEstimate& e) {
+  const auto seeds = static_cast<std::int64_t>(r.seeds.size());
+  auto cell = [seeds](const NavEstimate& e) {
     if (!e.mean) return std::string("–");
     return fmt("%.3f", *e.mean) + " [" + (e.lo ? fmt("%.3f", *e.lo) : "–") + ", " +
-           (e.hi ? fmt("%.3f", *e.hi) : "–") + "]";
+           (e.hi ? fmt("%.3f", *e.hi) : "–") + "]" +
+           (e.n < seeds ? " (n = " + std::to_string(e.n) + ")" : std::string());  // over fewer seeds
   };
   for (const auto& md : kMetrics) {
     s += "| " + std::string(md.label) + " |";
