@@ -65,6 +65,7 @@ TEST(NavClosedLoop, MemoryLayerMarksWhatTheLidarHitsNowAndRemembersIt) {
   long checked = 0, remembered = 0;
   std::vector<Eigen::Vector2d> returns, earlier;
   const eval::NavObserver observer = [&](const eval::NavFrameView& v) {
+    if (v.last) return;  // the episode's end: nothing planned, no layer
     ASSERT_NE(v.layer, nullptr);
     const predictor::Costmap& m = *v.layer;
     const auto cell = [&](const Eigen::Vector2d& p) -> int {
@@ -151,6 +152,10 @@ TEST(NavClosedLoop, RunDrivesTheRobotAndRejectsAnUnknownVariant) {
   std::getline(ss, t, ',');
   std::getline(ss, x, ',');
   EXPECT_NEAR(std::stod(x), 4.0, 0.35);
+  // The recording ends at the frame that reached the goal (the metrics' last frame), not one before it.
+  const auto at = err.find("reached the goal in ");
+  ASSERT_NE(at, std::string::npos);
+  EXPECT_NEAR(std::stod(t), std::stod(err.substr(at + 20)), 0.051) << row;  // printed with one decimal
   const int rc = std::system((base + " --nav-variant bogus > /dev/null 2>&1").c_str());
   EXPECT_EQ(WEXITSTATUS(rc), 2);
 }

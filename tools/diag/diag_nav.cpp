@@ -99,6 +99,7 @@ int main(int argc, char** argv) {
     const std::uint64_t seed = opt.seed(n);
     std::vector<FrameRow> rows;
     ce::NavObserver obs = [&](const ce::NavFrameView& fv) {
+      if (fv.last) return;  // read at planned frames only (the contact frame has no command)
       const cs::Frame& f = fv.frame;
       FrameRow r{f.time, f.robot.x, f.robot.y, f.robot.yaw, fv.command.v, {}, {}, {}};
       for (std::size_t i = 0; i < f.people.size(); ++i) {

@@ -283,15 +283,21 @@ NavEpisodeResult run_nav_episode(const Experiment& ex, std::uint64_t seed, NavVa
       if (f.obstacle_seen[i])
         seen.push_back({kObstacleKey + static_cast<std::int64_t>(i), nearest_on(obstacles[i], c)});
     surprises.add_frame(f.robot, R, seen);
+    const auto end_here = [&] {
+      if (observer && *observer)
+        (*observer)(NavFrameView{f, planner, nav::Command{}, nullptr, tr.position, nullptr, true});
+    };
     if (const auto& hit = ep.world().robot_contact()) {
       tr.collided = true;
       tr.collided_person = hit->person;
       tr.contact_id = hit->id;
       tr.contact_time = hit->time;
+      end_here();
       break;
     }
     if ((sc.robot.goal - c).norm() <= sc.robot.goal_tolerance) {
       tr.reached = true;
+      end_here();
       break;
     }
     const predictor::Costmap* lp = nullptr;

@@ -42,7 +42,10 @@ predictor::Costmap oracle_layer(const sim::Frame& frame, std::span<const sim::Ob
 nav::GoalField route_for(const sim::Scenario& scenario, std::span<const sim::Obstacle> obstacles);
 
 /// Called once per planned frame (for videos): the frame, the planner after planning, its command, the
-/// layer (nullptr for lidar_only) and the robot's path so far.
+/// layer (nullptr for lidar_only) and the robot's path so far; then once more with `last` for the frame
+/// that ends the episode at a contact or the goal (nothing is planned there: the command is a default
+/// Command, the layer nullptr), so a recording holds every frame the metrics count. A timeout ends after
+/// a planned frame and has no `last` call.
 struct NavFrameView {
   const sim::Frame& frame;
   const nav::Planner& planner;
@@ -50,6 +53,7 @@ struct NavFrameView {
   const predictor::Costmap* layer;
   const std::vector<Eigen::Vector2d>& path;
   const std::vector<predictor::Prediction>* predictions;  ///< predictor variant only
+  bool last = false;  ///< the episode's final frame (contact or goal), not planned
 };
 using NavObserver = std::function<void(const NavFrameView&)>;
 
