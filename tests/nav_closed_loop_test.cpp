@@ -4,6 +4,7 @@
 // merging to the navigation outputs of one run, and the contact diagnostic crowdsight-diag-nav.
 #include <crowdsight/eval/experiment.hpp>
 #include <crowdsight/eval/hashing.hpp>
+#include <crowdsight/eval/nav_metrics.hpp>
 #include <crowdsight/eval/navigation.hpp>
 #include <crowdsight/nav/distance_grid.hpp>
 #include <crowdsight/sim/scenario_loader.hpp>
@@ -16,6 +17,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 using namespace crowdsight;
@@ -189,6 +191,32 @@ TEST(NavClosedLoop, ShardsMergeToTheNavigationOfOneRunAndDisagreeingShardsAreRef
   for (const char* f : {"navigation.md", "navigation.csv", "navigation_paths.csv"}) {
     EXPECT_FALSE(slurp(one + "/" + f).empty()) << f;
     EXPECT_EQ(slurp(one + "/" + f), slurp(merged + "/" + f)) << f;
+  }
+  // freezing_s can be recomputed from the written speeds (navigation_paths.csv's v, 10 Hz frames).
+  {
+    std::map<std::string, std::vector<double>> speed;  // "seed,variant" -> v per frame
+    std::istringstream paths(slurp(one + "/navigation_paths.csv"));
+    std::string line;
+    std::getline(paths, line);
+    EXPECT_EQ(line, "seed,variant,t,x,y,v");
+    while (std::getline(paths, line)) {
+      const auto comma2 = line.find(',', line.find(',') + 1);
+      speed[line.substr(0, comma2)].push_back(std::stod(line.substr(line.rfind(',') + 1)));
+    }
+    std::istringstream csv(slurp(one + "/navigation.csv"));
+    std::getline(csv, line);  // header: freezing_s is the 12th column
+    int checked = 0;
+    while (std::getline(csv, line)) {
+      std::vector<std::string> f;
+      std::stringstream ss(line);
+      for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
+      ASSERT_GE(f.size(), 12u) << line;
+      const auto& v = speed[f[0] + "," + f[1]];
+      ASSERT_FALSE(v.empty()) << line;
+      EXPECT_NEAR(eval::freezing_time(v, 0.1), std::stod(f[11]), 1e-4) << line;
+      ++checked;
+    }
+    EXPECT_EQ(checked, 3 * eval::kNavVariantCount);
   }
   // summary.json: the same bytes but for the `run` object (the last field).
   auto without_run = [](const std::string& s) { return s.substr(0, s.find("\n  \"run\": {")); };

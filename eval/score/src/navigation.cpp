@@ -401,8 +401,8 @@ std::string serialize_nav_seed(const NavResults& r, std::size_t i, const std::st
                   e.trace.contact_id, static_cast<long long>(e.trace.touches), e.trace.time.size());
     s += buf;
     for (std::size_t k = 0; k < e.trace.time.size(); ++k) {
-      std::snprintf(buf, sizeof buf, "p %.17g %.17g %.17g\n", e.trace.time[k], e.trace.position[k].x(),
-                    e.trace.position[k].y());
+      std::snprintf(buf, sizeof buf, "p %.17g %.17g %.17g %.17g\n", e.trace.time[k], e.trace.position[k].x(),
+                    e.trace.position[k].y(), k < e.trace.speed.size() ? e.trace.speed[k] : 0.0);
       s += buf;
     }
   }
@@ -452,8 +452,10 @@ std::optional<std::array<NavEpisodeResult, kNavVariantCount>> parse_nav_seed(con
       return std::nullopt;
     e.trace.time.resize(frames);
     e.trace.position.resize(frames);
+    e.trace.speed.resize(frames);
     for (std::size_t k = 0; k < frames; ++k)
-      if (!(in >> word >> e.trace.time[k] >> e.trace.position[k].x() >> e.trace.position[k].y()) ||
+      if (!(in >> word >> e.trace.time[k] >> e.trace.position[k].x() >> e.trace.position[k].y() >>
+            e.trace.speed[k]) ||
           word != "p")
         return std::nullopt;
   }
@@ -493,15 +495,15 @@ std::string navigation_markdown(const NavResults& r, const std::string& name) {
 }
 
 std::string navigation_paths_csv(const NavResults& r) {
-  std::string s = "seed,variant,t,x,y\n";
+  std::string s = "seed,variant,t,x,y,v\n";
   char buf[128];
   for (std::size_t i = 0; i < r.seeds.size(); ++i)
     for (int v = 0; v < kNavVariantCount; ++v) {
       const auto& tr = r.episodes[static_cast<std::size_t>(v)][i].trace;
       for (std::size_t k = 0; k < tr.position.size(); ++k) {
-        std::snprintf(buf, sizeof buf, "%" PRIu64 ",%s,%.2f,%.3f,%.3f\n", r.seeds[i],
+        std::snprintf(buf, sizeof buf, "%" PRIu64 ",%s,%.2f,%.3f,%.3f,%.4f\n", r.seeds[i],
                       kNavVariantNames[static_cast<std::size_t>(v)].data(), tr.time[k], tr.position[k].x(),
-                      tr.position[k].y());
+                      tr.position[k].y(), k < tr.speed.size() ? tr.speed[k] : 0.0);
         s += buf;
       }
     }

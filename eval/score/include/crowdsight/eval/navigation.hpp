@@ -79,14 +79,14 @@ NavResults run_navigation(const Experiment& experiment, const std::vector<std::u
                           const nav::PlannerDef& def);
 
 /// Version of the per-seed navigation file (DIR/seeds/nav_<seed>.txt of a batch).
-inline constexpr int kNavSeedFormatVersion = 2;  // 2: the memory variant
+inline constexpr int kNavSeedFormatVersion = 3;  // 2: the memory variant; 3: the robot's speed per frame
 
 /// The episodes of seed r.seeds[i], every variant, as the text of its navigation file: what `merge`
 /// needs to write the navigation outputs exactly as one run would (metrics, contact id, touches and the
 /// robot's path; numbers as %.17g, which read back exactly; ends with a checksum line).
 std::string serialize_nav_seed(const NavResults& r, std::size_t i, const std::string& config_hash);
 /// Parse a navigation file; nullopt if it is truncated, corrupt, of another format/config or another
-/// seed. Of each trace only what the outputs use is restored (time, position, contact_id, touches).
+/// seed. Of each trace only what the outputs use is restored (time, position, speed, contact_id, touches).
 std::optional<std::array<NavEpisodeResult, kNavVariantCount>> parse_nav_seed(const std::string& text,
                                                                              const std::string& config_hash,
                                                                              std::uint64_t seed);
@@ -95,7 +95,8 @@ std::optional<std::array<NavEpisodeResult, kNavVariantCount>> parse_nav_seed(con
 std::string navigation_markdown(const NavResults& r, const std::string& scenario_name);
 std::string navigation_json(const NavResults& r);
 std::string navigation_csv(const NavResults& r);
-/// Every episode's robot path, one row per frame: seed,variant,t,x,y (for the report's overlays).
+/// Every episode's robot path, one row per frame: seed,variant,t,x,y,v (v: the robot's speed, m/s, from which
+/// freezing_s is computed; for the report's overlays).
 std::string navigation_paths_csv(const NavResults& r);
 
 }  // namespace crowdsight::eval
