@@ -158,7 +158,11 @@ TEST(ReportPlots, PaperColumnsDeltaColoursAndOneRounding) {
              "unseen": 42}],
   "incorrect_pct": 12.25, "unseen_pct": 3.78,
   "ablations": {"no_clearing": {"predictions": 5931, "incorrect_pct": 27.15, "unseen_pct": 2.07,
-                                "incorrect": 1610, "unseen": 123}}})");
+                                "incorrect": 1610, "unseen": 123},
+                "combined": {"predictions": 1000100, "self_predictions": 100, "paper_incorrect_pct": 0.0,
+                             "paper_incorrect": 1, "paper_unseen_pct": 12.45, "paper_unseen": 124504,
+                             "per_frame_incorrect_pct": 2.05, "per_frame_incorrect": 4101,
+                             "per_frame_predictions": 200000}}})");
   ev::ReportDef def;
   def.sample_frames = false;
   const std::string html = slurp(ev::write_report(d.string(), def));
@@ -177,6 +181,11 @@ TEST(ReportPlots, PaperColumnsDeltaColoursAndOneRounding) {
   // Ablations: 1610 / 5931 = 27.146 % -> 27.1; the full row comes first.
   EXPECT_NE(html.find("<tr><td>full</td><td>1110</td><td>12.3</td><td>3.8</td>"), std::string::npos);
   EXPECT_NE(html.find("<tr><td>no_clearing</td><td>5931</td><td>27.1</td><td>2.1</td>"), std::string::npos);
+  // The paper reading's shares from their counts: 124504 / 1000000 = 12.4504 % -> 12.5 (re-rounding the
+  // stored 12.45 gives 12.4); 4101 / 200000 = 2.0505 % -> 2.1 (the stored 2.05 gives 2.0).
+  EXPECT_NE(html.find("<tr><td>combined</td><td>1000000</td><td>0.0</td><td>12.5</td><td>2.1</td>"),
+            std::string::npos)
+      << html.substr(html.find("<tr><td>combined"), 200);
 }
 
 #ifdef CROWDSIGHT_CLI

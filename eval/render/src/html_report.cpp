@@ -238,8 +238,9 @@ std::string table_html(const data::Json& s) {
 
 /// Overall share of a class over the bands (first confirmation), from the counts; else summary.json's value.
 /// The paper table's (Self excluded, location reading) when summary.json has it, else the top level's.
-std::optional<double> overall_pct(const data::Json& s, const std::string& cls) {
-  const data::Json& t = data::paper_reading(s);
+/// Share of class `cls` in a table object (paper_table, per_frame or an old summary's top level), from its
+/// bands' counts when it has them (one rounding, eval/README.md section 7), else its rounded share.
+std::optional<double> table_pct(const data::Json& t, const std::string& cls) {
   if (const data::Json* bands = t.get("bands"); bands && bands->type == data::Json::Type::Array) {
     double n = 0, k = 0;
     bool counts = true;  // older summaries have only the rounded shares
@@ -252,6 +253,17 @@ std::optional<double> overall_pct(const data::Json& s, const std::string& cls) {
     if (counts && n > 0) return 100.0 * k / n;
   }
   return t.number(cls + "_pct");
+}
+
+std::optional<double> overall_pct(const data::Json& s, const std::string& cls) {
+  return table_pct(data::paper_reading(s), cls);
+}
+
+/// 100 * count / n from an ablation's counts, else its rounded share (summaries before the counts).
+std::optional<double> count_pct(const data::Json& j, const char* count, std::optional<double> n,
+                                const char* rounded) {
+  if (const auto k = j.number(count); k && n && *n > 0) return 100.0 * *k / *n;
+  return j.number(rounded);
 }
 
 std::string ablation_html(const data::Json& s) {
@@ -277,12 +289,14 @@ std::string ablation_html(const data::Json& s) {
   if (!ab->get("full")) {
     const data::Json* pf = s.get("per_frame");
     row("full", s, data::paper_reading(s).number("predictions"), overall_pct(s, "incorrect"),
-        overall_pct(s, "unseen"), pf ? pf->number("incorrect_pct") : std::nullopt);
+        overall_pct(s, "unseen"), pf ? table_pct(*pf, "incorrect") : std::nullopt);
   }
   for (const auto& [name, j] : ab->obj) {
     if (j.number("paper_incorrect_pct")) {  // the paper table's reading (summaries since issue 11)
-      row(name, j, minus(j.number("predictions"), j.number("self_predictions")), j.number("paper_incorrect_pct"),
-          j.number("paper_unseen_pct"), j.number("per_frame_incorrect_pct"));
+      const auto n = minus(j.number("predictions"), j.number("self_predictions"));
+      row(name, j, n, count_pct(j, "paper_incorrect", n, "paper_incorrect_pct"),
+          count_pct(j, "paper_unseen", n, "paper_unseen_pct"),
+          count_pct(j, "per_frame_incorrect", j.number("per_frame_predictions"), "per_frame_incorrect_pct"));
       continue;
     }
     const auto n = j.number("predictions"), ni = j.number("incorrect"), nu = j.number("unseen");
@@ -400,7 +414,7 @@ std::string write_report(const std::string& dir_s, const ReportDef& def) {
     << num_or_dash(overall_pct(s, "incorrect"), 1, " %") << "</td></tr>\n";
   if (const data::Json* pf = s.get("per_frame"))
     h << "<tr><td>Incorrect, every prediction at every frame (what a planner is handed)</td><td>"
-      << num_or_dash(pf->number("incorrect_pct"), 1, " %") << "</td></tr>\n";
+      << num_or_dash(table_pct(*pf, "incorrect"), 1, " %") << "</td></tr>\n";
   if (paper_table)
     h << "<tr><td>Unseen: the prediction lies where the LiDAR cannot see (location reading)</td><td>"
       << num_or_dash(overall_pct(s, "unseen"), 1, " %") << "</td></tr>\n";

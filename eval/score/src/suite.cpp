@@ -63,19 +63,47 @@ constexpr Headline kHeadlines[] = {
 };
 constexpr const char* kHeadlineVariants[] = {"full", "paper", "lidar_only", "prior"};
 
+/// The incorrect share of a table object (paper_table, per_frame) from its bands' counts (one rounding,
+/// eval/README.md section 7), else its rounded incorrect_pct.
+Json table_incorrect_pct(const Json& t) {
+  const Json& bands = at(t, "bands");
+  double n = 0, k = 0;
+  bool counts = bands.is_array() && !bands.empty();
+  for (const auto& b : bands.is_array() ? bands : Json::array()) {
+    counts = counts && at(b, "count").is_number() && at(b, "incorrect").is_number();
+    if (!counts) break;
+    n += at(b, "count").get<double>();
+    k += at(b, "incorrect").get<double>();
+  }
+  if (counts && n > 0) return 100.0 * k / n;
+  return at(t, "incorrect_pct");
+}
+
+/// 100 * count / n of an ablation, else its rounded share (summaries before the counts).
+Json ablation_pct(const Json& a, const char* count, const Json& n, const char* rounded) {
+  const Json& k = at(a, count);
+  if (k.is_number() && n.is_number() && n.get<double>() > 0) return 100.0 * k.get<double>() / n.get<double>();
+  return at(a, rounded);
+}
+
 /// {value, ci95} of headline `h` for variant `v` in summary `s` (null where the summary has none).
 std::pair<Json, Json> headline(const Json& s, const std::string& h, const std::string& v) {
   const Json& ci = at(s, "ci95");
   const bool full = v == "full";
+  const Json& a = at(at(s, "ablations"), v);
   if (h == "paper_table_incorrect_pct") {
     if (v == "prior") return {Json(), Json()};
-    return full ? std::pair{at(at(s, "paper_table"), "incorrect_pct"), at(ci, "incorrect_pct")}
-                : std::pair{at(at(at(s, "ablations"), v), "paper_incorrect_pct"), Json()};
+    if (full) return {table_incorrect_pct(at(s, "paper_table")), at(ci, "incorrect_pct")};
+    const Json n = at(a, "predictions").is_number() && at(a, "self_predictions").is_number()
+                       ? Json(at(a, "predictions").get<double>() - at(a, "self_predictions").get<double>())
+                       : Json();
+    return {ablation_pct(a, "paper_incorrect", n, "paper_incorrect_pct"), Json()};
   }
   if (h == "per_frame_incorrect_pct") {
     if (v == "prior") return {Json(), Json()};
-    return full ? std::pair{at(at(s, "per_frame"), "incorrect_pct"), at(ci, "per_frame_incorrect_pct")}
-                : std::pair{at(at(at(s, "ablations"), v), "per_frame_incorrect_pct"),
+    return full ? std::pair{table_incorrect_pct(at(s, "per_frame")), at(ci, "per_frame_incorrect_pct")}
+                : std::pair{ablation_pct(a, "per_frame_incorrect", at(a, "per_frame_predictions"),
+                                         "per_frame_incorrect_pct"),
                             at(ci, "per_frame_incorrect_pct_" + v)};
   }
   if (h == "ap") return {at(at(at(s, "occupancy"), v), "ap"), at(ci, "ap_" + v)};

@@ -274,7 +274,12 @@ std::string summary_json(const Aggregate& a, const RunInfo& info) {
         {"paper_incorrect_pct", num(st.table_location[0].overall_pct_paper(PredClass::Incorrect), 2)},
         {"paper_unseen_pct", num(st.table_location[0].overall_pct_paper(PredClass::Unseen), 2)},
         {"per_frame_incorrect_pct", num(st.table_location[1].overall_pct_paper(PredClass::Incorrect), 2)},
-        {"self_predictions", num(st.table_location[0].self())}};
+        {"self_predictions", num(st.table_location[0].self())},
+        // The counts behind the three paper-reading shares (Self excluded), so readers print exact shares.
+        {"paper_incorrect", num(st.table_location[0].in_range_class(PredClass::Incorrect))},
+        {"paper_unseen", num(st.table_location[0].in_range_class(PredClass::Unseen))},
+        {"per_frame_predictions", num(st.table_location[1].in_range_paper())},
+        {"per_frame_incorrect", num(st.table_location[1].in_range_class(PredClass::Incorrect))}};
   }
   s["ablations"] = std::move(ab);
   add_benchmark(s, a, def);
