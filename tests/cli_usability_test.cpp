@@ -283,6 +283,45 @@ TEST(CliUsability, MistypedOptionsGetADidYouMean) {
   EXPECT_THAT(r.out, HasSubstr("no such directory"));
 }
 
+// `report DIR` on a damaged or older batch directory: exit 2 naming the file, and the earlier report and
+// plots untouched (it checks before drawing anything).
+TEST(CliUsability, ReportRefusesADamagedOrOlderBatch) {
+  const fs::path d = temp_dir("report_damaged");
+  const fs::path b = d / "b";
+  auto r =
+      cli("batch " + scenario("paper.yaml") + " --seeds 2 --no-ablations --no-progress -o " + b.string());
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const std::string html = crowdsight::test::read(b / "report.html");
+  const std::string scatter_png = crowdsight::test::read(b / "plots" / "scatter.png");
+  ASSERT_FALSE(html.empty());
+  const auto refused = [&](const std::string& what, const std::string& message) {
+    const auto rr = cli("report " + b.string());
+    EXPECT_EQ(rr.exit_code, 2) << what << "\n" << rr.out;
+    EXPECT_THAT(rr.out, HasSubstr(message)) << what;
+    EXPECT_EQ(crowdsight::test::read(b / "report.html"), html) << what;
+    EXPECT_EQ(crowdsight::test::read(b / "plots" / "scatter.png"), scatter_png) << what;
+  };
+  const std::string summary = crowdsight::test::read(b / "summary.json");
+  fs::rename(b / "scatter.csv", d / "scatter.csv");
+  refused("no scatter.csv", "scatter.csv: missing");
+  fs::rename(d / "scatter.csv", b / "scatter.csv");
+  write(b / "summary.json", summary.substr(0, summary.size() / 2));
+  refused("truncated summary.json", "summary.json:");
+  std::string old = summary;
+  old.replace(old.find("\"paper_table\""), 13, "\"paper_tablX\"");  // a summary from before protocol v2
+  write(b / "summary.json", old);
+  refused("no paper_table", "paper_table: missing: written by an older crowdsight");
+  write(b / "summary.json", summary);
+  const std::string manifest = crowdsight::test::read(b / "manifest.json");
+  std::string other = manifest;
+  other.replace(other.find("\"format\": "), 11, "\"format\": 9");
+  write(b / "manifest.json", other);
+  refused("another format", "manifest.json: format: is 9");
+  write(b / "manifest.json", manifest);
+  r = cli("report " + b.string() + " --no-frames");
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+}
+
 // Ctrl-C during a run: exit status 130, a message, and none of the CSVs it was writing, neither whole
 // (they are not) nor as temporaries. (A run of paper.yaml drawing frames takes well over the 3 s.)
 TEST(CliUsability, InterruptedRunLeavesNoTemporaries) {

@@ -42,6 +42,7 @@ void add_report(CLI::App& app) {
         !std::filesystem::exists(std::filesystem::path(o->dir) / "scatter.csv"))
       throw sim::InputError(sim::Diagnostic{
           o->dir, 0, "DIR", "no summary.json or scatter.csv: not a crowdsight batch directory"});
+    eval::check_report_inputs(o->dir);  // before anything is drawn: a refused report leaves the old one
     o->def.sample_frames = !o->no_frames;
     const std::string path = eval::write_report(o->dir, o->def);
     std::cerr << "crowdsight report: wrote " << path << " and " << o->dir << "/plots/*.png\n";

@@ -327,6 +327,37 @@ figure{margin:0}figcaption{color:#5b626d;font-size:14px;margin-bottom:14px}
 
 }  // namespace
 
+void check_report_inputs(const std::string& dir_s) {
+  const fs::path dir(dir_s);
+  const auto need = [&](const char* name, const std::string& why) {
+    if (!fs::is_regular_file(dir / name))
+      throw sim::InputError(sim::Diagnostic{(dir / name).string(), 0, "", "missing (" + why + ")"});
+  };
+  const std::string rerun = "a batch writes it; rerun the batch, or crowdsight merge its shards";
+  need("summary.json", rerun);
+  const data::Json s = data::read_json((dir / "summary.json").string());  // file:line on bad JSON
+  const std::string summary = (dir / "summary.json").string();
+  if (!s.is_object()) throw sim::InputError(sim::Diagnostic{summary, 0, "", "must be a JSON object"});
+  if (const auto n = s.number("seeds"); !n || *n < 1)
+    throw sim::InputError(sim::Diagnostic{summary, 0, "seeds", "missing or not a positive number"});
+  if (!s.get("paper_table"))
+    throw sim::InputError(sim::Diagnostic{
+        summary, 0, "paper_table",
+        "missing: written by an older crowdsight (before protocol v2) or damaged; rerun the batch"});
+  need("scatter.csv", rerun);
+  need("cost_bins.csv", rerun);
+  if (s.get("navigation")) need("navigation_paths.csv", rerun + " (summary.json has navigation results)");
+  if (fs::is_regular_file(dir / "manifest.json")) {
+    const data::Json m = data::read_json((dir / "manifest.json").string());
+    const auto format = m.number("format");
+    if (!format || *format != kSeedFormatVersion)
+      throw sim::InputError(sim::Diagnostic{
+          (dir / "manifest.json").string(), 0, "format",
+          "is " + num_or_dash(format, 0) + ", this crowdsight reads format " + std::to_string(kSeedFormatVersion) +
+              ": rerun the batch with this version"});
+  }
+}
+
 std::string write_report(const std::string& dir_s, const ReportDef& def) {
   const auto t0 = std::chrono::steady_clock::now();
   const fs::path dir(dir_s);

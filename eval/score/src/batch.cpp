@@ -356,15 +356,22 @@ void print_headline(std::ostream& log, const Aggregate& a, const EvalDef& def) {
     std::snprintf(b, sizeof b, "%.1f %%", *v);
     return std::string(b);
   };
+  // No lead time at all (every recalled interval censored, or none recalled) is "-", not 0.00 s.
+  std::string lead = "-";
+  if (const auto m = quantile(r.lead_times, 0.5)) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.2f s", *m);
+    lead = b;
+  }
   char buf[320];
   std::snprintf(buf, sizeof buf,
                 "[batch] %" PRId64 " predictions within %.1f m (first confirmation, %" PRId64
                 " Self excluded): incorrect %s, unseen %s (location reading); hidden recall %.3f (%" PRId64
-                "/%" PRId64 "), lead time median %.2f s\n",
+                "/%" PRId64 "), lead time median %s\n",
                 t.in_range_paper(), def.max_range, t.self(),
                 pct(t.overall_pct_paper(PredClass::Incorrect)).c_str(),
                 pct(t.overall_pct_paper(PredClass::Unseen)).c_str(), r.recall().value_or(0.0), r.recalled,
-                r.eligible, quantile(r.lead_times, 0.5).value_or(0.0));
+                r.eligible, lead.c_str());
   log << buf << "[batch] result_hash " << a.result_hash << "\n";
 }
 

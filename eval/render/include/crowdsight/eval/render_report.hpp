@@ -33,9 +33,16 @@ struct ReportDef {
   PlotDef plots;
 };
 
+/// Throws sim::InputError (exit 2 in the CLI) naming the file unless DIR holds what a report is drawn from,
+/// written by this version: summary.json (valid JSON with `seeds` and `paper_table`), scatter.csv,
+/// cost_bins.csv, navigation_paths.csv when summary.json has `navigation`, and manifest.json (when present)
+/// of this seed-file format. Nothing is written. `crowdsight report` calls it before drawing anything.
+void check_report_inputs(const std::string& dir);
+
 /// Write DIR/plots/*.png, DIR/frames_sample/*.png and DIR/report.html (one file, images embedded
 /// as base64 data URIs). Returns the path of report.html. Sample frames are skipped with a note in
-/// the report when the scenario file cannot be found.
+/// the report when the scenario file cannot be found. Draws what it finds (older summaries too); call
+/// check_report_inputs first to refuse an incomplete or older directory.
 std::string write_report(const std::string& dir, const ReportDef& def = {});
 
 /// Paper Table 1 (reaction-based simulator, 80 setups): percentages per 0.5 m band from 0 to 3 m,
