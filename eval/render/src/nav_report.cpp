@@ -34,6 +34,8 @@ const MetricRow kRows[] = {{"success_rate", "success", 3},
                            {"collision_rate", "collision", 3},
                            {"collision_rate_person", "collision (person)", 3},
                            {"collision_rate_obstacle", "collision (obstacle)", 3},
+                           {"timeout_rate", "timeout", 3},
+                           {"overlap_rate", "overlap with a person (any speed)", 3},
                            {"time_to_goal_s", "time to goal (s)", 2},
                            {"path_length_m", "path length (m)", 2},
                            {"min_person_distance_m", "min distance to a person (m)", 3},
@@ -183,7 +185,14 @@ std::string navigation_html(const fs::path& dir, const data::Json& s, const sim:
       {"paired_predictor_minus_memory", "predictor &minus; memory (paired)"}};
   for (const auto& [key, heading] : kPaired) h << "<th>" << heading << "</th>";
   h << "</tr></thead><tbody>\n";
+  // A cell over fewer seeds than the run's says how many (as navigation.md does).
+  const data::Json* first = nav->get(kVariants[0]);
+  const std::optional<double> seeds = first ? first->number("episodes") : std::nullopt;
+  const auto fewer = [&](std::optional<double> n) {
+    return n && seeds && *n < *seeds ? " (n = " + draw::fmt(*n, 0) + ")" : std::string();
+  };
   for (const auto& r : kRows) {
+    if (first && !first->number(r.key) && !first->get(r.key)) continue;  // a summary without this metric
     h << "<tr><td>" << r.label << "</td>";
     for (const char* v : kVariants) {
       const data::Json* j = nav->get(v);
@@ -192,8 +201,9 @@ std::string navigation_html(const fs::path& dir, const data::Json& s, const sim:
         continue;
       }
       const auto [lo, hi] = ci(*j, r.key);
+      const data::Json* ns = j->get("n");
       h << "<td>" << fmt_opt(j->number(r.key), r.decimals) << " [" << fmt_opt(lo, r.decimals) << ", "
-        << fmt_opt(hi, r.decimals) << "]</td>";
+        << fmt_opt(hi, r.decimals) << "]" << fewer(ns ? ns->number(r.key) : std::nullopt) << "</td>";
     }
     for (const auto& [key, heading] : kPaired) {
       const data::Json* paired = nav->get(key);  // a summary.json from before the oracle pair: none
@@ -205,7 +215,7 @@ std::string navigation_html(const fs::path& dir, const data::Json& s, const sim:
           << (ok ? draw::fmt(c->arr[0].n, r.decimals) : "&ndash;") << ", "
           << (ok && c->arr[1].type == data::Json::Type::Number ? draw::fmt(c->arr[1].n, r.decimals)
                                                                : "&ndash;")
-          << "]</td>";
+          << "]" << fewer(p->number("n")) << "</td>";
       } else {
         h << "<td>&ndash;</td>";
       }

@@ -362,13 +362,15 @@ nlohmann::ordered_json navigation_object(const NavResults& r) {
   Json o = Json::object();
   for (int v = 0; v < kNavVariantCount; ++v) {
     const auto& eps = r.episodes[static_cast<std::size_t>(v)];
-    Json x{{"episodes", eps.size()}}, ci = Json::object();
+    Json x{{"episodes", eps.size()}}, ci = Json::object(), n = Json::object();
     for (const auto& md : kMetrics) {
       const NavEstimate e = bootstrap_mean(column(eps, md));
       x[md.name] = num(e.mean);
       ci[md.name] = Json::array({num(e.lo), num(e.hi)});
+      n[md.name] = e.n;
     }
     x["ci95"] = std::move(ci);
+    x["n"] = std::move(n);  // seeds with a value (successful ones for time and path)
     o[std::string(kNavVariantNames[static_cast<std::size_t>(v)])] = std::move(x);
   }
   for (const auto& pd : kPaired) {
