@@ -63,7 +63,9 @@ void Figure::frame(const Axes& a, const std::string& xlabel, const std::string& 
                    const std::vector<std::string>& xtick_labels, const std::string& panel_title) {
   const int xd = xticks.size() > 1 ? tick_decimals(xticks[1] - xticks[0]) : 1;
   const int yd = yticks.size() > 1 ? tick_decimals(yticks[1] - yticks[0]) : 1;
+  const double ylo = std::min(a.y0, a.y1), yhi = std::max(a.y0, a.y1), yeps = 1e-9 * (yhi - ylo);
   for (std::size_t i = 0; i < yticks.size(); ++i) {
+    if (yticks[i] < ylo - yeps || yticks[i] > yhi + yeps) continue;  // a nice tick beyond the axis
     const auto p = a.px(a.x0, yticks[i]);
     draw::line(img_, {double(a.area.x), p.y}, {double(a.area.br().x), p.y}, kGrid, 1);
     draw::line(img_, {a.area.x - 8.0, p.y}, {double(a.area.x), p.y}, kInk, 1);

@@ -80,7 +80,9 @@ void plot_scatter(const fs::path& dir, const PlotDef& def, std::vector<std::stri
     ++total;
   }
   Figure f(def.width, def.height, "Prediction error vs cost",
-           std::to_string(total) + " predictions at first confirmation, within 3 m of the robot" +
+           std::to_string(total) +
+               " predictions at first confirmation, within 3 m of the robot; classes in the strict reading, "
+               "Self its own class" +
                (above ? "; " + std::to_string(above) + " with error > " + draw::fmt(ymax, 1) +
                             " m drawn at the top"
                       : std::string()));
@@ -140,9 +142,10 @@ void plot_cost_bins(const fs::path& dir, const PlotDef& def, std::vector<std::st
     bins[csv.str(r, ck)].push_back({*lo, hi, *e, static_cast<long>(csv.num(r, cn).value_or(0))});
     ymax = std::max(ymax, *e);
   }
-  Figure f(
-      def.width, def.height, "Mean prediction error per cost bin",
-      "mean distance from a prediction to the nearest entity, per class; bars labelled with their count");
+  Figure f(def.width, def.height, "Mean prediction error per cost bin",
+           "mean distance from a prediction to the nearest entity, per class (strict reading, Self its own "
+           "class); "
+           "bars labelled with their count");
   const auto yt = plot::nice_ticks(0, std::max(0.1, ymax * 1.15), 6);
   const Axes a =
       f.axes(cv::Rect(20, f.top(), def.width - 40, def.height - f.top() - 10), 0.0, 1.0, 0.0, yt.back());
@@ -185,12 +188,18 @@ void plot_bands(const fs::path& dir, const data::Json& s, const PlotDef& def, st
     paper_layout =
         std::fabs(bands->arr[b].number("min_m").value_or(-1) - paper_table1()[b].min_m) < 1e-6 &&
         std::fabs(bands->arr[b].number("max_m").value_or(-1) - (paper_table1()[b].min_m + 0.5)) < 1e-6;
+  // Which reading the bars are: the paper table's (Self excluded, location) unless the summary predates it.
+  const std::string reading =
+      s.get("paper_table")
+          ? "first confirmation, Self excluded, location reading; " +
+                (s.number("seeds") ? draw::fmt(*s.number("seeds"), 0) : std::string("?")) + " seeds"
+          : "first confirmation, strict reading, Self included";
   Figure f(def.width, def.height,
            paper_layout ? "Predictions by distance from the robot: ours beside the paper's Table 1"
                         : "Predictions by distance from the robot",
-           paper_layout
-               ? "share of each class per 0.5 m band (each bar sums to 100 %); paper bars are lighter"
-               : "share of each class per distance band (each bar sums to 100 %)");
+           paper_layout ? "share of each class per 0.5 m band (each bar sums to 100 %; " + reading +
+                              "); paper bars are lighter"
+                        : "share of each class per distance band (each bar sums to 100 %; " + reading + ")");
   const std::size_t nb = paper_layout ? paper_table1().size() : bands->arr.size();
   const Axes a = f.axes(cv::Rect(20, f.top(), def.width - 360, def.height - f.top() - 10), -0.5,
                         static_cast<double>(nb) - 0.5, 0.0, 100.0);
@@ -421,8 +430,19 @@ std::vector<std::string> write_batch_plots(const std::string& dir_s, const PlotD
   if (!any) throw std::runtime_error(dir_s + ": no batch outputs (summary.json, scatter.csv, cost_bins.csv)");
   fs::create_directories(dir / "plots");
   std::vector<std::string> out;
-  if (fs::exists(dir / "scatter.csv")) plot_scatter(dir, def, out);
-  if (fs::exists(dir / "cost_bins.csv")) plot_cost_bins(dir, def, out);
+  // A plot whose input is gone is removed, not left from an earlier run for the report to embed.
+  const auto drop = [&](const char* png) {
+    std::error_code ec;
+    fs::remove(dir / "plots" / png, ec);
+  };
+  if (fs::exists(dir / "scatter.csv"))
+    plot_scatter(dir, def, out);
+  else
+    drop("scatter.png");
+  if (fs::exists(dir / "cost_bins.csv"))
+    plot_cost_bins(dir, def, out);
+  else
+    drop("cost_bins.png");
   if (fs::exists(dir / "summary.json")) {
     const auto s = data::read_json((dir / "summary.json").string());
     plot_bands(dir, s, def, out);
