@@ -376,6 +376,7 @@ std::string write_report(const std::string& dir_s, const ReportDef& def) {
     if (!def.scenario_path.empty()) candidates.push_back(def.scenario_path);
     if (!scenario_field.empty()) {
       candidates.push_back(scenario_field);
+      if (run && !run->string("scenario_absolute").empty()) candidates.push_back(run->string("scenario_absolute"));
       candidates.push_back(dir / scenario_field);
       candidates.push_back(dir.parent_path() / scenario_field);
     }

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 
 namespace crowdsight::eval {
 
@@ -289,11 +290,17 @@ std::string summary_json(const Aggregate& a, const RunInfo& info) {
   s["config_hash"] = info.config_hash;
   s["result_hash"] = a.result_hash;
   if (info.navigation) s["navigation"] = navigation_object(*info.navigation);  // issue 12
-  s["run"] = Json{{"wall_time_s", num(info.wall_s, 3)},
-                  {"jobs", info.jobs},
-                  {"seeds_run", num(info.seeds_run)},
-                  {"seeds_reused", num(info.seeds_reused)},
-                  {"command", info.command_line}};
+  s["run"] = Json{
+      {"wall_time_s", num(info.wall_s, 3)},
+      {"jobs", info.jobs},
+      {"seeds_run", num(info.seeds_run)},
+      {"seeds_reused", num(info.seeds_reused)},
+      {"command", info.command_line},
+      // Where `scenario` (as given, relative to the working directory then) was: so that
+      // `crowdsight report` finds it from anywhere.
+      {"scenario_absolute", info.scenario_path.empty()
+                                ? std::string()
+                                : std::filesystem::absolute(info.scenario_path).lexically_normal().string()}};
   // Paths and command lines are bytes from the user: invalid UTF-8 is replaced rather than thrown.
   return s.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
 }
