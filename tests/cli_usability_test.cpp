@@ -320,6 +320,15 @@ TEST(CliUsability, ReportRefusesADamagedOrOlderBatch) {
   write(b / "manifest.json", manifest);
   r = cli("report " + b.string() + " --no-frames");
   EXPECT_EQ(r.exit_code, 0) << r.out;
+  // With no prediction of a hidden entity to show, the sample frames' caption says their moment is arbitrary.
+  const std::string predictions = crowdsight::test::read(b / "predictions.csv");
+  write(b / "predictions.csv", predictions.substr(0, predictions.find('\n') + 1));
+  r = cli("report " + b.string());
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  const std::string sampled = crowdsight::test::read(b / "report.html");
+  EXPECT_THAT(sampled,
+              HasSubstr("(an arbitrary moment: predictions.csv has no prediction of a hidden entity"));
+  EXPECT_THAT(sampled, Not(HasSubstr("the first prediction of a hidden entity in the batch")));
 }
 
 // Ctrl-C during a run: exit status 130, a message, and none of the CSVs it was writing, neither whole

@@ -70,6 +70,7 @@ struct Sample {
   std::vector<double> times;
   std::string overview;  // t = 0, whole world
   std::string note;
+  bool chosen = false;  // t is the first prediction of a hidden entity (else an arbitrary moment)
 };
 
 /// The first unseen-class prediction of the batch far enough from the episode's ends, or nullopt.
@@ -399,7 +400,7 @@ std::string write_report(const std::string& dir_s, const ReportDef& def) {
         moment ? moment->first : static_cast<std::uint64_t>(s.number("first_seed").value_or(0));
     const double t = moment ? moment->second : std::min(scenario->duration / 2, 10.0);
     sample = render_sample(*experiment, seed, t, def);
-    if (!moment) sample.note = "No unseen-class prediction in predictions.csv; showing an arbitrary moment.";
+    sample.chosen = moment.has_value();
   } else if (def.sample_frames) {
     sample.note = "Scenario file not found (" +
                   (scenario_field.empty() ? std::string("no scenario in summary.json") : scenario_field) +
@@ -503,8 +504,10 @@ std::string write_report(const std::string& dir_s, const ReportDef& def) {
   h << "<h2>Sample frames: t &minus; &delta;t, t, t + &delta;t</h2>\n";
   if (!sample.pngs.empty()) {
     h << "<p>Seed " << sample.seed << ", t = " << draw::fmt(sample.t, 2)
-      << " s (the first prediction of a hidden "
-      << "entity in the batch), &delta;t = " << draw::fmt(def.sample_dt_s, 2)
+      << (sample.chosen ? " s (the first prediction of a hidden entity in the batch)"
+                        : " s (an arbitrary moment: predictions.csv has no prediction of a hidden entity far "
+                          "enough from the episode's ends)")
+      << ", &delta;t = " << draw::fmt(def.sample_dt_s, 2)
       << " s. Ellipses are the 1&sigma; and "
       << "2&sigma; regions of the fused predictions, coloured by cost; solid = front estimate, dashed = "
          "side.</p>\n";

@@ -463,7 +463,7 @@ void FrameRenderer::Impl::draw_panel(cv::Mat& canvas, int x0, const sim::Frame& 
       {"LiDAR return", 8},
       {"front estimate 1/2 sigma", 9},
       {"side estimate 1/2 sigma", 10},
-      {"raw estimate +kept xcleared", 11},
+      {"estimates: + kept, x cleared", 11},
   };
   if (def.show_costmap) items.push_back({"costmap (cost x Gaussian)", 12});
   const int col_w = w / 2;
