@@ -12,6 +12,9 @@ void VisibleSpace::build(const Scan& scan, const Pose2& robot, std::span<const T
              std::isfinite(scan.angle_min) && std::isfinite(scan.range_max) && scan.range_max > 0.0;
   full_circle_ = rays_ok_ && std::fabs(scan.angle_increment) * static_cast<double>(scan.ranges.size()) >
                                  2.0 * std::numbers::pi - 1.5 * std::fabs(scan.angle_increment);
+  // The bearing is known modulo a turn: nearest_ray takes the index nearest the scan's middle ray.
+  turn_rays_ = rays_ok_ ? 2.0 * std::numbers::pi / std::fabs(scan.angle_increment) : 0.0;
+  mid_ray_ = rays_ok_ ? 0.5 * static_cast<double>(scan.ranges.size() - 1) : 0.0;
   robot_ = robot;
   tracks_ = tracks;
   points_.clear();
@@ -23,11 +26,9 @@ std::optional<long> VisibleSpace::nearest_ray(const Eigen::Vector2d& d) const {
   double centre = (std::atan2(d.y(), d.x()) - robot_.yaw - scan_->angle_min) / scan_->angle_increment;
   // A degenerate scan (a tiny increment, a huge yaw) must not overflow the ray index arithmetic.
   if (!std::isfinite(centre) || std::fabs(centre) > 1e15) return std::nullopt;
-  // The bearing is known modulo a turn: take the index nearest the scan's middle ray, so that a scan
-  // narrower than 360 deg finds its rays whatever the yaw (a full circle wraps in ray_at anyway).
-  const double turn = 2.0 * std::numbers::pi / std::fabs(scan_->angle_increment);
-  const double mid = 0.5 * static_cast<double>(scan_->ranges.size() - 1);
-  centre -= std::floor((centre - mid) / turn + 0.5) * turn;
+  // The turn nearest the middle ray, so that a scan narrower than 360 deg finds its rays whatever the yaw
+  // (a full circle wraps in ray_at anyway).
+  centre -= std::floor((centre - mid_ray_) / turn_rays_ + 0.5) * turn_rays_;
   if (!std::isfinite(centre) || std::fabs(centre) > 1e15) return std::nullopt;
   return std::lround(centre);
 }

@@ -150,7 +150,7 @@ int main(int argc, char** argv) {
       }
       // The predictor's costmap as the batch draws it, and the same without its Incorrect obstacles.
       const cp::CostmapDef style = ce::styled_window(grid.window(), ex.costmap);
-      const auto& all = style.include_unconfirmed ? predictor.candidates() : predictor.predictions();
+      const auto& all = predictor.candidates();  // rasterize skips unconfirmed ones unless style asks
       cp::rasterize_into(all, style, drawn);
       grid.accumulate(drawn.cells, own_full);
       right.clear();

@@ -305,7 +305,7 @@ NavEpisodeResult run_nav_episode(const Experiment& ex, std::uint64_t seed, NavVa
     if (variant == NavVariant::Predictor) {
       preds = &pred.update(f.time, f.robot, f.tracks, f.lidar.scan);
       const predictor::CostmapDef ld = layer_def_at(ex.costmap, f.robot);
-      layer = predictor::rasterize(ld.include_unconfirmed ? pred.candidates() : *preds, ld);
+      layer = predictor::rasterize(pred.candidates(), ld);  // rasterize skips unconfirmed unless ld asks
       lp = &layer;
     } else if (variant == NavVariant::Oracle) {
       layer = oracle_layer(f, obstacles, layer_def_at(ex.costmap, f.robot));

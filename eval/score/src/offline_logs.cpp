@@ -1,5 +1,6 @@
 #include <crowdsight/eval/offline_logs.hpp>
 #include <crowdsight/predictor/predictor.hpp>
+#include <crowdsight/predictor/sector_clearing.hpp>
 #include <crowdsight/sim/atomic_file.hpp>
 #include <crowdsight/sim/csv.hpp>
 #include <crowdsight/sim/dataset.hpp>
@@ -13,7 +14,6 @@
 #include <fstream>
 #include <limits>
 #include <map>
-#include <numbers>
 #include <sstream>
 
 namespace crowdsight::eval {
@@ -123,18 +123,6 @@ std::vector<RawScan> read_scans(const std::string& path, double& file_max) {
     s.robot = {num("robot_x"), num("robot_y"), num("robot_yaw")};
     s.angle_min = num("angle_min");
     s.angle_increment = num("angle_increment");
-    // The predictor rejects such scans (predictor/README.md, input validation): every frame would lose its
-    // clearing and so all its estimates. Almost always a unit mistake, so refuse the file.
-    const double span = std::fabs(s.angle_increment) * static_cast<double>(ray_cols.size());
-    if (s.angle_increment == 0.0 || span > 2.0 * std::numbers::pi + 1e-6) {
-      char buf[200];
-      std::snprintf(buf, sizeof buf,
-                    "%zu rays x %g rad span %.4g rad, more than a full turn (2 pi): angle_increment is in "
-                    "radians per ray",
-                    ray_cols.size(), s.angle_increment, span);
-      throw sim::InputError(sim::Diagnostic{path, lineno, "angle_increment",
-                                            s.angle_increment == 0.0 ? std::string("must not be 0") : buf});
-    }
     if (has_max) {
       s.range_max = num("range_max");
       if (!(s.range_max > 0))
@@ -203,6 +191,18 @@ std::vector<OfflineFrame> read_offline_logs(const std::string& tracks_csv, const
     for (double v : raw[i].ranges)  // invalid stays NaN: the predictor leaves it out of its sector's mean
       f.scan.ranges.push_back(std::isnan(v) ? std::numeric_limits<float>::quiet_NaN()
                                             : static_cast<float>(v < rmax ? v : rmax));
+    // The predictor would reject the scan (predictor::check_scan), and with it every estimate of the frame:
+    // almost always a unit mistake (degrees per ray), so refuse the file.
+    if (predictor::check_scan(f.scan) == predictor::ScanStatus::BadGeometry) {
+      const double inc = f.scan.angle_increment;
+      char buf[200];
+      std::snprintf(buf, sizeof buf,
+                    "%zu rays x %g rad span %.4g rad, more than a full turn (2 pi): angle_increment is in "
+                    "radians per ray",
+                    f.scan.ranges.size(), inc, std::fabs(inc) * static_cast<double>(f.scan.ranges.size()));
+      throw sim::InputError(sim::Diagnostic{scans_csv, raw[i].line, "angle_increment",
+                                            inc == 0.0 ? std::string("must not be 0") : buf});
+    }
   }
   constexpr double kTol = 1e-6;
   for (const auto& tr : tracks) {  // tracks are in id order, so each frame's tracks end up sorted by id

@@ -45,6 +45,8 @@ class VisibleSpace {
   const Scan* scan_ = nullptr;
   bool rays_ok_ = false;
   bool full_circle_ = false;  // the rays span the whole circle (index arithmetic wraps)
+  double turn_rays_ = 0.0;    // rays per full turn, 2 pi / |angle_increment|
+  double mid_ray_ = 0.0;      // index of the scan's middle ray, (n - 1) / 2
   Pose2 robot_;
   std::span<const Track> tracks_;
   std::vector<Eigen::Vector2d> points_;
