@@ -1,5 +1,5 @@
 // Navigation metrics (eval/README.md "Navigation", issue 12), each against hand-computed values on tiny
-// trajectories, the percentile bootstrap and the paired differences of the aggregates.
+// trajectories, the percentile bootstrap, the Wilson intervals of the rates and the paired differences.
 #include <crowdsight/eval/nav_metrics.hpp>
 #include <crowdsight/eval/navigation.hpp>
 
@@ -203,13 +203,54 @@ TEST(NavMetrics, PairedOracleMinusLidarOnlyIsPerSeedWithItsOwnBootstrapStream) {
       << md;
   // Timeouts: neither goal nor collision (none here); overlap: a person's disc overlapping the robot's at any
   // speed (no person distances here, so none).
-  EXPECT_NE(md.find("| timeout | 0.000 [0.000, 0.000] |"), std::string::npos) << md;
-  EXPECT_NE(md.find("| overlap with a person (any speed) | 0.000 [0.000, 0.000] |"), std::string::npos) << md;
+  // Rates carry Wilson intervals: 0 of 3 is [0, z²/3 / (1 + z²/3)] = [0, 0.5615], not [0, 0]; lidar_only's
+  // collisions, 2 of 3, are [0.2077, 0.9385].
+  EXPECT_NE(md.find("| timeout | 0.000 [0.000, 0.561] |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| overlap with a person (any speed) | 0.000 [0.000, 0.561] |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| collision | 0.667 [0.208, 0.939] |"), std::string::npos) << md;
   EXPECT_NE(md.find("| collision |"), std::string::npos);
   EXPECT_NE(md.find("| -0.333 [-1.000, 0.000] | -0.333 [-1.000, 0.000] | 0.333 [0.000, 1.000] |\n| collision "
                     "(person)"),
             std::string::npos)
       << md;
+}
+
+TEST(NavMetrics, RatesHaveWilsonScoreIntervals) {
+  // Hand-computed with z = 1.959963984540054: p = k/n, centre = (p + z²/2n) / (1 + z²/n), half-width =
+  // z sqrt(p(1 − p)/n + z²/4n²) / (1 + z²/n).
+  auto outcomes = [](int k, int n) {
+    std::vector<std::optional<double>> v;
+    for (int i = 0; i < n; ++i) v.push_back(i < k ? 1.0 : 0.0);
+    return v;
+  };
+  const NavEstimate none = wilson_rate(outcomes(0, 80));  // no event in 80 seeds: not [0, 0]
+  EXPECT_EQ(*none.mean, 0.0);
+  EXPECT_EQ(*none.lo, 0.0);  // exactly 0 (the formula gives 0 up to rounding)
+  EXPECT_NEAR(*none.hi, 0.0458181, 1e-6);
+  const NavEstimate half = wilson_rate(outcomes(5, 10));
+  EXPECT_DOUBLE_EQ(*half.mean, 0.5);
+  EXPECT_NEAR(*half.lo, 0.236593, 1e-6);
+  EXPECT_NEAR(*half.hi, 0.763407, 1e-6);
+  const NavEstimate all = wilson_rate(outcomes(3, 3));  // every seed: exactly 1 above, mirror of 0 of 3
+  EXPECT_EQ(*all.hi, 1.0);
+  EXPECT_NEAR(*all.lo, 1.0 - 0.561497, 1e-6);
+  const NavEstimate one = wilson_rate(outcomes(1, 1));  // one seed is enough for a (wide) interval
+  EXPECT_NEAR(*one.lo, 0.206549, 1e-6);
+  EXPECT_EQ(*one.hi, 1.0);
+  // Absent outcomes are not episodes: 1 of {1, –, 0, 0} is 1 of 3.
+  const NavEstimate gaps = wilson_rate(std::vector<std::optional<double>>{1.0, std::nullopt, 0.0, 0.0});
+  EXPECT_EQ(gaps.n, 3);
+  EXPECT_NEAR(*gaps.mean, 1.0 / 3.0, 1e-12);
+  EXPECT_NEAR(*gaps.lo, 0.0614919, 1e-6);
+  EXPECT_NEAR(*gaps.hi, 0.792340, 1e-6);
+  EXPECT_FALSE(wilson_rate(std::vector<std::optional<double>>{std::nullopt}).mean.has_value());
+  // Interval contains the rate and widens as n shrinks at the same rate (property).
+  for (int n = 2; n <= 64; n *= 2) {
+    const NavEstimate a = wilson_rate(outcomes(n / 2, n)), b = wilson_rate(outcomes(n, 2 * n));
+    EXPECT_LT(*a.lo, 0.5);
+    EXPECT_GT(*a.hi, 0.5);
+    EXPECT_GT(*a.hi - *a.lo, *b.hi - *b.lo) << n;
+  }
 }
 
 TEST(NavMetrics, TimeoutAndOverlapRates) {
@@ -233,4 +274,7 @@ TEST(NavMetrics, TimeoutAndOverlapRates) {
   EXPECT_NEAR(j.at("lidar_only").at("overlap_rate").get<double>(), 1.0 / 3.0, 1e-6);
   EXPECT_NEAR(j.at("lidar_only").at("success_rate").get<double>(), 1.0 / 3.0, 1e-6);
   EXPECT_NEAR(j.at("lidar_only").at("collision_rate").get<double>(), 1.0 / 3.0, 1e-6);
+  // summary.json's interval of a rate is its Wilson interval (1 of 3), not a bootstrap one.
+  EXPECT_NEAR(j.at("lidar_only").at("ci95").at("timeout_rate").at(0).get<double>(), 0.0614919, 1e-6);
+  EXPECT_NEAR(j.at("lidar_only").at("ci95").at("timeout_rate").at(1).get<double>(), 0.792340, 1e-6);
 }

@@ -71,7 +71,7 @@ std::string bars(const fs::path& dir, const data::Json& nav) {
                               {"surprises_per_run", "surprises per run", 2},
                               {"time_to_goal_s", "time to goal (s)", 1}};
   const int W = 1600, H = 520;
-  plot::Figure f(W, H, "Navigation: mean per variant with 95 % bootstrap CIs over seeds",
+  plot::Figure f(W, H, "Navigation: mean per variant with 95 % CIs (rates: Wilson; others: bootstrap over seeds)",
                  "grey lidar_only, blue predictor, green oracle, orange memory");
   const int pw = (W - 40) / 4;
   for (int k = 0; k < 4; ++k) {
@@ -175,7 +175,8 @@ std::string navigation_html(const fs::path& dir, const data::Json& s, const sim:
   if (!nav || !nav->is_object()) return "";
   std::ostringstream h;
   h << "<h2>Navigation: does it help a robot navigate?</h2>\n<p>Closed loop, every variant on the same seeds "
-       "(eval/README.md, Navigation). Mean [95 % percentile-bootstrap CI over seeds].</p>\n";
+       "(eval/README.md, Navigation). Mean [95 % CI: Wilson score interval for the rates, percentile "
+       "bootstrap over seeds for the other means and for every paired difference].</p>\n";
   h << "<table class=\"abl\"><thead><tr><th>metric</th>";
   for (const char* v : kVariants) h << "<th>" << v << "</th>";
   const std::pair<const char*, const char*> kPaired[] = {

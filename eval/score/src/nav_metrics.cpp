@@ -94,4 +94,20 @@ NavEstimate bootstrap_mean(std::span<const std::optional<double>> v, int resampl
   return e;
 }
 
+NavEstimate wilson_rate(std::span<const std::optional<double>> outcomes) {
+  NavEstimate e;
+  std::int64_t k = 0;
+  for (const auto& x : outcomes)
+    if (x) k += *x != 0.0 ? 1 : 0, ++e.n;
+  if (e.n == 0) return e;
+  constexpr double z = 1.959963984540054;  // the 0.975 quantile of the standard normal
+  const double n = static_cast<double>(e.n), p = static_cast<double>(k) / n, z2n = z * z / n;
+  const double centre = (p + z2n / 2.0) / (1.0 + z2n);
+  const double half = z * std::sqrt(p * (1.0 - p) / n + z2n / (4.0 * n)) / (1.0 + z2n);
+  e.mean = p;
+  e.lo = k == 0 ? 0.0 : std::max(0.0, centre - half);
+  e.hi = k == e.n ? 1.0 : std::min(1.0, centre + half);
+  return e;
+}
+
 }  // namespace crowdsight::eval

@@ -89,22 +89,25 @@ struct MetricDef {
   const char* name;
   const char* label;
   std::optional<double> (*get)(const EpisodeMetrics&);
+  bool rate = false;  ///< a 0/1 outcome per episode: Wilson interval, not the bootstrap (eval/README.md)
 };
 const MetricDef kMetrics[] = {
     {"success_rate", "success",
-     [](const EpisodeMetrics& m) -> std::optional<double> { return m.success ? 1.0 : 0.0; }},
+     [](const EpisodeMetrics& m) -> std::optional<double> { return m.success ? 1.0 : 0.0; }, true},
     {"collision_rate", "collision",
-     [](const EpisodeMetrics& m) -> std::optional<double> { return m.collision ? 1.0 : 0.0; }},
+     [](const EpisodeMetrics& m) -> std::optional<double> { return m.collision ? 1.0 : 0.0; }, true},
     {"collision_rate_person", "collision (person)",
-     [](const EpisodeMetrics& m) -> std::optional<double> { return m.collision_person ? 1.0 : 0.0; }},
+     [](const EpisodeMetrics& m) -> std::optional<double> { return m.collision_person ? 1.0 : 0.0; }, true},
     {"collision_rate_obstacle", "collision (obstacle)",
-     [](const EpisodeMetrics& m) -> std::optional<double> { return m.collision_obstacle ? 1.0 : 0.0; }},
+     [](const EpisodeMetrics& m) -> std::optional<double> { return m.collision_obstacle ? 1.0 : 0.0; }, true},
     {"timeout_rate", "timeout",
-     [](const EpisodeMetrics& m) -> std::optional<double> { return !m.success && !m.collision ? 1.0 : 0.0; }},
+     [](const EpisodeMetrics& m) -> std::optional<double> { return !m.success && !m.collision ? 1.0 : 0.0; },
+     true},
     {"overlap_rate", "overlap with a person (any speed)",
      [](const EpisodeMetrics& m) -> std::optional<double> {
        return m.min_person_distance_m && *m.min_person_distance_m < 0.0 ? 1.0 : 0.0;
-     }},
+     },
+     true},
     {"time_to_goal_s", "time to goal (s)", [](const EpisodeMetrics& m) { return m.time_to_goal_s; }},
     {"path_length_m", "path length (m)",
      [](const EpisodeMetrics& m) -> std::optional<double> {
@@ -125,6 +128,12 @@ std::vector<std::optional<double>> column(const std::vector<NavEpisodeResult>& e
   std::vector<std::optional<double>> v;
   for (const auto& e : eps) v.push_back(md.get(e.metrics));
   return v;
+}
+
+/// A variant's aggregate of one metric: a rate with its Wilson interval, any other mean with the bootstrap.
+NavEstimate aggregate(const std::vector<NavEpisodeResult>& eps, const MetricDef& md) {
+  const auto v = column(eps, md);
+  return md.rate ? wilson_rate(v) : bootstrap_mean(v);
 }
 
 /// The paired differences reported (eval/README.md, Navigation): variant − base, per seed.
@@ -364,7 +373,7 @@ nlohmann::ordered_json navigation_object(const NavResults& r) {
     const auto& eps = r.episodes[static_cast<std::size_t>(v)];
     Json x{{"episodes", eps.size()}}, ci = Json::object(), n = Json::object();
     for (const auto& md : kMetrics) {
-      const NavEstimate e = bootstrap_mean(column(eps, md));
+      const NavEstimate e = aggregate(eps, md);
       x[md.name] = num(e.mean);
       ci[md.name] = Json::array({num(e.lo), num(e.hi)});
       n[md.name] = e.n;
@@ -470,7 +479,8 @@ std::string navigation_markdown(const NavResults& r, const std::string& name) {
   s += std::to_string(r.seeds.size()) + " seeds";
   if (!r.seeds.empty())
     s += " (" + std::to_string(r.seeds.front()) + "–" + std::to_string(r.seeds.back()) + ")";
-  s += ", every variant on the same seeds. Mean [95 % percentile-bootstrap CI over seeds]; time to goal and "
+  s += ", every variant on the same seeds. Mean [95 % CI: Wilson for the rates, percentile bootstrap over "
+       "seeds otherwise and for the paired differences]; time to goal and "
        "path length over successful episodes, paired differences over the seeds where both have a value; (n "
        "= K) "
        "when a cell has fewer seeds (eval/README.md, Navigation).\n\n| metric |";
@@ -489,7 +499,7 @@ std::string navigation_markdown(const NavResults& r, const std::string& name) {
   for (const auto& md : kMetrics) {
     s += "| " + std::string(md.label) + " |";
     for (int v = 0; v < kNavVariantCount; ++v)
-      s += " " + cell(bootstrap_mean(column(r.episodes[static_cast<std::size_t>(v)], md))) + " |";
+      s += " " + cell(aggregate(r.episodes[static_cast<std::size_t>(v)], md)) + " |";
     for (const auto& pd : kPaired) s += " " + cell(bootstrap_mean(paired(r, md, pd))) + " |";
     s += "\n";
   }

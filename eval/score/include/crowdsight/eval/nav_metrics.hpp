@@ -81,7 +81,7 @@ double quantile_sorted(std::span<const double> sorted, double p);
 
 struct NavEstimate {
   std::optional<double> mean;    ///< none: no value in any seed
-  std::optional<double> lo, hi;  ///< 95 % percentile-bootstrap CI
+  std::optional<double> lo, hi;  ///< 95 % CI (percentile bootstrap, or Wilson for a rate)
   std::int64_t n = 0;            ///< seeds with a value
 };
 
@@ -90,5 +90,10 @@ struct NavEstimate {
 /// present values give the mean without an interval.
 NavEstimate bootstrap_mean(std::span<const std::optional<double>> values,
                            int resamples = kNavBootstrapResamples, std::uint64_t seed = kNavBootstrapSeed);
+
+/// A rate: the share of the present outcomes (each 0 or 1; nonzero counts as 1) and its 95 % Wilson score
+/// interval (eval/README.md, Navigation: exact 0 below when no outcome is 1, exact 1 above when all are).
+/// One present outcome is enough for an interval; none gives no mean.
+NavEstimate wilson_rate(std::span<const std::optional<double>> outcomes);
 
 }  // namespace crowdsight::eval
