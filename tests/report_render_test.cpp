@@ -216,6 +216,77 @@ TEST(ReportRender, SameInputSamePixels) {
             without.at(static_cast<int>(far[0]), static_cast<int>(far[1])));
 }
 
+TEST(ReportRender, NavOverlayIsDrawnIntoTheMapAndExplainedInTheLegend) {
+  Hand h;
+  h.scenario.robot.has_goal = true;
+  h.scenario.robot.goal = {-3.5, 3.5};
+  h.scenario.robot.goal_tolerance = 0.3;
+  cs::eval::NavOverlay nav;
+  nav.path = {{-4.5, -3.6}, {-3.5, -3.6}};
+  for (double x : {3.5, 4.0, 4.5}) {
+    cs::predictor::Pose2 p;
+    p.x = x, p.y = -3.6;
+    nav.rollout.push_back(p);
+  }
+  cs::predictor::Costmap layer;
+  layer.def.resolution = 0.1;
+  layer.def.width = layer.def.height = 5;
+  layer.def.origin_x = -4.5;
+  layer.def.origin_y = 3.0;
+  layer.cells.assign(25, cs::predictor::kCostFree);
+  layer.cells[2 * 5 + 2] = 254;  // the cell centred on (-4.25, 3.25)
+  nav.layer = layer;
+  const auto f = h.frame(3);
+  const auto preds = h.predictions(f.time);
+  cs::eval::FrameRenderer a(h.scenario, h.obstacles), b(h.scenario, h.obstacles);
+  const auto with = a.render(f, preds, nullptr, &nav), without = b.render(f, preds);
+  const cs::eval::Palette pal;
+  auto at = [&](const cs::eval::Image& img, double x, double y) {
+    const auto q = a.to_pixel(x, y);
+    return img.at(static_cast<int>(std::lround(q[0])), static_cast<int>(std::lround(q[1])));
+  };
+  // All four places are bare floor beyond the LiDAR's reach without the overlay.
+  for (const auto& [x, y] : {std::pair{-3.2, 3.5}, {-3.8, -3.6}, {3.8, -3.6}, {-4.25, 3.25}})
+    EXPECT_EQ(at(without, x, y), pal.floor) << x << " " << y;
+  EXPECT_EQ(at(with, -3.2, 3.5), pal.goal);  // the goal's ring, radius goal_tolerance
+  EXPECT_EQ(at(with, -3.8, -3.6), pal.nav_path);
+  EXPECT_EQ(at(with, 3.8, -3.6), pal.nav_rollout);
+  // The lethal layer cell: floor blended 0.55 towards the layer colour, 255 * 0.45 + 200 * 0.55 = 225 etc.
+  const Rgb cell = at(with, -4.25, 3.25);
+  EXPECT_NEAR(cell.r, 225, 1);
+  EXPECT_NEAR(cell.g, 115, 1);
+  EXPECT_NEAR(cell.b, 225, 1);
+  // The legend gains the navigation entries (the panel differs), and they fit above the colour bar: the
+  // panel's last rows are still background.
+  int panel_diff = 0;
+  for (int y = 0; y < with.height; ++y)
+    for (int x = 1100; x < with.width; ++x) panel_diff += with.at(x, y) == without.at(x, y) ? 0 : 1;
+  EXPECT_GT(panel_diff, 500);
+  for (int x = 1100; x < with.width; ++x) EXPECT_EQ(with.at(x, with.height - 3), (Rgb{250, 250, 250})) << x;
+  // Through the recorder: the same pixels as the renderer's.
+  const fs::path dir = out_dir("nav_overlay");
+  cs::eval::RecordDef def;
+  def.out_dir = dir.string();
+  def.frames = true;
+  {
+    cs::eval::EpisodeRecorder rec(h.scenario, h.obstacles, def);
+    for (int i = 0; i < 3; ++i) {
+      const auto fi = h.frame(i);
+      rec.add(fi, h.predictions(fi.time));
+    }
+    rec.set_nav_overlay(nav);
+    rec.add(f, preds);
+    rec.finish();
+  }
+  const cv::Mat png = cv::imread((dir / "frames" / "frame_000003.png").string(), cv::IMREAD_COLOR);
+  ASSERT_FALSE(png.empty());
+  cs::eval::FrameRenderer c(h.scenario, h.obstacles);
+  for (int i = 0; i < 3; ++i) c.remember(h.frame(i));
+  const auto direct = c.render(f, preds, nullptr, &nav);
+  ASSERT_EQ(png.cols, direct.width);
+  EXPECT_TRUE(std::equal(direct.bgr.begin(), direct.bgr.end(), png.data));
+}
+
 TEST(ReportRender, PngFramesAndVideoReadBack) {
   Hand h;
   const fs::path dir = out_dir("video");

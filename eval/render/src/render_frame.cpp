@@ -130,10 +130,11 @@ struct FrameRenderer::Impl {
     }
   }
   cv::Mat render_map(const sim::Frame& f, std::span<const predictor::Prediction> preds,
-                     const predictor::FrameDiagnostics* diag, int map_w, int map_h);
+                     const predictor::FrameDiagnostics* diag, const NavOverlay* nav, int map_w, int map_h);
+  void draw_nav_layer(cv::Mat& m, const predictor::Costmap& layer) const;
   void draw_costmap(cv::Mat& m, std::span<const predictor::Prediction> preds) const;
   void draw_panel(cv::Mat& canvas, int x0, const sim::Frame& f, std::span<const predictor::Prediction> preds,
-                  const predictor::FrameDiagnostics* diag) const;
+                  const predictor::FrameDiagnostics* diag, const NavOverlay* nav) const;
   double cost_t(double cost) const {
     const double lo = def.cost_min;
     return hi_lo(cost, lo);
@@ -194,8 +195,38 @@ void FrameRenderer::Impl::draw_costmap(cv::Mat& m, std::span<const predictor::Pr
   }
 }
 
+/// The planner's layer: each cell with a cost blended towards the layer colour, opacity 0.55 x cost / 254.
+void FrameRenderer::Impl::draw_nav_layer(cv::Mat& m, const predictor::Costmap& layer) const {
+  const auto& d = layer.def;
+  const cv::Scalar col = bgr(def.palette.nav_layer);
+  for (int row = 0; row < d.height; ++row)
+    for (int c = 0; c < d.width; ++c) {
+      const std::uint8_t cost = layer.at(c, row);
+      if (cost == 0 || cost == predictor::kCostUnknown) continue;
+      const double x0 = d.origin_x + c * d.resolution, y0 = d.origin_y + row * d.resolution;
+      const P2 a = view.px(x0, y0 + d.resolution), b = view.px(x0 + d.resolution, y0);
+      cv::Rect rect(cv::Point(static_cast<int>(std::lround(a.x)), static_cast<int>(std::lround(a.y))),
+                    cv::Point(static_cast<int>(std::lround(b.x)), static_cast<int>(std::lround(b.y))));
+      rect &= cv::Rect(0, 0, m.cols, m.rows);
+      if (rect.empty()) continue;
+      const double alpha = 0.55 * std::min(1.0, cost / 254.0);
+      cv::Mat roi = m(rect);
+      roi = roi * (1.0 - alpha) + col * alpha;
+    }
+}
+
+/// The robot's goal: a ring with a cross, radius goal_tolerance (at least 0.15 m).
+static void draw_goal(cv::Mat& m, P2 c, double r, const cv::Scalar& col) {
+  draw::circle(m, c, r, kWhite, 6);
+  draw::circle(m, c, r, col, 3);
+  const double s = 0.6 * r;
+  draw::line(m, {c.x - s, c.y - s}, {c.x + s, c.y + s}, col, 3);
+  draw::line(m, {c.x - s, c.y + s}, {c.x + s, c.y - s}, col, 3);
+}
+
 cv::Mat FrameRenderer::Impl::render_map(const sim::Frame& f, std::span<const predictor::Prediction> preds,
-                                        const predictor::FrameDiagnostics* diag, int map_w, int map_h) {
+                                        const predictor::FrameDiagnostics* diag, const NavOverlay* nav,
+                                        int map_w, int map_h) {
   const Palette& pal = def.palette;
   set_view(f.robot, map_w, map_h);
   const View& v = view;
@@ -231,6 +262,7 @@ cv::Mat FrameRenderer::Impl::render_map(const sim::Frame& f, std::span<const pre
     for (std::size_t i = 0; i < scan.ranges.size(); ++i)
       draw::line(m, robot, ray_end(i), draw::mix(bgr(pal.visible), bgr(pal.lidar_hit), 0.25), 1);
   if (def.show_costmap) draw_costmap(m, preds);
+  if (nav && nav->layer) draw_nav_layer(m, *nav->layer);
   // LiDAR range.
   draw::dashed(m, draw::circle_points(robot, scan.range_max * v.k, 180), true,
                draw::mix(bgr(pal.grid), cv::Scalar(0, 0, 0), 0.25), 1, 6, 6);
@@ -297,6 +329,18 @@ cv::Mat FrameRenderer::Impl::render_map(const sim::Frame& f, std::span<const pre
     if (def.show_labels)
       halo_text(m, std::to_string(p.id), {c.x + r + 3, c.y - r - 1}, 0.42,
                 draw::mix(col, cv::Scalar(0, 0, 0), 0.5));
+  }
+
+  // Navigation: the goal, the path so far and the chosen rollout, over the people, under the robot.
+  if (nav) {
+    if (scenario.robot.has_goal)
+      draw_goal(m, v.px(scenario.robot.goal), std::max(0.15, scenario.robot.goal_tolerance) * v.k,
+                bgr(pal.goal));
+    std::vector<P2> path, rollout;
+    for (const auto& p : nav->path) path.push_back(v.px(p));
+    for (const auto& p : nav->rollout) rollout.push_back(v.px(p.x, p.y));
+    if (path.size() >= 2) draw::polyline(m, path, false, bgr(pal.nav_path), 3);
+    if (rollout.size() >= 2) draw::polyline(m, rollout, false, bgr(pal.nav_rollout), 4);
   }
 
   // Robot.
@@ -390,7 +434,7 @@ cv::Mat FrameRenderer::Impl::render_map(const sim::Frame& f, std::span<const pre
 
 void FrameRenderer::Impl::draw_panel(cv::Mat& canvas, int x0, const sim::Frame& f,
                                      std::span<const predictor::Prediction> preds,
-                                     const predictor::FrameDiagnostics* diag) const {
+                                     const predictor::FrameDiagnostics* diag, const NavOverlay* nav) const {
   const Palette& pal = def.palette;
   const cv::Scalar tc = bgr(pal.text);
   const cv::Scalar muted = draw::mix(tc, kWhite, 0.4);
@@ -464,12 +508,25 @@ void FrameRenderer::Impl::draw_panel(cv::Mat& canvas, int x0, const sim::Frame& 
       {"front estimate 1/2 sigma", 9},
       {"side estimate 1/2 sigma", 10},
       {"estimates: + kept, x cleared", 11},
+      {"heading, longer = faster", 13},
+      {"trail, last " + std::to_string(def.trail_frames) + " frames", 14},
   };
+  if (def.show_support) items.push_back({"support: prediction - its people", 15});
+  if (def.show_labels) items.push_back({"labels: person id, cost", 16});
   if (def.show_costmap) items.push_back({"costmap (cost x Gaussian)", 12});
+  if (nav) {
+    items.push_back({"robot's path so far", 17});
+    items.push_back({"planner's chosen rollout", 18});
+    items.push_back({"planner's layer, by cost", 19});
+    if (scenario.robot.has_goal) items.push_back({"robot's goal", 20});
+  }
   const int col_w = w / 2;
+  // Rows of 42 px, closer (down to 32 px) when the colour bar below would not fit.
+  const double legend_rows = static_cast<double>((items.size() + 1) / 2);
+  const double row_h = std::clamp((canvas.rows - y - 28 - 20 - 110) / legend_rows, 32.0, 42.0);
   for (std::size_t i = 0; i < items.size(); ++i) {
     const double cx = x0 + static_cast<double>(i % 2) * col_w + 22;
-    const double cy = y + 28 + static_cast<double>(i / 2) * 42;
+    const double cy = y + 28 + static_cast<double>(i / 2) * row_h;
     const P2 c(cx, cy - 6);
     const cv::Scalar pc = bgr(pal.person), sc = bgr(pal.stationary), mid = draw::cost_colour(0.6);
     switch (items[i].kind) {
@@ -546,12 +603,53 @@ void FrameRenderer::Impl::draw_panel(cv::Mat& canvas, int x0, const sim::Frame& 
         cv::rectangle(canvas, r, draw::mix(tc, kWhite, 0.5), 1);
         break;
       }
+      case 13: {  // as drawn on a walking person: an arrow from the centre along the velocity
+        draw::circle(canvas, {cx - 8, cy - 6}, 8, pc, -1);
+        cv::arrowedLine(canvas, draw::fx({cx - 8, cy - 6}), draw::fx({cx + 16, cy - 6}),
+                        draw::mix(pc, cv::Scalar(0, 0, 0), 0.45), 2, cv::LINE_AA, draw::kShift, 0.35);
+        break;
+      }
+      case 14: {  // fading towards the past, as on the map
+        for (int k = 0; k < 4; ++k)
+          draw::line(canvas, {cx - 16 + 8.0 * k, cy - 2 - 2.0 * k}, {cx - 8 + 8.0 * k, cy - 4 - 2.0 * k},
+                     draw::mix(pc, kWhite, 0.35 + 0.55 * (3 - k) / 3.0), 3);
+        break;
+      }
+      case 15:
+        draw::dashed(canvas, {{cx - 16, cy}, {cx + 16, cy - 12}}, false,
+                     draw::mix(draw::cost_colour(0.6), kWhite, 0.55), 1, 2, 5);
+        draw::circle(canvas, {cx - 16, cy}, 4.5, mid, -1);
+        break;
+      case 16:
+        halo_text(canvas, "0.62", {cx - 16, cy}, 0.45, draw::mix(mid, cv::Scalar(0, 0, 0), 0.3));
+        break;
+      case 17:
+        draw::polyline(canvas, {{cx - 16, cy}, {cx - 4, cy - 10}, {cx + 8, cy - 4}, {cx + 16, cy - 12}},
+                       false, bgr(pal.nav_path), 3);
+        break;
+      case 18:
+        draw::polyline(canvas, {{cx - 16, cy - 2}, {cx, cy - 8}, {cx + 16, cy - 10}}, false,
+                       bgr(pal.nav_rollout), 4);
+        break;
+      case 19: {  // low to high cost, blended over the floor as in the map
+        const cv::Rect r(static_cast<int>(cx) - 14, static_cast<int>(cy) - 18, 28, 24);
+        for (int k = 0; k < r.width; ++k) {
+          const double a = 0.55 * (0.2 + 0.8 * k / (r.width - 1.0));
+          cv::line(canvas, {r.x + k, r.y}, {r.x + k, r.y + r.height - 1},
+                   draw::mix(bgr(pal.floor), bgr(pal.nav_layer), a), 1);
+        }
+        cv::rectangle(canvas, r, draw::mix(tc, kWhite, 0.5), 1);
+        break;
+      }
+      case 20:
+        draw_goal(canvas, c, 11, bgr(pal.goal));
+        break;
       default:
         break;
     }
     draw::text(canvas, items[i].label, {cx + 30, cy}, 0.55, tc, 1);
   }
-  y += 28 + static_cast<double>((items.size() + 1) / 2) * 42 + 20;
+  y += 28 + legend_rows * row_h + 20;
 
   // Colour bar.
   draw::text(canvas, "prediction cost  (1 = occupied now, decays with time to occupancy)",
@@ -586,7 +684,7 @@ FrameRenderer::FrameRenderer(FrameRenderer&&) noexcept = default;
 FrameRenderer& FrameRenderer::operator=(FrameRenderer&&) noexcept = default;
 
 Image FrameRenderer::render(const sim::Frame& frame, std::span<const predictor::Prediction> predictions,
-                            const predictor::FrameDiagnostics* diagnostics) {
+                            const predictor::FrameDiagnostics* diagnostics, const NavOverlay* nav) {
   const RenderDef& d = impl_->def;
   if (d.width < 64 || d.height < 64) throw std::invalid_argument("render: image must be at least 64x64 px");
   cv::Mat canvas(d.height, d.width, CV_8UC3, cv::Scalar(250, 250, 250));
@@ -599,12 +697,12 @@ Image FrameRenderer::render(const sim::Frame& frame, std::span<const predictor::
     map_w = d.width - 2 * margin;
     map_h = d.height - 2 * margin;
   }
-  cv::Mat map = impl_->render_map(frame, predictions, diagnostics, map_w, map_h);
+  cv::Mat map = impl_->render_map(frame, predictions, diagnostics, nav, map_w, map_h);
   map.copyTo(canvas(cv::Rect(margin, margin, map_w, map_h)));
   impl_->view.ox = margin;
   impl_->view.oy = margin;
   if (d.show_panel && d.width > d.height * 1.3)
-    impl_->draw_panel(canvas, margin + map_w + 2 * margin, frame, predictions, diagnostics);
+    impl_->draw_panel(canvas, margin + map_w + 2 * margin, frame, predictions, diagnostics, nav);
   Image img;
   img.width = canvas.cols;
   img.height = canvas.rows;

@@ -3,7 +3,6 @@
 
 #include <tbb/info.h>
 #include <tbb/parallel_for.h>
-#include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
 #include <algorithm>
@@ -87,7 +86,8 @@ struct EpisodeRecorder::Impl {
     std::error_code ec;
     for (const auto& e : std::filesystem::directory_iterator(frames_dir, ec)) {
       const std::string name = e.path().filename().string();
-      if (name.rfind("frame_", 0) == 0 && e.path().extension() == ".png") std::filesystem::remove(e.path(), ec);
+      if (name.rfind("frame_", 0) == 0 && e.path().extension() == ".png")
+        std::filesystem::remove(e.path(), ec);
     }
   }
 };
@@ -99,39 +99,6 @@ EpisodeRecorder::EpisodeRecorder(const sim::Scenario& scenario, std::vector<sim:
 EpisodeRecorder::~EpisodeRecorder() {
   if (impl_->writer.isOpened()) impl_->writer.release();  // the temporary goes with video_tmp
 }
-
-namespace {
-
-void draw_nav(Image& img, const NavOverlay& nav, const FrameRenderer& r) {
-  cv::Mat m(img.height, img.width, CV_8UC3, img.bgr.data());
-  auto px = [&](double x, double y) {
-    const auto p = r.to_pixel(x, y);
-    return cv::Point(static_cast<int>(std::lround(p[0])), static_cast<int>(std::lround(p[1])));
-  };
-  if (nav.layer) {
-    const auto& d = nav.layer->def;
-    for (int row = 0; row < d.height; ++row)
-      for (int col = 0; col < d.width; ++col) {
-        const std::uint8_t c = nav.layer->at(col, row);
-        if (c == 0 || c == predictor::kCostUnknown) continue;
-        const double x0 = d.origin_x + col * d.resolution, y0 = d.origin_y + row * d.resolution;
-        cv::Rect rect(px(x0, y0 + d.resolution), px(x0 + d.resolution, y0));
-        rect &= cv::Rect(0, 0, m.cols, m.rows);
-        if (rect.empty()) continue;
-        const double a = 0.55 * std::min(1.0, c / 254.0);
-        cv::Mat roi = m(rect);
-        roi = roi * (1.0 - a) + cv::Scalar(200, 0, 200) * a;  // BGR magenta
-      }
-  }
-  std::vector<cv::Point> path;
-  for (const auto& p : nav.path) path.push_back(px(p.x(), p.y()));
-  if (path.size() >= 2) cv::polylines(m, path, false, cv::Scalar(20, 20, 20), 3, cv::LINE_AA);
-  std::vector<cv::Point> ro;
-  for (const auto& p : nav.rollout) ro.push_back(px(p.x, p.y));
-  if (ro.size() >= 2) cv::polylines(m, ro, false, cv::Scalar(0, 140, 255), 4, cv::LINE_AA);
-}
-
-}  // namespace
 
 void EpisodeRecorder::set_nav_overlay(NavOverlay overlay) {
   impl_->nav = std::move(overlay);
@@ -154,7 +121,8 @@ void EpisodeRecorder::add(const sim::Frame& frame, std::span<const predictor::Pr
     m.renderer.remember(frame);  // what render() would do to the trails
     return;
   }
-  Impl::Pending p{frame, {predictions.begin(), predictions.end()}, std::nullopt, m.renderer.clone(), {}, std::move(nav)};
+  Impl::Pending p{
+      frame, {predictions.begin(), predictions.end()}, std::nullopt, m.renderer.clone(), {}, std::move(nav)};
   if (diagnostics) p.diagnostics = *diagnostics;
   m.renderer.remember(frame);
   m.pending.push_back(std::move(p));
@@ -167,8 +135,8 @@ void EpisodeRecorder::flush() {
   const std::filesystem::path frames_dir = std::filesystem::path(m.def.out_dir) / "frames";
   tbb::parallel_for(std::size_t{0}, m.pending.size(), [&](std::size_t i) {
     auto& p = m.pending[i];
-    p.image = p.renderer.render(p.frame, p.predictions, p.diagnostics ? &*p.diagnostics : nullptr);
-    if (p.nav) draw_nav(p.image, *p.nav, p.renderer);
+    p.image = p.renderer.render(p.frame, p.predictions, p.diagnostics ? &*p.diagnostics : nullptr,
+                                p.nav ? &*p.nav : nullptr);
     if (m.def.frames) {
       char name[64];
       std::snprintf(name, sizeof name, "frame_%06lld.png", static_cast<long long>(p.frame.index));

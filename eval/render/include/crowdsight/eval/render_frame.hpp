@@ -3,6 +3,7 @@
 // Pixels are deterministic: the same frames and predictions give the same bytes.
 #pragma once
 
+#include <crowdsight/predictor/costmap.hpp>
 #include <crowdsight/predictor/predictor.hpp>
 #include <crowdsight/predictor/types.hpp>
 #include <crowdsight/sim/episode.hpp>
@@ -12,6 +13,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -40,6 +42,19 @@ struct Palette {
   Rgb reacting{148, 103, 189};  ///< ring: the walker is swerving (ground truth)
   Rgb robot{25, 25, 25};
   Rgb text{30, 33, 38};
+  Rgb nav_layer{200, 0, 200};    ///< the planner's costmap layer, blended by cost (navigation)
+  Rgb nav_path{20, 20, 20};      ///< the robot's path so far
+  Rgb nav_rollout{255, 140, 0};  ///< the planner's chosen rollout
+  Rgb goal{214, 39, 40};         ///< the robot's goal (a ring with a cross)
+};
+
+/// Navigation overlay (issue 12): what the planner saw and chose at one frame. Given to
+/// FrameRenderer::render, it is drawn into the map (the layer under the people, the path and rollout over
+/// them, the goal) and explained in the panel's legend.
+struct NavOverlay {
+  std::vector<Eigen::Vector2d> path;        ///< m, robot positions so far
+  std::vector<predictor::Pose2> rollout;    ///< the chosen rollout's poses (empty: none chosen)
+  std::optional<predictor::Costmap> layer;  ///< the planner's layer (none for lidar_only)
 };
 
 struct RenderDef {
@@ -84,9 +99,10 @@ class FrameRenderer {
   FrameRenderer(FrameRenderer&&) noexcept;
   FrameRenderer& operator=(FrameRenderer&&) noexcept;
 
-  /// Draw `frame` with the predictor's output. `diagnostics` may be null (no raw estimates drawn).
+  /// Draw `frame` with the predictor's output. `diagnostics` may be null (no raw estimates drawn); `nav`
+  /// may be null (no navigation overlay, no goal, no navigation entries in the legend).
   Image render(const sim::Frame& frame, std::span<const predictor::Prediction> predictions,
-               const predictor::FrameDiagnostics* diagnostics = nullptr);
+               const predictor::FrameDiagnostics* diagnostics = nullptr, const NavOverlay* nav = nullptr);
 
   /// Update the trails with `frame` without drawing (for skipping ahead cheaply).
   void remember(const sim::Frame& frame);

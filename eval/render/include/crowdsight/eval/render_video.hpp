@@ -25,15 +25,6 @@ struct RecordDef {
   predictor::PredictorDef predictor;  ///< parameters of the recorder's own Predictor (add(frame))
 };
 
-/// Navigation overlay (issue 12) drawn over the next frame given to EpisodeRecorder::add: the costmap layer
-/// the planner used (translucent magenta, by cost), the robot's path so far (black) and the planner's
-/// chosen rollout (orange).
-struct NavOverlay {
-  std::vector<Eigen::Vector2d> path;        ///< m, robot positions so far
-  std::vector<predictor::Pose2> rollout;    ///< the chosen rollout's poses (empty: none chosen)
-  std::optional<predictor::Costmap> layer;  ///< the planner's layer (none for lidar_only)
-};
-
 /// Renders the frames it is given and writes them out. Owns a Predictor for callers that do not run one.
 /// Frames are buffered and drawn (and PNG-encoded) in parallel with TBB, from renderer copies taken in
 /// time order, then written in order: the outputs are byte-identical to drawing them one by one.
@@ -54,7 +45,7 @@ class EpisodeRecorder {
 
   /// Draw and write the buffered frames now (add() does it every few frames; finish() at the end).
   void flush();
-  /// Draw `overlay` on top of the next frame added (then forget it).
+  /// Draw `overlay` (render_frame.hpp) into the next frame added (then forget it).
   void set_nav_overlay(NavOverlay overlay);
 
   /// Write the buffered frames and close the video (renamed into place). Idempotent. Throws
