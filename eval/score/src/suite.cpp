@@ -260,15 +260,19 @@ std::string write_suite_comparison(const std::vector<SuiteEntry>& entries, const
                {"hidden_recall_matched_obstacles_ci95", at(ci, "hidden_recall_matched_obstacles_" + v)}};
     }
     detail += "\n";
+    // Every cell with its interval where summary.json has one: at a few seeds the point values can order
+    // the variants the other way round from 80 seeds.
+    auto ap = [&](const char* v) { return with_ci(at(at(occ, v), "ap"), at(ci, std::string("ap_") + v), 4); };
+    auto matched = [&](const char* v) {
+      return with_ci(at(rmo, v), at(ci, std::string("hidden_recall_matched_obstacles_") + v), 3);
+    };
     overview += "| " + name + " | " + fmt(at(s, "seeds"), 0) + " | " +
-                fmt(at(at(s, "hidden"), "eligible_obstacles"), 0) + " | " +
-                fmt(at(at(occ, "full"), "ap"), 4) + " | " + fmt(at(at(occ, "lidar_only"), "ap"), 4) + " | " +
-                fmt(at(at(occ, "combined"), "ap"), 4) + " | " + fmt(at(at(occ, "prior"), "ap"), 4) + " | " +
-                fmt(at(at(s, "per_frame"), "incorrect_pct"), 1) + " | " +
-                fmt(at(s, "hidden_recall_obstacles"), 3) + " | " + fmt(at(rmo, "full"), 3) + " | " +
-                fmt(at(rmo, "lidar_only"), 3) + " | " + fmt(at(rmo, "combined"), 3) + " | " +
-                fmt(at(at(occ, "reaction_oracle"), "ap"), 4) + " | " +
-                fmt(at(at(occ, "reaction_oracle_window"), "ap"), 4) + " |\n";
+                fmt(at(at(s, "hidden"), "eligible_obstacles"), 0) + " | " + ap("full") + " | " +
+                ap("lidar_only") + " | " + ap("combined") + " | " + ap("prior") + " | " +
+                with_ci(at(at(s, "per_frame"), "incorrect_pct"), at(ci, "per_frame_incorrect_pct"), 1) +
+                " | " + with_ci(at(s, "hidden_recall_obstacles"), at(ci, "hidden_recall_obstacles"), 3) +
+                " | " + matched("full") + " | " + matched("lidar_only") + " | " + matched("combined") +
+                " | " + ap("reaction_oracle") + " | " + ap("reaction_oracle_window") + " |\n";
     row["variants"] = std::move(vars);
     all.push_back(std::move(row));
   }
