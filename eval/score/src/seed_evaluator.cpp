@@ -139,8 +139,7 @@ void SeedEvaluator::add_frame(const sim::Frame& frame) {
     } else {
       const auto& preds = m.predictors[v].update(frame.time, frame.robot, frame.tracks, frame.lidar.scan);
       if (v == 0) m.first_preds.assign(preds.begin(), preds.end());
-      score(v, frame, preds,
-            m.variants[v].costmap.include_unconfirmed ? &m.predictors[v].candidates() : nullptr);
+      score(v, frame, preds, &m.predictors[v].candidates());  // rasterize decides what of it is drawn
     }
   }
 }

@@ -81,8 +81,9 @@ class SeedEvaluator {
                 std::vector<Variant> variants, const EvalDef& def, std::uint64_t seed);
   ~SeedEvaluator();
   void add_frame(const sim::Frame& frame);
-  /// `drawn`: what the occupancy costmap rasterises (the predictor's candidates(): unconfirmed obstacles
-  /// too, when the variant's CostmapDef::include_unconfirmed); nullptr = the scored predictions.
+  /// `drawn`: what the occupancy costmap rasterises (the predictor's candidates(); predictor::rasterize
+  /// skips the unconfirmed ones unless the variant's CostmapDef::include_unconfirmed); nullptr = the scored
+  /// predictions.
   void score(std::size_t variant, const sim::Frame& frame, std::span<const predictor::Prediction> predictions,
              const std::vector<predictor::Prediction>* drawn = nullptr);
   SeedResult finish();
