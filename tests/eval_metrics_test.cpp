@@ -1,6 +1,7 @@
 // Hidden recall and lead time on a scripted episode; sampling modes; percentages; quantiles.
 #include <crowdsight/eval/batch.hpp>
 #include <crowdsight/eval/metrics.hpp>
+#include <crowdsight/eval/share_pct.hpp>
 
 #include <gtest/gtest.h>
 
@@ -159,4 +160,23 @@ TEST(EvalMetrics, Quantiles) {
   EXPECT_DOUBLE_EQ(*eval::quantile({1.0, 2.0, 3.0, 4.0}, 0.5), 2.5);
   EXPECT_DOUBLE_EQ(*eval::quantile({1.0, 2.0, 3.0, 4.0}, 0.0), 1.0);
   EXPECT_DOUBLE_EQ(*eval::quantile({1.0, 2.0, 3.0, 4.0}, 1.0), 4.0);
+}
+
+TEST(SharePct, FromCountsWithTheRoundedShareOnlyAsFallback) {
+  using crowdsight::eval::BandCounts;
+  using crowdsight::eval::share_of_bands;
+  using crowdsight::eval::share_pct;
+  EXPECT_DOUBLE_EQ(*share_pct(3, 8), 37.5);
+  EXPECT_FALSE(share_pct(3, 0).has_value());  // no predictions: no share (not 0 %, not NaN)
+  EXPECT_FALSE(share_pct(std::nullopt, 8).has_value());
+  // Bands 1 of 4 and 2 of 6 incorrect: 3 / 10 = 30 %, not the mean of the bands' shares (29.2 %).
+  const std::vector<BandCounts> bands{
+      {4.0, 1.0}, {6.0, 2.0}, {0.0, std::nullopt}};  // an empty band may omit k
+  EXPECT_DOUBLE_EQ(*share_of_bands(bands), 30.0);
+  // A band with predictions but no class count is an older summary: no share from counts at all.
+  const std::vector<BandCounts> old{{4.0, 1.0}, {6.0, std::nullopt}};
+  EXPECT_FALSE(share_of_bands(old).has_value());
+  EXPECT_FALSE(share_of_bands({}).has_value());
+  const std::vector<BandCounts> empty{{0.0, 0.0}};
+  EXPECT_FALSE(share_of_bands(empty).has_value());
 }

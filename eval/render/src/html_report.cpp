@@ -6,6 +6,7 @@
 #include <crowdsight/eval/hashing.hpp>  // base64 (libcrypto)
 #include <crowdsight/eval/render_frame.hpp>
 #include <crowdsight/eval/render_report.hpp>
+#include <crowdsight/eval/share_pct.hpp>
 #include <crowdsight/predictor/predictor.hpp>
 #include <crowdsight/sim/atomic_file.hpp>
 #include <crowdsight/sim/episode.hpp>
@@ -243,17 +244,11 @@ std::string table_html(const data::Json& s) {
 /// bands' counts when it has them (one rounding, eval/README.md section 7), else its rounded share.
 std::optional<double> table_pct(const data::Json& t, const std::string& cls) {
   if (const data::Json* bands = t.get("bands"); bands && bands->type == data::Json::Type::Array) {
-    double n = 0, k = 0;
-    bool counts = true;  // older summaries have only the rounded shares
-    for (const auto& b : bands->arr) {
-      const auto bn = b.number("count"), bk = b.number(cls);
-      counts = counts && bn && (bk || *bn == 0);
-      n += bn.value_or(0);
-      k += bk.value_or(0);
-    }
-    if (counts && n > 0) return 100.0 * k / n;
+    std::vector<BandCounts> counts;
+    for (const auto& b : bands->arr) counts.push_back({b.number("count"), b.number(cls)});
+    if (const auto pct = share_of_bands(counts)) return pct;
   }
-  return t.number(cls + "_pct");
+  return t.number(cls + "_pct");  // older summaries have only the rounded shares
 }
 
 std::optional<double> overall_pct(const data::Json& s, const std::string& cls) {
@@ -263,7 +258,7 @@ std::optional<double> overall_pct(const data::Json& s, const std::string& cls) {
 /// 100 * count / n from an ablation's counts, else its rounded share (summaries before the counts).
 std::optional<double> count_pct(const data::Json& j, const char* count, std::optional<double> n,
                                 const char* rounded) {
-  if (const auto k = j.number(count); k && n && *n > 0) return 100.0 * *k / *n;
+  if (const auto pct = share_pct(j.number(count), n)) return pct;
   return j.number(rounded);
 }
 
@@ -300,9 +295,9 @@ std::string ablation_html(const data::Json& s) {
           count_pct(j, "per_frame_incorrect", j.number("per_frame_predictions"), "per_frame_incorrect_pct"));
       continue;
     }
-    const auto n = j.number("predictions"), ni = j.number("incorrect"), nu = j.number("unseen");
-    row(name, j, n, n && ni && *n > 0 ? std::optional(100.0 * *ni / *n) : j.number("incorrect_pct"),
-        n && nu && *n > 0 ? std::optional(100.0 * *nu / *n) : j.number("unseen_pct"), std::nullopt);
+    const auto n = j.number("predictions");
+    row(name, j, n, count_pct(j, "incorrect", n, "incorrect_pct"), count_pct(j, "unseen", n, "unseen_pct"),
+        std::nullopt);
   }
   h << "</tbody></table></div>\n";
   return h.str();
@@ -352,10 +347,10 @@ void check_report_inputs(const std::string& dir_s) {
     const data::Json m = data::read_json((dir / "manifest.json").string());
     const auto format = m.number("format");
     if (!format || *format != kSeedFormatVersion)
-      throw sim::InputError(sim::Diagnostic{
-          (dir / "manifest.json").string(), 0, "format",
-          "is " + num_or_dash(format, 0) + ", this crowdsight reads format " + std::to_string(kSeedFormatVersion) +
-              ": rerun the batch with this version"});
+      throw sim::InputError(
+          sim::Diagnostic{(dir / "manifest.json").string(), 0, "format",
+                          "is " + num_or_dash(format, 0) + ", this crowdsight reads format " +
+                              std::to_string(kSeedFormatVersion) + ": rerun the batch with this version"});
   }
 }
 
@@ -377,7 +372,8 @@ std::string write_report(const std::string& dir_s, const ReportDef& def) {
     if (!def.scenario_path.empty()) candidates.push_back(def.scenario_path);
     if (!scenario_field.empty()) {
       candidates.push_back(scenario_field);
-      if (run && !run->string("scenario_absolute").empty()) candidates.push_back(run->string("scenario_absolute"));
+      if (run && !run->string("scenario_absolute").empty())
+        candidates.push_back(run->string("scenario_absolute"));
       candidates.push_back(dir / scenario_field);
       candidates.push_back(dir.parent_path() / scenario_field);
     }
@@ -452,9 +448,9 @@ std::string write_report(const std::string& dir_s, const ReportDef& def) {
     h << "<tr><td>Unseen: the prediction lies where the LiDAR cannot see (location reading)</td><td>"
       << num_or_dash(overall_pct(s, "unseen"), 1, " %") << "</td></tr>\n";
   if (me)
-    h << "<tr><td>Mean error: agent / obstacle / unseen (strict)</td><td>" << num_or_dash(me->number("agent"), 3)
-      << " / " << num_or_dash(me->number("obstacle"), 3) << " / " << num_or_dash(me->number("unseen"), 3)
-      << " m</td></tr>\n";
+    h << "<tr><td>Mean error: agent / obstacle / unseen (strict)</td><td>"
+      << num_or_dash(me->number("agent"), 3) << " / " << num_or_dash(me->number("obstacle"), 3) << " / "
+      << num_or_dash(me->number("unseen"), 3) << " m</td></tr>\n";
   h << "<tr><td>Hidden recall (hidden entities predicted within 0.4 m before the LiDAR saw them)</td><td>"
     << num_or_dash(s.number("hidden_recall"), 3) << "</td></tr>\n";
   h << "<tr><td>Lead time, median</td><td>" << num_or_dash(s.number("lead_time_s_median"), 2, " s")
@@ -507,8 +503,7 @@ std::string write_report(const std::string& dir_s, const ReportDef& def) {
       << (sample.chosen ? " s (the first prediction of a hidden entity in the batch)"
                         : " s (an arbitrary moment: predictions.csv has no prediction of a hidden entity far "
                           "enough from the episode's ends)")
-      << ", &delta;t = " << draw::fmt(def.sample_dt_s, 2)
-      << " s. Ellipses are the 1&sigma; and "
+      << ", &delta;t = " << draw::fmt(def.sample_dt_s, 2) << " s. Ellipses are the 1&sigma; and "
       << "2&sigma; regions of the fused predictions, coloured by cost; solid = front estimate, dashed = "
          "side.</p>\n";
     const char* labels[3] = {"t − δt", "t", "t + δt"};

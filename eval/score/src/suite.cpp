@@ -1,3 +1,4 @@
+#include <crowdsight/eval/share_pct.hpp>
 #include <crowdsight/eval/suite.hpp>
 #include <crowdsight/sim/atomic_file.hpp>
 #include <crowdsight/sim/diagnostics.hpp>
@@ -63,26 +64,24 @@ constexpr Headline kHeadlines[] = {
 };
 constexpr const char* kHeadlineVariants[] = {"full", "paper", "lidar_only", "prior"};
 
+std::optional<double> number(const Json& j) {
+  return j.is_number() ? std::optional(j.get<double>()) : std::nullopt;
+}
+
 /// The incorrect share of a table object (paper_table, per_frame) from its bands' counts (one rounding,
 /// eval/README.md section 7), else its rounded incorrect_pct.
 Json table_incorrect_pct(const Json& t) {
+  std::vector<BandCounts> counts;
   const Json& bands = at(t, "bands");
-  double n = 0, k = 0;
-  bool counts = bands.is_array() && !bands.empty();
-  for (const auto& b : bands.is_array() ? bands : Json::array()) {
-    counts = counts && at(b, "count").is_number() && at(b, "incorrect").is_number();
-    if (!counts) break;
-    n += at(b, "count").get<double>();
-    k += at(b, "incorrect").get<double>();
-  }
-  if (counts && n > 0) return 100.0 * k / n;
+  for (const auto& b : bands.is_array() ? bands : Json::array())
+    counts.push_back({number(at(b, "count")), number(at(b, "incorrect"))});
+  if (const auto pct = share_of_bands(counts)) return *pct;
   return at(t, "incorrect_pct");
 }
 
 /// 100 * count / n of an ablation, else its rounded share (summaries before the counts).
 Json ablation_pct(const Json& a, const char* count, const Json& n, const char* rounded) {
-  const Json& k = at(a, count);
-  if (k.is_number() && n.is_number() && n.get<double>() > 0) return 100.0 * k.get<double>() / n.get<double>();
+  if (const auto pct = share_pct(number(at(a, count)), number(n))) return *pct;
   return at(a, rounded);
 }
 
