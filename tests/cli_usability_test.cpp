@@ -400,4 +400,55 @@ TEST(CliUsability, WalledOffGoalIsSaidAndNavigationRunsCountTheirWalkers) {
   EXPECT_THAT(r.out, Not(HasSubstr("no path from the robot's start")));
 }
 
+TEST(CliUsability, RunChecksTheNavigationVariantBeforeWritingAnything) {
+  const fs::path d = temp_dir("navvariant");
+  const fs::path out = d / "run";
+  auto r =
+      cli("run " + scenario("nav_doorway.yaml") + " --seed 1 --nav-variant predicter --out " + out.string());
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("--nav-variant: predicter not in {lidar_only,predictor,oracle,memory}"));
+  EXPECT_FALSE(fs::exists(out));  // it used to write obstacles.csv first
+  // Into an earlier run's directory: its files are left as they were.
+  r = cli("run " + scenario("paper.yaml") + " --seed 1 --duration 0.5 --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const std::string before = crowdsight::test::read(out / "obstacles.csv");
+  r = cli("run " + scenario("nav_doorway.yaml") + " --seed 7 --nav-variant predicter --out " + out.string());
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_EQ(crowdsight::test::read(out / "obstacles.csv"), before);
+  // A variant for a robot that does not move is a mistake, not a silent no-op.
+  r = cli("run " + scenario("paper.yaml") + " --seed 1 --duration 0.5 --nav-variant oracle --out " +
+          (d / "still").string());
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("paper.yaml has no robot.goal: its robot stands still"));
+  EXPECT_FALSE(fs::exists(d / "still"));
+}
+
+TEST(CliUsability, ValidateWarnsWhatCannotWorkInANavigationScenario) {
+  const fs::path d = temp_dir("navwarn");
+  // A moving robot's keys without a goal: the robot never moves.
+  auto r =
+      cli("validate " + scenario("paper.yaml") + " --set robot.v_max=0.5 --set robot.goal_tolerance=0.5");
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("warning: robot: goal_tolerance, v_max set, but without robot.goal the robot "
+                               "stays fixed"));
+  r = cli("validate " + scenario("paper.yaml"));
+  EXPECT_THAT(r.out, Not(HasSubstr("without robot.goal")));
+  // A duration shorter than the route at full speed: every episode times out. nav_doorway's route from
+  // (-4, 0) through the door to (4, 0) is 8.1 m on the robot's prior map.
+  r = cli("validate " + scenario("nav_doorway.yaml") + " --set duration=5");
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("duration: warning: 5 s is less than the 8.1 s the robot needs for its 8.1 m "
+                               "route (seed 0) at v_max"));
+  r = cli("validate " + scenario("nav_doorway.yaml"));
+  EXPECT_THAT(r.out, Not(HasSubstr("timeout")));
+  // pose and start together: one problem, not also an unknown key.
+  write(d / "both.yaml",
+        "world: {min: [-5, -5], max: [5, 5]}\nrobot: {pose: [0, 0], start: [1, 0], goal: [3, 0]}\n");
+  r = cli("validate " + (d / "both.yaml").string());
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("robot.start: give either pose or start, not both"));
+  EXPECT_THAT(r.out, Not(HasSubstr("unknown key")));
+  EXPECT_THAT(r.out, HasSubstr("1 problem found"));
+}
+
 }  // namespace

@@ -420,8 +420,10 @@ void read_root(Sink& sink, const YAML::Node& root, Scenario& s, const SectionPar
     s.robot.line = w.line();
     // `start` (issue 12, moving robot) is another name for `pose`; not both.
     const bool has_start = w.has("start");
-    if (has_start && w.has("pose"))
+    if (has_start && w.has("pose")) {
       sink.error(w.child("start"), "robot.start", "give either pose or start, not both");
+      (void)w.child("pose");  // reported above: not also an unknown key
+    }
     const std::string pk = has_start ? "start" : "pose";
     YAML::Node pose = w.child(pk);
     if (pose.IsDefined()) {
@@ -581,6 +583,22 @@ std::string identical_seeds_warning(const Scenario& s) {
   return "every seed gives the same episode: no random obstacles or people, no random goals, no jitter_m or "
          "start_phase: random on the authored people and no sensor noise; a batch over seeds repeats one "
          "episode";
+}
+
+std::string fixed_robot_warning(const Scenario& s) {
+  if (s.robot.has_goal) return "";
+  const RobotDef d;
+  std::string keys;
+  auto add = [&](bool differs, const char* k) {
+    if (differs) keys += std::string(keys.empty() ? "" : ", ") + k;
+  };
+  add(s.robot.goal_tolerance != d.goal_tolerance, "goal_tolerance");
+  add(s.robot.v_max != d.v_max, "v_max");
+  add(s.robot.accel_max != d.accel_max, "accel_max");
+  add(s.robot.omega_max != d.omega_max, "omega_max_deg");
+  add(s.robot.alpha_max != d.alpha_max, "alpha_max_deg");
+  if (keys.empty()) return "";
+  return "robot: " + keys + " set, but without robot.goal the robot stays fixed and they are not used";
 }
 
 namespace {

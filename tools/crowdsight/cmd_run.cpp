@@ -39,6 +39,7 @@ struct RunOptions {
   bool video = false, frames = false, costmap = false;  // rendering (eval/render_video.hpp)
   bool no_progress = false;
   std::string nav_variant = "predictor";  // a scenario with a robot goal: which planner drives (issue 12)
+  bool nav_variant_given = false;
 };
 
 /// "[run] frame 120/600 (20%)  3.1 s elapsed  ETA 12.4 s" on stderr: in place on a terminal (at most
@@ -125,6 +126,19 @@ int run(const RunOptions& opt) {
   sim::Scenario& scenario = experiment.scenario;
   if (opt.duration) scenario.duration = *opt.duration;
   const std::uint64_t seed = opt.seed_given ? opt.seed : scenario.seed;
+  // Every option is checked before anything is written.
+  int variant = -1;
+  for (int v = 0; v < eval::kNavVariantCount; ++v)
+    if (opt.nav_variant == eval::kNavVariantNames[static_cast<std::size_t>(v)]) variant = v;
+  if (variant < 0)  // (CLI11 checks the name too; this keeps run() safe for other callers)
+    throw sim::InputError(
+        sim::Diagnostic{"--nav-variant", 0, "",
+                        "expected lidar_only, predictor, oracle or memory, got '" + opt.nav_variant + "'"});
+  if (opt.nav_variant_given && !scenario.robot.has_goal)
+    throw sim::InputError(sim::Diagnostic{"--nav-variant", 0, "",
+                                          opt.file +
+                                              " has no robot.goal: its robot stands still and no planner "
+                                              "drives it (give robot.goal to run the closed loop)"});
   prepare_out_dir(opt.out);
   const std::string dir = opt.out + "/";
 
@@ -188,13 +202,6 @@ int run(const RunOptions& opt) {
   std::optional<eval::NavEpisodeResult> nav;
   if (scenario.robot
           .has_goal) {  // the robot drives itself (eval/navigation.hpp); the episode ends at the goal
-    int variant = -1;
-    for (int v = 0; v < eval::kNavVariantCount; ++v)
-      if (opt.nav_variant == eval::kNavVariantNames[static_cast<std::size_t>(v)]) variant = v;
-    if (variant < 0)
-      throw sim::InputError(
-          sim::Diagnostic{"--nav-variant", 0, "nav-variant",
-                          "expected lidar_only, predictor, oracle or memory, got '" + opt.nav_variant + "'"});
     const eval::NavObserver observer = [&](const eval::NavFrameView& view) {
       if (recorder) {
         eval::NavOverlay o;
@@ -278,9 +285,12 @@ void add_run(CLI::App& app) {
                 "Also write DIR/episode.mp4 (H.264 avc1; MJPG episode.avi if unavailable)");
   cmd->add_flag("--frames", opt->frames, "Also write every frame as DIR/frames/frame_NNNNNN.png (1920x1080)");
   cmd->add_flag("--no-progress", opt->no_progress, "With --video/--frames: no progress line on stderr");
-  cmd->add_option("--nav-variant", opt->nav_variant,
-                  "Scenario with a robot goal: the planner that drives it (lidar_only, predictor, oracle, memory)")
-      ->capture_default_str();
+  cmd->add_option(
+         "--nav-variant", opt->nav_variant,
+         "Scenario with a robot goal: the planner that drives it (lidar_only, predictor, oracle, memory)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"lidar_only", "predictor", "oracle", "memory"}))
+      ->each([opt](const std::string&) { opt->nav_variant_given = true; });
   cmd->add_flag("--costmap", opt->costmap,
                 "Draw the predictions' costmap as a translucent layer in video/frames");
   cmd->add_option(

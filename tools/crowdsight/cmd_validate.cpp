@@ -6,6 +6,7 @@
 #include <crowdsight/sim/episode.hpp>
 
 #include <cmath>
+#include <cstdio>
 #include <iostream>
 #include <memory>
 
@@ -34,12 +35,23 @@ void add_validate(CLI::App& app) {
         // a small room) is reported here rather than by the first run. Other seeds may still fail.
         try {
           sim::Episode episode(s, s.seed);
-          if (s.robot.has_goal &&
-              !std::isfinite(
-                  eval::route_for(s, episode.world().obstacles()).distance(sim::Vec2(s.robot.x, s.robot.y))))
-            std::cerr << f << ":" << s.robot.goal_line
-                      << ": robot.goal: warning: the static obstacles of seed " << s.seed
-                      << " leave no path from the robot's start to its goal (walled off?)\n";
+          if (s.robot.has_goal) {
+            const double route =
+                eval::route_for(s, episode.world().obstacles()).distance(sim::Vec2(s.robot.x, s.robot.y));
+            if (!std::isfinite(route))
+              std::cerr << f << ":" << s.robot.goal_line
+                        << ": robot.goal: warning: the static obstacles of seed " << s.seed
+                        << " leave no path from the robot's start to its goal (walled off?)\n";
+            else if (s.duration < route / s.robot.v_max) {
+              char msg[256];
+              std::snprintf(
+                  msg, sizeof msg,
+                  "%g s is less than the %.1f s the robot needs for its %.1f m route (seed %llu) at "
+                  "v_max: every episode ends in a timeout",
+                  s.duration, route / s.robot.v_max, route, static_cast<unsigned long long>(s.seed));
+              std::cerr << f << ": duration: warning: " << msg << "\n";
+            }
+          }
         } catch (const sim::InputError& e) {
           for (auto d : e.diagnostics()) {
             d.message += " (building seed " + std::to_string(s.seed) + "; other seeds draw other layouts)";
@@ -54,6 +66,9 @@ void add_validate(CLI::App& app) {
                   << " authored people, " << s.duration << " s)\n";
         if (const auto w = sim::identical_seeds_warning(s); !w.empty())
           std::cerr << f << ": warning: " << w << "\n";
+        if (const auto w = sim::fixed_robot_warning(s); !w.empty())
+          std::cerr << f << (s.robot.line > 0 ? ":" + std::to_string(s.robot.line) : "") << ": warning: " << w
+                    << "\n";
       }
     }
     if (problems) {

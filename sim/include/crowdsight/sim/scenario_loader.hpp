@@ -127,6 +127,11 @@ std::vector<Diagnostic> read_sections_file(const std::string& path, const Sectio
 /// sensor noise), for `crowdsight validate` and `batch`.
 std::string identical_seeds_warning(const Scenario& scenario);
 
+/// "" unless the scenario sets a moving robot's keys (robot.v_max, accel_max, omega_max_deg,
+/// alpha_max_deg, goal_tolerance) without robot.goal, which leaves the robot fixed: then a warning naming
+/// them.
+std::string fixed_robot_warning(const Scenario& scenario);
+
 /// Semantic checks on an already-built scenario (also used for scenarios built in code).
 std::vector<Diagnostic> validate_scenario(const Scenario& scenario);
 
