@@ -134,6 +134,23 @@ TEST(NavClosedLoop, BatchWritesNavigationOutputs) {
                         "\"paired_memory_minus_lidar_only\"", "\"paired_predictor_minus_memory\""})
     EXPECT_NE(js.find(k), std::string::npos) << k;
   EXPECT_NE(slurp(out + "/navigation.csv").find("seed,variant,success"), std::string::npos);
+  // Resume: a rerun keeps the valid navigation files and runs only a missing or damaged seed, and its
+  // outputs are the same bytes.
+  const std::string paths = slurp(out + "/navigation_paths.csv"), csv = slurp(out + "/navigation.csv");
+  const std::string nav0 = out + "/seeds/nav_00000000.txt", nav1 = out + "/seeds/nav_00000001.txt";
+  const auto kept = std::filesystem::last_write_time(nav1);
+  std::ofstream(nav0) << "crowdsight-nav truncated";
+  const std::string rerun = std::string(CROWDSIGHT_CLI) + " batch " + kHidden +
+                            " --seeds 2 --no-ablations --jobs 2 --no-progress --out " + out + " 2> " + out +
+                            "/log.txt";
+  ASSERT_EQ(std::system(rerun.c_str()), 0);
+  EXPECT_NE(slurp(out + "/log.txt").find("[batch] navigation: 2 seeds x 4 variants (1 run, 1 reused)"),
+            std::string::npos)
+      << slurp(out + "/log.txt");
+  EXPECT_EQ(std::filesystem::last_write_time(nav1), kept);  // not rewritten
+  EXPECT_EQ(slurp(out + "/navigation.md"), md);
+  EXPECT_EQ(slurp(out + "/navigation_paths.csv"), paths);
+  EXPECT_EQ(slurp(out + "/navigation.csv"), csv);
 }
 
 TEST(NavClosedLoop, RunDrivesTheRobotAndRejectsAnUnknownVariant) {

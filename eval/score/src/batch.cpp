@@ -295,19 +295,45 @@ void write_navigation_outputs(const fs::path& dir, const NavResults& nav, const 
   sim::write_file_atomic((dir / "navigation_paths.csv").string(), navigation_paths_csv(nav));
 }
 
-/// Runs the navigation variants on `seeds`, writes their seeds/nav_<n>.txt and the navigation outputs;
-/// returns the results.
+/// Runs the navigation variants on the seeds of `seeds` without a valid seeds/nav_<n>.txt (resume, as for
+/// the seed files: a file of another config, format or seed, truncated or corrupt counts as missing), writes
+/// their files and the navigation outputs; returns the results of every seed.
 NavResults write_navigation(const fs::path& dir, const Experiment& experiment, const std::string& cfg,
                             const std::vector<std::uint64_t>& seeds, int jobs, std::ostream& log) {
   const auto t0 = Clock::now();
-  const NavResults nav = run_navigation(experiment, seeds, jobs, planner_def_for(experiment.scenario));
-  for (std::size_t i = 0; i < seeds.size(); ++i)
-    sim::write_file_atomic(nav_file(dir, seeds[i]).string(), serialize_nav_seed(nav, i, cfg));
+  NavResults nav;
+  nav.seeds = seeds;
+  for (auto& v : nav.episodes) v.resize(seeds.size());
+  std::vector<std::uint64_t> todo;
+  std::vector<std::size_t> todo_at;
+  for (std::size_t i = 0; i < seeds.size(); ++i) {
+    const fs::path f = nav_file(dir, seeds[i]);
+    std::error_code ec;
+    const auto eps = fs::exists(f, ec) ? parse_nav_seed(read_text(f), cfg, seeds[i]) : std::nullopt;
+    if (!eps) {
+      todo.push_back(seeds[i]);
+      todo_at.push_back(i);
+      continue;
+    }
+    for (int v = 0; v < kNavVariantCount; ++v)
+      nav.episodes[static_cast<std::size_t>(v)][i] = (*eps)[static_cast<std::size_t>(v)];
+  }
+  if (!todo.empty()) {
+    const NavResults ran = run_navigation(experiment, todo, jobs, planner_def_for(experiment.scenario));
+    for (std::size_t k = 0; k < todo.size(); ++k) {
+      sim::write_file_atomic(nav_file(dir, todo[k]).string(), serialize_nav_seed(ran, k, cfg));
+      for (int v = 0; v < kNavVariantCount; ++v)
+        nav.episodes[static_cast<std::size_t>(v)][todo_at[k]] = ran.episodes[static_cast<std::size_t>(v)][k];
+    }
+  }
+  // Reused results are what merge reads too: the outputs are byte for byte those of one run.
   write_navigation_outputs(dir, nav, experiment.scenario.name);
-  char buf[160];
+  char buf[200];
   std::snprintf(buf, sizeof buf,
-                "[batch] navigation: %zu seeds x %d variants in %.2f s wall -> navigation.md\n", seeds.size(),
-                kNavVariantCount, std::chrono::duration<double>(Clock::now() - t0).count());
+                "[batch] navigation: %zu seeds x %d variants (%zu run, %zu reused) in %.2f s wall -> "
+                "navigation.md\n",
+                seeds.size(), kNavVariantCount, todo.size(), seeds.size() - todo.size(),
+                std::chrono::duration<double>(Clock::now() - t0).count());
   log << buf;
   return nav;
 }
