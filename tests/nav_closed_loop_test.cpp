@@ -199,9 +199,9 @@ TEST(NavClosedLoop, ShardsMergeToTheNavigationOfOneRunAndDisagreeingShardsAreRef
   ASSERT_EQ(cli(batch + s0 + " --shard 0/2", log), 0) << slurp(log);
   ASSERT_EQ(cli(batch + s1 + " --shard 1/2", log), 0) << slurp(log);
   // Each shard scores its own seeds: 0 and 2, and 1.
-  EXPECT_NE(slurp(s0 + "/navigation.md").find("2 seeds (0–2)"), std::string::npos)
+  EXPECT_NE(slurp(s0 + "/navigation.md").find("2 seeds (0, 2)"), std::string::npos)
       << slurp(s0 + "/navigation.md");
-  EXPECT_NE(slurp(s1 + "/navigation.md").find("1 seeds (1–1)"), std::string::npos)
+  EXPECT_NE(slurp(s1 + "/navigation.md").find("1 seed (1),"), std::string::npos)
       << slurp(s1 + "/navigation.md");
   EXPECT_NE(slurp(s1 + "/summary.json").find("\"navigation\": {"), std::string::npos);
   ASSERT_EQ(cli("merge " + s0 + " " + s1 + " --out " + merged, log), 0) << slurp(log);

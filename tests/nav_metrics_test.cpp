@@ -278,3 +278,17 @@ TEST(NavMetrics, TimeoutAndOverlapRates) {
   EXPECT_NEAR(j.at("lidar_only").at("ci95").at("timeout_rate").at(0).get<double>(), 0.0614919, 1e-6);
   EXPECT_NEAR(j.at("lidar_only").at("ci95").at("timeout_rate").at(1).get<double>(), 0.792340, 1e-6);
 }
+
+TEST(NavMetrics, MarkdownNamesTheSeedsItAggregates) {
+  auto head = [](std::vector<std::uint64_t> seeds) {
+    NavResults r;
+    r.seeds = seeds;
+    for (auto& v : r.episodes) v.resize(seeds.size());
+    const std::string md = navigation_markdown(r, "tiny");
+    return md.substr(md.find("\n\n") + 2, md.find(", every variant") - md.find("\n\n") - 2);
+  };
+  EXPECT_EQ(head({0, 1, 2, 3}), "4 seeds (0–3)");
+  EXPECT_EQ(head({7}), "1 seed (7)");
+  EXPECT_EQ(head({0, 2, 4}), "3 seeds (0, 2, 4)");  // a shard's seeds are not a range
+  EXPECT_EQ(head({0, 2, 4, 6, 8, 10, 12, 14, 16, 18}), "10 seeds (0, 2, …, 18)");
+}

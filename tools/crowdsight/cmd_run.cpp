@@ -43,11 +43,18 @@ struct RunOptions {
 };
 
 /// "[run] frame 120/600 (20%)  3.1 s elapsed  ETA 12.4 s" on stderr: in place on a terminal (at most
-/// 4 per second), one line per 10 % otherwise.
+/// 4 per second), one line per 10 % otherwise. With `at_most` (a moving robot: the episode ends at the goal
+/// or a collision) the total is a bound: "[run] frame 120 of at most 600  3.1 s elapsed", no ETA.
 class RunProgress {
  public:
-  RunProgress(std::int64_t total, bool enabled)
-      : total_(std::max<std::int64_t>(1, total)), enabled_(enabled), tty_(::isatty(2) == 1) {}
+  RunProgress(std::int64_t total, bool enabled, bool at_most = false)
+      : total_(std::max<std::int64_t>(1, total)), enabled_(enabled), at_most_(at_most), tty_(::isatty(2) == 1) {}
+  /// The last line, with the frames the episode really had.
+  void finish(std::int64_t done) {
+    total_ = std::max<std::int64_t>(1, done);
+    at_most_ = false;
+    tick(total_);
+  }
   void tick(std::int64_t done) {
     if (!enabled_) return;
     const auto now = std::chrono::steady_clock::now();
@@ -62,9 +69,13 @@ class RunProgress {
     const double el = std::chrono::duration<double>(now - start_).count();
     const double eta = done > 0 ? el / static_cast<double>(done) * static_cast<double>(total_ - done) : 0.0;
     char buf[160];
-    std::snprintf(buf, sizeof buf, "[run] frame %lld/%lld (%d%%)  %.1f s elapsed  ETA %.1f s",
-                  static_cast<long long>(done), static_cast<long long>(total_),
-                  static_cast<int>(100 * done / total_), el, std::max(0.0, eta));
+    if (at_most_)
+      std::snprintf(buf, sizeof buf, "[run] frame %lld of at most %lld  %.1f s elapsed", static_cast<long long>(done),
+                    static_cast<long long>(total_), el);
+    else
+      std::snprintf(buf, sizeof buf, "[run] frame %lld/%lld (%d%%)  %.1f s elapsed  ETA %.1f s",
+                    static_cast<long long>(done), static_cast<long long>(total_),
+                    static_cast<int>(100 * done / total_), el, std::max(0.0, eta));
     if (tty_)
       std::cerr << "\r" << buf << "   " << (last ? "\n" : "") << std::flush;
     else
@@ -73,7 +84,7 @@ class RunProgress {
 
  private:
   std::int64_t total_;
-  bool enabled_, tty_;
+  bool enabled_, at_most_, tty_;
   bool printed_last_ = false;
   std::int64_t last_step_ = -1;
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now(), last_print_{};
@@ -164,13 +175,14 @@ int run(const RunOptions& opt) {
     rd.render.show_costmap = opt.costmap;
     rd.predictor = experiment.predictor;
     rd.render.title = "crowdsight: " + scenario.name;
-    rd.render.subtitle = "seed " + std::to_string(seed);
+    rd.render.subtitle = "seed " + std::to_string(seed) +
+                         (scenario.robot.has_goal ? ", robot driven by the " + opt.nav_variant + " planner" : "");
     recorder.emplace(scenario, episode.world().obstacles(), rd);
   }
   std::int64_t frames = 0, visible = 0, person_samples = 0, reacting = 0;
   // Frames of the episode: one per LiDAR scan.
   RunProgress progress(std::llround(scenario.duration * scenario.lidar.rate_hz),
-                       recorder.has_value() && !opt.no_progress);
+                       recorder.has_value() && !opt.no_progress, scenario.robot.has_goal);
   auto emit = [&](const sim::Frame& fr) {
     const std::string head = std::to_string(fr.index) + ',' + num(fr.time, 3) + ',';
     for (std::size_t i = 0; i < fr.people.size(); ++i) {
@@ -206,6 +218,16 @@ int run(const RunOptions& opt) {
       if (recorder) {
         eval::NavOverlay o;
         o.path = view.path;
+        const std::size_t n = view.path.size();
+        const double v = n >= 2 ? (view.path[n - 1] - view.path[n - 2]).norm() * scenario.lidar.rate_hz : 0.0;
+        o.status = "robot: " + opt.nav_variant + " planner, " + num(v, 2) + " m/s";
+        if (view.last)
+          o.status += (sim::Vec2(view.frame.robot.x, view.frame.robot.y) - scenario.robot.goal).norm() <=
+                              scenario.robot.goal_tolerance
+                          ? "; goal reached: the episode ends"
+                          : "; contact: the episode ends";
+        else if (view.command.chosen < 0)
+          o.status += "; no admissible rollout: braking";
         if (view.command.chosen >= 0)
           o.rollout = view.planner.rollouts()[static_cast<std::size_t>(view.command.chosen)].poses;
         if (view.layer) o.layer = *view.layer;
@@ -226,7 +248,7 @@ int run(const RunOptions& opt) {
   traj.commit();
   if (recorder) {
     recorder->finish();
-    progress.tick(std::llround(scenario.duration * scenario.lidar.rate_hz));
+    progress.finish(frames);
     if (!recorder->message().empty()) std::cerr << "crowdsight run: " << recorder->message() << "\n";
     if (!recorder->video_path().empty())
       std::cerr << "crowdsight run: video " << recorder->video_path() << "\n";

@@ -38,7 +38,7 @@ const MetricRow kRows[] = {{"success_rate", "success", 3},
                            {"overlap_rate", "overlap with a person (any speed)", 3},
                            {"time_to_goal_s", "time to goal (s)", 2},
                            {"path_length_m", "path length (m)", 2},
-                           {"min_person_distance_m", "min distance to a person (m)", 3},
+                           {"min_person_distance_m", "min gap to a person (m)", 3},
                            {"close_time_s", "time within 0.5 m (s)", 2},
                            {"surprises_per_run", "surprises per run", 3},
                            {"freezing_s", "freezing (s)", 2}};

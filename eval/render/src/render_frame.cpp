@@ -449,6 +449,10 @@ void FrameRenderer::Impl::draw_panel(cv::Mat& canvas, int x0, const sim::Frame& 
   draw::text(canvas, "t = " + draw::fmt(f.time, 2) + " s    frame " + std::to_string(f.index),
              {static_cast<double>(x0), y}, 0.8, tc, 2);
   y += 30;
+  if (nav && !nav->status.empty()) {
+    draw::text(canvas, nav->status, {static_cast<double>(x0), y}, 0.62, tc, 1);
+    y += 28;
+  }
   cv::line(canvas, cv::Point(x0, static_cast<int>(y)), cv::Point(x0 + w, static_cast<int>(y)),
            draw::mix(tc, kWhite, 0.8), 1, cv::LINE_AA);
   y += 40;
@@ -471,12 +475,17 @@ void FrameRenderer::Impl::draw_panel(cv::Mat& canvas, int x0, const sim::Frame& 
   }
   int front = 0;
   for (const auto& p : preds) front += p.kind == predictor::EstimateKind::Front ? 1 : 0;
+  // Not yet corroborated obstacles are not predictions, but a costmap (the planner's layer) may draw them.
+  const std::string unconfirmed = diag && diag->stages.unconfirmed > 0
+                                      ? ";  " + std::to_string(diag->stages.unconfirmed) + " unconfirmed"
+                                      : std::string();
   const std::vector<std::pair<std::string, std::string>> rows = {
       {"people", std::to_string(tracked) + " tracked, " + std::to_string(hidden) + " hidden  (" +
                      std::to_string(standing) + " standing, " + std::to_string(swerving) + " swerving)"},
       {"obstacles", std::to_string(seen) + " seen, " + std::to_string(unseen) + " hidden from the LiDAR"},
       {"predictions", std::to_string(preds.size()) + "  (" + std::to_string(front) + " front, " +
-                          std::to_string(preds.size() - static_cast<std::size_t>(front)) + " side)"},
+                          std::to_string(preds.size() - static_cast<std::size_t>(front)) + " side)" +
+                          unconfirmed},
       {"estimates", diag ? std::to_string(diag->raw.size()) + " this frame, " +
                                std::to_string(diag->kept.size()) + " kept after clearing"
                          : std::string("-")},
@@ -510,14 +519,15 @@ void FrameRenderer::Impl::draw_panel(cv::Mat& canvas, int x0, const sim::Frame& 
       {"estimates: + kept, x cleared", 11},
       {"heading, longer = faster", 13},
       {"trail, last " + std::to_string(def.trail_frames) + " frames", 14},
+      {"LiDAR range", 21},
   };
   if (def.show_support) items.push_back({"support: prediction - its people", 15});
   if (def.show_labels) items.push_back({"labels: person id, cost", 16});
   if (def.show_costmap) items.push_back({"costmap (cost x Gaussian)", 12});
   if (nav) {
     items.push_back({"robot's path so far", 17});
-    items.push_back({"planner's chosen rollout", 18});
-    items.push_back({"planner's layer, by cost", 19});
+    items.push_back({nav->rollout.empty() ? "chosen rollout (none now)" : "planner's chosen rollout", 18});
+    if (nav->layer) items.push_back({"planner's layer, by cost", 19});
     if (scenario.robot.has_goal) items.push_back({"robot's goal", 20});
   }
   const int col_w = w / 2;
@@ -643,6 +653,10 @@ void FrameRenderer::Impl::draw_panel(cv::Mat& canvas, int x0, const sim::Frame& 
       }
       case 20:
         draw_goal(canvas, c, 11, bgr(pal.goal));
+        break;
+      case 21:  // as on the map: a dashed circle at range_max
+        draw::dashed(canvas, draw::circle_points(c, 12, 40), true,
+                     draw::mix(bgr(pal.grid), cv::Scalar(0, 0, 0), 0.25), 1, 6, 6);
         break;
       default:
         break;

@@ -114,7 +114,7 @@ const MetricDef kMetrics[] = {
        if (!m.success) return std::nullopt;
        return m.path_length_m;
      }},
-    {"min_person_distance_m", "min distance to a person (m)",
+    {"min_person_distance_m", "min gap to a person (m)",
      [](const EpisodeMetrics& m) { return m.min_person_distance_m; }},
     {"close_time_s", "time within 0.5 m (s)",
      [](const EpisodeMetrics& m) -> std::optional<double> { return m.close_time_s; }},
@@ -476,9 +476,28 @@ std::optional<std::array<NavEpisodeResult, kNavVariantCount>> parse_nav_seed(con
 
 std::string navigation_markdown(const NavResults& r, const std::string& name) {
   std::string s = "# Navigation: " + name + "\n\n";
-  s += std::to_string(r.seeds.size()) + " seeds";
-  if (!r.seeds.empty())
-    s += " (" + std::to_string(r.seeds.front()) + "–" + std::to_string(r.seeds.back()) + ")";
+  s += std::to_string(r.seeds.size()) + (r.seeds.size() == 1 ? " seed" : " seeds");
+  if (!r.seeds.empty()) {  // a range when consecutive (a shard's are not: 0, 2, …, 18)
+    bool consecutive = true;
+    for (std::size_t i = 1; i < r.seeds.size(); ++i)
+      consecutive = consecutive && r.seeds[i] == r.seeds[i - 1] + 1;
+    std::string list;
+    if (r.seeds.size() == 1) {
+      list = std::to_string(r.seeds.front());
+    } else if (consecutive) {
+      list = std::to_string(r.seeds.front()) + "–" + std::to_string(r.seeds.back());
+    } else {
+      for (std::size_t i = 0; i < r.seeds.size(); ++i) {
+        if (r.seeds.size() > 6 && i == 2) {
+          list += ", …";
+          i = r.seeds.size() - 2;
+          continue;
+        }
+        list += (i ? ", " : "") + std::to_string(r.seeds[i]);
+      }
+    }
+    s += " (" + list + ")";
+  }
   s += ", every variant on the same seeds. Mean [95 % CI: Wilson for the rates, percentile bootstrap over "
        "seeds otherwise and for the paired differences]; time to goal and "
        "path length over successful episodes, paired differences over the seeds where both have a value; (n "

@@ -55,6 +55,7 @@ struct NavOverlay {
   std::vector<Eigen::Vector2d> path;        ///< m, robot positions so far
   std::vector<predictor::Pose2> rollout;    ///< the chosen rollout's poses (empty: none chosen)
   std::optional<predictor::Costmap> layer;  ///< the planner's layer (none for lidar_only)
+  std::string status;  ///< one line for the panel (the planner, the robot's speed, how the episode ends)
 };
 
 struct RenderDef {
