@@ -12,6 +12,7 @@
 #include <array>
 #include <map>
 #include <sstream>
+#include <string_view>
 
 namespace crowdsight::eval {
 
@@ -36,12 +37,12 @@ const MetricRow kRows[] = {{"success_rate", "success", 3},
                            {"collision_rate_obstacle", "collision (obstacle)", 3},
                            {"timeout_rate", "timeout", 3},
                            {"overlap_rate", "overlap with a person (any speed)", 3},
-                           {"time_to_goal_s", "time to goal (s)", 2},
-                           {"path_length_m", "path length (m)", 2},
+                           {"time_to_goal_s", "time to goal (s)", 3},
+                           {"path_length_m", "path length (m)", 3},
                            {"min_person_distance_m", "min gap to a person (m)", 3},
-                           {"close_time_s", "time within 0.5 m (s)", 2},
+                           {"close_time_s", "time within 0.5 m (s)", 3},
                            {"surprises_per_run", "surprises per run", 3},
-                           {"freezing_s", "freezing (s)", 2}};
+                           {"freezing_s", "freezing (s)", 3}};
 
 std::string fmt_opt(std::optional<double> v, int d) {
   return v ? draw::fmt(*v, d) : "&ndash;";
@@ -70,9 +71,10 @@ std::string bars(const fs::path& dir, const data::Json& nav) {
                               {"collision_rate", "collision rate", 2},
                               {"surprises_per_run", "surprises per run", 2},
                               {"time_to_goal_s", "time to goal (s)", 1}};
-  const int W = 1600, H = 520;
-  plot::Figure f(W, H, "Navigation: mean per variant with 95 % CIs (rates: Wilson; others: bootstrap over seeds)",
-                 "grey lidar_only, blue predictor, green oracle, orange memory");
+  const int W = 1800, H = 520;
+  plot::Figure f(W, H,
+                 "Navigation: mean per variant with 95 % CIs (rates: Wilson; others: bootstrap over seeds)",
+                 "grey lidar_only (\"lidar\"), blue predictor, green oracle, orange memory");
   const int pw = (W - 40) / 4;
   for (int k = 0; k < 4; ++k) {
     double ymax = 0.0;
@@ -81,11 +83,11 @@ std::string bars(const fs::path& dir, const data::Json& nav) {
         ymax = std::max(ymax, j->number(panels[k].key).value_or(0.0));
         ymax = std::max(ymax, ci(*j, panels[k].key).second.value_or(0.0));
       }
-    const auto yt = plot::nice_ticks(0, std::max(ymax * 1.1, 1e-3), 5);
+    const bool rate = std::string_view(panels[k].key).ends_with("_rate");  // a share: its axis ends at 1
+    const auto yt = rate ? plot::nice_ticks(0, 1, 5) : plot::nice_ticks(0, std::max(ymax * 1.1, 1e-3), 5);
     const plot::Axes a =
         f.axes(cv::Rect(20 + k * pw, f.top(), pw - 10, H - f.top() - 10), -0.5, kN - 0.5, 0, yt.back());
-    f.frame(a, "", panels[k].label, {0, 1, 2, 3}, yt, {"lidar_only", "predictor", "oracle", "memory"},
-            panels[k].label);
+    f.frame(a, "", "", {0, 1, 2, 3}, yt, {"lidar", "predictor", "oracle", "memory"}, panels[k].label);
     for (int i = 0; i < kN; ++i) {
       const data::Json* j = nav.get(kVariants[static_cast<std::size_t>(i)]);
       if (!j) continue;
@@ -161,8 +163,13 @@ std::string overlays(const fs::path& dir, const sim::Scenario& sc, std::uint64_t
       if (oc == 2 && !pts.empty()) draw::circle(f.mat(), pts.back(), 4, c, -1);
     }
     draw::circle(f.mat(), px(sc.robot.x, sc.robot.y), sc.robot.radius * scale, kInk, 2);
-    draw::circle(f.mat(), px(sc.robot.goal.x(), sc.robot.goal.y()), sc.robot.goal_tolerance * scale,
-                 draw::rgb(200, 140, 20), 3);
+    // The goal as the frames draw it (Palette::goal): a ring of goal_tolerance with a cross.
+    const cv::Point2d g = px(sc.robot.goal.x(), sc.robot.goal.y());
+    const double gr = std::max(0.15, sc.robot.goal_tolerance) * scale, gs = 0.6 * gr;
+    const cv::Scalar gc = draw::rgb(214, 39, 40);
+    draw::circle(f.mat(), g, gr, gc, 3);
+    draw::line(f.mat(), {g.x - gs, g.y - gs}, {g.x + gs, g.y + gs}, gc, 2);
+    draw::line(f.mat(), {g.x - gs, g.y + gs}, {g.x + gs, g.y - gs}, gc, 2);
   }
   return encode(f, dir / "plots" / "navigation_paths.png");
 }
@@ -174,9 +181,18 @@ std::string navigation_html(const fs::path& dir, const data::Json& s, const sim:
   const data::Json* nav = s.get("navigation");
   if (!nav || !nav->is_object()) return "";
   std::ostringstream h;
-  h << "<h2>Navigation: does it help a robot navigate?</h2>\n<p>Closed loop, every variant on the same seeds "
-       "(eval/README.md, Navigation). Mean [95 % CI: Wilson score interval for the rates, percentile "
-       "bootstrap over seeds for the other means and for every paired difference].</p>\n";
+  const data::Json* first = nav->get(kVariants[0]);
+  const std::optional<double> seeds = first ? first->number("episodes") : std::nullopt;
+  h << "<h2>Navigation: does it help a robot navigate?</h2>\n<p>Closed loop, every variant on the same "
+    << (seeds ? draw::fmt(*seeds, 0) + " " : std::string()) << "seeds"
+    << (s.number("first_seed") && seeds && *seeds > 0
+            ? " (" + draw::fmt(*s.number("first_seed"), 0) + "&ndash;" +
+                  draw::fmt(*s.number("first_seed") + *seeds - 1, 0) + ")"
+            : std::string())
+    << " (eval/README.md, Navigation; the numbers of <code>navigation.md</code>). Mean [95 % CI: Wilson "
+       "score interval for the rates, percentile bootstrap over seeds for the other means and for every "
+       "paired difference]. Time to goal and path length are over the successful episodes only; a cell "
+       "over fewer seeds than the run's ends in (n = K).</p>\n";
   h << "<table class=\"abl\"><thead><tr><th>metric</th>";
   for (const char* v : kVariants) h << "<th>" << v << "</th>";
   const std::pair<const char*, const char*> kPaired[] = {
@@ -187,8 +203,6 @@ std::string navigation_html(const fs::path& dir, const data::Json& s, const sim:
   for (const auto& [key, heading] : kPaired) h << "<th>" << heading << "</th>";
   h << "</tr></thead><tbody>\n";
   // A cell over fewer seeds than the run's says how many (as navigation.md does).
-  const data::Json* first = nav->get(kVariants[0]);
-  const std::optional<double> seeds = first ? first->number("episodes") : std::nullopt;
   const auto fewer = [&](std::optional<double> n) {
     return n && seeds && *n < *seeds ? " (n = " + draw::fmt(*n, 0) + ")" : std::string();
   };
@@ -225,13 +239,18 @@ std::string navigation_html(const fs::path& dir, const data::Json& s, const sim:
   }
   h << "</tbody></table>\n";
   fs::create_directories(dir / "plots");
-  h << "<figure>" << img(bars(dir, *nav), "navigation metrics with CIs") << "</figure>\n";
+  h << "<figure>" << img(bars(dir, *nav), "navigation metrics with CIs")
+    << "<figcaption>Four of the table's rows as bars, each with its 95 % interval: a difference between two "
+       "variants whose intervals overlap this much is not resolved by these seeds (the paired columns "
+       "above are the sharper test).</figcaption></figure>\n";
   if (scenario && scenario->robot.has_goal && fs::exists(dir / "navigation_paths.csv") &&
       fs::exists(dir / "navigation.csv"))
     h << "<figure>"
       << img(overlays(dir, *scenario, static_cast<std::uint64_t>(s.number("first_seed").value_or(0))),
              "robot paths per variant")
-      << "</figure>\n";
+      << "<figcaption>Every episode's path, per variant, over the static obstacles of the first seed "
+         "(random obstacles move with the seed). The robot starts at the black ring and drives to the red "
+         "ring (its goal tolerance).</figcaption></figure>\n";
   return h.str();
 }
 
