@@ -505,7 +505,13 @@ std::string write_report(const std::string& dir_s, const ReportDef& def) {
                           "enough from the episode's ends)")
       << ", &delta;t = " << draw::fmt(def.sample_dt_s, 2) << " s. Ellipses are the 1&sigma; and "
       << "2&sigma; regions of the fused predictions, coloured by cost; solid = front estimate, dashed = "
-         "side.</p>\n";
+         "side."
+      << (scenario && scenario->robot.has_goal
+              ? " The robot stands at its start here: the occlusion metrics score the scenario with the robot "
+                "fixed; the closed-loop episodes, with the robot driving to its goal, are in the navigation "
+                "section (and <code>crowdsight run --nav-variant V --frames</code> draws them)."
+              : "")
+      << "</p>\n";
     const char* labels[3] = {"t − δt", "t", "t + δt"};
     for (std::size_t i = 0; i < sample.pngs.size(); ++i)
       h << "<figure>" << img_tag(sample.pngs[i], labels[i]) << "<figcaption>" << labels[i] << " = "
