@@ -264,6 +264,8 @@ TEST(CliUsability, MistypedOptionsGetADidYouMean) {
   auto r = cli("batch " + scenario("paper.yaml") + " --seed 4 -o " + (d / "b").string());
   EXPECT_EQ(r.exit_code, 2) << r.out;
   EXPECT_THAT(r.out, HasSubstr("crowdsight batch: unknown option '--seed' (did you mean '--seeds'?)"));
+  // Said once: not also CLI11's list of unexpected arguments, which has the option's value in it.
+  EXPECT_THAT(r.out, Not(HasSubstr("were not expected")));
   EXPECT_FALSE(fs::exists(d / "b"));
   r = cli("batch " + scenario("paper.yaml") + " --frist-seed=3 --seeds 2 -o " + (d / "b").string());
   EXPECT_EQ(r.exit_code, 2) << r.out;

@@ -92,17 +92,18 @@ int check_verb(const CLI::App& app, int argc, char** argv) {
   return kBadInput;
 }
 
-void suggest_options(const CLI::App& app, int argc, char** argv) {
-  if (argc < 2) return;
+int suggest_options(const CLI::App& app, int argc, char** argv) {
+  if (argc < 2) return 0;
   const CLI::App* verb = nullptr;
   for (const auto* sub : app.get_subcommands([](const CLI::App*) { return true; }))
     if (sub->get_name() == argv[1]) verb = sub;
-  if (verb == nullptr) return;
+  if (verb == nullptr) return 0;
   std::vector<std::string> names;  // --long and -s spellings of the verb's options
   for (const auto* o : verb->get_options()) {
     for (const auto& l : o->get_lnames()) names.push_back("--" + l);
     for (const auto& n : o->get_snames()) names.push_back("-" + n);
   }
+  int reported = 0;
   for (int i = 2; i < argc; ++i) {
     std::string word = argv[i];
     if (word == "--") break;
@@ -114,7 +115,9 @@ void suggest_options(const CLI::App& app, int argc, char** argv) {
     const std::string best = closest(word, names);
     std::cerr << "crowdsight " << verb->get_name() << ": unknown option '" << word << "'"
               << (best.empty() ? "" : " (did you mean '" + best + "'?)") << "\n";
+    ++reported;
   }
+  return reported;
 }
 
 void check_out_dir(const std::string& dir, const std::string& option) {

@@ -34,8 +34,8 @@ std::string closest(const std::string& word, const std::vector<std::string>& can
 /// argv[1] names no verb: print "unknown command 'x' (did you mean 'y'?)" and return kBadInput; else kOk.
 int check_verb(const CLI::App& app, int argc, char** argv);
 /// After a parse error: for each option in argv the verb argv[1] does not have, print
-/// "unknown option '--seed' (did you mean '--seeds'?)" on stderr.
-void suggest_options(const CLI::App& app, int argc, char** argv);
+/// "unknown option '--seed' (did you mean '--seeds'?)" on stderr; returns how many it printed.
+int suggest_options(const CLI::App& app, int argc, char** argv);
 /// An output directory that is a file (or lies under one) is bad input (sim::InputError); creates nothing.
 void check_out_dir(const std::string& dir, const std::string& option = "--out");
 /// check_out_dir, then create it; a path that is a file (or under one) is bad input (sim::InputError).

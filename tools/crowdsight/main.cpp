@@ -33,8 +33,14 @@ int main(int argc, char** argv) {
   } catch (const CLI::RuntimeError& e) {  // a verb's own failure, already reported
     return e.get_exit_code();
   } catch (const CLI::ParseError& e) {
-    app.exit(e);
-    cli::suggest_options(app, argc, argv);
+    // An unknown option is named once, with the closest one; CLI11's "arguments were not expected" (which
+    // lists the option's value too) only when there is nothing better to say.
+    if (dynamic_cast<const CLI::ExtrasError*>(&e) == nullptr || cli::suggest_options(app, argc, argv) == 0) {
+      app.exit(e);
+      cli::suggest_options(app, argc, argv);
+    } else {
+      std::cerr << "Run with --help for more information.\n";
+    }
     return cli::kBadInput;
   } catch (const sim::InputError& e) {
     std::cerr << e.what() << "\n";
