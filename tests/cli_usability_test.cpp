@@ -53,7 +53,7 @@ TEST(CliUsability, NegativeSeedsAreRefused) {
   EXPECT_FALSE(fs::exists(d / "b"));
   r = cli("batch " + scenario("paper.yaml") + " --seeds -5 --out " + (d / "b").string());
   EXPECT_EQ(r.exit_code, 2) << r.out;
-  EXPECT_THAT(r.out, HasSubstr("non-negative integer"));
+  EXPECT_THAT(r.out, HasSubstr("--seeds: must be a positive integer (1, 2, ...), got '-5'"));
   r = cli("run " + scenario("paper.yaml") + " --seed 1.5 --duration 1 --out " + (d / "run").string());
   EXPECT_EQ(r.exit_code, 2) << r.out;
 }

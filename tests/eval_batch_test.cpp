@@ -455,9 +455,9 @@ TEST(EvalBatch, HelpShowsPlainFlagNamesAndOptionErrorsNameTheOptionOnce) {
   EXPECT_EQ(run("batch " + sc.string() + " --seeds 2 --ablations --no-ablations --out " + (d / "r").string(),
                 d / "log.txt"),
             2);
-  // Bad option values: "--seeds: must be >= 1, got 0", not "--seeds: seeds: must be >= 1".
+  // Bad option values: "--seeds: must be a positive integer …", not "--seeds: seeds: must be >= 1".
   const std::pair<const char*, const char*> cases[] = {
-      {"--seeds 0", "--seeds: must be >= 1, got 0"},
+      {"--seeds 0", "--seeds: must be a positive integer (1, 2, ...), got '0'"},
       {"--jobs -3", "--jobs: must be >= 0 (0 = all cores), got -3"},
       {"--shard 3/3", "--shard: must be k/N with 0 <= k < N, got 3/3"},
       {"--shard two", "--shard: expected k/N, got 'two'"}};

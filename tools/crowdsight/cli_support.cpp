@@ -26,6 +26,19 @@ CLI::Validator non_negative_integer() {
       "UINT");
 }
 
+CLI::Validator positive_integer() {
+  return CLI::Validator(
+      [](std::string& s) -> std::string {
+        const bool digits =
+            !s.empty() && s.size() <= 19 && s.find_first_not_of("0123456789") == std::string::npos;
+        if (digits && s.find_first_not_of('0') != std::string::npos) return {};
+        if (digits || (!s.empty() && s[0] == '-'))
+          return "must be a positive integer (1, 2, ...), got '" + s + "'";
+        return "expected a positive integer, got '" + s + "'";
+      },
+      "N>=1");
+}
+
 namespace {
 CLI::Validator number_check(bool allow_zero) {
   return CLI::Validator(

@@ -32,9 +32,7 @@ void add_batch(CLI::App& app, int argc, char** argv) {
   auto* cmd =
       app.add_subcommand("batch", "Evaluate the predictor (and its ablations) over many seeds of a scenario");
   cmd->add_option("FILE", o->scenario_path, "Scenario YAML file")->required();
-  cmd->add_option("--seeds", o->seeds, "Number of seeds")
-      ->capture_default_str()
-      ->check(non_negative_integer());
+  cmd->add_option("--seeds", o->seeds, "Number of seeds")->capture_default_str()->check(positive_integer());
   cmd->add_option("--first-seed", o->first_seed, "First seed")
       ->capture_default_str()
       ->check(non_negative_integer());

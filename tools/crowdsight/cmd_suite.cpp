@@ -37,7 +37,7 @@ void add_suite(CLI::App& app, int argc, char** argv) {
   cmd->add_option("FILE", o->files, "Scenario YAML files")->required();
   cmd->add_option("--seeds", o->seeds, "Number of seeds per scenario")
       ->capture_default_str()
-      ->check(non_negative_integer());
+      ->check(positive_integer());
   cmd->add_option("--first-seed", o->first_seed, "First seed")
       ->capture_default_str()
       ->check(non_negative_integer());

@@ -22,8 +22,8 @@ void add_walkers(CLI::App& app, int argc, char** argv) {
   cmd->add_option("--models", o->models, "Walker models to run each scenario with (default: the scenario's)")
       ->delimiter(',')
       ->check(CLI::IsMember({"reactive", "social_force", "orca"}));
-  cmd->add_option("--seeds", o->seeds, "Seeds per scenario and model")->check(positive_number());
-  cmd->add_option("--first-seed", o->first_seed, "First seed");
+  cmd->add_option("--seeds", o->seeds, "Seeds per scenario and model")->check(positive_integer());
+  cmd->add_option("--first-seed", o->first_seed, "First seed")->check(non_negative_integer());
   cmd->add_option("--jobs,-j", o->jobs, "Threads (0 = all cores; results do not depend on it)");
   cmd->add_option("--out,-o", o->out_dir, "Output directory")->required();
   cmd->callback([o] {

@@ -25,6 +25,8 @@ void add_walkers(CLI::App& app, int argc, char** argv);
 // --- shared helpers (cli_support.cpp) ---
 /// Seeds and counts: digits only, so `--seed -1` is refused instead of wrapping to 2^64-1.
 CLI::Validator non_negative_integer();
+/// 1, 2, ... (a count that must not be 0): "must be a positive integer (1, 2, ...), got '0'".
+CLI::Validator positive_integer();
 /// Finite numbers > 0 (>= 0): "must be > 0, got '0'" rather than CLI11's range with DBL_MAX spelled out.
 CLI::Validator positive_number();
 CLI::Validator non_negative_number();

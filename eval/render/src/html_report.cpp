@@ -482,13 +482,19 @@ std::string write_report(const std::string& dir_s, const ReportDef& def) {
 
   // Plots.
   h << "<h2>Plots</h2>\n";
+  const bool paper_bars = is_paper_scenario(s.string("scenario_name"), s.string("scenario"));
   const std::vector<std::pair<std::string, std::string>> captions = {
       {"scatter.png",
        "Prediction error vs cost, coloured by class, with the 0.4 m margin (the paper's left panel)."},
       {"cost_bins.png", "Mean error per cost bin and class (the paper's right panel)."},
-      {"bands.png", "The band table as stacked bars, ours beside the paper's."},
+      {"bands.png", paper_bars ? "The band table as stacked bars, ours beside the paper's."
+                               : "The band table as stacked bars (not the paper's setup: no paper bars)."},
       {"lead_time.png", "How long before first sight hidden entities were predicted."},
-      {"ablations.png", "Incorrect share and hidden recall per predictor variant."}};
+      {"ablations.png",
+       "Per variant: the incorrect share of its predictions (first confirmation, Self excluded, location "
+       "reading) and its hidden recall unmatched (any prediction within 0.4 m counts, whatever the false-alarm "
+       "area it took). A variant that predicts little or everywhere can look good here; compare variants by "
+       "the hidden-space AP and the matched recall of the occlusion table above."}};
   for (const auto& [file, cap] : captions) {
     const fs::path p = dir / "plots" / file;
     if (!fs::exists(p)) continue;

@@ -389,15 +389,21 @@ void print_headline(std::ostream& log, const Aggregate& a, const EvalDef& def) {
     std::snprintf(b, sizeof b, "%.2f s", *m);
     lead = b;
   }
+  // No eligible interval (no person reacted to a hidden entity): no recall, "-" (summary.json has null).
+  std::string recall = "-";
+  if (const auto rc = r.recall()) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.3f", *rc);
+    recall = b;
+  }
   char buf[320];
   std::snprintf(buf, sizeof buf,
-                "[batch] %" PRId64 " predictions within %.1f m (first confirmation, %" PRId64
-                " Self excluded): incorrect %s, unseen %s (location reading); hidden recall %.3f (%" PRId64
+                "[batch] %" PRId64 " predictions within %.1f m (first confirmation; %" PRId64
+                " more were Self, left out): incorrect %s, unseen %s (location reading); hidden recall %s (%" PRId64
                 "/%" PRId64 "), lead time median %s\n",
-                t.in_range_paper(), def.max_range, t.self(),
-                pct(t.overall_pct_paper(PredClass::Incorrect)).c_str(),
-                pct(t.overall_pct_paper(PredClass::Unseen)).c_str(), r.recall().value_or(0.0), r.recalled,
-                r.eligible, lead.c_str());
+                t.in_range_paper(), def.max_range, t.self(), pct(t.overall_pct_paper(PredClass::Incorrect)).c_str(),
+                pct(t.overall_pct_paper(PredClass::Unseen)).c_str(), recall.c_str(), r.recalled, r.eligible,
+                lead.c_str());
   log << buf << "[batch] result_hash " << a.result_hash << "\n";
 }
 

@@ -160,8 +160,8 @@ ReplayReport run_replay(const ReplayOptions& o, std::ostream& log) {
     const auto& rc = all.stats[0].recall;
     std::string scored = "nothing scored (no prediction within range)";
     if (t.in_range_paper() > 0)
-      scored = fmt("%" PRId64 " predictions within range (first confirmation, %" PRId64
-                   " Self excluded), incorrect %.1f %%",
+      scored = fmt("%" PRId64 " predictions within range (first confirmation; %" PRId64
+                   " more were Self, left out), incorrect %.1f %%",
                    t.in_range_paper(), t.self(), t.overall_pct_paper(PredClass::Incorrect).value_or(0.0));
     else if (t.self() > 0)
       scored = fmt("nothing scored but %" PRId64 " Self predictions (on the person who swerved)", t.self());
