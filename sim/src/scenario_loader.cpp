@@ -585,6 +585,18 @@ std::string identical_seeds_warning(const Scenario& s) {
          "episode";
 }
 
+std::string no_walkers_warning(const Scenario& s) {
+  if (s.dataset.format != DatasetFormat::None) return "";  // recorded people
+  int walking = 0, standing = 0;
+  for (const auto& p : s.people) (p.speed > 0 ? walking : standing)++;
+  for (const auto& g : s.crowd_generators) walking += g.count, standing += g.stationary_count;
+  if (walking > 0) return "";
+  return standing > 0 ? "no walking people (only standing ones): nobody swerves, so the predictor has nothing "
+                        "to read and every occlusion metric but the memory's is empty"
+                      : "no people: nobody swerves, so the predictor has nothing to read and every occlusion "
+                        "metric but the memory's is empty";
+}
+
 std::string fixed_robot_warning(const Scenario& s) {
   if (s.robot.has_goal) return "";
   const RobotDef d;

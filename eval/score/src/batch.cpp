@@ -404,7 +404,12 @@ void print_headline(std::ostream& log, const Aggregate& a, const EvalDef& def) {
                 t.in_range_paper(), def.max_range, t.self(), pct(t.overall_pct_paper(PredClass::Incorrect)).c_str(),
                 pct(t.overall_pct_paper(PredClass::Unseen)).c_str(), recall.c_str(), r.recalled, r.eligible,
                 lead.c_str());
-  log << buf << "[batch] result_hash " << a.result_hash << "\n";
+  log << buf;
+  if (r.eligible == 0)
+    log << "[batch] warning: no tracked person ever reacted to a hidden entity in these seeds: hidden recall, "
+           "lead time and the never-seen metrics are undefined, and the scene cannot show what the method "
+           "adds (eval/README.md section 4)\n";
+  log << "[batch] result_hash " << a.result_hash << "\n";
 }
 
 }  // namespace
@@ -561,6 +566,9 @@ BatchReport run_batch(const BatchOptions& o, std::ostream& log) {
   remove_stale_temporaries(dir / "seeds");
 
   const auto seeds = shard_seeds(o.first_seed, o.seeds, o.shard_k, o.shard_n);
+  if (seeds.empty())  // more shards than seeds (a cluster array sized for another run): not an error
+    log << "[batch] warning: shard " << o.shard_k << "/" << o.shard_n << " of " << o.seeds
+        << " seed(s) holds no seed: nothing is simulated, and merge takes this directory as empty\n";
   std::vector<std::uint64_t> todo;
   for (const auto s : seeds) {
     const auto p = seed_file(dir, s);

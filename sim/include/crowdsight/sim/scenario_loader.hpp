@@ -127,6 +127,10 @@ std::vector<Diagnostic> read_sections_file(const std::string& path, const Sectio
 /// sensor noise), for `crowdsight validate` and `batch`.
 std::string identical_seeds_warning(const Scenario& scenario);
 
+/// "" unless the scenario has no walking person (authored or generated; recorded people count as walking):
+/// then a warning that the method has nothing to read.
+std::string no_walkers_warning(const Scenario& scenario);
+
 /// "" unless the scenario sets a moving robot's keys (robot.v_max, accel_max, omega_max_deg,
 /// alpha_max_deg, goal_tolerance) without robot.goal, which leaves the robot fixed: then a warning naming
 /// them.
