@@ -453,4 +453,26 @@ TEST(CliUsability, ValidateWarnsWhatCannotWorkInANavigationScenario) {
   EXPECT_THAT(r.out, HasSubstr("1 problem found"));
 }
 
+TEST(CliUsability, WarnsWhenTheSceneCannotTestTheMethod) {
+  const fs::path d = temp_dir("cannot");
+  write(d / "empty.yaml",
+        "world: {min: [-5, -5], max: [5, 5]}\nobstacles:\n  - circle: {center: [2, 0], radius: 0.3}\n"
+        "people:\n  - {start: [0, 2], speed: 0}\n");
+  auto r = cli("validate " + (d / "empty.yaml").string());
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("warning: no walking people (only standing ones): nobody swerves"));
+  r = cli("batch " + (d / "empty.yaml").string() +
+          " --seeds 1 --no-ablations --no-progress --set duration=2 --out " + (d / "b").string());
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("[batch] warning: no tracked person ever reacted to a hidden entity"));
+  EXPECT_THAT(r.out, HasSubstr("hidden recall - (0/0)"));  // not 0.000: summary.json has null
+  r = cli("validate " + scenario("paper.yaml"));
+  EXPECT_THAT(r.out, Not(HasSubstr("nobody swerves")));
+  // A shard with no seed (more shards than seeds) is not an error, but it says so.
+  r = cli("batch " + scenario("paper.yaml") + " --seeds 1 --shard 1/2 --no-ablations --no-progress --out " +
+          (d / "s").string());
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("[batch] warning: shard 1/2 of 1 seed(s) holds no seed"));
+}
+
 }  // namespace
