@@ -222,6 +222,30 @@ TEST(EvalBatch, RefusesAChangedConfiguration) {
   EXPECT_NE(slurp(d / "log.txt").find("variants"), std::string::npos) << slurp(d / "log.txt");
 }
 
+TEST(EvalBatch, OverridesAreNamedWhereverTheScenarioIs) {
+  const auto d = work_dir("overrides");
+  const auto sc = short_scenario(d, 5);
+  ASSERT_EQ(
+      run("batch " + sc.string() + " --seeds 2 --set predictor.retention_s=2 --out " + (d / "a").string(),
+          d / "log.txt"),
+      0)
+      << slurp(d / "log.txt");
+  EXPECT_NE(slurp(d / "a" / "table.md").find("` with `--set predictor.retention_s=2`, seeds 0–1"),
+            std::string::npos)
+      << slurp(d / "a" / "table.md");
+  EXPECT_NE(
+      slurp(d / "a" / "ablations.md").find("with `--set predictor.retention_s=2`: `full` is the predictor"),
+      std::string::npos);
+  EXPECT_NE(slurp(d / "a" / "summary.json").find("\"set\": [\n    \"predictor.retention_s=2\"\n  ]"),
+            std::string::npos);
+  EXPECT_NE(slurp(d / "a" / "report.html").find("run with <code>--set predictor.retention_s=2</code>"),
+            std::string::npos);
+  // Without overrides none of it (summaries of earlier runs stay byte-identical).
+  ASSERT_EQ(run("batch " + sc.string() + " --seeds 2 --out " + (d / "b").string(), d / "log.txt"), 0);
+  EXPECT_EQ(slurp(d / "b" / "summary.json").find("\"set\""), std::string::npos);
+  EXPECT_EQ(slurp(d / "b" / "table.md").find("--set"), std::string::npos);
+}
+
 TEST(EvalBatch, CliEndToEndOutputsAndSchemas) {
   const auto d = work_dir("cli");
   const auto sc = short_scenario(d, 20);

@@ -459,7 +459,18 @@ std::string write_report(const std::string& dir_s, const ReportDef& def) {
   h << "</tbody></table>\n";
 
   // Scenario.
-  h << "<h2>Scenario</h2>\n<p>" << esc(scenario_field.empty() ? scenario_used : scenario_field) << "</p>\n";
+  h << "<h2>Scenario</h2>\n<p>" << esc(scenario_field.empty() ? scenario_used : scenario_field);
+  // The --set overrides the batch applied: the numbers are not those of the file as written.
+  std::string overrides;
+  if (const data::Json* set = s.get("set"); set && set->type == data::Json::Type::Array)
+    for (const auto& kv : set->arr)
+      if (kv.type == data::Json::Type::String)
+        overrides += (overrides.empty() ? "" : ", ") + std::string("<code>--set ") + esc(kv.s) + "</code>";
+  if (!overrides.empty())
+    h << ", run with " << overrides
+      << " (the file below is as written; every number here is of the overridden "
+      << "scenario, <code>full</code> included)";
+  h << "</p>\n";
   if (!sample.overview.empty())
     h << "<figure>" << img_tag(sample.overview, "scenario overview") << "<figcaption>Seed " << sample.seed
       << " at t = 0: static obstacles (solid = seen by the LiDAR, hatched = hidden), people, the robot and "
@@ -492,7 +503,8 @@ std::string write_report(const std::string& dir_s, const ReportDef& def) {
       {"lead_time.png", "How long before first sight hidden entities were predicted."},
       {"ablations.png",
        "Per variant: the incorrect share of its predictions (first confirmation, Self excluded, location "
-       "reading) and its hidden recall unmatched (any prediction within 0.4 m counts, whatever the false-alarm "
+       "reading) and its hidden recall unmatched (any prediction within 0.4 m counts, whatever the "
+       "false-alarm "
        "area it took). A variant that predicts little or everywhere can look good here; compare variants by "
        "the hidden-space AP and the matched recall of the occlusion table above."}};
   for (const auto& [file, cap] : captions) {
@@ -513,7 +525,8 @@ std::string write_report(const std::string& dir_s, const ReportDef& def) {
       << "2&sigma; regions of the fused predictions, coloured by cost; solid = front estimate, dashed = "
          "side."
       << (scenario && scenario->robot.has_goal
-              ? " The robot stands at its start here: the occlusion metrics score the scenario with the robot "
+              ? " The robot stands at its start here: the occlusion metrics score the scenario with the "
+                "robot "
                 "fixed; the closed-loop episodes, with the robot driving to its goal, are in the navigation "
                 "section (and <code>crowdsight run --nav-variant V --frames</code> draws them)."
               : "")

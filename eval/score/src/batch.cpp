@@ -610,6 +610,7 @@ BatchReport run_batch(const BatchOptions& o, std::ostream& log) {
   info.eval = def;
   info.jobs = jobs;
   info.command_line = o.command_line;
+  info.set = man.set;
   info.seeds_run = rep.seeds_run;
   info.seeds_reused = rep.seeds_reused;
   NavResults nav;
@@ -747,6 +748,7 @@ BatchReport merge_batches(const std::vector<std::string>& dirs, const std::strin
   info.seeds = man.seeds;
   info.eval = def;
   info.command_line = command_line;
+  info.set = man.set;
   info.seeds_reused = static_cast<std::int64_t>(seeds.size());
   if (man.navigation) info.navigation = &nav;
   info.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();

@@ -226,6 +226,7 @@ std::string summary_json(const Aggregate& a, const RunInfo& info) {
   Json s;
   s["scenario"] = info.scenario_path;
   s["scenario_name"] = info.scenario_name;
+  if (!info.set.empty()) s["set"] = info.set;  // absent without overrides: those summaries are unchanged
   s["first_seed"] = info.first_seed;
   s["seeds"] = num(a.seeds);
   if (info.shard_n > 1) s["shard"] = std::to_string(info.shard_k) + "/" + std::to_string(info.shard_n);

@@ -49,6 +49,7 @@ struct RunInfo {
   double wall_s = 0.0;
   int jobs = 0;
   std::string command_line;
+  std::vector<std::string> set;  ///< the --set KEY=VALUE overrides applied to the scenario file, in order
   std::int64_t seeds_run = 0, seeds_reused = 0;
   const NavResults* navigation = nullptr;  ///< the closed-loop results (nullptr = no robot goal: left out)
 };
