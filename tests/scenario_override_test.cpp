@@ -5,6 +5,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+
 using namespace crowdsight::sim;
 using ::testing::HasSubstr;
 
@@ -170,4 +173,30 @@ TEST(ScenarioOverride, AListEntryMustExistAndItsProblemsAreTheCommandLines) {
   EXPECT_EQ(bad[0].file, "--set obstacles[1].box.size=[0.4, -1]");
   EXPECT_EQ(bad[0].line, 0);
   EXPECT_THAT(bad[0].key, ::testing::StartsWith("obstacles[1]"));
+}
+
+TEST(ScenarioOverride, ProblemsAreBlamedOnTheOverrideThatCausedThem) {
+  const std::string yaml =
+      "world: {min: [-5, -5], max: [5, 5]}\nobstacles:\n  - circle: {center: [2, 0], radius: 0.5}\n"
+      "robot: {pose: [0, 0]}\n";
+  const auto path = std::filesystem::temp_directory_path() / "crowdsight_blame.yaml";
+  std::ofstream(path) << yaml;
+  auto check = [&](const std::string& set) {
+    return check_scenario_file(path.string(), nullptr, {}, {parse_override(set)});
+  };
+  // A key the override added to an entry: the entry's problem is the --set's, not line 3's.
+  auto ds = check("obstacles[0].radius=0.3");
+  ASSERT_EQ(ds.size(), 1u);
+  EXPECT_EQ(ds[0].file, "--set obstacles[0].radius=0.3");
+  EXPECT_EQ(ds[0].line, 0);
+  EXPECT_EQ(ds[0].key, "obstacles[0]");
+  // A conflict elsewhere keeps its line and says what was applied.
+  ds = check("robot.pose[0]=2");
+  ASSERT_EQ(ds.size(), 1u);
+  EXPECT_EQ(ds[0].line, 3);
+  EXPECT_EQ(ds[0].key, "obstacles[0]");
+  EXPECT_NE(ds[0].message.find("(with --set robot.pose[0]=2 applied)"), std::string::npos) << ds[0].message;
+  // Without overrides nothing is added.
+  EXPECT_TRUE(check_scenario_file(path.string(), nullptr, {}, {}).empty());
+  std::filesystem::remove(path);
 }

@@ -921,6 +921,7 @@ std::vector<Diagnostic> parse_into(const std::string& text, const std::string& f
         d.line = 0;
         break;
       }
+  blame_overrides(ds, overrides);  // the entries they changed, and a note on the rest
   // Report in file order (sections are read in a fixed order, not the file's).
   std::stable_sort(ds.begin(), ds.end(), [](const Diagnostic& a, const Diagnostic& b) { return a.line < b.line; });
   if (ds.empty() && load_data && s.dataset.format != DatasetFormat::None) {  // recorded people + map (dataset.hpp)
@@ -959,9 +960,26 @@ Override parse_override(const std::string& text) {
   if (!ok)
     throw InputError(Diagnostic{"--set", 0, "",
                                 "expected KEY=VALUE with KEY a dotted path of names and list indices "
-                                "(walker.model=orca, obstacles[2].radius=0.5), got '" +
+                                "(walker.model=orca, obstacles[2].circle.radius=0.5), got '" +
                                     text + "'"});
   return {text.substr(0, eq), text.substr(eq + 1), ""};
+}
+
+void blame_overrides(std::vector<Diagnostic>& ds, const Overrides& overrides) {
+  if (overrides.empty()) return;
+  std::string all;
+  for (const auto& o : overrides) all += (all.empty() ? "" : ", ") + o.label();
+  for (auto& d : ds) {
+    if (d.file.rfind("--set", 0) == 0) continue;
+    bool blamed = false;
+    for (auto it = overrides.rbegin(); it != overrides.rend() && !blamed; ++it)
+      if (!d.key.empty() && (owns(it->key, d.key) || owns(d.key, it->key))) {
+        d.file = it->label();
+        d.line = 0;
+        blamed = true;
+      }
+    if (!blamed) d.message += " (with " + all + " applied)";
+  }
 }
 
 std::string overrides_text(const Overrides& overrides) {

@@ -158,7 +158,11 @@ std::vector<sim::Diagnostic> check_experiment_file(const std::string& path, Expe
                                                    const sim::Overrides& overrides) {
   Experiment x;
   Lines lines;
-  auto ds = finish(sim::check_scenario_file(path, &x.scenario, sections(x, lines), overrides), x, lines);
+  auto ds = sim::check_scenario_file(path, &x.scenario, sections(x, lines), overrides);
+  if (ds.empty()) {  // the eval: section's cross-key checks, blamed on a --set like the loader's
+    ds = finish(std::move(ds), x, lines);
+    sim::blame_overrides(ds, overrides);
+  }
   if (ds.empty() && out) *out = std::move(x);
   return ds;
 }

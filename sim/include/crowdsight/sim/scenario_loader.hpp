@@ -94,6 +94,13 @@ Override parse_override(const std::string& text);
 /// The overrides as text, one "KEY=VALUE" line each ("" for none): what a configuration hash covers.
 std::string overrides_text(const Overrides& overrides);
 
+/// Blames problems found with overrides applied on the command line that caused them. A diagnostic about
+/// an overridden key, under it, or about the entry or section an override changed (`obstacles[1]` for
+/// `obstacles[1].radius=0.3`) names the override instead of the file (file "--set KEY=VALUE", no line; the
+/// last such override wins). Any other one keeps its file and line and gets "(with --set ... applied)",
+/// since the file as written may not have it. Diagnostics already naming a --set are left as they are.
+void blame_overrides(std::vector<Diagnostic>& diagnostics, const Overrides& overrides);
+
 /// Parse and validate `path`; `sections` parse the top-level sections that are not the simulator's.
 /// Throws InputError listing every problem found.
 Scenario load_scenario(const std::string& path, const SectionParsers& sections = {},
