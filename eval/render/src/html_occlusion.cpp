@@ -116,7 +116,16 @@ std::string occlusion_html(const data::Json& s) {
          "the "
          "full predictor knew earlier by a mean of " +
          fmt(lf ? lf->number("mean") : std::nullopt, 3) + " s (median " +
-         fmt(lf ? lf->number("median") : std::nullopt, 3) + " s).</p>\n";
+         fmt(lf ? lf->number("median") : std::nullopt, 3) + " s)";
+    // Intervals the LiDAR never sighted and the memory never covered run to their last hidden frame: the
+    // episode's length, not a lead (eval/README.md section 12).
+    const data::Json* open = lead->get("lead_vs_lidar_only_open");
+    const auto n_open = open ? open->number("full") : std::nullopt;
+    if (n_open && *n_open > 0)
+      h += "; " + fmt(n_open, 0) + " of its " + fmt(lf ? lf->number("count") : std::nullopt, 0) +
+           " intervals were never sighted and never in the memory, and theirs runs to the episode's end: a "
+           "count of what the memory missed, not a lead";
+    h += ".</p>\n";
   }
   return h;
 }

@@ -149,14 +149,17 @@ Benchmark compute_benchmark(const std::vector<std::string>& variants, const std:
       const auto& iv = merged[v].recall.intervals;
       if (iv.size() != base.size()) continue;
       std::vector<double> all, obst;
+      std::int64_t open = 0;
       for (std::size_t i = 0; i < iv.size(); ++i) {
         if (iv[i].t_first < 0) continue;
         const double tb = base[i].t_first >= 0 ? base[i].t_first : base[i].end;
+        open += base[i].t_first < 0 && !iv[i].sighted ? 1 : 0;
         all.push_back(tb - iv[i].t_first);
         if (iv[i].obstacle) obst.push_back(tb - iv[i].t_first);
       }
       b.lead_vs_lidar_only[variants[v]] = Quantiles::of(all);
       b.lead_vs_lidar_only_obstacles[variants[v]] = Quantiles::of(obst);
+      b.lead_vs_lidar_only_open[variants[v]] = open;
     }
   }
 

@@ -209,6 +209,9 @@ void add_benchmark(Json& s, const Aggregate& a, const EvalDef& def) {
   for (const auto& [k, q] : b.lead_vs_lidar_only_obstacles) lvo[k] = quantiles_json(q);
   lead["lead_vs_lidar_only_s"] = std::move(lv);
   lead["lead_vs_lidar_only_obstacles_s"] = std::move(lvo);
+  Json lopen = Json::object();
+  for (const auto& [k, n] : b.lead_vs_lidar_only_open) lopen[k] = n;
+  lead["lead_vs_lidar_only_open"] = std::move(lopen);
   s["lead_time_v2"] = std::move(lead);
   Json ci = Json::object();
   for (const auto& [k, v] : b.ci95) ci[k] = opt(v, k.find("pct") != std::string::npos ? 2 : 4);

@@ -202,10 +202,18 @@ std::string table_markdown(const Aggregate& a, const RunInfo& info) {
        " recalled but never sighted); the sighted intervals themselves last median " +
        f3(b.interval_s.median) + " s (p90 " + f3(b.interval_s.p90) +
        " s), so the lead time is mostly the interval's length (section 12).";
-  if (auto it = b.lead_vs_lidar_only.find(a.variants[0]); it != b.lead_vs_lidar_only.end())
+  if (auto it = b.lead_vs_lidar_only.find(a.variants[0]); it != b.lead_vs_lidar_only.end()) {
     s += " Against the LiDAR's memory: median " + f3(it->second.median) + " s, mean " + f3(it->second.mean) +
          " s earlier (p90 " + f3(it->second.p90) + " s) over " + std::to_string(it->second.count) +
-         " recalled intervals.";
+         " recalled intervals";
+    const auto open = b.lead_vs_lidar_only_open.find(a.variants[0]);
+    if (open != b.lead_vs_lidar_only_open.end() && open->second > 0)
+      s +=
+          "; " + std::to_string(open->second) +
+          " of them were never sighted and never in the memory, so theirs runs to the interval's last hidden "
+          "frame (the episode's end): a count of what the memory missed, not a lead (section 12)";
+    s += ".";
+  }
   s += "\n";
   return s;
 }

@@ -50,6 +50,9 @@ struct Benchmark {
   double budget_m2 = 0.0;                   ///< B = FA_full(kOccupancyThreshold)
   Quantiles interval_s;                     ///< sighted eligible intervals: duration
   std::map<std::string, Quantiles> lead_vs_lidar_only, lead_vs_lidar_only_obstacles;  ///< per variant
+  /// Per variant: how many of lead_vs_lidar_only's intervals neither the memory covered nor the LiDAR
+  /// ever sighted, so that their number runs to the interval's last hidden frame (section 12).
+  std::map<std::string, std::int64_t> lead_vs_lidar_only_open;
   std::vector<std::pair<std::string, std::optional<std::array<double, 2>>>> ci95;
   const VariantOccupancy* find(const std::string& name) const;
 };
