@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace crowdsight::eval::plot {
 
@@ -89,13 +90,38 @@ void Figure::frame(const Axes& a, const std::string& xlabel, const std::string& 
                draw::Align::Center);
 }
 
-void Figure::legend(const Axes& a, const std::vector<LegendItem>& items, bool right, bool top) {
-  if (items.empty()) return;
+namespace {
+/// The box a legend of `items` takes in the corner (right, top) of `a`.
+cv::Rect legend_box(const Axes& a, const std::vector<LegendItem>& items, bool right, bool top) {
   int w = 0;
   for (const auto& it : items) w = std::max(w, draw::text_size(it.label, kTick).width);
   const int row = 32, bw = w + 76, bh = static_cast<int>(items.size()) * row + 18;
   const int x = right ? a.area.br().x - bw - 14 : a.area.x + 14;
   const int y = top ? a.area.y + 14 : a.area.br().y - bh - 14;
+  return {x, y, bw, bh};
+}
+}  // namespace
+
+void Figure::legend_avoiding(const Axes& a, const std::vector<LegendItem>& items,
+                             const std::vector<cv::Point2d>& avoid) {
+  if (items.empty()) return;
+  const std::pair<bool, bool> corners[] = {{true, true}, {false, true}, {true, false}, {false, false}};
+  std::size_t best = 0, best_hits = std::numeric_limits<std::size_t>::max();
+  for (std::size_t c = 0; c < std::size(corners); ++c) {
+    const cv::Rect box = legend_box(a, items, corners[c].first, corners[c].second);
+    const cv::Rect grown(box.x - 6, box.y - 6, box.width + 12, box.height + 12);  // a dot's radius
+    std::size_t hits = 0;
+    for (const auto& p : avoid)
+      hits += grown.contains(cv::Point(static_cast<int>(p.x), static_cast<int>(p.y)));
+    if (hits < best_hits) best = c, best_hits = hits;
+  }
+  legend(a, items, corners[best].first, corners[best].second);
+}
+
+void Figure::legend(const Axes& a, const std::vector<LegendItem>& items, bool right, bool top) {
+  if (items.empty()) return;
+  const cv::Rect box = legend_box(a, items, right, top);
+  const int row = 32, x = box.x, y = box.y, bw = box.width, bh = box.height;
   cv::rectangle(img_, cv::Rect(x, y, bw, bh), cv::Scalar(255, 255, 255), cv::FILLED);
   cv::rectangle(img_, cv::Rect(x, y, bw, bh), draw::rgb(190, 195, 204), 1);
   for (std::size_t i = 0; i < items.size(); ++i) {

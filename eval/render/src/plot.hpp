@@ -41,6 +41,10 @@ class Figure {
              const std::vector<double>& xticks, const std::vector<double>& yticks,
              const std::vector<std::string>& xtick_labels = {}, const std::string& panel_title = "");
   void legend(const Axes& a, const std::vector<LegendItem>& items, bool right = true, bool top = true);
+  /// The legend in the corner of the axes where its box covers the fewest of `avoid` (pixels: the data
+  /// drawn); ties go top right, top left, bottom right, bottom left.
+  void legend_avoiding(const Axes& a, const std::vector<LegendItem>& items,
+                       const std::vector<cv::Point2d>& avoid);
   /// Free space below the title.
   int top() const { return top_; }
 

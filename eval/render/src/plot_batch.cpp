@@ -118,8 +118,20 @@ void plot_scatter(const fs::path& dir, const PlotDef& def, std::vector<std::stri
   draw::text(f.mat(), draw::fmt(def.correct_radius_m, 1) + " m: correct below, incorrect above",
              {a.area.x + 14.0, a.px(0, def.correct_radius_m).y - 10}, 0.6, kInk, 1);
   legend.push_back({draw::fmt(def.correct_radius_m, 1) + " m error margin", kInk, Marker::Dashed});
-  f.legend(a, legend, true, true);
+  std::vector<cv::Point2d> drawn;  // the legend goes where it hides the fewest points
+  for (const auto& [cls, p] : pts)
+    for (std::size_t i = 0; i < p.first.size() && i < p.second.size(); ++i)
+      drawn.push_back(a.px(p.first[i], p.second[i]));
+  f.legend_avoiding(a, legend, drawn);
   save(f, dir / "plots" / "scatter.png", out);
+}
+
+/// Pixels of a bar from 0 to `height` centred at `xc` (its top edge, its label just above, its inside every
+/// 8 px): what a legend should not cover.
+void bar_points(const Axes& a, double xc, double width, double height, std::vector<cv::Point2d>& out) {
+  const cv::Point2d lo = a.px(xc - width / 2, 0), hi = a.px(xc + width / 2, height);
+  for (double x = lo.x; x <= hi.x + 1e-9; x += std::max(1.0, std::min(8.0, hi.x - lo.x)))
+    for (double y = hi.y - 14; y <= lo.y; y += 8) out.push_back({x, y});
 }
 
 void plot_cost_bins(const fs::path& dir, const PlotDef& def, std::vector<std::string>& out) {
@@ -157,12 +169,14 @@ void plot_cost_bins(const fs::path& dir, const PlotDef& def, std::vector<std::st
     if (std::find(present.begin(), present.end(), c) == present.end()) present.push_back(c);
   const double group = 0.08;  // of a 0.1 bin
   std::vector<LegendItem> legend;
+  std::vector<cv::Point2d> drawn;  // bars and their count labels, for the legend to avoid
   for (std::size_t k = 0; k < present.size(); ++k) {
     const auto& cls = present[k];
     const double w = group / static_cast<double>(present.size());
     for (const auto& b : bins[cls]) {
       const double xc = 0.5 * (b.lo + b.hi) - group / 2 + w * (k + 0.5);
       plot::bar(f.mat(), a, xc, w * 0.92, 0.0, b.err, plot::class_colour(cls));
+      bar_points(a, xc, w * 0.92, b.err, drawn);
       if (b.n > 0)
         draw::text(f.mat(), std::to_string(b.n), {a.px(xc, b.err).x, a.px(xc, b.err).y - 6}, 0.38,
                    draw::rgb(90, 96, 106), 1, draw::Align::Center);
@@ -173,7 +187,7 @@ void plot_cost_bins(const fs::path& dir, const PlotDef& def, std::vector<std::st
     plot::hline(f.mat(), a, def.correct_radius_m, kInk, 2, true);
     legend.push_back({draw::fmt(def.correct_radius_m, 1) + " m error margin", kInk, Marker::Dashed});
   }
-  f.legend(a, legend, true, true);
+  f.legend_avoiding(a, legend, drawn);
   save(f, dir / "plots" / "cost_bins.png", out);
 }
 
@@ -327,8 +341,11 @@ void plot_lead_time(const fs::path& dir, const data::Json& s, const PlotDef& def
   const Axes a =
       f.axes(cv::Rect(20, f.top(), def.width - 40, def.height - f.top() - 10), 0.0, xmax, 0.0, yt.back());
   f.frame(a, "lead time (s)", "hidden entities", plot::nice_ticks(0, xmax, 10), yt);
-  for (const auto& b : hist)
+  std::vector<cv::Point2d> drawn;  // bars and labels, for the legend to avoid
+  for (const auto& b : hist) {
     plot::bar(f.mat(), a, 0.5 * (b.lo + b.hi), (b.hi - b.lo) * 0.94, 0, b.n, plot::class_colour("unseen"));
+    bar_points(a, 0.5 * (b.lo + b.hi), (b.hi - b.lo) * 0.94, b.n, drawn);
+  }
   if (tail_from >= 0 && !hist.empty()) {
     const auto& b = hist.back();
     const auto p = a.px(0.5 * (b.lo + b.hi), b.n);
@@ -340,13 +357,14 @@ void plot_lead_time(const fs::path& dir, const data::Json& s, const PlotDef& def
     const auto p0 = a.px(median, 0), p1 = a.px(median, yt.back());
     draw::dashed(f.mat(), {p0, p1}, false, kInk, 2, 12, 8);
     draw::text(f.mat(), "median " + draw::fmt(median, 2) + " s", {p1.x + 10, p1.y + 28}, 0.65, kInk, 1);
+    for (double dx = 0; dx <= 160; dx += 8) drawn.push_back({p1.x + 10 + dx, p1.y + 20});  // the label
     legend.push_back({"median", kInk, Marker::Dashed});
   }
   if (hist.empty())
     draw::text(f.mat(), "no hidden entity was predicted before first sight",
                {a.area.x + a.area.width / 2.0, a.area.y + a.area.height / 2.0}, 0.8, kInk, 1,
                draw::Align::Center);
-  f.legend(a, legend, true, true);
+  f.legend_avoiding(a, legend, drawn);
   save(f, dir / "plots" / "lead_time.png", out);
 }
 
