@@ -145,11 +145,22 @@ std::string write_suite_comparison(const std::vector<SuiteEntry>& entries, const
   std::string detail;
   std::vector<Json> summaries;
   for (const auto& e : entries) summaries.push_back(read_summary(e.dir));
-  auto label = [&](std::size_t i) {
+  auto bare_name = [&](std::size_t i) {
     const Json& s = summaries[i];
-    std::string name =
-        at(s, "scenario_name").is_string() ? at(s, "scenario_name").get<std::string>() : entries[i].dir;
-    return entries[i].walker_model.empty() ? name : name + " · " + entries[i].walker_model;
+    return at(s, "scenario_name").is_string() ? at(s, "scenario_name").get<std::string>() : entries[i].dir;
+  };
+  auto plain = [&](std::size_t i) {
+    std::string name = bare_name(i);
+    // Two files with one `name:` (a copy edited for a trial): the rows say which directory is which.
+    for (std::size_t j = 0; j < entries.size(); ++j)
+      if (j != i && bare_name(j) == name && entries[j].walker_model == entries[i].walker_model) {
+        name += " (" + fs::path(entries[i].dir).filename().string() + ")";
+        break;
+      }
+    return name;
+  };
+  auto label = [&](std::size_t i) {
+    return entries[i].walker_model.empty() ? plain(i) : plain(i) + " · " + entries[i].walker_model;
   };
   Json model_rows = Json::array();
   if (models) {
@@ -170,9 +181,8 @@ std::string write_suite_comparison(const std::vector<SuiteEntry>& entries, const
         "|\n|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
     for (std::size_t i = 0; i < entries.size(); ++i) {
       const Json& s = summaries[i];
-      md += "| " + (at(s, "scenario_name").is_string() ? at(s, "scenario_name").get<std::string>() : "") +
-            " | " + (entries[i].walker_model.empty() ? "(file)" : entries[i].walker_model) + " | " +
-            fmt(at(at(s, "paper_table"), "predictions"), 0) + " | ";
+      md += "| " + plain(i) + " | " + (entries[i].walker_model.empty() ? "(file)" : entries[i].walker_model) +
+            " | " + fmt(at(at(s, "paper_table"), "predictions"), 0) + " | ";
       for (const char* v : kHeadlineVariants) md += fmt(headline(s, "ap", v).first, 4) + " | ";
       md += fmt(headline(s, "never_seen_recall_matched", "full").first, 3) + " | " +
             fmt(headline(s, "never_seen_recall_matched", "lidar_only").first, 3) + " | " +
@@ -187,8 +197,8 @@ std::string write_suite_comparison(const std::vector<SuiteEntry>& entries, const
       md += "\n|---|---|---:|---:|---:|---:|\n";
       for (std::size_t i = 0; i < entries.size(); ++i) {
         const Json& s = summaries[i];
-        md += "| " + (at(s, "scenario_name").is_string() ? at(s, "scenario_name").get<std::string>() : "") +
-              " | " + (entries[i].walker_model.empty() ? "(file)" : entries[i].walker_model) + " |";
+        md += "| " + plain(i) + " | " +
+              (entries[i].walker_model.empty() ? "(file)" : entries[i].walker_model) + " |";
         for (const char* v : kHeadlineVariants) {
           const auto [x, c] = headline(s, h.key, v);
           md += " " + with_ci(x, c, h.digits) + " |";
