@@ -503,10 +503,10 @@ std::string write_report(const std::string& dir_s, const ReportDef& def) {
       {"lead_time.png", "How long before first sight hidden entities were predicted."},
       {"ablations.png",
        "Per variant: the incorrect share of its predictions (first confirmation, Self excluded, location "
-       "reading) and its hidden recall unmatched (any prediction within 0.4 m counts, whatever the "
-       "false-alarm "
-       "area it took). A variant that predicts little or everywhere can look good here; compare variants by "
-       "the hidden-space AP and the matched recall of the occlusion table above."}};
+       "reading) and its hidden-space AP, with the constant prior dashed. A low incorrect share alone can be "
+       "bought by predicting little: read the two together. lidar_only's predictions are the memory's "
+       "occupied cells, where its rays ended, so it is never incorrect and says nothing about hidden space "
+       "beyond what it saw; combined inherits them."}};
   for (const auto& [file, cap] : captions) {
     const fs::path p = dir / "plots" / file;
     if (!fs::exists(p)) continue;

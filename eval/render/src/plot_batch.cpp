@@ -374,7 +374,7 @@ void plot_ablations(const fs::path& dir, const data::Json& s, const PlotDef& def
   if (!ab || !ab->is_object() || ab->obj.empty()) return;
   struct Row {
     std::string name;
-    double incorrect, recall, unseen;
+    double incorrect, recall, unseen, ap = NAN;
   };
   std::vector<Row> rows;
   // The full predictor is the batch's headline; ablations.* are the variants.
@@ -393,8 +393,16 @@ void plot_ablations(const fs::path& dir, const data::Json& s, const PlotDef& def
                     j.number("hidden_recall").value_or(NAN),
                     j.number(paper ? "paper_unseen_pct" : "unseen_pct").value_or(NAN)});
   }
+  // Hidden-space AP (eval/README.md section 10), the comparison across variants that a variant cannot win
+  // by predicting little or everywhere (unlike an incorrect share alone or an unmatched recall).
+  const data::Json* occ = s.get("occupancy");
+  for (auto& r : rows)
+    if (const data::Json* o = occ ? occ->get(r.name) : nullptr) r.ap = o->number("ap").value_or(NAN);
+  const data::Json* prior = occ ? occ->get("prior") : nullptr;
+  const double prior_ap = prior ? prior->number("ap").value_or(NAN) : NAN;
   Figure f(def.width, def.height, "Ablations: what each stage contributes",
-           "same seeds and frames for every variant; lidar_only = the LiDAR-only baseline");
+           "same seeds and frames; incorrect: first confirmation, Self excluded; AP: occupancy of the hidden "
+           "space; lidar_only = the LiDAR memory");
   const int half = (def.width - 40) / 2;
   const int n = static_cast<int>(rows.size());
   auto panel = [&](int x, const std::string& title, const std::string& ylabel, double ymax, auto get,
@@ -425,17 +433,25 @@ void plot_ablations(const fs::path& dir, const data::Json& s, const PlotDef& def
                  draw::Align::Center);
     }
   };
-  double imax = 1, rmax = 0.1;
+  double imax = 1, amax = 0.01;
   for (const auto& r : rows) {
     if (std::isfinite(r.incorrect)) imax = std::max(imax, r.incorrect * 1.15);
-    if (std::isfinite(r.recall)) rmax = std::max(rmax, r.recall * 1.15);
+    if (std::isfinite(r.ap)) amax = std::max(amax, r.ap * 1.15);
   }
   panel(
       20, "Incorrect predictions (error > 0.4 m)", "incorrect (%)", imax,
       [](const Row& r) { return r.incorrect; }, plot::class_colour("incorrect"), 1);
   panel(
-      20 + half, "Hidden recall (found before first sight)", "recall (share)", std::min(1.0, rmax),
-      [](const Row& r) { return r.recall; }, plot::class_colour("unseen"), 3);
+      20 + half,
+      "Hidden-space AP" +
+          (std::isfinite(prior_ap) ? " (dashed: the prior, " + draw::fmt(prior_ap, 3) + ")" : std::string()),
+      "average precision", std::min(1.0, amax), [](const Row& r) { return r.ap; },
+      plot::class_colour("unseen"), 3);
+  if (std::isfinite(prior_ap)) {  // the base rate: what a constant guess scores
+    const Axes a = f.axes(cv::Rect(20 + half, f.top() + 10, half, def.height - f.top() - 10 - 60), -0.6,
+                          n - 0.4, 0.0, plot::nice_ticks(0, std::min(1.0, amax), 5).back());
+    plot::hline(f.mat(), a, prior_ap, kInk, 2, true);
+  }
   save(f, dir / "plots" / "ablations.png", out);
 }
 
