@@ -591,10 +591,11 @@ std::string no_walkers_warning(const Scenario& s) {
   for (const auto& p : s.people) (p.speed > 0 ? walking : standing)++;
   for (const auto& g : s.crowd_generators) walking += g.count, standing += g.stationary_count;
   if (walking > 0) return "";
-  return standing > 0 ? "no walking people (only standing ones): nobody swerves, so the predictor has nothing "
-                        "to read and every occlusion metric but the memory's is empty"
-                      : "no people: nobody swerves, so the predictor has nothing to read and every occlusion "
-                        "metric but the memory's is empty";
+  return standing > 0
+             ? "no walking people (only standing ones): nobody swerves, so the predictor has nothing "
+               "to read and every occlusion metric but the memory's is empty"
+             : "no people: nobody swerves, so the predictor has nothing to read and every occlusion "
+               "metric but the memory's is empty";
 }
 
 std::string fixed_robot_warning(const Scenario& s) {

@@ -48,7 +48,10 @@ struct RunOptions {
 class RunProgress {
  public:
   RunProgress(std::int64_t total, bool enabled, bool at_most = false)
-      : total_(std::max<std::int64_t>(1, total)), enabled_(enabled), at_most_(at_most), tty_(::isatty(2) == 1) {}
+      : total_(std::max<std::int64_t>(1, total)),
+        enabled_(enabled),
+        at_most_(at_most),
+        tty_(::isatty(2) == 1) {}
   /// The last line, with the frames the episode really had.
   void finish(std::int64_t done) {
     total_ = std::max<std::int64_t>(1, done);
@@ -70,8 +73,8 @@ class RunProgress {
     const double eta = done > 0 ? el / static_cast<double>(done) * static_cast<double>(total_ - done) : 0.0;
     char buf[160];
     if (at_most_)
-      std::snprintf(buf, sizeof buf, "[run] frame %lld of at most %lld  %.1f s elapsed", static_cast<long long>(done),
-                    static_cast<long long>(total_), el);
+      std::snprintf(buf, sizeof buf, "[run] frame %lld of at most %lld  %.1f s elapsed",
+                    static_cast<long long>(done), static_cast<long long>(total_), el);
     else
       std::snprintf(buf, sizeof buf, "[run] frame %lld/%lld (%d%%)  %.1f s elapsed  ETA %.1f s",
                     static_cast<long long>(done), static_cast<long long>(total_),
@@ -175,8 +178,9 @@ int run(const RunOptions& opt) {
     rd.render.show_costmap = opt.costmap;
     rd.predictor = experiment.predictor;
     rd.render.title = "crowdsight: " + scenario.name;
-    rd.render.subtitle = "seed " + std::to_string(seed) +
-                         (scenario.robot.has_goal ? ", robot driven by the " + opt.nav_variant + " planner" : "");
+    rd.render.subtitle =
+        "seed " + std::to_string(seed) +
+        (scenario.robot.has_goal ? ", robot driven by the " + opt.nav_variant + " planner" : "");
     recorder.emplace(scenario, episode.world().obstacles(), rd);
   }
   std::int64_t frames = 0, visible = 0, person_samples = 0, reacting = 0;

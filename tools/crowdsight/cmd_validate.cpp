@@ -66,7 +66,8 @@ void add_validate(CLI::App& app) {
                   << " authored people, " << s.duration << " s)\n";
         if (const auto w = sim::identical_seeds_warning(s); !w.empty())
           std::cerr << f << ": warning: " << w << "\n";
-        if (const auto w = sim::no_walkers_warning(s); !w.empty()) std::cerr << f << ": warning: " << w << "\n";
+        if (const auto w = sim::no_walkers_warning(s); !w.empty())
+          std::cerr << f << ": warning: " << w << "\n";
         if (const auto w = sim::fixed_robot_warning(s); !w.empty())
           std::cerr << f << (s.robot.line > 0 ? ":" + std::to_string(s.robot.line) : "") << ": warning: " << w
                     << "\n";

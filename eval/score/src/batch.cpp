@@ -397,16 +397,18 @@ void print_headline(std::ostream& log, const Aggregate& a, const EvalDef& def) {
     recall = b;
   }
   char buf[320];
-  std::snprintf(buf, sizeof buf,
-                "[batch] %" PRId64 " predictions within %.1f m (first confirmation; %" PRId64
-                " more were Self, left out): incorrect %s, unseen %s (location reading); hidden recall %s (%" PRId64
-                "/%" PRId64 "), lead time median %s\n",
-                t.in_range_paper(), def.max_range, t.self(), pct(t.overall_pct_paper(PredClass::Incorrect)).c_str(),
-                pct(t.overall_pct_paper(PredClass::Unseen)).c_str(), recall.c_str(), r.recalled, r.eligible,
-                lead.c_str());
+  std::snprintf(
+      buf, sizeof buf,
+      "[batch] %" PRId64 " predictions within %.1f m (first confirmation; %" PRId64
+      " more were Self, left out): incorrect %s, unseen %s (location reading); hidden recall %s (%" PRId64
+      "/%" PRId64 "), lead time median %s\n",
+      t.in_range_paper(), def.max_range, t.self(), pct(t.overall_pct_paper(PredClass::Incorrect)).c_str(),
+      pct(t.overall_pct_paper(PredClass::Unseen)).c_str(), recall.c_str(), r.recalled, r.eligible,
+      lead.c_str());
   log << buf;
   if (r.eligible == 0)
-    log << "[batch] warning: no tracked person ever reacted to a hidden entity in these seeds: hidden recall, "
+    log << "[batch] warning: no tracked person ever reacted to a hidden entity in these seeds: hidden "
+           "recall, "
            "lead time and the never-seen metrics are undefined, and the scene cannot show what the method "
            "adds (eval/README.md section 4)\n";
   log << "[batch] result_hash " << a.result_hash << "\n";
