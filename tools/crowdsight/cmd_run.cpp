@@ -315,7 +315,8 @@ void add_run(CLI::App& app) {
          "--nav-variant", opt->nav_variant,
          "Scenario with a robot goal: the planner that drives it (lidar_only, predictor, oracle, memory)")
       ->capture_default_str()
-      ->check(CLI::IsMember({"lidar_only", "predictor", "oracle", "memory"}))
+      ->check(CLI::IsMember(
+          std::vector<std::string>(eval::kNavVariantNames.begin(), eval::kNavVariantNames.end())))
       ->each([opt](const std::string&) { opt->nav_variant_given = true; });
   cmd->add_flag("--costmap", opt->costmap,
                 "Draw the predictions' costmap as a translucent layer in video/frames");

@@ -164,12 +164,8 @@ std::string overlays(const fs::path& dir, const sim::Scenario& sc, std::uint64_t
     }
     draw::circle(f.mat(), px(sc.robot.x, sc.robot.y), sc.robot.radius * scale, kInk, 2);
     // The goal as the frames draw it (Palette::goal): a ring of goal_tolerance with a cross.
-    const cv::Point2d g = px(sc.robot.goal.x(), sc.robot.goal.y());
-    const double gr = std::max(0.15, sc.robot.goal_tolerance) * scale, gs = 0.6 * gr;
-    const cv::Scalar gc = draw::rgb(214, 39, 40);
-    draw::circle(f.mat(), g, gr, gc, 3);
-    draw::line(f.mat(), {g.x - gs, g.y - gs}, {g.x + gs, g.y + gs}, gc, 2);
-    draw::line(f.mat(), {g.x - gs, g.y + gs}, {g.x + gs, g.y - gs}, gc, 2);
+    draw::goal_marker(f.mat(), px(sc.robot.goal.x(), sc.robot.goal.y()),
+                      std::max(0.15, sc.robot.goal_tolerance) * scale, draw::rgb(214, 39, 40));
   }
   return encode(f, dir / "plots" / "navigation_paths.png");
 }

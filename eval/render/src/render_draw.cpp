@@ -108,6 +108,14 @@ void blend_poly(cv::Mat& img, const std::vector<cv::Point2d>& pts, const cv::Sca
   cv::addWeighted(layer, alpha, roi, 1.0 - alpha, 0.0, roi);
 }
 
+void goal_marker(cv::Mat& img, cv::Point2d c, double r, const cv::Scalar& col) {
+  circle(img, c, r, cv::Scalar(255, 255, 255), 6);
+  circle(img, c, r, col, 3);
+  const double s = 0.6 * r;
+  line(img, {c.x - s, c.y - s}, {c.x + s, c.y + s}, col, 3);
+  line(img, {c.x - s, c.y + s}, {c.x + s, c.y - s}, col, 3);
+}
+
 void hatch_poly(cv::Mat& img, const std::vector<cv::Point2d>& pts, const cv::Scalar& base,
                 const cv::Scalar& hatch, double spacing) {
   if (pts.size() < 3) return;

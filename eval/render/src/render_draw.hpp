@@ -45,6 +45,9 @@ void blend_poly(cv::Mat& img, const std::vector<cv::Point2d>& pts, const cv::Sca
 void hatch_poly(cv::Mat& img, const std::vector<cv::Point2d>& pts, const cv::Scalar& base,
                 const cv::Scalar& hatch, double spacing);
 
+/// The robot's goal as every figure draws it: a ring of radius r (px) with a cross, on a white halo.
+void goal_marker(cv::Mat& img, cv::Point2d c, double r, const cv::Scalar& col);
+
 /// Ellipse outline points for centre c (px), semi-axes a, b (px) and rotation `angle` (rad, image frame).
 std::vector<cv::Point2d> ellipse_points(cv::Point2d c, double a, double b, double angle, int n = 72);
 /// Circle outline points.

@@ -215,15 +215,6 @@ void FrameRenderer::Impl::draw_nav_layer(cv::Mat& m, const predictor::Costmap& l
     }
 }
 
-/// The robot's goal: a ring with a cross, radius goal_tolerance (at least 0.15 m).
-static void draw_goal(cv::Mat& m, P2 c, double r, const cv::Scalar& col) {
-  draw::circle(m, c, r, kWhite, 6);
-  draw::circle(m, c, r, col, 3);
-  const double s = 0.6 * r;
-  draw::line(m, {c.x - s, c.y - s}, {c.x + s, c.y + s}, col, 3);
-  draw::line(m, {c.x - s, c.y + s}, {c.x + s, c.y - s}, col, 3);
-}
-
 cv::Mat FrameRenderer::Impl::render_map(const sim::Frame& f, std::span<const predictor::Prediction> preds,
                                         const predictor::FrameDiagnostics* diag, const NavOverlay* nav,
                                         int map_w, int map_h) {
@@ -334,8 +325,8 @@ cv::Mat FrameRenderer::Impl::render_map(const sim::Frame& f, std::span<const pre
   // Navigation: the goal, the path so far and the chosen rollout, over the people, under the robot.
   if (nav) {
     if (scenario.robot.has_goal)
-      draw_goal(m, v.px(scenario.robot.goal), std::max(0.15, scenario.robot.goal_tolerance) * v.k,
-                bgr(pal.goal));
+      draw::goal_marker(m, v.px(scenario.robot.goal), std::max(0.15, scenario.robot.goal_tolerance) * v.k,
+                        bgr(pal.goal));
     std::vector<P2> path, rollout;
     for (const auto& p : nav->path) path.push_back(v.px(p));
     for (const auto& p : nav->rollout) rollout.push_back(v.px(p.x, p.y));
@@ -539,6 +530,13 @@ void FrameRenderer::Impl::draw_panel(cv::Mat& canvas, int x0, const sim::Frame& 
     const double cy = y + 28 + static_cast<double>(i / 2) * row_h;
     const P2 c(cx, cy - 6);
     const cv::Scalar pc = bgr(pal.person), sc = bgr(pal.stationary), mid = draw::cost_colour(0.6);
+    // A 28 x 24 px gradient, colour(u) for u from 0 (left) to 1 (right), framed.
+    const auto swatch = [&](const auto& colour) {
+      const cv::Rect r(static_cast<int>(cx) - 14, static_cast<int>(cy) - 18, 28, 24);
+      for (int k = 0; k < r.width; ++k)
+        cv::line(canvas, {r.x + k, r.y}, {r.x + k, r.y + r.height - 1}, colour(k / (r.width - 1.0)), 1);
+      cv::rectangle(canvas, r, draw::mix(tc, kWhite, 0.5), 1);
+    };
     switch (items[i].kind) {
       case 0:
         cv::rectangle(canvas, cv::Rect(static_cast<int>(cx) - 14, static_cast<int>(cy) - 18, 28, 24),
@@ -603,16 +601,12 @@ void FrameRenderer::Impl::draw_panel(cv::Mat& canvas, int x0, const sim::Frame& 
         draw::line(canvas, {cx + 4, cy - 12}, {cx + 16, cy}, cv::Scalar(160, 160, 160), 2);
         draw::line(canvas, {cx + 4, cy}, {cx + 16, cy - 12}, cv::Scalar(160, 160, 160), 2);
         break;
-      case 12: {  // a swatch of the layer: low to high value, blended over the floor as in the map
-        const cv::Rect r(static_cast<int>(cx) - 14, static_cast<int>(cy) - 18, 28, 24);
-        for (int k = 0; k < r.width; ++k) {
-          const double v = 0.1 + 0.9 * k / (r.width - 1.0);
-          const cv::Scalar col = draw::mix(bgr(pal.floor), draw::cost_colour(v), costmap_alpha(v));
-          cv::line(canvas, {r.x + k, r.y}, {r.x + k, r.y + r.height - 1}, col, 1);
-        }
-        cv::rectangle(canvas, r, draw::mix(tc, kWhite, 0.5), 1);
+      case 12:  // a swatch of the layer: low to high value, blended over the floor as in the map
+        swatch([&](double u) {
+          const double v = 0.1 + 0.9 * u;
+          return draw::mix(bgr(pal.floor), draw::cost_colour(v), costmap_alpha(v));
+        });
         break;
-      }
       case 13: {  // as drawn on a walking person: an arrow from the centre along the velocity
         draw::circle(canvas, {cx - 8, cy - 6}, 8, pc, -1);
         cv::arrowedLine(canvas, draw::fx({cx - 8, cy - 6}), draw::fx({cx + 16, cy - 6}),
@@ -641,18 +635,12 @@ void FrameRenderer::Impl::draw_panel(cv::Mat& canvas, int x0, const sim::Frame& 
         draw::polyline(canvas, {{cx - 16, cy - 2}, {cx, cy - 8}, {cx + 16, cy - 10}}, false,
                        bgr(pal.nav_rollout), 4);
         break;
-      case 19: {  // low to high cost, blended over the floor as in the map
-        const cv::Rect r(static_cast<int>(cx) - 14, static_cast<int>(cy) - 18, 28, 24);
-        for (int k = 0; k < r.width; ++k) {
-          const double a = 0.55 * (0.2 + 0.8 * k / (r.width - 1.0));
-          cv::line(canvas, {r.x + k, r.y}, {r.x + k, r.y + r.height - 1},
-                   draw::mix(bgr(pal.floor), bgr(pal.nav_layer), a), 1);
-        }
-        cv::rectangle(canvas, r, draw::mix(tc, kWhite, 0.5), 1);
+      case 19:  // low to high cost, blended over the floor as in the map
+        swatch(
+            [&](double u) { return draw::mix(bgr(pal.floor), bgr(pal.nav_layer), 0.55 * (0.2 + 0.8 * u)); });
         break;
-      }
       case 20:
-        draw_goal(canvas, c, 11, bgr(pal.goal));
+        draw::goal_marker(canvas, c, 11, bgr(pal.goal));
         break;
       case 21:  // as on the map: a dashed circle at range_max
         draw::dashed(canvas, draw::circle_points(c, 12, 40), true,

@@ -149,11 +149,20 @@ bool is_paper_scenario(const RunInfo& info) {
          (p.stem() == "paper" && (p.extension() == ".yaml" || p.extension() == ".yml"));
 }
 
+namespace {
+/// " with `--set a=b`, `--set c=d`" for the overrides a run applied ("" for none): the numbers are not
+/// those of the file as written.
+std::string with_overrides(const RunInfo& info) {
+  std::string with;
+  for (const auto& kv : info.set) with += (with.empty() ? " with `--set " : ", `--set ") + kv + "`";
+  return with;
+}
+}  // namespace
+
 std::string table_markdown(const Aggregate& a, const RunInfo& info) {
   std::string s = "# Table 1 (protocol v2): predictions by distance from the robot\n\n";
-  std::string with;  // the --set overrides: the numbers are not those of the file as written
-  for (const auto& kv : info.set) with += (with.empty() ? " with `--set " : ", `--set ") + kv + "`";
-  s += "Scenario `" + info.scenario_path + "`" + with + ", seeds " + std::to_string(info.first_seed) + "–" +
+  s += "Scenario `" + info.scenario_path + "`" + with_overrides(info) + ", seeds " +
+       std::to_string(info.first_seed) + "–" +
        std::to_string(info.first_seed + static_cast<std::uint64_t>(std::max<std::int64_t>(a.seeds, 1)) - 1) +
        " (" + std::to_string(a.seeds) + " seeds, " + std::to_string(a.frames) +
        " frames). Protocol: eval/README.md (sections 3, 10-14). Self (a prediction on the very person whose "
@@ -224,11 +233,9 @@ std::string ablations_markdown(const Aggregate& a, const RunInfo& info) {
       "`first` = once per fused obstacle, `frame` = every frame.\n\n";
   s += "Percentages: Self excluded, location reading (table.md). AP: occupancy of the hidden space "
        "(eval/README.md section 10).\n\n";
-  if (!info.set.empty()) {  // every variant starts from the scenario as overridden, `full` included
-    s += "Scenario `" + info.scenario_path + "` with";
-    for (std::size_t i = 0; i < info.set.size(); ++i) s += (i ? ", `--set " : " `--set ") + info.set[i] + "`";
-    s += ": `full` is the predictor these settings give.\n\n";
-  }
+  if (!info.set.empty())  // every variant starts from the scenario as overridden, `full` included
+    s += "Scenario `" + info.scenario_path + "`" + with_overrides(info) +
+         ": `full` is the predictor these settings give.\n\n";
   s += "| variant | n first | Self first | incorrect % | unseen % | n frame | incorrect % frame | "
        "hidden-space AP | "
        "hidden recall | recalled / eligible | obstacles recall | people recall | lead time median (s) |\n"
