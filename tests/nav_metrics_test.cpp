@@ -142,7 +142,7 @@ EpisodeMetrics outcome(bool collision, std::optional<double> time_to_goal) {
 }
 }  // namespace
 
-TEST(NavMetrics, PairedOracleMinusLidarOnlyIsPerSeedWithItsOwnBootstrapStream) {
+TEST(NavMetrics, PairedOracleMinusLidarOnlyIsPerSeed) {
   // Three seeds. lidar_only: collides on 0 and 1, reaches the goal on 2 in 20 s. oracle: reaches on 0
   // (18 s) and 2 (21 s), collides on 1. predictor: lidar_only's episodes; memory: the oracle's.
   NavResults r;
@@ -160,12 +160,16 @@ TEST(NavMetrics, PairedOracleMinusLidarOnlyIsPerSeedWithItsOwnBootstrapStream) {
   }
   const auto j = nlohmann::json::parse(navigation_json(r));
   const auto& d = j.at("paired_oracle_minus_lidar_only");
-  // Collision: d = (−1, 0, 0), mean −1/3. Resample means lie in {−1, −2/3, −1/3, 0}; P(−1) = 1/27 and
-  // P(0) = 8/27 are both above 2.5 %, so the CI is [−1, 0].
+  // Collision, a rate: Newcombe's paired score interval of the table a = 1 (seed 1: both), b = 0, c = 1
+  // (seed 0: lidar_only only), d = 1 (seed 2): φ = 0 (A = 1 ≤ n/2), θ = −1/3 and the Wilson limits of 1 of 3
+  // [0.0615, 0.7923] on both sides give [−1/3 − √(0.2718² + 0.4590²), −1/3 + √(0.2718² + 0.4590²)] =
+  // [−0.7178, 0.3158].
   EXPECT_NEAR(d.at("collision_rate").at("mean").get<double>(), -1.0 / 3.0, 1e-6);
-  EXPECT_EQ(d.at("collision_rate").at("ci95"), nlohmann::json::array({-1, 0}));
+  EXPECT_NEAR(d.at("collision_rate").at("ci95")[0].get<double>(), -0.717775, 1e-5);
+  EXPECT_NEAR(d.at("collision_rate").at("ci95")[1].get<double>(), 0.315801, 1e-5);
   EXPECT_EQ(d.at("collision_rate").at("n"), 3);
-  // The same numbers as a bootstrap restarted from the protocol's seed on d alone: its own stream.
+  // The bootstrap of the per-seed differences d = (−1, 0, 0), which the rates used before, is [−1, 0]
+  // (resample means in {−1, −2/3, −1/3, 0}; P(−1) = 1/27 and P(0) = 8/27 are both above 2.5 %).
   const std::vector<std::optional<double>> dc = {-1.0, 0.0, 0.0};
   const NavEstimate e = bootstrap_mean(dc);
   EXPECT_EQ(*e.lo, -1.0);
@@ -184,8 +188,10 @@ TEST(NavMetrics, PairedOracleMinusLidarOnlyIsPerSeedWithItsOwnBootstrapStream) {
   // oracle's.
   EXPECT_NEAR(j.at("paired_predictor_minus_memory").at("collision_rate").at("mean").get<double>(), 1.0 / 3.0,
               1e-6);
-  EXPECT_EQ(j.at("paired_predictor_minus_memory").at("collision_rate").at("ci95"),
-            nlohmann::json::array({0, 1}));
+  EXPECT_NEAR(j.at("paired_predictor_minus_memory").at("collision_rate").at("ci95")[0].get<double>(),
+              -0.315801, 1e-5);
+  EXPECT_NEAR(j.at("paired_predictor_minus_memory").at("collision_rate").at("ci95")[1].get<double>(),
+              0.717775, 1e-5);
   // navigation.md: the four paired columns, predictor, oracle and memory against lidar_only, then predictor
   // against memory.
   const std::string md = navigation_markdown(r, "tiny");
@@ -209,9 +215,10 @@ TEST(NavMetrics, PairedOracleMinusLidarOnlyIsPerSeedWithItsOwnBootstrapStream) {
   EXPECT_NE(md.find("| overlap with a person (any speed) | 0.000 [0.000, 0.561] |"), std::string::npos) << md;
   EXPECT_NE(md.find("| collision | 0.667 [0.208, 0.939] |"), std::string::npos) << md;
   EXPECT_NE(md.find("| collision |"), std::string::npos);
-  EXPECT_NE(md.find("| -0.333 [-1.000, 0.000] | -0.333 [-1.000, 0.000] | 0.333 [0.000, 1.000] |\n| collision "
-                    "(person)"),
-            std::string::npos)
+  EXPECT_NE(
+      md.find("| -0.333 [-0.718, 0.316] | -0.333 [-0.718, 0.316] | 0.333 [-0.316, 0.718] |\n| collision "
+              "(person)"),
+      std::string::npos)
       << md;
 }
 
@@ -250,6 +257,77 @@ TEST(NavMetrics, RatesHaveWilsonScoreIntervals) {
     EXPECT_LT(*a.lo, 0.5);
     EXPECT_GT(*a.hi, 0.5);
     EXPECT_GT(*a.hi - *a.lo, *b.hi - *b.lo) << n;
+  }
+}
+
+TEST(NavMetrics, PairedRatesHaveNewcombeIntervals) {
+  // Newcombe's paired score interval (method 10), hand-computed from the Wilson limits above: a = both have
+  // the event, b = the variant only, c = the base only, d = neither (eval/README.md, Navigation).
+  auto table = [](int a, int b, int c, int d) {
+    std::pair<std::vector<std::optional<double>>, std::vector<std::optional<double>>> t;
+    auto add = [&t](int k, double x, double y) {
+      for (int i = 0; i < k; ++i) t.first.push_back(x), t.second.push_back(y);
+    };
+    add(a, 1, 1), add(b, 1, 0), add(c, 0, 1), add(d, 0, 0);
+    return t;
+  };
+  {  // no event in either variant: ±(Wilson upper of 0 of 80), where the bootstrap gave [0, 0]
+    const auto [v, w] = table(0, 0, 0, 80);
+    const NavEstimate e = newcombe_paired_rate(v, w);
+    EXPECT_EQ(e.n, 80);
+    EXPECT_EQ(*e.mean, 0.0);
+    EXPECT_NEAR(*e.lo, -0.0458181, 1e-6);
+    EXPECT_NEAR(*e.hi, 0.0458181, 1e-6);
+  }
+  {  // positive correlation, A = 59·80 − 6·16 = 4624 > n/2: φ = (4624 − 80.5) / √(65·96·75·86) = 0.716174
+    const auto [v, w] = table(59, 6, 16, 80);
+    const NavEstimate e = newcombe_paired_rate(v, w);
+    EXPECT_NEAR(*e.mean, -10.0 / 161.0, 1e-12);
+    EXPECT_NEAR(*e.lo, -0.118621, 1e-6);
+    EXPECT_NEAR(*e.hi, -0.004625, 1e-6);
+  }
+  {  // 0 ≤ A = 1·12 − 1·7 = 5 ≤ n/2 = 10.5: φ = 0, the two Wilson half-widths added in quadrature
+    const auto [v, w] = table(1, 1, 7, 12);
+    const NavEstimate e = newcombe_paired_rate(v, w);
+    EXPECT_NEAR(*e.mean, -6.0 / 21.0, 1e-12);
+    EXPECT_NEAR(*e.lo, -0.506920, 1e-6);
+    EXPECT_NEAR(*e.hi, -0.025559, 1e-6);
+  }
+  {  // negative A = −9: φ = −9 / √(3·77·3·77) = −0.038961, symmetric here because b = c
+    const auto [v, w] = table(0, 3, 3, 74);
+    const NavEstimate e = newcombe_paired_rate(v, w);
+    EXPECT_EQ(*e.mean, 0.0);
+    EXPECT_NEAR(*e.lo, -0.072337, 1e-6);
+    EXPECT_NEAR(*e.hi, 0.072337, 1e-6);
+  }
+  {  // one seed, the variant only: θ = 1, the upper end clamped to 1
+    const auto [v, w] = table(0, 1, 0, 0);
+    const NavEstimate e = newcombe_paired_rate(v, w);
+    EXPECT_EQ(*e.mean, 1.0);
+    EXPECT_NEAR(*e.lo, -0.122109, 1e-6);
+    EXPECT_EQ(*e.hi, 1.0);
+  }
+  // A seed where either has no outcome is left out; swapping the variants mirrors the interval.
+  const std::vector<std::optional<double>> v{1.0, std::nullopt, 0.0, 1.0, 0.0},
+      w{0.0, 1.0, std::nullopt, 1.0, 0.0};
+  const NavEstimate e = newcombe_paired_rate(v, w), m = newcombe_paired_rate(w, v);
+  EXPECT_EQ(e.n, 3);  // table (1, 1, 0, 1)
+  EXPECT_NEAR(*e.mean, 1.0 / 3.0, 1e-12);
+  EXPECT_NEAR(*e.lo, -0.315801, 1e-6);
+  EXPECT_NEAR(*e.hi, 0.717775, 1e-6);
+  EXPECT_NEAR(*m.lo, -*e.hi, 1e-12);
+  EXPECT_NEAR(*m.hi, -*e.lo, 1e-12);
+  EXPECT_FALSE(newcombe_paired_rate(std::vector<std::optional<double>>{std::nullopt},
+                                    std::vector<std::optional<double>>{1.0})
+                   .mean.has_value());
+  // Property: the interval contains θ and narrows as the seeds double at the same table shares.
+  for (int k = 1; k <= 16; k *= 2) {
+    const auto [v1, w1] = table(2 * k, 3 * k, k, 10 * k);
+    const auto [v2, w2] = table(4 * k, 6 * k, 2 * k, 20 * k);
+    const NavEstimate a = newcombe_paired_rate(v1, w1), b = newcombe_paired_rate(v2, w2);
+    EXPECT_LT(*a.lo, *a.mean);
+    EXPECT_GT(*a.hi, *a.mean);
+    EXPECT_GT(*a.hi - *a.lo, *b.hi - *b.lo) << k;
   }
 }
 

@@ -186,8 +186,9 @@ std::string navigation_html(const fs::path& dir, const data::Json& s, const sim:
                   draw::fmt(*s.number("first_seed") + *seeds - 1, 0) + ")"
             : std::string())
     << " (eval/README.md, Navigation; the numbers of <code>navigation.md</code>). Mean [95 % CI: Wilson "
-       "score interval for the rates, percentile bootstrap over seeds for the other means and for every "
-       "paired difference]. Time to goal and path length are over the successful episodes only; a cell "
+       "score interval for the rates, percentile bootstrap over seeds for the other means; for the paired "
+       "differences Newcombe's paired score interval for the rates and the bootstrap otherwise]. Time to "
+       "goal and path length are over the successful episodes only; a cell "
        "over fewer seeds than the run's ends in (n = K).</p>\n";
   h << "<table class=\"abl\"><thead><tr><th>metric</th>";
   for (const char* v : kVariants) h << "<th>" << v << "</th>";

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace crowdsight::eval {
 
@@ -94,19 +95,67 @@ NavEstimate bootstrap_mean(std::span<const std::optional<double>> v, int resampl
   return e;
 }
 
+namespace {
+
+constexpr double kZ975 = 1.959963984540054;  // the 0.975 quantile of the standard normal
+
+/// The Wilson score interval of k events in n ≥ 1 trials (exact 0 below at k = 0, exact 1 above at k = n).
+std::pair<double, double> wilson_bounds(std::int64_t k, std::int64_t n_trials) {
+  const double n = static_cast<double>(n_trials), p = static_cast<double>(k) / n, z2n = kZ975 * kZ975 / n;
+  const double centre = (p + z2n / 2.0) / (1.0 + z2n);
+  const double half = kZ975 * std::sqrt(p * (1.0 - p) / n + z2n / (4.0 * n)) / (1.0 + z2n);
+  return {k == 0 ? 0.0 : std::max(0.0, centre - half), k == n_trials ? 1.0 : std::min(1.0, centre + half)};
+}
+
+}  // namespace
+
 NavEstimate wilson_rate(std::span<const std::optional<double>> outcomes) {
   NavEstimate e;
   std::int64_t k = 0;
   for (const auto& x : outcomes)
     if (x) k += *x != 0.0 ? 1 : 0, ++e.n;
   if (e.n == 0) return e;
-  constexpr double z = 1.959963984540054;  // the 0.975 quantile of the standard normal
-  const double n = static_cast<double>(e.n), p = static_cast<double>(k) / n, z2n = z * z / n;
-  const double centre = (p + z2n / 2.0) / (1.0 + z2n);
-  const double half = z * std::sqrt(p * (1.0 - p) / n + z2n / (4.0 * n)) / (1.0 + z2n);
-  e.mean = p;
-  e.lo = k == 0 ? 0.0 : std::max(0.0, centre - half);
-  e.hi = k == e.n ? 1.0 : std::min(1.0, centre + half);
+  e.mean = static_cast<double>(k) / static_cast<double>(e.n);
+  const auto [lo, hi] = wilson_bounds(k, e.n);
+  e.lo = lo;
+  e.hi = hi;
+  return e;
+}
+
+NavEstimate newcombe_paired_rate(std::span<const std::optional<double>> variant,
+                                 std::span<const std::optional<double>> base) {
+  // The paired 2×2 table: a = both have the event, b = the variant only, c = the base only, d = neither.
+  std::int64_t a = 0, b = 0, c = 0, d = 0;
+  const std::size_t m = std::min(variant.size(), base.size());
+  for (std::size_t i = 0; i < m; ++i) {
+    if (!variant[i] || !base[i]) continue;
+    const bool x = *variant[i] != 0.0, y = *base[i] != 0.0;
+    (x ? (y ? a : b) : (y ? c : d)) += 1;
+  }
+  NavEstimate e;
+  e.n = a + b + c + d;
+  if (e.n == 0) return e;
+  const double n = static_cast<double>(e.n);
+  const double p1 = static_cast<double>(a + b) / n, p2 = static_cast<double>(a + c) / n;
+  const auto [l1, u1] = wilson_bounds(a + b, e.n);
+  const auto [l2, u2] = wilson_bounds(a + c, e.n);
+  // φ: the correlation of the two outcomes, 0 when a margin is empty; Newcombe's correction pulls a positive
+  // ad − bc toward 0 by n/2 (and to 0 when it is at most n/2).
+  double phi = 0.0;
+  if (a + b > 0 && c + d > 0 && a + c > 0 && b + d > 0) {
+    const double cross =
+        static_cast<double>(a) * static_cast<double>(d) - static_cast<double>(b) * static_cast<double>(c);
+    const double margins = std::sqrt(static_cast<double>(a + b) * static_cast<double>(c + d) *
+                                     static_cast<double>(a + c) * static_cast<double>(b + d));
+    phi = cross > n / 2.0 ? (cross - n / 2.0) / margins : cross < 0.0 ? cross / margins : 0.0;
+  }
+  auto spread = [phi](double x, double y) {
+    return std::sqrt(std::max(0.0, x * x - 2.0 * phi * x * y + y * y));
+  };
+  const double theta = p1 - p2;
+  e.mean = theta;
+  e.lo = std::max(-1.0, theta - spread(p1 - l1, u2 - p2));
+  e.hi = std::min(1.0, theta + spread(p2 - l2, u1 - p1));
   return e;
 }
 

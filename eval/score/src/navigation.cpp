@@ -163,6 +163,15 @@ std::vector<std::optional<double>> paired(const NavResults& r, const MetricDef& 
   return d;
 }
 
+/// A paired difference's estimate: Newcombe's paired score interval for a rate, the seed bootstrap of the
+/// per-seed differences for any other metric (eval/README.md, Navigation).
+NavEstimate paired_estimate(const NavResults& r, const MetricDef& md, const PairedDef& pd) {
+  if (md.rate)
+    return newcombe_paired_rate(column(r.episodes[static_cast<int>(pd.variant)], md),
+                                column(r.episodes[static_cast<int>(pd.base)], md));
+  return bootstrap_mean(paired(r, md, pd));  // the RNG restarts per call
+}
+
 }  // namespace
 
 nav::PlannerDef planner_def_for(const sim::Scenario& s) {
@@ -385,7 +394,7 @@ nlohmann::ordered_json navigation_object(const NavResults& r) {
   for (const auto& pd : kPaired) {
     Json diff = Json::object();
     for (const auto& md : kMetrics) {
-      const NavEstimate e = bootstrap_mean(paired(r, md, pd));  // the RNG restarts per call
+      const NavEstimate e = paired_estimate(r, md, pd);
       diff[md.name] = Json{{"mean", num(e.mean)}, {"ci95", Json::array({num(e.lo), num(e.hi)})}, {"n", e.n}};
     }
     o[pd.json_key] = std::move(diff);
@@ -499,10 +508,10 @@ std::string navigation_markdown(const NavResults& r, const std::string& name) {
     s += " (" + list + ")";
   }
   s += ", every variant on the same seeds. Mean [95 % CI: Wilson for the rates, percentile bootstrap over "
-       "seeds otherwise and for the paired differences]; time to goal and "
-       "path length over successful episodes, paired differences over the seeds where both have a value; (n "
-       "= K) "
-       "when a cell has fewer seeds (eval/README.md, Navigation).\n\n| metric |";
+       "seeds otherwise; paired differences: Newcombe's paired score interval for the rates, the bootstrap "
+       "otherwise]; time to goal and path length over successful episodes, paired differences over the seeds "
+       "where both have a value; (n = K) when a cell has fewer seeds (eval/README.md, Navigation).\n\n| "
+       "metric |";
   for (const auto& n : kNavVariantNames) s += " " + std::string(n) + " |";
   for (const auto& pd : kPaired) s += " " + std::string(pd.heading) + " |";
   s += "\n|---|";
@@ -519,7 +528,7 @@ std::string navigation_markdown(const NavResults& r, const std::string& name) {
     s += "| " + std::string(md.label) + " |";
     for (int v = 0; v < kNavVariantCount; ++v)
       s += " " + cell(aggregate(r.episodes[static_cast<std::size_t>(v)], md)) + " |";
-    for (const auto& pd : kPaired) s += " " + cell(bootstrap_mean(paired(r, md, pd))) + " |";
+    for (const auto& pd : kPaired) s += " " + cell(paired_estimate(r, md, pd)) + " |";
     s += "\n";
   }
   return s;

@@ -96,4 +96,12 @@ NavEstimate bootstrap_mean(std::span<const std::optional<double>> values,
 /// One present outcome is enough for an interval; none gives no mean.
 NavEstimate wilson_rate(std::span<const std::optional<double>> outcomes);
 
+/// A paired difference of two rates on the same seeds (variant − base, entry by entry; each outcome 0 or 1,
+/// nonzero counts as 1; a seed where either has no outcome is left out): the difference of the two shares
+/// and Newcombe's (1998) hybrid score interval for paired proportions (his method 10; eval/README.md,
+/// Navigation): the two Wilson intervals, combined with the seeds' correlation. Unlike the bootstrap of the
+/// per-seed differences it is not [0, 0] when no seed differs. Clamped to [−1, 1]; needs equal lengths.
+NavEstimate newcombe_paired_rate(std::span<const std::optional<double>> variant,
+                                 std::span<const std::optional<double>> base);
+
 }  // namespace crowdsight::eval
