@@ -213,8 +213,9 @@ TEST(CliUsability, PredictSaysWhyEveryEstimateWasCleared) {
   std::smatch m;
   ASSERT_TRUE(std::regex_search(r.out, m,
                                 std::regex(R"(stages: 50 of 50 frames with tracks, (\d+) triggers \(.*\), )"
-                                           R"((\d+) estimates made, (\d+) cleared .*, 0 kept; )")))
+                                           R"((\d+) estimates made, (\d+) cleared, .*, 0 kept; )")))
       << r.out;
+  EXPECT_THAT(r.out, Not(HasSubstr("unusable")));  // every scan was usable: no "(0 of them with 0 ...)"
   EXPECT_GT(std::stoi(m[2]), 0);
   EXPECT_EQ(m[2], m[3]);
   EXPECT_THAT(r.out, HasSubstr("no predictions: clearing removed every estimate"));

@@ -16,6 +16,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -270,6 +271,56 @@ TEST(OfflineLogs, CostmapsAreTheBenchmarksAndARerunReplacesThem) {
   eval::run_offline(frames, x.predictor, run, (dir / "a").string());
   EXPECT_TRUE(files(dir / "a").empty());
   EXPECT_FALSE(fs::exists(dir / "a" / "costmaps.csv"));
+}
+
+TEST(OfflineLogs, AStoppedRunPublishesNothingAndLeavesTheEarlierRun) {
+  const auto dir = tmp("stopped");
+  eval::Experiment x = eval::load_experiment(std::string(CROWDSIGHT_SOURCE_DIR) + "/scenarios/paper.yaml");
+  x.scenario.duration = 10.0;
+  sim::Episode ep(x.scenario, 3);
+  sim::Frame f;
+  std::vector<eval::OfflineFrame> frames;
+  while (ep.next(f)) frames.push_back(offline(f));
+  const auto tree = [](const fs::path& d) {  // every file under d with its bytes
+    std::map<std::string, std::string> t;
+    for (const auto& e : fs::recursive_directory_iterator(d))
+      if (e.is_regular_file())
+        t[fs::relative(e.path(), d).string()] = read(e.path());
+      else
+        t[fs::relative(e.path(), d).string() + "/"] = "";
+    return t;
+  };
+  eval::OfflineRunDef run;
+  run.costmap_rate_hz = 2.0;
+  run.costmap_size_m = 6.0;
+  run.costmap.resolution = 0.1;
+  const auto first = eval::run_offline(frames, x.predictor, run, dir.string());
+  ASSERT_FALSE(first.interrupted);
+  ASSERT_GT(first.costmaps, 2);
+  const auto before = tree(dir);
+  // A rerun at another rate stopped after 30 frames (its maps were being drawn): the earlier run is intact
+  // and nothing of the stopped run is left, staging directory and temporaries included.
+  run.costmap_rate_hz = 10.0;
+  int asked = 0;
+  const auto stopped =
+      eval::run_offline(frames, x.predictor, run, dir.string(), {}, [&] { return ++asked > 30; });
+  EXPECT_TRUE(stopped.interrupted);
+  EXPECT_EQ(stopped.frames, 30);
+  EXPECT_EQ(tree(dir), before);
+  // A staging directory a killed run left is removed by the next run, which publishes only its own maps.
+  fs::create_directories(dir / ".costmaps.partial.999999");
+  std::ofstream(dir / ".costmaps.partial.999999" / "costmap_000001.pgm") << "stale";
+  const auto rerun = eval::run_offline(frames, x.predictor, run, dir.string());
+  EXPECT_FALSE(rerun.interrupted);
+  const auto after = tree(dir);
+  std::size_t maps = 0;
+  for (const auto& [name, bytes] : after) {
+    EXPECT_EQ(name.find(".partial."), std::string::npos) << name;
+    EXPECT_EQ(name.find(".tmp."), std::string::npos) << name;
+    maps += name.starts_with("costmaps/costmap_") ? 1 : 0;
+  }
+  EXPECT_EQ(maps, 2u * static_cast<std::size_t>(rerun.costmaps));  // .pgm + .yaml each
+  EXPECT_GT(rerun.costmaps, first.costmaps);
 }
 
 TEST(OfflineLogs, ParamsFileMayCarryTheCostmapDrawing) {

@@ -97,4 +97,44 @@ TEST(AtomicFile, InterruptRemovesTheOpenTemporaries) {
   expect_signal_removes_temporaries(SIGTERM);
 }
 
+// Deferred: the first signal is only recorded (the child goes on, commits a file, and then ends itself as
+// the signal would have); a second one acts at once.
+TEST(AtomicFile, DeferredInterruptIsRecordedThenFinishedAsTheSignal) {
+  const fs::path d = fresh_dir("deferred");
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    cs::remove_temporaries_on_signal("atomic_file_test");
+    cs::defer_interrupts(true);
+    cs::AtomicFile a((d / "staged.csv").string());
+    a.stream() << "partial" << std::flush;
+    ::raise(SIGTERM);  // recorded only: still running
+    if (cs::interrupt_requested() != SIGTERM) ::_exit(3);
+    cs::write_file_atomic((d / "after.csv").string(), "written after the signal\n");
+    cs::finish_interrupted();  // unlinks staged.csv's temporary, dies of SIGTERM
+  }
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFSIGNALED(status)) << status;
+  EXPECT_EQ(WTERMSIG(status), SIGTERM);
+  EXPECT_EQ(names(d), std::vector<std::string>{"after.csv"});
+
+  const fs::path d2 = fresh_dir("deferred_twice");
+  const pid_t pid2 = ::fork();
+  ASSERT_GE(pid2, 0);
+  if (pid2 == 0) {
+    cs::remove_temporaries_on_signal("atomic_file_test");
+    cs::defer_interrupts(true);
+    cs::AtomicFile a((d2 / "staged.csv").string());
+    a.stream() << "partial" << std::flush;
+    ::raise(SIGINT);  // recorded
+    ::raise(SIGINT);  // acts: removes the temporary and dies
+    ::_exit(0);       // not reached
+  }
+  ASSERT_EQ(::waitpid(pid2, &status, 0), pid2);
+  ASSERT_TRUE(WIFSIGNALED(status)) << status;
+  EXPECT_EQ(WTERMSIG(status), SIGINT);
+  EXPECT_TRUE(names(d2).empty());
+}
+
 }  // namespace

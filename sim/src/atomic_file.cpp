@@ -5,6 +5,7 @@
 #include <atomic>
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
@@ -24,7 +25,10 @@ constexpr int kSlots = 1024;
 std::atomic<const char*> g_open[kSlots];
 const char* g_program = "crowdsight";
 std::atomic<const char*> g_note{nullptr};
+std::atomic<int> g_deferred{0};   // 1: a signal only records itself in g_requested (the first one)
+std::atomic<int> g_requested{0};  // the signal a deferred interrupt recorded
 static_assert(std::atomic<const char*>::is_always_lock_free);
+static_assert(std::atomic<int>::is_always_lock_free);
 
 int register_temp(const char* path) {
   for (int i = 0; i < kSlots; ++i) {
@@ -49,6 +53,9 @@ void write_stderr(const char* s) {
 }
 
 extern "C" void on_terminating_signal(int sig) {
+  int none = 0;
+  if (g_deferred.load() != 0 && g_requested.compare_exchange_strong(none, sig))
+    return;  // stop at the next check
   for (int i = 0; i < kSlots; ++i)
     if (const char* p = g_open[i].exchange(nullptr)) ::unlink(p);
   write_stderr("\n");
@@ -128,6 +135,21 @@ void remove_temporaries_on_signal(const char* program) {
 
 void set_interrupt_note(const char* note) {
   g_note.store(note);
+}
+
+void defer_interrupts(bool on) {
+  g_deferred.store(on ? 1 : 0);
+}
+
+int interrupt_requested() {
+  return g_requested.load();
+}
+
+void finish_interrupted() {
+  const int sig = g_requested.load() != 0 ? g_requested.load() : SIGINT;
+  g_deferred.store(0);
+  on_terminating_signal(sig);  // re-raises with the default action
+  std::abort();                // not reached
 }
 
 int open_temporaries() {

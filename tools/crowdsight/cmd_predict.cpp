@@ -65,26 +65,33 @@ void add_predict(CLI::App& app) {
     }
     if (!note.empty()) std::cerr << "crowdsight predict: " << note << "\n";
     const auto frames = eval::read_offline_logs(opt->tracks, opt->scans, opt->range_max);
-    prepare_out_dir(opt->out);          // only now: bad input leaves no directory behind
+    prepare_out_dir(opt->out);  // only now: bad input leaves no directory behind
+    // Ctrl-C stops at the next frame and publishes nothing: --out stays as it was (run_offline stages).
     static std::string interrupt_note;  // set_interrupt_note keeps the pointer
-    interrupt_note =
-        "predictions.csv and costmaps.csv are written at the end; the costmaps written so far are "
-        "kept in " +
-        (std::filesystem::path(opt->out) / "costmaps").string();
-    if (opt->run.costmap_rate_hz > 0) sim::set_interrupt_note(interrupt_note.c_str());
-    const auto sum = eval::run_offline(frames, def, opt->run, opt->out,
-                                       [](const predictor::Costmap& map, const std::string& base) {
-                                         eval::write_costmap_preview(map, base + ".png");
-                                       });
+    interrupt_note = "nothing was written: " + opt->out + " is as it was before this run";
+    sim::set_interrupt_note(interrupt_note.c_str());
+    sim::defer_interrupts(true);
+    const auto sum = eval::run_offline(
+        frames, def, opt->run, opt->out,
+        [](const predictor::Costmap& map, const std::string& base) {
+          eval::write_costmap_preview(map, base + ".png");
+        },
+        [] { return sim::interrupt_requested() != 0; });
+    sim::defer_interrupts(false);
+    if (sum.interrupted) sim::finish_interrupted();
     std::cout << opt->out << ": " << sum.frames << " frames, " << sum.prediction_rows << " prediction rows, "
               << sum.costmaps << " costmaps; predictor " << sum.predictor_seconds << " s, total "
               << sum.seconds << " s\n";
     std::cerr << "crowdsight predict: stages: " << sum.frames_with_tracks << " of " << sum.frames
               << " frames with tracks, " << sum.triggers << " triggers (" << sum.stages.recovery_turns
               << " recovery turns, " << sum.stages.visible_causes << " with a visible cause), "
-              << sum.estimates_made << " estimates made, " << sum.stages.sector_cleared << " cleared ("
-              << sum.estimates_dropped_bad_scan << " with " << sum.scans_rejected << " unusable scans), "
-              << sum.stages.explained_visible << " in visible space, " << sum.stages.own_shadow
+              << sum.estimates_made << " estimates made, " << sum.stages.sector_cleared << " cleared"
+              << (sum.scans_rejected > 0
+                      ? " (" + std::to_string(sum.estimates_dropped_bad_scan) + " of them dropped with the " +
+                            std::to_string(sum.scans_rejected) +
+                            (sum.scans_rejected == 1 ? " unusable scan)" : " unusable scans)")
+                      : std::string())
+              << ", " << sum.stages.explained_visible << " in visible space, " << sum.stages.own_shadow
               << " in their own person's shadow, " << sum.estimates_kept
               << " kept; obstacles: " << sum.stages.expired << " expired, " << sum.stages.persistent_cleared
               << " cleared by a later scan, " << sum.stages.unconfirmed << " obstacle-frames unconfirmed\n";

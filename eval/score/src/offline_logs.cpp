@@ -6,6 +6,7 @@
 #include <crowdsight/sim/dataset.hpp>
 #include <crowdsight/sim/diagnostics.hpp>
 
+#include <unistd.h>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -273,15 +274,40 @@ void remove_costmaps(const std::string& out_dir) {
   for (const auto& p : old) fs::remove(p, ec);
 }
 
+namespace {
+
+constexpr const char* kStagingPrefix = ".costmaps.partial.";
+
+/// The costmaps' staging directory: removed with what it holds unless its files were moved out.
+struct StagingDir {
+  std::filesystem::path path;
+  ~StagingDir() {
+    std::error_code ec;
+    if (!path.empty()) std::filesystem::remove_all(path, ec);
+  }
+};
+
+}  // namespace
+
 OfflineRunSummary run_offline(const std::vector<OfflineFrame>& frames, const predictor::PredictorDef& def,
                               const OfflineRunDef& run, const std::string& out_dir,
-                              const CostmapHook& on_costmap) {
+                              const CostmapHook& on_costmap, const std::function<bool()>& stop) {
   namespace fs = std::filesystem;
   if (run.costmap_rate_hz > 0) check_costmap_limits(run);
   fs::create_directories(out_dir);
   const bool maps = run.costmap_rate_hz > 0;
-  remove_costmaps(out_dir);  // an earlier run's maps would mix with this run's
-  if (maps) fs::create_directories(fs::path(out_dir) / "costmaps");
+  {  // what a killed run staged (SIGKILL leaves it)
+    std::error_code ec;
+    std::vector<fs::path> stale;
+    for (const auto& e : fs::directory_iterator(out_dir, ec))
+      if (e.path().filename().string().rfind(kStagingPrefix, 0) == 0) stale.push_back(e.path());
+    for (const auto& p : stale) fs::remove_all(p, ec);
+  }
+  StagingDir staging;
+  if (maps) {
+    staging.path = fs::path(out_dir) / (kStagingPrefix + std::to_string(::getpid()));
+    fs::create_directories(staging.path);
+  }
   OfflineRunSummary sum;
   predictor::Predictor pred(def);
   sim::AtomicFile csv((fs::path(out_dir) / "predictions.csv").string());
@@ -291,6 +317,10 @@ OfflineRunSummary run_offline(const std::vector<OfflineFrame>& frames, const pre
   const auto t0 = std::chrono::steady_clock::now();
   double predictor_seconds = 0.0;
   for (const auto& f : frames) {
+    if (stop && stop()) {
+      sum.interrupted = true;
+      return sum;  // the temporaries and the staging directory go with their owners
+    }
     const auto u0 = std::chrono::steady_clock::now();
     const auto& p = pred.update(f.time, f.robot, f.tracks, f.scan);
     predictor_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - u0).count();
@@ -322,7 +352,7 @@ OfflineRunSummary run_offline(const std::vector<OfflineFrame>& frames, const pre
       // draws the obstacles still waiting for corroboration at their confidence; rasterize skips them
       // otherwise).
       const auto map = predictor::rasterize(pred.candidates(), cd);
-      const std::string base = (fs::path(out_dir) / "costmaps" / name).string();
+      const std::string base = (staging.path / name).string();
       predictor::write_map_server(map, base);
       if (on_costmap) on_costmap(map, base);
       index += std::to_string(f.index) + ',' + time_text(f.time) + ",costmaps/" + name + ".yaml\n";
@@ -331,6 +361,15 @@ OfflineRunSummary run_offline(const std::vector<OfflineFrame>& frames, const pre
   }
   sum.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   sum.predictor_seconds = predictor_seconds;
+  // Publish: the earlier run's costmaps out, this run's in, then the two CSVs.
+  remove_costmaps(out_dir);
+  if (maps) {
+    const fs::path dest = fs::path(out_dir) / "costmaps";
+    fs::create_directories(dest);
+    std::vector<fs::path> staged;
+    for (const auto& e : fs::directory_iterator(staging.path)) staged.push_back(e.path());
+    for (const auto& p : staged) fs::rename(p, dest / p.filename());
+  }
   csv.commit();
   if (maps) sim::write_file_atomic((fs::path(out_dir) / "costmaps.csv").string(), index);
   return sum;

@@ -63,6 +63,18 @@ void remove_temporaries_on_signal(const char* program);
 /// `note` must outlive the process (a string literal).
 void set_interrupt_note(const char* note);
 
+/// Deferred interrupts, for a command that writes many outputs it can only publish together (predict's
+/// costmaps): while on, the first SIGINT, SIGTERM or SIGHUP only records itself (interrupt_requested()) and
+/// the command stops at its next check, removes what it staged and calls finish_interrupted(); a second one
+/// acts at once, as without deferral. Needs remove_temporaries_on_signal().
+void defer_interrupts(bool on);
+/// The signal a deferred interrupt recorded, 0 for none.
+int interrupt_requested();
+/// Ends the process as the recorded signal would have without deferral: unlinks the open temporaries,
+/// prints the `interrupted` line and the note, and re-raises it (exit status 128 + signal; SIGINT if none
+/// was recorded).
+[[noreturn]] void finish_interrupted();
+
 /// How many temporaries are open now (for tests).
 int open_temporaries();
 

@@ -69,6 +69,7 @@ struct OfflineRunSummary {
                                    ///< stages.unconfirmed counts obstacle-frames held but not output
   double seconds = 0.0;            ///< s, wall time of the whole loop (predictor, costmaps, files)
   double predictor_seconds = 0.0;  ///< s, of which in Predictor::update
+  bool interrupted = false;        ///< `stop` said so before the last frame: nothing was written
 };
 
 /// predictions.csv header (one row per prediction per frame):
@@ -89,11 +90,15 @@ using CostmapHook = std::function<void(const predictor::Costmap& map, const std:
 /// yaml,png} (other files are left alone).
 void remove_costmaps(const std::string& out_dir);
 
-/// Run the predictor over the frames and write DIR/predictions.csv and the costmaps, after removing an
-/// earlier run's costmaps (remove_costmaps). The costmaps draw Predictor::candidates() with `run.costmap`
-/// (so CostmapDef::include_unconfirmed decides whether unconfirmed obstacles appear, as in the benchmark).
+/// Run the predictor over the frames and write DIR/predictions.csv and the costmaps. The costmaps draw
+/// Predictor::candidates() with `run.costmap` (so CostmapDef::include_unconfirmed decides whether
+/// unconfirmed obstacles appear, as in the benchmark). Everything is staged (the costmaps in
+/// DIR/.costmaps.partial.<pid>/, the CSVs as temporaries) and published together after the last frame:
+/// then an earlier run's costmaps are removed (remove_costmaps) and this run's moved in. `stop`, asked
+/// before every frame, ends the run early with nothing published and DIR as it was (`interrupted`); a
+/// staging directory an earlier, killed run left behind is removed.
 OfflineRunSummary run_offline(const std::vector<OfflineFrame>& frames, const predictor::PredictorDef& def,
                               const OfflineRunDef& run, const std::string& out_dir,
-                              const CostmapHook& on_costmap = {});
+                              const CostmapHook& on_costmap = {}, const std::function<bool()>& stop = {});
 
 }  // namespace crowdsight::eval
