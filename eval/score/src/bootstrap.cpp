@@ -11,7 +11,7 @@ std::vector<std::optional<std::array<double, 2>>> bootstrap_cis(
     const std::function<std::vector<std::optional<double>>(std::span<const int>)>& metrics,
     const BootstrapDef& def) {
   std::vector<std::optional<std::array<double, 2>>> out(count);
-  if (seeds == 0 || def.replicates <= 0) return out;
+  if (seeds < 2 || def.replicates <= 0) return out;  // one seed: every replicate is that seed, no interval
   sim::Rng rng(def.seed);
   std::vector<int> w(seeds);
   std::vector<std::vector<double>> values(count);

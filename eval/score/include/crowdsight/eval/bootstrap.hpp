@@ -19,7 +19,8 @@ struct BootstrapDef {
 /// `metric(weights)` recomputes a number from the seeds drawn with multiplicities `weights`
 /// (weights.size() == seeds; a ratio of weighted sums, like the point estimate). Returns the
 /// [ (1-level)/2, (1+level)/2 ] quantiles of the replicates whose metric is defined; nullopt when
-/// there are no seeds or fewer than half the replicates are defined.
+/// there are fewer than two seeds (one seed has no spread to resample) or fewer than half the
+/// replicates are defined.
 std::optional<std::array<double, 2>> bootstrap_ci(
     std::size_t seeds, const std::function<std::optional<double>(std::span<const int>)>& metric,
     const BootstrapDef& def = {});
