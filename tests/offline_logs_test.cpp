@@ -217,6 +217,27 @@ TEST(OfflineLogs, MistakesInTheLogsNameTheLineAndKey) {
   std::ofstream(dir / "semi.csv") << "t;id;x;y\n0.1;7;0;0\n";
   EXPECT_NE(error_of(dir / "semi.csv", dir / "scans.csv").find("fields must be separated by commas"),
             std::string::npos);
+  // Scans out of time order are sorted, with a warning naming the first late one; a repeated time is an
+  // error naming both lines.
+  std::ofstream(dir / "late.csv") << scan_header << "0.1,0,0,0,0,0.1,1,1,1,1\n0.3,0,0,0,0,0.1,1,1,1,1\n"
+                                  << "0.2,0,0,0,0,0.1,1,1,1,1\n0.05,0,0,0,0,0.1,1,1,1,1\n";
+  std::vector<sim::Diagnostic> warnings;
+  const auto sorted =
+      eval::read_offline_logs((dir / "tracks.csv").string(), (dir / "late.csv").string(), 0.0, &warnings);
+  ASSERT_EQ(sorted.size(), 4u);
+  EXPECT_DOUBLE_EQ(sorted[0].time, 0.05);
+  EXPECT_DOUBLE_EQ(sorted[3].time, 0.3);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].str().find("late.csv:4: t: 0.2 s is earlier than line 3's 0.3 s; 2 scans out of time "
+                                   "order, sorted by t"),
+            std::string::npos)
+      << warnings[0].str();
+  std::ofstream(dir / "twice.csv") << scan_header << "0.1,0,0,0,0,0.1,1,1,1,1\n0.3,0,0,0,0,0.1,1,1,1,1\n"
+                                   << "0.1,0,0,0,0,0.1,1,1,1,1\n";
+  EXPECT_NE(error_of(dir / "tracks.csv", dir / "twice.csv")
+                .find("twice.csv:4: t: two scans at the same time (the other is on line 2)"),
+            std::string::npos)
+      << error_of(dir / "tracks.csv", dir / "twice.csv");
   // A spreadsheet's UTF-8 byte-order mark before the header is not part of the first column's name.
   std::ofstream(dir / "bom.csv") << "\xEF\xBB\xBFt,id,x,y\n0.1,7,0,0\n";
   EXPECT_EQ(error_of(dir / "bom.csv", dir / "scans.csv"), "(accepted)");

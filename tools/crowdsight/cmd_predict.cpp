@@ -64,7 +64,9 @@ void add_predict(CLI::App& app) {
       opt->run.costmap = drawing;
     }
     if (!note.empty()) std::cerr << "crowdsight predict: " << note << "\n";
-    const auto frames = eval::read_offline_logs(opt->tracks, opt->scans, opt->range_max);
+    std::vector<sim::Diagnostic> warnings;
+    const auto frames = eval::read_offline_logs(opt->tracks, opt->scans, opt->range_max, &warnings);
+    for (const auto& w : warnings) std::cerr << "crowdsight predict: warning: " << w.str() << "\n";
     prepare_out_dir(opt->out);  // only now: bad input leaves no directory behind
     // Ctrl-C stops at the next frame and publishes nothing: --out stays as it was (run_offline stages).
     static std::string interrupt_note;  // set_interrupt_note keeps the pointer

@@ -44,7 +44,8 @@ struct RawScan {
   int line = 0;
 };
 
-std::vector<RawScan> read_scans(const std::string& path, double& file_max) {
+std::vector<RawScan> read_scans(const std::string& path, double& file_max,
+                                std::vector<sim::Diagnostic>* warnings) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
     throw sim::InputError(sim::Diagnostic{path, 0, "",
@@ -146,10 +147,23 @@ std::vector<RawScan> read_scans(const std::string& path, double& file_max) {
     }
     out.push_back(std::move(s));
   }
+  // Out of time order (concatenated logs, a multi-threaded writer): sorted by t, and said so.
+  std::size_t late = 0, first_late = 0;
+  for (std::size_t i = 1; i < out.size(); ++i)
+    if (out[i].t < out[i - 1].t && late++ == 0) first_late = i;
+  if (late > 0 && warnings != nullptr) {
+    char buf[160];
+    std::snprintf(
+        buf, sizeof buf, "%.9g s is earlier than line %d's %.9g s; %zu scan%s out of time order, sorted by t",
+        out[first_late].t, out[first_late - 1].line, out[first_late - 1].t, late, late == 1 ? "" : "s");
+    warnings->push_back(sim::Diagnostic{path, out[first_late].line, "t", buf});
+  }
   std::stable_sort(out.begin(), out.end(), [](const RawScan& a, const RawScan& b) { return a.t < b.t; });
   for (std::size_t i = 1; i < out.size(); ++i)
     if (out[i].t == out[i - 1].t)
-      throw sim::InputError(sim::Diagnostic{path, out[i].line, "t", "two scans at the same time"});
+      throw sim::InputError(sim::Diagnostic{
+          path, out[i].line, "t",
+          "two scans at the same time (the other is on line " + std::to_string(out[i - 1].line) + ")"});
   if (out.empty()) throw sim::InputError(sim::Diagnostic{path, 0, "", "no scans in the file"});
   return out;
 }
@@ -171,9 +185,9 @@ std::string time_text(double t) {
 }  // namespace
 
 std::vector<OfflineFrame> read_offline_logs(const std::string& tracks_csv, const std::string& scans_csv,
-                                            double range_max) {
+                                            double range_max, std::vector<sim::Diagnostic>* warnings) {
   double file_max = 0.0;
-  const auto raw = read_scans(scans_csv, file_max);
+  const auto raw = read_scans(scans_csv, file_max, warnings);
   const auto tracks = sim::read_tracks_csv(tracks_csv);
   if (tracks.empty())
     throw sim::InputError(sim::Diagnostic{tracks_csv, 0, "", "no track samples in the file"});

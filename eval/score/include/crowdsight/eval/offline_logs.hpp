@@ -18,6 +18,7 @@
 #include <crowdsight/predictor/predictor.hpp>
 #include <crowdsight/predictor/predictor_def.hpp>
 #include <crowdsight/predictor/types.hpp>
+#include <crowdsight/sim/diagnostics.hpp>
 
 #include <cstdint>
 #include <functional>
@@ -35,9 +36,11 @@ struct OfflineFrame {
 };
 
 /// Read the two CSVs into frames. `range_max` <= 0: per-scan column, else the largest finite range
-/// in the file. Throws sim::InputError naming file:line.
+/// in the file. Throws sim::InputError naming file:line. Scans out of time order are sorted by t, with a
+/// warning naming the first one (in `warnings`, when given); two at the same time are an error.
 std::vector<OfflineFrame> read_offline_logs(const std::string& tracks_csv, const std::string& scans_csv,
-                                            double range_max = 0.0);
+                                            double range_max = 0.0,
+                                            std::vector<sim::Diagnostic>* warnings = nullptr);
 
 struct OfflineRunDef {
   double costmap_rate_hz = 1.0;   ///< Hz, costmaps written at most this often (0 = none)
