@@ -134,6 +134,54 @@ TEST(Replay, CliWritesBatchOutputsPerPose) {
       << read(out / "poses.csv");
 }
 
+// A plain t,id,x,y recording given by its absolute path: its own errors keep file:line; a --robot pose no
+// recorded person comes within LiDAR range of is refused even inside the recording's bounding box; one a
+// person walks through is replayed with a warning; a duration past the recording's end is cut to it.
+TEST(Replay, GivenPosesAndDurationAreCheckedAgainstTheRecording) {
+  const fs::path dir = fs::temp_directory_path() / "crowdsight_replay_csv_checks";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  {  // two people, 0..20 s at 10 Hz: one along y = 0 from x = 0 to 10, one along x = 0 from y = 0 to 10
+    std::ofstream csv(dir / "people.csv");
+    csv << "t,id,x,y\n";
+    for (int k = 0; k <= 200; ++k)
+      csv << 0.1 * k << ",1," << 0.05 * k << ",0\n" << 0.1 * k << ",2,0," << 0.05 * k << "\n";
+  }
+  std::ofstream(dir / "nan.csv") << "t,id,x,y\n0,1,0,0\n0.1,1,nan,0\n";
+  const std::string csv = (dir / "people.csv").string();
+  EXPECT_EQ(
+      test::run("replay " + (dir / "nan.csv").string() + " --out " + (dir / "o0").string(), dir / "l0.txt"),
+      2);
+  EXPECT_NE(read(dir / "l0.txt").find((dir / "nan.csv").string() + ":3: x: not a finite number"),
+            std::string::npos)
+      << read(dir / "l0.txt");
+  // (8, 8) lies inside the box [0, 10]² but 8 m from both paths.
+  EXPECT_EQ(test::run("replay " + csv + " --robot 8,8 --out " + (dir / "o1").string(), dir / "l1.txt"), 2);
+  EXPECT_NE(read(dir / "l1.txt")
+                .find("pose 0 at (8, 8): no recorded person comes within the LiDAR's 3 m (the "
+                      "nearest passes 8 m from the robot's centre)"),
+            std::string::npos)
+      << read(dir / "l1.txt");
+  EXPECT_FALSE(fs::exists(dir / "o1"));
+  // (5, 0.1): person 1 passes 0.1 m from the robot's centre at t = 10 s.
+  ASSERT_EQ(test::run("replay " + csv + " --robot 5,0.1,90 --no-ablations --duration 100 --out " +
+                          (dir / "o2").string(),
+                      dir / "l2.txt"),
+            0)
+      << read(dir / "l2.txt");
+  const std::string log = read(dir / "l2.txt");
+  EXPECT_NE(
+      log.find("warning: pose 0 at (5, 0.1): recorded person 1 walks through the robot (0.10 m from its "
+               "centre at t = 10.0 s)"),
+      std::string::npos)
+      << log;
+  EXPECT_NE(log.find("warning: duration 100 s runs past the recording's end at 20 s: replaying 20 s"),
+            std::string::npos)
+      << log;
+  EXPECT_NE(read(dir / "o2" / "table.md").find("seed 0 (1 seed, 200 frames)"), std::string::npos)
+      << read(dir / "o2" / "table.md");
+}
+
 TEST(Replay, EthIntegration) {
   const fs::path eth = fs::path(CROWDSIGHT_SHARED_DIR) / "data" / "real" / "eth";
   if (!fs::exists(eth / "obsmat.txt"))

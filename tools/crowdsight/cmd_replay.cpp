@@ -112,12 +112,6 @@ void add_replay(CLI::App& app, int argc, char** argv) {
     ro.auto_poses = o->poses > 0 ? o->poses : (o->robots.empty() && !yaml ? 3 : 0);
     try {
       ro.experiment = eval::parse_experiment(text, file, /*load_data=*/false);
-      if (o->frame_rate > 0 && ro.experiment.scenario.dataset.format != sim::DatasetFormat::Ewap)
-        throw sim::InputError(sim::Diagnostic{
-            "--frame-rate", 0, "", "is for ewap recordings (frame numbers); a tracks CSV has times"});
-      if (o->frame_rate > 0) ro.experiment.scenario.dataset.frame_rate = o->frame_rate;
-      sim::load_dataset(ro.experiment.scenario);
-      eval::run_replay(ro, std::cout);
     } catch (const sim::InputError& e) {
       if (yaml) throw;
       auto ds = e.diagnostics();
@@ -125,6 +119,13 @@ void add_replay(CLI::App& app, int argc, char** argv) {
         if (d.file == file) d.line = 0;  // a line of the generated text
       throw sim::InputError(std::move(ds));
     }
+    if (o->frame_rate > 0 && ro.experiment.scenario.dataset.format != sim::DatasetFormat::Ewap)
+      throw sim::InputError(sim::Diagnostic{
+          "--frame-rate", 0, "", "is for ewap recordings (frame numbers); a tracks CSV has times"});
+    if (o->frame_rate > 0) ro.experiment.scenario.dataset.frame_rate = o->frame_rate;
+    // The recording's own messages keep their file:line (the same path as --dataset's when it is absolute).
+    sim::load_dataset(ro.experiment.scenario);
+    eval::run_replay(ro, std::cout);
   });
 }
 

@@ -73,13 +73,48 @@ ReplayReport run_replay(const ReplayOptions& o, std::ostream& log) {
                                                   bounds.max.x(), bounds.min.y(), bounds.max.y(), reach)});
     }
   }
+  // A given pose must see something recorded; one a recorded person walks through is allowed (it may be
+  // what the user wants) but said, since recorded people do not avoid the robot.
+  for (std::size_t k = 0; k < o.poses.size(); ++k) {
+    const auto& sc = o.experiment.scenario;
+    const auto& p = o.poses[k];
+    const PoseSurroundings ps = pose_surroundings(sc, p);
+    const double reach = sc.lidar.range_max, person_r = sc.dataset.person_radius;
+    if (ps.nearest_person_m - person_r > reach && ps.nearest_obstacle_m > reach)
+      throw sim::InputError(sim::Diagnostic{
+          "--robot", 0, "",
+          fmt("pose %zu at (%.6g, %.6g): no recorded person comes within the LiDAR's %.3g m (the nearest "
+              "passes %.3g m from the robot's centre)%s: nothing could be seen or scored",
+              k, p.x, p.y, reach, ps.nearest_person_m,
+              sc.obstacles.empty() ? ""
+                                   : fmt(" and the map is %.3g m away", ps.nearest_obstacle_m).c_str())});
+    if (ps.nearest_person_m <= sc.robot.radius + person_r)
+      log << fmt(
+          "[replay] warning: pose %zu at (%.6g, %.6g): recorded person %d walks through the robot "
+          "(%.2f m from its centre at t = %.1f s); recorded people do not avoid it, and what they hide "
+          "or reveal there is not what a robot standing there would see (--poses keeps clear of "
+          "every track)\n",
+          k, p.x, p.y, ps.person_id, ps.nearest_person_m, ps.person_t);
+  }
   if (o.experiment.scenario.dataset.auto_bounds)  // bounds from the data: make room for every pose too
     for (const auto& p : poses) {
       bounds.min = bounds.min.cwiseMin(Eigen::Vector2d(p.x - 1.0, p.y - 1.0));
       bounds.max = bounds.max.cwiseMax(Eigen::Vector2d(p.x + 1.0, p.y + 1.0));
     }
+  // A duration past the recording's last sample would add frames with nobody in them (they dilute every
+  // per-frame number): the replay ends with the recording, and says so.
+  double recording_end = -1e300;
+  for (const auto& tr : o.experiment.scenario.recorded)
+    if (!tr.samples.empty()) recording_end = std::max(recording_end, tr.samples.back().t);
+  const double duration = recording_end > 0.0 ? std::min(o.experiment.scenario.duration, recording_end)
+                                              : o.experiment.scenario.duration;
+  if (duration < o.experiment.scenario.duration)
+    log << fmt(
+        "[replay] warning: duration %.6g s runs past the recording's end at %.6g s: replaying %.6g s\n",
+        o.experiment.scenario.duration, recording_end, duration);
   for (std::size_t k = 0; k < poses.size(); ++k) {
     sim::Scenario s = o.experiment.scenario;
+    s.duration = duration;
     s.bounds = bounds;
     s.robot.x = poses[k].x, s.robot.y = poses[k].y, s.robot.yaw = poses[k].yaw;
     auto ds = sim::validate_scenario(s);

@@ -150,4 +150,24 @@ std::string describe_pose_choice(const PoseChoice& ch, double range_max) {
   return s;
 }
 
+PoseSurroundings pose_surroundings(const sim::Scenario& s, const ReplayPose& pose) {
+  PoseSurroundings out;
+  const Vec2 c(pose.x, pose.y);
+  for (const auto& tr : s.recorded) {
+    const sim::TrackSample* prev = nullptr;
+    for (const auto& x : tr.samples) {
+      if (x.t < 0.0 || x.t > s.duration) continue;
+      const double d = prev ? segment_distance(prev->position, x.position, c) : (x.position - c).norm();
+      if (d < out.nearest_person_m) {
+        out.nearest_person_m = d, out.person_id = tr.id;
+        out.person_t = prev && (prev->position - c).norm() < (x.position - c).norm() ? prev->t : x.t;
+      }
+      prev = &x;
+    }
+  }
+  for (const auto& o : s.obstacles)
+    out.nearest_obstacle_m = std::min(out.nearest_obstacle_m, distance_to_obstacle(o, c));
+  return out;
+}
+
 }  // namespace crowdsight::eval

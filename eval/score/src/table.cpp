@@ -161,10 +161,12 @@ std::string with_overrides(const RunInfo& info) {
 
 std::string table_markdown(const Aggregate& a, const RunInfo& info) {
   std::string s = "# Table 1 (protocol v2): predictions by distance from the robot\n\n";
-  s += "Scenario `" + info.scenario_path + "`" + with_overrides(info) + ", seeds " +
-       std::to_string(info.first_seed) + "–" +
-       std::to_string(info.first_seed + static_cast<std::uint64_t>(std::max<std::int64_t>(a.seeds, 1)) - 1) +
-       " (" + std::to_string(a.seeds) + " seeds, " + std::to_string(a.frames) +
+  const std::uint64_t last =
+      info.first_seed + static_cast<std::uint64_t>(std::max<std::int64_t>(a.seeds, 1)) - 1;
+  s += "Scenario `" + info.scenario_path + "`" + with_overrides(info) +
+       (a.seeds == 1 ? ", seed " + std::to_string(info.first_seed)
+                     : ", seeds " + std::to_string(info.first_seed) + "–" + std::to_string(last)) +
+       " (" + std::to_string(a.seeds) + (a.seeds == 1 ? " seed, " : " seeds, ") + std::to_string(a.frames) +
        " frames). Protocol: eval/README.md (sections 3, 10-14). Self (a prediction on the very person whose "
        "swerve produced it) is excluded from the percentages, as the paper counts only cross-agent "
        "predictions; "

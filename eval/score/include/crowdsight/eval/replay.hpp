@@ -59,6 +59,17 @@ PoseChoice choose_poses(const sim::Scenario& scenario, const PoseChoiceDef& def 
 /// One line per chosen pose, saying why (the score terms), for the log.
 std::string describe_pose_choice(const PoseChoice& choice, double range_max);
 
+/// Where a robot pose sits among the recording's first `scenario.duration` seconds: how close the nearest
+/// recorded person's centre comes (along their path between samples), who and when, and the nearest map
+/// obstacle's surface. What run_replay checks a given --robot pose against.
+struct PoseSurroundings {
+  double nearest_person_m = 1e300;    ///< m, closest approach of a recorded person's centre
+  int person_id = -1;                 ///< that person's id in the recording (-1: nobody)
+  double person_t = 0.0;              ///< s, scenario clock, the sample nearest that approach
+  double nearest_obstacle_m = 1e300;  ///< m, to the nearest map obstacle's surface
+};
+PoseSurroundings pose_surroundings(const sim::Scenario& scenario, const ReplayPose& pose);
+
 struct ReplayOptions {
   Experiment experiment;      ///< scenario with its dataset loaded (load_experiment does it), predictor, eval
   std::string scenario_text;  ///< bytes describing the scenario, for the config hash
