@@ -266,12 +266,17 @@ TEST(ReplayPoses, ChosenNearTheObstacleThePeoplePassAndOutOfTheirWay) {
 TEST(ReplayPoses, NothingScoredIsSaidSo) {
   const auto dir = write_stream_with_block("nothing");
   const fs::path log = dir / "log.txt";
-  // 3.5 m from the stream (nobody in range, no prediction) but within the LiDAR's 3 m of the recording's
-  // area (the data, +1 m): a pose farther out is refused instead (replay_test).
+  // 3.1 m from the stream: its people's discs reach 2.9 m, inside the LiDAR's 3 m, but nothing is predicted
+  // there. 3.5 m away nobody is in range, and the pose is refused (replay_test).
   ASSERT_EQ(
-      run("replay " + dir.string() + " --robot -4,-3.5 --no-ablations --out " + (dir / "out").string(), log),
+      run("replay " + dir.string() + " --robot -4,-3.1 --no-ablations --out " + (dir / "out").string(), log),
       0)
       << read(log);
+  EXPECT_NE(run("replay " + dir.string() + " --robot -4,-3.5 --no-ablations --out " + (dir / "o3").string(),
+                dir / "log3.txt"),
+            0);
+  EXPECT_NE(read(dir / "log3.txt").find("no recorded person comes within the LiDAR's 3 m"), std::string::npos)
+      << read(dir / "log3.txt");
   const std::string text = read(log);
   EXPECT_NE(text.find("nothing scored"), std::string::npos) << text;
   EXPECT_EQ(text.find("0.000 (0/0)"), std::string::npos) << text;

@@ -110,22 +110,32 @@ void add_replay(CLI::App& app, int argc, char** argv) {
     if (o->poses > 0 && !o->robots.empty())
       throw sim::InputError(sim::Diagnostic{"--poses", 0, "", "give --robot poses or --poses N, not both"});
     ro.auto_poses = o->poses > 0 ? o->poses : (o->robots.empty() && !yaml ? 3 : 0);
+    // Messages about the scenario replay builds (parsing it, the poses in it) name what the user gave, with
+    // no line of the generated text; the recording's own messages keep their file:line (the same path as
+    // the one given, when that is absolute), so it is loaded outside.
+    auto name_the_dataset = [&](const sim::InputError& e) {
+      auto ds = e.diagnostics();
+      for (auto& d : ds)
+        if (d.file == file) d.line = 0;
+      return sim::InputError(std::move(ds));
+    };
     try {
       ro.experiment = eval::parse_experiment(text, file, /*load_data=*/false);
     } catch (const sim::InputError& e) {
       if (yaml) throw;
-      auto ds = e.diagnostics();
-      for (auto& d : ds)
-        if (d.file == file) d.line = 0;  // a line of the generated text
-      throw sim::InputError(std::move(ds));
+      throw name_the_dataset(e);
     }
     if (o->frame_rate > 0 && ro.experiment.scenario.dataset.format != sim::DatasetFormat::Ewap)
       throw sim::InputError(sim::Diagnostic{
           "--frame-rate", 0, "", "is for ewap recordings (frame numbers); a tracks CSV has times"});
     if (o->frame_rate > 0) ro.experiment.scenario.dataset.frame_rate = o->frame_rate;
-    // The recording's own messages keep their file:line (the same path as --dataset's when it is absolute).
     sim::load_dataset(ro.experiment.scenario);
-    eval::run_replay(ro, std::cout);
+    try {
+      eval::run_replay(ro, std::cout);
+    } catch (const sim::InputError& e) {
+      if (yaml) throw;
+      throw name_the_dataset(e);
+    }
   });
 }
 
