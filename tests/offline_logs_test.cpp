@@ -238,6 +238,17 @@ TEST(OfflineLogs, MistakesInTheLogsNameTheLineAndKey) {
                 .find("twice.csv:4: t: two scans at the same time (the other is on line 2)"),
             std::string::npos)
       << error_of(dir / "tracks.csv", dir / "twice.csv");
+  // A column named twice is named (it read as "give both vx and vy, or neither" for t,id,x,y,x,vy).
+  std::ofstream(dir / "twice_x.csv") << "t,id,x,y,x,vy\n0.1,7,0,0,0,0\n";
+  EXPECT_NE(error_of(dir / "twice_x.csv", dir / "scans.csv")
+                .find("twice_x.csv:1: x: column 'x' appears twice in the header (fields 3 and 5)"),
+            std::string::npos)
+      << error_of(dir / "twice_x.csv", dir / "scans.csv");
+  std::ofstream(dir / "twice_r.csv") << "t,robot_x,robot_y,robot_yaw,angle_min,angle_increment,r0,r0\n";
+  EXPECT_NE(
+      error_of(dir / "tracks.csv", dir / "twice_r.csv").find("twice_r.csv:1: r0: column 'r0' appears twice"),
+      std::string::npos)
+      << error_of(dir / "tracks.csv", dir / "twice_r.csv");
   // A spreadsheet's UTF-8 byte-order mark before the header is not part of the first column's name.
   std::ofstream(dir / "bom.csv") << "\xEF\xBB\xBFt,id,x,y\n0.1,7,0,0\n";
   EXPECT_EQ(error_of(dir / "bom.csv", dir / "scans.csv"), "(accepted)");
