@@ -268,7 +268,8 @@ int run(const RunOptions& opt) {
   const auto walls =
       std::count_if(obstacles.begin(), obstacles.end(), [](const auto& o) { return o.boundary; });
   std::cerr << "crowdsight run: " << scenario.name << " seed " << seed << ": " << frames << " frames, "
-            << episode.world().people().size() << " people, "
+            << episode.world().people().size()
+            << (episode.world().people().size() == 1 ? " person, " : " people, ")
             << static_cast<std::int64_t>(obstacles.size()) - walls << " obstacles"
             << (walls ? " (+" + std::to_string(walls) + " boundary walls)" : std::string()) << "; visible "
             << num(share, 1) << "% of person-frames, reacting " << num(react, 1) << "%; " << num(secs, 2)

@@ -399,10 +399,11 @@ void print_headline(std::ostream& log, const Aggregate& a, const EvalDef& def) {
   char buf[320];
   std::snprintf(
       buf, sizeof buf,
-      "[batch] %" PRId64 " predictions within %.1f m (first confirmation; %" PRId64
-      " more were Self, left out): incorrect %s, unseen %s (location reading); hidden recall %s (%" PRId64
+      "[batch] %" PRId64 " prediction%s within %.1f m (first confirmation; %" PRId64
+      " more %s Self, left out): incorrect %s, unseen %s (location reading); hidden recall %s (%" PRId64
       "/%" PRId64 "), lead time median %s\n",
-      t.in_range_paper(), def.max_range, t.self(), pct(t.overall_pct_paper(PredClass::Incorrect)).c_str(),
+      t.in_range_paper(), t.in_range_paper() == 1 ? "" : "s", def.max_range, t.self(),
+      t.self() == 1 ? "was" : "were", pct(t.overall_pct_paper(PredClass::Incorrect)).c_str(),
       pct(t.overall_pct_paper(PredClass::Unseen)).c_str(), recall.c_str(), r.recalled, r.eligible,
       lead.c_str());
   log << buf;
@@ -627,8 +628,9 @@ BatchReport run_batch(const BatchOptions& o, std::ostream& log) {
   print_headline(log, agg, def);
   char buf[200];
   std::snprintf(buf, sizeof buf,
-                "[batch] %zu seeds (%" PRId64 " run, %" PRId64 " reused) in %.2f s wall -> %s\n",
-                seeds.size(), rep.seeds_run, rep.seeds_reused, rep.wall_s, dir.string().c_str());
+                "[batch] %zu seed%s (%" PRId64 " run, %" PRId64 " reused) in %.2f s wall -> %s\n",
+                seeds.size(), seeds.size() == 1 ? "" : "s", rep.seeds_run, rep.seeds_reused, rep.wall_s,
+                dir.string().c_str());
   log << buf;
   return rep;
 }

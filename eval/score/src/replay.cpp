@@ -195,17 +195,20 @@ ReplayReport run_replay(const ReplayOptions& o, std::ostream& log) {
     const auto& rc = all.stats[0].recall;
     std::string scored = "nothing scored (no prediction within range)";
     if (t.in_range_paper() > 0)
-      scored = fmt("%" PRId64 " predictions within range (first confirmation; %" PRId64
-                   " more were Self, left out), incorrect %.1f %%",
-                   t.in_range_paper(), t.self(), t.overall_pct_paper(PredClass::Incorrect).value_or(0.0));
+      scored = fmt("%" PRId64 " prediction%s within range (first confirmation; %" PRId64
+                   " more %s Self, left out), incorrect %.1f %%",
+                   t.in_range_paper(), t.in_range_paper() == 1 ? "" : "s", t.self(),
+                   t.self() == 1 ? "was" : "were", t.overall_pct_paper(PredClass::Incorrect).value_or(0.0));
     else if (t.self() > 0)
-      scored = fmt("nothing scored but %" PRId64 " Self predictions (on the person who swerved)", t.self());
+      scored = fmt("nothing scored but %" PRId64 " Self prediction%s (on the person who swerved)", t.self(),
+                   t.self() == 1 ? "" : "s");
     std::string recall = "no hidden entity anyone reacted to (recall not scored)";
     if (rc.eligible > 0)
       recall = fmt("hidden recall %.3f (%" PRId64 "/%" PRId64 ")", rc.recall().value_or(0.0), rc.recalled,
                    rc.eligible);
-    log << fmt("[replay] %zu pose(s), %" PRId64 " frames, %s, %s, %.1f s wall -> %s\n", poses.size(),
-               all.frames, scored.c_str(), recall.c_str(), rep.wall_s, dir.string().c_str());
+    log << fmt("[replay] %zu pose%s, %" PRId64 " frames, %s, %s, %.1f s wall -> %s\n", poses.size(),
+               poses.size() == 1 ? "" : "s", all.frames, scored.c_str(), recall.c_str(), rep.wall_s,
+               dir.string().c_str());
   }
   return rep;
 }

@@ -111,6 +111,8 @@ PoseChoice choose_poses(const sim::Scenario& s, const PoseChoiceDef& def) {
     return a.people_clearance > b.people_clearance;
   });
   const double sep = def.separation > 0 ? def.separation : range;
+  out.requested = def.count;
+  out.separation = sep;
   for (const auto& c : cands) {
     if (static_cast<int>(out.chosen.size()) >= def.count) break;
     bool far = true;
@@ -138,12 +140,26 @@ std::string describe_pose_choice(const PoseChoice& ch, double range_max) {
       std::snprintf(buf, sizeof buf, "nearest obstacle %.2f m", c.obstacle_clearance);
       obs = buf;
     }
+    std::string near;  // without a map nobody can be next to a mapped obstacle: not said
+    if (ch.map) {
+      std::snprintf(buf, sizeof buf, ", %d of them within %.1f m of a mapped obstacle", c.near_obstacles,
+                    ch.near_obstacle);
+      near = buf;
+    }
+    std::snprintf(buf, sizeof buf,
+                  "[replay] pose %zu: (%.2f, %.2f, %.0f deg): %d %s within %.1f m%s; %d samples in range; "
+                  "nobody closer than %.2f m; %s\n",
+                  k, c.pose.x, c.pose.y, c.pose.yaw * 180.0 / 3.141592653589793, c.people_in_range,
+                  c.people_in_range == 1 ? "person passes" : "people pass", range_max, near.c_str(),
+                  c.samples_in_range, c.people_clearance, obs.c_str());
+    s += buf;
+  }
+  if (!ch.chosen.empty() && static_cast<int>(ch.chosen.size()) < ch.requested) {
     std::snprintf(
         buf, sizeof buf,
-        "[replay] pose %zu: (%.2f, %.2f, %.0f deg): %d people pass within %.1f m, %d of them within "
-        "%.1f m of a mapped obstacle; %d samples in range; nobody closer than %.2f m; %s\n",
-        k, c.pose.x, c.pose.y, c.pose.yaw * 180.0 / 3.141592653589793, c.people_in_range, range_max,
-        c.near_obstacles, ch.near_obstacle, c.samples_in_range, c.people_clearance, obs.c_str());
+        "[replay] %zu of the %d poses asked for: every other admissible grid point is within %.1f m "
+        "of a chosen pose (poses are kept that far apart so that they see different people)\n",
+        ch.chosen.size(), ch.requested, ch.separation);
     s += buf;
   }
   if (ch.chosen.empty()) s += "[replay] no pose satisfies the constraints: give --robot X,Y\n";

@@ -46,6 +46,8 @@ struct PoseChoice {
   bool map = false;               ///< the scenario has obstacles (else only people can hide people)
   double required_clearance = 0;  ///< m, robot radius + person radius + margin
   double near_obstacle = 0;       ///< m, PoseChoiceDef::near_obstacle
+  int requested = 0;              ///< PoseChoiceDef::count
+  double separation = 0;          ///< m, the separation used (PoseChoiceDef::separation, or the range)
 };
 
 /// Candidate poses on a grid over the walkable area (the recorded tracks' bounding box + 1 m), without
