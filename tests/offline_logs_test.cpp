@@ -163,6 +163,20 @@ eval::OfflineFrame offline(const sim::Frame& f) {
   return of;
 }
 
+eval::Experiment paper_experiment() {
+  return eval::load_experiment(std::string(CROWDSIGHT_SOURCE_DIR) + "/scenarios/paper.yaml");
+}
+
+/// Seed 3 of paper.yaml for `duration` seconds, as robot logs.
+std::vector<eval::OfflineFrame> paper_frames(eval::Experiment x, double duration) {
+  x.scenario.duration = duration;
+  sim::Episode ep(x.scenario, 3);
+  sim::Frame f;
+  std::vector<eval::OfflineFrame> frames;
+  while (ep.next(f)) frames.push_back(offline(f));
+  return frames;
+}
+
 std::string error_of(const fs::path& tracks, const fs::path& scans) {
   try {
     eval::read_offline_logs(tracks.string(), scans.string());
@@ -270,12 +284,8 @@ TEST(OfflineLogs, TimesKeepMicrosecondsOnAUnixClock) {
 
 TEST(OfflineLogs, CostmapsAreTheBenchmarksAndARerunReplacesThem) {
   const auto dir = tmp("maps");
-  eval::Experiment x = eval::load_experiment(std::string(CROWDSIGHT_SOURCE_DIR) + "/scenarios/paper.yaml");
-  x.scenario.duration = 20.0;
-  sim::Episode ep(x.scenario, 3);
-  sim::Frame f;
-  std::vector<eval::OfflineFrame> frames;
-  while (ep.next(f)) frames.push_back(offline(f));
+  const eval::Experiment x = paper_experiment();
+  const auto frames = paper_frames(x, 20.0);
   const auto files = [](const fs::path& d) {
     std::set<std::string> names;
     for (const auto& e : fs::directory_iterator(d / "costmaps")) names.insert(e.path().filename().string());
@@ -307,12 +317,8 @@ TEST(OfflineLogs, CostmapsAreTheBenchmarksAndARerunReplacesThem) {
 
 TEST(OfflineLogs, AStoppedRunPublishesNothingAndLeavesTheEarlierRun) {
   const auto dir = tmp("stopped");
-  eval::Experiment x = eval::load_experiment(std::string(CROWDSIGHT_SOURCE_DIR) + "/scenarios/paper.yaml");
-  x.scenario.duration = 10.0;
-  sim::Episode ep(x.scenario, 3);
-  sim::Frame f;
-  std::vector<eval::OfflineFrame> frames;
-  while (ep.next(f)) frames.push_back(offline(f));
+  const eval::Experiment x = paper_experiment();
+  const auto frames = paper_frames(x, 10.0);
   const auto tree = [](const fs::path& d) {  // every file under d with its bytes
     std::map<std::string, std::string> t;
     for (const auto& e : fs::recursive_directory_iterator(d))
