@@ -12,6 +12,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -69,26 +70,33 @@ TEST(TemporaryPath, KeepsTheExtensionLastAndRenamesOnCommit) {
   EXPECT_EQ(names(d), std::vector<std::string>{"episode.mp4"});
 }
 
+/// The signal that ended a forked child running `body` with the handlers installed (0: it exited).
+int child_killed_by(const std::function<void()>& body) {
+  const pid_t pid = ::fork();
+  if (pid < 0) return -1;
+  if (pid == 0) {
+    cs::remove_temporaries_on_signal("atomic_file_test");
+    body();
+    ::_exit(0);
+  }
+  int status = 0;
+  if (::waitpid(pid, &status, 0) != pid) return -1;
+  return WIFSIGNALED(status) ? WTERMSIG(status) : 0;
+}
+
 // A child process with open temporaries (one committed file beside them) is interrupted: it dies of the
 // signal (exit status 128 + signal to a shell), and only the committed file is left.
 void expect_signal_removes_temporaries(int sig) {
   const fs::path d = fresh_dir("signal_" + std::to_string(sig));
-  const pid_t pid = ::fork();
-  ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    cs::remove_temporaries_on_signal("atomic_file_test");
-    cs::write_file_atomic((d / "done.csv").string(), "whole\n");
-    cs::AtomicFile a((d / "people.csv").string());
-    a.stream() << "partial" << std::flush;
-    cs::TemporaryPath v((d / "episode.mp4").string());
-    std::ofstream(v.path()) << "partial video";
-    ::raise(sig);
-    ::_exit(0);  // not reached
-  }
-  int status = 0;
-  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
-  ASSERT_TRUE(WIFSIGNALED(status)) << status;
-  EXPECT_EQ(WTERMSIG(status), sig);
+  EXPECT_EQ(child_killed_by([&] {
+              cs::write_file_atomic((d / "done.csv").string(), "whole\n");
+              cs::AtomicFile a((d / "people.csv").string());
+              a.stream() << "partial" << std::flush;
+              cs::TemporaryPath v((d / "episode.mp4").string());
+              std::ofstream(v.path()) << "partial video";
+              ::raise(sig);
+            }),
+            sig);
   EXPECT_EQ(names(d), std::vector<std::string>{"done.csv"});
 }
 
@@ -101,39 +109,27 @@ TEST(AtomicFile, InterruptRemovesTheOpenTemporaries) {
 // the signal would have); a second one acts at once.
 TEST(AtomicFile, DeferredInterruptIsRecordedThenFinishedAsTheSignal) {
   const fs::path d = fresh_dir("deferred");
-  const pid_t pid = ::fork();
-  ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    cs::remove_temporaries_on_signal("atomic_file_test");
-    cs::defer_interrupts(true);
-    cs::AtomicFile a((d / "staged.csv").string());
-    a.stream() << "partial" << std::flush;
-    ::raise(SIGTERM);  // recorded only: still running
-    if (cs::interrupt_requested() != SIGTERM) ::_exit(3);
-    cs::write_file_atomic((d / "after.csv").string(), "written after the signal\n");
-    cs::finish_interrupted();  // unlinks staged.csv's temporary, dies of SIGTERM
-  }
-  int status = 0;
-  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
-  ASSERT_TRUE(WIFSIGNALED(status)) << status;
-  EXPECT_EQ(WTERMSIG(status), SIGTERM);
+  EXPECT_EQ(child_killed_by([&] {
+              cs::defer_interrupts(true);
+              cs::AtomicFile a((d / "staged.csv").string());
+              a.stream() << "partial" << std::flush;
+              ::raise(SIGTERM);  // recorded only: still running
+              if (cs::interrupt_requested() != SIGTERM) ::_exit(3);
+              cs::write_file_atomic((d / "after.csv").string(), "written after the signal\n");
+              cs::finish_interrupted();  // unlinks staged.csv's temporary, dies of SIGTERM
+            }),
+            SIGTERM);
   EXPECT_EQ(names(d), std::vector<std::string>{"after.csv"});
 
   const fs::path d2 = fresh_dir("deferred_twice");
-  const pid_t pid2 = ::fork();
-  ASSERT_GE(pid2, 0);
-  if (pid2 == 0) {
-    cs::remove_temporaries_on_signal("atomic_file_test");
-    cs::defer_interrupts(true);
-    cs::AtomicFile a((d2 / "staged.csv").string());
-    a.stream() << "partial" << std::flush;
-    ::raise(SIGINT);  // recorded
-    ::raise(SIGINT);  // acts: removes the temporary and dies
-    ::_exit(0);       // not reached
-  }
-  ASSERT_EQ(::waitpid(pid2, &status, 0), pid2);
-  ASSERT_TRUE(WIFSIGNALED(status)) << status;
-  EXPECT_EQ(WTERMSIG(status), SIGINT);
+  EXPECT_EQ(child_killed_by([&] {
+              cs::defer_interrupts(true);
+              cs::AtomicFile a((d2 / "staged.csv").string());
+              a.stream() << "partial" << std::flush;
+              ::raise(SIGINT);  // recorded
+              ::raise(SIGINT);  // acts: removes the temporary and dies
+            }),
+            SIGINT);
   EXPECT_TRUE(names(d2).empty());
 }
 

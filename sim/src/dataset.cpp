@@ -188,14 +188,7 @@ std::vector<RecordedTrack> read_tracks_csv(const std::string& path) {
     const std::string t = trim(line);
     if (t.empty() || t[0] == '#') continue;
     names = split_csv_header(t);
-    for (std::size_t i = 0; i < names.size(); ++i) {
-      if (!names[i].empty() && col.count(names[i]))
-        throw InputError(Diagnostic{path, lineno, names[i],
-                                    "column '" + names[i] + "' appears twice in the header (fields " +
-                                        std::to_string(col[names[i]] + 1) + " and " + std::to_string(i + 1) +
-                                        ")"});
-      col[names[i]] = i;
-    }
+    col = header_columns(names, path, lineno);
     break;
   }
   if (!col.count("t") && col.count("time")) col["t"] = col["time"];  // `crowdsight run` writes time

@@ -67,13 +67,8 @@ std::vector<RawScan> read_scans(const std::string& path, double& file_max,
     header_fields = names.size();
     header_line = lineno;
     std::vector<std::pair<long, std::size_t>> rays;
+    col = sim::header_columns(names, path, lineno);
     for (std::size_t i = 0; i < names.size(); ++i) {
-      if (!names[i].empty() && col.count(names[i]))
-        throw sim::InputError(
-            sim::Diagnostic{path, lineno, names[i],
-                            "column '" + names[i] + "' appears twice in the header (fields " +
-                                std::to_string(col[names[i]] + 1) + " and " + std::to_string(i + 1) + ")"});
-      col[names[i]] = i;
       const auto& n = names[i];
       if (n.size() > 1 && n[0] == 'r' && n.find_first_not_of("0123456789", 1) == std::string::npos)
         rays.emplace_back(std::stol(n.substr(1)), i);

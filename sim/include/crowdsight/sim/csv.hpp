@@ -1,6 +1,10 @@
 // The small CSV helpers shared by the dataset importer and the offline-log reader.
 #pragma once
 
+#include <crowdsight/sim/diagnostics.hpp>
+
+#include <cstddef>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -28,6 +32,22 @@ inline std::vector<std::string> split_csv(const std::string& line) {
 inline std::vector<std::string> split_csv_header(const std::string& line) {
   const bool bom = line.size() >= 3 && line.compare(0, 3, "\xEF\xBB\xBF") == 0;
   return split_csv(bom ? trim(line.substr(3)) : line);
+}
+
+/// Column index by name of a header's fields (split_csv_header); a name given twice is bad input naming
+/// `path:line` and both fields (empty names, e.g. from a trailing comma, may repeat).
+inline std::map<std::string, std::size_t> header_columns(const std::vector<std::string>& names,
+                                                         const std::string& path, int line) {
+  std::map<std::string, std::size_t> col;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (!names[i].empty() && col.count(names[i]))
+      throw InputError(Diagnostic{path, line, names[i],
+                                  "column '" + names[i] + "' appears twice in the header (fields " +
+                                      std::to_string(col[names[i]] + 1) + " and " + std::to_string(i + 1) +
+                                      ")"});
+    col[names[i]] = i;
+  }
+  return col;
 }
 
 /// "found: a, b, c" for a message about a header that lacks a column (a lone field holding ';' or tabs says
