@@ -112,13 +112,14 @@ TEST(Replay, CliWritesBatchOutputsPerPose) {
             2)
       << read(dir / "log2.txt");
   EXPECT_NE(read(dir / "log2.txt").find("--robot 0 (3.1, 0): "), std::string::npos) << read(dir / "log2.txt");
-  // So is a pose from which the LiDAR (3 m) reaches nothing recorded (the world from the data, +1 m, ends at
-  // x = 8.2).
+  // So is a pose from which the LiDAR (3 m) reaches nothing recorded: no person, and the map's nearest
+  // obstacle more than 3 m away.
   EXPECT_EQ(
       test::run("replay " + dir.string() + " --robot 12,0 --out " + (dir / "far").string(), dir / "log3.txt"),
       2)
       << read(dir / "log3.txt");
-  EXPECT_NE(read(dir / "log3.txt").find("pose 0 at (12, 0) is 3.8 m from the recording's area"),
+  EXPECT_NE(read(dir / "log3.txt")
+                .find("--robot: pose 0 at (12, 0): no recorded person comes within the LiDAR's 3 m"),
             std::string::npos)
       << read(dir / "log3.txt");
   EXPECT_FALSE(fs::exists(dir / "far"));

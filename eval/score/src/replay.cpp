@@ -55,34 +55,18 @@ ReplayReport run_replay(const ReplayOptions& o, std::ostream& log) {
   if (poses.empty())
     poses.push_back(
         {o.experiment.scenario.robot.x, o.experiment.scenario.robot.y, o.experiment.scenario.robot.yaw});
-  sim::Bounds bounds = o.experiment.scenario.bounds;
-  // A pose from which the LiDAR could reach nothing recorded (nor the map) would score nothing: refuse
-  // it before the world grows to hold it.
-  {
-    const double reach = o.experiment.scenario.lidar.range_max;
-    for (std::size_t k = 0; k < poses.size(); ++k) {
-      const auto& p = poses[k];
-      const double dx = std::max({bounds.min.x() - p.x, 0.0, p.x - bounds.max.x()});
-      const double dy = std::max({bounds.min.y() - p.y, 0.0, p.y - bounds.max.y()});
-      if (std::hypot(dx, dy) > reach)
-        throw sim::InputError(sim::Diagnostic{"--robot", 0, "",
-                                              fmt("pose %zu at (%.6g, %.6g) is %.3g m from the recording's "
-                                                  "area [%.2f, %.2f] x [%.2f, %.2f] m, beyond the "
-                                                  "LiDAR's %.3g m: nothing could be seen or scored",
-                                                  k, p.x, p.y, std::hypot(dx, dy), bounds.min.x(),
-                                                  bounds.max.x(), bounds.min.y(), bounds.max.y(), reach)});
-    }
-  }
-  // A given pose must see something recorded; one a recorded person walks through is allowed (it may be
-  // what the user wants) but said, since recorded people do not avoid the robot.
-  for (std::size_t k = 0; k < o.poses.size(); ++k) {
+  // Every pose (given, chosen, or the scenario's own) must see something recorded, checked against the
+  // recording itself before the world grows to hold the pose. One a recorded person walks through is
+  // allowed (it may be what the user wants) but said, since recorded people do not avoid the robot.
+  const char* pose_source = !o.poses.empty() ? "--robot" : o.auto_poses > 0 ? "--poses" : "robot";
+  for (std::size_t k = 0; k < poses.size(); ++k) {
     const auto& sc = o.experiment.scenario;
-    const auto& p = o.poses[k];
+    const auto& p = poses[k];
     const PoseSurroundings ps = pose_surroundings(sc, p);
     const double reach = sc.lidar.range_max, person_r = sc.dataset.person_radius;
     if (ps.nearest_person_m - person_r > reach && ps.nearest_obstacle_m > reach)
       throw sim::InputError(sim::Diagnostic{
-          "--robot", 0, "",
+          pose_source, 0, "",
           fmt("pose %zu at (%.6g, %.6g): no recorded person comes within the LiDAR's %.3g m (the nearest "
               "passes %.3g m from the robot's centre)%s: nothing could be seen or scored",
               k, p.x, p.y, reach, ps.nearest_person_m,
@@ -96,6 +80,7 @@ ReplayReport run_replay(const ReplayOptions& o, std::ostream& log) {
           "every track)\n",
           k, p.x, p.y, ps.person_id, ps.nearest_person_m, ps.person_t);
   }
+  sim::Bounds bounds = o.experiment.scenario.bounds;
   if (o.experiment.scenario.dataset.auto_bounds)  // bounds from the data: make room for every pose too
     for (const auto& p : poses) {
       bounds.min = bounds.min.cwiseMin(Eigen::Vector2d(p.x - 1.0, p.y - 1.0));
