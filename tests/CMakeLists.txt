@@ -1,14 +1,18 @@
 include(GoogleTest)
 
+# The test sources themselves are compiled at -O0 in every preset (the last -O wins): they are about 40 % of
+# a build's compile time, -O0 compiles them in half the time of -O3, and they run little code of their own.
+# The libraries and the CLI that the tests drive keep the preset's flags (-O3, or -O1 under the sanitizers),
+# so what is tested is what ships.
+set(CROWDSIGHT_TEST_OPT -O0)
+
 # One precompiled header for every test: GoogleTest, Eigen and the standard headers the tests share cost
 # ~2 s per test source to parse, and there are ~50 sources. Only system headers, so a change to our own
 # headers never rebuilds it. crowdsight_test_pch carries the tests' compile flags (REUSE_FROM needs them).
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/test_pch_anchor.cpp "// anchors the tests' precompiled header\n")
 add_library(crowdsight_test_pch OBJECT ${CMAKE_CURRENT_BINARY_DIR}/test_pch_anchor.cpp)
 target_link_libraries(crowdsight_test_pch PRIVATE GTest::gtest GTest::gmock Eigen3::Eigen crowdsight_warnings)
-if(CROWDSIGHT_SANITIZE)
-  target_compile_options(crowdsight_test_pch PRIVATE -Og)
-endif()
+target_compile_options(crowdsight_test_pch PRIVATE ${CROWDSIGHT_TEST_OPT})
 # With std::string from a precompiled header GCC 12 inlines differently and raises its known false positives
 # on char_traits' memcpy (the family of GCC bug 105329, as in tools/CMakeLists.txt).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
@@ -25,11 +29,7 @@ function(crowdsight_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main GTest::gmock crowdsight_warnings)
-  if(CROWDSIGHT_SANITIZE)
-    # The test sources themselves at -Og under the sanitizers (the last -O wins): they are half of that
-    # build's compile time and run little; the libraries and the CLI the tests drive keep the preset's -O1.
-    target_compile_options(${name} PRIVATE -Og)
-  endif()
+  target_compile_options(${name} PRIVATE ${CROWDSIGHT_TEST_OPT})
   target_precompile_headers(${name} REUSE_FROM crowdsight_test_pch)
   target_compile_options(${name} PRIVATE ${CROWDSIGHT_PCH_WARNINGS})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -4,7 +4,6 @@
 
 #include <gtest/gtest.h>
 
-#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -163,7 +162,9 @@ TEST(NoisyEstimates, ShapesArePositiveDefinite) {
     ASSERT_EQ(out.size(), 3u);
     for (const Estimate& e : out) {
       EXPECT_NEAR((e.cov - e.cov.transpose()).norm(), 0.0, 1e-15);
-      EXPECT_GT(Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(e.cov).eigenvalues().minCoeff(), 0.0);
+      // A symmetric 2x2 is positive definite exactly when its corner and its determinant are.
+      EXPECT_GT(e.cov(0, 0), 0.0);
+      EXPECT_GT(e.cov(0, 0) * e.cov(1, 1) - e.cov(0, 1) * e.cov(1, 0), 0.0);
     }
   }
 }

@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include <Eigen/Eigenvalues>
+#include <Eigen/Cholesky>
 #include <cmath>
 
 using namespace crowdsight::predictor;
@@ -22,8 +22,11 @@ Estimate side_estimate(Vector2d mean, double now, int track, double s = 0.3) {
   return e;
 }
 
-double min_eig(const Eigen::MatrixXd& m) {
-  return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(m).eigenvalues().minCoeff();
+/// A symmetric matrix is positive definite exactly when its Cholesky factorisation exists (an eigen solver
+/// would say the same at ten times the compile time of this file).
+template <typename M>
+bool positive_definite(const M& m) {
+  return Eigen::LLT<M>(m).info() == Eigen::Success;
 }
 
 // Deterministic pseudo-random numbers in [-1, 1) without std distributions (tests must not depend on the
@@ -179,9 +182,9 @@ TEST(Fusion, CovariancesStaySymmetricPositiveDefinite) {
     for (std::size_t j = 0; j < f.predictions().size(); ++j) {
       const FusionCov& p = f.covariances()[j];
       ASSERT_LT((p - p.transpose()).cwiseAbs().maxCoeff(), 1e-12);
-      ASSERT_GT(min_eig(p), 0.0) << "frame " << frame;
+      ASSERT_TRUE(positive_definite(p)) << "frame " << frame;
       const Prediction& pr = f.predictions()[j];
-      ASSERT_GT(min_eig(pr.cov), 0.0);
+      ASSERT_TRUE(positive_definite(pr.cov));
       ASSERT_DOUBLE_EQ(pr.cov(0, 1), pr.cov(1, 0));
     }
   }
