@@ -1,10 +1,15 @@
 include(GoogleTest)
 
-# The test sources themselves are compiled at -O0 in every preset (the last -O wins): they are about 40 % of
-# a build's compile time, -O0 compiles them in half the time of -O3, and they run little code of their own.
-# The libraries and the CLI that the tests drive keep the preset's flags (-O3, or -O1 under the sanitizers),
-# so what is tested is what ships.
-set(CROWDSIGHT_TEST_OPT -O0)
+# The test sources themselves are compiled at -O0 (the last -O wins): they are about a third of a build's
+# compile time, -O0 saves 30 % of it against -O3, and they run little code of their own. The libraries and
+# the CLI that the tests drive keep the preset's flags (-O3, or -O1 under the sanitizers), so what is tested
+# is what ships. Under the sanitizers -Og: at -O0 the instrumented test loops (SimWorld's overlap check)
+# cost more run time than the compile saves.
+if(CROWDSIGHT_SANITIZE)
+  set(CROWDSIGHT_TEST_OPT -Og)
+else()
+  set(CROWDSIGHT_TEST_OPT -O0)
+endif()
 
 # One precompiled header for every test: GoogleTest, Eigen and the standard headers the tests share cost
 # ~2 s per test source to parse, and there are ~50 sources. Only system headers, so a change to our own
