@@ -105,12 +105,19 @@ TEST(NavMetrics, QuantileIsType7) {
 }
 
 TEST(NavMetrics, BootstrapIsDeterministicAndBracketsTheMean) {
+  // Every seed the same (no seed freezes, say): the mean, and no interval rather than the zero-width [2, 2].
   const std::vector<std::optional<double>> constant{2.0, 2.0, std::nullopt, 2.0};
   const auto c = bootstrap_mean(constant);
   EXPECT_EQ(c.n, 3);
   EXPECT_DOUBLE_EQ(*c.mean, 2.0);
-  EXPECT_DOUBLE_EQ(*c.lo, 2.0);
-  EXPECT_DOUBLE_EQ(*c.hi, 2.0);
+  EXPECT_FALSE(c.lo.has_value());
+  EXPECT_FALSE(c.hi.has_value());
+  // One seed that differs is spread: [2, 2.75] (the resample means of three values 2, 2, 2.75 with one
+  // absent lie in [2, 2.75]).
+  const auto d = bootstrap_mean(std::vector<std::optional<double>>{2.0, 2.0, std::nullopt, 2.75});
+  ASSERT_TRUE(d.lo.has_value());
+  EXPECT_DOUBLE_EQ(*d.lo, 2.0);
+  EXPECT_DOUBLE_EQ(*d.hi, 2.75);
   std::vector<std::optional<double>> coin;
   for (int i = 0; i < 80; ++i) coin.push_back(i % 4 == 0 ? 1.0 : 0.0);  // mean 0.25
   const auto a = bootstrap_mean(coin), b = bootstrap_mean(coin);

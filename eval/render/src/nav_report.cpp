@@ -189,7 +189,9 @@ std::string navigation_html(const fs::path& dir, const data::Json& s, const sim:
        "score interval for the rates, percentile bootstrap over seeds for the other means; for the paired "
        "differences Newcombe's paired score interval for the rates and the bootstrap otherwise]. Time to "
        "goal and path length are over the successful episodes only; a cell "
-       "over fewer seeds than the run's ends in (n = K).</p>\n";
+       "over fewer seeds than the run's ends in (n = K); [&ndash;, &ndash;] is no interval: fewer than two "
+       "seeds "
+       "have a value, or all have the same one.</p>\n";
   h << "<table class=\"abl\"><thead><tr><th>metric</th>";
   for (const char* v : kVariants) h << "<th>" << v << "</th>";
   const std::pair<const char*, const char*> kPaired[] = {

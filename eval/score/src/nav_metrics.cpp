@@ -74,6 +74,12 @@ NavEstimate bootstrap_mean(std::span<const std::optional<double>> v, int resampl
   if (e.n == 0) return e;
   e.mean = sum / static_cast<double>(e.n);
   if (e.n < 2) return e;  // one value has no spread to resample: no interval (not a zero-width one)
+  // Nor have values that are all the same (no seed freezes; a paired difference no seed shows): every
+  // resample would return the mean, and [x, x] would read as certainty.
+  bool spread = false;
+  for (const auto& x : v)
+    if (x && *x != *e.mean) spread = true;
+  if (!spread) return e;
   sim::Rng rng(seed);
   std::vector<double> means;
   means.reserve(static_cast<std::size_t>(resamples));

@@ -510,7 +510,8 @@ std::string navigation_markdown(const NavResults& r, const std::string& name) {
   s += ", every variant on the same seeds. Mean [95 % CI: Wilson for the rates, percentile bootstrap over "
        "seeds otherwise; paired differences: Newcombe's paired score interval for the rates, the bootstrap "
        "otherwise]; time to goal and path length over successful episodes, paired differences over the seeds "
-       "where both have a value; (n = K) when a cell has fewer seeds (eval/README.md, Navigation).\n\n| "
+       "where both have a value; (n = K) when a cell has fewer seeds; [–, –]: no interval, as fewer than two "
+       "seeds have a value or all have the same one (eval/README.md, Navigation).\n\n| "
        "metric |";
   for (const auto& n : kNavVariantNames) s += " " + std::string(n) + " |";
   for (const auto& pd : kPaired) s += " " + std::string(pd.heading) + " |";

@@ -87,7 +87,7 @@ struct NavEstimate {
 
 /// Mean and 95 % percentile-bootstrap CI of the values that are present (nullopt values are skipped in
 /// the mean; resamples are of all entries, and a resample with no present value is skipped). Fewer than two
-/// present values give the mean without an interval.
+/// present values, or present values that are all equal, give the mean without an interval.
 NavEstimate bootstrap_mean(std::span<const std::optional<double>> values,
                            int resamples = kNavBootstrapResamples, std::uint64_t seed = kNavBootstrapSeed);
 
