@@ -20,6 +20,7 @@ add_library(crowdsight_predictor
   src/costmap.cpp
   src/predictor.cpp
   src/visible_space.cpp
+  src/predictor_def.cpp
 )
 add_library(crowdsight::predictor ALIAS crowdsight_predictor)
 set_target_properties(crowdsight_predictor PROPERTIES EXPORT_NAME predictor OUTPUT_NAME crowdsight_predictor

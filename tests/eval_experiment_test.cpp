@@ -43,8 +43,7 @@ TEST(Experiment, PredictorProblemsAreFileLineKey) {
   ASSERT_EQ(ds.size(), 3u);
   EXPECT_EQ(ds[0].str(), "x.yaml:3: predictor.window_s: value -1 is out of range (0, 60]");
   // The cross-field check is reported at the section when the key itself is absent.
-  EXPECT_EQ(ds[1].str(),
-            "x.yaml:3: predictor.trigger_max_turn_rad: must be >= predictor.trigger_mean_turn_rad");
+  EXPECT_EQ(ds[1].str(), "x.yaml:3: predictor.trigger_max_turn_rad: must be >= trigger_mean_turn_rad (0.3)");
   EXPECT_EQ(ds[2].str(), "x.yaml:4: predictor.gate_radius: unknown key (did you mean 'gate_radius_m'?)");
 }
 

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 using namespace crowdsight::predictor;
@@ -148,5 +150,70 @@ TEST(PredictorRobustness, BadScansNeverCrashAndKeepOutputFinite) {
     t += 0.1;
     const Track tr = arc_walker(10 + static_cast<int>(i));
     expect_finite(p.update(t, {}, std::span<const Track>(&tr, 1), scans[i]));
+  }
+}
+
+// A PredictorDef outside its ranges is refused when the Predictor is built, naming every bad field: the
+// walkthrough's negative window read freed memory and sector_count 0 wrote out of bounds in update().
+TEST(PredictorDefCheck, DefaultsAndPaperAreUsableAndBadValuesAreNamed) {
+  EXPECT_TRUE(check(PredictorDef{}).empty());
+  EXPECT_TRUE(check(PredictorDef::paper()).empty());
+  PredictorDef d;
+  d.window_s = -1.0;
+  d.sector_count = 0;
+  const auto problems = check(d);
+  ASSERT_EQ(problems.size(), 2u);
+  EXPECT_EQ(problems[0].field, "window_s");
+  EXPECT_EQ(problems[0].message, "value -1 is out of range (0, 60]");
+  EXPECT_EQ(problems[1].field, "sector_count");
+  EXPECT_EQ(problems[1].message, "value 0 is out of range [3, 3600]");
+  try {
+    Predictor p(d);
+    FAIL() << "a bad PredictorDef was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(),
+                 "PredictorDef: window_s: value -1 is out of range (0, 60]; sector_count: value 0 is out of "
+                 "range [3, 3600]");
+  }
+  PredictorDef nan;
+  nan.window_s = kNaN;
+  EXPECT_EQ(check(nan).at(0).message, "value nan is out of range (0, 60]");
+  PredictorDef order;
+  order.trigger_max_turn_rad = 0.01;  // below the mean threshold 0.05
+  ASSERT_EQ(check(order).size(), 1u);
+  EXPECT_EQ(check(order)[0].message, "must be >= trigger_mean_turn_rad (0.05)");
+  PredictorDef e;
+  e.velocity_source = static_cast<VelocitySource>(7);
+  ASSERT_EQ(check(e).size(), 1u);
+  EXPECT_EQ(check(e)[0].field, "velocity_source");
+}
+
+// Every numeric field: its default is in range, just outside either end is named, and the ends themselves
+// are accepted (a strict lower end excepted).
+TEST(PredictorDefCheck, EveryRangeIsEnforcedAtItsEnds) {
+  for (const RealField& f : real_fields()) {
+    PredictorDef d;
+    EXPECT_TRUE(check(d).empty()) << f.key;
+    d.*f.member = f.hi;
+    if (std::string(f.key) == "trigger_mean_turn_rad") d.trigger_max_turn_rad = f.hi;
+    EXPECT_TRUE(check(d).empty()) << f.key << " at its upper end";
+    d = {};
+    d.*f.member = std::nextafter(f.hi, kInf);
+    ASSERT_FALSE(check(d).empty()) << f.key;
+    EXPECT_EQ(check(d)[0].field, f.key);
+    d = {};
+    d.*f.member = f.strict_lo ? f.lo : std::nextafter(f.lo, -kInf);
+    ASSERT_FALSE(check(d).empty()) << f.key;
+    EXPECT_EQ(check(d)[0].field, f.key);
+  }
+  for (const IntField& f : int_fields()) {
+    PredictorDef d;
+    d.*f.member = f.lo;
+    EXPECT_TRUE(check(d).empty()) << f.key;
+    d.*f.member = f.lo - 1;
+    ASSERT_EQ(check(d).size(), 1u) << f.key;
+    EXPECT_EQ(check(d)[0].field, f.key);
+    d.*f.member = f.hi + 1;
+    ASSERT_EQ(check(d).size(), 1u) << f.key;
   }
 }

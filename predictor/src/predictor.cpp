@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 namespace crowdsight::predictor {
 
@@ -103,6 +104,12 @@ bool explained_by_visible(const VisibleSpace& visible, const TrackHistories& his
 }  // namespace
 
 Predictor::Predictor(const PredictorDef& def) : impl_(std::make_unique<Impl>()) {
+  if (const auto problems = check(def); !problems.empty()) {
+    std::string what = "PredictorDef:";
+    for (std::size_t k = 0; k < problems.size(); ++k)
+      what += (k ? "; " : " ") + problems[k].field + ": " + problems[k].message;
+    throw std::invalid_argument(what);
+  }
   impl_->def = def;
   impl_->scan_rays = def.scan_rays;
 }

@@ -75,7 +75,7 @@ float pick_range(FuzzedDataProvider& in, float range_max) {
 PredictorDef make_def(FuzzedDataProvider& in) {
   PredictorDef d;
   if (!in.ConsumeBool()) return d;  // defaults half of the time
-  // Values the scenario loader would accept (see read_predictor in sim/src/scenario_loader.cpp).
+  // Values predictor::check accepts (predictor_def.hpp; the scenario loader reads with the same ranges).
   d.window_s = in.ConsumeFloatingPointInRange<double>(0.05, 5.0);
   d.trigger_mean_turn_rad = in.ConsumeFloatingPointInRange<double>(0.0, 0.5);
   d.trigger_max_turn_rad = d.trigger_mean_turn_rad + in.ConsumeFloatingPointInRange<double>(0.0, 1.0);

@@ -17,9 +17,6 @@ void read_predictor(sim::SectionReader& m, predictor::PredictorDef& d) {
   // `preset: paper | v2` first (issue 11); keys given beside it override the preset.
   m.get_choice("preset", d, {{"paper", predictor::PredictorDef::paper()}, {"v2", predictor::PredictorDef{}}});
   m.get("explain_visible", d.explain_visible);
-  m.get_in("explain_person_radius_m", d.explain_person_radius_m, 0.0, 10.0, false);
-  m.get_in("explain_margin_m", d.explain_margin_m, -10.0, 10.0, false);
-  m.get_in("footprint_radius_m", d.footprint_radius_m, 0.0, 10.0, false);
   m.get("side_over_window", d.side_over_window);
   m.get("explain_visible_cause", d.explain_visible_cause);
   m.get("explain_robot_cause", d.explain_robot_cause);
@@ -27,13 +24,8 @@ void read_predictor(sim::SectionReader& m, predictor::PredictorDef& d) {
   m.get("single_support_window_retention", d.single_support_window_retention);
   m.get("persistent_clearing_mean_ray", d.persistent_clearing_mean_ray);
   m.get("fresh_occupancy_time", d.fresh_occupancy_time);
-  m.get_in("cause_range_m", d.cause_range_m, 0.0, 100.0, false);
-  m.get_in("cause_lateral_m", d.cause_lateral_m, 0.0, 100.0, false);
   m.get("ignore_recovery", d.ignore_recovery);
-  m.get_in("reaction_time_s", d.reaction_time_s, 0.0, 100.0, false);
   m.get("persistent_clearing", d.persistent_clearing);
-  m.get_in("confirm_min_people", d.confirm_min_people, 0, 1000);
-  m.get_in("confirm_min_frames", d.confirm_min_frames, 0, 100000);
   m.get_choice("side_estimates", d.side_estimates,
                {{"both", predictor::SideEstimates::Both},
                 {"turned_away", predictor::SideEstimates::TurnedAway},
@@ -41,33 +33,11 @@ void read_predictor(sim::SectionReader& m, predictor::PredictorDef& d) {
   m.get_choice(
       "shape_orientation", d.shape_orientation,
       {{"paper", predictor::ShapeOrientation::Paper}, {"motion", predictor::ShapeOrientation::Motion}});
-  m.get_in("window_s", d.window_s, 0.0, 60.0, true);
-  m.get_in("trigger_mean_turn_rad", d.trigger_mean_turn_rad, 0.0, 3.2);
-  m.get_in("trigger_max_turn_rad", d.trigger_max_turn_rad, 0.0, 3.2);
-  m.get_in("min_speed_mps", d.min_speed_mps, 0.0, 20.0);
-  m.get_in("max_sample_gap_s", d.max_sample_gap_s, 0.0, 60.0, true);
-  m.get_in("obstacle_clearance_m", d.obstacle_clearance_m, 0.0, 10.0, true);
-  m.get_in("epsilon", d.epsilon, 0.0, 1.0, true);
-  m.get_in("max_reaction_range_m", d.max_reaction_range_m, 0.0, 100.0);
-  m.get_in("shape_floor_m2", d.shape_floor_m2, 0.0, 10.0, true);
   m.get("enable_front", d.enable_front);
   m.get("enable_side", d.enable_side);
   m.get("enable_clearing", d.enable_clearing);
-  m.get_in("sector_count", d.sector_count, 3, 3600);
-  m.get_in("scan_rays", d.scan_rays, 0, 100000);
   m.get("enable_fusion", d.enable_fusion);
-  m.get_in("gate_radius_m", d.gate_radius_m, 0.0, 100.0, true);
-  m.get_in("c1", d.c1, 1.0, 100.0, true);
-  m.get_in("c2", d.c2, 0.0, 100.0);
-  m.get_in("process_noise", d.process_noise, 0.0, 100.0);
-  m.get_in("measurement_time_var_s2", d.measurement_time_var_s2, 0.0, 1e4, true);
-  m.get_in("measurement_shape_var", d.measurement_shape_var, 0.0, 1e4, true);
   m.get("enable_decay", d.enable_decay);
-  m.get_in("retention_s", d.retention_s, 0.0, 1e6);
-  m.get_in("cost_horizon_s", d.cost_horizon_s, 0.0, 1e6, true);
-  m.get_in("cost_min", d.cost_min, 0.0, 1.0);
-  m.get_in("cost_decay_s", d.cost_decay_s, 0.0, 1e6, true);
-  m.get_in("max_predictions", d.max_predictions, 1, 10000000);
   m.get_choice("velocity_source", d.velocity_source,
                {{"current", predictor::VelocitySource::Current},
                 {"previous", predictor::VelocitySource::Previous},
@@ -75,8 +45,11 @@ void read_predictor(sim::SectionReader& m, predictor::PredictorDef& d) {
                 {"window_start", predictor::VelocitySource::WindowStart}});
   m.get_choice("front_turn_source", d.front_turn_source,
                {{"step", predictor::TurnSource::Step}, {"window", predictor::TurnSource::Window}});
-  if (d.trigger_max_turn_rad < d.trigger_mean_turn_rad)
-    m.error("trigger_max_turn_rad", "must be >= predictor.trigger_mean_turn_rad");
+  // The numeric fields with their ranges, and the cross-field rules, from the predictor's own list
+  // (predictor_def.hpp): one place says what a PredictorDef may hold.
+  for (const auto& f : predictor::real_fields()) m.get_in(f.key, d.*f.member, f.lo, f.hi, f.strict_lo);
+  for (const auto& f : predictor::int_fields()) m.get_in(f.key, d.*f.member, f.lo, f.hi);
+  for (const auto& p : predictor::check(d)) m.error(p.field, p.message);
 }
 
 /// `eval:` (scenarios/README.md). `range_given` tells whether range_m was set (else lidar.range_max).

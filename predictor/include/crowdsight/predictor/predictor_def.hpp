@@ -2,6 +2,10 @@
 // See predictor/README.md for which values the paper fixes and which are our choices.
 #pragma once
 
+#include <span>
+#include <string>
+#include <vector>
+
 namespace crowdsight::predictor {
 
 /// Which velocity the direction formulas (alpha, beta) use; the gradient m always uses v_t and v_{t-1}.
@@ -181,5 +185,32 @@ struct PredictorDef {
     return d;
   }
 };
+
+/// The valid range of one numeric PredictorDef field, in the field's unit: lo <= value (lo < value when
+/// strict_lo) and value <= hi. NaN is never in range.
+struct RealField {
+  const char* key;  ///< the field's name, as in YAML (`predictor:` section)
+  double PredictorDef::*member;
+  double lo, hi;
+  bool strict_lo = false;
+};
+struct IntField {
+  const char* key;
+  int PredictorDef::*member;
+  int lo, hi;
+};
+/// Every numeric field with its range: the one list that check() and the scenario loader use.
+std::span<const RealField> real_fields();
+std::span<const IntField> int_fields();
+
+/// One thing wrong with a PredictorDef.
+struct DefProblem {
+  std::string field;    ///< e.g. "window_s"
+  std::string message;  ///< e.g. "value -1 is out of range (0, 60]"
+};
+/// What is wrong with `def`: every numeric field outside its range, an enum outside its values, and
+/// trigger_max_turn_rad < trigger_mean_turn_rad. Empty = usable. Predictor's constructor refuses a def with
+/// any problem (std::invalid_argument naming them all), so an update() never runs on one.
+std::vector<DefProblem> check(const PredictorDef& def);
 
 }  // namespace crowdsight::predictor
