@@ -160,6 +160,55 @@ TEST(Pipeline, UnusableScansDropTheFramesEstimates) {
   EXPECT_TRUE(fixed.diagnostics().scan_rejected);
 }
 
+// Learning the scan size (scan_rays 0): a short first sweep does not refuse every later full one (the
+// library walkthrough's node got 0 predictions after one 300-ray sweep), while one odd sweep is refused.
+// diagnostics() says why a scan was refused.
+TEST(Pipeline, LearnedScanSizeFollowsTheSensor) {
+  const OccludedScene sc;
+  Scan short_scan = sc.scan;
+  short_scan.ranges.resize(300);
+  Scan odd = sc.scan;
+  odd.ranges.resize(359);
+  Scan empty = sc.scan;
+  empty.ranges.clear();
+  Predictor pr(PredictorDef::paper());
+  const Track t{7, {-4.0, 0.25}, {1.0, 0.0}};
+  const std::vector<std::pair<const Scan*, ScanStatus>> frames{
+      {&short_scan, ScanStatus::Ok},      // the first usable sweep sets the size: 300
+      {&sc.scan, ScanStatus::WrongSize},  // 360 once: refused
+      {&sc.scan, ScanStatus::Ok},         // 360 twice in a row: learned
+      {&sc.scan, ScanStatus::Ok},        {&odd, ScanStatus::WrongSize},  // one odd sweep: refused
+      {&sc.scan, ScanStatus::Ok},  // and the learned 360 is still accepted
+      {&empty, ScanStatus::Empty},       {&sc.scan, ScanStatus::Ok}};
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    pr.update(0.1 * static_cast<double>(i), sc.robot, std::span<const Track>(&t, 1), *frames[i].first);
+    EXPECT_EQ(pr.diagnostics().scan_status, frames[i].second) << "frame " << i;
+    EXPECT_EQ(pr.diagnostics().scan_rejected, frames[i].second != ScanStatus::Ok) << "frame " << i;
+  }
+}
+
+// 0 (a driver's "no return") and rays below range_min are not returns: they neither count in a sector's
+// mean range nor make a cleared sector; a ray at range_min is a return.
+TEST(Pipeline, ZeroAndShortRaysAreNotReturns) {
+  Scan s = testutil::uniform_scan(8, 2.0);
+  s.range_min = 0.5;
+  s.ranges[1] = 0.0f;
+  s.ranges[2] = 0.3f;
+  s.ranges[3] = 0.5f;
+  EXPECT_TRUE(s.is_return(0));
+  EXPECT_FALSE(s.is_return(1));
+  EXPECT_FALSE(s.is_return(2));
+  EXPECT_TRUE(s.is_return(3));
+  s.ranges[4] = std::numeric_limits<float>::quiet_NaN();
+  EXPECT_FALSE(s.is_return(4));
+  SectorThresholds st;
+  compute_sector_thresholds(s, 8, st);
+  EXPECT_EQ(st.ray_count[1], 0);
+  EXPECT_EQ(st.ray_count[2], 0);
+  EXPECT_EQ(st.ray_count[3], 1);
+  EXPECT_DOUBLE_EQ(st.ray[3], 0.5);
+}
+
 TEST(Pipeline, AblationFlags) {
   const OccludedScene sc;
   auto run = [&](PredictorDef def, auto&& check) {

@@ -25,7 +25,8 @@ struct Predictor::Impl {
   std::vector<Prediction> output;  // the confirmed predictions (corroboration on)
   double last_time = -std::numeric_limits<double>::infinity();
   bool started = false;
-  int scan_rays = 0;  // locked ray count (def.scan_rays, or learned from the first valid scan)
+  int scan_rays = 0;     // expected ray count: def.scan_rays, or learned (0 = none yet)
+  int pending_rays = 0;  // size of the last scan refused for its size while learning (0 = none)
 
   void reset() {
     histories.clear();
@@ -34,7 +35,28 @@ struct Predictor::Impl {
     last_time = -std::numeric_limits<double>::infinity();
     started = false;
     scan_rays = def.scan_rays;
+    pending_rays = 0;
     output.clear();
+  }
+
+  /// The scan's status. With def.scan_rays set, any other size is WrongSize. Learning (scan_rays 0), the
+  /// first usable scan sets the size and a new size is learned from its second scan in a row: one odd sweep
+  /// is refused, a sensor whose first sweep was short (or that changed mode) is not refused for good.
+  ScanStatus check(const Scan& scan) {
+    const ScanStatus st = check_scan(scan);
+    if (st != ScanStatus::Ok) {
+      pending_rays = 0;  // "in a row": an unusable scan between two of the new size breaks the run
+      return st;
+    }
+    const int n = static_cast<int>(scan.ranges.size());
+    if (def.scan_rays > 0) return n == def.scan_rays ? ScanStatus::Ok : ScanStatus::WrongSize;
+    if (scan_rays == 0 || n == scan_rays || n == pending_rays) {
+      scan_rays = n;
+      pending_rays = 0;
+      return ScanStatus::Ok;
+    }
+    pending_rays = n;
+    return ScanStatus::WrongSize;
   }
 
   bool corroborating() const { return def.confirm_min_people > 0 || def.confirm_min_frames > 0; }
@@ -127,6 +149,7 @@ const std::vector<Prediction>& Predictor::update(double time, const Pose2& robot
   diag.skipped_tracks.clear();
   diag.frame_rejected = false;
   diag.scan_rejected = false;
+  diag.scan_status = ScanStatus::Ok;
   diag.triggered_tracks = 0;
   diag.stages = {};
 
@@ -142,7 +165,8 @@ const std::vector<Prediction>& Predictor::update(double time, const Pose2& robot
 
   const bool v2_visible =
       def.explain_visible || def.explain_visible_cause || def.persistent_clearing || def.explain_own_shadow;
-  const ScanStatus scan_status = check_scan(scan, s.scan_rays);
+  const ScanStatus scan_status = s.check(scan);
+  diag.scan_status = scan_status;
   const auto& windowed = s.histories.update(time, tracks, def, diag.skipped_tracks);
   if (v2_visible) {
     s.accepted.clear();
@@ -190,7 +214,6 @@ const std::vector<Prediction>& Predictor::update(double time, const Pose2& robot
       diag.scan_rejected = true;
       diag.stages.sector_cleared = static_cast<std::int64_t>(diag.raw.size());
     } else {
-      if (s.scan_rays == 0) s.scan_rays = static_cast<int>(scan.ranges.size());
       compute_sector_thresholds(scan, def.sector_count, s.sectors);
       for (const Estimate& e : diag.raw)
         if (clearing_keeps(s.sectors, robot, e.mean)) diag.kept.push_back(e);

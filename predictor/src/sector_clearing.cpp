@@ -35,8 +35,8 @@ void compute_sector_thresholds(const Scan& scan, int sectors, SectorThresholds& 
   out.threshold.assign(n, 0.0);
   out.ray_count.assign(n, 0);
   for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
+    if (!scan.is_return(i)) continue;
     double r = scan.ranges[i];
-    if (std::isnan(r) || r < 0.0) continue;
     r = std::min(r, scan.range_max);
     const auto s = static_cast<std::size_t>(
         sector_of(scan.angle_min + static_cast<double>(i) * scan.angle_increment, sectors));

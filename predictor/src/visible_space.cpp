@@ -57,8 +57,8 @@ bool VisibleSpace::lidar_sees(const Eigen::Vector2d& p, double footprint, double
   for (long j = -w; j <= w; ++j) {
     const long k = ray_at(*k0 + j);
     if (k == kNoRay) continue;
+    if (!s.is_return(static_cast<std::size_t>(k))) continue;
     double r = s.ranges[static_cast<std::size_t>(k)];
-    if (std::isnan(r) || r < 0.0) continue;
     r = std::min(r, s.range_max);
     if (r >= dist - margin) return true;
   }
@@ -76,8 +76,9 @@ bool VisibleSpace::hidden_by(const Eigen::Vector2d& p, const Eigen::Vector2d& q,
   const std::optional<long> k0 = nearest_ray(d);
   const long k = k0 ? ray_at(*k0) : kNoRay;
   if (k == kNoRay) return false;
+  if (!s.is_return(static_cast<std::size_t>(k))) return false;
   const double r = s.ranges[static_cast<std::size_t>(k)];
-  if (std::isnan(r) || r < 0.0 || !(r < dist - margin)) return false;
+  if (!(r < dist - margin)) return false;
   const double bearing = s.angle_min + static_cast<double>(k) * s.angle_increment + robot_.yaw;
   const Eigen::Vector2d hit = o + r * Eigen::Vector2d(std::cos(bearing), std::sin(bearing));
   return (hit - q).norm() <= radius;

@@ -10,7 +10,7 @@ void scan_points(const predictor::Pose2& pose, const predictor::Scan& scan, std:
   const double c0 = std::cos(pose.yaw), s0 = std::sin(pose.yaw);
   for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
     const double r = scan.ranges[i];
-    if (!(r < scan.range_max - 1e-6) || !(r >= 0)) continue;
+    if (!(r < scan.range_max - 1e-6) || !scan.is_return(i)) continue;
     const double a = scan.angle_min + static_cast<double>(i) * scan.angle_increment;
     const double ca = std::cos(a), sa = std::sin(a);
     // rotate the robot-frame direction by the pose's yaw

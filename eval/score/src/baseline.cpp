@@ -44,7 +44,7 @@ const std::vector<predictor::Prediction>& LidarMemoryBaseline::update(double tim
   // Clear along every ray first, then mark every endpoint, so one ray cannot erase another's hit.
   for (std::size_t k = 0; k < n; ++k) {
     const double r = scan.ranges[k];
-    if (!std::isfinite(r)) continue;
+    if (!std::isfinite(r) || !scan.is_return(k)) continue;  // NaN, 0 or below range_min: no measurement
     const double c = cos_[k], s = sin_[k];
     const double free_to = r < scan.range_max ? r - def_.free_margin : r;
     for (double t = 0.5 * def_.cell; t < free_to; t += 0.5 * def_.cell) {
@@ -54,7 +54,7 @@ const std::vector<predictor::Prediction>& LidarMemoryBaseline::update(double tim
   }
   for (std::size_t k = 0; k < n; ++k) {
     const double r = scan.ranges[k];
-    if (!std::isfinite(r) || r >= scan.range_max) continue;
+    if (!std::isfinite(r) || !scan.is_return(k) || r >= scan.range_max) continue;
     const int idx = cell_index(robot.x + r * cos_[k], robot.y + r * sin_[k]);
     if (idx < 0) continue;
     const auto u = static_cast<std::size_t>(idx);

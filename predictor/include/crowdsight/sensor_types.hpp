@@ -24,12 +24,20 @@ struct Track {
 };
 
 /// One planar LiDAR sweep. Ray i has bearing angle_min + i*angle_increment in the robot frame.
-/// A ray that hit nothing reports range_max.
+/// A ray that hit nothing reports range_max (or more, or +inf: read as range_max).
 struct Scan {
   double angle_min = 0.0;        ///< rad, robot frame
   double angle_increment = 0.0;  ///< rad
+  double range_min = 0.0;        ///< m, rays below it (and 0, negative or NaN rays) are not returns
   double range_max = 3.0;        ///< m
   std::vector<float> ranges;     ///< m
+
+  /// Ray i is a measurement: not NaN, > 0 and >= range_min. Drivers report 0 or values below range_min
+  /// for "no return"; such a ray says nothing, it does not see a wall at the sensor.
+  bool is_return(std::size_t i) const {
+    const float r = ranges[i];
+    return r > 0.0f && r >= range_min;  // false for NaN
+  }
 };
 
 }  // namespace crowdsight

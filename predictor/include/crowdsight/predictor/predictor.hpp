@@ -2,6 +2,7 @@
 #pragma once
 
 #include <crowdsight/predictor/predictor_def.hpp>
+#include <crowdsight/predictor/sector_clearing.hpp>
 #include <crowdsight/predictor/types.hpp>
 
 #include <cstdint>
@@ -52,8 +53,9 @@ struct FrameDiagnostics {
                                 ///< robot pose not finite): state untouched
   bool scan_rejected = false;   ///< scan unusable for clearing (empty, bad geometry, wrong size): this
                                 ///< frame's estimates were all dropped (clearing cannot validate them)
-  int triggered_tracks = 0;     ///< tracks whose trigger fired this frame
-  StageCounts stages;           ///< what each stage removed this frame (StageCounts)
+  ScanStatus scan_status = ScanStatus::Ok;  ///< why (sector_clearing.hpp); Ok for a rejected frame
+  int triggered_tracks = 0;                 ///< tracks whose trigger fired this frame
+  StageCounts stages;                       ///< what each stage removed this frame (StageCounts)
 };
 
 class Predictor {
