@@ -37,7 +37,7 @@ struct Prediction {
                                     ///< of the mean: the position block of the Kalman P)
   Eigen::Matrix2d shape = Eigen::Matrix2d::Identity();  ///< m^2, fused Gaussian shape (state terms cxx..cyy)
   double timestamp = 0.0;                               ///< s, absolute expected-occupancy time
-  double cost = 1.0;                                    ///< in [0.1, 1]; 1 = occupied now
+  double cost = 1.0;                                    ///< in [PredictorDef::cost_min, 1]; 1 = occupied now
   EstimateKind kind = EstimateKind::Front;              ///< kind of the estimate that created it
   std::vector<int> supporting_tracks;  ///< ids of the people whose motion supports it (sorted)
   int fused_count = 1;                 ///< number of estimates fused into it
