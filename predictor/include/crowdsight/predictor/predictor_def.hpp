@@ -28,8 +28,17 @@ enum class ShapeOrientation { Paper, Motion };
 ///  TurnCentre = only the centre of curvature, on the side the person turned toward — measurement only.)
 enum class SideEstimates { Both, TurnedAway, TurnCentre };
 
+/// Not validated: Predictor takes any values. Keep to the ranges the scenario loader enforces
+/// (eval/score/src/experiment.cpp, read_predictor(): e.g. window_s in (0, 60], sector_count in [3, 3600],
+/// max_predictions >= 1, c1 > 1); outside them behaviour is undefined. Measured: a negative or NaN window_s
+/// reads freed memory and sector_count = 0 writes out of bounds in update() (both crash), a negative
+/// sector_count makes update() throw std::length_error, and max_predictions = 0 or a negative retention_s
+/// output nothing without a diagnostic.
 struct PredictorDef {
   // --- 1. window & trigger -------------------------------------------------------------------
+  // A step is one update() call: the turning angle is taken between consecutive samples of a track, so the
+  // two trigger_*_turn_rad thresholds depend on the tracker's rate. The defaults are tuned at 10 Hz; at
+  // another rate the same swerve gives other per-step angles.
   double window_s = 1.0;                ///< s, length of the per-track trajectory window (paper: 1 s)
   double trigger_mean_turn_rad = 0.05;  ///< rad/step, mean |turning angle| over the window to fire
   double trigger_max_turn_rad = 0.15;   ///< rad/step, max |turning angle| over the window to fire
@@ -49,7 +58,10 @@ struct PredictorDef {
   // --- 4. sensor-based clearing ---------------------------------------------------------------
   bool enable_clearing = true;  ///< ablation
   int sector_count = 72;        ///< sectors over 360 deg (5 deg: a person at 3 m hides a whole sector)
-  int scan_rays = 0;            ///< expected rays per scan; 0 = learn from the first valid scan
+  /// Expected rays per scan; 0 = learn from the first valid scan. Every scan of another size is then
+  /// rejected (all its frame's estimates dropped) until reset(): after a driver's short first sweep no
+  /// estimate ever survives. Set it for a real LiDAR.
+  int scan_rays = 0;
   // --- 5. Kalman fusion -----------------------------------------------------------------------
   bool enable_fusion = true;              ///< ablation: off = every estimate is its own prediction
   double gate_radius_m = 1.0;             ///< m, KD-tree search radius for the correction step
@@ -142,7 +154,9 @@ struct PredictorDef {
   bool fresh_occupancy_time = false;
 
   /// Today's reproduction of the paper's pipeline (every v2 rule off, the pre-v2 defaults). Pinned by
-  /// tests/predictor_paper_preset_test.cpp.
+  /// tests/predictor_paper_preset_test.cpp. Unlike the defaults (v2), it has no corroboration and no
+  /// persistent clearing: every fused obstacle is output at birth and never re-checked against later scans,
+  /// so it stays where the LiDAR now sees free space until retention_s after its last support.
   static PredictorDef paper() {
     PredictorDef d;
     d.window_s = 1.0;
