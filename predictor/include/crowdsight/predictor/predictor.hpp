@@ -58,6 +58,8 @@ struct FrameDiagnostics {
   StageCounts stages;                       ///< what each stage removed this frame (StageCounts)
 };
 
+/// Not thread-safe: call one Predictor from one thread at a time. Distinct instances share no mutable state,
+/// so one per thread (e.g. one per LiDAR) needs no locking.
 class Predictor {
  public:
   explicit Predictor(const PredictorDef& def = {});
@@ -66,7 +68,9 @@ class Predictor {
   Predictor& operator=(Predictor&&) noexcept;
 
   /// Advance to `time` (s) with this frame's robot pose, visible tracks and scan.
-  /// Returns the current fused predictions (valid until the next call).
+  /// Returns the current fused predictions (valid until the next call). Bad input does not throw: it is
+  /// skipped and reported in diagnostics() (frame_rejected, scan_rejected, skipped_tracks; the table in
+  /// predictor/README.md). A bad PredictorDef is not caught (predictor_def.hpp).
   const std::vector<Prediction>& update(double time, const Pose2& robot, std::span<const Track> tracks,
                                         const Scan& scan);
 
