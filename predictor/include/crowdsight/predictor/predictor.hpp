@@ -62,6 +62,7 @@ struct FrameDiagnostics {
 /// so one per thread (e.g. one per LiDAR) needs no locking.
 class Predictor {
  public:
+  /// Throws std::invalid_argument naming every field of `def` outside its range (check(), predictor_def.hpp).
   explicit Predictor(const PredictorDef& def = {});
   ~Predictor();
   Predictor(Predictor&&) noexcept;
@@ -69,8 +70,8 @@ class Predictor {
 
   /// Advance to `time` (s) with this frame's robot pose, visible tracks and scan.
   /// Returns the current fused predictions (valid until the next call). Bad input does not throw: it is
-  /// skipped and reported in diagnostics() (frame_rejected, scan_rejected, skipped_tracks; the table in
-  /// predictor/README.md). A bad PredictorDef is not caught (predictor_def.hpp).
+  /// skipped and reported in diagnostics() (frame_rejected, scan_rejected and scan_status, skipped_tracks;
+  /// the table in predictor/README.md). A bad PredictorDef is refused by the constructor (predictor_def.hpp).
   const std::vector<Prediction>& update(double time, const Pose2& robot, std::span<const Track> tracks,
                                         const Scan& scan);
 

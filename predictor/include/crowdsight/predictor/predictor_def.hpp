@@ -28,12 +28,9 @@ enum class ShapeOrientation { Paper, Motion };
 ///  TurnCentre = only the centre of curvature, on the side the person turned toward — measurement only.)
 enum class SideEstimates { Both, TurnedAway, TurnCentre };
 
-/// Not validated: Predictor takes any values. Keep to the ranges the scenario loader enforces
-/// (eval/score/src/experiment.cpp, read_predictor(): e.g. window_s in (0, 60], sector_count in [3, 3600],
-/// max_predictions >= 1, c1 > 1); outside them behaviour is undefined. Measured: a negative or NaN window_s
-/// reads freed memory and sector_count = 0 writes out of bounds in update() (both crash), a negative
-/// sector_count makes update() throw std::length_error, and max_predictions = 0 or a negative retention_s
-/// output nothing without a diagnostic.
+/// Checked when a Predictor is built: check() (below) lists every value outside its range (real_fields(),
+/// int_fields(): e.g. window_s in (0, 60], sector_count in [3, 3600], max_predictions >= 1, c1 > 1), and
+/// the constructor throws std::invalid_argument naming them. The scenario loader reads with the same ranges.
 struct PredictorDef {
   // --- 1. window & trigger -------------------------------------------------------------------
   // A step is one update() call: the turning angle is taken between consecutive samples of a track, so the
@@ -58,9 +55,9 @@ struct PredictorDef {
   // --- 4. sensor-based clearing ---------------------------------------------------------------
   bool enable_clearing = true;  ///< ablation
   int sector_count = 72;        ///< sectors over 360 deg (5 deg: a person at 3 m hides a whole sector)
-  /// Expected rays per scan; 0 = learn from the first valid scan. Every scan of another size is then
-  /// rejected (all its frame's estimates dropped) until reset(): after a driver's short first sweep no
-  /// estimate ever survives. Set it for a real LiDAR.
+  /// Expected rays per scan; any other size is rejected (that frame's estimates dropped). 0 = learn: the
+  /// first usable scan sets the size, and a new size is learned from its second scan in a row (one odd
+  /// sweep is rejected; a short first sweep is not the size for good).
   int scan_rays = 0;
   // --- 5. Kalman fusion -----------------------------------------------------------------------
   bool enable_fusion = true;              ///< ablation: off = every estimate is its own prediction
