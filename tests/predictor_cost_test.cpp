@@ -91,6 +91,35 @@ TEST(Costmap, ValueToNav2Cost) {
   EXPECT_EQ(value_to_cost(0.95, 0.95), kCostLethal);
 }
 
+// World <-> cell: cell k holds [origin + k res, origin + (k + 1) res); off the grid (and NaN) is refused;
+// centre_on puts a point at the grid's centre.
+TEST(Costmap, WorldPointsFindTheirCells) {
+  Costmap m;
+  m.def.resolution = 0.1;
+  m.def.width = 20;
+  m.def.height = 10;
+  m.def.origin_x = 1.0;
+  m.def.origin_y = -0.5;
+  m.cells.assign(200, kCostFree);
+  m.cells[4 * 20 + 5] = 77;  // cell (5, 4): x in [1.5, 1.6), y in [-0.1, 0.0)
+  int col = -1, row = -1;
+  ASSERT_TRUE(m.cell_of(1.55, -0.05, col, row));
+  EXPECT_EQ(col, 5);
+  EXPECT_EQ(row, 4);
+  EXPECT_EQ(m.cost_at(1.55, -0.05), 77);
+  EXPECT_EQ(m.cost_at(1.0, -0.5), kCostFree);    // the lower-left corner belongs to cell (0, 0)
+  EXPECT_EQ(m.cost_at(3.0, 0.0), kCostUnknown);  // x = origin + width * res: just off the grid
+  EXPECT_EQ(m.cost_at(0.99, 0.0, 9), 9);
+  EXPECT_FALSE(m.cell_of(std::nan(""), 0.0, col, row));
+  EXPECT_EQ(col, 5);  // untouched
+  m.def.centre_on(10.0, 20.0);
+  EXPECT_DOUBLE_EQ(m.def.origin_x, 9.0);
+  EXPECT_DOUBLE_EQ(m.def.origin_y, 19.5);
+  ASSERT_TRUE(m.cell_of(10.0, 20.0, col, row));
+  EXPECT_EQ(col, 10);
+  EXPECT_EQ(row, 5);
+}
+
 TEST(Costmap, RasterisesGaussianMassTimesCost) {
   CostmapDef def;
   def.footprint_radius_m = 0.0;    // the point Gaussian (the footprint disc: predictor_v2_test)

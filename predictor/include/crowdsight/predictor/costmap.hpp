@@ -4,6 +4,7 @@
 
 #include <crowdsight/predictor/types.hpp>
 
+#include <cmath>
 #include <cstdint>
 #include <span>
 #include <string>
@@ -54,6 +55,13 @@ struct CostmapDef {
   double lethal_value =
       0.95;  ///< value (Gaussian peak-normalised mass x cost) at or above which a cell is lethal
   std::uint8_t fill = kCostFree;  ///< cost of cells no prediction touches (kCostUnknown for "no information")
+
+  /// A rolling window: moves the origin so that world point (x, y) (m) lies at the grid's centre (call it
+  /// every frame with the robot's position before rasterising).
+  void centre_on(double x, double y) {
+    origin_x = x - 0.5 * width * resolution;
+    origin_y = y - 0.5 * height * resolution;
+  }
 };
 
 /// Probability that prediction p is right given its support (CostmapDef::support_confidence):
@@ -65,7 +73,23 @@ double support_confidence(const Prediction& p, const CostmapDef& def);
 struct Costmap {
   CostmapDef def;
   std::vector<std::uint8_t> cells;
+  /// Cost of cell (col, row); no bounds check (cell_of() gives valid indices).
   std::uint8_t at(int col, int row) const { return cells[static_cast<std::size_t>(row) * def.width + col]; }
+  /// The cell holding world point (x, y) (m; a cell holds [origin + k * resolution, origin + (k + 1) *
+  /// resolution)): false, and col / row untouched, for a point off the grid.
+  bool cell_of(double x, double y, int& col, int& row) const {
+    const double c = std::floor((x - def.origin_x) / def.resolution);
+    const double r = std::floor((y - def.origin_y) / def.resolution);
+    if (!(c >= 0 && c < def.width && r >= 0 && r < def.height)) return false;  // NaN is off the grid too
+    col = static_cast<int>(c);
+    row = static_cast<int>(r);
+    return true;
+  }
+  /// Cost at world point (x, y) (m); `off_grid` for a point outside the grid.
+  std::uint8_t cost_at(double x, double y, std::uint8_t off_grid = kCostUnknown) const {
+    int col = 0, row = 0;
+    return cell_of(x, y, col, row) ? at(col, row) : off_grid;
+  }
 };
 
 /// Maps a value v in [0, 1] to a nav2 cost: v >= lethal_value -> 254; otherwise round(v * 252) clamped to
