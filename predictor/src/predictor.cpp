@@ -42,7 +42,7 @@ struct Predictor::Impl {
   /// The scan's status. With def.scan_rays set, any other size is WrongSize. Learning (scan_rays 0), the
   /// first usable scan sets the size and a new size is learned from its second scan in a row: one odd sweep
   /// is refused, a sensor whose first sweep was short (or that changed mode) is not refused for good.
-  ScanStatus check(const Scan& scan) {
+  ScanStatus scan_check(const Scan& scan) {
     const ScanStatus st = check_scan(scan);
     if (st != ScanStatus::Ok) {
       pending_rays = 0;  // "in a row": an unusable scan between two of the new size breaks the run
@@ -165,7 +165,7 @@ const std::vector<Prediction>& Predictor::update(double time, const Pose2& robot
 
   const bool v2_visible =
       def.explain_visible || def.explain_visible_cause || def.persistent_clearing || def.explain_own_shadow;
-  const ScanStatus scan_status = s.check(scan);
+  const ScanStatus scan_status = s.scan_check(scan);
   diag.scan_status = scan_status;
   const auto& windowed = s.histories.update(time, tracks, def, diag.skipped_tracks);
   if (v2_visible) {

@@ -396,16 +396,15 @@ void print_headline(std::ostream& log, const Aggregate& a, const EvalDef& def) {
     std::snprintf(b, sizeof b, "%.3f", *rc);
     recall = b;
   }
+  char within[32];
+  std::snprintf(within, sizeof within, "%.1f m", def.max_range);
   char buf[320];
-  std::snprintf(
-      buf, sizeof buf,
-      "[batch] %" PRId64 " prediction%s within %.1f m (first confirmation; %" PRId64
-      " more %s Self, left out): incorrect %s, unseen %s (location reading); hidden recall %s (%" PRId64
-      "/%" PRId64 "), lead time median %s\n",
-      t.in_range_paper(), t.in_range_paper() == 1 ? "" : "s", def.max_range, t.self(),
-      t.self() == 1 ? "was" : "were", pct(t.overall_pct_paper(PredClass::Incorrect)).c_str(),
-      pct(t.overall_pct_paper(PredClass::Unseen)).c_str(), recall.c_str(), r.recalled, r.eligible,
-      lead.c_str());
+  std::snprintf(buf, sizeof buf,
+                "[batch] %s: incorrect %s, unseen %s (location reading); hidden recall %s (%" PRId64
+                "/%" PRId64 "), lead time median %s\n",
+                paper_count_phrase(t, within).c_str(), pct(t.overall_pct_paper(PredClass::Incorrect)).c_str(),
+                pct(t.overall_pct_paper(PredClass::Unseen)).c_str(), recall.c_str(), r.recalled, r.eligible,
+                lead.c_str());
   log << buf;
   if (r.eligible == 0)
     log << "[batch] warning: no tracked person ever reacted to a hidden entity in these seeds: hidden "

@@ -180,10 +180,8 @@ ReplayReport run_replay(const ReplayOptions& o, std::ostream& log) {
     const auto& rc = all.stats[0].recall;
     std::string scored = "nothing scored (no prediction within range)";
     if (t.in_range_paper() > 0)
-      scored = fmt("%" PRId64 " prediction%s within range (first confirmation; %" PRId64
-                   " more %s Self, left out), incorrect %.1f %%",
-                   t.in_range_paper(), t.in_range_paper() == 1 ? "" : "s", t.self(),
-                   t.self() == 1 ? "was" : "were", t.overall_pct_paper(PredClass::Incorrect).value_or(0.0));
+      scored = fmt("%s, incorrect %.1f %%", paper_count_phrase(t, "range").c_str(),
+                   t.overall_pct_paper(PredClass::Incorrect).value_or(0.0));
     else if (t.self() > 0)
       scored = fmt("nothing scored but %" PRId64 " Self prediction%s (on the person who swerved)", t.self(),
                    t.self() == 1 ? "" : "s");

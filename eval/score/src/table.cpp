@@ -37,6 +37,13 @@ bool paper_comparable(const RunInfo& info) {
          std::abs(info.eval.band_width - 0.5) < 1e-9 && std::abs(info.eval.max_range - 3.0) < 1e-9;
 }
 
+std::string paper_count_phrase(const TableCounts& t, const std::string& within) {
+  const std::int64_t n = t.in_range_paper(), self = t.self();
+  return std::to_string(n) + (n == 1 ? " prediction" : " predictions") + " within " + within +
+         " (first confirmation; " + std::to_string(self) + (self == 1 ? " more was" : " more were") +
+         " Self, left out)";
+}
+
 std::string band_table_markdown(const TableCounts& t, const EvalDef& def) {
   std::string s = "| Distance (m) | n |";
   for (int c = 0; c < kClassCount; ++c) s += std::string(" ") + std::string(kClassNames[c]) + " % (count) |";

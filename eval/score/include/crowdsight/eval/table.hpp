@@ -19,6 +19,10 @@ inline constexpr std::array<std::array<double, kClassCount>, 6> kPaperTable{{
 }};
 inline constexpr int kPaperPredictions = 1780;
 
+/// "1309 predictions within 3.0 m (first confirmation; 710 more were Self, left out)": the count that
+/// the [batch] and [replay] summary lines report, `within` saying where ("3.0 m", "range").
+std::string paper_count_phrase(const TableCounts& t, const std::string& within);
+
 /// Markdown table of one variant, sampling mode and reading: every class over all predictions.
 std::string band_table_markdown(const TableCounts& t, const EvalDef& def);
 
