@@ -82,6 +82,28 @@ TEST(V2Corroboration, FusionCountsDistinctFramesAndPeopleAndStaysConfirmed) {
   EXPECT_TRUE(f.predictions()[1].confirmed);
 }
 
+TEST(V2Corroboration, SupportFramesAreCountedOneReferenceStepApart) {
+  // One person's estimates of one obstacle at 20 Hz, t = 0, 0.05, ..., 0.2. With the 0.1 s reference step a
+  // frame counts when it is >= 0.1 s after the last counted one (t = 0, 0.1, 0.2): 1 1 2 2 3, the count a
+  // 10 Hz tracker gives over the same 0.2 s; with step 0 every distinct frame counts: 1 2 3 4 5.
+  for (const double step : {0.1, 0.0}) {
+    SCOPED_TRACE(step);
+    cp::PredictorDef def = corroborating(2, 3);
+    def.reference_step_s = step;
+    cp::Fusion f;
+    std::vector<int> frames;
+    for (int k = 0; k <= 4; ++k) {
+      const double now = 0.05 * k;
+      std::vector<cp::Estimate> z = {est(1.0, 0.0, 1, now)};
+      f.correct(z, now, def);
+      ASSERT_EQ(f.predictions().size(), 1u);
+      frames.push_back(f.predictions()[0].support_frames);
+    }
+    EXPECT_EQ(frames, step > 0 ? (std::vector<int>{1, 1, 2, 2, 3}) : (std::vector<int>{1, 2, 3, 4, 5}));
+    EXPECT_TRUE(f.predictions()[0].confirmed);  // 3 frames either way by t = 0.2 (step 0: at t = 0.1)
+  }
+}
+
 TEST(V2Corroboration, PredictorOutputsOnlyConfirmedObstacles) {
   // One person circling at 1 m/s on a 0.5 m radius (0.2 rad per 0.1 s step: both trigger thresholds,
   // 0.05 and 0.15 rad/step, are exceeded every frame), clearing off so every estimate is kept. The side

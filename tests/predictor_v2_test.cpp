@@ -12,6 +12,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <tuple>
 #include <vector>
 
 namespace cp = crowdsight::predictor;
@@ -113,6 +114,18 @@ TEST(V2Recovery, TurningBackBelowThePeakDeviation) {
   EXPECT_TRUE(away.has_reference());
   away.push(5.0, {0, 0}, {1, 0}, 0.5);
   EXPECT_FALSE(away.has_reference());
+}
+
+TEST(V2Recovery, PeakIsReadAtTheReferenceStep) {
+  // 20 Hz, deviations from the reference (1, 0): 0.1, 0.45 (one report's spike), 0.2, 0.25, 0.3. Read at the
+  // 0.1 s step (t = 0, 0.1, 0.2) the peak is 0.3 = the current deviation: still turning away. Read per report
+  // (step 0) the spike is the peak and 0.3 < 0.45 - 0.1: a turn back.
+  for (const double step : {0.1, 0.0}) {
+    cp::TrackWindow w;
+    const double dev[] = {0.1, 0.45, 0.2, 0.25, 0.3};
+    for (int i = 0; i < 5; ++i) w.push(0.05 * i, {0, 0}, {std::cos(dev[i]), std::sin(dev[i])}, 0.5, step);
+    EXPECT_EQ(cp::is_recovery(w, {1.0, 0.0}, 0.1), step == 0.0) << step;
+  }
 }
 
 TEST(V2Side, WindowRadiusPutsTheSideEstimateAtTheCentreOfTheArc) {
@@ -280,4 +293,38 @@ TEST(V2Pipeline, SwerveExplainedByAVisiblePersonYieldsNothing) {
   base.explain_visible_cause = true;
   const WalkerRun with = walker(base, ahead);
   EXPECT_LT(with.raw, without.raw);
+}
+
+TEST(V2Rate, TwentyHertzTrackerTriggersAtTheReferenceStep) {
+  // A person circling at 1 m/s on a 0.5 m radius turns 0.2 rad per 0.1 s. Per report at 20 Hz that is
+  // 0.1 rad per report: above the 0.05 mean but below the 0.15 max threshold, so the paper's per-report
+  // reading never fires. Read at the 0.1 s step, 20 Hz fires exactly when 10 Hz does: from t = 0.2 s (two
+  // steps in the window) on.
+  const auto fired_from = [](int rate_hz, double step) {
+    cp::PredictorDef def;
+    def.reference_step_s = step;
+    cp::Predictor pred(def);
+    cp::Scan scan;
+    scan.angle_increment = 2.0 * std::numbers::pi / 360;
+    scan.range_max = 3.0;
+    scan.ranges.assign(360, std::numeric_limits<float>::infinity());
+    double first = -1.0;
+    int frames = 0, fired = 0;
+    for (int k = 0; k <= rate_hz; ++k) {  // 1 s
+      const double t = static_cast<double>(k) / rate_hz, a = 2.0 * t;
+      const cp::Track tr{5, {2.0 + 0.5 * std::sin(a), 0.5 - 0.5 * std::cos(a)}, {std::cos(a), std::sin(a)}};
+      pred.update(t, cp::Pose2{0, 0, 0}, std::span<const cp::Track>(&tr, 1), scan);
+      const bool f = pred.diagnostics().triggered_tracks == 1;
+      if (f && first < 0) first = t;
+      if (first >= 0) ++frames, fired += f;
+    }
+    return std::make_tuple(first, fired, frames);
+  };
+  const auto [t10, f10, n10] = fired_from(10, 0.1);
+  const auto [t20, f20, n20] = fired_from(20, 0.1);
+  EXPECT_NEAR(t10, 0.2, 1e-9);
+  EXPECT_NEAR(t20, 0.2, 1e-9);
+  EXPECT_EQ(f10, n10);  // every frame from then on
+  EXPECT_EQ(f20, n20);
+  EXPECT_LT(std::get<0>(fired_from(20, 0.0)), 0.0);  // per report: never
 }

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <vector>
 
 using namespace crowdsight::predictor;
 using Eigen::Vector2d;
@@ -33,6 +34,71 @@ TEST(TrackWindow, WorkedStatsOverThreeSteps) {
   EXPECT_NEAR(st.max_abs_turn, 0.2, 1e-12);
   EXPECT_NEAR(st.net_turn, 0.2, 1e-12);
   EXPECT_NEAR(st.avg_speed, 2.0, 1e-12);
+}
+
+// The window is read at the reference step (0.1 s), so the same walk gives the same trigger inputs from a
+// 10 or 20 Hz tracker. A walker turning at 1 rad/s for 1 s at 1 m/s, sampled at rate r over t = 0 ... 1:
+// 20 Hz is read as every other report (t = 0, 0.1, ..., 1) and 10 Hz as every report, so every trigger angle
+// is 0.1 rad; 5 Hz (slower than the step) is read report by report, 0.2 rad each. net_turn is the heading
+// change, 1 rad, at every rate.
+TEST(TrackWindow, TriggerAnglesArePerReferenceStepAtAnyRate) {
+  struct Case {
+    int rate_hz;
+    int steps;
+    double angle;
+  };
+  for (const Case c : {Case{20, 10, 0.1}, Case{10, 10, 0.1}, Case{5, 5, 0.2}}) {
+    SCOPED_TRACE(c.rate_hz);
+    TrackWindow w;
+    for (int i = 0; i <= c.rate_hz; ++i) {
+      const double t = static_cast<double>(i) / c.rate_hz;  // heading = 1 rad/s * t
+      w.push(t, Vector2d(t, 0), Vector2d(std::cos(t), std::sin(t)), 0.5, 0.1);
+    }
+    const WindowStats st = w.stats();
+    EXPECT_EQ(st.steps, c.steps);
+    EXPECT_NEAR(st.mean_abs_turn, c.angle, 1e-9);
+    EXPECT_NEAR(st.max_abs_turn, c.angle, 1e-9);
+    EXPECT_NEAR(st.net_turn, 1.0, 1e-9);
+    EXPECT_NEAR(st.avg_speed, 1.0, 1e-12);
+  }
+  // Reference step 0 (the paper preset): every report is a step, 0.05 rad at 20 Hz.
+  TrackWindow w;
+  for (int i = 0; i <= 20; ++i) {
+    const double t = i / 20.0;
+    w.push(t, Vector2d(t, 0), Vector2d(std::cos(t), std::sin(t)), 0.5, 0.0);
+  }
+  EXPECT_EQ(w.stats().steps, 20);
+  EXPECT_NEAR(w.stats().mean_abs_turn, 0.05, 1e-9);
+}
+
+TEST(TrackWindow, ReadIndicesWalkBackOneStepAtATime) {
+  TrackWindow w;
+  for (int i = 0; i <= 10; ++i) w.push(0.05 * i, Vector2d::Zero(), Vector2d(1, 0), 0.5, 0.1);
+  auto idx = w.read_indices();
+  EXPECT_EQ(std::vector<std::size_t>(idx.begin(), idx.end()), (std::vector<std::size_t>{0, 2, 4, 6, 8, 10}));
+  // Jittered reports at t = 0, 0.04, 0.09, 0.13, 0.2: from 0.2 the latest >= 0.1 s older is 0.09 (0.13 is
+  // only 0.07 older); from 0.09 none is (0 is 0.09 older): two samples read.
+  TrackWindow j;
+  for (double t : {0.0, 0.04, 0.09, 0.13, 0.2}) j.push(t, Vector2d::Zero(), Vector2d(1, 0), 0.5, 0.1);
+  idx = j.read_indices();
+  EXPECT_EQ(std::vector<std::size_t>(idx.begin(), idx.end()), (std::vector<std::size_t>{2, 4}));
+  EXPECT_EQ(j.stats().steps, 1);
+}
+
+TEST(TrackWindow, MissedReportIsOneStepAsPerReport) {
+  // 10 Hz, the report at t = 0.2 missed (a 0.2 s gap, shorter than max_gap_s): headings 0, 0.1, 0.3. Both
+  // samples are read; the angle over the gap, 0.2, is one step, as in the paper's per-report reading.
+  for (const double step : {0.1, 0.0}) {
+    TrackWindow w;
+    const double t[] = {0.0, 0.1, 0.3}, h[] = {0.0, 0.1, 0.3};
+    for (int i = 0; i < 3; ++i)
+      w.push(t[i], Vector2d::Zero(), Vector2d(std::cos(h[i]), std::sin(h[i])), 0.5, step);
+    const WindowStats st = w.stats();
+    EXPECT_EQ(st.steps, 2);
+    EXPECT_NEAR(st.mean_abs_turn, 0.15, 1e-12);
+    EXPECT_NEAR(st.max_abs_turn, 0.2, 1e-12);
+    EXPECT_NEAR(st.net_turn, 0.3, 1e-12);
+  }
 }
 
 TEST(TrackWindow, PruneKeepsExactlyWindowSeconds) {

@@ -111,6 +111,7 @@ void Fusion::clear() {
   states_.clear();
   covs_.clear();
   fresh_.clear();
+  counted_.clear();
   moments_.clear();
   next_id_ = 1;
 }
@@ -165,6 +166,7 @@ void Fusion::create(const Estimate& e, double now, const PredictorDef& def) {
   states_.push_back(measurement_of(e));
   covs_.push_back(measurement_noise(e, now, def));
   fresh_.push_back(e.timestamp);
+  counted_.push_back(now);
   moments_.push_back({e.mean, Eigen::Vector2d::Zero(), Eigen::Matrix2d::Zero()});
   sync(predictions_.size() - 1);
 }
@@ -180,7 +182,12 @@ void Fusion::fuse_into(std::size_t i, const Estimate& e, double now, const Predi
   // The freshest witnesses' occupancy time: reset by the first estimate of a new support frame, then the
   // earliest of that frame's estimates.
   fresh_[i] = now != p.last_support ? e.timestamp : std::min(fresh_[i], e.timestamp);
-  if (now != p.last_support) ++p.support_frames;
+  // Support frames are counted one reference step apart, so "two frames" means the same span of a reaction
+  // (0.1 s by default) from a 5, 10 or 20 Hz tracker.
+  if (now != p.last_support && now - counted_[i] >= def.reference_step_s * (1.0 - 1e-6)) {
+    ++p.support_frames;
+    counted_[i] = now;
+  }
   p.last_support = now;
   p.confirmed = p.confirmed || corroborated(p, def);
   sync(i);
@@ -236,6 +243,7 @@ void Fusion::erase_if_flagged(const std::vector<char>& drop) {
       states_[w] = states_[r];
       covs_[w] = covs_[r];
       fresh_[w] = fresh_[r];
+      counted_[w] = counted_[r];
       moments_[w] = moments_[r];
     }
     ++w;
@@ -244,6 +252,7 @@ void Fusion::erase_if_flagged(const std::vector<char>& drop) {
   states_.resize(w);
   covs_.resize(w);
   fresh_.resize(w);
+  counted_.resize(w);
   moments_.resize(w);
 }
 

@@ -15,6 +15,7 @@ const RealField kReal[] = {
     {"window_s", &D::window_s, 0.0, 60.0, true},
     {"trigger_mean_turn_rad", &D::trigger_mean_turn_rad, 0.0, 3.2},
     {"trigger_max_turn_rad", &D::trigger_max_turn_rad, 0.0, 3.2},
+    {"reference_step_s", &D::reference_step_s, 0.0, 10.0},
     {"min_speed_mps", &D::min_speed_mps, 0.0, 20.0},
     {"max_sample_gap_s", &D::max_sample_gap_s, 0.0, 60.0, true},
     {"obstacle_clearance_m", &D::obstacle_clearance_m, 0.0, 10.0, true},

@@ -13,7 +13,8 @@ double turning_angle(const Eigen::Vector2d& v_prev, const Eigen::Vector2d& v_cur
 }
 
 void TrackWindow::push(double time, const Eigen::Vector2d& position, const Eigen::Vector2d& velocity,
-                       double max_gap_s) {
+                       double max_gap_s, double reference_step_s) {
+  step_ = reference_step_s;
   if (!samples_.empty() && time - samples_.back().time > max_gap_s) {
     samples_.clear();
     has_reference_ = false;
@@ -30,23 +31,62 @@ void TrackWindow::prune(double now, double window_s) {
   samples_.erase(samples_.begin(), it);
 }
 
+bool TrackWindow::reads_every_sample() const {
+  if (step_ <= 0.0) return true;
+  const double step = step_ * (1.0 - 1e-6);
+  for (std::size_t i = 1; i < samples_.size(); ++i)
+    if (samples_[i].time - samples_[i - 1].time < step) return false;
+  return true;
+}
+
+std::span<const std::size_t> TrackWindow::read_indices() const {
+  read_.clear();
+  if (samples_.empty()) return read_;
+  if (reads_every_sample()) {
+    for (std::size_t i = 0; i < samples_.size(); ++i) read_.push_back(i);
+    return read_;
+  }
+  // Walking back from the newest: the latest sample at least one step older than the last one read (a
+  // relative 1e-6 absorbs the rounding of report times, so reports one step apart are all read).
+  const double step = step_ * (1.0 - 1e-6);
+  std::size_t i = samples_.size() - 1;
+  read_.push_back(i);
+  while (i > 0) {
+    std::size_t j = i - 1;
+    while (j > 0 && samples_[i].time - samples_[j].time < step) --j;
+    if (samples_[i].time - samples_[j].time < step) break;  // nothing a step older left
+    read_.push_back(j);
+    i = j;
+  }
+  std::reverse(read_.begin(), read_.end());
+  return read_;
+}
+
 WindowStats TrackWindow::stats() const {
   WindowStats st;
   if (samples_.empty()) return st;
-  for (std::size_t i = 0; i < samples_.size(); ++i) {
-    st.avg_speed += samples_[i].velocity.norm();
-    st.mean_velocity += samples_[i].velocity;
-    if (i == 0) continue;  // its turn refers to a sample outside the window
-    st.path_length += (samples_[i].position - samples_[i - 1].position).norm();
-    const double a = std::fabs(samples_[i].turn);
+  // A tracker at or below the reference rate (the common case) reads every sample: no index list.
+  const bool every = reads_every_sample();
+  const auto idx = every ? std::span<const std::size_t>{} : read_indices();
+  const std::size_t n = every ? samples_.size() : idx.size();
+  const auto at = [&](std::size_t k) { return every ? k : idx[k]; };
+  for (std::size_t k = 0; k < n; ++k) {
+    const TrackSample& cur = samples_[at(k)];
+    st.avg_speed += cur.velocity.norm();
+    st.mean_velocity += cur.velocity;
+    if (k == 0) continue;  // its turn refers to a sample outside the window
+    const TrackSample& prev = samples_[at(k - 1)];
+    st.path_length += (cur.position - prev.position).norm();
+    // Consecutive reports: the angle computed at push (bit-identical to a step-0 read).
+    const double turn = at(k) == at(k - 1) + 1 ? cur.turn : turning_angle(prev.velocity, cur.velocity);
+    const double a = std::fabs(turn);
     st.mean_abs_turn += a;
     st.max_abs_turn = std::max(st.max_abs_turn, a);
-    st.net_turn += samples_[i].turn;
+    st.net_turn += turn;
     ++st.steps;
   }
-  const double n = static_cast<double>(samples_.size());
-  st.avg_speed /= n;
-  st.mean_velocity /= n;
+  st.avg_speed /= static_cast<double>(n);
+  st.mean_velocity /= static_cast<double>(n);
   if (st.steps > 0) st.mean_abs_turn /= st.steps;
   return st;
 }
@@ -61,7 +101,11 @@ bool is_recovery(const TrackWindow& window, const Eigen::Vector2d& reference, do
   const auto s = window.samples();
   if (s.empty()) return false;
   double peak = 0.0;
-  for (const TrackSample& x : s) peak = std::max(peak, std::fabs(turning_angle(reference, x.velocity)));
+  const auto dev = [&](const TrackSample& x) { return std::fabs(turning_angle(reference, x.velocity)); };
+  if (window.reads_every_sample())
+    for (const TrackSample& x : s) peak = std::max(peak, dev(x));
+  else
+    for (std::size_t i : window.read_indices()) peak = std::max(peak, dev(s[i]));
   return std::fabs(turning_angle(reference, s.back().velocity)) < peak - tolerance;
 }
 
@@ -87,7 +131,7 @@ const std::vector<WindowedTrack>& TrackHistories::update(double time, std::span<
       continue;
     }
     TrackWindow& w = windows_[t.id];
-    w.push(time, t.position, t.velocity, def.max_sample_gap_s);
+    w.push(time, t.position, t.velocity, def.max_sample_gap_s, def.reference_step_s);
     w.prune(time, def.window_s);
     updated_.push_back({&t, &w});
   }

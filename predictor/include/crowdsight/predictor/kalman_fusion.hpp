@@ -92,6 +92,9 @@ class Fusion {
   /// Earliest occupancy time among the estimates of each obstacle's latest support frame
   /// (PredictorDef::fresh_occupancy_time); Prediction::timestamp when fresh_time_ is set.
   std::vector<double> fresh_;
+  /// Time of each obstacle's last *counted* support frame: a frame counts toward support_frames when it is
+  /// at least PredictorDef::reference_step_s after it (every distinct frame when the step is 0).
+  std::vector<double> counted_;
   /// Witness moments per obstacle (Prediction::spread): positions relative to the first estimate's (no
   /// cancellation far from the origin), their sum and sum of outer products.
   struct Moments {

@@ -33,13 +33,16 @@ enum class SideEstimates { Both, TurnedAway, TurnCentre };
 /// the constructor throws std::invalid_argument naming them. The scenario loader reads with the same ranges.
 struct PredictorDef {
   // --- 1. window & trigger -------------------------------------------------------------------
-  // A step is one update() call: the turning angle is taken between consecutive samples of a track, so the
-  // two trigger_*_turn_rad thresholds depend on the tracker's rate. The defaults are tuned at 10 Hz; at
-  // another rate the same swerve gives other per-step angles.
+  // A step is reference_step_s (v2: 0.1 s, the 10 Hz the thresholds were tuned at): each window is read one
+  // step at a time (TrackWindow: a 20 Hz tracker's every other report), so the same swerve gives the same
+  // angles from a 10, 20 or 50 Hz tracker. Below 1 / reference_step_s a step is one report. With
+  // reference_step_s = 0 (the paper preset) a step is always one update() call.
   double window_s = 1.0;                ///< s, length of the per-track trajectory window (paper: 1 s)
   double trigger_mean_turn_rad = 0.05;  ///< rad/step, mean |turning angle| over the window to fire
   double trigger_max_turn_rad = 0.15;   ///< rad/step, max |turning angle| over the window to fire
-  double min_speed_mps = 0.15;          ///< m/s, tracks slower than this never fire
+  double reference_step_s =
+      0.1;  ///< s, the step of the turning angles and of confirm_min_frames (0 = per report)
+  double min_speed_mps = 0.15;    ///< m/s, tracks slower than this never fire
   double max_sample_gap_s = 0.5;  ///< s, a longer gap between two samples of a track restarts its window
   // --- 2. noisy estimates ---------------------------------------------------------------------
   double obstacle_clearance_m = 0.4;  ///< m, social distance kept from the front obstacle (tuned)
@@ -111,7 +114,8 @@ struct PredictorDef {
   /// condition; both 0 = every obstacle is output at birth (the paper). Unconfirmed obstacles are fused,
   /// gated, decayed and cleared like the others; they are only not output.
   int confirm_min_people = 2;  ///< distinct supporting people (0 = condition off; tuned, README)
-  int confirm_min_frames = 2;  ///< distinct frames with support (0 = condition off; tuned, README)
+  int confirm_min_frames =
+      2;  ///< frames with support, counted reference_step_s apart (0 = condition off; tuned, README)
   /// Side estimates (with side_over_window): the paper makes the turn's centre of curvature and its mirror.
   /// The centre lies on the side the person turns toward — the person's own path curves round it, so on a
   /// steady turn it stays put frame after frame and corroborates itself; an avoider turns *away* from what
@@ -159,6 +163,7 @@ struct PredictorDef {
     d.window_s = 1.0;
     d.trigger_mean_turn_rad = 0.05;
     d.trigger_max_turn_rad = 0.15;
+    d.reference_step_s = 0.0;
     d.min_speed_mps = 0.15;
     d.max_sample_gap_s = 0.5;
     d.obstacle_clearance_m = 0.4;

@@ -27,7 +27,7 @@ struct TrackSample {
 
 /// Summary of one window (the trigger's inputs).
 struct WindowStats {
-  int steps = 0;               ///< number of turning angles inside the window (samples - 1)
+  int steps = 0;               ///< number of turning angles inside the window (read samples - 1)
   double mean_abs_turn = 0.0;  ///< rad/step, mean |turning angle| ("average turning angle")
   double max_abs_turn = 0.0;   ///< rad/step, max |turning angle|
   double net_turn = 0.0;       ///< rad, sum of signed turning angles (heading change over the window)
@@ -37,15 +37,29 @@ struct WindowStats {
 };
 
 /// The trajectory of one person over the last `window_s` seconds.
+///
+/// Read at the reference step (PredictorDef::reference_step_s, > 0): stats() and is_recovery() use the
+/// newest sample and, walking back, each latest sample at least one step older than the last one read, so
+/// a 20 Hz tracker's window is read as every other report and a 10 Hz one as every report. The same swerve
+/// then gives the same statistics, with the same noise, at any rate >= 1 / step. A slower tracker (or a
+/// missed report) is read report by report, its angle over the longer lag unscaled, as per report. With
+/// step 0 (the paper preset) every sample is read and a step is one report.
 class TrackWindow {
  public:
   /// Appends a sample (time must be later than the last one; the caller guarantees it).
   /// If the gap to the previous sample exceeds max_gap_s, the history restarts at this sample
-  /// (a turning angle across a tracking gap would be meaningless).
-  void push(double time, const Eigen::Vector2d& position, const Eigen::Vector2d& velocity, double max_gap_s);
+  /// (a turning angle across a tracking gap would be meaningless). `reference_step_s` (s, >= 0) is how the
+  /// window is read (above); the latest push sets it.
+  void push(double time, const Eigen::Vector2d& position, const Eigen::Vector2d& velocity, double max_gap_s,
+            double reference_step_s = 0.0);
   /// Drops samples older than now - window_s (a sample exactly window_s old is kept).
   void prune(double now, double window_s);
   std::span<const TrackSample> samples() const { return samples_; }
+  /// Indices into samples() of the samples read at the reference step, oldest first (every index when the
+  /// step is 0). Valid until the next push / prune / read_indices call.
+  std::span<const std::size_t> read_indices() const;
+  /// True when every sample is read (step 0, or no two consecutive samples closer than a step).
+  bool reads_every_sample() const;
   bool empty() const { return samples_.empty(); }
   double last_time() const { return samples_.empty() ? 0.0 : samples_.back().time; }
   WindowStats stats() const;
@@ -60,13 +74,15 @@ class TrackWindow {
 
  private:
   std::vector<TrackSample> samples_;
+  double step_ = 0.0;                      // s, reference step of the latest push
+  mutable std::vector<std::size_t> read_;  // scratch of read_indices()
   Eigen::Vector2d reference_ = Eigen::Vector2d::Zero();
   bool has_reference_ = false;
 };
 
 /// v2: true if the person is turning back toward `reference` (recovery, not avoidance): the current
-/// deviation |angle(reference, v_t)| is below the largest deviation of the window's samples by more than
-/// `tolerance` rad.
+/// deviation |angle(reference, v_t)| is below the largest deviation of the window's samples (those read at
+/// the reference step) by more than `tolerance` rad.
 bool is_recovery(const TrackWindow& window, const Eigen::Vector2d& reference, double tolerance);
 
 /// Paper's trigger: mean |turn| > trigger_mean_turn_rad AND max |turn| > trigger_max_turn_rad, with at
