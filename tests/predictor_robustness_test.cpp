@@ -104,11 +104,18 @@ TEST(PredictorRobustness, NonFiniteTimeAndPoseAreRejectedWithoutTouchingState) {
   for (double bad_t : {kNaN, kInf, -kInf, t, t - 1.0}) {
     p.update(bad_t, {}, std::span<const Track>(&tr, 1), free_scan());
     EXPECT_TRUE(p.diagnostics().frame_rejected) << bad_t;
+    EXPECT_EQ(p.diagnostics().frame_status,
+              std::isfinite(bad_t) ? FrameStatus::TimeNotAfterPrevious : FrameStatus::TimeNotFinite)
+        << bad_t;
   }
   for (Pose2 bad : {Pose2{kNaN, 0, 0}, Pose2{0, kInf, 0}, Pose2{0, 0, kNaN}}) {
     p.update(t + 0.1, bad, std::span<const Track>(&tr, 1), free_scan());
     EXPECT_TRUE(p.diagnostics().frame_rejected);
+    EXPECT_EQ(p.diagnostics().frame_status, FrameStatus::PoseNotFinite);
   }
+  // Both wrong: the time is named (the first check).
+  p.update(kNaN, Pose2{kNaN, 0, 0}, std::span<const Track>(&tr, 1), free_scan());
+  EXPECT_EQ(p.diagnostics().frame_status, FrameStatus::TimeNotFinite);
   ASSERT_EQ(p.predictions().size(), before.size());
   for (std::size_t i = 0; i < before.size(); ++i) EXPECT_EQ(p.predictions()[i].mean, before[i].mean);
 }

@@ -148,14 +148,20 @@ const std::vector<Prediction>& Predictor::update(double time, const Pose2& robot
   diag.kept.clear();
   diag.skipped_tracks.clear();
   diag.frame_rejected = false;
+  diag.frame_status = FrameStatus::Ok;
   diag.scan_rejected = false;
   diag.scan_status = ScanStatus::Ok;
   diag.triggered_tracks = 0;
   diag.stages = {};
 
   // Whole-frame rejection: the state is left exactly as it was.
-  if (!std::isfinite(time) || time <= s.last_time || !std::isfinite(robot.x) || !std::isfinite(robot.y) ||
-      !std::isfinite(robot.yaw)) {
+  if (!std::isfinite(time))
+    diag.frame_status = FrameStatus::TimeNotFinite;
+  else if (time <= s.last_time)
+    diag.frame_status = FrameStatus::TimeNotAfterPrevious;
+  else if (!std::isfinite(robot.x) || !std::isfinite(robot.y) || !std::isfinite(robot.yaw))
+    diag.frame_status = FrameStatus::PoseNotFinite;
+  if (diag.frame_status != FrameStatus::Ok) {
     diag.frame_rejected = true;
     return s.out();
   }

@@ -44,6 +44,14 @@ struct StageCounts {
   }
 };
 
+/// Why update() ignored a whole frame (FrameDiagnostics::frame_status).
+enum class FrameStatus {
+  Ok,
+  TimeNotFinite,         ///< time is NaN or infinite
+  TimeNotAfterPrevious,  ///< time <= the previous accepted frame's (a repeated or out-of-order frame)
+  PoseNotFinite,         ///< a coordinate or the yaw of the robot pose is NaN or infinite
+};
+
 /// Per-frame diagnostics, for evaluation and rendering.
 struct FrameDiagnostics {
   std::vector<Estimate> raw;        ///< estimates produced this frame, before clearing
@@ -51,8 +59,9 @@ struct FrameDiagnostics {
   std::vector<int> skipped_tracks;  ///< ids of tracks rejected as invalid this frame (sorted, unique)
   bool frame_rejected = false;  ///< whole frame ignored (time not after the previous frame, or not finite;
                                 ///< robot pose not finite): state untouched
-  bool scan_rejected = false;   ///< scan unusable for clearing (empty, bad geometry, wrong size): this
-                                ///< frame's estimates were all dropped (clearing cannot validate them)
+  FrameStatus frame_status = FrameStatus::Ok;  ///< why (the first check that failed, in the enum's order)
+  bool scan_rejected = false;  ///< scan unusable for clearing (empty, bad geometry, wrong size): this
+                               ///< frame's estimates were all dropped (clearing cannot validate them)
   ScanStatus scan_status = ScanStatus::Ok;  ///< why (sector_clearing.hpp); Ok for a rejected frame
   int triggered_tracks = 0;                 ///< tracks whose trigger fired this frame
   StageCounts stages;                       ///< what each stage removed this frame (StageCounts)
