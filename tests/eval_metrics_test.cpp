@@ -1,5 +1,6 @@
-// Hidden recall and lead time on a scripted episode; sampling modes; percentages; quantiles.
+// Hidden recall and lead time on a scripted episode; sampling modes; percentages; quantiles; counted nouns.
 #include <crowdsight/eval/batch.hpp>
+#include <crowdsight/eval/counted.hpp>
 #include <crowdsight/eval/metrics.hpp>
 #include <crowdsight/eval/share_pct.hpp>
 
@@ -179,4 +180,12 @@ TEST(SharePct, FromCountsWithTheRoundedShareOnlyAsFallback) {
   EXPECT_FALSE(share_of_bands({}).has_value());
   const std::vector<BandCounts> empty{{0.0, 0.0}};
   EXPECT_FALSE(share_of_bands(empty).has_value());
+}
+
+TEST(Counted, NounAgreesWithTheCount) {
+  EXPECT_EQ(eval::counted(0, "seed", "seeds"), "0 seeds");
+  EXPECT_EQ(eval::counted(1, "seed", "seeds"), "1 seed");
+  EXPECT_EQ(eval::counted(std::size_t{2}, "directory", "directories"), "2 directories");
+  EXPECT_EQ(eval::counted(std::int64_t{-1}, "pose", "poses"), "-1 poses");
+  EXPECT_EQ(eval::counted(1, "more was", "more were") + " Self", "1 more was Self");
 }

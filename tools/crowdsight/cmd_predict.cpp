@@ -8,6 +8,7 @@
 #include "commands.hpp"
 
 #include <crowdsight/eval/costmap_preview.hpp>
+#include <crowdsight/eval/counted.hpp>
 #include <crowdsight/eval/experiment.hpp>
 #include <crowdsight/eval/offline_logs.hpp>
 
@@ -90,8 +91,7 @@ void add_predict(CLI::App& app) {
               << sum.estimates_made << " estimates made, " << sum.stages.sector_cleared << " cleared"
               << (sum.scans_rejected > 0
                       ? " (" + std::to_string(sum.estimates_dropped_bad_scan) + " of them dropped with the " +
-                            std::to_string(sum.scans_rejected) +
-                            (sum.scans_rejected == 1 ? " unusable scan)" : " unusable scans)")
+                            eval::counted(sum.scans_rejected, "unusable scan", "unusable scans") + ")"
                       : std::string())
               << ", " << sum.stages.explained_visible << " in visible space, " << sum.stages.own_shadow
               << " in their own person's shadow, " << sum.estimates_kept

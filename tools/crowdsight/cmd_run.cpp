@@ -8,6 +8,7 @@
 //   trajectories.txt   ETH/UCY text form "frame id x y", every person, every frame
 #include "commands.hpp"
 
+#include <crowdsight/eval/counted.hpp>
 #include <crowdsight/eval/experiment.hpp>
 #include <crowdsight/eval/navigation.hpp>
 #include <crowdsight/eval/render_video.hpp>
@@ -268,9 +269,8 @@ int run(const RunOptions& opt) {
   const auto walls =
       std::count_if(obstacles.begin(), obstacles.end(), [](const auto& o) { return o.boundary; });
   std::cerr << "crowdsight run: " << scenario.name << " seed " << seed << ": " << frames << " frames, "
-            << episode.world().people().size()
-            << (episode.world().people().size() == 1 ? " person, " : " people, ")
-            << static_cast<std::int64_t>(obstacles.size()) - walls << " obstacles"
+            << eval::counted(episode.world().people().size(), "person", "people") << ", "
+            << eval::counted(static_cast<std::int64_t>(obstacles.size()) - walls, "obstacle", "obstacles")
             << (walls ? " (+" + std::to_string(walls) + " boundary walls)" : std::string()) << "; visible "
             << num(share, 1) << "% of person-frames, reacting " << num(react, 1) << "%; " << num(secs, 2)
             << " s -> " << opt.out << "\n";

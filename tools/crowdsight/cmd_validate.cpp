@@ -1,6 +1,7 @@
 // crowdsight validate FILE...: report every problem in each scenario, exit 2 if any.
 #include "commands.hpp"
 
+#include <crowdsight/eval/counted.hpp>
 #include <crowdsight/eval/experiment.hpp>
 #include <crowdsight/eval/navigation.hpp>
 #include <crowdsight/sim/episode.hpp>
@@ -74,7 +75,7 @@ void add_validate(CLI::App& app) {
       }
     }
     if (problems) {
-      std::cerr << problems << " problem" << (problems == 1 ? "" : "s") << " found\n";
+      std::cerr << eval::counted(problems, "problem", "problems") << " found\n";
       throw CLI::RuntimeError(kBadInput);
     }
   });

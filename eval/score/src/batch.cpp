@@ -1,5 +1,6 @@
 // crowdsight batch / merge: per-seed files under DIR/seeds, resume, shards, outputs.
 #include <crowdsight/eval/batch.hpp>
+#include <crowdsight/eval/counted.hpp>
 #include <crowdsight/eval/experiment.hpp>
 #include <crowdsight/eval/hashing.hpp>
 #include <crowdsight/eval/navigation.hpp>
@@ -626,9 +627,8 @@ BatchReport run_batch(const BatchOptions& o, std::ostream& log) {
   rep.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
   print_headline(log, agg, def);
   char buf[200];
-  std::snprintf(buf, sizeof buf,
-                "[batch] %zu seed%s (%" PRId64 " run, %" PRId64 " reused) in %.2f s wall -> %s\n",
-                seeds.size(), seeds.size() == 1 ? "" : "s", rep.seeds_run, rep.seeds_reused, rep.wall_s,
+  std::snprintf(buf, sizeof buf, "[batch] %s (%" PRId64 " run, %" PRId64 " reused) in %.2f s wall -> %s\n",
+                counted(seeds.size(), "seed", "seeds").c_str(), rep.seeds_run, rep.seeds_reused, rep.wall_s,
                 dir.string().c_str());
   log << buf;
   return rep;
@@ -763,8 +763,8 @@ BatchReport merge_batches(const std::vector<std::string>& dirs, const std::strin
   rep.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
   print_headline(log, agg, def);
   char buf[200];
-  std::snprintf(buf, sizeof buf, "[merge] %zu seeds from %zu director%s in %.2f s wall -> %s\n", seeds.size(),
-                dirs.size(), dirs.size() == 1 ? "y" : "ies", rep.wall_s, out.c_str());
+  std::snprintf(buf, sizeof buf, "[merge] %zu seeds from %s in %.2f s wall -> %s\n", seeds.size(),
+                counted(dirs.size(), "directory", "directories").c_str(), rep.wall_s, out.c_str());
   log << buf;
   return rep;
 }

@@ -1,4 +1,5 @@
 #include <crowdsight/eval/baseline.hpp>
+#include <crowdsight/eval/counted.hpp>
 #include <crowdsight/eval/hashing.hpp>
 #include <crowdsight/eval/navigation.hpp>
 #include <crowdsight/predictor/predictor.hpp>
@@ -485,7 +486,7 @@ std::optional<std::array<NavEpisodeResult, kNavVariantCount>> parse_nav_seed(con
 
 std::string navigation_markdown(const NavResults& r, const std::string& name) {
   std::string s = "# Navigation: " + name + "\n\n";
-  s += std::to_string(r.seeds.size()) + (r.seeds.size() == 1 ? " seed" : " seeds");
+  s += counted(r.seeds.size(), "seed", "seeds");
   if (!r.seeds.empty()) {  // a range when consecutive (a shard's are not: 0, 2, …, 18)
     bool consecutive = true;
     for (std::size_t i = 1; i < r.seeds.size(); ++i)

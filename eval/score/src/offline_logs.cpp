@@ -1,3 +1,4 @@
+#include <crowdsight/eval/counted.hpp>
 #include <crowdsight/eval/offline_logs.hpp>
 #include <crowdsight/predictor/predictor.hpp>
 #include <crowdsight/predictor/sector_clearing.hpp>
@@ -153,9 +154,10 @@ std::vector<RawScan> read_scans(const std::string& path, double& file_max,
     if (out[i].t < out[i - 1].t && late++ == 0) first_late = i;
   if (late > 0 && warnings != nullptr) {
     char buf[160];
-    std::snprintf(
-        buf, sizeof buf, "%.9g s is earlier than line %d's %.9g s; %zu scan%s out of time order, sorted by t",
-        out[first_late].t, out[first_late - 1].line, out[first_late - 1].t, late, late == 1 ? "" : "s");
+    std::snprintf(buf, sizeof buf,
+                  "%.9g s is earlier than line %d's %.9g s; %s out of time order, sorted by t",
+                  out[first_late].t, out[first_late - 1].line, out[first_late - 1].t,
+                  counted(late, "scan", "scans").c_str());
     warnings->push_back(sim::Diagnostic{path, out[first_late].line, "t", buf});
   }
   std::stable_sort(out.begin(), out.end(), [](const RawScan& a, const RawScan& b) { return a.t < b.t; });

@@ -1,3 +1,4 @@
+#include <crowdsight/eval/counted.hpp>
 #include <crowdsight/eval/hashing.hpp>
 #include <crowdsight/eval/replay.hpp>
 #include <crowdsight/eval/summary.hpp>
@@ -183,15 +184,15 @@ ReplayReport run_replay(const ReplayOptions& o, std::ostream& log) {
       scored = fmt("%s, incorrect %.1f %%", paper_count_phrase(t, "range").c_str(),
                    t.overall_pct_paper(PredClass::Incorrect).value_or(0.0));
     else if (t.self() > 0)
-      scored = fmt("nothing scored but %" PRId64 " Self prediction%s (on the person who swerved)", t.self(),
-                   t.self() == 1 ? "" : "s");
+      scored = fmt("nothing scored but %s (on the person who swerved)",
+                   counted(t.self(), "Self prediction", "Self predictions").c_str());
     std::string recall = "no hidden entity anyone reacted to (recall not scored)";
     if (rc.eligible > 0)
       recall = fmt("hidden recall %.3f (%" PRId64 "/%" PRId64 ")", rc.recall().value_or(0.0), rc.recalled,
                    rc.eligible);
-    log << fmt("[replay] %zu pose%s, %" PRId64 " frames, %s, %s, %.1f s wall -> %s\n", poses.size(),
-               poses.size() == 1 ? "" : "s", all.frames, scored.c_str(), recall.c_str(), rep.wall_s,
-               dir.string().c_str());
+    log << fmt("[replay] %s, %" PRId64 " frames, %s, %s, %.1f s wall -> %s\n",
+               counted(poses.size(), "pose", "poses").c_str(), all.frames, scored.c_str(), recall.c_str(),
+               rep.wall_s, dir.string().c_str());
   }
   return rep;
 }

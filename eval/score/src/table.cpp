@@ -1,4 +1,5 @@
 #include <crowdsight/eval/baseline.hpp>
+#include <crowdsight/eval/counted.hpp>
 #include <crowdsight/eval/table.hpp>
 
 #include <cmath>
@@ -39,9 +40,8 @@ bool paper_comparable(const RunInfo& info) {
 
 std::string paper_count_phrase(const TableCounts& t, const std::string& within) {
   const std::int64_t n = t.in_range_paper(), self = t.self();
-  return std::to_string(n) + (n == 1 ? " prediction" : " predictions") + " within " + within +
-         " (first confirmation; " + std::to_string(self) + (self == 1 ? " more was" : " more were") +
-         " Self, left out)";
+  return counted(n, "prediction", "predictions") + " within " + within + " (first confirmation; " +
+         counted(self, "more was", "more were") + " Self, left out)";
 }
 
 std::string band_table_markdown(const TableCounts& t, const EvalDef& def) {
@@ -173,7 +173,7 @@ std::string table_markdown(const Aggregate& a, const RunInfo& info) {
   s += "Scenario `" + info.scenario_path + "`" + with_overrides(info) +
        (a.seeds == 1 ? ", seed " + std::to_string(info.first_seed)
                      : ", seeds " + std::to_string(info.first_seed) + "–" + std::to_string(last)) +
-       " (" + std::to_string(a.seeds) + (a.seeds == 1 ? " seed, " : " seeds, ") + std::to_string(a.frames) +
+       " (" + counted(a.seeds, "seed", "seeds") + ", " + std::to_string(a.frames) +
        " frames). Protocol: eval/README.md (sections 3, 10-14). Self (a prediction on the very person whose "
        "swerve produced it) is excluded from the percentages, as the paper counts only cross-agent "
        "predictions; "
