@@ -745,9 +745,21 @@ std::vector<Diagnostic> validate_with_lines(const Scenario& s, const SourceLines
       sink.error(g.line, "obstacles.random.keepout", "keep-out radius is larger than the world");
   // The LiDAR must fire on a physics step.
   const double steps = 1.0 / (s.lidar.rate_hz * s.dt);
-  if (std::fabs(steps - std::round(steps)) > 1e-6 || std::round(steps) < 1)
+  if (std::fabs(steps - std::round(steps)) > 1e-6 || std::round(steps) < 1) {
+    // Name what would fit: the rates of the whole step counts on either side, or the dt a faster LiDAR needs.
+    std::string fix;
+    if (steps < 1.0) {
+      fix = "; at dt " + MapReader::fmt(s.dt) + " s the LiDAR fires at most every step (" +
+            MapReader::fmt(1.0 / s.dt) + " Hz): for " + MapReader::fmt(s.lidar.rate_hz) + " Hz set dt to " +
+            MapReader::fmt(1.0 / s.lidar.rate_hz) + " or a whole fraction of it";
+    } else {
+      const double lo = std::floor(steps), hi = std::ceil(steps);
+      fix = "; at dt " + MapReader::fmt(s.dt) + " s rate_hz " + MapReader::fmt(1.0 / (hi * s.dt)) + " or " +
+            MapReader::fmt(1.0 / (lo * s.dt)) + " fits";
+    }
     sink.error(lines.lidar_rate, "lidar.rate_hz",
-               "1 / (rate_hz * dt) must be a whole number of physics steps, got " + MapReader::fmt(steps));
+               "1 / (rate_hz * dt) must be a whole number of physics steps, got " + MapReader::fmt(steps) + fix);
+  }
   return std::move(sink.diagnostics());
 }
 
