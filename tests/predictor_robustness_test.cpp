@@ -7,8 +7,10 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <set>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 using namespace crowdsight::predictor;
@@ -193,6 +195,32 @@ TEST(PredictorDefCheck, DefaultsAndPaperAreUsableAndBadValuesAreNamed) {
   e.velocity_source = static_cast<VelocitySource>(7);
   ASSERT_EQ(check(e).size(), 1u);
   EXPECT_EQ(check(e)[0].field, "velocity_source");
+}
+
+// Every enum field: each named value passes check(), names and values are distinct, and the value one past
+// the table (a cast from a stale config) is named as the field's problem.
+TEST(PredictorDefCheck, EnumNamesAreTheOneListOfValues) {
+  const auto each = [](auto names, auto PredictorDef::*member, const char* field) {
+    SCOPED_TRACE(field);
+    std::set<std::string> seen_names;
+    std::set<int> seen_values;
+    for (const auto& [name, value] : names) {
+      PredictorDef d;
+      d.*member = value;
+      EXPECT_TRUE(check(d).empty()) << name;
+      EXPECT_TRUE(seen_names.insert(name).second) << name;
+      EXPECT_TRUE(seen_values.insert(static_cast<int>(value)).second) << name;
+    }
+    PredictorDef bad;
+    bad.*member = static_cast<std::remove_reference_t<decltype(bad.*member)>>(static_cast<int>(names.size()));
+    ASSERT_EQ(check(bad).size(), 1u);
+    EXPECT_EQ(check(bad)[0].field, field);
+  };
+  each(velocity_source_names(), &PredictorDef::velocity_source, "velocity_source");
+  each(turn_source_names(), &PredictorDef::front_turn_source, "front_turn_source");
+  each(shape_orientation_names(), &PredictorDef::shape_orientation, "shape_orientation");
+  each(side_estimates_names(), &PredictorDef::side_estimates, "side_estimates");
+  EXPECT_EQ(velocity_source_names().size(), 4u);  // current, previous, window_mean, window_start
 }
 
 // Every numeric field: its default is in range, just outside either end is named, and the ends themselves

@@ -48,6 +48,19 @@ const IntField kInt[] = {
     {"confirm_min_frames", &D::confirm_min_frames, 0, 100000},
 };
 
+using VS = VelocitySource;
+const std::pair<const char*, VS> kVelocitySource[] = {{"current", VS::Current},
+                                                      {"previous", VS::Previous},
+                                                      {"window_mean", VS::WindowMean},
+                                                      {"window_start", VS::WindowStart}};
+const std::pair<const char*, TurnSource> kTurnSource[] = {{"step", TurnSource::Step},
+                                                          {"window", TurnSource::Window}};
+const std::pair<const char*, ShapeOrientation> kShapeOrientation[] = {{"paper", ShapeOrientation::Paper},
+                                                                      {"motion", ShapeOrientation::Motion}};
+const std::pair<const char*, SideEstimates> kSideEstimates[] = {{"both", SideEstimates::Both},
+                                                                {"turned_away", SideEstimates::TurnedAway},
+                                                                {"turn_centre", SideEstimates::TurnCentre}};
+
 std::string g(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%g", v);
@@ -61,6 +74,18 @@ std::span<const RealField> real_fields() {
 }
 std::span<const IntField> int_fields() {
   return kInt;
+}
+EnumNames<VelocitySource> velocity_source_names() {
+  return kVelocitySource;
+}
+EnumNames<TurnSource> turn_source_names() {
+  return kTurnSource;
+}
+EnumNames<ShapeOrientation> shape_orientation_names() {
+  return kShapeOrientation;
+}
+EnumNames<SideEstimates> side_estimates_names() {
+  return kSideEstimates;
 }
 
 std::vector<DefProblem> check(const PredictorDef& d) {
@@ -77,13 +102,15 @@ std::vector<DefProblem> check(const PredictorDef& d) {
       out.push_back({f.key, "value " + std::to_string(v) + " is out of range [" + std::to_string(f.lo) +
                                 ", " + std::to_string(f.hi) + "]"});
   }
-  const auto enum_in = [&out](const char* key, int v, int count) {
-    if (v < 0 || v >= count) out.push_back({key, "value " + std::to_string(v) + " is not one of its names"});
+  const auto enum_in = [&out]<class E>(const char* key, E v, EnumNames<E> names) {
+    for (const auto& n : names)
+      if (n.second == v) return;
+    out.push_back({key, "value " + std::to_string(static_cast<int>(v)) + " is not one of its names"});
   };
-  enum_in("velocity_source", static_cast<int>(d.velocity_source), 4);
-  enum_in("front_turn_source", static_cast<int>(d.front_turn_source), 2);
-  enum_in("shape_orientation", static_cast<int>(d.shape_orientation), 2);
-  enum_in("side_estimates", static_cast<int>(d.side_estimates), 3);
+  enum_in("velocity_source", d.velocity_source, velocity_source_names());
+  enum_in("front_turn_source", d.front_turn_source, turn_source_names());
+  enum_in("shape_orientation", d.shape_orientation, shape_orientation_names());
+  enum_in("side_estimates", d.side_estimates, side_estimates_names());
   if (d.trigger_max_turn_rad < d.trigger_mean_turn_rad)
     out.push_back(
         {"trigger_max_turn_rad", "must be >= trigger_mean_turn_rad (" + g(d.trigger_mean_turn_rad) + ")"});

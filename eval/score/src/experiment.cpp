@@ -26,25 +26,15 @@ void read_predictor(sim::SectionReader& m, predictor::PredictorDef& d) {
   m.get("fresh_occupancy_time", d.fresh_occupancy_time);
   m.get("ignore_recovery", d.ignore_recovery);
   m.get("persistent_clearing", d.persistent_clearing);
-  m.get_choice("side_estimates", d.side_estimates,
-               {{"both", predictor::SideEstimates::Both},
-                {"turned_away", predictor::SideEstimates::TurnedAway},
-                {"turn_centre", predictor::SideEstimates::TurnCentre}});
-  m.get_choice(
-      "shape_orientation", d.shape_orientation,
-      {{"paper", predictor::ShapeOrientation::Paper}, {"motion", predictor::ShapeOrientation::Motion}});
+  m.get_choice("side_estimates", d.side_estimates, predictor::side_estimates_names());
+  m.get_choice("shape_orientation", d.shape_orientation, predictor::shape_orientation_names());
   m.get("enable_front", d.enable_front);
   m.get("enable_side", d.enable_side);
   m.get("enable_clearing", d.enable_clearing);
   m.get("enable_fusion", d.enable_fusion);
   m.get("enable_decay", d.enable_decay);
-  m.get_choice("velocity_source", d.velocity_source,
-               {{"current", predictor::VelocitySource::Current},
-                {"previous", predictor::VelocitySource::Previous},
-                {"window_mean", predictor::VelocitySource::WindowMean},
-                {"window_start", predictor::VelocitySource::WindowStart}});
-  m.get_choice("front_turn_source", d.front_turn_source,
-               {{"step", predictor::TurnSource::Step}, {"window", predictor::TurnSource::Window}});
+  m.get_choice("velocity_source", d.velocity_source, predictor::velocity_source_names());
+  m.get_choice("front_turn_source", d.front_turn_source, predictor::turn_source_names());
   // The numeric fields with their ranges, and the cross-field rules, from the predictor's own list
   // (predictor_def.hpp): one place says what a PredictorDef may hold.
   for (const auto& f : predictor::real_fields()) m.get_in(f.key, d.*f.member, f.lo, f.hi, f.strict_lo);

@@ -4,6 +4,7 @@
 
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace crowdsight::predictor {
@@ -218,6 +219,15 @@ struct IntField {
 /// Every numeric field with its range: the one list that check() and the scenario loader use.
 std::span<const RealField> real_fields();
 std::span<const IntField> int_fields();
+
+/// The names of an enum field's values, as in YAML (`velocity_source: window_start`): the one list that
+/// check() and the scenario loader use, so a new value is added in one place.
+template <class E>
+using EnumNames = std::span<const std::pair<const char*, E>>;
+EnumNames<VelocitySource> velocity_source_names();
+EnumNames<TurnSource> turn_source_names();
+EnumNames<ShapeOrientation> shape_orientation_names();
+EnumNames<SideEstimates> side_estimates_names();
 
 /// One thing wrong with a PredictorDef.
 struct DefProblem {

@@ -7,6 +7,7 @@
 
 #include <functional>
 #include <initializer_list>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
@@ -20,7 +21,8 @@ using Choices = std::initializer_list<std::pair<const char*, E>>;
 /// `name` looked up in `choices`: true with `out` set, or false with `message` = "expected a, b or c, got
 /// 'name'" (`out` unchanged). The one rule for every enum key of a scenario file.
 template <class E>
-bool pick_choice(const std::string& name, Choices<E> choices, E& out, std::string& message) {
+bool pick_choice(const std::string& name, std::span<const std::pair<const char*, E>> choices, E& out,
+                 std::string& message) {
   std::string names;
   std::size_t k = 0;
   for (const auto& [n, value] : choices) {
@@ -33,6 +35,11 @@ bool pick_choice(const std::string& name, Choices<E> choices, E& out, std::strin
   }
   message = "expected " + names + ", got '" + name + "'";
   return false;
+}
+template <class E>
+bool pick_choice(const std::string& name, Choices<E> choices, E& out, std::string& message) {
+  return pick_choice(name, std::span<const std::pair<const char*, E>>(choices.begin(), choices.size()), out,
+                     message);
 }
 
 /// Read access to one extra top-level section of a scenario file (`predictor:`, `eval:`), for the
@@ -58,6 +65,11 @@ class SectionReader {
   /// reported (pick_choice's message) and leaves `out` unchanged.
   template <class E>
   bool get_choice(const std::string& key, E& out, Choices<E> choices) {
+    return get_choice(key, out, std::span<const std::pair<const char*, E>>(choices.begin(), choices.size()));
+  }
+  /// The same with a table of names (e.g. predictor::velocity_source_names()).
+  template <class E>
+  bool get_choice(const std::string& key, E& out, std::span<const std::pair<const char*, E>> choices) {
     std::string name, message;
     if (!get(key, name)) return false;
     if (pick_choice(name, choices, out, message)) return true;
