@@ -41,9 +41,8 @@ struct PredictorDef {
   double window_s = 1.0;                ///< s, length of the per-track trajectory window (paper: 1 s)
   double trigger_mean_turn_rad = 0.05;  ///< rad/step, mean |turning angle| over the window to fire
   double trigger_max_turn_rad = 0.15;   ///< rad/step, max |turning angle| over the window to fire
-  double reference_step_s =
-      0.1;  ///< s, the step of the turning angles and of confirm_min_frames (0 = per report)
-  double min_speed_mps = 0.15;    ///< m/s, tracks slower than this never fire
+  double reference_step_s = 0.1;        ///< s, step of the turn angles and frame counts (0 = per report)
+  double min_speed_mps = 0.15;          ///< m/s, tracks slower than this never fire
   double max_sample_gap_s = 0.5;  ///< s, a longer gap between two samples of a track restarts its window
   // --- 2. noisy estimates ---------------------------------------------------------------------
   double obstacle_clearance_m = 0.4;  ///< m, social distance kept from the front obstacle (tuned)
@@ -115,8 +114,7 @@ struct PredictorDef {
   /// condition; both 0 = every obstacle is output at birth (the paper). Unconfirmed obstacles are fused,
   /// gated, decayed and cleared like the others; they are only not output.
   int confirm_min_people = 2;  ///< distinct supporting people (0 = condition off; tuned, README)
-  int confirm_min_frames =
-      2;  ///< frames with support, counted reference_step_s apart (0 = condition off; tuned, README)
+  int confirm_min_frames = 2;  ///< frames with support, reference_step_s apart (0 = off; tuned, README)
   /// Side estimates (with side_over_window): the paper makes the turn's centre of curvature and its mirror.
   /// The centre lies on the side the person turns toward — the person's own path curves round it, so on a
   /// steady turn it stays put frame after frame and corroborates itself; an avoider turns *away* from what

@@ -56,7 +56,8 @@ class TrackWindow {
   void prune(double now, double window_s);
   std::span<const TrackSample> samples() const { return samples_; }
   /// Indices into samples() of the samples read at the reference step, oldest first (every index when the
-  /// step is 0). Valid until the next push / prune / read_indices call.
+  /// step is 0). Valid until the next push / prune / read_indices call. It fills a scratch buffer, so
+  /// stats(), is_recovery() and this must not run concurrently on one window (one Predictor per thread).
   std::span<const std::size_t> read_indices() const;
   /// True when every sample is read (step 0, or no two consecutive samples closer than a step).
   bool reads_every_sample() const;

@@ -43,8 +43,7 @@ struct Prediction {
   int fused_count = 1;                 ///< number of estimates fused into it
   double first_seen = 0.0;             ///< s, time the obstacle was created
   double last_support = 0.0;           ///< s, time of the last fused estimate
-  int support_frames =
-      1;  ///< frames that contributed an estimate, counted PredictorDef::reference_step_s apart
+  int support_frames = 1;              ///< frames with an estimate, counted reference_step_s apart
   bool confirmed = true;  ///< corroborated (PredictorDef::confirm_min_*); only confirmed ones are output
   /// m^2, where its witnesses put it: the mean outer product (1/n) sum_k (z_k - mean)(z_k - mean)^T of the
   /// positions z_k of the n estimates fused into it, about the current mean (0 for one estimate). Unlike
