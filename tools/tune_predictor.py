@@ -13,7 +13,9 @@ are kept for checking.
       --sweep trigger_max_turn_rad=0.15,0.2,0.25 --sweep obstacle_clearance_m=0.3,0.4,0.5 \
       [--base min_speed_mps=0.3] [--grid] [--seeds 80] [--out /tmp/tune]
 
-Keys are `predictor:` keys, with or without the `predictor.` prefix. Without --grid every --sweep is varied one
+Keys are `predictor:` keys, with or without the `predictor.` prefix; a key of another section is written with
+its section (`--sweep lidar.rate_hz=10,20 --sweep reference_step_s=0,0.1 --grid` reruns the tracker-rate
+study of predictor/README.md). Without --grid every --sweep is varied one
 at a time around --base; with --grid all combinations run. Bad arguments exit 2. A validate or batch the CLI
 refuses prints the CLI's message, then the failing command and its exit status, and exits with that status
 (2 for a bad key or value).
@@ -66,7 +68,10 @@ def resolve_cli(ap, cli):
 
 
 def sets(overrides):
-    return [arg for k, v in overrides.items() for arg in ("--set", "predictor.%s=%s" % (k, v))]
+    """`--set` arguments: a dotted key (`lidar.rate_hz`, `costmap.error_sigma_m`) is another section's and is
+    passed as written; a plain key is a `predictor:` key (predictor keys have no dots)."""
+    return [arg for k, v in overrides.items()
+            for arg in ("--set", ("%s=%s" if "." in k else "predictor.%s=%s") % (k, v))]
 
 
 def check(cmd):
