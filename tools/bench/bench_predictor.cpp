@@ -2,6 +2,10 @@
 // circling tightly so their trigger keeps firing, the rest walking straight), a 360-ray scan with a few
 // occluders, in steady state (fused obstacles present). Targets (issue 7): <= 50 us at P = 20, <= 1 ms at
 // P = 500, linear in P. Track generation is inside the timed loop (2 trig calls per circling person).
+// BM_Rasterize/<N>: rasterize_into of N fused obstacles (v2 CostmapDef: 0.2 m footprint, 0.1 m error sigma,
+// the witness spread drawn) into a 12 x 12 m window at 5 cm, a robot node's rolling costmap (the library
+// walkthrough measured 181 us for a large spread); each obstacle's drawn box grows with its spread.
+#include <crowdsight/predictor/costmap.hpp>
 #include <crowdsight/predictor/predictor.hpp>
 
 #include <benchmark/benchmark.h>
@@ -85,7 +89,36 @@ void BM_PredictorFrame(benchmark::State& state) {
   state.SetComplexityN(people);
 }
 
+// N obstacles inside the window, cov 4 cm (fused), witness spread sigma 0.15 / 0.3 / 0.5 m in turn.
+void BM_Rasterize(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  std::vector<cp::Prediction> preds(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    cp::Prediction& p = preds[static_cast<std::size_t>(i)];
+    const double a = 2.399963 * i, r = 0.5 + 5.0 * std::fmod(0.618034 * i, 1.0);
+    p.mean = {r * std::cos(a), r * std::sin(a)};
+    p.cov = 0.04 * 0.04 * Eigen::Matrix2d::Identity();
+    const double s = (i % 3 == 0 ? 0.15 : i % 3 == 1 ? 0.3 : 0.5);
+    p.spread = s * s * Eigen::Matrix2d::Identity();
+    p.cost = 0.5 + 0.5 * std::fmod(0.37 * i, 1.0);
+    p.support_frames = 1 + i % 5;
+    p.supporting_tracks = {i};
+  }
+  cp::CostmapDef def;
+  def.resolution = 0.05;
+  def.width = def.height = 240;
+  def.centre_on(0.0, 0.0);
+  cp::Costmap map;
+  for (auto _ : state) {
+    cp::rasterize_into(preds, def, map);
+    benchmark::DoNotOptimize(map.cells.data());
+  }
+  state.SetComplexityN(n);
+}
+
 }  // namespace
+
+BENCHMARK(BM_Rasterize)->Arg(5)->Arg(20)->Arg(100)->Unit(benchmark::kMicrosecond)->Complexity(benchmark::oN);
 
 BENCHMARK(BM_PredictorFrame)
     ->Arg(5)
