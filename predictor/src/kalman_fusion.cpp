@@ -184,7 +184,7 @@ void Fusion::fuse_into(std::size_t i, const Estimate& e, double now, const Predi
   fresh_[i] = now != p.last_support ? e.timestamp : std::min(fresh_[i], e.timestamp);
   // Support frames are counted one reference step apart, so "two frames" means the same span of a reaction
   // (0.1 s by default) from a 10 or a 20 Hz tracker.
-  if (now != p.last_support && now - counted_[i] >= def.reference_step_s * (1.0 - 1e-6)) {
+  if (now != p.last_support && at_least_one_step(now - counted_[i], def.reference_step_s)) {
     ++p.support_frames;
     counted_[i] = now;
   }

@@ -33,9 +33,8 @@ void TrackWindow::prune(double now, double window_s) {
 
 bool TrackWindow::reads_every_sample() const {
   if (step_ <= 0.0) return true;
-  const double step = step_ * (1.0 - 1e-6);
   for (std::size_t i = 1; i < samples_.size(); ++i)
-    if (samples_[i].time - samples_[i - 1].time < step) return false;
+    if (!at_least_one_step(samples_[i].time - samples_[i - 1].time, step_)) return false;
   return true;
 }
 
@@ -46,15 +45,16 @@ std::span<const std::size_t> TrackWindow::read_indices() const {
     for (std::size_t i = 0; i < samples_.size(); ++i) read_.push_back(i);
     return read_;
   }
-  // Walking back from the newest: the latest sample at least one step older than the last one read (a
-  // relative 1e-6 absorbs the rounding of report times, so reports one step apart are all read).
-  const double step = step_ * (1.0 - 1e-6);
+  // Walking back from the newest: the latest sample at least one step older than the last one read.
+  const auto older = [&](std::size_t j, std::size_t i) {
+    return at_least_one_step(samples_[i].time - samples_[j].time, step_);
+  };
   std::size_t i = samples_.size() - 1;
   read_.push_back(i);
   while (i > 0) {
     std::size_t j = i - 1;
-    while (j > 0 && samples_[i].time - samples_[j].time < step) --j;
-    if (samples_[i].time - samples_[j].time < step) break;  // nothing a step older left
+    while (j > 0 && !older(j, i)) --j;
+    if (!older(j, i)) break;  // nothing a step older left
     read_.push_back(j);
     i = j;
   }

@@ -218,6 +218,13 @@ struct IntField {
 std::span<const RealField> real_fields();
 std::span<const IntField> int_fields();
 
+/// True if `dt` seconds are at least one reference step (PredictorDef::reference_step_s): the one rule of
+/// the window's reading and of support-frame counting. A relative 1e-6 absorbs the rounding of report times,
+/// so reports exactly one step apart qualify. Always true for step <= 0 (per report).
+inline bool at_least_one_step(double dt, double step) {
+  return dt >= step * (1.0 - 1e-6);
+}
+
 /// The names of an enum field's values, as in YAML (`velocity_source: window_start`): the one list that
 /// check() and the scenario loader use, so a new value is added in one place.
 template <class E>
