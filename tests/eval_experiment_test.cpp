@@ -171,20 +171,23 @@ TEST(Experiment, PredictorMeanRayClearingSwitch) {
 }
 
 TEST(Experiment, PredictorIssue11MeasuredSwitches) {
-  // The switches measured in predictor/README.md load from YAML (v2 turns the first two on); a bad choice
-  // names its key.
+  // The switches measured in predictor/README.md load from YAML (v2 turns the first two and the last on); a
+  // bad choice names its key.
   const auto s =
       eval::parse_experiment(std::string(kMinimal) +
                                  "predictor: {explain_own_shadow: false, single_support_window_retention: "
-                                 "false, side_estimates: turned_away, fresh_occupancy_time: true}\n",
+                                 "false, side_estimates: turned_away, fresh_occupancy_time: true, "
+                                 "output_recent_support: false}\n",
                              "t.yaml");
   EXPECT_FALSE(s.predictor.explain_own_shadow);
   EXPECT_FALSE(s.predictor.single_support_window_retention);
+  EXPECT_FALSE(s.predictor.output_recent_support);
   EXPECT_EQ(s.predictor.side_estimates, crowdsight::predictor::SideEstimates::TurnedAway);
   EXPECT_TRUE(s.predictor.fresh_occupancy_time);
   const auto d = eval::parse_experiment(std::string(kMinimal) + "predictor: {preset: v2}\n", "t.yaml");
   EXPECT_TRUE(d.predictor.explain_own_shadow);  // v2 defaults
   EXPECT_TRUE(d.predictor.single_support_window_retention);
+  EXPECT_TRUE(d.predictor.output_recent_support);
   EXPECT_EQ(d.predictor.side_estimates, crowdsight::predictor::SideEstimates::Both);
   EXPECT_FALSE(d.predictor.fresh_occupancy_time);  // measured, off (predictor/README.md)
   const auto ds = problems(std::string(kMinimal) + "predictor: {side_estimates: left}\n");

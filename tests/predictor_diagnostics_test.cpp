@@ -61,12 +61,14 @@ Totals walk(const cp::PredictorDef& def, bool back = false, std::vector<cp::Trac
     const auto& out = predictor.update(0.1 * frame, cp::Pose2{0.0, 0.0, 0.0}, tracks, scan);
     const cp::FrameDiagnostics& d = predictor.diagnostics();
     // Every frame: what reaches fusion is what was made minus what the three estimate stages removed,
-    // and what is held but not output is the unconfirmed.
+    // and what is held but not output is the unconfirmed and the stale (confirmed, no recent support).
     EXPECT_EQ(static_cast<int>(d.raw.size()) - d.stages.sector_cleared - d.stages.explained_visible -
                   d.stages.own_shadow,
               static_cast<int>(d.kept.size()))
         << frame;
-    EXPECT_EQ(d.stages.unconfirmed, static_cast<int>(predictor.candidates().size() - out.size())) << frame;
+    EXPECT_EQ(d.stages.unconfirmed + d.stages.stale,
+              static_cast<int>(predictor.candidates().size() - out.size()))
+        << frame;
     EXPECT_LE(d.stages.recovery_turns + d.stages.visible_causes, d.triggered_tracks) << frame;
     t.triggered += d.triggered_tracks;
     t.recovery += d.stages.recovery_turns;

@@ -60,13 +60,23 @@ struct Predictor::Impl {
   }
 
   bool corroborating() const { return def.confirm_min_people > 0 || def.confirm_min_frames > 0; }
-  /// What the predictor outputs: every fused obstacle, or only the confirmed ones (corroboration).
-  const std::vector<Prediction>& out() const { return corroborating() ? output : fusion.predictions(); }
-  void refresh_output() {
-    if (!corroborating()) return;
+  bool filtering() const { return corroborating() || def.output_recent_support; }
+  /// What the predictor outputs: every fused obstacle, or only the confirmed ones (corroboration) supported
+  /// within the last window (output_recent_support).
+  const std::vector<Prediction>& out() const { return filtering() ? output : fusion.predictions(); }
+  /// Rebuilds `output` from the fused obstacles; counts what is held back into `stages`.
+  void refresh_output(double now, StageCounts& stages) {
+    if (!filtering()) return;
     std::size_t n = 0;
     for (const Prediction& p : fusion.predictions()) {
-      if (!p.confirmed) continue;
+      if (corroborating() && !p.confirmed) {
+        ++stages.unconfirmed;
+        continue;
+      }
+      if (def.output_recent_support && now - p.last_support > def.window_s) {
+        ++stages.stale;
+        continue;
+      }
       if (n < output.size())
         output[n] = p;  // reuses the supporting_tracks storage
       else
@@ -268,9 +278,8 @@ const std::vector<Prediction>& Predictor::update(double time, const Pose2& robot
       }
     if (any) s.fusion.drop(s.drop);
   }
-  // v2: only corroborated obstacles are output.
-  s.refresh_output();
-  diag.stages.unconfirmed = static_cast<std::int64_t>(s.fusion.predictions().size() - s.out().size());
+  // v2: only corroborated obstacles with recent support are output.
+  s.refresh_output(time, diag.stages);
   return s.out();
 }
 

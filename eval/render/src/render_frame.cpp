@@ -466,10 +466,13 @@ void FrameRenderer::Impl::draw_panel(cv::Mat& canvas, int x0, const sim::Frame& 
   }
   int front = 0;
   for (const auto& p : preds) front += p.kind == predictor::EstimateKind::Front ? 1 : 0;
-  // Not yet corroborated obstacles are not predictions, but a costmap (the planner's layer) may draw them.
-  const std::string unconfirmed = diag && diag->stages.unconfirmed > 0
-                                      ? ";  " + std::to_string(diag->stages.unconfirmed) + " unconfirmed"
-                                      : std::string();
+  // Not yet corroborated (or no longer supported) obstacles are not predictions, but the costmap (the
+  // planner's layer) may draw them.
+  std::string unconfirmed;
+  if (diag && diag->stages.unconfirmed > 0)
+    unconfirmed += ";  " + std::to_string(diag->stages.unconfirmed) + " unconfirmed";
+  if (diag && diag->stages.stale > 0)  // held for the costmap, support older than window_s
+    unconfirmed += ";  " + std::to_string(diag->stages.stale) + " without recent support";
   const std::vector<std::pair<std::string, std::string>> rows = {
       {"people", std::to_string(tracked) + " tracked, " + std::to_string(hidden) + " hidden  (" +
                      std::to_string(standing) + " standing, " + std::to_string(swerving) + " swerving)"},

@@ -24,6 +24,7 @@ void read_predictor(sim::SectionReader& m, predictor::PredictorDef& d) {
   m.get("single_support_window_retention", d.single_support_window_retention);
   m.get("persistent_clearing_mean_ray", d.persistent_clearing_mean_ray);
   m.get("fresh_occupancy_time", d.fresh_occupancy_time);
+  m.get("output_recent_support", d.output_recent_support);
   m.get("ignore_recovery", d.ignore_recovery);
   m.get("persistent_clearing", d.persistent_clearing);
   m.get_choice("side_estimates", d.side_estimates, predictor::side_estimates_names());

@@ -30,6 +30,9 @@ struct StageCounts {
   std::int64_t persistent_cleared = 0;  ///< dropped because the current scan sees them (persistent_clearing)
   std::int64_t unconfirmed =
       0;  ///< held after the frame but not output, not yet corroborated (confirm_min_*)
+  /// held and confirmed but not output: last support > window_s ago (output_recent_support); still in
+  /// candidates(), which the costmap draws
+  std::int64_t stale = 0;
 
   StageCounts& operator+=(const StageCounts& o) {
     recovery_turns += o.recovery_turns;
@@ -40,6 +43,7 @@ struct StageCounts {
     expired += o.expired;
     persistent_cleared += o.persistent_cleared;
     unconfirmed += o.unconfirmed;
+    stale += o.stale;
     return *this;
   }
 };
@@ -85,8 +89,9 @@ class Predictor {
                                         const Scan& scan);
 
   const std::vector<Prediction>& predictions() const;
-  /// Every fused obstacle held, confirmed or not (Prediction::confirmed): what the costmap may draw at low
-  /// confidence (CostmapDef::include_unconfirmed). Equal to predictions() without corroboration.
+  /// Every fused obstacle held, confirmed or not (Prediction::confirmed), supported recently or not: what the
+  /// costmap draws (unconfirmed ones at low confidence, CostmapDef::include_unconfirmed). Equal to
+  /// predictions() without corroboration and output_recent_support.
   const std::vector<Prediction>& candidates() const;
   const FrameDiagnostics& diagnostics() const;
   const PredictorDef& def() const;

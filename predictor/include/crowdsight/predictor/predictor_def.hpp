@@ -152,6 +152,14 @@ struct PredictorDef {
   /// covariance, gating, corroboration and retention are unchanged: only Prediction::timestamp and ::cost
   /// move. No constant. Off by default: measured, hidden-space AP does not improve (README).
   bool fresh_occupancy_time = false;
+  /// Output by recent support (issue 11, "persistence"): a fused obstacle is *output* (Predictor::
+  /// predictions(), what a planner reads as "something is there") only while its last support is at most
+  /// `window_s` old — while the reaction that supports it is still inside its person's dynamic window. It
+  /// stays fused (gated, corroborated, cleared, decayed) and in Predictor::candidates(), which the costmap
+  /// draws at its time-decayed cost, until `retention_s` after that support. So the list claims what current
+  /// evidence supports and the costmap remembers. Changes only what is output and when, not what is fused
+  /// or drawn. Uses window_s, no new constant. Measured in predictor/README.md's choices table.
+  bool output_recent_support = true;
 
   /// Today's reproduction of the paper's pipeline (every v2 rule off, the pre-v2 defaults). Pinned by
   /// tests/predictor_paper_preset_test.cpp. Unlike the defaults (v2), it has no corroboration and no
@@ -197,6 +205,7 @@ struct PredictorDef {
     d.single_support_window_retention = false;
     d.persistent_clearing_mean_ray = false;
     d.fresh_occupancy_time = false;
+    d.output_recent_support = false;
     return d;
   }
 };
