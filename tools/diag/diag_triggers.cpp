@@ -57,7 +57,8 @@ struct Funnel {
   long range_dropped = 0, triggers_all_range_dropped = 0;
   long raw = 0, clearing_dropped = 0, explain_visible_dropped = 0, own_shadow_dropped = 0, kept = 0;
   long born = 0, born_front = 0, born_side = 0, confirmed = 0, persistent_dropped = 0,
-       persistent_dropped_unconfirmed = 0, expired_unconfirmed = 0;
+       persistent_dropped_unconfirmed = 0, expired_unconfirmed = 0,
+       stale = 0;  // confirmed obstacle-frames not output (output_recent_support)
   long mismatch_frames = 0, stage_mismatch_frames = 0, frames = 0;
   // Estimates within correct_radius of a hidden (present, untracked) person's surface, per stage.
   long good_unlimited = 0, good_ranged = 0, good_cleared = 0, good_kept = 0;
@@ -425,8 +426,14 @@ int main(int argc, char** argv) {
       std::vector<std::uint64_t> a, b;
       for (const auto& p : out) a.push_back(p.id);
       const bool corroborating = def.confirm_min_people > 0 || def.confirm_min_frames > 0;
-      for (const auto& p : fusion.predictions())
-        if (!corroborating || p.confirmed) b.push_back(p.id);
+      for (const auto& p : fusion.predictions()) {
+        if (corroborating && !p.confirmed) continue;
+        if (def.output_recent_support && time - p.last_support > def.window_s) {
+          ++F.stale;
+          continue;
+        }
+        b.push_back(p.id);
+      }
       if (a != b) ++F.mismatch_frames;
       // ... and its stage counts against the real predictor's (FrameDiagnostics).
       const cp::FrameDiagnostics& dg = real.diagnostics();
@@ -436,7 +443,8 @@ int main(int argc, char** argv) {
           F.clearing_dropped - before.clearing_dropped != dg.stages.sector_cleared ||
           F.explain_visible_dropped - before.explain_visible_dropped != dg.stages.explained_visible ||
           F.own_shadow_dropped - before.own_shadow_dropped != dg.stages.own_shadow ||
-          F.persistent_dropped - before.persistent_dropped != dg.stages.persistent_cleared)
+          F.persistent_dropped - before.persistent_dropped != dg.stages.persistent_cleared ||
+          F.stale - before.stale != dg.stages.stale)
         ++F.stage_mismatch_frames;
     }
   }
@@ -476,8 +484,12 @@ int main(int argc, char** argv) {
       "correct_radius of a hidden person | | %ld / %ld |\n",
       F.persistent_centre_hidden, F.persistent_good);
   std::printf("| expired before confirmation | | %ld |\n", F.expired_unconfirmed);
-  std::printf("| confirmed (output; corroboration %d people / %d frames) | %ld | |\n\n",
-              def.confirm_min_people, def.confirm_min_frames, F.confirmed);
+  std::printf("| confirmed (output; corroboration %d people / %d frames) | %ld | |\n", def.confirm_min_people,
+              def.confirm_min_frames, F.confirmed);
+  std::printf(
+      "| listed only while supported within window_s (output_recent_support, %s): obstacle-frames held "
+      "back | | %ld |\n\n",
+      def.output_recent_support ? "on" : "off", F.stale);
   std::printf(
       "estimates within correct_radius of a hidden person (hidden person-frames within range: %ld): no range "
       "cap %ld, after the range cap %ld, after sector clearing %ld, into fusion %ld\n\n",
