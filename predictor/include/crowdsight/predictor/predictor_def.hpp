@@ -152,13 +152,14 @@ struct PredictorDef {
   /// covariance, gating, corroboration and retention are unchanged: only Prediction::timestamp and ::cost
   /// move. No constant. Off by default: measured, hidden-space AP does not improve (README).
   bool fresh_occupancy_time = false;
-  /// Output by recent support (issue 11, "persistence"): a fused obstacle is *output* (Predictor::
-  /// predictions(), what a planner reads as "something is there") only while its last support is at most
-  /// `window_s` old — while the reaction that supports it is still inside its person's dynamic window. It
-  /// stays fused (gated, corroborated, cleared, decayed) and in Predictor::candidates(), which the costmap
-  /// draws at its time-decayed cost, until `retention_s` after that support. So the list claims what current
-  /// evidence supports and the costmap remembers. Changes only what is output and when, not what is fused
-  /// or drawn. Uses window_s, no new constant. Measured in predictor/README.md's choices table.
+  /// Output by recent support (issue 11, "persistence"): a fused obstacle is *output*
+  /// (Predictor::predictions(), what a planner reads as "something is there") only while its last support
+  /// is at most `window_s` old — while the reaction that supports it is still inside its person's dynamic
+  /// window. It stays fused (gated, corroborated, cleared, decayed) and in Predictor::candidates(), which
+  /// the costmap draws at its time-decayed cost, until `retention_s` after that support. So the list claims
+  /// what current evidence supports and the costmap remembers. Changes only what is output and when, not
+  /// what is fused or drawn. Uses window_s, no new constant. On: per-frame incorrect <= 15 % in every
+  /// shipped scenario on seeds 0-79 and 80-159 (predictor/README.md's choices table).
   bool output_recent_support = true;
 
   /// Today's reproduction of the paper's pipeline (every v2 rule off, the pre-v2 defaults). Pinned by
