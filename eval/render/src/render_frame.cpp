@@ -468,18 +468,17 @@ void FrameRenderer::Impl::draw_panel(cv::Mat& canvas, int x0, const sim::Frame& 
   for (const auto& p : preds) front += p.kind == predictor::EstimateKind::Front ? 1 : 0;
   // Not yet corroborated (or no longer supported) obstacles are not predictions, but the costmap (the
   // planner's layer) may draw them.
-  std::string unconfirmed;
+  std::string held;  // held but not listed
   if (diag && diag->stages.unconfirmed > 0)
-    unconfirmed += ";  " + std::to_string(diag->stages.unconfirmed) + " unconfirmed";
+    held += ";  " + std::to_string(diag->stages.unconfirmed) + " unconfirmed";
   if (diag && diag->stages.stale > 0)  // held for the costmap, support older than window_s
-    unconfirmed += ";  " + std::to_string(diag->stages.stale) + " without recent support";
+    held += ";  " + std::to_string(diag->stages.stale) + " without recent support";
   const std::vector<std::pair<std::string, std::string>> rows = {
       {"people", std::to_string(tracked) + " tracked, " + std::to_string(hidden) + " hidden  (" +
                      std::to_string(standing) + " standing, " + std::to_string(swerving) + " swerving)"},
       {"obstacles", std::to_string(seen) + " seen, " + std::to_string(unseen) + " hidden from the LiDAR"},
       {"predictions", std::to_string(preds.size()) + "  (" + std::to_string(front) + " front, " +
-                          std::to_string(preds.size() - static_cast<std::size_t>(front)) + " side)" +
-                          unconfirmed},
+                          std::to_string(preds.size() - static_cast<std::size_t>(front)) + " side)" + held},
       {"estimates", diag ? std::to_string(diag->raw.size()) + " this frame, " +
                                std::to_string(diag->kept.size()) + " kept after clearing"
                          : std::string("-")},
