@@ -69,14 +69,10 @@ struct Predictor::Impl {
     if (!filtering()) return;
     std::size_t n = 0;
     for (const Prediction& p : fusion.predictions()) {
-      if (corroborating() && !p.confirmed) {
-        ++stages.unconfirmed;
-        continue;
-      }
-      if (def.output_recent_support && now - p.last_support > def.window_s) {
-        ++stages.stale;
-        continue;
-      }
+      const ListStatus st = list_status(p, now, def);
+      stages.unconfirmed += st == ListStatus::Unconfirmed;
+      stages.stale += st == ListStatus::Stale;
+      if (st != ListStatus::Listed) continue;
       if (n < output.size())
         output[n] = p;  // reuses the supporting_tracks storage
       else

@@ -425,14 +425,10 @@ int main(int argc, char** argv) {
       const auto& out = real.update(time, robot, f.tracks, scan);
       std::vector<std::uint64_t> a, b;
       for (const auto& p : out) a.push_back(p.id);
-      const bool corroborating = def.confirm_min_people > 0 || def.confirm_min_frames > 0;
       for (const auto& p : fusion.predictions()) {
-        if (corroborating && !p.confirmed) continue;
-        if (def.output_recent_support && time - p.last_support > def.window_s) {
-          ++F.stale;
-          continue;
-        }
-        b.push_back(p.id);
+        const cp::ListStatus st = cp::list_status(p, time, def);
+        F.stale += st == cp::ListStatus::Stale;
+        if (st == cp::ListStatus::Listed) b.push_back(p.id);
       }
       if (a != b) ++F.mismatch_frames;
       // ... and its stage counts against the real predictor's (FrameDiagnostics).

@@ -48,6 +48,18 @@ struct StageCounts {
   }
 };
 
+/// Whether a fused obstacle is output at time `now` (s), and if not why: the one rule of
+/// Predictor::predictions() (and of any replica of it). Unconfirmed: corroboration (confirm_min_*) is on and
+/// it is not yet corroborated; Stale: output_recent_support is on and its last support is more than window_s
+/// old. Both stay in Predictor::candidates().
+enum class ListStatus { Listed, Unconfirmed, Stale };
+inline ListStatus list_status(const Prediction& p, double now, const PredictorDef& def) {
+  if ((def.confirm_min_people > 0 || def.confirm_min_frames > 0) && !p.confirmed)
+    return ListStatus::Unconfirmed;
+  if (def.output_recent_support && now - p.last_support > def.window_s) return ListStatus::Stale;
+  return ListStatus::Listed;
+}
+
 /// Why update() ignored a whole frame (FrameDiagnostics::frame_status).
 enum class FrameStatus {
   Ok,
