@@ -2,6 +2,7 @@
 // capturing both streams, reading a file back, and a fresh per-process temporary directory.
 #pragma once
 
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -9,8 +10,10 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <mutex>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace crowdsight::test {
 
@@ -45,12 +48,36 @@ inline std::string read(const std::filesystem::path& p) {
   return ss.str();
 }
 
-/// An empty directory crowdsight_STEM_PID under the temporary directory (removed first if it exists).
+/// Remove `dir` when the test program exits, unless a test failed: then it is kept for a look, and its
+/// path printed. Per-process names (…_PID) would otherwise pile up under /tmp, one set per run.
+inline void remove_at_exit(const std::filesystem::path& dir) {
+  struct Registry {
+    std::mutex mutex;
+    std::vector<std::filesystem::path> dirs;
+    ~Registry() {
+      const bool failed = ::testing::UnitTest::GetInstance()->Failed();
+      for (const auto& d : dirs) {
+        std::error_code ec;
+        if (!failed)
+          std::filesystem::remove_all(d, ec);
+        else if (std::filesystem::exists(d, ec))
+          std::fprintf(stderr, "[test] a test failed: kept %s\n", d.c_str());
+      }
+    }
+  };
+  static Registry registry;  // constructed after gtest's UnitTest, so destroyed before it
+  const std::lock_guard<std::mutex> lock(registry.mutex);
+  registry.dirs.push_back(dir);
+}
+
+/// An empty directory crowdsight_STEM_PID under the temporary directory (removed first if it exists,
+/// and at exit unless a test failed).
 inline std::filesystem::path temp_dir(const std::string& stem) {
   const std::filesystem::path d =
       std::filesystem::temp_directory_path() / ("crowdsight_" + stem + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(d);
   std::filesystem::create_directories(d);
+  remove_at_exit(d);
   return d;
 }
 

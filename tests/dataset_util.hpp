@@ -35,6 +35,7 @@ inline fs::path new_ewap_dir(const std::string& name, int half) {
       fs::temp_directory_path() / (name + "_" + std::to_string(::getpid()));  // parallel checkouts
   fs::remove_all(dir);
   fs::create_directories(dir);
+  remove_at_exit(dir);
   std::ofstream(dir / "H.txt") << "0 0.05 -" << half << "\n-0.05 0 " << half << "\n0 0 1\n";
   return dir;
 }

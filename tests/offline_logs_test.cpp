@@ -7,6 +7,8 @@
 #include <crowdsight/sim/episode.hpp>
 #include <crowdsight/sim/scenario_loader.hpp>
 
+#include "cli_util.hpp"
+
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -39,11 +41,7 @@ std::string read(const fs::path& p) {
 }
 
 fs::path tmp(const std::string& name) {
-  const fs::path d =
-      fs::temp_directory_path() / ("crowdsight_offline_test_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return crowdsight::test::temp_dir("offline_test_" + name);
 }
 
 }  // namespace

@@ -1,4 +1,6 @@
 // `crowdsight run` end to end: files, headers, row counts, exit codes.
+#include "cli_util.hpp"
+
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
@@ -34,12 +36,7 @@ std::string slurp(const fs::path& p) {
   return ss.str();
 }
 
-fs::path temp_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("crowdsight_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+using crowdsight::test::temp_dir;
 
 TEST(SimRunCli, WritesTheEpisode) {
   const fs::path dir = temp_dir("run");
