@@ -69,9 +69,14 @@ TEST(EvalClassify, OneOfEachClass) {
   auto self = s.score(pred(0.0, 1.75, {0, 3}));
   EXPECT_EQ(self.cls, PredClass::Self);
   EXPECT_EQ(self.cls_location, PredClass::Self);
-  // ... but supported by hidden person 1, near whom it lies, it is Unseen (strict), not Self.
+  // ... and supported by hidden person 1, near whom it lies, it is Self too: the person who swerved
+  // walked out of view, and a mark on them is not cross-agent (issue 11's review of protocol v2).
   auto hidden_own = s.score(pred(0.3, -2.0, {1}));
-  EXPECT_EQ(hidden_own.cls, PredClass::Unseen);
+  EXPECT_EQ(hidden_own.cls, PredClass::Self);
+  EXPECT_EQ(hidden_own.cls_location, PredClass::Self);
+  EXPECT_NEAR(hidden_own.error, 0.1, 1e-12);
+  // ... while 0.41 m from hidden person 1's disc it is Incorrect: error is tested first.
+  EXPECT_EQ(s.score(pred(0.0, -2.61, {1})).cls, PredClass::Incorrect);
   // Unseen person: near hidden person 1.
   auto up = s.score(pred(0.3, -2.0, {0}));
   EXPECT_EQ(up.cls, PredClass::Unseen);

@@ -91,6 +91,35 @@ TEST(EvalHiddenRecall, ScriptedEpisode) {
   EXPECT_NEAR(*st.recall_people(), 1.0, 1e-12);
 }
 
+TEST(EvalHiddenRecall, APersonIsNotRecalledByTheirOwnSwerve) {
+  Script s;
+  // Person 1 hidden from 0.0 on, reacted to by visible person 0 at 0.0 (eligible), sighted at 0.3.
+  eval::HiddenRecallTracker own(s.obstacles, {});
+  eval::HiddenRecallTracker other(s.obstacles, {});
+  auto on_p1 = at(0.0, -1.9);  // inside person 1's disc
+  auto by_p1 = on_p1;
+  by_p1.supporting_tracks = {1};  // produced by person 1's own swerve
+  auto by_both = on_p1;
+  by_both.supporting_tracks = {1, 0};
+  const std::vector<predictor::Prediction> self_only{by_p1, by_both};
+  const std::vector<predictor::Prediction> cross{on_p1};
+  for (double t : {0.0, 0.1, 0.2}) {
+    own.observe(s.frame(t, true, false, -1, t == 0.0 ? 1 : -1), self_only);
+    other.observe(s.frame(t, true, false, -1, t == 0.0 ? 1 : -1), t == 0.2 ? cross : self_only);
+  }
+  own.observe(s.frame(0.3, true, true, -1, -1), {});
+  other.observe(s.frame(0.3, true, true, -1, -1), {});
+  own.finish();
+  other.finish();
+  // Marks supported by person 1 (alone or with others) never recall person 1 ...
+  EXPECT_EQ(own.stats().eligible, 1);
+  EXPECT_EQ(own.stats().recalled, 0);
+  // ... a mark that person 0 alone made does, at 0.2 s: lead 0.1 s.
+  EXPECT_EQ(other.stats().recalled, 1);
+  ASSERT_EQ(other.stats().lead_times.size(), 1u);
+  EXPECT_NEAR(other.stats().lead_times[0], 0.1, 1e-12);
+}
+
 TEST(EvalHiddenRecall, NothingEligibleGivesNoRecall) {
   Script s;
   eval::HiddenRecallTracker tr(s.obstacles, {});

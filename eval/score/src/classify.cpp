@@ -49,8 +49,9 @@ Score score_prediction(const sim::Frame& frame, std::span<const sim::Obstacle> o
   s.shadow = point_hidden(frame.robot, frame.lidar.scan, prediction.mean);
   const bool hidden = n.entity.kind != EntityKind::None && entity_hidden(frame, n.entity);
   const auto& st = prediction.supporting_tracks;
-  const bool own = n.entity.kind == EntityKind::Person && !hidden &&
-                   std::find(st.begin(), st.end(), n.entity.id) != st.end();
+  // Visible or hidden: a prediction on the person whose swerve produced it is not cross-agent.
+  const bool own =
+      n.entity.kind == EntityKind::Person && std::find(st.begin(), st.end(), n.entity.id) != st.end();
   const PredClass by_kind = n.entity.kind == EntityKind::Person ? PredClass::Agent : PredClass::Obstacle;
   if (n.entity.kind == EntityKind::None || !(n.distance <= def.correct_radius)) {
     s.cls = s.cls_location = PredClass::Incorrect;

@@ -179,6 +179,10 @@ void HiddenRecallTracker::step(Interval& iv, EntityRef e, const sim::Frame& fram
   }
   if (!iv.predicted) {
     for (const auto& pr : preds) {
+      // A person is not recalled by a prediction their own swerve supports (section 4, like Self).
+      if (e.kind == EntityKind::Person && std::find(pr.supporting_tracks.begin(), pr.supporting_tracks.end(),
+                                                    e.id) != pr.supporting_tracks.end())
+        continue;
       if (distance_to_entity(frame, obstacles_, e, pr.mean, def_) <= def_.correct_radius) {
         iv.predicted = true;
         iv.t_first = frame.time;
