@@ -10,8 +10,8 @@
 // standing or walking), an obstacle (seen or not) — or nothing (no reaction in the window: a goal turn or
 // a turn after the reaction ended). A supporter whose reaction had ended by the frame is also counted as
 // `ended`. Prints, per cause, the predictions and the incorrect share, then the incorrect ones by band,
-// kind, nearest entity, age and whether they were right at their first output. A measurement tool, not
-// part of the protocol.
+// kind, nearest entity, age, the distance to the nearest supporter the robot tracks (what a predictor could
+// know) and whether they were right at their first output. A measurement tool, not part of the protocol.
 #include <crowdsight/eval/classify.hpp>
 #include <crowdsight/eval/experiment.hpp>
 #include <crowdsight/predictor/predictor.hpp>
@@ -255,6 +255,21 @@ int main(int argc, char** argv) {
                     std::string("cause person: mean within 0.6 m of them at the reaction ") +
                         (near_then ? "yes" : "no") + ", now " + (near_now ? "yes" : "no"),
                     bad);
+          // How far the mean is from its nearest supporter the robot tracks now (what a predictor knows).
+          {
+            double dmin = 1e300;
+            for (int id : pr.supporting_tracks)
+              if (f.person_visible[static_cast<std::size_t>(id)])
+                dmin = std::min(dmin, (pr.mean - f.people[static_cast<std::size_t>(id)].position).norm());
+            add_row(*t,
+                    dmin > 1e299 ? "nearest tracked supporter: none tracked"
+                    : dmin < 0.6 ? "nearest tracked supporter < 0.6 m"
+                    : dmin < 0.8 ? "nearest tracked supporter 0.6-0.8 m"
+                    : dmin < 1.0 ? "nearest tracked supporter 0.8-1.0 m"
+                    : dmin < 1.5 ? "nearest tracked supporter 1.0-1.5 m"
+                                 : "nearest tracked supporter >= 1.5 m",
+                    bad);
+          }
           // Nearest entity of the prediction (what the truth offers there).
           std::string ent = "nearest: none";
           if (s.entity.kind == ce::EntityKind::Obstacle) {
