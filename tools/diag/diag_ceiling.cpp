@@ -18,7 +18,9 @@
 // them the batch's own `full`, `lidar_only` and `reaction_oracle` from the same seeds (eval::SeedEvaluator),
 // and a check that this tool's unrestricted oracle and its own drawing of the predictor score exactly the
 // batch's (exit 1 otherwise); and the predictor's costmap without the obstacles it draws that are Incorrect
-// at the frame (eval/README.md section 3, location reading): what its wrong marks cost. The gaps
+// at the frame (eval/README.md section 3, location reading): what its wrong marks cost; and without those
+// that are Self (on a supporting person, in view or not): what AP credits for marks on the people whose
+// swerves made them, which a cell metric cannot exclude (eval/README.md section 10). The gaps
 // say what is lost at the trigger, at clearing, and in where the estimates land (fusion, corroboration,
 // the costmap). A measurement tool, not part of the protocol.
 #include <crowdsight/eval/batch.hpp>
@@ -104,7 +106,8 @@ int main(int argc, char** argv) {
   }
   std::vector<ce::OccupancyCounts> counts(kLevels, ce::OccupancyCounts(ce::band_count(ex.eval)));
   std::vector<ce::OccupancyCounts> batch(variants.size(), ce::OccupancyCounts(ce::band_count(ex.eval)));
-  ce::OccupancyCounts own_full(ce::band_count(ex.eval)), filtered(ce::band_count(ex.eval));
+  ce::OccupancyCounts own_full(ce::band_count(ex.eval)), filtered(ce::band_count(ex.eval)),
+      not_self(ce::band_count(ex.eval));
   std::int64_t frames = 0;
   for (int k = 0; k < opt.seeds; ++k) {
     cs::Episode episode(ex.scenario, opt.seed(k));
@@ -127,7 +130,7 @@ int main(int argc, char** argv) {
       }
     ce::HiddenGrid grid(ex.eval);
     cp::Costmap drawn;
-    std::vector<cp::Prediction> right;
+    std::vector<cp::Prediction> right, cross;
     std::vector<double> last_raw, last_kept;
     std::vector<char> raw_filter, kept_filter;
     std::vector<std::uint8_t> scores;
@@ -154,11 +157,16 @@ int main(int argc, char** argv) {
       cp::rasterize_into(all, style, drawn);
       grid.accumulate(drawn.cells, own_full);
       right.clear();
-      for (const auto& p : all)
-        if (ce::score_prediction(f, obstacles, p, ex.eval).cls_location != ce::PredClass::Incorrect)
-          right.push_back(p);
+      cross.clear();
+      for (const auto& p : all) {
+        const ce::PredClass cls = ce::score_prediction(f, obstacles, p, ex.eval).cls_location;
+        if (cls != ce::PredClass::Incorrect) right.push_back(p);
+        if (cls != ce::PredClass::Self) cross.push_back(p);
+      }
       cp::rasterize_into(right, style, drawn);
       grid.accumulate(drawn.cells, filtered);
+      cp::rasterize_into(cross, style, drawn);
+      grid.accumulate(drawn.cells, not_self);
     }
     const ce::SeedResult r = ev.finish();
     for (std::size_t v = 0; v < variants.size(); ++v) batch[v].merge(r.stats[v].occupancy);
@@ -195,6 +203,8 @@ int main(int argc, char** argv) {
   }
   row("the predictor's costmap (full)", batch[full]);
   row("... without the obstacles it draws that are Incorrect at the frame (an oracle filter)", filtered);
+  row("... without the obstacles it draws that are Self at the frame (on a supporter, in view or not)",
+      not_self);
   row("the LiDAR memory (lidar_only)", batch[memory]);
   return 0;
 }
