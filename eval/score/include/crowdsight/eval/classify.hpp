@@ -10,7 +10,7 @@
 
 namespace crowdsight::eval {
 
-/// Protocol v2 classes (eval/README.md section 3). Self: on a visible supporting person.
+/// Protocol v2 classes (eval/README.md section 3). Self: on a supporting person, in view or not.
 enum class PredClass : std::uint8_t { Agent = 0, Obstacle = 1, Incorrect = 2, Unseen = 3, Self = 4 };
 inline constexpr int kClassCount = 5;
 inline constexpr std::array<std::string_view, kClassCount> kClassNames{"agent", "obstacle", "incorrect",
