@@ -18,8 +18,10 @@
 
 namespace crowdsight::eval {
 
-/// Version of the per-seed file format and of the protocol; part of the config hash.
-inline constexpr int kSeedFormatVersion = 4;
+/// Version of the per-seed file format and of the protocol; part of the config hash. 5: Self includes a
+/// supporter out of view and a person is not recalled by their own marks (eval/README.md sections 3, 4),
+/// so a rerun does not reuse seeds scored by the older rule.
+inline constexpr int kSeedFormatVersion = 5;
 
 /// One predictor configuration evaluated in the batch (or the LiDAR-only baseline).
 struct Variant {
