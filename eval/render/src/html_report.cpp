@@ -486,10 +486,10 @@ std::string write_report(const std::string& dir_s, const ReportDef& def) {
     << table_html(s);
   h << occlusion_html(s);
   h << "<p>Classes (eval/README.md section 3, protocol v2): <b>Incorrect</b> error &gt; 0.4 m; else "
-       "<b>Self</b> the nearest entity is a person, in view or not, whose swerve supports the prediction (left out of "
-       "the shares); else <b>Unseen</b> the prediction lies where the LiDAR cannot see (location reading; "
-       "table.md has the strict reading, the nearest entity hidden, beside it); else <b>Agent</b> a "
-       "person; else <b>Obstacle</b>.</p>\n";
+       "<b>Self</b> the nearest entity is a person, in view or not, whose swerve supports the prediction "
+       "(left out of the shares); else <b>Unseen</b> the prediction lies where the LiDAR cannot see "
+       "(location reading; table.md has the strict reading, the nearest entity hidden, beside it); else "
+       "<b>Agent</b> a person; else <b>Obstacle</b>.</p>\n";
 
   // Plots.
   h << "<h2>Plots</h2>\n";
