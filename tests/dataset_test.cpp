@@ -6,6 +6,8 @@
 #include <crowdsight/sim/diagnostics.hpp>
 #include <crowdsight/sim/scenario_loader.hpp>
 
+#include "cli_util.hpp"  // temp_dir
+
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -50,9 +52,7 @@ void write(const fs::path& p, const std::string& text) {
 /// A 200x200 map with a wall at rows 90..99, cols 40..159 (255), one anti-aliased pixel below the
 /// threshold (100 at (20, 20)) and one above (200 at (30, 30)); two people walking past the wall.
 fs::path make_ewap(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("crowdsight_dataset_test_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = test::temp_dir("dataset_test_" + name);
   cv::Mat map(200, 200, CV_8UC1, cv::Scalar(0));
   map(cv::Rect(40, 90, 120, 10)).setTo(255);
   map.at<std::uint8_t>(20, 20) = 100;
@@ -233,8 +233,7 @@ TEST(MapImport, LibpngReaderMatchesOpenCv) {
 }
 
 TEST(CsvTracks, FiniteDifferenceVelocitiesAndInterpolation) {
-  const fs::path dir = fs::temp_directory_path() / "crowdsight_dataset_test_csv";
-  fs::create_directories(dir);
+  const fs::path dir = test::temp_dir("dataset_test_csv");
   write(dir / "tracks.csv", "# comment\nid,t,x,y,extra\n5,0.0,0,0,a\n5,0.5,1,0,b\n5,1.5,1,2,c\n9,2,3,3,d\n");
   const auto tracks = sim::read_tracks_csv((dir / "tracks.csv").string());
   ASSERT_EQ(tracks.size(), 2u);
@@ -310,8 +309,7 @@ TEST(DatasetScenario, EwapSectionLoadsTracksMapBoundsAndDuration) {
 }
 
 TEST(DatasetScenario, CsvSectionWithObstaclesInTheYaml) {
-  const fs::path dir = fs::temp_directory_path() / "crowdsight_dataset_test_csvscen";
-  fs::create_directories(dir);
+  const fs::path dir = test::temp_dir("dataset_test_csvscen");
   write(dir / "t.csv", "t,id,x,y\n10,1,0,0\n10.4,1,0.4,0\n10.8,1,0.8,0.1\n");
   write(dir / "s.yaml",
         "dataset: {format: csv, path: t.csv, start: 10}\nduration: 0.5\nworld: {min: [-3, -3], max: [3, 3]}\n"
@@ -326,8 +324,7 @@ TEST(DatasetScenario, CsvSectionWithObstaclesInTheYaml) {
 }
 
 TEST(PredictorParams, ReadsOnlyThePredictorSection) {
-  const fs::path dir = fs::temp_directory_path() / "crowdsight_dataset_test_params";
-  fs::create_directories(dir);
+  const fs::path dir = test::temp_dir("dataset_test_params");
   write(dir / "p.yaml", "predictor:\n  window_s: 2.5\n  gate_radius_m: 0.7\n");
   const auto d = eval::load_predictor_params((dir / "p.yaml").string());
   EXPECT_DOUBLE_EQ(d.window_s, 2.5);

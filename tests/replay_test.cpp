@@ -139,9 +139,7 @@ TEST(Replay, CliWritesBatchOutputsPerPose) {
 // recorded person comes within LiDAR range of is refused even inside the recording's bounding box; one a
 // person walks through is replayed with a warning; a duration past the recording's end is cut to it.
 TEST(Replay, GivenPosesAndDurationAreCheckedAgainstTheRecording) {
-  const fs::path dir = fs::temp_directory_path() / "crowdsight_replay_csv_checks";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = test::temp_dir("replay_csv_checks");
   {  // two people, 0..20 s at 10 Hz: one along y = 0 from x = 0 to 10, one along x = 0 from y = 0 to 10
     std::ofstream csv(dir / "people.csv");
     csv << "t,id,x,y\n";
@@ -187,11 +185,10 @@ TEST(Replay, EthIntegration) {
   const fs::path eth = fs::path(CROWDSIGHT_SHARED_DIR) / "data" / "real" / "eth";
   if (!fs::exists(eth / "obsmat.txt"))
     GTEST_SKIP() << "ETH walking-pedestrians data not found at " << eth.string() << " (see SOURCE.md there)";
-  const fs::path out = fs::temp_directory_path() / "crowdsight_replay_test_eth";
-  fs::remove_all(out);
+  const fs::path base = test::temp_dir("replay_test_eth"), out = base / "out", log = base / "log.txt";
   const std::string cmd = std::string(CROWDSIGHT_CLI) + " replay " + eth.string() + " --duration 60 --out " +
-                          out.string() + " > " + (out.string() + ".log") + " 2>&1";
-  ASSERT_EQ(std::system(cmd.c_str()), 0) << read(out.string() + ".log");
+                          out.string() + " > " + log.string() + " 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << read(log);
   const std::string poses = read(out / "poses.csv");
   EXPECT_EQ(std::count(poses.begin(), poses.end(), '\n'), 4) << poses;  // header + the 3 default poses
   EXPECT_NE(poses.find(",600,"), std::string::npos) << poses;           // 60 s at 10 Hz
