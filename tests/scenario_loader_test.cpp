@@ -1,10 +1,10 @@
 // Scenario loading: shipped files load, and each kind of mistake is reported with file:line: key.
 #include <crowdsight/sim/scenario_loader.hpp>
 
+#include "cli_util.hpp"  // temp_dir
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -307,8 +307,7 @@ TEST(ScenarioLoaderSections, UnregisteredSectionIsAnUnknownKeyAndNamesGetSuggest
 }
 
 TEST(ScenarioLoaderSections, ReadSectionsFileReadsOnlyTheGivenSections) {
-  const auto dir = std::filesystem::temp_directory_path() / ("cs_sections_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
+  const auto dir = crowdsight::test::temp_dir("sections");
   auto write = [&](const char* name, const std::string& text) {
     std::ofstream(dir / name) << text;
     return (dir / name).string();
@@ -329,5 +328,4 @@ TEST(ScenarioLoaderSections, ReadSectionsFileReadsOnlyTheGivenSections) {
   ds = read_sections_file(write("d.yaml", "other: 1\n"), p);
   ASSERT_EQ(ds.size(), 2u);
   EXPECT_THAT(ds[0].str(), HasSubstr("d.yaml:1: params: required key is missing"));
-  std::filesystem::remove_all(dir);
 }

@@ -2,6 +2,8 @@
 // loader, checked like a value written in the file, and its problems blamed on the command line.
 #include <crowdsight/sim/scenario_loader.hpp>
 
+#include "cli_util.hpp"  // temp_dir
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -179,7 +181,7 @@ TEST(ScenarioOverride, ProblemsAreBlamedOnTheOverrideThatCausedThem) {
   const std::string yaml =
       "world: {min: [-5, -5], max: [5, 5]}\nobstacles:\n  - circle: {center: [2, 0], radius: 0.5}\n"
       "robot: {pose: [0, 0]}\n";
-  const auto path = std::filesystem::temp_directory_path() / "crowdsight_blame.yaml";
+  const auto path = crowdsight::test::temp_dir("blame") / "blame.yaml";
   std::ofstream(path) << yaml;
   auto check = [&](const std::string& set) {
     return check_scenario_file(path.string(), nullptr, {}, {parse_override(set)});
@@ -198,5 +200,4 @@ TEST(ScenarioOverride, ProblemsAreBlamedOnTheOverrideThatCausedThem) {
   EXPECT_NE(ds[0].message.find("(with --set robot.pose[0]=2 applied)"), std::string::npos) << ds[0].message;
   // Without overrides nothing is added.
   EXPECT_TRUE(check_scenario_file(path.string(), nullptr, {}, {}).empty());
-  std::filesystem::remove(path);
 }
