@@ -20,7 +20,9 @@
 // batch's (exit 1 otherwise); and the predictor's costmap without the obstacles it draws that are Incorrect
 // at the frame (eval/README.md section 3, location reading): what its wrong marks cost; and without those
 // that are Self (on a supporting person, in view or not): what AP credits for marks on the people whose
-// swerves made them, which a cell metric cannot exclude (eval/README.md section 10). The gaps
+// swerves made them, which the headline cell metric does not exclude (eval/README.md section 10); and the
+// costmap with each hidden person's cells scored without the obstacles that person's own swerve supports:
+// Self (section 3) carried over to cells, touching nothing else. The gaps
 // say what is lost at the trigger, at clearing, and in where the estimates land (fusion, corroboration,
 // the costmap). A measurement tool, not part of the protocol.
 #include <crowdsight/eval/batch.hpp>
@@ -107,7 +109,7 @@ int main(int argc, char** argv) {
   std::vector<ce::OccupancyCounts> counts(kLevels, ce::OccupancyCounts(ce::band_count(ex.eval)));
   std::vector<ce::OccupancyCounts> batch(variants.size(), ce::OccupancyCounts(ce::band_count(ex.eval)));
   ce::OccupancyCounts own_full(ce::band_count(ex.eval)), filtered(ce::band_count(ex.eval)),
-      not_self(ce::band_count(ex.eval));
+      not_self(ce::band_count(ex.eval)), not_own_cells(ce::band_count(ex.eval));
   std::int64_t frames = 0;
   for (int k = 0; k < opt.seeds; ++k) {
     cs::Episode episode(ex.scenario, opt.seed(k));
@@ -130,7 +132,10 @@ int main(int argc, char** argv) {
       }
     ce::HiddenGrid grid(ex.eval);
     cp::Costmap drawn;
-    std::vector<cp::Prediction> right, cross;
+    std::vector<cp::Prediction> right, cross, others;
+    cp::Costmap without;
+    std::vector<std::uint8_t> own_scores;
+    std::vector<int> best;  // per evaluated cell: max over the hidden people covering it, -1 = none
     std::vector<double> last_raw, last_kept;
     std::vector<char> raw_filter, kept_filter;
     std::vector<std::uint8_t> scores;
@@ -156,6 +161,7 @@ int main(int argc, char** argv) {
       const auto& all = predictor.candidates();  // rasterize skips unconfirmed ones unless style asks
       cp::rasterize_into(all, style, drawn);
       grid.accumulate(drawn.cells, own_full);
+      own_scores = drawn.cells;
       right.clear();
       cross.clear();
       for (const auto& p : all) {
@@ -167,6 +173,36 @@ int main(int argc, char** argv) {
       grid.accumulate(drawn.cells, filtered);
       cp::rasterize_into(cross, style, drawn);
       grid.accumulate(drawn.cells, not_self);
+      // Self on cells: each hidden person's cells scored by the costmap without the obstacles their own
+      // swerve supports (a cell two hidden people cover keeps the better of the two). Rasterized only for
+      // a person some obstacle is supported by; the memory's trail of them is not touched.
+      const auto cells = grid.cells();
+      best.assign(cells.size(), -1);
+      const double c = style.resolution, pr = ex.eval.person_radius;
+      for (std::size_t i = 0; i < f.people.size(); ++i) {
+        const auto& person = f.people[i];
+        if (!person.present || (i < f.person_visible.size() && f.person_visible[i])) continue;
+        const int id = static_cast<int>(i);
+        others.clear();
+        for (const auto& p : all)
+          if (std::find(p.supporting_tracks.begin(), p.supporting_tracks.end(), id) ==
+              p.supporting_tracks.end())
+            others.push_back(p);
+        const bool own = others.size() != all.size();
+        if (own) cp::rasterize_into(others, style, without);
+        const auto& s = own ? without.cells : own_scores;  // own_scores: the full costmap until the loop ends
+        for (std::size_t n = 0; n < cells.size(); ++n) {
+          if (cells[n].truth != ce::CellTruth::Person) continue;
+          const int q = cells[n].index % style.width, r = cells[n].index / style.width;
+          const Eigen::Vector2d centre{style.origin_x + (q + 0.5) * c, style.origin_y + (r + 0.5) * c};
+          if ((centre - person.position).norm() <= pr)
+            best[n] = std::max(best[n], static_cast<int>(s[static_cast<std::size_t>(cells[n].index)]));
+        }
+      }
+      for (std::size_t n = 0; n < cells.size(); ++n)
+        if (best[n] >= 0)
+          own_scores[static_cast<std::size_t>(cells[n].index)] = static_cast<std::uint8_t>(best[n]);
+      grid.accumulate(own_scores, not_own_cells);
     }
     const ce::SeedResult r = ev.finish();
     for (std::size_t v = 0; v < variants.size(); ++v) batch[v].merge(r.stats[v].occupancy);
@@ -205,6 +241,8 @@ int main(int argc, char** argv) {
   row("... without the obstacles it draws that are Incorrect at the frame (an oracle filter)", filtered);
   row("... without the obstacles it draws that are Self at the frame (on a supporter, in view or not)",
       not_self);
+  row("... each hidden person's cells without the obstacles that person's own swerve supports",
+      not_own_cells);
   row("the LiDAR memory (lidar_only)", batch[memory]);
   return 0;
 }
