@@ -120,6 +120,8 @@ if(NOT CROWDSIGHT_PREDICTOR_ONLY)
   crowdsight_test(eval_experiment_test SOURCES eval_experiment_test.cpp LIBS crowdsight_eval_score LABELS eval)
   crowdsight_test(eval_hashing_test SOURCES eval_hashing_test.cpp LIBS crowdsight_eval_score LABELS eval)
   crowdsight_test(eval_occupancy_test SOURCES eval_occupancy_test.cpp LIBS crowdsight_eval_score LABELS eval)
+  crowdsight_test(eval_own_evidence_test SOURCES eval_own_evidence_test.cpp LIBS crowdsight_eval_score
+                  LABELS eval)
   crowdsight_test(eval_reaction_oracle_test SOURCES eval_reaction_oracle_test.cpp LIBS crowdsight_eval_score
                   LABELS eval)
   crowdsight_test(eval_batch_test SOURCES eval_batch_test.cpp LIBS crowdsight_eval_score nlohmann_json::nlohmann_json

@@ -34,11 +34,13 @@ TEST(DiagCeiling, RowsFallInOrderAndNoEstimatesLeaveTheBaseRate) {
   const auto r = diag(kCorner + " --seeds 2");
   ASSERT_EQ(r.exit_code, 0) << r.out;  // exit 1 would mean its ceiling differs from the batch's
   const auto v = aps(r.out);
-  // 5 oracle rows, 3 displaced, 3 as posteriors, full, full without its Incorrect obstacles, full without
-  // its Self obstacles, full with hidden people's cells scored without their own obstacles, lidar_only.
-  ASSERT_EQ(v.size(), 16u) << r.out;
+  // 5 oracle rows, 3 displaced, 3 as posteriors; full (as the batch scores it: without a hidden person's
+  // own marks), full crediting them, full without its Incorrect and without its Self obstacles; lidar_only
+  // (without its trail of a hidden person), lidar_only crediting it.
+  ASSERT_EQ(v.size(), 17u) << r.out;
   EXPECT_GT(v[0], 2 * v[15]) << r.out;  // the corner's ceiling is far above the memory
-  EXPECT_LE(v[14], v[11]) << r.out;     // only positive cells lose score: AP cannot rise
+  EXPECT_LE(v[11], v[12]) << r.out;     // excluding own evidence lowers only positive cells: no AP rises
+  EXPECT_LE(v[15], v[16]) << r.out;
   for (int k = 1; k < 5; ++k) EXPECT_LE(v[k], v[k - 1]) << k << "\n" << r.out;
   EXPECT_LT(v[4], v[3]) << r.out;   // the corner is bigger than its contacts' 0.4 m discs
   EXPECT_LT(v[7], v[4]) << r.out;   // 0.3 m off, most of a contact's cells are missed
@@ -49,7 +51,7 @@ TEST(DiagCeiling, RowsFallInOrderAndNoEstimatesLeaveTheBaseRate) {
       diag(kCorner + " --seeds 2 --set predictor.enable_front=false --set predictor.enable_side=false");
   ASSERT_EQ(none.exit_code, 0) << none.out;
   const auto w = aps(none.out);
-  ASSERT_EQ(w.size(), 16u) << none.out;
+  ASSERT_EQ(w.size(), 17u) << none.out;
   EXPECT_DOUBLE_EQ(w[0], v[0]);  // the ceiling does not depend on the predictor
   EXPECT_DOUBLE_EQ(w[1], w[2]);
   EXPECT_DOUBLE_EQ(w[1], w[3]);

@@ -17,14 +17,15 @@
 // knows the size of its error but not its direction (Def::ring_directions). Beside
 // them the batch's own `full`, `lidar_only` and `reaction_oracle` from the same seeds (eval::SeedEvaluator),
 // and a check that this tool's unrestricted oracle and its own drawing of the predictor score exactly the
-// batch's (exit 1 otherwise); and the predictor's costmap without the obstacles it draws that are Incorrect
-// at the frame (eval/README.md section 3, location reading): what its wrong marks cost; and without those
-// that are Self (on a supporting person, in view or not): what AP credits for marks on the people whose
-// swerves made them, which the headline cell metric does not exclude (eval/README.md section 10); and the
-// costmap with each hidden person's cells scored without the obstacles that person's own swerve supports:
-// Self (section 3) carried over to cells, touching nothing else. The gaps
+// batch's (exit 1 otherwise); the predictor's costmap and the memory also as scored before seed format 6,
+// crediting a hidden person's cells with the obstacles their own swerve supports and with the memory's
+// trail of them (eval/README.md section 10, own evidence): how much of the old AP that was; and the
+// predictor's costmap without the obstacles it draws that are Incorrect at the frame (eval/README.md
+// section 3, location reading): what its wrong marks cost; and without those that are Self (on a
+// supporting person, in view or not). The gaps
 // say what is lost at the trigger, at clearing, and in where the estimates land (fusion, corroboration,
 // the costmap). A measurement tool, not part of the protocol.
+#include <crowdsight/eval/baseline.hpp>
 #include <crowdsight/eval/batch.hpp>
 #include <crowdsight/eval/classify.hpp>
 #include <crowdsight/eval/experiment.hpp>
@@ -108,8 +109,9 @@ int main(int argc, char** argv) {
   }
   std::vector<ce::OccupancyCounts> counts(kLevels, ce::OccupancyCounts(ce::band_count(ex.eval)));
   std::vector<ce::OccupancyCounts> batch(variants.size(), ce::OccupancyCounts(ce::band_count(ex.eval)));
-  ce::OccupancyCounts own_full(ce::band_count(ex.eval)), filtered(ce::band_count(ex.eval)),
-      not_self(ce::band_count(ex.eval)), not_own_cells(ce::band_count(ex.eval));
+  ce::OccupancyCounts own_full(ce::band_count(ex.eval)), credited(ce::band_count(ex.eval)),
+      filtered(ce::band_count(ex.eval)), not_self(ce::band_count(ex.eval)),
+      memory_credited(ce::band_count(ex.eval));
   std::int64_t frames = 0;
   for (int k = 0; k < opt.seeds; ++k) {
     cs::Episode episode(ex.scenario, opt.seed(k));
@@ -131,11 +133,11 @@ int main(int argc, char** argv) {
         oracles.emplace_back(obstacles, ex.eval, def);
       }
     ce::HiddenGrid grid(ex.eval);
-    cp::Costmap drawn;
+    cp::Costmap drawn, without;
     std::vector<cp::Prediction> right, cross, others;
-    cp::Costmap without;
-    std::vector<std::uint8_t> own_scores;
-    std::vector<int> best;  // per evaluated cell: max over the hidden people covering it, -1 = none
+    std::vector<ce::PersonScores> own;
+    std::vector<std::uint8_t> fair;
+    ce::LidarMemoryBaseline memory_map(ex.scenario.bounds, ex.scenario.lidar.range_max);
     std::vector<double> last_raw, last_kept;
     std::vector<char> raw_filter, kept_filter;
     std::vector<std::uint8_t> scores;
@@ -156,12 +158,32 @@ int main(int argc, char** argv) {
         oracles[static_cast<std::size_t>(l)].scores(grid.window(), f, scores);
         grid.accumulate(scores, counts[static_cast<std::size_t>(l)]);
       }
-      // The predictor's costmap as the batch draws it, and the same without its Incorrect obstacles.
+      // The predictor's costmap as the batch scores it (each hidden person's cells without the obstacles
+      // their own swerve supports, eval/README.md 10), as drawn (crediting those), and the same without
+      // its Incorrect and without its Self obstacles, each scored by the batch's rule.
       const cp::CostmapDef style = ce::styled_window(grid.window(), ex.costmap);
       const auto& all = predictor.candidates();  // rasterize skips unconfirmed ones unless style asks
+      auto score_fair = [&](const std::vector<cp::Prediction>& list, ce::OccupancyCounts& out) {
+        cp::rasterize_into(list, style, drawn);
+        own.clear();
+        for (std::size_t i = 0; i < f.people.size(); ++i) {
+          const int id = static_cast<int>(i);
+          if (!f.people[i].present || !ce::entity_hidden(f, {ce::EntityKind::Person, id})) continue;
+          others.clear();
+          for (const auto& p : list)
+            if (std::find(p.supporting_tracks.begin(), p.supporting_tracks.end(), id) ==
+                p.supporting_tracks.end())
+              others.push_back(p);
+          if (others.size() == list.size()) continue;
+          cp::rasterize_into(others, style, without);
+          own.push_back({.person = id, .scores = without.cells});
+        }
+        grid.exclude_own(drawn.cells, f, own, fair);
+        grid.accumulate(fair, out);
+      };
+      score_fair(all, own_full);
       cp::rasterize_into(all, style, drawn);
-      grid.accumulate(drawn.cells, own_full);
-      own_scores = drawn.cells;
+      grid.accumulate(drawn.cells, credited);
       right.clear();
       cross.clear();
       for (const auto& p : all) {
@@ -169,40 +191,12 @@ int main(int argc, char** argv) {
         if (cls != ce::PredClass::Incorrect) right.push_back(p);
         if (cls != ce::PredClass::Self) cross.push_back(p);
       }
-      cp::rasterize_into(right, style, drawn);
-      grid.accumulate(drawn.cells, filtered);
-      cp::rasterize_into(cross, style, drawn);
-      grid.accumulate(drawn.cells, not_self);
-      // Self on cells: each hidden person's cells scored by the costmap without the obstacles their own
-      // swerve supports (a cell two hidden people cover keeps the better of the two). Rasterized only for
-      // a person some obstacle is supported by; the memory's trail of them is not touched.
-      const auto cells = grid.cells();
-      best.assign(cells.size(), -1);
-      const double c = style.resolution, pr = ex.eval.person_radius;
-      for (std::size_t i = 0; i < f.people.size(); ++i) {
-        const auto& person = f.people[i];
-        if (!person.present || (i < f.person_visible.size() && f.person_visible[i])) continue;
-        const int id = static_cast<int>(i);
-        others.clear();
-        for (const auto& p : all)
-          if (std::find(p.supporting_tracks.begin(), p.supporting_tracks.end(), id) ==
-              p.supporting_tracks.end())
-            others.push_back(p);
-        const bool own = others.size() != all.size();
-        if (own) cp::rasterize_into(others, style, without);
-        const auto& s = own ? without.cells : own_scores;  // own_scores: the full costmap until the loop ends
-        for (std::size_t n = 0; n < cells.size(); ++n) {
-          if (cells[n].truth != ce::CellTruth::Person) continue;
-          const int q = cells[n].index % style.width, r = cells[n].index / style.width;
-          const Eigen::Vector2d centre{style.origin_x + (q + 0.5) * c, style.origin_y + (r + 0.5) * c};
-          if ((centre - person.position).norm() <= pr)
-            best[n] = std::max(best[n], static_cast<int>(s[static_cast<std::size_t>(cells[n].index)]));
-        }
-      }
-      for (std::size_t n = 0; n < cells.size(); ++n)
-        if (best[n] >= 0)
-          own_scores[static_cast<std::size_t>(cells[n].index)] = static_cast<std::uint8_t>(best[n]);
-      grid.accumulate(own_scores, not_own_cells);
+      score_fair(right, filtered);
+      score_fair(cross, not_self);
+      // The memory as scored before seed format 6: its trail of a hidden person credited.
+      memory_map.update(f.time, f.robot, f.lidar.scan);  // no hit labels: nothing is attributed
+      memory_map.scores(grid.window(), f.time, scores);
+      grid.accumulate(scores, memory_credited);
     }
     const ce::SeedResult r = ev.finish();
     for (std::size_t v = 0; v < variants.size(); ++v) batch[v].merge(r.stats[v].occupancy);
@@ -238,11 +232,15 @@ int main(int argc, char** argv) {
     row(l > KeptContact ? name : kLevelNames[l], counts[static_cast<std::size_t>(l)]);
   }
   row("the predictor's costmap (full)", batch[full]);
+  row("... crediting a hidden person's cells with the obstacles their own swerve supports (before seed "
+      "format 6)",
+      credited);
   row("... without the obstacles it draws that are Incorrect at the frame (an oracle filter)", filtered);
   row("... without the obstacles it draws that are Self at the frame (on a supporter, in view or not)",
       not_self);
-  row("... each hidden person's cells without the obstacles that person's own swerve supports",
-      not_own_cells);
   row("the LiDAR memory (lidar_only)", batch[memory]);
+  row("... crediting a hidden person's cells with its cells their own returns last hit (before seed format "
+      "6)",
+      memory_credited);
   return 0;
 }

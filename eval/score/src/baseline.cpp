@@ -16,6 +16,7 @@ LidarMemoryBaseline::LidarMemoryBaseline(const sim::Bounds& bounds, double range
   id_.assign(static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_), 0);
   since_.assign(id_.size(), 0.0);
   last_hit_.assign(id_.size(), 0.0);
+  last_person_.assign(id_.size(), -1);
 }
 
 int LidarMemoryBaseline::cell_index(double x, double y) const {
@@ -27,7 +28,8 @@ int LidarMemoryBaseline::cell_index(double x, double y) const {
 
 const std::vector<predictor::Prediction>& LidarMemoryBaseline::update(double time,
                                                                       const predictor::Pose2& robot,
-                                                                      const predictor::Scan& scan) {
+                                                                      const predictor::Scan& scan,
+                                                                      std::span<const sim::RayHit> hits) {
   const std::size_t n = scan.ranges.size();
   const double a0 = robot.yaw + scan.angle_min;
   if (cos_.size() != n || cached_angle_ != a0 || cached_inc_ != scan.angle_increment) {
@@ -63,6 +65,7 @@ const std::vector<predictor::Prediction>& LidarMemoryBaseline::update(double tim
       since_[u] = time;
     }
     last_hit_[u] = time;
+    last_person_[u] = k < hits.size() && hits[k].kind == sim::HitKind::Person ? hits[k].id : -1;
   }
   out_.clear();
   const int i0 = std::max(0, static_cast<int>(std::floor((robot.x - range_max_ - x0_) / def_.cell)));
@@ -88,8 +91,8 @@ const std::vector<predictor::Prediction>& LidarMemoryBaseline::update(double tim
   return out_;
 }
 
-void LidarMemoryBaseline::scores(const predictor::CostmapDef& w, double time,
-                                 std::vector<std::uint8_t>& out) const {
+void LidarMemoryBaseline::scores(const predictor::CostmapDef& w, double time, std::vector<std::uint8_t>& out,
+                                 int exclude_person) const {
   out.assign(static_cast<std::size_t>(w.width) * static_cast<std::size_t>(w.height), 0);
   for (int r = 0; r < w.height; ++r) {
     const int j = static_cast<int>(std::floor((w.origin_y + (r + 0.5) * w.resolution - y0_) / def_.cell));
@@ -98,7 +101,7 @@ void LidarMemoryBaseline::scores(const predictor::CostmapDef& w, double time,
       const int i = static_cast<int>(std::floor((w.origin_x + (c + 0.5) * w.resolution - x0_) / def_.cell));
       if (i < 0 || i >= nx_) continue;
       const auto idx = static_cast<std::size_t>(j * nx_ + i);
-      if (id_[idx] == 0) continue;
+      if (id_[idx] == 0 || (exclude_person >= 0 && last_person_[idx] == exclude_person)) continue;
       const double age = time - last_hit_[idx];
       if (!(age < def_.forget_s)) continue;
       out[static_cast<std::size_t>(r) * static_cast<std::size_t>(w.width) + static_cast<std::size_t>(c)] =

@@ -147,7 +147,7 @@ void HiddenRecallTracker::close(Interval& iv, bool sighted, double time, bool ob
 
 void HiddenRecallTracker::step(Interval& iv, EntityRef e, const sim::Frame& frame,
                                std::span<const predictor::Prediction> preds, const HiddenGrid* grid,
-                               std::span<const std::uint8_t> scores) {
+                               std::span<const std::uint8_t> scores, std::span<const PersonScores> own) {
   const Vec2 robot{frame.robot.x, frame.robot.y};
   const bool hidden = entity_hidden(frame, e);
   if (e.kind == EntityKind::Obstacle && iv.ever_seen) return;  // static: once seen, known
@@ -160,7 +160,11 @@ void HiddenRecallTracker::step(Interval& iv, EntityRef e, const sim::Frame& fram
   if (!iv.open) iv.start = frame.time;
   iv.open = true;
   iv.last = frame.time;
-  if (grid && !scores.empty()) iv.peak = std::max(iv.peak, grid->peak(scores, frame, obstacles_, e));
+  if (grid && !scores.empty()) {
+    const PersonScores* mine = e.kind == EntityKind::Person ? find_person(own, e.id) : nullptr;
+    iv.peak = std::max(iv.peak, grid->peak(mine ? std::span<const std::uint8_t>(mine->scores) : scores, frame,
+                                           obstacles_, e));
+  }
   if (!iv.eligible) {
     for (std::size_t p = 0; p < frame.people.size(); ++p) {
       if (static_cast<int>(p) == e.id && e.kind == EntityKind::Person) continue;
@@ -193,14 +197,15 @@ void HiddenRecallTracker::step(Interval& iv, EntityRef e, const sim::Frame& fram
 }
 
 void HiddenRecallTracker::observe(const sim::Frame& frame, std::span<const predictor::Prediction> predictions,
-                                  const HiddenGrid* grid, std::span<const std::uint8_t> scores) {
+                                  const HiddenGrid* grid, std::span<const std::uint8_t> scores,
+                                  std::span<const PersonScores> own) {
   if (person_iv_.size() < frame.people.size()) person_iv_.resize(frame.people.size());
   for (std::size_t i = 0; i < obstacle_iv_.size(); ++i) {
     if (!is_scored_obstacle(obstacles_[i], def_) || obstacles_[i].entity_id() != obstacles_[i].id) continue;
-    step(obstacle_iv_[i], {EntityKind::Obstacle, static_cast<int>(i)}, frame, predictions, grid, scores);
+    step(obstacle_iv_[i], {EntityKind::Obstacle, static_cast<int>(i)}, frame, predictions, grid, scores, own);
   }
   for (std::size_t i = 0; i < frame.people.size(); ++i)
-    step(person_iv_[i], {EntityKind::Person, static_cast<int>(i)}, frame, predictions, grid, scores);
+    step(person_iv_[i], {EntityKind::Person, static_cast<int>(i)}, frame, predictions, grid, scores, own);
 }
 
 void HiddenRecallTracker::finish() {

@@ -266,6 +266,42 @@ void HiddenGrid::accumulate(std::span<const std::uint8_t> scores, OccupancyCount
   }
 }
 
+const PersonScores* find_person(std::span<const PersonScores> own, int person) {
+  for (const auto& p : own)
+    if (p.person == person) return &p;
+  return nullptr;
+}
+
+void HiddenGrid::exclude_own(std::span<const std::uint8_t> scores, const sim::Frame& frame,
+                             std::span<const PersonScores> own, std::vector<std::uint8_t>& out) const {
+  out.assign(scores.begin(), scores.end());
+  if (own.empty()) return;
+  const double c = def_.cell, pr = def_.person_radius;
+  const int W = window_.width;
+  for (const auto& o : own) {
+    if (o.person < 0 || static_cast<std::size_t>(o.person) >= frame.people.size()) continue;
+    const auto& ps = frame.people[static_cast<std::size_t>(o.person)];
+    if (!ps.present) continue;
+    const auto [q0, q1, r0, r1] = window_cells(window_, ps.position, pr);
+    for (int r = r0; r <= r1; ++r)
+      for (int q = q0; q <= q1; ++q) {
+        const auto i = static_cast<std::size_t>(r * W + q);
+        if (!evaluated_[i] || truth_[i] != CellTruth::Person) continue;
+        const Vec2 p{window_.origin_x + (q + 0.5) * c, window_.origin_y + (r + 0.5) * c};
+        if ((p - ps.position).norm() > pr) continue;
+        // Max over every present person whose disc holds the centre (each at their own-excluded score).
+        std::uint8_t best = 0;
+        for (std::size_t k = 0; k < frame.people.size(); ++k) {
+          const auto& pk = frame.people[k];
+          if (!pk.present || (p - pk.position).norm() > pr) continue;
+          const PersonScores* e = find_person(own, static_cast<int>(k));
+          best = std::max(best, e ? e->scores[i] : scores[i]);
+        }
+        out[i] = best;
+      }
+  }
+}
+
 std::uint8_t HiddenGrid::peak(std::span<const std::uint8_t> scores, const sim::Frame& frame,
                               std::span<const sim::Obstacle> obstacles, EntityRef e) const {
   const double c = def_.cell;

@@ -20,8 +20,9 @@ namespace crowdsight::eval {
 
 /// Version of the per-seed file format and of the protocol; part of the config hash. 5: Self includes a
 /// supporter out of view and a person is not recalled by their own marks (eval/README.md sections 3, 4),
-/// so a rerun does not reuse seeds scored by the older rule.
-inline constexpr int kSeedFormatVersion = 5;
+/// so a rerun does not reuse seeds scored by the older rule. 6: a hidden person's cells and matched-recall
+/// peak are scored without that person's own evidence (section 10).
+inline constexpr int kSeedFormatVersion = 6;
 
 /// One predictor configuration evaluated in the batch (or the LiDAR-only baseline).
 struct Variant {

@@ -91,9 +91,11 @@ class HiddenRecallTracker {
  public:
   HiddenRecallTracker(std::span<const sim::Obstacle> obstacles, const EvalDef& def);
   /// Call once per frame, in order, with the variant's predictions output at that frame and its
-  /// occupancy scores over `grid`'s window (empty: no peak scores).
+  /// occupancy scores over `grid`'s window (empty: no peak scores). A person's peak is taken on their
+  /// entry in `own` when they have one (own-excluded scores, eval/README.md sections 10, 11).
   void observe(const sim::Frame& frame, std::span<const predictor::Prediction> predictions,
-               const HiddenGrid* grid = nullptr, std::span<const std::uint8_t> scores = {});
+               const HiddenGrid* grid = nullptr, std::span<const std::uint8_t> scores = {},
+               std::span<const PersonScores> own = {});
   /// Close the intervals still open (censored). Call once after the last frame.
   void finish();
   const RecallStats& stats() const { return stats_; }
@@ -107,7 +109,7 @@ class HiddenRecallTracker {
     std::uint8_t peak = 0;
   };
   void step(Interval& iv, EntityRef e, const sim::Frame& frame, std::span<const predictor::Prediction> preds,
-            const HiddenGrid* grid, std::span<const std::uint8_t> scores);
+            const HiddenGrid* grid, std::span<const std::uint8_t> scores, std::span<const PersonScores> own);
   void close(Interval& iv, bool sighted, double time, bool obstacle);
   std::vector<sim::Obstacle> obstacles_;
   EvalDef def_;

@@ -77,6 +77,17 @@ std::optional<double> matched_recall(std::span<const std::uint8_t> peaks, std::s
 void combine_scores(std::span<const std::uint8_t> a, std::span<const std::uint8_t> b,
                     std::vector<std::uint8_t>& out);
 
+/// One hidden person's own-excluded scores of a frame (eval/README.md section 10, "own evidence"): the
+/// variant's window scores without that person's own evidence (the obstacles their swerve supports, the
+/// memory cells their returns last hit). Row-major over the HiddenGrid's window, like the scores.
+struct PersonScores {
+  int person = -1;
+  std::vector<std::uint8_t> scores;
+};
+
+/// The PersonScores of `person` in `own`, or nullptr.
+const PersonScores* find_person(std::span<const PersonScores> own, int person);
+
 /// The evaluated cells of one frame, in a grid-aligned window around the robot that is also the
 /// costmap window handed to predictor::rasterize.
 class HiddenGrid {
@@ -92,6 +103,12 @@ class HiddenGrid {
   std::span<const Cell> cells() const { return cells_; }
   /// Adds the score of every evaluated cell (scores.size() == window cells) to `out`.
   void accumulate(std::span<const std::uint8_t> scores, OccupancyCounts& out) const;
+  /// `out` = `scores`, except every evaluated person cell, which takes the max over the present people
+  /// whose disc (person_radius) holds its centre of that person's own-excluded score (their entry in
+  /// `own`; `scores` for a person without one): a hidden person's cells scored without their own
+  /// evidence (eval/README.md section 10). Same `frame` as build().
+  void exclude_own(std::span<const std::uint8_t> scores, const sim::Frame& frame,
+                   std::span<const PersonScores> own, std::vector<std::uint8_t>& out) const;
   /// Max score over the evaluated cells of this frame (cells()) whose centre is within def.correct_radius
   /// of entity e's surface: the same cells the false-alarm budget is counted on (eval/README.md 11).
   std::uint8_t peak(std::span<const std::uint8_t> scores, const sim::Frame& frame,
