@@ -21,18 +21,8 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-/// 360 rays, 1 degree apart from angle 0, every ray `r` except the ones listed.
-predictor::Scan scan360(float r, std::vector<std::pair<int, float>> rays = {}, double range_max = 3.0) {
-  predictor::Scan s;
-  s.angle_min = 0.0;
-  s.angle_increment = 2 * kPi / 360;
-  s.range_max = range_max;
-  s.ranges.assign(360, r);
-  for (auto [k, v] : rays) s.ranges[static_cast<std::size_t>(k)] = v;
-  return s;
-}
-
 using eval::test::circle;
+using eval::test::scan360;
 
 }  // namespace
 

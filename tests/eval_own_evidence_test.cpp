@@ -10,23 +10,15 @@
 
 #include <gtest/gtest.h>
 
-#include <numbers>
+#include <utility>
 
 using namespace crowdsight;
 
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
-/// 360 rays, 1 degree apart from angle 0, every ray `r` except the ones listed.
-predictor::Scan scan360(float r, std::vector<std::pair<int, float>> rays = {}, double range_max = 1.0) {
-  predictor::Scan s;
-  s.angle_min = 0.0;
-  s.angle_increment = 2 * kPi / 360;
-  s.range_max = range_max;
-  s.ranges.assign(360, r);
-  for (auto [k, v] : rays) s.ranges[static_cast<std::size_t>(k)] = v;
-  return s;
+/// Range 1 m: rays returning 1.0 hit nothing.
+predictor::Scan scan360(float r, std::vector<std::pair<int, float>> rays = {}) {
+  return eval::test::scan360(r, std::move(rays), 1.0);
 }
 
 /// The tiny world of eval_occupancy_test: range 1 m, 0.5 m cells, window origin (-1, -1), 5 x 5 cells;
