@@ -90,7 +90,13 @@ TEST(EvalOwnEvidence, TheMemoryForgetsOnlyThePersonItsLastEndpointHit) {
   const auto scan = scan360(1.0f, {{18, 0.79f}});
   std::vector<sim::RayHit> hits(360);
   hits[18] = {sim::HitKind::Person, 5};
-  memory.update(0.0, robot, scan, hits);
+  // The remembered cell the return fell in carries person 5 as its evidence (Self and hidden recall,
+  // eval/README.md sections 3-4); it is the only remembered cell.
+  auto supporters = [&](const std::vector<predictor::Prediction>& preds) {
+    EXPECT_EQ(preds.size(), 1u);
+    return preds.empty() ? std::vector<int>{-2} : preds.front().supporting_tracks;
+  };
+  EXPECT_EQ(supporters(memory.update(0.0, robot, scan, hits)), std::vector<int>{5});
   predictor::CostmapDef w;
   w.resolution = 0.5;
   w.origin_x = -1;
@@ -106,7 +112,7 @@ TEST(EvalOwnEvidence, TheMemoryForgetsOnlyThePersonItsLastEndpointHit) {
   EXPECT_EQ(mine[kEast], 0);
   // A later endpoint on a static obstacle in the same cell relabels it: it is no longer person 5's.
   hits[18] = {sim::HitKind::Obstacle, 0};
-  memory.update(1.0, robot, scan, hits);
+  EXPECT_EQ(supporters(memory.update(1.0, robot, scan, hits)), std::vector<int>{});
   memory.scores(w, 1.0, mine, 5);
   EXPECT_EQ(mine[kEast], 254);
 }

@@ -86,6 +86,9 @@ const std::vector<predictor::Prediction>& LidarMemoryBaseline::update(double tim
       p.cost = 1.0;
       p.first_seen = since_[idx];
       p.last_support = time;
+      // The person whose return last hit the cell (ground truth): their own evidence, as a swerve is a
+      // prediction's (eval/README.md sections 3, 4, 10).
+      if (last_person_[idx] >= 0) p.supporting_tracks.assign(1, last_person_[idx]);
       out_.push_back(std::move(p));
     }
   return out_;

@@ -23,8 +23,9 @@ class LidarMemoryBaseline {
  public:
   LidarMemoryBaseline(const sim::Bounds& bounds, double range_max, const LidarMemoryDef& def = {});
   /// Integrate one scan and return the remembered occupied cells within range_max of the robot. `hits`
-  /// (ground truth, per ray, or empty) only labels which person a cell's last endpoint hit, for the
-  /// scorer's own-evidence rule (eval/README.md section 10); it changes nothing the memory marks.
+  /// (ground truth, per ray, or empty) only labels which person a cell's last endpoint hit: a returned
+  /// cell's `supporting_tracks` is that person (empty otherwise), for the scorer's Self and own-evidence
+  /// rules (eval/README.md sections 3, 4, 10); it changes nothing the memory marks or scores.
   const std::vector<predictor::Prediction>& update(double time, const predictor::Pose2& robot,
                                                    const predictor::Scan& scan,
                                                    std::span<const sim::RayHit> hits = {});
