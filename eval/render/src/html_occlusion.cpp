@@ -79,7 +79,9 @@ std::string occlusion_html(const data::Json& s) {
   const data::Json* def = s.get("occupancy_def");
   h += "<h3>Occupancy of the hidden space (the fair comparison)</h3>\n<p>Cells the LiDAR cannot see within "
        "range "
-       "(inside visible entities left out), scored by the costmap a planner gets. Threshold cost &ge; " +
+       "(inside visible entities left out), scored by the costmap a planner gets; a hidden person's cells "
+       "without that person's own evidence (the marks their own swerve drew, the memory's cells their own "
+       "returns left). Threshold cost &ge; " +
        fmt(def ? def->number("threshold_cost") : std::nullopt, 0) + "; the LiDAR memory forgets after " +
        fmt(def ? def->number("lidar_only_forget_s") : std::nullopt, 0) +
        " s; matched budget = the full predictor's false-alarm area, " +
