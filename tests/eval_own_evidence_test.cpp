@@ -104,7 +104,13 @@ TEST(EvalOwnEvidence, TheMemoryForgetsOnlyThePersonItsLastEndpointHit) {
   w.width = 5;
   w.height = 5;
   std::vector<std::uint8_t> s, other, mine;
-  memory.scores(w, 1.0, s);  // 1 s later: round(254 (1 - 1/5)) = 203
+  memory.scores(w, 0.0, s);  // at the scan's own time: age 0, freshness 254 (a planner's layer)
+  EXPECT_EQ(s[kEast], 254);
+  memory.scores(w, 0.0, s, -1, true);  // past returns only (the hidden-space score): the current one is not
+  EXPECT_EQ(s[kEast], 0);
+  memory.scores(w, 1.0, s, -1, true);  // 1 s later: round(254 (1 - 1/5)) = 203, past_only or not
+  EXPECT_EQ(s[kEast], 203);
+  memory.scores(w, 1.0, s);
   EXPECT_EQ(s[kEast], 203);
   memory.scores(w, 1.0, other, 4);  // another person's evidence excluded: the same
   EXPECT_EQ(other, s);

@@ -194,8 +194,8 @@ int main(int argc, char** argv) {
       score_fair(right, filtered);
       score_fair(cross, not_self);
       // The memory as scored before seed format 6: its trail of a hidden person credited.
-      memory_map.update(f.time, f.robot, f.lidar.scan);  // no hit labels: nothing is attributed
-      memory_map.scores(grid.window(), f.time, scores);
+      memory_map.update(f.time, f.robot, f.lidar.scan);            // no hit labels: nothing is attributed
+      memory_map.scores(grid.window(), f.time, scores, -1, true);  // as the batch, past returns only
       grid.accumulate(scores, memory_credited);
     }
     const ce::SeedResult r = ev.finish();

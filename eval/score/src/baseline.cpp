@@ -95,7 +95,7 @@ const std::vector<predictor::Prediction>& LidarMemoryBaseline::update(double tim
 }
 
 void LidarMemoryBaseline::scores(const predictor::CostmapDef& w, double time, std::vector<std::uint8_t>& out,
-                                 int exclude_person) const {
+                                 int exclude_person, bool past_only) const {
   out.assign(static_cast<std::size_t>(w.width) * static_cast<std::size_t>(w.height), 0);
   for (int r = 0; r < w.height; ++r) {
     const int j = static_cast<int>(std::floor((w.origin_y + (r + 0.5) * w.resolution - y0_) / def_.cell));
@@ -106,7 +106,7 @@ void LidarMemoryBaseline::scores(const predictor::CostmapDef& w, double time, st
       const auto idx = static_cast<std::size_t>(j * nx_ + i);
       if (id_[idx] == 0 || (exclude_person >= 0 && last_person_[idx] == exclude_person)) continue;
       const double age = time - last_hit_[idx];
-      if (!(age < def_.forget_s)) continue;
+      if (!(age < def_.forget_s) || (past_only && !(age > 0.0))) continue;
       out[static_cast<std::size_t>(r) * static_cast<std::size_t>(w.width) + static_cast<std::size_t>(c)] =
           static_cast<std::uint8_t>(std::clamp(std::lround(254.0 * (1.0 - age / def_.forget_s)), 0L, 254L));
     }

@@ -203,7 +203,7 @@ void SeedEvaluator::score(std::size_t v, const sim::Frame& frame,
     m.oracles[v]->scores(m.grid.window(), frame, m.scores);
     sc = m.scores;
   } else if (m.baselines[v]) {
-    m.baselines[v]->scores(m.grid.window(), frame.time, m.scores);
+    m.baselines[v]->scores(m.grid.window(), frame.time, m.scores, -1, true);  // past returns only (10)
     sc = m.scores;
   } else {
     const predictor::CostmapDef window = styled_window(m.grid.window(), m.variants[v].costmap);
@@ -241,7 +241,7 @@ void SeedEvaluator::score(std::size_t v, const sim::Frame& frame,
     } else if (m.oracles[v]) {
       continue;  // the oracle reveals a person only from another person's swerve
     } else if (m.baselines[v]) {
-      m.baselines[v]->scores(m.grid.window(), frame.time, e.scores, id);
+      m.baselines[v]->scores(m.grid.window(), frame.time, e.scores, id, true);
       if (std::equal(e.scores.begin(), e.scores.end(), sc.begin(), sc.end())) continue;
     } else {
       const auto all = drawn ? std::span<const predictor::Prediction>(*drawn) : preds;

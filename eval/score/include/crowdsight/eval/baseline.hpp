@@ -32,9 +32,11 @@ class LidarMemoryBaseline {
 
   /// Occupancy score of every cell of `window` (row-major, nav2 byte): round(254 (1 - a / forget_s))
   /// for a remembered occupied cell last hit `a` seconds before `time`, else 0. With `exclude_person`
-  /// >= 0, the cells whose last endpoint hit that person score 0 (section 10, own evidence).
+  /// >= 0, the cells whose last endpoint hit that person score 0 (section 10, own evidence). With
+  /// `past_only`, so do the cells the scan of `time` itself hit (a = 0): what the memory adds about hidden
+  /// space is what it saw before (section 10); a planner's layer (past_only = false) keeps them.
   void scores(const predictor::CostmapDef& window, double time, std::vector<std::uint8_t>& out,
-              int exclude_person = -1) const;
+              int exclude_person = -1, bool past_only = false) const;
   const LidarMemoryDef& def() const { return def_; }
 
  private:
