@@ -133,8 +133,8 @@ int main(int argc, char** argv) {
         oracles.emplace_back(obstacles, ex.eval, def);
       }
     ce::HiddenGrid grid(ex.eval);
-    cp::Costmap drawn, without;
-    std::vector<cp::Prediction> right, cross, others;
+    cp::Costmap drawn;
+    std::vector<cp::Prediction> right, cross;
     std::vector<ce::PersonScores> own;
     std::vector<std::uint8_t> fair;
     ce::LidarMemoryBaseline memory_map(ex.scenario.bounds, ex.scenario.lidar.range_max);
@@ -163,21 +163,10 @@ int main(int argc, char** argv) {
       // its Incorrect and without its Self obstacles, each scored by the batch's rule.
       const cp::CostmapDef style = ce::styled_window(grid.window(), ex.costmap);
       const auto& all = predictor.candidates();  // rasterize skips unconfirmed ones unless style asks
+      const auto hidden = ce::hidden_people(f, 0.0);
       auto score_fair = [&](const std::vector<cp::Prediction>& list, ce::OccupancyCounts& out) {
         cp::rasterize_into(list, style, drawn);
-        own.clear();
-        for (std::size_t i = 0; i < f.people.size(); ++i) {
-          const int id = static_cast<int>(i);
-          if (!f.people[i].present || !ce::entity_hidden(f, {ce::EntityKind::Person, id})) continue;
-          others.clear();
-          for (const auto& p : list)
-            if (std::find(p.supporting_tracks.begin(), p.supporting_tracks.end(), id) ==
-                p.supporting_tracks.end())
-              others.push_back(p);
-          if (others.size() == list.size()) continue;
-          cp::rasterize_into(others, style, without);
-          own.push_back({.person = id, .scores = without.cells});
-        }
+        ce::own_excluded_costmaps(list, style, hidden, own);
         grid.exclude_own(drawn.cells, f, own, fair);
         grid.accumulate(fair, out);
       };

@@ -272,6 +272,35 @@ const PersonScores* find_person(std::span<const PersonScores> own, int person) {
   return nullptr;
 }
 
+std::vector<int> hidden_people(const sim::Frame& frame, double reach) {
+  std::vector<int> ids;
+  const Vec2 robot{frame.robot.x, frame.robot.y};
+  for (std::size_t i = 0; i < frame.people.size(); ++i) {
+    const int id = static_cast<int>(i);
+    const auto& ps = frame.people[i];
+    if (ps.present && entity_hidden(frame, {EntityKind::Person, id}) &&
+        (reach <= 0.0 || (ps.position - robot).norm() <= reach))
+      ids.push_back(id);
+  }
+  return ids;
+}
+
+void own_excluded_costmaps(std::span<const predictor::Prediction> drawn, const predictor::CostmapDef& style,
+                           std::span<const int> people, std::vector<PersonScores>& out) {
+  out.clear();
+  thread_local std::vector<predictor::Prediction> others;
+  thread_local predictor::Costmap without;
+  for (const int id : people) {
+    others.clear();
+    for (const auto& p : drawn)
+      if (std::find(p.supporting_tracks.begin(), p.supporting_tracks.end(), id) == p.supporting_tracks.end())
+        others.push_back(p);
+    if (others.size() == drawn.size()) continue;  // no obstacle of theirs: their cells keep the score
+    predictor::rasterize_into(others, style, without);
+    out.push_back({.person = id, .scores = without.cells});
+  }
+}
+
 void HiddenGrid::exclude_own(std::span<const std::uint8_t> scores, const sim::Frame& frame,
                              std::span<const PersonScores> own, std::vector<std::uint8_t>& out) const {
   out.assign(scores.begin(), scores.end());

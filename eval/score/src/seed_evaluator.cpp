@@ -89,11 +89,9 @@ struct SeedEvaluator::Impl {
   double first_time = -1.0, lidar_time = -1.0;
   std::vector<predictor::Prediction> first_preds, combined_preds;
   // Own evidence (eval/README.md 10): this frame's own-excluded scores of the variant being scored, of the
-  // first variant and of lidar_only (for `combined`), the scores with them applied, and a scratch list.
+  // first variant and of lidar_only (for `combined`), and the scores with them applied.
   std::vector<PersonScores> own, first_own, lidar_own;
   std::vector<std::uint8_t> fair;
-  std::vector<predictor::Prediction> others;
-  predictor::Costmap without;
   SeedResult result;
   explicit Impl(const EvalDef& d) : def(d), grid(d) {}
 };
@@ -222,39 +220,28 @@ void SeedEvaluator::score(std::size_t v, const sim::Frame& frame,
   }
   // Own evidence (section 10): every hidden person near the window gets the variant's scores without the
   // obstacles their swerve supports / the memory cells their returns last hit, when that changes anything.
+  const auto people =
+      hidden_people(frame, m.def.max_range + m.def.person_radius + m.def.correct_radius);  // beyond: no cells
   m.own.clear();
-  const Vec2 robot{frame.robot.x, frame.robot.y};
-  const double reach = m.def.max_range + m.def.person_radius + m.def.correct_radius;
-  for (std::size_t i = 0; i < frame.people.size(); ++i) {
-    const auto& ps = frame.people[i];
-    const int id = static_cast<int>(i);
-    if (!ps.present || !entity_hidden(frame, {EntityKind::Person, id}) ||
-        (ps.position - robot).norm() > reach)
-      continue;
-    PersonScores e{.person = id, .scores = {}};
-    if (m.variants[v].combined) {
+  if (m.variants[v].combined) {
+    for (const int id : people) {
       const PersonScores* a = find_person(m.first_own, id);
       const PersonScores* b = find_person(m.lidar_own, id);
       if (!a && !b) continue;
+      PersonScores e{.person = id, .scores = {}};
       combine_scores(a ? std::span<const std::uint8_t>(a->scores) : m.first_scores,
                      b ? std::span<const std::uint8_t>(b->scores) : m.lidar_scores, e.scores);
-    } else if (m.oracles[v]) {
-      continue;  // the oracle reveals a person only from another person's swerve
-    } else if (m.baselines[v]) {
-      m.baselines[v]->scores(m.grid.window(), frame.time, e.scores, id, true);
-      if (std::equal(e.scores.begin(), e.scores.end(), sc.begin(), sc.end())) continue;
-    } else {
-      const auto all = drawn ? std::span<const predictor::Prediction>(*drawn) : preds;
-      m.others.clear();
-      for (const auto& p : all)
-        if (std::find(p.supporting_tracks.begin(), p.supporting_tracks.end(), id) ==
-            p.supporting_tracks.end())
-          m.others.push_back(p);
-      if (m.others.size() == all.size()) continue;
-      predictor::rasterize_into(m.others, styled_window(m.grid.window(), m.variants[v].costmap), m.without);
-      e.scores = m.without.cells;
+      m.own.push_back(std::move(e));
     }
-    m.own.push_back(std::move(e));
+  } else if (m.baselines[v]) {
+    for (const int id : people) {
+      PersonScores e{.person = id, .scores = {}};
+      m.baselines[v]->scores(m.grid.window(), frame.time, e.scores, id, true);
+      if (!std::equal(e.scores.begin(), e.scores.end(), sc.begin(), sc.end())) m.own.push_back(std::move(e));
+    }
+  } else if (!m.oracles[v]) {  // the oracles reveal a person only from another person's swerve
+    own_excluded_costmaps(drawn ? std::span<const predictor::Prediction>(*drawn) : preds,
+                          styled_window(m.grid.window(), m.variants[v].costmap), people, m.own);
   }
   if (v == 0)
     m.first_own = m.own;

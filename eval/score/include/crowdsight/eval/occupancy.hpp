@@ -88,6 +88,16 @@ struct PersonScores {
 /// The PersonScores of `person` in `own`, or nullptr.
 const PersonScores* find_person(std::span<const PersonScores> own, int person);
 
+/// Ids of the people present and hidden at `frame` (entity_hidden) whose centre is within `reach` m of the
+/// robot (every hidden person when reach <= 0): the people whose own evidence section 10 leaves out.
+std::vector<int> hidden_people(const sim::Frame& frame, double reach);
+
+/// The predictor side of the own-evidence rule (eval/README.md section 10): `out` = one entry per person
+/// of `people` whom some obstacle of `drawn` names among its supporting_tracks, scored by `style` drawn
+/// (predictor::rasterize_into) without those obstacles. Nothing for a person no obstacle names.
+void own_excluded_costmaps(std::span<const predictor::Prediction> drawn, const predictor::CostmapDef& style,
+                           std::span<const int> people, std::vector<PersonScores>& out);
+
 /// The evaluated cells of one frame, in a grid-aligned window around the robot that is also the
 /// costmap window handed to predictor::rasterize.
 class HiddenGrid {
