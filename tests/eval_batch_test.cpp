@@ -537,7 +537,8 @@ TEST(EvalBatch, ScoringRangeDefaultsToTheLidarRange) {
   ASSERT_EQ(
       run("batch " + sc.string() + " --seeds 1 --no-ablations --out " + (d / "o").string(), d / "log.txt"), 0)
       << slurp(d / "log.txt");
-  EXPECT_NE(slurp(d / "log.txt").find("within 2.5 m (first confirmation"), std::string::npos) << slurp(d / "log.txt");
+  EXPECT_NE(slurp(d / "log.txt").find("within 2.5 m (first confirmation"), std::string::npos)
+      << slurp(d / "log.txt");
   EXPECT_EQ(Json::parse(slurp(d / "o" / "summary.json"))["eval"]["max_range_m"], 2.5);
   const std::string table = slurp(d / "o" / "table.md");
   EXPECT_NE(table.find("| 2.0-2.5 |"), std::string::npos) << table;

@@ -66,7 +66,7 @@ TEST(NoisyEstimates, FormulaValues) {
 
 TEST(NoisyEstimates, WorkedExampleFrontAndSides) {
   PredictorDef def = PredictorDef::paper();  // the paper's formulas (v2 rules: predictor_v2_test)
-  def.obstacle_clearance_m = 0.5;  // the hand-computed values below use 0.5 m
+  def.obstacle_clearance_m = 0.5;            // the hand-computed values below use 0.5 m
   def.max_reaction_range_m = 0.0;  // these check the paper's formulas; the range cap has its own test
   ReactionInput in;
   in.track_id = 5;

@@ -1,15 +1,15 @@
-#include <crowdsight/sim/scenario_loader.hpp>
 #include <crowdsight/sim/dataset.hpp>
+#include <crowdsight/sim/scenario_loader.hpp>
 
 #include "yaml_reader.hpp"
 
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
-#include <cstdlib>
 #include <set>
 #include <sstream>
 
@@ -144,13 +144,15 @@ void read_obstacle(Sink& sink, const YAML::Node& item, const std::string& path, 
     c.get_in("keepout", g.keepout_radius, 0.0, 1e3);
     c.get_in("margin", g.margin, 0.0, 1e3);
     c.finish();
-    if (g.count_min < 0) sink.error(c.node()["count"], c.key("count"), "count must be >= 0");
+    if (g.count_min < 0)
+      sink.error(c.node()["count"], c.key("count"), "count must be >= 0");
     else if (g.count_max > kMaxGenerated)
       sink.error(c.node()["count"], c.key("count"), "count must be <= " + std::to_string(kMaxGenerated));
     if (!(g.size_min > 0)) sink.error(c.node()["size"], c.key("size"), "size must be > 0");
     s.obstacle_generators.push_back(g);
   } else {
-    sink.error(item.begin()->first, kp, "unknown obstacle kind (expected circle, box, polygon, wall or random)");
+    sink.error(item.begin()->first, kp,
+               "unknown obstacle kind (expected circle, box, polygon, wall or random)");
   }
 }
 
@@ -216,7 +218,8 @@ void read_person(Sink& sink, const YAML::Node& item, const std::string& path, Sc
     c.get_in("stationary", g.stationary_count, 0, 100000);
     c.get_in("radius", g.radius, 0.0, 10.0, true);
     if (read_range(c, sink, "speed", g.speed_min, g.speed_max) && !(g.speed_min > 0))
-      sink.error(c.node()["speed"], c.key("speed"), "walking speed must be > 0 (use stationary: for standing people)");
+      sink.error(c.node()["speed"], c.key("speed"),
+                 "walking speed must be > 0 (use stationary: for standing people)");
     if (Vec2 normal; c.get("speed_normal", normal)) {  // [mean, sd] m/s
       if (!(normal.x() > 0 && normal.x() <= 20 && normal.y() >= 0 && normal.y() <= normal.x()))
         sink.error(c.node()["speed_normal"], c.key("speed_normal"),
@@ -252,7 +255,8 @@ void read_person(Sink& sink, const YAML::Node& item, const std::string& path, Sc
       if (p.goal_policy == GoalPolicy::Waypoints)
         sink.error(m.node()["goals"], m.key("goals"), "give either goals: random or waypoints, not both");
     } else {
-      sink.error(m.node()["goals"], m.key("goals"), "expected 'random' (or give waypoints:), got '" + goals + "'");
+      sink.error(m.node()["goals"], m.key("goals"),
+                 "expected 'random' (or give waypoints:), got '" + goals + "'");
     }
   }
   m.finish();
@@ -316,19 +320,24 @@ void read_dataset(Sink& sink, MapReader& root, Scenario& s) {
   d.whole_recording = !root.has("duration");
   std::string format;
   if (m.require("format", format)) {
-    if (format == "ewap") d.format = DatasetFormat::Ewap;
-    else if (format == "csv") d.format = DatasetFormat::Csv;
-    else sink.error(m.node()["format"], m.key("format"), "expected ewap or csv, got '" + format + "'");
+    if (format == "ewap")
+      d.format = DatasetFormat::Ewap;
+    else if (format == "csv")
+      d.format = DatasetFormat::Csv;
+    else
+      sink.error(m.node()["format"], m.key("format"), "expected ewap or csv, got '" + format + "'");
   }
   const auto dir = std::filesystem::path(sink.file()).parent_path();
   auto resolve = [&](std::string& p) {
-    if (!p.empty() && p != "none" && std::filesystem::path(p).is_relative()) p = (dir / p).lexically_normal().string();
+    if (!p.empty() && p != "none" && std::filesystem::path(p).is_relative())
+      p = (dir / p).lexically_normal().string();
   };
   if (m.require("path", d.path)) resolve(d.path);
   if (m.get("map", d.map)) {
     resolve(d.map);
     if (d.format == DatasetFormat::Csv)
-      sink.error(m.node()["map"], m.key("map"), "map: is for ewap datasets; list a csv dataset's obstacles under obstacles:");
+      sink.error(m.node()["map"], m.key("map"),
+                 "map: is for ewap datasets; list a csv dataset's obstacles under obstacles:");
   }
   m.get_in("frame_rate", d.frame_rate, 0.0, 1e6, true);
   m.get_in("start", d.start, 0.0, 1e9);
@@ -391,12 +400,14 @@ void read_root(Sink& sink, const YAML::Node& root, Scenario& s, const SectionPar
   if (r.has("dataset")) read_dataset(sink, r, s);
 
   if (YAML::Node obs = r.child("obstacles"); obs.IsDefined() && !obs.IsNull()) {
-    if (!obs.IsSequence()) sink.error(obs, "obstacles", "expected a list");
+    if (!obs.IsSequence())
+      sink.error(obs, "obstacles", "expected a list");
     else
       read_list(sink, obs, "obstacles", s, s.obstacles, read_obstacle);
   }
   if (YAML::Node ppl = r.child("people"); ppl.IsDefined() && !ppl.IsNull()) {
-    if (!ppl.IsSequence()) sink.error(ppl, "people", "expected a list");
+    if (!ppl.IsSequence())
+      sink.error(ppl, "people", "expected a list");
     else
       read_list(sink, ppl, "people", s, s.people, read_person);
   }
@@ -498,7 +509,8 @@ bool inside_bounds(const Bounds& b, const Vec2& p, double margin) {
 /// Signed distance from p to an authored obstacle (negative inside).
 double obstacle_distance(const ObstacleDef& o, const Vec2& p) {
   switch (o.type) {
-    case ShapeType::Circle: return (p - o.center).norm() - o.radius;
+    case ShapeType::Circle:
+      return (p - o.center).norm() - o.radius;
     case ShapeType::Box: {
       const double c = std::cos(-o.angle), s = std::sin(-o.angle);
       const Vec2 d = p - o.center;
@@ -565,7 +577,9 @@ std::vector<Diagnostic> validate_with_lines(const Scenario& s, const SourceLines
 
 }  // namespace
 
-std::vector<Diagnostic> validate_scenario(const Scenario& s) { return validate_with_lines(s, {}); }
+std::vector<Diagnostic> validate_scenario(const Scenario& s) {
+  return validate_with_lines(s, {});
+}
 
 std::string identical_seeds_warning(const Scenario& s) {
   // Everything that draws from a seed's random streams (sim/world.cpp, lidar.cpp, tracker.cpp).
@@ -624,7 +638,8 @@ std::vector<Diagnostic> validate_with_lines(const Scenario& s, const SourceLines
   };
   const Bounds& b = s.bounds;
   const Vec2 robot{s.robot.x, s.robot.y};
-  if (!inside_bounds(b, robot, s.robot.radius)) sink.error(lines.robot_pose, "robot.pose", "robot is outside the world bounds");
+  if (!inside_bounds(b, robot, s.robot.radius))
+    sink.error(lines.robot_pose, "robot.pose", "robot is outside the world bounds");
   for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
     if (broken_obstacle(i)) continue;
     const auto& o = s.obstacles[i];
@@ -670,14 +685,16 @@ std::vector<Diagnostic> validate_with_lines(const Scenario& s, const SourceLines
     if (s.robot.has_goal && (o.type != ShapeType::Polygon || o.vertices.size() >= 3) &&
         obstacle_distance(o, s.robot.goal) < s.robot.radius)
       sink.error(s.robot.goal_line, "robot.goal",
-                 "the robot at the goal would touch " + key + " (the goal must be at least the robot's radius, " +
-                     MapReader::fmt(s.robot.radius) + " m, from every obstacle)");
+                 "the robot at the goal would touch " + key +
+                     " (the goal must be at least the robot's radius, " + MapReader::fmt(s.robot.radius) +
+                     " m, from every obstacle)");
   }
   if (s.robot.has_goal) {
     if (!inside_bounds(b, s.robot.goal, s.robot.radius))
-      sink.error(s.robot.goal_line, "robot.goal",
-                 "the robot at the goal would leave the world (the goal must be at least the robot's radius, " +
-                     MapReader::fmt(s.robot.radius) + " m, inside the bounds)");
+      sink.error(
+          s.robot.goal_line, "robot.goal",
+          "the robot at the goal would leave the world (the goal must be at least the robot's radius, " +
+              MapReader::fmt(s.robot.radius) + " m, inside the bounds)");
     if ((s.robot.goal - robot).norm() <= s.robot.goal_tolerance)
       sink.error(s.robot.goal_line, "robot.goal",
                  "the goal is within goal_tolerance (" + MapReader::fmt(s.robot.goal_tolerance) +
@@ -689,7 +706,8 @@ std::vector<Diagnostic> validate_with_lines(const Scenario& s, const SourceLines
     const auto& p = s.people[i];
     if (broken.people.count(p.source_index)) continue;
     const std::string key = list_key("people", s.people, i);
-    if (!inside_bounds(b, p.start, p.radius)) sink.error(p.line, key + ".start", "person starts outside the world");
+    if (!inside_bounds(b, p.start, p.radius))
+      sink.error(p.line, key + ".start", "person starts outside the world");
     for (std::size_t j = 0; j < s.obstacles.size(); ++j)
       if (!broken_obstacle(j) &&
           (s.obstacles[j].vertices.size() >= 3 || s.obstacles[j].type != ShapeType::Polygon))
@@ -709,8 +727,8 @@ std::vector<Diagnostic> validate_with_lines(const Scenario& s, const SourceLines
           !redrawn(s.people[j]) && d < p.radius + s.people[j].radius) {
         sink.error(p.line, key + ".start",
                    "person starts overlapping " + list_key("people", s.people, j) + " (centres " +
-                       MapReader::fmt(d) +
-                       " m apart, radii sum " + MapReader::fmt(p.radius + s.people[j].radius) + " m)");
+                       MapReader::fmt(d) + " m apart, radii sum " +
+                       MapReader::fmt(p.radius + s.people[j].radius) + " m)");
         break;
       }
     for (std::size_t k = 0; k < p.waypoints.size(); ++k)
@@ -722,8 +740,10 @@ std::vector<Diagnostic> validate_with_lines(const Scenario& s, const SourceLines
   const double area = (b.max - b.min).prod();
   double used = 0.0;
   for (const auto& o : s.obstacles)
-    if (o.type == ShapeType::Circle) used += std::numbers::pi * o.radius * o.radius;
-    else if (o.type == ShapeType::Box) used += 4.0 * o.half_extents.prod();
+    if (o.type == ShapeType::Circle)
+      used += std::numbers::pi * o.radius * o.radius;
+    else if (o.type == ShapeType::Box)
+      used += 4.0 * o.half_extents.prod();
   for (const auto& g : s.obstacle_generators) {
     const double side = g.size_max + 2 * g.margin;
     used += g.count_max * side * side;
@@ -737,8 +757,9 @@ std::vector<Diagnostic> validate_with_lines(const Scenario& s, const SourceLines
   for (const auto& p : s.people) people_area += std::pow(2.0 * p.radius + 0.1, 2.0);
   if (people_area > 0.5 * std::max(area - used, 0.0)) {
     const int line = s.crowd_generators.empty() ? 0 : s.crowd_generators.front().line;
-    sink.error(line, "people", "more people than fit: they need ~" + MapReader::fmt(people_area) +
-                                   " m^2 but the free area is ~" + MapReader::fmt(std::max(area - used, 0.0)) + " m^2");
+    sink.error(line, "people",
+               "more people than fit: they need ~" + MapReader::fmt(people_area) +
+                   " m^2 but the free area is ~" + MapReader::fmt(std::max(area - used, 0.0)) + " m^2");
   }
   for (const auto& g : s.obstacle_generators)
     if (g.keepout_radius > (b.max - b.min).norm())
@@ -757,8 +778,9 @@ std::vector<Diagnostic> validate_with_lines(const Scenario& s, const SourceLines
       fix = "; at dt " + MapReader::fmt(s.dt) + " s rate_hz " + MapReader::fmt(1.0 / (hi * s.dt)) + " or " +
             MapReader::fmt(1.0 / (lo * s.dt)) + " fits";
     }
-    sink.error(lines.lidar_rate, "lidar.rate_hz",
-               "1 / (rate_hz * dt) must be a whole number of physics steps, got " + MapReader::fmt(steps) + fix);
+    sink.error(
+        lines.lidar_rate, "lidar.rate_hz",
+        "1 / (rate_hz * dt) must be a whole number of physics steps, got " + MapReader::fmt(steps) + fix);
   }
   return std::move(sink.diagnostics());
 }
@@ -781,7 +803,9 @@ int first_tab_indent_line(const std::string& text) {
 }
 
 /// "people[2].start" -> "people", "lidar.rays" -> "lidar".
-std::string section_of(const std::string& key) { return key.substr(0, key.find_first_of(".[")); }
+std::string section_of(const std::string& key) {
+  return key.substr(0, key.find_first_of(".["));
+}
 
 /// A key path an override owns (its own key, or the first mapping it created) and the override.
 struct OwnedKey {
@@ -849,8 +873,8 @@ std::vector<OwnedKey> apply_overrides(YAML::Node& root, const Overrides& overrid
         }
         if (st.index >= n.size()) {
           ds.push_back({o.label(), 0, parent,
-                        "has " + std::to_string(n.size()) + " entries in the file, no [" + std::to_string(st.index) +
-                            "]: cannot set '" + o.key + "'"});
+                        "has " + std::to_string(n.size()) + " entries in the file, no [" +
+                            std::to_string(st.index) + "]: cannot set '" + o.key + "'"});
           break;
         }
         if (last) {
@@ -936,8 +960,10 @@ std::vector<Diagnostic> parse_into(const std::string& text, const std::string& f
       }
   blame_overrides(ds, overrides);  // the entries they changed, and a note on the rest
   // Report in file order (sections are read in a fixed order, not the file's).
-  std::stable_sort(ds.begin(), ds.end(), [](const Diagnostic& a, const Diagnostic& b) { return a.line < b.line; });
-  if (ds.empty() && load_data && s.dataset.format != DatasetFormat::None) {  // recorded people + map (dataset.hpp)
+  std::stable_sort(ds.begin(), ds.end(),
+                   [](const Diagnostic& a, const Diagnostic& b) { return a.line < b.line; });
+  if (ds.empty() && load_data &&
+      s.dataset.format != DatasetFormat::None) {  // recorded people + map (dataset.hpp)
     try {
       load_dataset(s);
     } catch (const InputError& e) {
@@ -1001,8 +1027,8 @@ std::string overrides_text(const Overrides& overrides) {
   return s;
 }
 
-Scenario parse_scenario(const std::string& yaml_text, const std::string& file,
-                        const SectionParsers& sections, bool load_data) {
+Scenario parse_scenario(const std::string& yaml_text, const std::string& file, const SectionParsers& sections,
+                        bool load_data) {
   Scenario s;
   auto ds = parse_into(yaml_text, file, s, sections, load_data);
   if (!ds.empty()) throw InputError(std::move(ds));

@@ -41,11 +41,16 @@ class Sink {
 
 inline const char* kind_name(const YAML::Node& n) {
   switch (n.Type()) {
-    case YAML::NodeType::Map: return "a mapping";
-    case YAML::NodeType::Sequence: return "a list";
-    case YAML::NodeType::Scalar: return "a scalar";
-    case YAML::NodeType::Null: return "null";
-    default: return "undefined";
+    case YAML::NodeType::Map:
+      return "a mapping";
+    case YAML::NodeType::Sequence:
+      return "a list";
+    case YAML::NodeType::Scalar:
+      return "a scalar";
+    case YAML::NodeType::Null:
+      return "null";
+    default:
+      return "undefined";
   }
 }
 
@@ -53,8 +58,9 @@ inline const char* kind_name(const YAML::Node& n) {
 inline bool decode(Sink& sink, const YAML::Node& n, const std::string& key, double& out) {
   double v = 0.0;
   if (!n.IsScalar() || !YAML::convert<double>::decode(n, v)) {
-    sink.error(n, key, std::string("expected a number, got ") +
-                           (n.IsScalar() ? "'" + n.Scalar() + "'" : kind_name(n)));
+    sink.error(
+        n, key,
+        std::string("expected a number, got ") + (n.IsScalar() ? "'" + n.Scalar() + "'" : kind_name(n)));
     return false;
   }
   if (!std::isfinite(v)) {
@@ -69,8 +75,9 @@ inline bool decode(Sink& sink, const YAML::Node& n, const std::string& key, int&
   double v = 0.0;
   if (!n.IsScalar() || !YAML::convert<double>::decode(n, v) || !std::isfinite(v) || v != std::floor(v) ||
       std::fabs(v) > 1e9) {
-    sink.error(n, key, std::string("expected an integer, got ") +
-                           (n.IsScalar() ? "'" + n.Scalar() + "'" : kind_name(n)));
+    sink.error(
+        n, key,
+        std::string("expected an integer, got ") + (n.IsScalar() ? "'" + n.Scalar() + "'" : kind_name(n)));
     return false;
   }
   out = static_cast<int>(v);
@@ -80,8 +87,9 @@ inline bool decode(Sink& sink, const YAML::Node& n, const std::string& key, int&
 inline bool decode(Sink& sink, const YAML::Node& n, const std::string& key, std::uint64_t& out) {
   const std::string s = n.IsScalar() ? n.Scalar() : "";
   if (s.empty() || s.find_first_not_of("0123456789") != std::string::npos || s.size() > 19) {
-    sink.error(n, key, std::string("expected a non-negative integer, got ") +
-                           (n.IsScalar() ? "'" + s + "'" : kind_name(n)));
+    sink.error(
+        n, key,
+        std::string("expected a non-negative integer, got ") + (n.IsScalar() ? "'" + s + "'" : kind_name(n)));
     return false;
   }
   out = std::stoull(s);
@@ -91,8 +99,9 @@ inline bool decode(Sink& sink, const YAML::Node& n, const std::string& key, std:
 inline bool decode(Sink& sink, const YAML::Node& n, const std::string& key, bool& out) {
   bool v = false;
   if (!n.IsScalar() || !YAML::convert<bool>::decode(n, v)) {
-    sink.error(n, key, std::string("expected true or false, got ") +
-                           (n.IsScalar() ? "'" + n.Scalar() + "'" : kind_name(n)));
+    sink.error(
+        n, key,
+        std::string("expected true or false, got ") + (n.IsScalar() ? "'" + n.Scalar() + "'" : kind_name(n)));
     return false;
   }
   out = v;
@@ -111,8 +120,9 @@ inline bool decode(Sink& sink, const YAML::Node& n, const std::string& key, std:
 /// [x, y]
 inline bool decode(Sink& sink, const YAML::Node& n, const std::string& key, Eigen::Vector2d& out) {
   if (!n.IsSequence() || n.size() != 2) {
-    sink.error(n, key, std::string("expected a point [x, y], got ") + kind_name(n) +
-                           (n.IsSequence() ? " of " + std::to_string(n.size()) + " items" : ""));
+    sink.error(n, key,
+               std::string("expected a point [x, y], got ") + kind_name(n) +
+                   (n.IsSequence() ? " of " + std::to_string(n.size()) + " items" : ""));
     return false;
   }
   double x = 0, y = 0;
@@ -124,7 +134,8 @@ inline bool decode(Sink& sink, const YAML::Node& n, const std::string& key, Eige
 }
 
 /// [[x, y], ...]
-inline bool decode(Sink& sink, const YAML::Node& n, const std::string& key, std::vector<Eigen::Vector2d>& out) {
+inline bool decode(Sink& sink, const YAML::Node& n, const std::string& key,
+                   std::vector<Eigen::Vector2d>& out) {
   if (!n.IsSequence()) {
     sink.error(n, key, std::string("expected a list of points, got ") + kind_name(n));
     return false;
@@ -133,8 +144,10 @@ inline bool decode(Sink& sink, const YAML::Node& n, const std::string& key, std:
   bool ok = true;
   for (std::size_t i = 0; i < n.size(); ++i) {
     Eigen::Vector2d p;
-    if (decode(sink, n[i], key + "[" + std::to_string(i) + "]", p)) pts.push_back(p);
-    else ok = false;
+    if (decode(sink, n[i], key + "[" + std::to_string(i) + "]", p))
+      pts.push_back(p);
+    else
+      ok = false;
   }
   if (ok) out = std::move(pts);
   return ok;
@@ -143,10 +156,12 @@ inline bool decode(Sink& sink, const YAML::Node& n, const std::string& key, std:
 /// A mapping whose keys must all be consumed.
 class MapReader {
  public:
-  MapReader(Sink& sink, const YAML::Node& node, std::string path) : sink_(sink), node_(node), path_(std::move(path)) {
+  MapReader(Sink& sink, const YAML::Node& node, std::string path)
+      : sink_(sink), node_(node), path_(std::move(path)) {
     ok_ = node_.IsMap();
     if (!ok_ && node_.IsDefined() && !node_.IsNull())
-      sink_.error(node_, path_.empty() ? "(top level)" : path_, std::string("expected a mapping, got ") + kind_name(node_));
+      sink_.error(node_, path_.empty() ? "(top level)" : path_,
+                  std::string("expected a mapping, got ") + kind_name(node_));
     if (ok_) report_duplicates();
   }
   bool ok() const { return ok_; }
@@ -195,8 +210,9 @@ class MapReader {
     double v = out;
     if (!get(k, v)) return false;
     if ((strict_lo ? !(v > lo) : !(v >= lo)) || !(v <= hi)) {
-      sink_.error(node_[k], key(k), "value " + fmt(v) + " is out of range " + (strict_lo ? "(" : "[") + fmt(lo) +
-                                        ", " + fmt(hi) + "]");
+      sink_.error(
+          node_[k], key(k),
+          "value " + fmt(v) + " is out of range " + (strict_lo ? "(" : "[") + fmt(lo) + ", " + fmt(hi) + "]");
       return false;
     }
     out = v;
@@ -207,7 +223,8 @@ class MapReader {
     if (!get(k, v)) return false;
     if (v < lo || v > hi) {
       sink_.error(node_[k], key(k),
-                  "value " + std::to_string(v) + " is out of range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+                  "value " + std::to_string(v) + " is out of range [" + std::to_string(lo) + ", " +
+                      std::to_string(hi) + "]");
       return false;
     }
     out = v;

@@ -24,7 +24,7 @@ struct ReactionInput {
   double turn = 0.0;            ///< rad, signed turning angle used by the formulas (turn_source)
   double step_turn =
       0.0;  ///< rad, signed turning angle of the last step (theta_turning in the front rotation)
-  double avg_speed = 0.0;  ///< m/s
+  double avg_speed = 0.0;    ///< m/s
   double net_turn = 0.0;     ///< rad, net signed turn over the window (v2 side radius)
   double path_length = 0.0;  ///< m, path length over the window (v2 side radius)
 };

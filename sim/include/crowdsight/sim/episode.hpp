@@ -12,16 +12,16 @@
 namespace crowdsight::sim {
 
 struct Frame {
-  std::int64_t index = 0;           ///< LiDAR frame number, from 0
-  double time = 0.0;                ///< s
+  std::int64_t index = 0;  ///< LiDAR frame number, from 0
+  double time = 0.0;       ///< s
   Pose2 robot;
-  LidarScan lidar;                  ///< scan + per-ray ground-truth hits
-  std::vector<Track> tracks;        ///< what the tracker reports (visible people only)
+  LidarScan lidar;            ///< scan + per-ray ground-truth hits
+  std::vector<Track> tracks;  ///< what the tracker reports (visible people only)
   // --- ground truth ---
-  std::vector<PersonState> people;  ///< every person, index = id
-  std::vector<int> person_hits;     ///< rays hitting each person
-  std::vector<bool> person_visible; ///< person_hits >= tracker.min_hits (== tracked)
-  std::vector<bool> obstacle_seen;  ///< any ray reaches the obstacle this frame
+  std::vector<PersonState> people;   ///< every person, index = id
+  std::vector<int> person_hits;      ///< rays hitting each person
+  std::vector<bool> person_visible;  ///< person_hits >= tracker.min_hits (== tracked)
+  std::vector<bool> obstacle_seen;   ///< any ray reaches the obstacle this frame
 };
 
 class Episode {

@@ -22,8 +22,8 @@ struct RayHit {
 };
 
 struct LidarScan {
-  Scan scan;                  ///< what the predictor sees
-  std::vector<RayHit> hits;   ///< per ray, same size as scan.ranges
+  Scan scan;                 ///< what the predictor sees
+  std::vector<RayHit> hits;  ///< per ray, same size as scan.ranges
 };
 
 /// Cast one scan from the world's robot pose. Analytic ray/shape intersection against the shapes

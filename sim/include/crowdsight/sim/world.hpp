@@ -15,12 +15,12 @@ namespace crowdsight::sim {
 
 /// A static obstacle after random generation: authored and generated ones alike.
 struct Obstacle {
-  int id = 0;            ///< index in World::obstacles()
-  int entity = -1;       ///< id of the first part of its ObstacleDef::group (World sets it; == id when
-                         ///< ungrouped, -1 = id): the ground-truth obstacle this part belongs to
-  ObstacleDef shape;     ///< polygon vertices are world-frame; boxes keep center/half_extents/angle
+  int id = 0;         ///< index in World::obstacles()
+  int entity = -1;    ///< id of the first part of its ObstacleDef::group (World sets it; == id when
+                      ///< ungrouped, -1 = id): the ground-truth obstacle this part belongs to
+  ObstacleDef shape;  ///< polygon vertices are world-frame; boxes keep center/half_extents/angle
   bool generated = false;
-  bool boundary = false; ///< one of the world's bounding walls
+  bool boundary = false;                                       ///< one of the world's bounding walls
   int entity_id() const { return entity >= 0 ? entity : id; }  ///< parts of one entity are consecutive
   std::vector<Vec2> outline;  ///< m, world-frame corners counter-clockwise (box, polygon); empty for circles
   Vec2 bound_center = Vec2::Zero();  ///< m, centre of a circle enclosing the obstacle
@@ -29,27 +29,27 @@ struct Obstacle {
 
 /// Ground-truth state of one person.
 struct PersonState {
-  int id = 0;                      ///< index in World::people(), also the track id
-  Vec2 position = Vec2::Zero();    ///< m
-  Vec2 velocity = Vec2::Zero();    ///< m/s
-  double radius = 0.2;             ///< m
-  double preferred_speed = 1.0;    ///< m/s (0 = stationary)
-  Vec2 goal = Vec2::Zero();        ///< m, current goal
+  int id = 0;                    ///< index in World::people(), also the track id
+  Vec2 position = Vec2::Zero();  ///< m
+  Vec2 velocity = Vec2::Zero();  ///< m/s
+  double radius = 0.2;           ///< m
+  double preferred_speed = 1.0;  ///< m/s (0 = stationary)
+  Vec2 goal = Vec2::Zero();      ///< m, current goal
   bool stationary = false;
-  bool reacting = false;           ///< the walker's repulsion was active this step (ground truth for "swerving")
-  int reacting_to_obstacle = -1;   ///< obstacle id dominating the repulsion, or -1
-  int reacting_to_person = -1;     ///< person id dominating the repulsion, or -1
-  bool present = true;             ///< false: a replayed person outside their recording (parked far away)
+  bool reacting = false;  ///< the walker's repulsion was active this step (ground truth for "swerving")
+  int reacting_to_obstacle = -1;  ///< obstacle id dominating the repulsion, or -1
+  int reacting_to_person = -1;    ///< person id dominating the repulsion, or -1
+  bool present = true;            ///< false: a replayed person outside their recording (parked far away)
 };
 
 /// What a moving robot touched first (RobotDef::has_goal): its disc within 1 cm of a person's disc or of
 /// an obstacle while it moves at >= 0.05 m/s. Recorded, not resolved: the robot is a kinematic body —
 /// people are blocked and pushed by it, nothing pushes it back, and it passes through obstacles.
 struct RobotContact {
-  double time = 0.0;     ///< s, world time of the first step that ended in contact
-  bool person = false;   ///< true: a person (id = person id); false: an obstacle (id = obstacle id)
+  double time = 0.0;    ///< s, world time of the first step that ended in contact
+  bool person = false;  ///< true: a person (id = person id); false: an obstacle (id = obstacle id)
   int id = -1;
-  double speed = 0.0;    ///< m/s, the robot's speed at that step
+  double speed = 0.0;  ///< m/s, the robot's speed at that step
 };
 
 /// Kinematic state of the robot (fixed robot: v = omega = 0 forever).

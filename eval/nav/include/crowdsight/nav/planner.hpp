@@ -24,15 +24,15 @@ struct PlannerDef {
   double goal_tolerance = 0.3;  ///< m
   double control_period = 0.1;  ///< s, time a command is held (1 / LiDAR rate)
   // --- sampling ---
-  int v_samples = 6;              ///< speeds over the dynamic window (>= 2)
-  int omega_samples = 11;         ///< turn rates over the dynamic window (>= 2; odd keeps omega = 0)
-  double horizon_s = 2.0;         ///< s, rollout length
-  double step_s = 0.1;            ///< s, rollout integration step
-  double grid_resolution = 0.1;   ///< m, distance grid of the LiDAR returns (soft clearance term)
-  double person_radius = 0.2;     ///< m, assumed radius of a tracked person
-  double safety_margin = 0.1;     ///< m, added to the radii for the collision test
-  double brake_time_s = 0.6;  ///< s, a rollout colliding later than v/accel_max + this is still admissible
-                              ///< (the robot can stop before; it is penalised by w_collision)
+  int v_samples = 6;             ///< speeds over the dynamic window (>= 2)
+  int omega_samples = 11;        ///< turn rates over the dynamic window (>= 2; odd keeps omega = 0)
+  double horizon_s = 2.0;        ///< s, rollout length
+  double step_s = 0.1;           ///< s, rollout integration step
+  double grid_resolution = 0.1;  ///< m, distance grid of the LiDAR returns (soft clearance term)
+  double person_radius = 0.2;    ///< m, assumed radius of a tracked person
+  double safety_margin = 0.1;    ///< m, added to the radii for the collision test
+  double brake_time_s = 0.6;     ///< s, a rollout colliding later than v/accel_max + this is still admissible
+                                 ///< (the robot can stop before; it is penalised by w_collision)
   // --- score weights (tuned on seeds 0-79 of scenarios/nav_*.yaml; eval/README.md) ---
   double w_progress = 1.0;
   double w_heading = 0.25;
