@@ -173,3 +173,29 @@ if(CROWDSIGHT_FUZZ)
 endif()
 crowdsight_test(predictor_v2_mean_ray_test SOURCES predictor_v2_mean_ray_test.cpp LIBS crowdsight::predictor
                 LABELS predictor)
+
+# Formatting: every C++ source matches the committed .clang-format. Pinned to clang-format 14 (Debian 12's):
+# other versions format some constructs differently, so they skip rather than fail. To fix a failure:
+#   clang-format -i $(git ls-files '*.cpp' '*.hpp' '*.h')
+find_program(CROWDSIGHT_CLANG_FORMAT NAMES clang-format-14 clang-format)
+set(_format_version "")
+if(CROWDSIGHT_CLANG_FORMAT)
+  execute_process(COMMAND ${CROWDSIGHT_CLANG_FORMAT} --version OUTPUT_VARIABLE _format_version ERROR_QUIET)
+endif()
+if(_format_version MATCHES "version 14\\.")
+  file(GLOB_RECURSE _format_sources CONFIGURE_DEPENDS
+       LIST_DIRECTORIES false RELATIVE ${PROJECT_SOURCE_DIR}
+       ${PROJECT_SOURCE_DIR}/sim/*.cpp ${PROJECT_SOURCE_DIR}/sim/*.hpp
+       ${PROJECT_SOURCE_DIR}/predictor/*.cpp ${PROJECT_SOURCE_DIR}/predictor/*.hpp
+       ${PROJECT_SOURCE_DIR}/eval/*.cpp ${PROJECT_SOURCE_DIR}/eval/*.hpp
+       ${PROJECT_SOURCE_DIR}/tools/*.cpp ${PROJECT_SOURCE_DIR}/tools/*.hpp
+       ${PROJECT_SOURCE_DIR}/tests/*.cpp ${PROJECT_SOURCE_DIR}/tests/*.hpp ${PROJECT_SOURCE_DIR}/tests/*.h)
+  add_test(NAME format_clang_format
+           COMMAND ${CROWDSIGHT_CLANG_FORMAT} --dry-run --Werror ${_format_sources}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+else()
+  add_test(NAME format_clang_format
+           COMMAND sh -c "echo 'clang-format 14 not found (${CROWDSIGHT_CLANG_FORMAT}): formatting not checked'; exit 77")
+  set_tests_properties(format_clang_format PROPERTIES SKIP_RETURN_CODE 77)
+endif()
+set_tests_properties(format_clang_format PROPERTIES LABELS reliability)
