@@ -33,11 +33,11 @@ SeedCompact SeedCompact::of(const SeedResult& r) {
   return c;
 }
 
-std::optional<double> paper_pct(const std::array<std::int64_t, kClassCount>& c, PredClass k) {
-  const std::int64_t n =
-      std::accumulate(c.begin(), c.end(), std::int64_t{0}) - c[static_cast<std::size_t>(PredClass::Self)];
-  if (n <= 0 || k == PredClass::Self) return std::nullopt;
-  return 100.0 * static_cast<double>(c[static_cast<std::size_t>(k)]) / static_cast<double>(n);
+std::optional<double> paper_pct(const std::array<std::int64_t, kClassCount>& classes, PredClass c) {
+  const std::int64_t n = std::accumulate(classes.begin(), classes.end(), std::int64_t{0}) -
+                         classes[static_cast<std::size_t>(PredClass::Self)];
+  if (n <= 0 || c == PredClass::Self) return std::nullopt;
+  return 100.0 * static_cast<double>(classes[static_cast<std::size_t>(c)]) / static_cast<double>(n);
 }
 
 Quantiles Quantiles::of(const std::vector<double>& v) {
