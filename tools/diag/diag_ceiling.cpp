@@ -171,8 +171,7 @@ int main(int argc, char** argv) {
         grid.accumulate(fair, out);
       };
       score_fair(all, own_full);
-      cp::rasterize_into(all, style, drawn);
-      grid.accumulate(drawn.cells, credited);
+      grid.accumulate(drawn.cells, credited);  // score_fair left `all` drawn: the costmap as drawn
       right.clear();
       cross.clear();
       for (const auto& p : all) {
