@@ -135,6 +135,8 @@ if(NOT CROWDSIGHT_PREDICTOR_ONLY)
   crowdsight_test(bad_scenarios_test SOURCES bad_scenarios_test.cpp LABELS reliability)
   crowdsight_test(predictor_paper_preset_test SOURCES predictor_paper_preset_test.cpp LIBS crowdsight_eval_score
                   crowdsight::sim crowdsight::predictor LABELS predictor)
+  crowdsight_test(predictor_equivariance_test SOURCES predictor_equivariance_test.cpp LIBS crowdsight::sim
+                  crowdsight::predictor LABELS predictor)
   crowdsight_test(cli_usability_test SOURCES cli_usability_test.cpp LABELS reliability)
   # Packaging: `cmake --install --component crowdsight_cli` gives a working bin/crowdsight.
   add_test(NAME cli_install

@@ -1,4 +1,5 @@
 // Stage 1: turning angles, windows, trigger, and bad track input.
+#include <crowdsight/predictor/noisy_estimates.hpp>
 #include <crowdsight/predictor/track_window.hpp>
 
 #include <gtest/gtest.h>
@@ -76,13 +77,50 @@ TEST(TrackWindow, ReadIndicesWalkBackOneStepAtATime) {
   for (int i = 0; i <= 10; ++i) w.push(0.05 * i, Vector2d::Zero(), Vector2d(1, 0), 0.5, 0.1);
   auto idx = w.read_indices();
   EXPECT_EQ(std::vector<std::size_t>(idx.begin(), idx.end()), (std::vector<std::size_t>{0, 2, 4, 6, 8, 10}));
-  // Jittered reports at t = 0, 0.04, 0.09, 0.13, 0.2: from 0.2 the latest >= 0.1 s older is 0.09 (0.13 is
-  // only 0.07 older); from 0.09 none is (0 is 0.09 older): two samples read.
+  // Irregular reports at t = 0, 0.04, 0.09, 0.13, 0.2; a step is >= 3/4 of 0.1 s (at_least_one_step). From
+  // 0.2 the latest >= 0.075 s older is 0.09 (0.13 is only 0.07 older); from 0.09 it is 0 (0.04 is 0.05
+  // older, 0 is 0.09): three samples read, two steps.
   TrackWindow j;
   for (double t : {0.0, 0.04, 0.09, 0.13, 0.2}) j.push(t, Vector2d::Zero(), Vector2d(1, 0), 0.5, 0.1);
   idx = j.read_indices();
-  EXPECT_EQ(std::vector<std::size_t>(idx.begin(), idx.end()), (std::vector<std::size_t>{2, 4}));
-  EXPECT_EQ(j.stats().steps, 1);
+  EXPECT_EQ(std::vector<std::size_t>(idx.begin(), idx.end()), (std::vector<std::size_t>{0, 2, 4}));
+  EXPECT_EQ(j.stats().steps, 2);
+}
+
+TEST(TrackWindow, JitteredTrackerIsReadAtItsRate) {
+  // A 10 Hz tracker whose reports come a few ms early or late (intervals 0.098, 0.103, 0.096, 0.103 s):
+  // every interval is at least 3/4 of the 0.1 s step, so every report is read, four steps. At a strict
+  // 0.1 s the 0.098 and 0.096 intervals would not be steps and the window would be read at 5 Hz.
+  TrackWindow ten;
+  for (double t : {0.0, 0.098, 0.201, 0.297, 0.4}) ten.push(t, Vector2d::Zero(), Vector2d(1, 0), 0.5, 0.1);
+  EXPECT_EQ(ten.read_indices().size(), 5u);
+  EXPECT_EQ(ten.stats().steps, 4);
+  // A jittered 20 Hz tracker (0, 0.052, 0.099, 0.151, 0.2) is still read every other report: from 0.2,
+  // 0.151 is 0.049 s older (no) and 0.099 is 0.101 (yes); from 0.099, 0.052 is 0.047 (no) and 0 is 0.099.
+  TrackWindow twenty;
+  for (double t : {0.0, 0.052, 0.099, 0.151, 0.2}) twenty.push(t, Vector2d::Zero(), Vector2d(1, 0), 0.5, 0.1);
+  const auto idx = twenty.read_indices();
+  EXPECT_EQ(std::vector<std::size_t>(idx.begin(), idx.end()), (std::vector<std::size_t>{0, 2, 4}));
+  EXPECT_EQ(twenty.stats().steps, 2);
+}
+
+TEST(TrackWindow, DurationsEqualToTheirLimitUpToRoundingAreNotLonger) {
+  // A 0.5 s gap limit and a clock counting 0.05 s steps (the simulator's): 12 * 0.05 - 2 * 0.05 is
+  // 0.50000000000000011, 13 * 0.05 - 3 * 0.05 is 0.5 exactly. With the clock tolerance both gaps equal the
+  // limit and the history is kept; compared exactly, the first one's rounding restarts it. A real gap 10 us
+  // longer restarts it either way.
+  EXPECT_GT(12 * 0.05 - 2 * 0.05, 0.5);
+  EXPECT_FALSE(longer_than(12 * 0.05 - 2 * 0.05, 0.5, 1e-6));
+  EXPECT_TRUE(longer_than(12 * 0.05 - 2 * 0.05, 0.5, 0.0));
+  EXPECT_TRUE(longer_than(0.5 + 1e-5, 0.5, 1e-6));
+  for (const double tol : {1e-6, 0.0}) {
+    TrackWindow w;
+    w.push(2 * 0.05, Vector2d::Zero(), Vector2d(1, 0), 0.5, 0.1, tol);
+    w.push(12 * 0.05, Vector2d::Zero(), Vector2d(1, 0), 0.5, 0.1, tol);
+    EXPECT_EQ(w.samples().size(), tol > 0.0 ? 2u : 1u) << "clock tolerance " << tol;
+    w.push(12 * 0.05 + 0.5 + 1e-5, Vector2d::Zero(), Vector2d(1, 0), 0.5, 0.1, tol);
+    EXPECT_EQ(w.samples().size(), 1u);
+  }
 }
 
 TEST(TrackWindow, MissedReportIsOneStepAsPerReport) {
@@ -188,4 +226,28 @@ TEST(TrackHistories, StaleHistoriesAreDropped) {
   EXPECT_EQ(h.size(), 1u);  // id 2 not seen for > window_s
   EXPECT_EQ(h.find(2), nullptr);
   EXPECT_LE(h.find(1)->samples().size(), 11u);  // bounded by the window
+}
+
+TEST(TrackWindow, MovingWindowStartSkipsSamplesWithoutAHeading) {
+  // A person at rest at t = 0 (velocity 0, then 0.1 m/s: below min_speed 0.15) sets off north at 1 m/s.
+  // The window's oldest sample has no heading; the oldest one at least 0.15 m/s fast is t = 0.2.
+  TrackWindow w;
+  const double t[] = {0.0, 0.1, 0.2, 0.3};
+  const Vector2d v[] = {{0, 0}, {0, 0.1}, {0, 1}, {0.2, 1}};
+  for (int i = 0; i < 4; ++i) w.push(t[i], Vector2d(0, 0.1 * i), v[i], 0.5, 0.1);
+  EXPECT_DOUBLE_EQ(window_start(w, false, 0.15).time, 0.0);
+  EXPECT_DOUBLE_EQ(window_start(w, true, 0.15).time, 0.2);
+  // What the front estimate is aimed along (velocity_source window_start): north, not atan2(0, 0) = +x.
+  PredictorDef def;
+  ReactionInput in;
+  ASSERT_TRUE(make_reaction_input(w, 7, def, in));
+  EXPECT_EQ(in.direction, Vector2d(0, 1));
+  def.moving_window_start = false;  // the paper preset's reading
+  ASSERT_TRUE(make_reaction_input(w, 7, def, in));
+  EXPECT_EQ(in.direction, Vector2d(0, 0));
+  // Nobody in the window fast enough: the newest sample.
+  TrackWindow still;
+  for (int i = 0; i < 3; ++i) still.push(0.1 * i, Vector2d::Zero(), Vector2d(0.05, 0), 0.5, 0.1);
+  EXPECT_DOUBLE_EQ(window_start(still, true, 0.15).time, 0.2);
+  EXPECT_FALSE(PredictorDef::paper().moving_window_start);
 }

@@ -266,7 +266,8 @@ std::size_t Fusion::decay(double now, const PredictorDef& def) {
     if (is_expired(predictions_[i], now, def) ||
         (single_window && predictions_[i].supporting_tracks.size() < 2 &&
          predictions_[i].kind == EstimateKind::Front &&
-         now - predictions_[i].last_support > std::min(def.window_s, def.retention_s))) {
+         longer_than(now - predictions_[i].last_support, std::min(def.window_s, def.retention_s),
+                     def.clock_tolerance_s))) {
       drop[i] = 1;
       any = true;
     }

@@ -31,7 +31,7 @@ bool make_reaction_input(const TrackWindow& window, int track_id, const Predicto
       out.direction = st.mean_velocity;
       break;
     case VelocitySource::WindowStart:
-      out.direction = s.front().velocity;
+      out.direction = window_start(window, def.moving_window_start, def.min_speed_mps).velocity;
       break;
   }
   out.step_turn = cur.turn;

@@ -89,7 +89,7 @@ namespace {
 /// from (or on its path), at the current position or at the window's start?
 bool explained_by_robot(const Track& track, const TrackWindow& window, const WindowStats& st,
                         const Pose2& robot, const PredictorDef& def) {
-  const TrackSample& start = window.samples().front();
+  const TrackSample& start = window_start(window, def.moving_window_start, def.min_speed_mps);
   const Eigen::Vector2d robot_pos(robot.x, robot.y);
   return explains_swerve(track.position, start.velocity, st.net_turn, robot_pos, def.cause_range_m,
                          def.cause_lateral_m) ||
@@ -102,8 +102,7 @@ bool explained_by_robot(const Track& track, const TrackWindow& window, const Win
 bool explained_by_visible(const VisibleSpace& visible, const TrackHistories& histories,
                           std::vector<int>& near, const Track& track, const TrackWindow& window,
                           const WindowStats& st, const Pose2& robot, const PredictorDef& def) {
-  const auto samples = window.samples();
-  const TrackSample& start = samples.front();
+  const TrackSample& start = window_start(window, def.moving_window_start, def.min_speed_mps);
   const Eigen::Vector2d& h = start.velocity;
   const double turn = st.net_turn;
   const double range = def.cause_range_m, lat = def.cause_lateral_m;
@@ -123,7 +122,7 @@ bool explained_by_visible(const VisibleSpace& visible, const TrackHistories& his
     const auto os = ow->samples();
     Eigen::Vector2d then = os.front().position;
     for (const TrackSample& x : os)
-      if (x.time <= start.time + 1e-9) then = x.position;
+      if (x.time <= start.time + std::max(def.clock_tolerance_s, 1e-9)) then = x.position;
     if (explains_swerve(start.position, h, turn, then, range, lat)) return true;
   }
   return false;

@@ -18,6 +18,7 @@ const RealField kReal[] = {
     {"reference_step_s", &D::reference_step_s, 0.0, 10.0},
     {"min_speed_mps", &D::min_speed_mps, 0.0, 20.0},
     {"max_sample_gap_s", &D::max_sample_gap_s, 0.0, 60.0, true},
+    {"clock_tolerance_s", &D::clock_tolerance_s, 0.0, 1.0},
     {"obstacle_clearance_m", &D::obstacle_clearance_m, 0.0, 10.0, true},
     {"epsilon", &D::epsilon, 0.0, 1.0, true},
     {"max_reaction_range_m", &D::max_reaction_range_m, 0.0, 100.0},

@@ -13,9 +13,9 @@ double turning_angle(const Eigen::Vector2d& v_prev, const Eigen::Vector2d& v_cur
 }
 
 void TrackWindow::push(double time, const Eigen::Vector2d& position, const Eigen::Vector2d& velocity,
-                       double max_gap_s, double reference_step_s) {
+                       double max_gap_s, double reference_step_s, double clock_tolerance_s) {
   step_ = reference_step_s;
-  if (!samples_.empty() && time - samples_.back().time > max_gap_s) {
+  if (!samples_.empty() && longer_than(time - samples_.back().time, max_gap_s, clock_tolerance_s)) {
     samples_.clear();
     has_reference_ = false;
   }
@@ -24,8 +24,8 @@ void TrackWindow::push(double time, const Eigen::Vector2d& position, const Eigen
   samples_.push_back(s);
 }
 
-void TrackWindow::prune(double now, double window_s) {
-  const double oldest = now - window_s - 1e-9;
+void TrackWindow::prune(double now, double window_s, double clock_tolerance_s) {
+  const double oldest = now - window_s - std::max(clock_tolerance_s, 1e-9);
   auto it =
       std::find_if(samples_.begin(), samples_.end(), [&](const TrackSample& s) { return s.time >= oldest; });
   samples_.erase(samples_.begin(), it);
@@ -109,6 +109,14 @@ bool is_recovery(const TrackWindow& window, const Eigen::Vector2d& reference, do
   return std::fabs(turning_angle(reference, s.back().velocity)) < peak - tolerance;
 }
 
+const TrackSample& window_start(const TrackWindow& window, bool moving_only, double min_speed) {
+  const auto s = window.samples();
+  if (!moving_only) return s.front();
+  for (const TrackSample& x : s)
+    if (x.velocity.norm() >= min_speed && x.velocity.norm() > 0.0) return x;
+  return s.back();
+}
+
 bool track_is_finite(const Track& t) {
   return t.position.allFinite() && t.velocity.allFinite();
 }
@@ -131,8 +139,8 @@ const std::vector<WindowedTrack>& TrackHistories::update(double time, std::span<
       continue;
     }
     TrackWindow& w = windows_[t.id];
-    w.push(time, t.position, t.velocity, def.max_sample_gap_s, def.reference_step_s);
-    w.prune(time, def.window_s);
+    w.push(time, t.position, t.velocity, def.max_sample_gap_s, def.reference_step_s, def.clock_tolerance_s);
+    w.prune(time, def.window_s, def.clock_tolerance_s);
     updated_.push_back({&t, &w});
   }
   std::sort(skipped.begin() + static_cast<std::ptrdiff_t>(first_skipped), skipped.end());
@@ -140,7 +148,8 @@ const std::vector<WindowedTrack>& TrackHistories::update(double time, std::span<
                 skipped.end());
   // Drop histories not refreshed within the window (people who left the view): bounded memory.
   std::erase_if(windows_, [&](const auto& kv) {
-    return kv.second.empty() || time - kv.second.last_time() > def.window_s;
+    return kv.second.empty() ||
+           longer_than(time - kv.second.last_time(), def.window_s, def.clock_tolerance_s);
   });
   return updated_;
 }

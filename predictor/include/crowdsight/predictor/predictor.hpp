@@ -56,7 +56,8 @@ enum class ListStatus { Listed, Unconfirmed, Stale };
 inline ListStatus list_status(const Prediction& p, double now, const PredictorDef& def) {
   if ((def.confirm_min_people > 0 || def.confirm_min_frames > 0) && !p.confirmed)
     return ListStatus::Unconfirmed;
-  if (def.output_recent_support && now - p.last_support > def.window_s) return ListStatus::Stale;
+  if (def.output_recent_support && longer_than(now - p.last_support, def.window_s, def.clock_tolerance_s))
+    return ListStatus::Stale;
   return ListStatus::Listed;
 }
 

@@ -44,11 +44,20 @@ struct PredictorDef {
   double reference_step_s = 0.1;        ///< s, step of the turn angles and frame counts (0 = per report)
   double min_speed_mps = 0.15;          ///< m/s, tracks slower than this never fire
   double max_sample_gap_s = 0.5;  ///< s, a longer gap between two samples of a track restarts its window
+  /// s, the rounding of the caller's clock: a duration within it of a window, gap or retention equals it
+  /// (longer_than()), so the output does not depend on where the clock starts (a ROS stamp, ~1.7e9 s of
+  /// Unix time, is good to 2.4e-7 s). 0 = exact comparisons (the paper preset, as it was pinned).
+  double clock_tolerance_s = 1e-6;
   // --- 2. noisy estimates ---------------------------------------------------------------------
   double obstacle_clearance_m = 0.4;  ///< m, social distance kept from the front obstacle (tuned)
   double epsilon = 1e-3;              ///< the paper's epsilon in denominators
   VelocitySource velocity_source =
-      VelocitySource::WindowStart;                    ///< velocity for alpha (front) and beta (side)
+      VelocitySource::WindowStart;  ///< velocity for alpha (front) and beta (side)
+  /// The window's start (velocity_source window_start, and where a visible cause is looked for) is its
+  /// oldest sample at least min_speed_mps fast, not its oldest: a person who was standing, or who has just
+  /// set off, has no heading there, and atan2(0, 0) (the paper's atan(0 / eps) too) aims the front estimate
+  /// along world +x whatever the person did (tests/predictor_equivariance_test.cpp). Off in the paper preset.
+  bool moving_window_start = true;
   TurnSource front_turn_source = TurnSource::Window;  ///< turning angle in relative_position
   double max_reaction_range_m = 1.0;  ///< m, drop front estimates farther ahead / side radii larger (0 = off)
   bool enable_front = true;           ///< ablation: front estimates
@@ -174,9 +183,11 @@ struct PredictorDef {
     d.reference_step_s = 0.0;
     d.min_speed_mps = 0.15;
     d.max_sample_gap_s = 0.5;
+    d.clock_tolerance_s = 0.0;
     d.obstacle_clearance_m = 0.4;
     d.epsilon = 1e-3;
     d.velocity_source = VelocitySource::WindowStart;
+    d.moving_window_start = false;
     d.front_turn_source = TurnSource::Window;
     d.max_reaction_range_m = 1.0;
     d.shape_floor_m2 = 1e-3;
@@ -228,11 +239,22 @@ struct IntField {
 std::span<const RealField> real_fields();
 std::span<const IntField> int_fields();
 
+/// True if `dt` seconds is longer than `limit` by more than `tolerance` (PredictorDef::clock_tolerance_s):
+/// the one comparison of a duration with a window, a gap or a retention. Durations are differences of the
+/// caller's stamps and carry their rounding (sums of a 0.05 s step land either side of the exact value), so
+/// without a tolerance a duration that equals its limit is decided by where the clock starts
+/// (tests/predictor_equivariance_test.cpp).
+inline bool longer_than(double dt, double limit, double tolerance) {
+  return dt > limit + tolerance;
+}
+
 /// True if `dt` seconds are at least one reference step (PredictorDef::reference_step_s): the one rule of
-/// the window's reading and of support-frame counting. A relative 1e-6 absorbs the rounding of report times,
-/// so reports exactly one step apart qualify. Always true for step <= 0 (per report).
+/// the window's reading and of support-frame counting. Three quarters of a step qualify: a real tracker's
+/// reports jitter by milliseconds, and one that comes a little early is still a step after the one before
+/// (at a strict step, a jittery 10 Hz tracker would be read at 5 Hz wherever a report came early), while a
+/// 20 Hz tracker is still read every other report. Always true for step <= 0 (per report).
 inline bool at_least_one_step(double dt, double step) {
-  return dt >= step * (1.0 - 1e-6);
+  return dt >= 0.75 * step;
 }
 
 /// The names of an enum field's values, as in YAML (`velocity_source: window_start`): the one list that

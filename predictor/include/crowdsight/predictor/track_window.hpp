@@ -50,10 +50,12 @@ class TrackWindow {
   /// If the gap to the previous sample exceeds max_gap_s, the history restarts at this sample
   /// (a turning angle across a tracking gap would be meaningless). `reference_step_s` (s, >= 0) is how the
   /// window is read (above); the latest push sets it.
+  /// A gap within `clock_tolerance_s` (PredictorDef::clock_tolerance_s) of max_gap_s is not longer than it.
   void push(double time, const Eigen::Vector2d& position, const Eigen::Vector2d& velocity, double max_gap_s,
-            double reference_step_s = 0.0);
-  /// Drops samples older than now - window_s (a sample exactly window_s old is kept).
-  void prune(double now, double window_s);
+            double reference_step_s = 0.0, double clock_tolerance_s = 0.0);
+  /// Drops samples older than now - window_s (a sample window_s old, to the larger of 1e-9 s and
+  /// `clock_tolerance_s`, is kept).
+  void prune(double now, double window_s, double clock_tolerance_s = 0.0);
   std::span<const TrackSample> samples() const { return samples_; }
   /// Indices into samples() of the samples read at the reference step, oldest first (every index when the
   /// step is 0). Valid until the next push / prune / read_indices call. It fills a scratch buffer, so
@@ -90,6 +92,11 @@ bool is_recovery(const TrackWindow& window, const Eigen::Vector2d& reference, do
 /// least 2 turning steps in the window, the window's average speed >= min_speed_mps and the current
 /// speed >= min_speed_mps (a person standing still and shuffling is not a reaction).
 bool trigger_fires(const WindowStats& stats, double current_speed, const PredictorDef& def);
+
+/// The sample a reaction is measured from: the window's oldest, or with `moving_only`
+/// (PredictorDef::moving_window_start) its oldest at least `min_speed` fast, the newest if none is. The
+/// window must not be empty.
+const TrackSample& window_start(const TrackWindow& window, bool moving_only, double min_speed);
 
 /// True if every coordinate of the track is finite.
 bool track_is_finite(const Track& t);
