@@ -152,6 +152,11 @@ if(NOT CROWDSIGHT_PREDICTOR_ONLY)
                      -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/readme_numbers
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_numbers/run_readme_numbers.cmake)
     set_tests_properties(readme_numbers PROPERTIES LABELS eval TIMEOUT 600)
+    # tools/rotate_scenario.py (README, "The same scenes turned"); skips without PyYAML.
+    add_test(NAME rotate_scenario
+             COMMAND ${CROWDSIGHT_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/rotate_scenario/check_rotate_scenario.py
+                     ${PROJECT_SOURCE_DIR} $<TARGET_FILE:crowdsight> ${CMAKE_CURRENT_BINARY_DIR}/rotate_scenario)
+    set_tests_properties(rotate_scenario PROPERTIES LABELS reliability TIMEOUT 60 SKIP_RETURN_CODE 77)
   else()
     message(STATUS "python3 not found: ctest readme_numbers is not registered (tools/dev installs python3)")
   endif()
