@@ -141,7 +141,7 @@ TEST(PredictorEquivariance, RotatedAndTranslatedWorldMovesThePredictions) {
   expect_equivariant(predictor::PredictorDef{}, Motion{0.9, {12.5, -7.25}, 0.0});
 }
 
-TEST(PredictorEquivariance, QuarterTurnsAndMirrorFreeMotions) {
+TEST(PredictorEquivariance, LargeRotationAndFarTranslationMoveThePredictions) {
   expect_equivariant(predictor::PredictorDef{}, Motion{-2.5, {-300.0, 41.0}, 0.0});
 }
 
