@@ -190,6 +190,20 @@ TEST(Experiment, PredictorIssue11MeasuredSwitches) {
   EXPECT_TRUE(d.predictor.output_recent_support);
   EXPECT_EQ(d.predictor.side_estimates, crowdsight::predictor::SideEstimates::Both);
   EXPECT_FALSE(d.predictor.fresh_occupancy_time);  // measured, off (predictor/README.md)
+  // 2026-12-25: the clock tolerance and the moving window start load too, and the paper preset has neither.
+  EXPECT_DOUBLE_EQ(d.predictor.clock_tolerance_s, 1e-6);
+  EXPECT_TRUE(d.predictor.moving_window_start);
+  const auto c = eval::parse_experiment(
+      std::string(kMinimal) + "predictor: {clock_tolerance_s: 0.001, moving_window_start: false}\n",
+      "t.yaml");
+  EXPECT_DOUBLE_EQ(c.predictor.clock_tolerance_s, 0.001);
+  EXPECT_FALSE(c.predictor.moving_window_start);
+  const auto p = eval::parse_experiment(std::string(kMinimal) + "predictor: {preset: paper}\n", "t.yaml");
+  EXPECT_DOUBLE_EQ(p.predictor.clock_tolerance_s, 0.0);
+  EXPECT_FALSE(p.predictor.moving_window_start);
+  const auto neg = problems(std::string(kMinimal) + "predictor: {clock_tolerance_s: -1}\n");
+  ASSERT_EQ(neg.size(), 1u);
+  EXPECT_EQ(neg[0].key, "predictor.clock_tolerance_s");
   const auto ds = problems(std::string(kMinimal) + "predictor: {side_estimates: left}\n");
   ASSERT_EQ(ds.size(), 1u);
   EXPECT_EQ(ds[0].key, "predictor.side_estimates");
