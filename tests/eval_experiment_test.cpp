@@ -191,7 +191,7 @@ TEST(Experiment, PredictorIssue11MeasuredSwitches) {
   EXPECT_EQ(d.predictor.side_estimates, crowdsight::predictor::SideEstimates::Both);
   EXPECT_FALSE(d.predictor.fresh_occupancy_time);  // measured, off (predictor/README.md)
   // 2026-12-25: the clock tolerance and the moving window start load too, and the paper preset has neither.
-  EXPECT_DOUBLE_EQ(d.predictor.clock_tolerance_s, 1e-6);
+  EXPECT_DOUBLE_EQ(d.predictor.clock_tolerance_s, 1e-4);
   EXPECT_TRUE(d.predictor.moving_window_start);
   const auto c = eval::parse_experiment(
       std::string(kMinimal) + "predictor: {clock_tolerance_s: 0.001, moving_window_start: false}\n",

@@ -107,18 +107,23 @@ TEST(TrackWindow, JitteredTrackerIsReadAtItsRate) {
 TEST(TrackWindow, DurationsEqualToTheirLimitUpToRoundingAreNotLonger) {
   // A 0.5 s gap limit and a clock counting 0.05 s steps (the simulator's): 12 * 0.05 - 2 * 0.05 is
   // 0.50000000000000011, 13 * 0.05 - 3 * 0.05 is 0.5 exactly. With the clock tolerance both gaps equal the
-  // limit and the history is kept; compared exactly, the first one's rounding restarts it. A real gap 10 us
+  // limit and the history is kept; compared exactly, the first one's rounding restarts it. A real gap 1 ms
   // longer restarts it either way.
   EXPECT_GT(12 * 0.05 - 2 * 0.05, 0.5);
   EXPECT_FALSE(longer_than(12 * 0.05 - 2 * 0.05, 0.5, 1e-6));
   EXPECT_TRUE(longer_than(12 * 0.05 - 2 * 0.05, 0.5, 0.0));
   EXPECT_TRUE(longer_than(0.5 + 1e-5, 0.5, 1e-6));
-  for (const double tol : {1e-6, 0.0}) {
+  // A log printed to microseconds (crowdsight predict reads CSV): 1700000000.5 and 1700000001.000001 are a
+  // 0.5 s gap that the printing made 1 us longer; the default tolerance (0.1 ms) still reads it as 0.5 s.
+  const double tol_default = PredictorDef{}.clock_tolerance_s;
+  EXPECT_FALSE(longer_than(1700000001.000001 - 1700000000.5, 0.5, tol_default));
+  EXPECT_TRUE(longer_than(1700000001.000001 - 1700000000.5, 0.5, 0.0));
+  for (const double tol : {tol_default, 0.0}) {
     TrackWindow w;
     w.push(2 * 0.05, Vector2d::Zero(), Vector2d(1, 0), 0.5, 0.1, tol);
     w.push(12 * 0.05, Vector2d::Zero(), Vector2d(1, 0), 0.5, 0.1, tol);
     EXPECT_EQ(w.samples().size(), tol > 0.0 ? 2u : 1u) << "clock tolerance " << tol;
-    w.push(12 * 0.05 + 0.5 + 1e-5, Vector2d::Zero(), Vector2d(1, 0), 0.5, 0.1, tol);
+    w.push(12 * 0.05 + 0.5 + 1e-3, Vector2d::Zero(), Vector2d(1, 0), 0.5, 0.1, tol);
     EXPECT_EQ(w.samples().size(), 1u);
   }
 }

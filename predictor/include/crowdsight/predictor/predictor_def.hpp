@@ -45,9 +45,11 @@ struct PredictorDef {
   double min_speed_mps = 0.15;          ///< m/s, tracks slower than this never fire
   double max_sample_gap_s = 0.5;  ///< s, a longer gap between two samples of a track restarts its window
   /// s, the rounding of the caller's clock: a duration within it of a window, gap or retention equals it
-  /// (longer_than()), so the output does not depend on where the clock starts (a ROS stamp, ~1.7e9 s of
-  /// Unix time, is good to 2.4e-7 s). 0 = exact comparisons (the paper preset, as it was pinned).
-  double clock_tolerance_s = 1e-6;
+  /// (longer_than()), so the output does not depend on where the clock starts or how the stamps were
+  /// printed (a ROS stamp, ~1.7e9 s of Unix time, is good to 2.4e-7 s as a double; a log printed to
+  /// microseconds differs from the exact durations by up to 1e-6 s). 0.1 ms is far below any tracker's
+  /// step. 0 = exact comparisons (the paper preset, as it was pinned).
+  double clock_tolerance_s = 1e-4;
   // --- 2. noisy estimates ---------------------------------------------------------------------
   double obstacle_clearance_m = 0.4;  ///< m, social distance kept from the front obstacle (tuned)
   double epsilon = 1e-3;              ///< the paper's epsilon in denominators
