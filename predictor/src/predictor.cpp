@@ -122,7 +122,7 @@ bool explained_by_visible(const VisibleSpace& visible, const TrackHistories& his
     const auto os = ow->samples();
     Eigen::Vector2d then = os.front().position;
     for (const TrackSample& x : os)
-      if (x.time <= start.time + std::max(def.clock_tolerance_s, 1e-9)) then = x.position;
+      if (x.time <= start.time + same_instant_s(def.clock_tolerance_s)) then = x.position;
     if (explains_swerve(start.position, h, turn, then, range, lat)) return true;
   }
   return false;

@@ -25,7 +25,7 @@ void TrackWindow::push(double time, const Eigen::Vector2d& position, const Eigen
 }
 
 void TrackWindow::prune(double now, double window_s, double clock_tolerance_s) {
-  const double oldest = now - window_s - std::max(clock_tolerance_s, 1e-9);
+  const double oldest = now - window_s - same_instant_s(clock_tolerance_s);
   auto it =
       std::find_if(samples_.begin(), samples_.end(), [&](const TrackSample& s) { return s.time >= oldest; });
   samples_.erase(samples_.begin(), it);

@@ -250,6 +250,13 @@ inline bool longer_than(double dt, double limit, double tolerance) {
   return dt > limit + tolerance;
 }
 
+/// s, how far apart two stamps may be and still be the same instant (a sample exactly window_s old, the
+/// sample at a window's start): the clock tolerance, but at least the 1e-9 s the paper preset was pinned
+/// with.
+inline double same_instant_s(double clock_tolerance_s) {
+  return clock_tolerance_s > 1e-9 ? clock_tolerance_s : 1e-9;
+}
+
 /// True if `dt` seconds are at least one reference step (PredictorDef::reference_step_s): the one rule of
 /// the window's reading and of support-frame counting. Three quarters of a step qualify: a real tracker's
 /// reports jitter by milliseconds, and one that comes a little early is still a step after the one before
