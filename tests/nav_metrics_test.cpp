@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 using namespace crowdsight;
 using namespace crowdsight::eval;
@@ -79,6 +80,101 @@ TEST(NavMetrics, FreezingCountsOnlyStopsLongerThanTwoSeconds) {
   EXPECT_DOUBLE_EQ(freezing_time(speeds({{20, 0.0}, {1, 1.0}}), 0.1), 0.0);  // exactly 2 s: not more
   EXPECT_NEAR(freezing_time(speeds({{21, 0.04}, {3, 0.5}, {30, 0.0}}), 0.1), 2.1 + 3.0, 1e-12);
   EXPECT_DOUBLE_EQ(freezing_time(speeds({{30, 0.05}}), 0.1), 0.0);  // 0.05 m/s is not below 0.05
+}
+
+namespace {
+/// A path of 10 Hz frames (times 0, 0.1, …), built piece by piece.
+struct Path {
+  std::vector<double> t;
+  std::vector<Vector2d> p;
+  void add(const Vector2d& q) {
+    t.push_back(0.1 * static_cast<double>(t.size()));
+    p.push_back(q);
+  }
+  /// An arc on the circle of radius 1 m about the origin from angle a0 to a1 (deg, a1 < a0: clockwise),
+  /// driven at a constant rate in `seconds` (the frame at a0 included only if the path is empty).
+  void arc(double a0, double a1, double seconds) {
+    const int n = static_cast<int>(std::lround(seconds * 10));
+    for (int k = t.empty() ? 0 : 1; k <= n; ++k) {
+      const double a = (a0 + (a1 - a0) * k / n) * std::numbers::pi / 180.0;
+      add({std::cos(a), std::sin(a)});
+    }
+  }
+  /// Stands at the last position for `seconds`, wiggling by 3 mm (under kNavLoopMinStep).
+  void stop(double seconds) {
+    const Vector2d q = p.back();
+    for (int k = 1; k <= std::lround(seconds * 10); ++k)
+      add(q + Vector2d(k % 2 ? 0.003 : 0.0, k % 3 ? 0.0 : -0.003));
+  }
+  bool loop() const { return contains_loop(t, p); }
+};
+}  // namespace
+
+TEST(NavMetrics, LoopIsATurnOfMoreThan300DegreesWithin8Seconds) {
+  Path line;  // straight, 1 m/s for 10 s
+  for (int k = 0; k <= 100; ++k) line.add({0.1 * k, 0.0});
+  EXPECT_FALSE(line.loop());
+  Path fast;  // a full circle in 6 s: 6 deg per frame, 354 deg between the first and the last heading
+  fast.arc(0, 360, 6.0);
+  EXPECT_TRUE(fast.loop());
+  Path clockwise;  // the sign does not matter
+  clockwise.arc(90, -270, 6.0);
+  EXPECT_TRUE(clockwise.loop());
+  Path slow;  // the same circle in 12 s: 30 deg/s, at most 240 deg within 8 s
+  slow.arc(0, 360, 12.0);
+  EXPECT_FALSE(slow.loop());
+  Path arc270;  // 270 deg, however fast
+  arc270.arc(0, 270, 3.0);
+  EXPECT_FALSE(arc270.loop());
+  Path arc330;  // 330 deg in 5.5 s: 324 deg between the first and the last heading
+  arc330.arc(0, 330, 5.5);
+  EXPECT_TRUE(arc330.loop());
+  Path stops;  // the fast circle with three stops of 0.5 s (3 mm wiggles, skipped): 7.5 s in all
+  stops.arc(0, 90, 1.5);
+  stops.stop(0.5);
+  stops.arc(90, 180, 1.5);
+  stops.stop(0.5);
+  stops.arc(180, 270, 1.5);
+  stops.stop(0.5);
+  stops.arc(270, 360, 1.5);
+  EXPECT_TRUE(stops.loop());
+  Path long_stop;  // a 4 s stop halfway: any 300 deg now take 5 s of driving + the stop, 9 s > 8 s
+  long_stop.arc(0, 180, 3.0);
+  long_stop.stop(4.0);
+  long_stop.arc(180, 360, 3.0);
+  EXPECT_FALSE(long_stop.loop());
+  Path jitter;  // a stopped robot wiggling on a 4 mm circle for 5 s (60 deg per frame): nothing is kept
+  for (int k = 0; k <= 50; ++k)
+    jitter.add(0.004 * Vector2d(std::cos(k * std::numbers::pi / 3), std::sin(k * std::numbers::pi / 3)));
+  EXPECT_FALSE(jitter.loop());
+  Path zigzag;  // headings 0, 90, 0, 90 deg, …: turns of +90, −90, … that never add up
+  for (int k = 0; k <= 100; ++k) zigzag.add({0.1 * ((k + 1) / 2), 0.1 * (k / 2)});
+  EXPECT_FALSE(zigzag.loop());
+  EXPECT_FALSE(contains_loop({}, {}));
+  // The metric of an episode is that of its frames.
+  NavTrace tr = tiny();
+  EXPECT_FALSE(episode_metrics(tr).loop);
+  tr.time = fast.t;
+  tr.position = fast.p;
+  EXPECT_TRUE(episode_metrics(tr).loop);
+  // A navigation file does not store the flag: reading it back recomputes it from the path, and
+  // navigation.csv's last column and the loop rate report it.
+  NavResults r;
+  r.seeds = {5};
+  for (auto& v : r.episodes) {
+    NavEpisodeResult e;
+    e.seed = 5;
+    e.trace = tr;
+    e.metrics = episode_metrics(tr);
+    v.push_back(e);
+  }
+  const auto back = parse_nav_seed(serialize_nav_seed(r, 0, "0123456789abcdef"), "0123456789abcdef", 5);
+  ASSERT_TRUE(back.has_value());
+  for (const auto& e : *back) EXPECT_TRUE(e.metrics.loop);
+  const std::string csv = navigation_csv(r);
+  EXPECT_NE(csv.find(",touches_while_stopped,loop\n"), std::string::npos) << csv;
+  EXPECT_EQ(csv.substr(csv.size() - 3), ",1\n") << csv;
+  EXPECT_EQ(nlohmann::json::parse(navigation_json(r)).at("oracle").at("loop_rate"), 1);
 }
 
 TEST(NavMetrics, SurprisesAreFirstSightingsCloseAndInFront) {

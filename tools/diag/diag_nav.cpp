@@ -18,8 +18,8 @@
 //   v_cmd        the planner's command at frame k, the one in force at the contact (v: its speed then).
 // Summary: collisions (with a person / an obstacle), reached, timeouts; person contacts whose person was
 // first tracked < 2 s before the contact (or never); the median and minimum `tracked` over person
-// contacts and the ranges of |bearing|, closing and v_cmd. A measurement tool, not part of the protocol
-// (eval/README.md, Navigation).
+// contacts and the ranges of |bearing|, closing and v_cmd; last, the episodes with a loop (the `loop`
+// metric, of every episode). A measurement tool, not part of the protocol (eval/README.md, Navigation).
 #include <crowdsight/eval/experiment.hpp>
 #include <crowdsight/eval/navigation.hpp>
 #include <crowdsight/sim/scenario_loader.hpp>
@@ -90,7 +90,7 @@ int main(int argc, char** argv) {
   const auto def = ce::planner_def_for(ex.scenario);
   constexpr double kDeg = 180.0 / std::numbers::pi;
 
-  int collisions = 0, with_person = 0, reached = 0, early = 0;
+  int collisions = 0, with_person = 0, reached = 0, early = 0, loops = 0;
   std::vector<double> tracked_runs;
   Range bearing, closing, v_cmd;
   std::printf("%s, variant %s, %s\n", ex.scenario.name.c_str(), variant_name.c_str(),
@@ -112,6 +112,7 @@ int main(int argc, char** argv) {
     const ce::NavEpisodeResult res = ce::run_nav_episode(ex, seed, variant, def, &obs);
     const ce::NavTrace& tr = res.trace;
     if (tr.reached) ++reached;
+    if (res.metrics.loop) ++loops;
     if (!tr.collided) continue;
     ++collisions;
     if (!tr.collided_person || rows.empty()) {
@@ -171,6 +172,6 @@ int main(int argc, char** argv) {
         "deg, closing %.2f to %.2f m/s, v_cmd %.2f-%.2f m/s",
         median(tracked_runs), *std::min_element(tracked_runs.begin(), tracked_runs.end()), bearing.lo,
         bearing.hi, closing.lo, closing.hi, v_cmd.lo, v_cmd.hi);
-  std::printf("\n");
+  std::printf("; episodes with a loop: %d\n", loops);
   return 0;
 }

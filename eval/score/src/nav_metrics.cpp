@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <utility>
 
 namespace crowdsight::eval {
@@ -25,6 +26,37 @@ double freezing_time(std::span<const double> speed, double frame_dt) {
   return total;
 }
 
+bool contains_loop(std::span<const double> time, std::span<const Eigen::Vector2d> position) {
+  const std::size_t n = std::min(time.size(), position.size());
+  if (n == 0) return false;
+  // Per kept sample k >= 1: its time s_k and the cumulative turn Σ_{m=2..k} δ_m (0 at k = 1), so the turn
+  // between kept samples i < j is turn[j] − turn[i].
+  std::vector<double> at, turn;
+  Eigen::Vector2d last = position[0];
+  double heading = 0.0;
+  for (std::size_t k = 1; k < n; ++k) {
+    const Eigen::Vector2d d = position[k] - last;
+    if (d.norm() < kNavLoopMinStep) continue;  // under 1 cm from the last kept sample: skipped
+    const double h = std::atan2(d.y(), d.x());
+    double delta = 0.0;
+    if (!at.empty()) {
+      delta = h - heading;
+      if (delta > std::numbers::pi)
+        delta -= 2.0 * std::numbers::pi;
+      else if (delta <= -std::numbers::pi)
+        delta += 2.0 * std::numbers::pi;
+    }
+    turn.push_back(turn.empty() ? 0.0 : turn.back() + delta);
+    at.push_back(time[k]);
+    heading = h;
+    last = position[k];
+  }
+  for (std::size_t j = 1; j < at.size(); ++j)
+    for (std::size_t i = j; i-- > 0 && at[j] - at[i] <= kNavLoopWindow + 1e-9;)
+      if (std::abs(turn[j] - turn[i]) > kNavLoopTurn) return true;
+  return false;
+}
+
 EpisodeMetrics episode_metrics(const NavTrace& tr) {
   EpisodeMetrics m;
   m.collision = tr.collided;
@@ -41,6 +73,7 @@ EpisodeMetrics episode_metrics(const NavTrace& tr) {
   }
   m.surprises = tr.surprises;
   m.freezing_s = freezing_time(tr.speed, tr.frame_dt);
+  m.loop = contains_loop(tr.time, tr.position);
   return m;
 }
 

@@ -109,6 +109,8 @@ const MetricDef kMetrics[] = {
        return m.min_person_distance_m && *m.min_person_distance_m < 0.0 ? 1.0 : 0.0;
      },
      true},
+    {"loop_rate", "loop", [](const EpisodeMetrics& m) -> std::optional<double> { return m.loop ? 1.0 : 0.0; },
+     true},
     {"time_to_goal_s", "time to goal (s)", [](const EpisodeMetrics& m) { return m.time_to_goal_s; }},
     {"path_length_m", "path length (m)",
      [](const EpisodeMetrics& m) -> std::optional<double> {
@@ -479,6 +481,8 @@ std::optional<std::array<NavEpisodeResult, kNavVariantCount>> parse_nav_seed(con
             e.trace.speed[k]) ||
           word != "p")
         return std::nullopt;
+    // Not in the `m` line (format 3 as before): recomputed from the path, which reads back exactly.
+    m.loop = contains_loop(e.trace.time, e.trace.position);
   }
   if (in >> word) return std::nullopt;  // nothing may follow the last variant
   return out;
@@ -556,14 +560,14 @@ std::string navigation_csv(const NavResults& r) {
   std::string s =
       "seed,variant,success,collision,collision_with,contact_id,time_to_goal_s,path_length_m,min_person_"
       "distance_m,"
-      "close_time_s,surprises,freezing_s,end_time_s,touches_while_stopped\n";
+      "close_time_s,surprises,freezing_s,end_time_s,touches_while_stopped,loop\n";
   for (std::size_t i = 0; i < r.seeds.size(); ++i)
     for (int v = 0; v < kNavVariantCount; ++v) {
       const auto& e = r.episodes[static_cast<std::size_t>(v)][i];
       const auto& m = e.metrics;
       char buf[512];
       std::snprintf(
-          buf, sizeof buf, "%" PRIu64 ",%s,%d,%d,%s,%d,%s,%.6g,%s,%.6g,%d,%.6g,%.6g,%lld\n", e.seed,
+          buf, sizeof buf, "%" PRIu64 ",%s,%d,%d,%s,%d,%s,%.6g,%s,%.6g,%d,%.6g,%.6g,%lld,%d\n", e.seed,
           kNavVariantNames[static_cast<std::size_t>(v)].data(), m.success ? 1 : 0, m.collision ? 1 : 0,
           m.collision_person     ? "person"
           : m.collision_obstacle ? "obstacle"
@@ -571,7 +575,7 @@ std::string navigation_csv(const NavResults& r) {
           e.trace.contact_id, m.time_to_goal_s ? fmt("%.6g", *m.time_to_goal_s).c_str() : "", m.path_length_m,
           m.min_person_distance_m ? fmt("%.6g", *m.min_person_distance_m).c_str() : "", m.close_time_s,
           m.surprises, m.freezing_s, e.trace.time.empty() ? 0.0 : e.trace.time.back(),
-          static_cast<long long>(e.trace.touches));
+          static_cast<long long>(e.trace.touches), m.loop ? 1 : 0);
       s += buf;
     }
   return s;

@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <limits>
+#include <numbers>
 #include <optional>
 #include <span>
 #include <string>
@@ -20,6 +21,11 @@ inline constexpr double kNavCloseGap = 0.5;
 inline constexpr double kNavSurpriseRange = 1.0;
 inline constexpr double kNavFreezeSpeed = 0.05;   ///< m/s
 inline constexpr double kNavFreezeMinTime = 2.0;  ///< s
+/// A loop (eval/README.md, "Metrics per episode"): the direction of travel turns by more than kNavLoopTurn
+/// within kNavLoopWindow, a position kept only kNavLoopMinStep or more from the last one kept.
+inline constexpr double kNavLoopMinStep = 0.01;                     ///< m
+inline constexpr double kNavLoopWindow = 8.0;                       ///< s
+inline constexpr double kNavLoopTurn = 5.0 * std::numbers::pi / 3;  ///< rad (300 deg)
 inline constexpr int kNavBootstrapResamples = 2000;
 inline constexpr std::uint64_t kNavBootstrapSeed = 0x6e6176;  ///< "nav"
 
@@ -48,6 +54,7 @@ struct EpisodeMetrics {
   double close_time_s = 0.0;
   int surprises = 0;
   double freezing_s = 0.0;
+  bool loop = false;  ///< contains_loop of the episode's frames
 };
 
 EpisodeMetrics episode_metrics(const NavTrace& trace);
@@ -55,6 +62,14 @@ EpisodeMetrics episode_metrics(const NavTrace& trace);
 /// Total duration of the runs of consecutive frames with speed < kNavFreezeSpeed lasting more than
 /// kNavFreezeMinTime (a run of n frames lasts n * frame_dt).
 double freezing_time(std::span<const double> speed, double frame_dt);
+
+/// Whether the path turns by more than kNavLoopTurn within kNavLoopWindow (eval/README.md, "Metrics per
+/// episode", `loop`). Kept samples q_0..q_M at times s_0..s_M: the first position, then each position at
+/// least kNavLoopMinStep from the last kept one. Headings θ_k = atan2 of q_k − q_{k−1} (k = 1..M), turns
+/// δ_k = θ_k − θ_{k−1} wrapped to (−π, π] (k = 2..M). True when some 1 <= i < j <= M with s_j − s_i <=
+/// kNavLoopWindow (+1e-9 s) have |δ_{i+1} + … + δ_j| > kNavLoopTurn. Entries beyond the shorter span are
+/// ignored.
+bool contains_loop(std::span<const double> time, std::span<const Eigen::Vector2d> position);
 
 /// One entity visible this frame: a key unique over people and obstacles and its nearest surface point.
 struct Sighting {
