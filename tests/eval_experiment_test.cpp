@@ -201,6 +201,12 @@ TEST(Experiment, PredictorIssue11MeasuredSwitches) {
   const auto p = eval::parse_experiment(std::string(kMinimal) + "predictor: {preset: paper}\n", "t.yaml");
   EXPECT_DOUBLE_EQ(p.predictor.clock_tolerance_s, 0.0);
   EXPECT_FALSE(p.predictor.moving_window_start);
+  // The trigger's two steps counted in time (v2) or in reports (the paper preset, or switched off).
+  EXPECT_TRUE(d.predictor.trigger_span_steps);
+  EXPECT_FALSE(p.predictor.trigger_span_steps);
+  EXPECT_FALSE(
+      eval::parse_experiment(std::string(kMinimal) + "predictor: {trigger_span_steps: false}\n", "t.yaml")
+          .predictor.trigger_span_steps);
   const auto neg = problems(std::string(kMinimal) + "predictor: {clock_tolerance_s: -1}\n");
   ASSERT_EQ(neg.size(), 1u);
   EXPECT_EQ(neg[0].key, "predictor.clock_tolerance_s");

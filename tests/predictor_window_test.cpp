@@ -35,6 +35,7 @@ TEST(TrackWindow, WorkedStatsOverThreeSteps) {
   EXPECT_NEAR(st.max_abs_turn, 0.2, 1e-12);
   EXPECT_NEAR(st.net_turn, 0.2, 1e-12);
   EXPECT_NEAR(st.avg_speed, 2.0, 1e-12);
+  EXPECT_NEAR(st.span_s, 0.3, 1e-12);
 }
 
 // The window is read at the reference step (0.1 s), so the same walk gives the same trigger inputs from a
@@ -182,6 +183,50 @@ TEST(Trigger, ThresholdsAndSpeed) {
   s2 = st;
   s2.steps = 1;
   EXPECT_FALSE(trigger_fires(s2, 1.0, def));
+}
+
+TEST(Trigger, TwoStepsAreTwoStepsOfTimeNotTwoReports) {
+  // A 5 Hz tracker: reports at 0 and 0.2 s, headings 0 and 0.2 rad, 1 m/s. One turning angle, 0.2 rad, over
+  // a window spanning 0.2 s = two reference steps: v2 fires (mean = max = 0.2 > 0.05 and > 0.15), as a 10 Hz
+  // tracker's three reports over the same 0.2 s would. Counted in reports (trigger_span_steps off, or the
+  // paper preset, whose step is a report) it needs a third report, 0.4 s of track.
+  const auto window = [](std::initializer_list<double> times, double step) {
+    TrackWindow w;
+    double h = 0.0;
+    for (double t : times) {
+      w.push(t, Vector2d::Zero(), Vector2d(std::cos(h), std::sin(h)), 0.5, step);
+      h += 0.2;
+    }
+    return w;
+  };
+  const PredictorDef v2;
+  PredictorDef by_reports = v2;
+  by_reports.trigger_span_steps = false;
+  const TrackWindow five = window({0.0, 0.2}, v2.reference_step_s);
+  const WindowStats st = five.stats();
+  EXPECT_EQ(st.steps, 1);
+  EXPECT_NEAR(st.span_s, 0.2, 1e-12);
+  EXPECT_NEAR(st.max_abs_turn, 0.2, 1e-12);
+  EXPECT_TRUE(trigger_fires(st, 1.0, v2));
+  EXPECT_FALSE(trigger_fires(st, 1.0, by_reports));
+  EXPECT_FALSE(trigger_fires(window({0.0, 0.2}, 0.0).stats(), 1.0, PredictorDef::paper()));
+  // A 10 Hz tracker's two reports span one step: not yet, whatever the angle.
+  EXPECT_FALSE(trigger_fires(window({0.0, 0.1}, v2.reference_step_s).stats(), 1.0, v2));
+  // Two steps less a quarter step of jitter, as at_least_one_step() allows one step less a quarter: the
+  // boundary is 0.175 s (a 5 Hz report 25 ms early); 24 ms early is two steps, 26 ms early is not.
+  EXPECT_TRUE(at_least_steps(0.176, 2, 0.1));
+  EXPECT_FALSE(at_least_steps(0.174, 2, 0.1));
+  EXPECT_TRUE(at_least_steps(0.076, 1, 0.1));
+  EXPECT_FALSE(at_least_steps(0.074, 1, 0.1));
+  EXPECT_EQ(at_least_steps(0.076, 1, 0.1), at_least_one_step(0.076, 0.1));
+  EXPECT_EQ(at_least_steps(0.074, 1, 0.1), at_least_one_step(0.074, 0.1));
+  EXPECT_TRUE(trigger_fires(window({0.0, 0.18}, v2.reference_step_s).stats(), 1.0, v2));
+  EXPECT_FALSE(trigger_fires(window({0.0, 0.17}, v2.reference_step_s).stats(), 1.0, v2));
+  // The thresholds still apply to the one angle: 0.12 rad is below the 0.15 max-turn threshold.
+  TrackWindow gentle;
+  gentle.push(0.0, Vector2d::Zero(), Vector2d(1, 0), 0.5, v2.reference_step_s);
+  gentle.push(0.2, Vector2d::Zero(), Vector2d(std::cos(0.12), std::sin(0.12)), 0.5, v2.reference_step_s);
+  EXPECT_FALSE(trigger_fires(gentle.stats(), 1.0, v2));
 }
 
 TEST(Trigger, StraightWalkerNeverFires) {

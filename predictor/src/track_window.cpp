@@ -85,6 +85,7 @@ WindowStats TrackWindow::stats() const {
     st.net_turn += turn;
     ++st.steps;
   }
+  st.span_s = samples_[at(n - 1)].time - samples_[at(0)].time;
   st.avg_speed /= static_cast<double>(n);
   st.mean_velocity /= static_cast<double>(n);
   if (st.steps > 0) st.mean_abs_turn /= st.steps;
@@ -92,7 +93,10 @@ WindowStats TrackWindow::stats() const {
 }
 
 bool trigger_fires(const WindowStats& st, double current_speed, const PredictorDef& def) {
-  return st.steps >= 2 && st.mean_abs_turn > def.trigger_mean_turn_rad &&
+  const bool two_steps =
+      st.steps >= 2 || (st.steps >= 1 && def.trigger_span_steps && def.reference_step_s > 0.0 &&
+                        at_least_steps(st.span_s, 2, def.reference_step_s));
+  return two_steps && st.mean_abs_turn > def.trigger_mean_turn_rad &&
          st.max_abs_turn > def.trigger_max_turn_rad && st.avg_speed >= def.min_speed_mps &&
          current_speed >= def.min_speed_mps;
 }

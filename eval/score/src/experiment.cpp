@@ -36,6 +36,7 @@ void read_predictor(sim::SectionReader& m, predictor::PredictorDef& d) {
   m.get("enable_decay", d.enable_decay);
   m.get_choice("velocity_source", d.velocity_source, predictor::velocity_source_names());
   m.get("moving_window_start", d.moving_window_start);
+  m.get("trigger_span_steps", d.trigger_span_steps);
   m.get_choice("front_turn_source", d.front_turn_source, predictor::turn_source_names());
   // The numeric fields with their ranges, and the cross-field rules, from the predictor's own list
   // (predictor_def.hpp): one place says what a PredictorDef may hold.

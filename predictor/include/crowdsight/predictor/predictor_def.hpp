@@ -44,6 +44,12 @@ struct PredictorDef {
   double reference_step_s = 0.1;        ///< s, step of the turn angles and frame counts (0 = per report)
   double min_speed_mps = 0.15;          ///< m/s, tracks slower than this never fire
   double max_sample_gap_s = 0.5;  ///< s, a longer gap between two samples of a track restarts its window
+  /// The trigger's "at least 2 steps in the window" counts time, not reports: a window whose read samples
+  /// span two reference steps (at_least_steps(span, 2, reference_step_s)) may fire on one turning angle, so a
+  /// 5 Hz tracker's person is judged after 0.2 s of track as a 10 Hz one is, not after 0.4 s. At 10 and 20 Hz
+  /// two steps are two angles, as before, but for a missed report (one 0.2 s lag is two steps). Off in the
+  /// paper preset (a step is a report there).
+  bool trigger_span_steps = true;
   /// s, the rounding of the caller's clock: a duration within it of a window, gap or retention equals it
   /// (longer_than()), so the output does not depend on where the clock starts or how the stamps were
   /// printed (a ROS stamp, ~1.7e9 s of Unix time, is good to 2.4e-7 s as a double; a log printed to
@@ -190,6 +196,7 @@ struct PredictorDef {
     d.epsilon = 1e-3;
     d.velocity_source = VelocitySource::WindowStart;
     d.moving_window_start = false;
+    d.trigger_span_steps = false;
     d.front_turn_source = TurnSource::Window;
     d.max_reaction_range_m = 1.0;
     d.shape_floor_m2 = 1e-3;
@@ -257,13 +264,20 @@ inline double same_instant_s(double clock_tolerance_s) {
   return clock_tolerance_s > 1e-9 ? clock_tolerance_s : 1e-9;
 }
 
+/// True if `dt` seconds (a span between two stamps) are at least `n` reference steps, a quarter step of
+/// jitter allowed: dt >= (n - 1/4) * step. The allowance does not grow with n: a span has the jitter of its
+/// two ends whatever lies between them. Always true for step <= 0 and dt >= 0.
+inline bool at_least_steps(double dt, int n, double step) {
+  return dt >= (static_cast<double>(n) - 0.25) * step;
+}
+
 /// True if `dt` seconds are at least one reference step (PredictorDef::reference_step_s): the one rule of
 /// the window's reading and of support-frame counting. Three quarters of a step qualify: a real tracker's
 /// reports jitter by milliseconds, and one that comes a little early is still a step after the one before
 /// (at a strict step, a jittery 10 Hz tracker would be read at 5 Hz wherever a report came early), while a
 /// 20 Hz tracker is still read every other report. Always true for step <= 0 (per report).
 inline bool at_least_one_step(double dt, double step) {
-  return dt >= 0.75 * step;
+  return at_least_steps(dt, 1, step);  // dt >= 0.75 * step
 }
 
 /// The names of an enum field's values, as in YAML (`velocity_source: window_start`): the one list that

@@ -33,6 +33,7 @@ struct WindowStats {
   double net_turn = 0.0;       ///< rad, sum of signed turning angles (heading change over the window)
   double avg_speed = 0.0;      ///< m/s, mean |velocity| over the window's samples
   double path_length = 0.0;    ///< m, sum of the distances between consecutive samples (v2 side radius)
+  double span_s = 0.0;         ///< s, time from the first to the last sample read
   Eigen::Vector2d mean_velocity = Eigen::Vector2d::Zero();  ///< m/s, mean velocity vector
 };
 
@@ -90,7 +91,9 @@ bool is_recovery(const TrackWindow& window, const Eigen::Vector2d& reference, do
 
 /// Paper's trigger: mean |turn| > trigger_mean_turn_rad AND max |turn| > trigger_max_turn_rad, with at
 /// least 2 turning steps in the window, the window's average speed >= min_speed_mps and the current
-/// speed >= min_speed_mps (a person standing still and shuffling is not a reaction).
+/// speed >= min_speed_mps (a person standing still and shuffling is not a reaction). With
+/// PredictorDef::trigger_span_steps and a reference step, one turning angle whose window spans two steps of
+/// time is enough (a tracker slower than 1 / reference_step_s).
 bool trigger_fires(const WindowStats& stats, double current_speed, const PredictorDef& def);
 
 /// The sample a reaction is measured from: the window's oldest, or with `moving_only`
