@@ -4,14 +4,17 @@
 // Recorded simulator frames are replayed twice, as recorded and transformed, and the two prediction
 // streams are compared prediction by prediction. A rule written in world axes (the paper's slope
 // m = dv_y / dv_x, an epsilon in a denominator, a tolerance in absolute seconds) fails this.
+// The same frames thinned to a 5 Hz tracker are judged after the same time of track (PredictorRate).
 #include <crowdsight/predictor/predictor.hpp>
 #include <crowdsight/sim/episode.hpp>
 #include <crowdsight/sim/scenario_loader.hpp>
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <map>
 #include <random>
 #include <string>
 #include <vector>
@@ -171,4 +174,59 @@ TEST(PredictorEquivariance, JitteredReportTimesKeepThePredictions) {
   std::printf("exact clock %zu predictions, jittered %zu\n", exact, jittered);
   EXPECT_GT(exact, 1000u);
   EXPECT_GE(static_cast<double>(jittered), 0.95 * static_cast<double>(exact)) << jittered << " of " << exact;
+}
+
+namespace {
+/// For each person the trigger fired on (a swerve that was not a recovery turn), the first time it did.
+std::map<int, double> first_fired(const predictor::PredictorDef& def, const std::vector<Recorded>& frames) {
+  predictor::Predictor pred(def);
+  std::map<int, double> first;
+  for (const Recorded& f : frames) {
+    pred.update(f.time, f.robot, f.tracks, f.scan);
+    for (const predictor::Estimate& e : pred.diagnostics().raw) first.emplace(e.source_track, f.time);
+  }
+  return first;
+}
+}  // namespace
+
+TEST(PredictorRate, AFiveHzTrackerIsJudgedAfterTheSameTimeAsATenHzOne) {
+  // The same recorded episodes read at 10 Hz and thinned to every other frame (a 5 Hz tracker, LiDAR and
+  // predictor). Counting the trigger's two steps in reports, a 5 Hz person needs 0.4 s of track to fire;
+  // counted in time (trigger_span_steps) 0.2 s, as at 10 Hz. So with the rule the 5 Hz stream fires on
+  // more of the people the 10 Hz stream fires on, and within about one 5 Hz report of when it does.
+  // Measured (12 episodes): 68 people at 10 Hz; at 5 Hz 67 in time, mean first firing 0.17 s earlier than at
+  // 10 Hz, against 65 and 0.56 s later counted in reports.
+  const predictor::PredictorDef on;
+  const predictor::PredictorDef off = [&] {
+    predictor::PredictorDef d = on;
+    d.trigger_span_steps = false;
+    return d;
+  }();
+  struct Tally {
+    std::size_t people = 0;  // of the 10 Hz stream's
+    double delay = 0.0;      // s, summed over the people both streams fire on, 5 Hz first time - 10 Hz
+  } ten, five_on, five_off;
+  for (const char* scenario : {"occ_parked_row.yaml", "occ_doorway.yaml", "paper.yaml"})
+    for (std::uint64_t seed = 0; seed < 4; ++seed) {
+      const std::vector<Recorded> frames = record(scenario, seed);
+      std::vector<Recorded> thinned;
+      for (std::size_t k = 0; k < frames.size(); k += 2) thinned.push_back(frames[k]);
+      const std::map<int, double> a = first_fired(on, frames);
+      ten.people += a.size();
+      for (auto [tally, def] : {std::pair{&five_on, &on}, std::pair{&five_off, &off}})
+        for (const auto& [id, t] : first_fired(*def, thinned))
+          if (const auto it = a.find(id); it != a.end()) {
+            ++tally->people;
+            tally->delay += t - it->second;
+          }
+    }
+  std::printf(
+      "fired on at 10 Hz: %zu people; of them at 5 Hz, counted in time %zu (mean first-fire delay %.3f s), "
+      "in reports %zu (%.3f s)\n",
+      ten.people, five_on.people, five_on.delay / five_on.people, five_off.people,
+      five_off.delay / five_off.people);
+  EXPECT_GT(ten.people, 50u);
+  EXPECT_GT(five_on.people, five_off.people);
+  EXPECT_LT(five_on.delay / five_on.people, five_off.delay / five_off.people);
+  EXPECT_LT(std::fabs(five_on.delay / five_on.people), 0.25);
 }
