@@ -1,9 +1,9 @@
 #include <crowdsight/eval/nav_metrics.hpp>
+#include <crowdsight/predictor/track_window.hpp>
 #include <crowdsight/sim/random.hpp>
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <utility>
 
 namespace crowdsight::eval {
@@ -32,23 +32,14 @@ bool contains_loop(std::span<const double> time, std::span<const Eigen::Vector2d
   // Per kept sample k >= 1: its time s_k and the cumulative turn Σ_{m=2..k} δ_m (0 at k = 1), so the turn
   // between kept samples i < j is turn[j] − turn[i].
   std::vector<double> at, turn;
-  Eigen::Vector2d last = position[0];
-  double heading = 0.0;
+  Eigen::Vector2d last = position[0], step = Eigen::Vector2d::Zero();
   for (std::size_t k = 1; k < n; ++k) {
     const Eigen::Vector2d d = position[k] - last;
     if (d.norm() < kNavLoopMinStep) continue;  // under 1 cm from the last kept sample: skipped
-    const double h = std::atan2(d.y(), d.x());
-    double delta = 0.0;
-    if (!at.empty()) {
-      delta = h - heading;
-      if (delta > std::numbers::pi)
-        delta -= 2.0 * std::numbers::pi;
-      else if (delta <= -std::numbers::pi)
-        delta += 2.0 * std::numbers::pi;
-    }
-    turn.push_back(turn.empty() ? 0.0 : turn.back() + delta);
+    // delta_k: the signed angle from the previous kept step to this one, in (-pi, pi] (0 for the first).
+    turn.push_back(turn.empty() ? 0.0 : turn.back() + predictor::turning_angle(step, d));
     at.push_back(time[k]);
-    heading = h;
+    step = d;
     last = position[k];
   }
   for (std::size_t j = 1; j < at.size(); ++j)
