@@ -10,7 +10,9 @@
 
 #include <gtest/gtest.h>
 
+#include <span>
 #include <utility>
+#include <vector>
 
 using namespace crowdsight;
 
@@ -130,10 +132,11 @@ namespace {
 /// moved and is hidden; p1, tracked at (0.25, 0.25), is reacting to p0 (so p0's hidden interval is
 /// eligible, section 4). The full predictor is handed one sharp prediction on p0's cell supported by
 /// `supporter`; the memory still holds p0's cell from frame 0 (score 203).
-eval::SeedResult two_frames(int supporter, bool label_hits) {
+eval::SeedResult two_frames(int supporter, bool label_hits, const std::vector<eval::Variant>& extra = {}) {
   const eval::EvalDef def = tiny_def();
   sim::Scenario sc;
   auto variants = eval::make_variants({}, false);
+  variants.insert(variants.end(), extra.begin(), extra.end());
   variants[0].costmap.error_sigma_m = 0.0;         // keep the sharp prediction inside its cell
   variants[0].costmap.support_confidence = false;  // and at full cost (lethal)
   eval::SeedEvaluator ev(sc, {}, variants, def, 0);
@@ -212,4 +215,32 @@ TEST(EvalOwnEvidence, AHiddenPersonIsNotFoundByTheirOwnSwerveOrTheMemorysTrailOf
   EXPECT_EQ(count(trail_own, full, CellTruth::Person, 254), 1);
   EXPECT_EQ(count(trail_own, lidar, CellTruth::Person, 0), 1);
   EXPECT_EQ(count(trail_own, comb, CellTruth::Person, 254), 1);
+}
+
+TEST(EvalOwnEvidence, ACombinedVariantsCombineSeesEachSourcesOwnExcludedScores) {
+  // Variant::combine replaces the per-cell max (crowdsight-diag-combine pairs the two scores with it): it is
+  // handed the same own-excluded scores as the max, so "take the first" scores as full and "take the
+  // second" as lidar_only, in every case of the test above.
+  const std::size_t full = 0, lidar = 2, comb = 3;
+  auto variants = eval::make_variants({}, false);
+  ASSERT_EQ(variants[comb].name, "combined");
+  eval::Variant first = variants[comb], second = variants[comb];
+  first.name = "first";
+  first.combine = [](std::span<const std::uint8_t> a, std::span<const std::uint8_t>,
+                     std::vector<std::uint8_t>& out) { out.assign(a.begin(), a.end()); };
+  second.name = "second";
+  second.combine = [](std::span<const std::uint8_t>, std::span<const std::uint8_t> b,
+                      std::vector<std::uint8_t>& out) { out.assign(b.begin(), b.end()); };
+  const std::size_t n = variants.size();
+  for (const int supporter : {0, 1})
+    for (const bool label_hits : {false, true}) {
+      SCOPED_TRACE(testing::Message() << "supporter " << supporter << ", labelled " << label_hits);
+      const auto r = two_frames(supporter, label_hits, {first, second});
+      ASSERT_EQ(r.stats.size(), n + 2);
+      EXPECT_TRUE(r.stats[n].occupancy == r.stats[full].occupancy);
+      EXPECT_TRUE(r.stats[n + 1].occupancy == r.stats[lidar].occupancy);
+      if (supporter == 1 && !label_hits) {  // 254 against 203 on p0's cell: the two can be told apart
+        EXPECT_FALSE(r.stats[n].occupancy == r.stats[n + 1].occupancy);
+      }
+    }
 }

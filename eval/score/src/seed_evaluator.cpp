@@ -195,7 +195,8 @@ void SeedEvaluator::score(std::size_t v, const sim::Frame& frame,
   if (m.variants[v].combined) {
     if (m.first_time != frame.time || m.lidar_time != frame.time)
       throw std::logic_error("combined variant scored before the first variant and lidar_only of this frame");
-    combine_scores(m.first_scores, m.lidar_scores, m.combined_scores);
+    const Variant::Combine combine = m.variants[v].combine ? m.variants[v].combine : &combine_scores;
+    combine(m.first_scores, m.lidar_scores, m.combined_scores);
     sc = m.combined_scores;
   } else if (m.oracles[v]) {
     m.oracles[v]->scores(m.grid.window(), frame, m.scores);
@@ -224,13 +225,14 @@ void SeedEvaluator::score(std::size_t v, const sim::Frame& frame,
       hidden_people(frame, m.def.max_range + m.def.person_radius + m.def.correct_radius);  // beyond: no cells
   m.own.clear();
   if (m.variants[v].combined) {
+    const Variant::Combine combine = m.variants[v].combine ? m.variants[v].combine : &combine_scores;
     for (const int id : people) {
       const PersonScores* a = find_person(m.first_own, id);
       const PersonScores* b = find_person(m.lidar_own, id);
       if (!a && !b) continue;
       PersonScores e{.person = id, .scores = {}};
-      combine_scores(a ? std::span<const std::uint8_t>(a->scores) : m.first_scores,
-                     b ? std::span<const std::uint8_t>(b->scores) : m.lidar_scores, e.scores);
+      combine(a ? std::span<const std::uint8_t>(a->scores) : m.first_scores,
+              b ? std::span<const std::uint8_t>(b->scores) : m.lidar_scores, e.scores);
       m.own.push_back(std::move(e));
     }
   } else if (m.baselines[v]) {

@@ -40,6 +40,12 @@ struct Variant {
   /// eval/README.md 10), its window = def.window_s. Remember: revealed static obstacles stay revealed;
   /// Window: they, like people, only while a reaction to them is < window_s old.
   ReactionOracle::Memory reaction_oracle = ReactionOracle::Memory::None;
+  /// `combined` only: how the two scores of a cell make one (a, b: the first variant's and lidar_only's, the
+  /// same size; out resized to it). nullptr: combine_scores, the per-cell max the protocol defines.
+  /// crowdsight-diag-combine passes a pairing code instead.
+  using Combine = void (*)(std::span<const std::uint8_t> a, std::span<const std::uint8_t> b,
+                           std::vector<std::uint8_t>& out);
+  Combine combine = nullptr;
 };
 
 /// The evaluator's occupancy `window` (origin, size, resolution, fill) drawn in a variant's `style` (its
