@@ -37,8 +37,10 @@ install(TARGETS crowdsight RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT
 #   fusion    - why fusion loses hidden-space AP and recall (issue 11)
 #   geometry  - where kept estimates land relative to the true cause of the swerve (issue 11)
 #   nav       - who, when and how the navigation benchmark's robot collides (issue 12)
+#   ceiling   - where the hidden-space AP is lost between the ceiling of people-as-sensors and the predictor
+#   combine   - how much any combination of the predictor's costmap and the LiDAR memory could give
 if(CROWDSIGHT_BUILD_DIAG)
-  foreach(tool incorrect triggers fusion geometry nav ceiling)
+  foreach(tool incorrect triggers fusion geometry nav ceiling combine)
     add_executable(crowdsight-diag-${tool} diag/diag_${tool}.cpp)
     target_link_libraries(crowdsight-diag-${tool} PRIVATE crowdsight::eval crowdsight::sim crowdsight::predictor
                           CLI11::CLI11 crowdsight_warnings)

@@ -96,17 +96,11 @@ int main(int argc, char** argv) {
   if (const int* rc = std::get_if<int>(&loaded)) return *rc;
   const ce::Experiment& ex = std::get<ce::Experiment>(loaded);
   // Only the batch variants this tool reports, as the batch defines them (full first).
-  std::vector<ce::Variant> variants = ce::make_variants(ex.predictor, false, ex.costmap);
-  std::erase_if(variants, [](const ce::Variant& v) {
-    return v.name != "full" && v.name != "lidar_only" && v.name != "reaction_oracle";
-  });
+  const auto selected = crowdsight::diag::batch_variants(ex, {"full", "lidar_only", "reaction_oracle"},
+                                                         "crowdsight-diag-ceiling");
+  if (!selected) return 1;
+  const std::vector<ce::Variant>& variants = *selected;
   const std::size_t full = 0, memory = 1, oracle = 2;
-  if (variants.size() != 3 || variants[full].name != "full" || variants[memory].name != "lidar_only" ||
-      variants[oracle].name != "reaction_oracle") {
-    std::fprintf(stderr,
-                 "crowdsight-diag-ceiling: the batch's variants are not full, lidar_only, reaction_oracle\n");
-    return 1;
-  }
   std::vector<ce::OccupancyCounts> counts(kLevels, ce::OccupancyCounts(ce::band_count(ex.eval)));
   std::vector<ce::OccupancyCounts> batch(variants.size(), ce::OccupancyCounts(ce::band_count(ex.eval)));
   ce::OccupancyCounts own_full(ce::band_count(ex.eval)), credited(ce::band_count(ex.eval)),

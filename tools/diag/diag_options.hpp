@@ -1,12 +1,15 @@
 // The options every measurement tool of tools/diag shares (SCENARIO, --seeds, --first-seed, --set) and the
-// one way they load the scenario: bad input exits 2 with the option, or the file, line and key, named.
+// one way they load the scenario (bad input exits 2 with the option, or the file, line and key, named) and
+// pick the batch's own variants.
 #pragma once
 
+#include <crowdsight/eval/batch.hpp>
 #include <crowdsight/eval/experiment.hpp>
 #include <crowdsight/sim/scenario_loader.hpp>
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <exception>
@@ -71,6 +74,26 @@ inline std::variant<int, eval::Experiment> start(CLI::App& app, int argc, char**
   std::optional<eval::Experiment> ex = load(o);
   if (!ex) return 2;
   return std::move(*ex);
+}
+
+/// The batch's own variants (eval::make_variants of the experiment, no ablations) named in `names`, in that
+/// order; nothing (the message printed, naming `tool`) when the batch does not define them in that order.
+inline std::optional<std::vector<eval::Variant>> batch_variants(const eval::Experiment& ex,
+                                                                const std::vector<std::string>& names,
+                                                                const char* tool) {
+  std::vector<eval::Variant> variants = eval::make_variants(ex.predictor, false, ex.costmap);
+  std::erase_if(variants, [&](const eval::Variant& v) {
+    return std::find(names.begin(), names.end(), v.name) == names.end();
+  });
+  bool same = variants.size() == names.size();
+  for (std::size_t i = 0; same && i < names.size(); ++i) same = variants[i].name == names[i];
+  if (!same) {
+    std::string list;
+    for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+    std::fprintf(stderr, "%s: the batch's variants are not %s\n", tool, list.c_str());
+    return std::nullopt;
+  }
+  return variants;
 }
 
 }  // namespace crowdsight::diag
