@@ -162,6 +162,11 @@ if(NOT CROWDSIGHT_PREDICTOR_ONLY)
              COMMAND ${CROWDSIGHT_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/rotate_scenario/check_rotate_scenario.py
                      ${PROJECT_SOURCE_DIR} $<TARGET_FILE:crowdsight> ${CMAKE_CURRENT_BINARY_DIR}/rotate_scenario)
     set_tests_properties(rotate_scenario PROPERTIES LABELS reliability TIMEOUT 60 SKIP_RETURN_CODE 77)
+    # tools/scale_walker_speed.py (the same scenes with slower or faster walkers); skips without PyYAML.
+    add_test(NAME scale_walker_speed
+             COMMAND ${CROWDSIGHT_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/scale_walker_speed/check_scale_walker_speed.py
+                     ${PROJECT_SOURCE_DIR} $<TARGET_FILE:crowdsight> ${CMAKE_CURRENT_BINARY_DIR}/scale_walker_speed)
+    set_tests_properties(scale_walker_speed PROPERTIES LABELS reliability TIMEOUT 60 SKIP_RETURN_CODE 77)
   else()
     message(STATUS "python3 not found: ctest readme_numbers is not registered (tools/dev installs python3)")
   endif()
