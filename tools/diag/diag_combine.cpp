@@ -30,7 +30,6 @@
 #include <cstdint>
 #include <cstdio>
 #include <functional>
-#include <map>
 #include <span>
 #include <string>
 #include <variant>
@@ -74,26 +73,26 @@ void pair_code(std::span<const std::uint8_t> a, std::span<const std::uint8_t> b,
     out[i] = static_cast<std::uint8_t>(kLevels * quantise(0, a[i]) + quantise(1, b[i]));
 }
 
-/// AP (eval/README.md 10) of the ranking that scores code c with key(c): codes with equal keys are one
-/// threshold, higher keys first.
-double ap_of(const std::vector<double>& pos, const std::vector<double>& neg,
-             const std::function<double(int)>& key) {
-  std::map<double, std::pair<double, double>, std::greater<>> levels;
-  double total = 0.0;
+/// The pair counts re-scored as `key` ranks the codes: the code with the highest key scores 254, the next
+/// 253, ... (equal keys tie; 225 codes fit the 255 levels), so the protocol's own metrics rank them.
+ce::OccupancyCounts ranked(const ce::OccupancyCounts& pairs, const std::function<double(int)>& key) {
+  std::vector<double> keys;
+  for (int c = 0; c < kLevels * kLevels; ++c) keys.push_back(key(c));
+  std::vector<double> order = keys;
+  std::sort(order.begin(), order.end(), std::greater<>());
+  order.erase(std::unique(order.begin(), order.end()), order.end());
+  ce::OccupancyCounts out(pairs.bands());
   for (int c = 0; c < kLevels * kLevels; ++c) {
-    auto& l = levels[key(c)];
-    l.first += pos[static_cast<std::size_t>(c)];
-    l.second += neg[static_cast<std::size_t>(c)];
-    total += pos[static_cast<std::size_t>(c)];
+    const auto rank =
+        std::lower_bound(order.begin(), order.end(), keys[static_cast<std::size_t>(c)], std::greater<>()) -
+        order.begin();
+    const auto score = static_cast<std::size_t>(ce::kScoreLevels - 1 - rank);
+    for (int b = 0; b < pairs.bands(); ++b)
+      for (int t = 0; t < ce::kTruthCount; ++t)
+        out.n[static_cast<std::size_t>(b)][static_cast<std::size_t>(t)][score] +=
+            pairs.n[static_cast<std::size_t>(b)][static_cast<std::size_t>(t)][static_cast<std::size_t>(c)];
   }
-  if (total <= 0.0) return 0.0;
-  double tp = 0.0, fp = 0.0, ap = 0.0;
-  for (const auto& [k, l] : levels) {
-    tp += l.first;
-    fp += l.second;
-    if (l.first > 0.0) ap += l.first / total * tp / (tp + fp);
-  }
-  return ap;
+  return out;
 }
 
 }  // namespace
@@ -157,17 +156,16 @@ int main(int argc, char** argv) {
         pos[static_cast<std::size_t>(c)] +=
             static_cast<double>(band[static_cast<std::size_t>(t)][static_cast<std::size_t>(c)]);
     }
-  auto exact = [&](std::size_t v) {
-    return ce::occupancy_metrics(counts[v], ce::OccupancySplit::All, -1, ex.eval.cell, frames)
-        .ap.value_or(0.0);
+  auto ap = [&](const ce::OccupancyCounts& c) {
+    return ce::occupancy_metrics(c, ce::OccupancySplit::All, -1, ex.eval.cell, frames).ap.value_or(0.0);
   };
-  const auto qa = [](int c) { return static_cast<double>(c / kLevels); };
-  const auto qb = [](int c) { return static_cast<double>(c % kLevels); };
-  const double a_q = ap_of(pos, neg, qa), b_q = ap_of(pos, neg, qb);
-  const double bayes = ap_of(pos, neg, [&](int c) {
+  auto exact = [&](std::size_t v) { return ap(counts[v]); };
+  const double a_q = ap(ranked(counts[3], [](int c) { return static_cast<double>(c / kLevels); }));
+  const double b_q = ap(ranked(counts[3], [](int c) { return static_cast<double>(c % kLevels); }));
+  const double bayes = ap(ranked(counts[3], [&](int c) {
     const double n = pos[static_cast<std::size_t>(c)] + neg[static_cast<std::size_t>(c)];
     return n > 0.0 ? pos[static_cast<std::size_t>(c)] / n : 0.0;
-  });
+  }));
   std::printf("# %s, %s, %lld frames: hidden-space AP of combinations of full and lidar_only\n\n",
               ex.scenario.name.c_str(), opt.seed_range().c_str(), static_cast<long long>(frames));
   std::printf(
