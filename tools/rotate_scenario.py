@@ -15,19 +15,14 @@ Needs PyYAML (Debian: python3-yaml). Comments are not kept. Bad arguments or a s
 tool does not know how to turn exit 2 with a message; the output is written to a temporary file and renamed.
 """
 import argparse
-import os
-import sys
-import tempfile
 
-try:
-    import yaml
-except ImportError:  # pragma: no cover
-    sys.exit("rotate_scenario: needs PyYAML (Debian: apt-get install python3-yaml)")
+import scenario_copy
+
+TOOL = "rotate_scenario"
 
 
 def fail(msg):
-    print(f"rotate_scenario: {msg}", file=sys.stderr)
-    sys.exit(2)
+    scenario_copy.fail(TOOL, msg)
 
 
 def turn(deg):
@@ -43,13 +38,7 @@ def main():
     a = ap.parse_args()
     if a.deg not in (90, 180, 270):
         fail(f"--deg: must be 90, 180 or 270, got {a.deg}")
-    try:
-        with open(a.scenario) as f:
-            d = yaml.safe_load(f)
-    except (OSError, yaml.YAMLError) as e:
-        fail(f"{a.scenario}: {e}")
-    if not isinstance(d, dict):
-        fail(f"{a.scenario}: not a scenario mapping")
+    d = scenario_copy.load(TOOL, a.scenario)
     R = turn(a.deg)
     where = a.scenario
 
@@ -97,16 +86,7 @@ def main():
         fail(f"{where}: a dataset scenario replays recorded people; turn the recording instead")
 
     d["name"] = f"{d.get('name', 'scenario')}_rot{a.deg}"
-    out_dir = os.path.dirname(os.path.abspath(a.out))
-    try:
-        fd, tmp = tempfile.mkstemp(dir=out_dir, prefix=".rotate_", suffix=".yaml")
-        with os.fdopen(fd, "w") as f:
-            f.write(f"# {where} turned {a.deg} deg CCW by tools/rotate_scenario.py\n")
-            yaml.safe_dump(d, f, default_flow_style=None, sort_keys=False)
-        os.replace(tmp, a.out)
-    except OSError as e:
-        fail(f"--out {a.out}: {e}")
-
+    scenario_copy.write(TOOL, d, a.out, f"{where} turned {a.deg} deg CCW by tools/rotate_scenario.py")
 
 if __name__ == "__main__":
     main()

@@ -24,21 +24,18 @@ import argparse
 import math
 import os
 import sys
-import tempfile
 
-try:
-    import yaml
-except ImportError:  # pragma: no cover
-    sys.exit("scale_walker_speed: needs PyYAML (Debian: apt-get install python3-yaml)")
+import scenario_copy
+
+TOOL = "scale_walker_speed"
 
 
 def fail(msg):
-    print(f"scale_walker_speed: {msg}", file=sys.stderr)
-    sys.exit(2)
+    scenario_copy.fail(TOOL, msg)
 
 
 def warn(msg):
-    print(f"scale_walker_speed: warning: {msg}", file=sys.stderr)
+    print(f"{TOOL}: warning: {msg}", file=sys.stderr)
 
 
 def is_number(x):
@@ -54,14 +51,8 @@ def main():
     k = a.factor
     if not (math.isfinite(k) and k > 0):
         fail(f"--factor: must be a finite number > 0, got {k:g}")
-    try:
-        with open(a.scenario) as f:
-            d = yaml.safe_load(f)
-    except (OSError, yaml.YAMLError) as e:
-        fail(f"{a.scenario}: {e}")
+    d = scenario_copy.load(TOOL, a.scenario)
     where = a.scenario
-    if not isinstance(d, dict):
-        fail(f"{where}: not a scenario mapping")
     if "dataset" in d:
         fail(f"{where}: a dataset scenario replays recorded people; scale the recording instead")
 
@@ -109,19 +100,7 @@ def main():
 
     stem = os.path.splitext(os.path.basename(where))[0]
     d["name"] = f"{d.get('name', stem)}_speed{k:g}"
-    out_dir = os.path.dirname(os.path.abspath(a.out))
-    tmp = None
-    try:
-        fd, tmp = tempfile.mkstemp(dir=out_dir, prefix=".scale_walker_speed_", suffix=".yaml")
-        with os.fdopen(fd, "w") as f:
-            f.write(f"# {where} with walking speeds x{k:g} by tools/scale_walker_speed.py\n")
-            yaml.safe_dump(d, f, default_flow_style=None, sort_keys=False)
-        os.replace(tmp, a.out)
-    except OSError as e:
-        if tmp is not None and os.path.exists(tmp):
-            os.unlink(tmp)
-        fail(f"--out {a.out}: {e}")
-
+    scenario_copy.write(TOOL, d, a.out, f"{where} with walking speeds x{k:g} by tools/scale_walker_speed.py")
 
 if __name__ == "__main__":
     main()
