@@ -49,6 +49,7 @@ TEST(Cost, MonotoneInTimeToOccupancyAndAge) {
 TEST(Cost, ExpiryAfterRetention) {
   PredictorDef def;                             // retention 3 s
   def.single_support_window_retention = false;  // one person's front obstacle would expire after window_s
+  def.retain_until_cleared = false;             // v2 holds it until the LiDAR sees its place (next test)
   Fusion f;
   Estimate e;
   e.mean = {1, 1};
@@ -80,6 +81,44 @@ TEST(Cost, ExpiryAfterRetention) {
   ASSERT_EQ(g.predictions().size(), 2u);
   EXPECT_EQ(g.predictions()[0].id, 4u);  // the most recently supported survive
   EXPECT_DOUBLE_EQ(g.predictions()[1].cost, 1.0);
+}
+
+// v2's retain_until_cleared: no age drops a side obstacle; its cost floors at cost_min; one person's front
+// obstacle still goes a window after its support (single_support_window_retention); the cap still holds.
+TEST(Cost, RetainUntilClearedIgnoresAge) {
+  PredictorDef def;
+  ASSERT_TRUE(def.retain_until_cleared);
+  Estimate side;
+  side.mean = {1, 1};
+  side.cov = 0.1 * Eigen::Matrix2d::Identity();
+  side.kind = EstimateKind::Side;
+  side.source_track = 1;
+  Estimate front = side;
+  front.mean = {4, 1};
+  front.kind = EstimateKind::Front;
+  Fusion f;
+  std::vector<Estimate> v = {side, front};
+  f.correct(v, 0.0, def);
+  ASSERT_EQ(f.predictions().size(), 2u);
+  EXPECT_EQ(f.decay(1.05, def), 1u);  // the front obstacle: 1.05 s > window_s
+  ASSERT_EQ(f.predictions().size(), 1u);
+  EXPECT_EQ(f.predictions()[0].kind, EstimateKind::Side);
+  EXPECT_EQ(f.decay(1e4, def), 0u);
+  ASSERT_EQ(f.predictions().size(), 1u);
+  EXPECT_NEAR(f.predictions()[0].cost, def.cost_min, 1e-12);
+  EXPECT_FALSE(is_expired(f.predictions()[0], 1e9, def));
+  def.retain_until_cleared = false;
+  EXPECT_TRUE(is_expired(f.predictions()[0], 1e4, def));
+  // The cap still drops the oldest support.
+  def.retain_until_cleared = true;
+  def.max_predictions = 1;
+  side.mean = {8, 1};
+  v = {side};
+  f.correct(v, 2e4, def);
+  ASSERT_EQ(f.predictions().size(), 2u);
+  EXPECT_EQ(f.decay(2e4, def), 1u);
+  ASSERT_EQ(f.predictions().size(), 1u);
+  EXPECT_NEAR(f.predictions()[0].mean.x(), 8.0, 1e-9);
 }
 
 TEST(Costmap, ValueToNav2Cost) {

@@ -1,6 +1,6 @@
 // v2 (issue 11, persistence): a fused obstacle is output only while its last support is at most window_s
-// old (PredictorDef::output_recent_support); it stays in candidates(), which the costmap draws, until
-// retention_s after that support.
+// old (PredictorDef::output_recent_support); it stays in candidates(), which the costmap draws, until the
+// LiDAR sees its place free (retain_until_cleared; retention_s after that support without it).
 #include <crowdsight/predictor/predictor.hpp>
 
 #include <gtest/gtest.h>
@@ -78,8 +78,9 @@ TEST(V2OutputRecentSupport, OutputIsTheConfirmedCandidatesSupportedWithinOneWind
   EXPECT_GT(output_frames, 0);
   EXPECT_GT(stale_frames, 0);
   EXPECT_LE(last_support, 2.9 + 1e-9);
-  // By hand: at 4.0 s (1.1 s after 2.9 s) nothing is output, while the costmap still holds them until
-  // retention_s (3 s) after their support; at 6.0 s (3.1 s) they have expired.
+  // By hand: at 4.0 s (1.1 s after 2.9 s) nothing is output, while the costmap still holds them: behind the
+  // wall nothing clears them, so they stay (retain_until_cleared) at 60 s; with retention_s (3 s) instead
+  // they have expired at 6.0 s (3.1 s after their support).
   cp::Predictor p(def);
   for (int frame = 0; frame < 40; ++frame)
     p.update(0.1 * frame, cp::Pose2{0.0, 0.0, 0.0}, tracks_at(frame), wall);
@@ -89,8 +90,45 @@ TEST(V2OutputRecentSupport, OutputIsTheConfirmedCandidatesSupportedWithinOneWind
   EXPECT_EQ(p.diagnostics().stages.stale,
             static_cast<long>(std::count_if(p.candidates().begin(), p.candidates().end(),
                                             [](const cp::Prediction& c) { return c.confirmed; })));
-  p.update(6.0, cp::Pose2{0.0, 0.0, 0.0}, {}, wall);
+  const std::size_t held = p.candidates().size();
+  p.update(60.0, cp::Pose2{0.0, 0.0, 0.0}, {}, wall);
+  EXPECT_EQ(p.candidates().size(), held);
+  EXPECT_TRUE(p.predictions().empty());
+  cp::PredictorDef timed = def;
+  timed.retain_until_cleared = false;
+  cp::Predictor q(timed);
+  for (int frame = 0; frame < 40; ++frame)
+    q.update(0.1 * frame, cp::Pose2{0.0, 0.0, 0.0}, tracks_at(frame), wall);
+  q.update(4.0, cp::Pose2{0.0, 0.0, 0.0}, {}, wall);
+  EXPECT_EQ(q.candidates().size(), held);
+  q.update(6.0, cp::Pose2{0.0, 0.0, 0.0}, {}, wall);
+  EXPECT_TRUE(q.candidates().empty());
+}
+
+// retain_until_cleared: what the walk left behind the wall is held however old its support, and goes in
+// the first frame whose scan sees its place free (persistent clearing; here: the wall is gone).
+TEST(V2RetainUntilCleared, HeldWhileHiddenAndDroppedWhenTheLidarSeesItsPlaceFree) {
+  const cp::PredictorDef def;
+  ASSERT_TRUE(def.retain_until_cleared);
+  ASSERT_TRUE(def.persistent_clearing);
+  cp::Predictor p(def);
+  const cp::Scan wall = wall_scan();
+  for (int frame = 0; frame < 40; ++frame)
+    p.update(0.1 * frame, cp::Pose2{0.0, 0.0, 0.0}, tracks_at(frame), wall);
+  ASSERT_FALSE(p.candidates().empty());
+  const std::size_t held = p.candidates().size();
+  for (double t : {10.0, 100.0, 1000.0}) {
+    p.update(t, cp::Pose2{0.0, 0.0, 0.0}, {}, wall);
+    EXPECT_EQ(p.candidates().size(), held) << "t = " << t;
+    for (const auto& c : p.candidates()) EXPECT_NEAR(c.cost, def.cost_min, 1e-12) << "t = " << t;
+  }
+  // Every candidate lies within the LiDAR's 3 m (else no scan could clear it, and none would here).
+  for (const auto& c : p.candidates()) ASSERT_LT(c.mean.norm(), 2.8);
+  cp::Scan open = wall;
+  open.ranges.assign(360, 3.0f);
+  p.update(1000.1, cp::Pose2{0.0, 0.0, 0.0}, {}, open);
   EXPECT_TRUE(p.candidates().empty());
+  EXPECT_GT(p.diagnostics().stages.persistent_cleared, 0);
 }
 
 TEST(V2OutputRecentSupport, OffOutputsEveryConfirmedCandidate) {

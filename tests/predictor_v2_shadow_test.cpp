@@ -50,7 +50,7 @@ TEST(V2OwnShadow, HiddenByThePersonAloneAtTheRayEnd) {
 }
 
 TEST(V2RetentionBySupport, SinglePersonFrontObstacleExpiresAfterOneWindow) {
-  cp::PredictorDef def;  // window_s 1 s, retention_s 3 s
+  cp::PredictorDef def;  // window_s 1 s, retention_s 3 s (retain_until_cleared is set per case below)
   def.confirm_min_people = 0;
   def.confirm_min_frames = 0;
   auto est = [](double x, int track, cp::EstimateKind kind) {
@@ -61,9 +61,10 @@ TEST(V2RetentionBySupport, SinglePersonFrontObstacleExpiresAfterOneWindow) {
     e.source_track = track;
     return e;
   };
-  auto alive_at = [&](bool rule, double t) {
+  auto alive_at = [&](bool rule, double t, bool retain = false) {
     cp::PredictorDef d = def;
     d.single_support_window_retention = rule;
+    d.retain_until_cleared = retain;
     cp::Fusion f;
     // t = 0: a front obstacle of person 1 at x = 0, a side obstacle of person 1 at x = 5, and a front
     // obstacle of persons 2 and 3 at x = 10 (0.1 m apart, one gate).
@@ -82,8 +83,14 @@ TEST(V2RetentionBySupport, SinglePersonFrontObstacleExpiresAfterOneWindow) {
   // keep retention_s = 3 s.
   EXPECT_EQ(alive_at(true, 1.1), (std::vector<double>{5.0, 10.0}));
   EXPECT_EQ(alive_at(false, 1.1), (std::vector<double>{0.0, 5.0, 10.0}));
-  // 3.1 s: retention_s is over for all.
+  // 3.1 s: retention_s is over for all; with retain_until_cleared (v2's default) the side obstacle and the
+  // two-person one stay however old they are, and one person's front obstacle still goes after a window.
   EXPECT_TRUE(alive_at(true, 3.1).empty());
+  EXPECT_EQ(alive_at(true, 3.1, true), (std::vector<double>{5.0, 10.0}));
+  EXPECT_EQ(alive_at(true, 1e5, true), (std::vector<double>{5.0, 10.0}));
+  EXPECT_EQ(alive_at(true, 1.1, true), (std::vector<double>{5.0, 10.0}));
+  EXPECT_TRUE(cp::PredictorDef{}.retain_until_cleared);
+  EXPECT_FALSE(cp::PredictorDef::paper().retain_until_cleared);
   EXPECT_TRUE(cp::PredictorDef{}.single_support_window_retention);  // v2 default
   EXPECT_FALSE(cp::PredictorDef::paper().single_support_window_retention);
 }

@@ -15,7 +15,8 @@ double occupancy_cost(double timestamp, double now, const PredictorDef& def) {
 }
 
 bool is_expired(const Prediction& p, double now, const PredictorDef& def) {
-  return def.enable_decay && longer_than(now - p.last_support, def.retention_s, def.clock_tolerance_s);
+  return def.enable_decay && !def.retain_until_cleared &&
+         longer_than(now - p.last_support, def.retention_s, def.clock_tolerance_s);
 }
 
 }  // namespace crowdsight::predictor

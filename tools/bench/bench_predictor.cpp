@@ -2,6 +2,9 @@
 // circling tightly so their trigger keeps firing, the rest walking straight), a 360-ray scan with a few
 // occluders, in steady state (fused obstacles present). Targets (issue 7): <= 50 us at P = 20, <= 1 ms at
 // P = 500, linear in P. Track generation is inside the timed loop (2 trig calls per circling person).
+// BM_PredictorFrameDriving/<P>: the same crowd and scan around a robot driving +x at 1 m/s, after 300 s of
+// warm-up: what the swerves revealed behind it is out of its LiDAR's reach, so nothing clears it and v2
+// (retain_until_cleared) holds it until the max_predictions cap (counter `held`): a long run's memory.
 // BM_Rasterize/<N>: rasterize_into of N fused obstacles (v2 CostmapDef: 0.2 m footprint, 0.1 m error sigma,
 // the witness spread drawn) into a 12 x 12 m window at 5 cm, a robot node's rolling costmap (the library
 // walkthrough measured 181 us for a large spread); each obstacle's drawn box grows with its spread.
@@ -89,6 +92,32 @@ void BM_PredictorFrame(benchmark::State& state) {
   state.SetComplexityN(people);
 }
 
+void BM_PredictorFrameDriving(benchmark::State& state) {
+  const int people = static_cast<int>(state.range(0));
+  Crowd crowd(people);
+  const cp::Scan scan = make_scan();
+  cp::Predictor predictor;
+  double t = 0.0;
+  const auto frame = [&] {
+    crowd.at(t);
+    for (auto& tr : crowd.tracks) {
+      tr.position.x() += t;  // the crowd moves with the robot; its velocities are relative to the ground
+      tr.velocity.x() += 1.0;
+    }
+    return &predictor.update(t, cp::Pose2{t, 0.0, 0.0}, crowd.tracks, scan);
+  };
+  for (int warm = 0; warm < 3000; ++warm, t += kDt) frame();
+  double held = 0.0, frames = 0.0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(frame()->data());
+    held += static_cast<double>(predictor.candidates().size());
+    frames += 1.0;
+    t += kDt;
+  }
+  state.counters["held"] = held / frames;
+  state.SetComplexityN(people);
+}
+
 // N obstacles inside the window, cov 4 cm (fused), witness spread sigma 0.15 / 0.3 / 0.5 m in turn.
 void BM_Rasterize(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
@@ -128,3 +157,5 @@ BENCHMARK(BM_PredictorFrame)
     ->Arg(500)
     ->Unit(benchmark::kMicrosecond)
     ->Complexity(benchmark::oN);
+
+BENCHMARK(BM_PredictorFrameDriving)->Arg(20)->Arg(500)->Unit(benchmark::kMicrosecond);

@@ -9,7 +9,8 @@
 // (`Predictor::diagnostics().raw`: the trigger fired and the swerve was not explained as a recovery turn or
 // a visible cause), and estimates that survived clearing, visible space and the own shadow (`kept`) — the
 // latter also with the predictor's memory instead of a perfect one (a static obstacle held retention_s
-// after the last such swerve, as fusion holds an obstacle after its last support), and then with only the
+// after the last such swerve, as fusion holds an obstacle after its last support, or for good with
+// retain_until_cleared), and then with only the
 // part of an obstacle a point prediction could claim (its cells within correct_radius of its cell nearest
 // to the witness: a whole obstacle is more than any footprint covers), and that last picture translated by
 // 0.1, 0.2 and 0.3 m (ReactionOracle::Def::displacement_m: what a placement error of that size costs, to set
@@ -40,6 +41,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <limits>
 #include <optional>
 #include <string>
 #include <variant>
@@ -66,8 +68,8 @@ constexpr const char* kLevelNames[KeptContact + 1] = {
     "ceiling: every swerve of a tracked person (reaction_oracle)",
     "... of people the predictor made estimates from (trigger, recovery, visible cause passed)",
     "... of people with estimates kept (clearing, visible space, own shadow passed)",
-    "... the same, static obstacles held only retention_s after their last such swerve (the predictor's "
-    "memory)",
+    "... the same, static obstacles held as the predictor holds them (retention_s after their last such "
+    "swerve, or for good with retain_until_cleared)",
     "... the same, of an obstacle only the cells within correct_radius of its cell nearest to the witness"};
 
 /// Per person id: 1 if `t` is less than window_s after their last estimate of this kind.
@@ -116,7 +118,10 @@ int main(int argc, char** argv) {
     ce::ReactionOracle::Def def{.window_s = ex.predictor.window_s};
     for (int l = 0; l < KeptRetention; ++l) oracles.emplace_back(obstacles, ex.eval, def);
     def.memory = ce::ReactionOracle::Memory::Window;
-    def.static_hold_s = ex.predictor.retention_s;
+    // The predictor's memory: retention_s after the last support, or for good (retain_until_cleared; the
+    // oracle's contacts are never seen free, as its obstacles are hidden).
+    def.static_hold_s = ex.predictor.retain_until_cleared ? std::numeric_limits<double>::infinity()
+                                                          : ex.predictor.retention_s;
     oracles.emplace_back(obstacles, ex.eval, def);
     def.contact_radius_m = ex.eval.correct_radius;
     oracles.emplace_back(obstacles, ex.eval, def);

@@ -25,6 +25,7 @@ void read_predictor(sim::SectionReader& m, predictor::PredictorDef& d) {
   m.get("persistent_clearing_mean_ray", d.persistent_clearing_mean_ray);
   m.get("fresh_occupancy_time", d.fresh_occupancy_time);
   m.get("output_recent_support", d.output_recent_support);
+  m.get("retain_until_cleared", d.retain_until_cleared);
   m.get("ignore_recovery", d.ignore_recovery);
   m.get("persistent_clearing", d.persistent_clearing);
   m.get_choice("side_estimates", d.side_estimates, predictor::side_estimates_names());

@@ -13,7 +13,8 @@ namespace crowdsight::predictor {
 /// With enable_decay = false the cost is fixed at 1. Always in [cost_min, 1].
 double occupancy_cost(double timestamp, double now, const PredictorDef& def);
 
-/// True if the prediction's last support is more than retention_s before now (never, if !enable_decay).
+/// True if the prediction's last support is more than retention_s before now (never, if !enable_decay or
+/// retain_until_cleared).
 bool is_expired(const Prediction& p, double now, const PredictorDef& def);
 
 }  // namespace crowdsight::predictor

@@ -89,7 +89,8 @@ struct PredictorDef {
   double measurement_shape_var = 0.01;    ///< variance of each measured shape term (before scaling)
   // --- 6. decay, memory and cost --------------------------------------------------------------
   bool enable_decay = true;     ///< ablation: off = predictions never expire, cost fixed
-  double retention_s = 3.0;     ///< s, a prediction lives this long after its last support
+  double retention_s = 3.0;     ///< s, a prediction lives this long after its last support (unless
+                                ///< retain_until_cleared)
   double cost_horizon_s = 3.0;  ///< s, time-to-occupancy at which cost reaches its floor
   double cost_min = 0.1;        ///< cost floor (paper's scatter saturates at 0.1)
   double cost_decay_s = 2.0;    ///< s, after the occupancy time has passed, cost falls to cost_min over this
@@ -178,6 +179,17 @@ struct PredictorDef {
   /// what is fused or drawn. Uses window_s, no new constant. On: per-frame incorrect <= 15 % in every
   /// shipped scenario on seeds 0-79 and 80-159 (predictor/README.md's choices table).
   bool output_recent_support = true;
+  /// Retain until cleared (issue 11, "persistence"): a fused obstacle that would keep `retention_s` (a side
+  /// obstacle, or one that two or more people support; single_support_window_retention still lets one
+  /// person's front obstacle go `window_s` after its support) is never dropped for its age: it goes when
+  /// persistent clearing sees its place free, or when the max_predictions cap drops the oldest support. The
+  /// LiDAR memory's rule (what was seen occupied stays until seen free) for what the swerves revealed: no
+  /// evidence says a hidden obstacle left until the LiDAR sees its place. The costmap still draws it at its
+  /// time-decayed cost (cost_min once cost_decay_s has passed), and output_recent_support keeps it off the
+  /// list once its support is older than a window. No constant (it replaces retention_s's 3 s). On:
+  /// hidden-space AP up in six of eight shipped scenarios on both seed halves (the corner 2.27x -> 3.58x the
+  /// memory), per-frame incorrect down in six (predictor/README.md's choices table).
+  bool retain_until_cleared = true;
 
   /// Today's reproduction of the paper's pipeline (every v2 rule off, the pre-v2 defaults). Pinned by
   /// tests/predictor_paper_preset_test.cpp. Unlike the defaults (v2), it has no corroboration and no
@@ -227,6 +239,7 @@ struct PredictorDef {
     d.persistent_clearing_mean_ray = false;
     d.fresh_occupancy_time = false;
     d.output_recent_support = false;
+    d.retain_until_cleared = false;
     return d;
   }
 };
