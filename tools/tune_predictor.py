@@ -40,7 +40,7 @@ def parse_kv(ap, option, text, single=False):
     if key.startswith("predictor."):
         key = key[len("predictor."):]
     vals = [v.strip() for v in values.split(",")]
-    example = "retention_s=2" if single else "retention_s=1,2,3"
+    example = "gate_radius_m=0.8" if single else "gate_radius_m=0.6,0.8,1.0"
     if not eq or not key:
         ap.error("%s %r: expected KEY=%s (a predictor: key, e.g. %s)"
                  % (option, text, "VALUE" if single else "V1,V2,...", example))
