@@ -156,6 +156,49 @@ TEST(Fusion, GatingNewObstaclesAndStableIds) {
   EXPECT_EQ(g.predictions().size(), 4u);
 }
 
+// Gating indexes only the obstacles the frame's estimates can reach (within the gate of their bounding box):
+// over a large memory the result is the rule's, brute force — each estimate fuses into the nearest
+// start-of-frame mean within gate_radius_m (the edge included), or starts a new obstacle.
+TEST(Fusion, GatingAgainstALargeMemoryIsTheNearestWithinTheGate) {
+  PredictorDef def;  // gate 1 m
+  Fusion f;
+  std::vector<Estimate> held;
+  for (int i = 0; i < 400; ++i)  // a 2 x 1.5 m lattice, 80 x 5: no two within the gate
+    held.push_back(side_estimate({2.0 * (i % 80), 1.5 * (i / 80)}, 0.0, i));
+  f.correct(held, 0.0, def);
+  ASSERT_EQ(f.predictions().size(), 400u);
+  std::vector<Vector2d> start;
+  for (const auto& p : f.predictions()) start.push_back(p.mean);
+  std::vector<Estimate> z;
+  for (int k = 0; k < 60; ++k)  // around x = 100..130, some within the gate of an obstacle, some not
+    z.push_back(
+        side_estimate({100.0 + 0.5 * k + 0.3 * wobble(k), 3.0 + 1.2 * wobble(k + 100)}, 1.0, 1000 + k));
+  z.push_back(
+      side_estimate({20.0, 7.0}, 1.0, 2000));  // exactly 1 m from (20, 6), the top row: inside the gate
+  f.correct(z, 1.0, def);
+  std::vector<int> expected(400, 1);
+  int new_obstacles = 0;
+  for (const Estimate& e : z) {
+    int best = -1;
+    double best_d2 = def.gate_radius_m * def.gate_radius_m;
+    for (int i = 0; i < 400; ++i) {
+      const double d2 = (start[static_cast<std::size_t>(i)] - e.mean).squaredNorm();
+      if (d2 <= best_d2 && (best < 0 || d2 < (start[static_cast<std::size_t>(best)] - e.mean).squaredNorm()))
+        best = i, best_d2 = d2;
+    }
+    if (best >= 0)
+      ++expected[static_cast<std::size_t>(best)];
+    else
+      ++new_obstacles;
+  }
+  ASSERT_GT(new_obstacles, 0);
+  for (int i = 0; i < 400; ++i)
+    EXPECT_EQ(f.predictions()[static_cast<std::size_t>(i)].fused_count, expected[static_cast<std::size_t>(i)])
+        << "obstacle " << i;
+  EXPECT_EQ(f.predictions()[10 + 4 * 80].fused_count, 2);  // (20, 6), from the estimate at the gate's edge
+  EXPECT_GT(f.predictions().size(), 400u);                 // the unmatched ones cluster into new obstacles
+}
+
 TEST(Fusion, CovariancesStaySymmetricPositiveDefinite) {
   PredictorDef def;
   Fusion f;

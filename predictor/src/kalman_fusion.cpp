@@ -119,9 +119,11 @@ void Fusion::clear() {
 void Fusion::predict(double now, double frame_dt, const PredictorDef& def) {
   fresh_time_ = def.fresh_occupancy_time;
   if (frame_dt <= 0.0) return;
+  // Only the covariance grows: mean, shape and witness spread stay as the last sync() left them.
   for (std::size_t i = 0; i < states_.size(); ++i) {
     covs_[i] += process_noise(states_[i], now, frame_dt, def);
-    sync(i);
+    predictions_[i].cov = covs_[i].block<2, 2>(5, 5);
+    predictions_[i].timestamp = fresh_time_ ? fresh_[i] : states_[i](0);
   }
 }
 
@@ -199,16 +201,31 @@ void Fusion::correct(std::span<const Estimate> kept, double now, const Predictor
     for (const Estimate& e : kept) create(e, now, def);
     return;
   }
-  // 1. Gate against the existing obstacles (means at the start of the frame).
-  const std::size_t existing = predictions_.size();
+  if (kept.empty()) return;
+  // 1. Gate against the existing obstacles (means at the start of the frame). Only an obstacle within the
+  //    gate of the estimates' bounding box can be gated, so the index holds those alone: a long-held memory
+  //    (retain_until_cleared) does not rebuild a tree of every obstacle every frame.
+  Eigen::Vector2d lo = kept.front().mean, hi = lo;
+  for (const Estimate& e : kept) {
+    lo = lo.cwiseMin(e.mean);
+    hi = hi.cwiseMax(e.mean);
+  }
+  lo.array() -= def.gate_radius_m;
+  hi.array() += def.gate_radius_m;
   points_.clear();
-  for (std::size_t i = 0; i < existing; ++i) points_.push_back(predictions_[i].mean);
+  gated_.clear();
+  for (std::size_t i = 0; i < predictions_.size(); ++i) {
+    const Eigen::Vector2d& m = predictions_[i].mean;
+    if (!(m.x() >= lo.x() && m.x() <= hi.x() && m.y() >= lo.y() && m.y() <= hi.y())) continue;
+    points_.push_back(m);
+    gated_.push_back(i);
+  }
   index_.build(points_);
   unmatched_.clear();
   for (const Estimate& e : kept) {
     const int j = index_.nearest_within(e.mean, def.gate_radius_m);
     if (j >= 0)
-      fuse_into(static_cast<std::size_t>(j), e, now, def);
+      fuse_into(gated_[static_cast<std::size_t>(j)], e, now, def);
     else
       unmatched_.push_back(&e);
   }

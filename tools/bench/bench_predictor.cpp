@@ -2,9 +2,11 @@
 // circling tightly so their trigger keeps firing, the rest walking straight), a 360-ray scan with a few
 // occluders, in steady state (fused obstacles present). Targets (issue 7): <= 50 us at P = 20, <= 1 ms at
 // P = 500, linear in P. Track generation is inside the timed loop (2 trig calls per circling person).
-// BM_PredictorFrameDriving/<P>: the same crowd and scan around a robot driving +x at 1 m/s, after 300 s of
-// warm-up: what the swerves revealed behind it is out of its LiDAR's reach, so nothing clears it and v2
-// (retain_until_cleared) holds it until the max_predictions cap (counter `held`): a long run's memory.
+// BM_PredictorFrameDriving/<s>: 20 people of the same crowd and the same scan around a robot driving +x at
+// 1 m/s, timed after <s> seconds of driving: what the swerves revealed behind it is out of its LiDAR's reach,
+// so nothing clears it and v2 (retain_until_cleared) holds it until the max_predictions cap (4096): the
+// frame cost of a long run's memory (counter `held`: obstacles held). 1000 timed frames (100 s more), as the
+// memory keeps growing while the robot drives.
 // BM_Rasterize/<N>: rasterize_into of N fused obstacles (v2 CostmapDef: 0.2 m footprint, 0.1 m error sigma,
 // the witness spread drawn) into a 12 x 12 m window at 5 cm, a robot node's rolling costmap (the library
 // walkthrough measured 181 us for a large spread); each obstacle's drawn box grows with its spread.
@@ -93,8 +95,7 @@ void BM_PredictorFrame(benchmark::State& state) {
 }
 
 void BM_PredictorFrameDriving(benchmark::State& state) {
-  const int people = static_cast<int>(state.range(0));
-  Crowd crowd(people);
+  Crowd crowd(20);
   const cp::Scan scan = make_scan();
   cp::Predictor predictor;
   double t = 0.0;
@@ -106,7 +107,8 @@ void BM_PredictorFrameDriving(benchmark::State& state) {
     }
     return &predictor.update(t, cp::Pose2{t, 0.0, 0.0}, crowd.tracks, scan);
   };
-  for (int warm = 0; warm < 3000; ++warm, t += kDt) frame();
+  const int warm_frames = static_cast<int>(state.range(0) / kDt);  // <s> of driving before the timing
+  for (int warm = 0; warm < warm_frames; ++warm, t += kDt) frame();
   double held = 0.0, frames = 0.0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(frame()->data());
@@ -115,7 +117,6 @@ void BM_PredictorFrameDriving(benchmark::State& state) {
     t += kDt;
   }
   state.counters["held"] = held / frames;
-  state.SetComplexityN(people);
 }
 
 // N obstacles inside the window, cov 4 cm (fused), witness spread sigma 0.15 / 0.3 / 0.5 m in turn.
@@ -158,4 +159,4 @@ BENCHMARK(BM_PredictorFrame)
     ->Unit(benchmark::kMicrosecond)
     ->Complexity(benchmark::oN);
 
-BENCHMARK(BM_PredictorFrameDriving)->Arg(20)->Arg(500)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PredictorFrameDriving)->Arg(300)->Arg(7200)->Iterations(1000)->Unit(benchmark::kMicrosecond);

@@ -114,6 +114,7 @@ class Fusion {
   std::uint64_t next_id_ = 1;
   PointIndex index_;
   std::vector<Eigen::Vector2d> points_;
+  std::vector<std::size_t> gated_;  ///< obstacle index of each point_ of the gating step
   std::vector<const Estimate*> unmatched_;
   std::vector<int> scratch_;
 };
