@@ -122,17 +122,21 @@ void Fusion::predict(double now, double frame_dt, const PredictorDef& def) {
   // Only the covariance grows: mean, shape and witness spread stay as the last sync() left them.
   for (std::size_t i = 0; i < states_.size(); ++i) {
     covs_[i] += process_noise(states_[i], now, frame_dt, def);
-    predictions_[i].cov = covs_[i].block<2, 2>(5, 5);
-    predictions_[i].timestamp = fresh_time_ ? fresh_[i] : states_[i](0);
+    sync_time_and_cov(i);
   }
 }
 
+void Fusion::sync_time_and_cov(std::size_t i) {
+  Prediction& p = predictions_[i];
+  p.timestamp = fresh_time_ ? fresh_[i] : states_[i](0);
+  p.cov = covs_[i].block<2, 2>(5, 5);
+}
+
 void Fusion::sync(std::size_t i) {
+  sync_time_and_cov(i);
   Prediction& p = predictions_[i];
   const FusionState& x = states_[i];
-  p.timestamp = fresh_time_ ? fresh_[i] : x(0);
   p.mean = x.segment<2>(5);
-  p.cov = covs_[i].block<2, 2>(5, 5);
   Eigen::Matrix2d sh;
   sh << x(1), 0.5 * (x(2) + x(3)), 0.5 * (x(2) + x(3)), x(4);
   p.shape = sh;

@@ -85,7 +85,8 @@ class Fusion {
  private:
   void create(const Estimate& e, double now, const PredictorDef& def);
   void fuse_into(std::size_t i, const Estimate& e, double now, const PredictorDef& def);
-  void sync(std::size_t i);
+  void sync(std::size_t i);               ///< Prediction i from its filter state, covariance and moments
+  void sync_time_and_cov(std::size_t i);  ///< only its timestamp and covariance (what predict() changes)
   void erase_if_flagged(const std::vector<char>& drop);
 
   std::vector<Prediction> predictions_;
