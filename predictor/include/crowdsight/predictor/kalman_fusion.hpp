@@ -69,8 +69,7 @@ class Fusion {
   void correct(std::span<const Estimate> kept, double now, const PredictorDef& def);
   /// Drops obstacles whose last support is older than retention_s (if enable_decay and not
   /// retain_until_cleared; one person's front obstacle window_s with single_support_window_retention), caps
-  /// the count at
-  /// max_predictions (oldest support first), and refreshes every cost.
+  /// the count at max_predictions (oldest support first), and refreshes every cost.
   /// Returns how many obstacles it dropped.
   std::size_t decay(double now, const PredictorDef& def);
 

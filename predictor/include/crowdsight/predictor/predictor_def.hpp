@@ -187,8 +187,9 @@ struct PredictorDef {
   /// evidence says a hidden obstacle left until the LiDAR sees its place. The costmap still draws it at its
   /// time-decayed cost (cost_min once cost_decay_s has passed), and output_recent_support keeps it off the
   /// list once its support is older than a window. No constant (it replaces retention_s's 3 s). On:
-  /// hidden-space AP up in six of eight shipped scenarios on both seed halves (the corner 2.27x -> 3.58x the
-  /// memory), per-frame incorrect down in six (predictor/README.md's choices table).
+  /// hidden-space AP up in four or five of the eight shipped scenarios and within 0.0001 in the others on
+  /// both seed halves (the corner 2.27x -> 3.58x the memory), per-frame incorrect down in six
+  /// (predictor/README.md's choices table).
   bool retain_until_cleared = true;
 
   /// Today's reproduction of the paper's pipeline (every v2 rule off, the pre-v2 defaults). Pinned by
