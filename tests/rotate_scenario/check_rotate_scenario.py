@@ -4,31 +4,13 @@
 Usage: check_rotate_scenario.py SOURCE_DIR CLI WORK_DIR. Exits 77 (skipped) with a message without PyYAML.
 """
 import os
-import shutil
 import subprocess
 import sys
 
-try:
-    import yaml
-except ImportError:
-    print("rotate_scenario: skipped, PyYAML is not installed (tools/dev deps installs python3-yaml)")
-    sys.exit(77)
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from scenario_tool_harness import start  # noqa: E402
 
-src, cli, work = sys.argv[1:4]
-tool = os.path.join(src, "tools", "rotate_scenario.py")
-shutil.rmtree(work, ignore_errors=True)
-os.makedirs(work)
-
-
-def run(*args):
-    return subprocess.run([sys.executable, tool, *args], capture_output=True, text=True)
-
-
-def check(cond, msg):
-    if not cond:
-        print("FAIL:", msg)
-        sys.exit(1)
-
+yaml, src, cli, work, run, check = start("rotate_scenario", "rotate_scenario.py")
 
 corner = os.path.join(src, "scenarios", "occ_corner.yaml")
 out90 = os.path.join(work, "corner90.yaml")

@@ -7,30 +7,13 @@ import copy
 import glob
 import math
 import os
-import shutil
 import subprocess
 import sys
 
-try:
-    import yaml
-except ImportError:
-    print("scale_walker_speed: skipped, PyYAML is not installed (tools/dev deps installs python3-yaml)")
-    sys.exit(77)
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from scenario_tool_harness import start  # noqa: E402
 
-src, cli, work = sys.argv[1:4]
-tool = os.path.join(src, "tools", "scale_walker_speed.py")
-shutil.rmtree(work, ignore_errors=True)
-os.makedirs(work)
-
-
-def run(*args):
-    return subprocess.run([sys.executable, tool, *args], capture_output=True, text=True)
-
-
-def check(cond, msg):
-    if not cond:
-        print("FAIL:", msg)
-        sys.exit(1)
+yaml, src, cli, work, run, check = start("scale_walker_speed", "scale_walker_speed.py")
 
 
 def near(a, b):
