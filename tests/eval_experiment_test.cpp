@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <string>
 
 using namespace crowdsight;
 using ::testing::HasSubstr;
@@ -118,6 +120,26 @@ TEST(Experiment, ShippedScenariosLoadAndTheOcclusionFamilyHidesObstacles) {
     EXPECT_GE(hidden, 2) << e.path() << ": hidden static obstacles within range at t = 0";
   }
   EXPECT_EQ(family, 5);
+}
+
+// The held-out scenes (scenarios/README.md, "Held-out scenes") load cleanly, each says in its header that
+// it is never tuned on, and their names are their file names (a suite's output directories).
+TEST(Experiment, HeldOutScenesLoadAndSayTheyAreHeldOut) {
+  namespace fs = std::filesystem;
+  int scenes = 0;
+  for (const auto& e : fs::directory_iterator(fs::path(CROWDSIGHT_SOURCE_DIR) / "scenarios" / "held_out")) {
+    if (e.path().extension() != ".yaml") continue;
+    ++scenes;
+    const auto ds = eval::check_experiment_file(e.path().string());
+    for (const auto& d : ds) ADD_FAILURE() << d.str();
+    if (!ds.empty()) continue;
+    std::ifstream in(e.path());
+    std::string first;
+    std::getline(in, first);
+    EXPECT_EQ(first.rfind("# Held out: never used to tune anything", 0), 0u) << e.path();
+    EXPECT_EQ(eval::load_experiment(e.path().string()).scenario.name, e.path().stem().string());
+  }
+  EXPECT_EQ(scenes, 8);
 }
 
 TEST(Experiment, PredictorPresetPaperWithOverridesInAnyOrder) {
