@@ -83,6 +83,8 @@ crowdsight_test(predictor_v2_fusion_test SOURCES predictor_v2_fusion_test.cpp LI
                 LABELS predictor)
 crowdsight_test(predictor_v2_output_test SOURCES predictor_v2_output_test.cpp LIBS crowdsight::predictor
                 LABELS predictor)
+crowdsight_test(predictor_v2_supporter_test SOURCES predictor_v2_supporter_test.cpp LIBS crowdsight::predictor
+                LABELS predictor)
 crowdsight_test(predictor_robustness_test SOURCES predictor_robustness_test.cpp LIBS crowdsight::predictor
                 LABELS reliability)
 

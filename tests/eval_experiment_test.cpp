@@ -199,10 +199,12 @@ TEST(Experiment, PredictorIssue11MeasuredSwitches) {
       eval::parse_experiment(std::string(kMinimal) +
                                  "predictor: {explain_own_shadow: false, single_support_window_retention: "
                                  "false, side_estimates: turned_away, fresh_occupancy_time: true, "
-                                 "output_recent_support: false, retain_until_cleared: false}\n",
+                                 "output_recent_support: false, retain_until_cleared: false, "
+                                 "explain_supporter_overlap: false}\n",
                              "t.yaml");
   EXPECT_FALSE(s.predictor.explain_own_shadow);
   EXPECT_FALSE(s.predictor.retain_until_cleared);
+  EXPECT_FALSE(s.predictor.explain_supporter_overlap);
   EXPECT_FALSE(s.predictor.single_support_window_retention);
   EXPECT_FALSE(s.predictor.output_recent_support);
   EXPECT_EQ(s.predictor.side_estimates, crowdsight::predictor::SideEstimates::TurnedAway);
@@ -212,6 +214,7 @@ TEST(Experiment, PredictorIssue11MeasuredSwitches) {
   EXPECT_TRUE(d.predictor.single_support_window_retention);
   EXPECT_TRUE(d.predictor.output_recent_support);
   EXPECT_TRUE(d.predictor.retain_until_cleared);
+  EXPECT_TRUE(d.predictor.explain_supporter_overlap);
   EXPECT_EQ(d.predictor.side_estimates, crowdsight::predictor::SideEstimates::Both);
   EXPECT_FALSE(d.predictor.fresh_occupancy_time);  // measured, off (predictor/README.md)
   // 2026-12-25: the clock tolerance and the moving window start load too, and the paper preset has neither.

@@ -38,7 +38,7 @@ cp::Scan wall_scan() {
 /// frame 20 (back toward their first heading: a recovery). `extra` tracks move with their velocity.
 struct Totals {
   long triggered = 0, recovery = 0, causes = 0, raw = 0, sector = 0, visible = 0, shadow = 0, kept = 0;
-  long expired = 0, persistent = 0;
+  long expired = 0, persistent = 0, supporter = 0;
 };
 
 Totals walk(const cp::PredictorDef& def, bool back = false, std::vector<cp::Track> extra = {},
@@ -80,6 +80,7 @@ Totals walk(const cp::PredictorDef& def, bool back = false, std::vector<cp::Trac
     t.kept += static_cast<long>(d.kept.size());
     t.expired += d.stages.expired;
     t.persistent += d.stages.persistent_cleared;
+    t.supporter += d.stages.supporter_overlap;
   }
   return t;
 }
@@ -93,7 +94,7 @@ TEST(FrameDiagnostics, EachRuleCountsOnlyWhenOn) {
   ASSERT_GT(p.raw, 0);
   EXPECT_GT(p.kept, 0);
   // The paper's pipeline has none of the v2 rules.
-  EXPECT_EQ(p.recovery + p.causes + p.visible + p.shadow + p.persistent, 0);
+  EXPECT_EQ(p.recovery + p.causes + p.visible + p.shadow + p.persistent + p.supporter, 0);
   // Recovery: the turn back toward the first heading is counted, and only with ignore_recovery.
   EXPECT_EQ(walk(paper, true).recovery, 0);
   cp::PredictorDef rec = paper;
@@ -113,6 +114,10 @@ TEST(FrameDiagnostics, EachRuleCountsOnlyWhenOn) {
   const Totals v = walk(vis);
   EXPECT_GT(v.visible, 0);
   EXPECT_EQ(v.kept, p.kept - v.visible);  // the same estimates reach this stage; it removes these
+  // Supporter overlap: person 3 circles with nothing to avoid and walks onto the marks their turn made.
+  cp::PredictorDef sup = paper;
+  sup.explain_supporter_overlap = true;
+  EXPECT_GT(walk(sup).supporter, 0);
 }
 
 TEST(FrameDiagnostics, ARejectedScanClearsEveryEstimate) {

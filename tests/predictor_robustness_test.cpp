@@ -43,6 +43,9 @@ Track arc_walker(int frame) {
 PredictorDef no_clearing() {
   PredictorDef d;
   d.enable_clearing = false;  // keep the estimates whatever the scan says
+  // The walker circles with nothing to avoid, so every mark is their own motion, which v2 drops as they walk
+  // onto it (explain_supporter_overlap, predictor_v2_supporter_test); these tests need the state it makes.
+  d.explain_supporter_overlap = false;
   return d;
 }
 

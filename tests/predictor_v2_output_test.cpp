@@ -38,6 +38,15 @@ std::vector<cp::Track> tracks_at(int frame) {
   return {{3, pos, {std::cos(heading), std::sin(heading)}}};
 }
 
+/// v2 for these tests. The walker circles with nothing to avoid, so every mark is their own motion, which v2
+/// drops as they walk onto it (explain_supporter_overlap, predictor_v2_supporter_test): off here, where what
+/// matters is what happens to marks once made.
+cp::PredictorDef v2() {
+  cp::PredictorDef d;
+  d.explain_supporter_overlap = false;
+  return d;
+}
+
 std::vector<std::uint64_t> ids(const std::vector<cp::Prediction>& ps) {
   std::vector<std::uint64_t> v;
   for (const auto& p : ps) v.push_back(p.id);
@@ -48,7 +57,7 @@ std::vector<std::uint64_t> ids(const std::vector<cp::Prediction>& ps) {
 }  // namespace
 
 TEST(V2OutputRecentSupport, OutputIsTheConfirmedCandidatesSupportedWithinOneWindow) {
-  const cp::PredictorDef def;  // v2: window_s 1 s, retention_s 3 s, confirm 2 / 2
+  const cp::PredictorDef def = v2();  // window_s 1 s, retention_s 3 s, confirm 2 / 2
   ASSERT_TRUE(def.output_recent_support);
   cp::Predictor predictor(def);
   const cp::Scan wall = wall_scan();
@@ -108,7 +117,7 @@ TEST(V2OutputRecentSupport, OutputIsTheConfirmedCandidatesSupportedWithinOneWind
 // retain_until_cleared: what the walk left behind the wall is held however old its support, and goes in
 // the first frame whose scan sees its place free (persistent clearing; here: the wall is gone).
 TEST(V2RetainUntilCleared, HeldWhileHiddenAndDroppedWhenTheLidarSeesItsPlaceFree) {
-  const cp::PredictorDef def;
+  const cp::PredictorDef def = v2();
   ASSERT_TRUE(def.retain_until_cleared);
   ASSERT_TRUE(def.persistent_clearing);
   cp::Predictor p(def);
@@ -132,7 +141,7 @@ TEST(V2RetainUntilCleared, HeldWhileHiddenAndDroppedWhenTheLidarSeesItsPlaceFree
 }
 
 TEST(V2OutputRecentSupport, OffOutputsEveryConfirmedCandidate) {
-  cp::PredictorDef def;
+  cp::PredictorDef def = v2();
   def.output_recent_support = false;
   cp::Predictor predictor(def);
   const cp::Scan wall = wall_scan();
@@ -153,7 +162,7 @@ TEST(V2OutputRecentSupport, PaperPresetAndDefaults) {
   EXPECT_TRUE(cp::PredictorDef{}.output_recent_support);
   EXPECT_FALSE(cp::PredictorDef::paper().output_recent_support);
   // Without corroboration the rule alone decides: candidates() holds more than predictions() once stale.
-  cp::PredictorDef def;
+  cp::PredictorDef def = v2();
   def.confirm_min_people = 0;
   def.confirm_min_frames = 0;
   cp::Predictor predictor(def);

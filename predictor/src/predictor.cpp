@@ -174,8 +174,8 @@ const std::vector<Prediction>& Predictor::update(double time, const Pose2& robot
   s.last_time = time;
   s.started = true;
 
-  const bool v2_visible =
-      def.explain_visible || def.explain_visible_cause || def.persistent_clearing || def.explain_own_shadow;
+  const bool v2_visible = def.explain_visible || def.explain_visible_cause || def.persistent_clearing ||
+                          def.explain_own_shadow || def.explain_supporter_overlap;
   const ScanStatus scan_status = s.scan_check(scan);
   diag.scan_status = scan_status;
   const auto& windowed = s.histories.update(time, tracks, def, diag.skipped_tracks);
@@ -269,6 +269,20 @@ const std::vector<Prediction>& Predictor::update(double time, const Pose2& robot
       if (s.visible.lidar_sees(preds[i].mean, footprint, margin)) {
         s.drop[i] = 1;
         ++diag.stages.persistent_cleared;
+        any = true;
+      }
+    if (any) s.fusion.drop(s.drop);
+  }
+  // v2: an obstacle one of its own supporters now stands on was that person's own motion.
+  if (def.explain_supporter_overlap) {
+    const auto& preds = s.fusion.predictions();
+    const double r = def.explain_person_radius_m;
+    s.drop.assign(preds.size(), 0);
+    bool any = false;
+    for (std::size_t i = 0; i < preds.size(); ++i)
+      if (s.visible.supporter_within(preds[i], r)) {
+        s.drop[i] = 1;
+        ++diag.stages.supporter_overlap;
         any = true;
       }
     if (any) s.fusion.drop(s.drop);

@@ -18,8 +18,36 @@ void VisibleSpace::build(const Scan& scan, const Pose2& robot, std::span<const T
   robot_ = robot;
   tracks_ = tracks;
   points_.clear();
-  for (const Track& t : tracks) points_.push_back(t.position);
+  by_id_.clear();
+  for (const Track& t : tracks) {
+    by_id_.emplace_back(t.id, static_cast<int>(points_.size()));
+    points_.push_back(t.position);
+  }
+  std::sort(by_id_.begin(), by_id_.end());
+  lo_ = hi_ = Eigen::Vector2d::Zero();
+  if (!points_.empty()) {
+    lo_ = hi_ = points_.front();
+    for (const Eigen::Vector2d& q : points_) {
+      lo_ = lo_.cwiseMin(q);
+      hi_ = hi_.cwiseMax(q);
+    }
+  }
   index_.build(points_);
+}
+
+bool VisibleSpace::supporter_within(const Prediction& p, double radius) const {
+  if (points_.empty() || !(radius > 0.0)) return false;
+  const Eigen::Vector2d& m = p.mean;
+  if (m.x() < lo_.x() - radius || m.x() > hi_.x() + radius || m.y() < lo_.y() - radius ||
+      m.y() > hi_.y() + radius)
+    return false;
+  for (int id : p.supporting_tracks) {
+    const auto it = std::lower_bound(by_id_.begin(), by_id_.end(), std::pair<int, int>{id, -1});
+    // A duplicate id is a tracker error the histories skip; any of its entries counts.
+    for (auto j = it; j != by_id_.end() && j->first == id; ++j)
+      if ((points_[static_cast<std::size_t>(j->second)] - m).norm() < radius) return true;
+  }
+  return false;
 }
 
 std::optional<long> VisibleSpace::nearest_ray(const Eigen::Vector2d& d) const {

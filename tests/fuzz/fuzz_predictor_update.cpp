@@ -94,6 +94,7 @@ PredictorDef make_def(FuzzedDataProvider& in) {
   d.enable_decay = in.ConsumeBool();
   d.retention_s = in.ConsumeFloatingPointInRange<double>(0.0, 100.0);
   d.retain_until_cleared = in.ConsumeBool();  // off: retention_s decides (on, v2's default, it is unused)
+  d.explain_supporter_overlap = in.ConsumeBool();
   d.cost_horizon_s = in.ConsumeFloatingPointInRange<double>(0.01, 100.0);
   d.cost_min = in.ConsumeFloatingPointInRange<double>(0.0, 1.0);
   return d;

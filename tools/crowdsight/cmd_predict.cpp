@@ -96,8 +96,9 @@ void add_predict(CLI::App& app) {
               << ", " << sum.stages.explained_visible << " in visible space, " << sum.stages.own_shadow
               << " in their own person's shadow, " << sum.estimates_kept
               << " kept; obstacles: " << sum.stages.expired << " expired, " << sum.stages.persistent_cleared
-              << " cleared by a later scan, " << sum.stages.unconfirmed << " obstacle-frames unconfirmed, "
-              << sum.stages.stale << " held without recent support\n";
+              << " cleared by a later scan, " << sum.stages.supporter_overlap
+              << " under one of their own supporters, " << sum.stages.unconfirmed
+              << " obstacle-frames unconfirmed, " << sum.stages.stale << " held without recent support\n";
     if (sum.prediction_rows == 0) {
       std::string why;
       if (sum.frames_rejected == sum.frames)

@@ -56,7 +56,7 @@ struct Funnel {
   long est_unlimited = 0, est_front_unlimited = 0, est_side_unlimited = 0;
   long range_dropped = 0, triggers_all_range_dropped = 0;
   long raw = 0, clearing_dropped = 0, explain_visible_dropped = 0, own_shadow_dropped = 0, kept = 0;
-  long born = 0, born_front = 0, born_side = 0, confirmed = 0, persistent_dropped = 0,
+  long born = 0, born_front = 0, born_side = 0, confirmed = 0, persistent_dropped = 0, supporter_dropped = 0,
        persistent_dropped_unconfirmed = 0, expired_unconfirmed = 0,
        stale = 0;  // confirmed obstacle-frames not output (output_recent_support)
   long mismatch_frames = 0, stage_mismatch_frames = 0, frames = 0;
@@ -209,7 +209,7 @@ int main(int argc, char** argv) {
       const cp::Pose2& robot = f.robot;
       const cp::Scan& scan = f.lidar.scan;
       const bool v2_visible = def.explain_visible || def.explain_visible_cause || def.persistent_clearing ||
-                              def.explain_own_shadow;
+                              def.explain_own_shadow || def.explain_supporter_overlap;
       const cp::ScanStatus scan_status = cp::check_scan(scan, scan_rays);
       skipped.clear();
       const auto& windowed = hist.update(time, f.tracks, def, skipped);
@@ -412,6 +412,22 @@ int main(int argc, char** argv) {
           fusion.drop(drop);
         }
       }
+      if (def.explain_supporter_overlap) {
+        const auto& preds = fusion.predictions();
+        drop.assign(preds.size(), 0);
+        bool any = false;
+        for (std::size_t i = 0; i < preds.size(); ++i)
+          if (visible.supporter_within(preds[i], def.explain_person_radius_m)) {
+            drop[i] = 1;
+            any = true;
+            ++F.supporter_dropped;
+          }
+        if (any) {
+          for (std::size_t i = 0; i < preds.size(); ++i)
+            if (drop[i]) alive.erase(preds[i].id);
+          fusion.drop(drop);
+        }
+      }
       // Lifecycle: births, confirmations, expiries of never-confirmed obstacles.
       std::map<std::uint64_t, bool> now;
       for (const auto& p : fusion.predictions()) {
@@ -440,6 +456,7 @@ int main(int argc, char** argv) {
           F.explain_visible_dropped - before.explain_visible_dropped != dg.stages.explained_visible ||
           F.own_shadow_dropped - before.own_shadow_dropped != dg.stages.own_shadow ||
           F.persistent_dropped - before.persistent_dropped != dg.stages.persistent_cleared ||
+          F.supporter_dropped - before.supporter_dropped != dg.stages.supporter_overlap ||
           F.stale - before.stale != dg.stages.stale)
         ++F.stage_mismatch_frames;
     }
@@ -475,6 +492,8 @@ int main(int argc, char** argv) {
               F.born_side);
   std::printf("| persistent clearing (%s): drops / of never-confirmed | | %ld / %ld |\n",
               def.persistent_clearing ? "on" : "off", F.persistent_dropped, F.persistent_dropped_unconfirmed);
+  std::printf("| supporter overlap (%s): drops | | %ld |\n", def.explain_supporter_overlap ? "on" : "off",
+              F.supporter_dropped);
   std::printf(
       "| persistent drops whose mean the nearest ray does not see (evaluator's shadow test) / within "
       "correct_radius of a hidden person | | %ld / %ld |\n",

@@ -28,6 +28,8 @@ struct StageCounts {
   // Fused obstacles:
   std::int64_t expired = 0;             ///< dropped by retention or the max_predictions cap
   std::int64_t persistent_cleared = 0;  ///< dropped because the current scan sees them (persistent_clearing)
+  std::int64_t supporter_overlap =
+      0;  ///< dropped because one of their supporters now overlaps them (explain_supporter_overlap)
   std::int64_t unconfirmed =
       0;  ///< held after the frame but not output, not yet corroborated (confirm_min_*)
   /// held and confirmed but not output: last support > window_s ago (output_recent_support); still in
@@ -42,6 +44,7 @@ struct StageCounts {
     own_shadow += o.own_shadow;
     expired += o.expired;
     persistent_cleared += o.persistent_cleared;
+    supporter_overlap += o.supporter_overlap;
     unconfirmed += o.unconfirmed;
     stale += o.stale;
     return *this;

@@ -191,6 +191,14 @@ struct PredictorDef {
   /// both seed halves (the corner 2.27x -> 3.58x the memory), per-frame incorrect down in six
   /// (predictor/README.md's choices table).
   bool retain_until_cleared = true;
+  /// Supporter overlap (issue 11, "self-explained estimates"): every frame, a fused obstacle whose mean lies
+  /// inside the footprint of one of its own supporting people, tracked this frame (closer than
+  /// explain_person_radius_m to their position), is dropped. The person who revealed it stands where it
+  /// would be, so what they swerved from is not there: the mark was their own motion (a centre of
+  /// curvature they walk round, a front estimate they walk onto). Another person standing on a mark does
+  /// not drop it: the mark may be that person, hidden a moment ago. Uses the existing radius, no new
+  /// constant. On (predictor/README.md's choices table).
+  bool explain_supporter_overlap = true;
 
   /// Today's reproduction of the paper's pipeline (every v2 rule off, the pre-v2 defaults). Pinned by
   /// tests/predictor_paper_preset_test.cpp. Unlike the defaults (v2), it has no corroboration and no
@@ -241,6 +249,7 @@ struct PredictorDef {
     d.fresh_occupancy_time = false;
     d.output_recent_support = false;
     d.retain_until_cleared = false;
+    d.explain_supporter_overlap = false;
     return d;
   }
 };

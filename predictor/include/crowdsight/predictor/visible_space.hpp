@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 #include <optional>
 #include <span>
+#include <utility>
 #include <vector>
 
 namespace crowdsight::predictor {
@@ -31,6 +32,10 @@ class VisibleSpace {
   int person_near(const Eigen::Vector2d& p, double radius) const;
   /// Tracks within radius of p (indices into the tracks given to build, sorted by distance).
   void people_within(const Eigen::Vector2d& p, double radius, std::vector<int>& out) const;
+  /// True if one of p's supporting people (Prediction::supporting_tracks) is among the tracks given to
+  /// build and within `radius` of p's mean (explain_supporter_overlap). Cost: a bounding-box test, then a
+  /// binary search per supporter.
+  bool supporter_within(const Prediction& p, double radius) const;
   std::span<const Track> tracks() const { return tracks_; }
   const Pose2& robot() const { return robot_; }
 
@@ -50,6 +55,8 @@ class VisibleSpace {
   Pose2 robot_;
   std::span<const Track> tracks_;
   std::vector<Eigen::Vector2d> points_;
+  std::vector<std::pair<int, int>> by_id_;  // (track id, index into tracks_), sorted
+  Eigen::Vector2d lo_ = Eigen::Vector2d::Zero(), hi_ = Eigen::Vector2d::Zero();  // tracks' bounding box
   PointIndex index_;
 };
 
