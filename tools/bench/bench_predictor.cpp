@@ -6,7 +6,10 @@
 // 1 m/s, timed after <s> seconds of driving: what the swerves revealed behind it is out of its LiDAR's reach,
 // so nothing clears it and v2 (retain_until_cleared) holds it until the max_predictions cap (4096): the
 // frame cost of a long run's memory (counter `held`: obstacles held). 1000 timed frames (100 s more), as the
-// memory keeps growing while the robot drives.
+// memory keeps growing while the robot drives. The crowd's circling people avoid nothing, so every mark is
+// their own motion, which v2 drops as they walk onto it (explain_supporter_overlap); to measure a memory of
+// this size the rule is off here (its own cost, a bounding box and a lookup per supporter, is in
+// BM_PredictorFrame).
 // BM_Rasterize/<N>: rasterize_into of N fused obstacles (v2 CostmapDef: 0.2 m footprint, 0.1 m error sigma,
 // the witness spread drawn) into a 12 x 12 m window at 5 cm, a robot node's rolling costmap (the library
 // walkthrough measured 181 us for a large spread); each obstacle's drawn box grows with its spread.
@@ -97,7 +100,9 @@ void BM_PredictorFrame(benchmark::State& state) {
 void BM_PredictorFrameDriving(benchmark::State& state) {
   Crowd crowd(20);
   const cp::Scan scan = make_scan();
-  cp::Predictor predictor;
+  cp::PredictorDef def;
+  def.explain_supporter_overlap = false;  // see the header: the crowd's marks are its own motion
+  cp::Predictor predictor(def);
   double t = 0.0;
   const auto frame = [&] {
     crowd.at(t);
