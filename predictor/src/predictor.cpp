@@ -257,36 +257,32 @@ const std::vector<Prediction>& Predictor::update(double time, const Pose2& robot
   s.fusion.predict(time, frame_dt, def);
   s.fusion.correct(diag.kept, time, def);
   diag.stages.expired = static_cast<std::int64_t>(s.fusion.decay(time, def));
-  // v2: persistence is re-checked against the current scan every frame.
-  if (def.persistent_clearing && scan_status == ScanStatus::Ok) {
+  // Drops the fused obstacles `gone` says are not there and counts them (the two v2 re-checks below).
+  const auto drop_where = [&](const auto& gone, std::int64_t& count) {
     const auto& preds = s.fusion.predictions();
     s.drop.assign(preds.size(), 0);
-    bool any = false;
+    std::int64_t n = 0;
+    for (std::size_t i = 0; i < preds.size(); ++i)
+      if (gone(preds[i])) {
+        s.drop[i] = 1;
+        ++n;
+      }
+    count += n;
+    if (n > 0) s.fusion.drop(s.drop);
+  };
+  // v2: persistence is re-checked against the current scan every frame.
+  if (def.persistent_clearing && scan_status == ScanStatus::Ok) {
     // v2 (ETH): the mean's own ray only (footprint 0, margin 0), or any ray within the footprint.
     const double footprint = def.persistent_clearing_mean_ray ? 0.0 : def.footprint_radius_m;
     const double margin = def.persistent_clearing_mean_ray ? 0.0 : def.explain_margin_m;
-    for (std::size_t i = 0; i < preds.size(); ++i)
-      if (s.visible.lidar_sees(preds[i].mean, footprint, margin)) {
-        s.drop[i] = 1;
-        ++diag.stages.persistent_cleared;
-        any = true;
-      }
-    if (any) s.fusion.drop(s.drop);
+    drop_where([&](const Prediction& p) { return s.visible.lidar_sees(p.mean, footprint, margin); },
+               diag.stages.persistent_cleared);
   }
   // v2: an obstacle one of its own supporters now stands on was that person's own motion.
-  if (def.explain_supporter_overlap) {
-    const auto& preds = s.fusion.predictions();
-    const double r = def.explain_person_radius_m;
-    s.drop.assign(preds.size(), 0);
-    bool any = false;
-    for (std::size_t i = 0; i < preds.size(); ++i)
-      if (s.visible.supporter_within(preds[i], r)) {
-        s.drop[i] = 1;
-        ++diag.stages.supporter_overlap;
-        any = true;
-      }
-    if (any) s.fusion.drop(s.drop);
-  }
+  if (def.explain_supporter_overlap)
+    drop_where(
+        [&](const Prediction& p) { return s.visible.supporter_within(p, def.explain_person_radius_m); },
+        diag.stages.supporter_overlap);
   // v2: only corroborated obstacles with recent support are output.
   s.refresh_output(time, diag.stages);
   return s.out();
