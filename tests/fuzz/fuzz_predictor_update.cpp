@@ -141,11 +141,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         stderr,
         "def window=%.17g mean_turn=%.17g max_turn=%.17g min_speed=%.17g eps=%.17g vsrc=%d front=%d side=%d "
         "clearing=%d sectors=%d fusion=%d gate=%.17g c1=%.17g c2=%.17g q=%.17g decay=%d retention=%.17g "
-        "retain=%d horizon=%.17g cost_min=%.17g\n",
+        "retain=%d overlap=%d horizon=%.17g cost_min=%.17g\n",
         def.window_s, def.trigger_mean_turn_rad, def.trigger_max_turn_rad, def.min_speed_mps, def.epsilon,
         static_cast<int>(def.velocity_source), def.enable_front, def.enable_side, def.enable_clearing,
         def.sector_count, def.enable_fusion, def.gate_radius_m, def.c1, def.c2, def.process_noise,
-        def.enable_decay, def.retention_s, def.retain_until_cleared, def.cost_horizon_s, def.cost_min);
+        def.enable_decay, def.retention_s, def.retain_until_cleared, def.explain_supporter_overlap,
+        def.cost_horizon_s, def.cost_min);
   Predictor predictor(def);
   double t = 0.0;
   // Persistent people so that trajectories are coherent enough to reach the trigger and fusion.

@@ -385,49 +385,42 @@ int main(int argc, char** argv) {
           (p.kind == cp::EstimateKind::Front ? F.born_front : F.born_side)++;
           alive[p.id] = false;
         }
+      // Drops the fused obstacles `gone` says are not there (it also tallies them), as the predictor does.
       std::vector<char> drop;
-      if (def.persistent_clearing && scan_status == cp::ScanStatus::Ok) {
+      const auto drop_where = [&](const auto& gone) {
         const auto& preds = fusion.predictions();
         drop.assign(preds.size(), 0);
         bool any = false;
         for (std::size_t i = 0; i < preds.size(); ++i)
-          if (visible.lidar_sees(preds[i].mean,
-                                 def.persistent_clearing_mean_ray ? 0.0 : def.footprint_radius_m,
-                                 def.persistent_clearing_mean_ray ? 0.0 : def.explain_margin_m)) {
+          if (gone(preds[i])) {
             drop[i] = 1;
             any = true;
-            ++F.persistent_dropped;
-            if (!visible.lidar_sees(preds[i].mean, 0.0, 0.0)) ++F.persistent_centre_hidden;
-            for (const auto& q : f.people)
-              if (q.present && !f.person_visible[static_cast<std::size_t>(q.id)] &&
-                  (preds[i].mean - q.position).norm() - q.radius <= ex.eval.correct_radius) {
-                ++F.persistent_good;
-                break;
-              }
-            if (!preds[i].confirmed && !ever_confirmed.count(preds[i].id)) ++F.persistent_dropped_unconfirmed;
+            alive.erase(preds[i].id);
           }
-        if (any) {
-          for (std::size_t i = 0; i < preds.size(); ++i)
-            if (drop[i]) alive.erase(preds[i].id);
-          fusion.drop(drop);
-        }
-      }
-      if (def.explain_supporter_overlap) {
-        const auto& preds = fusion.predictions();
-        drop.assign(preds.size(), 0);
-        bool any = false;
-        for (std::size_t i = 0; i < preds.size(); ++i)
-          if (visible.supporter_within(preds[i], def.explain_person_radius_m)) {
-            drop[i] = 1;
-            any = true;
-            ++F.supporter_dropped;
-          }
-        if (any) {
-          for (std::size_t i = 0; i < preds.size(); ++i)
-            if (drop[i]) alive.erase(preds[i].id);
-          fusion.drop(drop);
-        }
-      }
+        if (any) fusion.drop(drop);
+      };
+      if (def.persistent_clearing && scan_status == cp::ScanStatus::Ok)
+        drop_where([&](const cp::Prediction& p) {
+          if (!visible.lidar_sees(p.mean, def.persistent_clearing_mean_ray ? 0.0 : def.footprint_radius_m,
+                                  def.persistent_clearing_mean_ray ? 0.0 : def.explain_margin_m))
+            return false;
+          ++F.persistent_dropped;
+          if (!visible.lidar_sees(p.mean, 0.0, 0.0)) ++F.persistent_centre_hidden;
+          for (const auto& q : f.people)
+            if (q.present && !f.person_visible[static_cast<std::size_t>(q.id)] &&
+                (p.mean - q.position).norm() - q.radius <= ex.eval.correct_radius) {
+              ++F.persistent_good;
+              break;
+            }
+          if (!p.confirmed && !ever_confirmed.count(p.id)) ++F.persistent_dropped_unconfirmed;
+          return true;
+        });
+      if (def.explain_supporter_overlap)
+        drop_where([&](const cp::Prediction& p) {
+          if (!visible.supporter_within(p, def.explain_person_radius_m)) return false;
+          ++F.supporter_dropped;
+          return true;
+        });
       // Lifecycle: births, confirmations, expiries of never-confirmed obstacles.
       std::map<std::uint64_t, bool> now;
       for (const auto& p : fusion.predictions()) {
