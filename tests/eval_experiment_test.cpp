@@ -49,6 +49,13 @@ TEST(Experiment, PredictorProblemsAreFileLineKey) {
   EXPECT_EQ(ds[2].str(), "x.yaml:4: predictor.gate_radius: unknown key (did you mean 'gate_radius_m'?)");
 }
 
+TEST(Experiment, GateProbabilityIsBelowOne) {
+  // p = 1 would make the chi-square gate infinite (-2 ln 0).
+  const auto ds = problems(std::string(kMinimal) + "predictor:\n  gate_probability: 1\n");
+  ASSERT_EQ(ds.size(), 1u);
+  EXPECT_EQ(ds[0].str(), "x.yaml:3: predictor.gate_probability: value 1 is out of range (0, 0.999999]");
+}
+
 TEST(Experiment, UnknownTopLevelKeysAreStillRejected) {
   const auto ds = problems(std::string(kMinimal) + "predicter: {window_s: 1}\n");
   ASSERT_EQ(ds.size(), 1u);
@@ -200,8 +207,11 @@ TEST(Experiment, PredictorIssue11MeasuredSwitches) {
                                  "predictor: {explain_own_shadow: false, single_support_window_retention: "
                                  "false, side_estimates: turned_away, fresh_occupancy_time: true, "
                                  "output_recent_support: false, retain_until_cleared: false, "
-                                 "explain_supporter_overlap: false}\n",
+                                 "explain_supporter_overlap: false, gate_mahalanobis: true, "
+                                 "gate_probability: 0.9}\n",
                              "t.yaml");
+  EXPECT_TRUE(s.predictor.gate_mahalanobis);
+  EXPECT_DOUBLE_EQ(s.predictor.gate_probability, 0.9);
   EXPECT_FALSE(s.predictor.explain_own_shadow);
   EXPECT_FALSE(s.predictor.retain_until_cleared);
   EXPECT_FALSE(s.predictor.explain_supporter_overlap);
@@ -217,6 +227,7 @@ TEST(Experiment, PredictorIssue11MeasuredSwitches) {
   EXPECT_TRUE(d.predictor.explain_supporter_overlap);
   EXPECT_EQ(d.predictor.side_estimates, crowdsight::predictor::SideEstimates::Both);
   EXPECT_FALSE(d.predictor.fresh_occupancy_time);  // measured, off (predictor/README.md)
+  EXPECT_FALSE(d.predictor.gate_mahalanobis);      // measured, off
   // 2026-12-25: the clock tolerance and the moving window start load too, and the paper preset has neither.
   EXPECT_DOUBLE_EQ(d.predictor.clock_tolerance_s, 1e-4);
   EXPECT_TRUE(d.predictor.moving_window_start);

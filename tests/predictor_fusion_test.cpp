@@ -5,6 +5,7 @@
 
 #include <Eigen/Cholesky>
 #include <cmath>
+#include <limits>
 
 using namespace crowdsight::predictor;
 using Eigen::Vector2d;
@@ -232,4 +233,70 @@ TEST(Fusion, CovariancesStaySymmetricPositiveDefinite) {
     }
   }
   EXPECT_FALSE(f.predictions().empty());
+}
+
+// The statistical gate (PredictorDef::gate_mahalanobis), by hand. Every estimate here has C = [[0.3, 0.15],
+// [0.15, 0.3]] (eigenvalues 0.45 along (1, 1)/sqrt2 and 0.15 along (1, -1)/sqrt2) at its own time, so
+// R = scale(0) C = 0.1 C; a fresh obstacle has P = R, so S = P + R = 0.2 C: variances 0.09 (major) and 0.03
+// (minor) m^2. The 99 % gate of 2 dof is d^2 <= -2 ln 0.01 = 9.2103: 0.9105 m along the major axis, 0.5257 m
+// along the minor one.
+TEST(Fusion, MahalanobisGateByHand) {
+  const Vector2d major = Vector2d(1, 1).normalized(), minor = Vector2d(1, -1).normalized();
+  EXPECT_NEAR(mahalanobis2(0.7 * major, 0.2 * Eigen::Matrix2d{{0.3, 0.15}, {0.15, 0.3}}), 0.49 / 0.09, 1e-12);
+  EXPECT_NEAR(mahalanobis2(0.7 * minor, 0.2 * Eigen::Matrix2d{{0.3, 0.15}, {0.15, 0.3}}), 0.49 / 0.03, 1e-12);
+  EXPECT_EQ(mahalanobis2(major, Eigen::Matrix2d::Zero()), std::numeric_limits<double>::infinity());
+  PredictorDef def;
+  def.gate_mahalanobis = true;  // gate_probability 0.99, candidates within gate_radius_m = 1 m
+  for (const bool along_major : {true, false}) {
+    const Vector2d step = 0.7 * (along_major ? major : minor);  // d^2 = 5.44 (in) / 16.3 (out)
+    Fusion f;
+    std::vector<Estimate> e = {side_estimate({0, 0}, 0.0, 1)};
+    f.correct(e, 0.0, def);
+    e = {side_estimate(step, 0.1, 2)};
+    f.correct(e, 0.1, def);
+    EXPECT_EQ(f.predictions().size(), along_major ? 1u : 2u) << "against an obstacle, major " << along_major;
+    Fusion g;  // the same pair in one frame: the greedy clustering applies the same test (R_seed + R)
+    e = {side_estimate({0, 0}, 0.0, 1), side_estimate(step, 0.0, 2)};
+    g.correct(e, 0.0, def);
+    EXPECT_EQ(g.predictions().size(), along_major ? 1u : 2u) << "clustering, major " << along_major;
+    PredictorDef euclid;  // off: both pairs are within the 1 m radius and fuse
+    Fusion h;
+    h.correct(e, 0.0, euclid);
+    EXPECT_EQ(h.predictions().size(), 1u);
+  }
+  // At 0.9 m along the major axis d^2 = 9.0 (in); at 0.92 m 9.40 (out).
+  for (const auto& [dist, fused] : {std::pair{0.9, true}, std::pair{0.92, false}}) {
+    Fusion f;
+    std::vector<Estimate> e = {side_estimate({0, 0}, 0.0, 1)};
+    f.correct(e, 0.0, def);
+    e = {side_estimate(dist * major, 0.1, 2)};
+    f.correct(e, 0.1, def);
+    EXPECT_EQ(f.predictions().size(), fused ? 1u : 2u) << dist;
+  }
+}
+
+// The nearest obstacle in Mahalanobis distance wins, not the nearest mean: A lies 0.5 m off the estimate
+// along the minor axis (d^2 = 8.33), B 0.6 m off along the major axis (d^2 = 4.0). A and B are 12.3 apart in
+// d^2, so they are two obstacles.
+TEST(Fusion, MahalanobisGatePicksTheStatisticallyNearest) {
+  const Vector2d major = Vector2d(1, 1).normalized(), minor = Vector2d(1, -1).normalized();
+  const Vector2d a = 0.5 * minor, b = -0.6 * major;
+  for (const bool statistical : {true, false}) {
+    PredictorDef def;
+    def.gate_mahalanobis = statistical;
+    Fusion f;
+    std::vector<Estimate> e = {side_estimate(a, 0.0, 1)};
+    f.correct(e, 0.0, def);
+    e = {side_estimate(b, 0.1, 2)};
+    f.correct(e, 0.1, def);
+    if (!statistical) {
+      EXPECT_EQ(f.predictions().size(), 1u);  // 0.78 m apart: one obstacle under the 1 m radius
+      continue;
+    }
+    ASSERT_EQ(f.predictions().size(), 2u);
+    e = {side_estimate({0, 0}, 0.2, 3)};
+    f.correct(e, 0.2, def);
+    EXPECT_EQ(f.predictions()[0].fused_count, 1);  // A, the nearer mean
+    EXPECT_EQ(f.predictions()[1].fused_count, 2);  // B
+  }
 }

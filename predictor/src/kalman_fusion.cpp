@@ -4,6 +4,7 @@
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <nanoflann.hpp>
 
@@ -26,6 +27,16 @@ FusionCov measurement_noise(const Estimate& e, double now, const PredictorDef& d
   for (int i = 1; i <= 4; ++i) r(i, i) = def.measurement_shape_var;
   r.block<2, 2>(5, 5) = e.cov;
   return scale * r;
+}
+
+Eigen::Matrix2d position_noise(const Estimate& e, double now, const PredictorDef& def) {
+  return timestamp_scale(e.timestamp - now, def.c1, def.c2) * e.cov;
+}
+
+double mahalanobis2(const Eigen::Vector2d& d, const Eigen::Matrix2d& s) {
+  const Eigen::LLT<Eigen::Matrix2d> llt(s);
+  if (llt.info() != Eigen::Success) return std::numeric_limits<double>::infinity();
+  return d.dot(llt.solve(d));
 }
 
 FusionCov process_noise(const FusionState& x, double now, double frame_dt, const PredictorDef& def) {
@@ -225,9 +236,30 @@ void Fusion::correct(std::span<const Estimate> kept, double now, const Predictor
     gated_.push_back(i);
   }
   index_.build(points_);
+  // The statistical gate reads each candidate's position covariance at the start of the frame too, so the
+  // assignment does not depend on the order of the estimates.
+  const double chi2 = -2.0 * std::log1p(-def.gate_probability);  // 2-dof chi-square quantile
+  gated_cov_.clear();
+  if (def.gate_mahalanobis)
+    for (std::size_t i : gated_) gated_cov_.push_back(covs_[i].block<2, 2>(5, 5));
   unmatched_.clear();
   for (const Estimate& e : kept) {
-    const int j = index_.nearest_within(e.mean, def.gate_radius_m);
+    int j = -1;
+    if (!def.gate_mahalanobis) {
+      j = index_.nearest_within(e.mean, def.gate_radius_m);
+    } else {
+      const Eigen::Matrix2d r = position_noise(e, now, def);
+      index_.within(e.mean, def.gate_radius_m, scratch_);
+      double best = 0.0;
+      for (int k : scratch_) {  // sorted by distance: of equal d^2 the nearer mean wins
+        const double d2 = mahalanobis2(e.mean - points_[static_cast<std::size_t>(k)],
+                                       gated_cov_[static_cast<std::size_t>(k)] + r);
+        if (d2 <= chi2 && (j < 0 || d2 < best)) {
+          best = d2;
+          j = k;
+        }
+      }
+    }
     if (j >= 0)
       fuse_into(gated_[static_cast<std::size_t>(j)], e, now, def);
     else
@@ -246,10 +278,16 @@ void Fusion::correct(std::span<const Estimate> kept, double now, const Predictor
     create(*unmatched_[i], now, def);
     const std::size_t o = predictions_.size() - 1;
     index_.within(unmatched_[i]->mean, def.gate_radius_m, scratch_);
+    const Eigen::Matrix2d ri =
+        def.gate_mahalanobis ? position_noise(*unmatched_[i], now, def) : Eigen::Matrix2d::Zero();
     for (int k : scratch_) {
+      const Estimate& ek = *unmatched_[static_cast<std::size_t>(k)];
       if (used[static_cast<std::size_t>(k)]) continue;
+      if (def.gate_mahalanobis &&
+          !(mahalanobis2(ek.mean - unmatched_[i]->mean, ri + position_noise(ek, now, def)) <= chi2))
+        continue;
       used[static_cast<std::size_t>(k)] = 1;
-      fuse_into(o, *unmatched_[static_cast<std::size_t>(k)], now, def);
+      fuse_into(o, ek, now, def);
     }
   }
   index_.build({});  // the index must not outlive points_' contents

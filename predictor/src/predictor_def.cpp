@@ -24,6 +24,7 @@ const RealField kReal[] = {
     {"max_reaction_range_m", &D::max_reaction_range_m, 0.0, 100.0},
     {"shape_floor_m2", &D::shape_floor_m2, 0.0, 10.0, true},
     {"gate_radius_m", &D::gate_radius_m, 0.0, 100.0, true},
+    {"gate_probability", &D::gate_probability, 0.0, 0.999999, true},
     {"c1", &D::c1, 1.0, 100.0, true},
     {"c2", &D::c2, 0.0, 100.0},
     {"process_noise", &D::process_noise, 0.0, 100.0},

@@ -28,6 +28,12 @@ FusionState measurement_of(const Estimate& e);
 /// R = scale(timestamp - now) * blockdiag(measurement_time_var_s2, measurement_shape_var * I4, C_rot).
 FusionCov measurement_noise(const Estimate& e, double now, const PredictorDef& def);
 
+/// The position block of measurement_noise(e, now, def): scale(timestamp - now) * C_rot.
+Eigen::Matrix2d position_noise(const Estimate& e, double now, const PredictorDef& def);
+
+/// Squared Mahalanobis distance d^T s^-1 d; +inf when s is not positive definite.
+double mahalanobis2(const Eigen::Vector2d& d, const Eigen::Matrix2d& s);
+
 /// Q = process_noise * frame_dt * scale(max(timestamp - now, 0)) * I7 (ours: the paper scales the process
 /// noise "according to the timestamp" without a formula; we reuse its scaler).
 FusionCov process_noise(const FusionState& x, double now, double frame_dt, const PredictorDef& def);
@@ -114,7 +120,8 @@ class Fusion {
   std::uint64_t next_id_ = 1;
   PointIndex index_;
   std::vector<Eigen::Vector2d> points_;
-  std::vector<std::size_t> gated_;  ///< obstacle index of each point_ of the gating step
+  std::vector<std::size_t> gated_;          ///< obstacle index of each point_ of the gating step
+  std::vector<Eigen::Matrix2d> gated_cov_;  ///< their position covariances (gate_mahalanobis)
   std::vector<const Estimate*> unmatched_;
   std::vector<int> scratch_;
 };

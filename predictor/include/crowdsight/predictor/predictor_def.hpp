@@ -199,6 +199,14 @@ struct PredictorDef {
   /// not drop it: the mark may be that person, hidden a moment ago. Uses the existing radius, no new
   /// constant. On (predictor/README.md's choices table).
   bool explain_supporter_overlap = true;
+  /// Statistical gate (issue 11, "check the gate"): of the fused obstacles within gate_radius_m, an
+  /// estimate goes to the one nearest in Mahalanobis distance, d^2 = dz^T (P + R)^-1 dz over the position
+  /// block (P the obstacle's, R the estimate's, both at the start of the frame), and only if d^2 is within
+  /// the chi-square gate of 2 degrees of freedom for gate_probability (-2 ln(1 - p)); unmatched estimates
+  /// cluster with each other under the same test (P + R = R_seed + R). Off: the nearest mean within
+  /// gate_radius_m (the paper's "nearest-neighbour search within ~1 m").
+  bool gate_mahalanobis = false;
+  double gate_probability = 0.99;  ///< probability mass inside the gate (0 < p < 1)
 
   /// Today's reproduction of the paper's pipeline (every v2 rule off, the pre-v2 defaults). Pinned by
   /// tests/predictor_paper_preset_test.cpp. Unlike the defaults (v2), it has no corroboration and no
@@ -250,6 +258,7 @@ struct PredictorDef {
     d.output_recent_support = false;
     d.retain_until_cleared = false;
     d.explain_supporter_overlap = false;
+    d.gate_mahalanobis = false;
     return d;
   }
 };
