@@ -85,6 +85,8 @@ crowdsight_test(predictor_v2_output_test SOURCES predictor_v2_output_test.cpp LI
                 LABELS predictor)
 crowdsight_test(predictor_v2_supporter_test SOURCES predictor_v2_supporter_test.cpp LIBS crowdsight::predictor
                 LABELS predictor)
+crowdsight_test(predictor_v2_recently_seen_test SOURCES predictor_v2_recently_seen_test.cpp LIBS crowdsight::predictor
+                LABELS predictor)
 crowdsight_test(predictor_robustness_test SOURCES predictor_robustness_test.cpp LIBS crowdsight::predictor
                 LABELS reliability)
 

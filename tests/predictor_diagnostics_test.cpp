@@ -38,7 +38,7 @@ cp::Scan wall_scan() {
 /// frame 20 (back toward their first heading: a recovery). `extra` tracks move with their velocity.
 struct Totals {
   long triggered = 0, recovery = 0, causes = 0, raw = 0, sector = 0, visible = 0, shadow = 0, kept = 0;
-  long expired = 0, persistent = 0, supporter = 0;
+  long expired = 0, persistent = 0, supporter = 0, recent = 0;
 };
 
 Totals walk(const cp::PredictorDef& def, bool back = false, std::vector<cp::Track> extra = {},
@@ -60,10 +60,10 @@ Totals walk(const cp::PredictorDef& def, bool back = false, std::vector<cp::Trac
     }
     const auto& out = predictor.update(0.1 * frame, cp::Pose2{0.0, 0.0, 0.0}, tracks, scan);
     const cp::FrameDiagnostics& d = predictor.diagnostics();
-    // Every frame: what reaches fusion is what was made minus what the three estimate stages removed,
+    // Every frame: what reaches fusion is what was made minus what the four estimate stages removed,
     // and what is held but not output is the unconfirmed and the stale (confirmed, no recent support).
     EXPECT_EQ(static_cast<int>(d.raw.size()) - d.stages.sector_cleared - d.stages.explained_visible -
-                  d.stages.own_shadow,
+                  d.stages.own_shadow - d.stages.recently_seen,
               static_cast<int>(d.kept.size()))
         << frame;
     EXPECT_EQ(d.stages.unconfirmed + d.stages.stale,
@@ -77,6 +77,7 @@ Totals walk(const cp::PredictorDef& def, bool back = false, std::vector<cp::Trac
     t.sector += d.stages.sector_cleared;
     t.visible += d.stages.explained_visible;
     t.shadow += d.stages.own_shadow;
+    t.recent += d.stages.recently_seen;
     t.kept += static_cast<long>(d.kept.size());
     t.expired += d.stages.expired;
     t.persistent += d.stages.persistent_cleared;
@@ -94,7 +95,7 @@ TEST(FrameDiagnostics, EachRuleCountsOnlyWhenOn) {
   ASSERT_GT(p.raw, 0);
   EXPECT_GT(p.kept, 0);
   // The paper's pipeline has none of the v2 rules.
-  EXPECT_EQ(p.recovery + p.causes + p.visible + p.shadow + p.persistent + p.supporter, 0);
+  EXPECT_EQ(p.recovery + p.causes + p.visible + p.shadow + p.persistent + p.supporter + p.recent, 0);
   // Recovery: the turn back toward the first heading is counted, and only with ignore_recovery.
   EXPECT_EQ(walk(paper, true).recovery, 0);
   cp::PredictorDef rec = paper;
@@ -118,6 +119,13 @@ TEST(FrameDiagnostics, EachRuleCountsOnlyWhenOn) {
   cp::PredictorDef sup = paper;
   sup.explain_supporter_overlap = true;
   EXPECT_GT(walk(sup).supporter, 0);
+  // Recently seen: the wall scan of every earlier frame sees what it sees now, so from the second frame on
+  // the estimates in its free space go, as with explain_visible's ray test.
+  cp::PredictorDef recent = paper;
+  recent.explain_recently_seen = true;
+  const Totals rs = walk(recent);
+  EXPECT_GT(rs.recent, 0);
+  EXPECT_EQ(rs.kept, p.kept - rs.recent);
 }
 
 TEST(FrameDiagnostics, ARejectedScanClearsEveryEstimate) {

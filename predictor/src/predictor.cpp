@@ -19,6 +19,7 @@ struct Predictor::Impl {
   FrameDiagnostics diagnostics;
   SectorThresholds sectors;
   VisibleSpace visible;
+  RecentScans recent;           // the last window's scans (explain_recently_seen)
   std::vector<Track> accepted;  // this frame's accepted tracks (v2 visibility)
   std::vector<int> near;
   std::vector<char> drop;
@@ -37,6 +38,7 @@ struct Predictor::Impl {
     scan_rays = def.scan_rays;
     pending_rays = 0;
     output.clear();
+    recent.clear();
   }
 
   /// The scan's status. With def.scan_rays set, any other size is WrongSize. Learning (scan_rays 0), the
@@ -251,6 +253,15 @@ const std::vector<Prediction>& Predictor::update(double time, const Pose2& robot
       return s.visible.hidden_by(e.mean, w->samples().back().position,
                                  def.footprint_radius_m + def.explain_margin_m, def.explain_margin_m);
     }));
+  }
+
+  // v2: an estimate where a scan of the last window saw (free space or a return) is no static obstacle.
+  if (def.explain_recently_seen) {
+    s.recent.forget_older(time, def.window_s, def.clock_tolerance_s);
+    diag.stages.recently_seen = static_cast<std::int64_t>(std::erase_if(diag.kept, [&](const Estimate& e) {
+      return s.recent.any_sees(e.mean, def.footprint_radius_m, def.explain_margin_m);
+    }));
+    if (scan_status == ScanStatus::Ok) s.recent.add(time, scan, robot);
   }
 
   // 5. Fusion, 6. decay & cost.

@@ -133,4 +133,38 @@ bool explains_swerve(const Eigen::Vector2d& pos, const Eigen::Vector2d& heading,
   return std::fabs(side) <= lateral || side * turn < 0.0;
 }
 
+void RecentScans::forget_older(double now, double horizon, double tolerance) {
+  while (!kept_.empty() && longer_than(now - kept_.front()->time, horizon, tolerance)) {
+    spare_.push_back(std::move(kept_.front()));
+    kept_.pop_front();
+  }
+}
+
+void RecentScans::add(double time, const Scan& scan, const Pose2& robot) {
+  std::unique_ptr<Kept> k;
+  if (spare_.empty()) {
+    k = std::make_unique<Kept>();
+  } else {
+    k = std::move(spare_.back());
+    spare_.pop_back();
+  }
+  k->time = time;
+  k->scan = scan;  // reuses the ranges' storage
+  k->visible.build(k->scan, robot, {});
+  kept_.push_back(std::move(k));
+}
+
+bool RecentScans::any_sees(const Eigen::Vector2d& p, double footprint, double margin) const {
+  for (const auto& k : kept_)
+    if (k->visible.lidar_sees(p, footprint, margin)) return true;
+  return false;
+}
+
+void RecentScans::clear() {
+  while (!kept_.empty()) {
+    spare_.push_back(std::move(kept_.front()));
+    kept_.pop_front();
+  }
+}
+
 }  // namespace crowdsight::predictor

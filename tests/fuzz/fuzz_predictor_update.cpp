@@ -97,6 +97,7 @@ PredictorDef make_def(FuzzedDataProvider& in) {
   d.explain_supporter_overlap = in.ConsumeBool();
   d.gate_mahalanobis = in.ConsumeBool();
   d.gate_probability = in.ConsumeFloatingPointInRange<double>(1e-6, 1.0 - 1e-9);
+  d.explain_recently_seen = in.ConsumeBool();
   d.cost_horizon_s = in.ConsumeFloatingPointInRange<double>(0.01, 100.0);
   d.cost_min = in.ConsumeFloatingPointInRange<double>(0.0, 1.0);
   return d;
@@ -143,12 +144,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         stderr,
         "def window=%.17g mean_turn=%.17g max_turn=%.17g min_speed=%.17g eps=%.17g vsrc=%d front=%d side=%d "
         "clearing=%d sectors=%d fusion=%d gate=%.17g c1=%.17g c2=%.17g q=%.17g decay=%d retention=%.17g "
-        "retain=%d overlap=%d mahalanobis=%d gate_p=%.17g horizon=%.17g cost_min=%.17g\n",
+        "retain=%d overlap=%d mahalanobis=%d gate_p=%.17g recent=%d horizon=%.17g cost_min=%.17g\n",
         def.window_s, def.trigger_mean_turn_rad, def.trigger_max_turn_rad, def.min_speed_mps, def.epsilon,
         static_cast<int>(def.velocity_source), def.enable_front, def.enable_side, def.enable_clearing,
         def.sector_count, def.enable_fusion, def.gate_radius_m, def.c1, def.c2, def.process_noise,
         def.enable_decay, def.retention_s, def.retain_until_cleared, def.explain_supporter_overlap,
-        def.gate_mahalanobis, def.gate_probability, def.cost_horizon_s, def.cost_min);
+        def.gate_mahalanobis, def.gate_probability, def.explain_recently_seen, def.cost_horizon_s,
+        def.cost_min);
   Predictor predictor(def);
   double t = 0.0;
   // Persistent people so that trajectories are coherent enough to reach the trigger and fusion.

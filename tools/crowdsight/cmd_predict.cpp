@@ -94,7 +94,8 @@ void add_predict(CLI::App& app) {
                             eval::counted(sum.scans_rejected, "unusable scan", "unusable scans") + ")"
                       : std::string())
               << ", " << sum.stages.explained_visible << " in visible space, " << sum.stages.own_shadow
-              << " in their own person's shadow, " << sum.estimates_kept
+              << " in their own person's shadow, " << sum.stages.recently_seen
+              << " where a scan of the last window saw, " << sum.estimates_kept
               << " kept; obstacles: " << sum.stages.expired << " expired, " << sum.stages.persistent_cleared
               << " cleared by a later scan, " << sum.stages.supporter_overlap
               << " under one of their own supporters, " << sum.stages.unconfirmed

@@ -55,7 +55,8 @@ struct Funnel {
   long would_visible_cause = 0, would_robot_cause = 0;  // measured even when the rule is off
   long est_unlimited = 0, est_front_unlimited = 0, est_side_unlimited = 0;
   long range_dropped = 0, triggers_all_range_dropped = 0;
-  long raw = 0, clearing_dropped = 0, explain_visible_dropped = 0, own_shadow_dropped = 0, kept = 0;
+  long raw = 0, clearing_dropped = 0, explain_visible_dropped = 0, own_shadow_dropped = 0,
+       recently_seen_dropped = 0, kept = 0;
   long born = 0, born_front = 0, born_side = 0, confirmed = 0, persistent_dropped = 0, supporter_dropped = 0,
        persistent_dropped_unconfirmed = 0, expired_unconfirmed = 0,
        stale = 0;  // confirmed obstacle-frames not output (output_recent_support)
@@ -188,6 +189,7 @@ int main(int argc, char** argv) {
     cp::TrackHistories hist;
     cp::Fusion fusion;
     cp::VisibleSpace visible;
+    cp::RecentScans recent;  // explain_recently_seen
     cp::SectorThresholds sectors;
     std::vector<cp::Track> accepted;
     std::vector<int> near, skipped;
@@ -374,6 +376,13 @@ int main(int argc, char** argv) {
           return visible.hidden_by(e.mean, w->samples().back().position,
                                    def.footprint_radius_m + def.explain_margin_m, def.explain_margin_m);
         }));
+      if (def.explain_recently_seen) {
+        recent.forget_older(time, def.window_s, def.clock_tolerance_s);
+        F.recently_seen_dropped += static_cast<long>(std::erase_if(kept, [&](const cp::Estimate& e) {
+          return recent.any_sees(e.mean, def.footprint_radius_m, def.explain_margin_m);
+        }));
+        if (scan_status == cp::ScanStatus::Ok) recent.add(time, scan, robot);
+      }
       F.kept += static_cast<long>(kept.size());
       F.good_kept += count_good(kept);
       fusion.predict(time, frame_dt, def);
@@ -448,6 +457,7 @@ int main(int argc, char** argv) {
           F.clearing_dropped - before.clearing_dropped != dg.stages.sector_cleared ||
           F.explain_visible_dropped - before.explain_visible_dropped != dg.stages.explained_visible ||
           F.own_shadow_dropped - before.own_shadow_dropped != dg.stages.own_shadow ||
+          F.recently_seen_dropped - before.recently_seen_dropped != dg.stages.recently_seen ||
           F.persistent_dropped - before.persistent_dropped != dg.stages.persistent_cleared ||
           F.supporter_dropped - before.supporter_dropped != dg.stages.supporter_overlap ||
           F.stale - before.stale != dg.stages.stale)
@@ -480,6 +490,8 @@ int main(int argc, char** argv) {
               F.explain_visible_dropped);
   std::printf("| own shadow (explain_own_shadow %s) | | %ld |\n", def.explain_own_shadow ? "on" : "off",
               F.own_shadow_dropped);
+  std::printf("| recently seen (explain_recently_seen %s) | | %ld |\n",
+              def.explain_recently_seen ? "on" : "off", F.recently_seen_dropped);
   std::printf("| estimates into fusion | %ld | |\n", F.kept);
   std::printf("| fused obstacles born (front / side) | %ld (%ld / %ld) | |\n", F.born, F.born_front,
               F.born_side);

@@ -23,6 +23,7 @@ void read_predictor(sim::SectionReader& m, predictor::PredictorDef& d) {
   m.get("explain_own_shadow", d.explain_own_shadow);
   m.get("explain_supporter_overlap", d.explain_supporter_overlap);
   m.get("gate_mahalanobis", d.gate_mahalanobis);
+  m.get("explain_recently_seen", d.explain_recently_seen);
   m.get("single_support_window_retention", d.single_support_window_retention);
   m.get("persistent_clearing_mean_ray", d.persistent_clearing_mean_ray);
   m.get("fresh_occupancy_time", d.fresh_occupancy_time);

@@ -19,12 +19,13 @@ struct StageCounts {
   std::int64_t recovery_turns =
       0;  ///< a recovery turn back toward the pre-reaction heading (ignore_recovery)
   std::int64_t visible_causes = 0;  ///< a swerve a visible person or the robot explains (explain_*_cause)
-  // Estimates (of FrameDiagnostics::raw) that do not reach fusion; raw.size() minus these three is
+  // Estimates (of FrameDiagnostics::raw) that do not reach fusion; raw.size() minus these four is
   // kept.size():
   std::int64_t sector_cleared = 0;     ///< the paper's sector clearing, or every estimate of a rejected scan
   std::int64_t explained_visible = 0;  ///< in space the robot sees (explain_visible)
   std::int64_t own_shadow =
       0;  ///< hidden from the LiDAR by their own source person only (explain_own_shadow)
+  std::int64_t recently_seen = 0;  ///< in a place a scan of the last window saw (explain_recently_seen)
   // Fused obstacles:
   std::int64_t expired = 0;             ///< dropped by retention or the max_predictions cap
   std::int64_t persistent_cleared = 0;  ///< dropped because the current scan sees them (persistent_clearing)
@@ -42,6 +43,7 @@ struct StageCounts {
     sector_cleared += o.sector_cleared;
     explained_visible += o.explained_visible;
     own_shadow += o.own_shadow;
+    recently_seen += o.recently_seen;
     expired += o.expired;
     persistent_cleared += o.persistent_cleared;
     supporter_overlap += o.supporter_overlap;

@@ -207,6 +207,12 @@ struct PredictorDef {
   /// gate_radius_m (the paper's "nearest-neighbour search within ~1 m").
   bool gate_mahalanobis = false;
   double gate_probability = 0.99;  ///< probability mass inside the gate (0 < p < 1)
+  /// Recently seen (issue 11, measured, off): a new estimate whose place one of the scans of the last
+  /// window_s saw (persistent clearing's test: footprint_radius_m, explain_margin_m) is dropped. What the
+  /// LiDAR saw free a moment ago holds no static obstacle, so such an estimate is a person who has walked
+  /// there since, or nothing. The LiDAR memory's rule (seen free is free) over one window; no new constant.
+  /// It trades the hidden people for the static obstacles (predictor/README.md's choices table).
+  bool explain_recently_seen = false;
 
   /// Today's reproduction of the paper's pipeline (every v2 rule off, the pre-v2 defaults). Pinned by
   /// tests/predictor_paper_preset_test.cpp. Unlike the defaults (v2), it has no corroboration and no
@@ -259,6 +265,7 @@ struct PredictorDef {
     d.retain_until_cleared = false;
     d.explain_supporter_overlap = false;
     d.gate_mahalanobis = false;
+    d.explain_recently_seen = false;
     return d;
   }
 };

@@ -7,6 +7,8 @@
 #include <crowdsight/predictor/types.hpp>
 
 #include <Eigen/Core>
+#include <deque>
+#include <memory>
 #include <optional>
 #include <span>
 #include <utility>
@@ -58,6 +60,30 @@ class VisibleSpace {
   std::vector<std::pair<int, int>> by_id_;  // (track id, index into tracks_), sorted
   Eigen::Vector2d lo_ = Eigen::Vector2d::Zero(), hi_ = Eigen::Vector2d::Zero();  // tracks' bounding box
   PointIndex index_;
+};
+
+/// The scans of the last window (explain_recently_seen): what the LiDAR saw, and from where, a moment ago.
+/// Each scan is copied, so the caller's may change; storage is recycled, so a steady stream allocates
+/// nothing after the first window.
+class RecentScans {
+ public:
+  /// Forgets the scans more than `horizon` older than `now` (longer_than with `tolerance`).
+  void forget_older(double now, double horizon, double tolerance);
+  /// Keeps a scan that passed check_scan, taken at `time` from `robot`.
+  void add(double time, const Scan& scan, const Pose2& robot);
+  /// True if one of the kept scans sees p (VisibleSpace::lidar_sees with footprint and margin).
+  bool any_sees(const Eigen::Vector2d& p, double footprint, double margin) const;
+  std::size_t size() const { return kept_.size(); }
+  void clear();
+
+ private:
+  struct Kept {
+    double time = 0.0;
+    Scan scan;
+    VisibleSpace visible;
+  };
+  std::deque<std::unique_ptr<Kept>> kept_;
+  std::vector<std::unique_ptr<Kept>> spare_;
 };
 
 /// Is a swerve explained by something the robot sees? `pos` and `heading` (any length) are the person's
