@@ -208,10 +208,10 @@ TEST(Experiment, PredictorIssue11MeasuredSwitches) {
                                  "false, side_estimates: turned_away, fresh_occupancy_time: true, "
                                  "output_recent_support: false, retain_until_cleared: false, "
                                  "explain_supporter_overlap: false, gate_mahalanobis: true, "
-                                 "gate_probability: 0.9, explain_recently_seen: true}\n",
+                                 "gate_probability: 0.9, recently_seen: alone}\n",
                              "t.yaml");
   EXPECT_TRUE(s.predictor.gate_mahalanobis);
-  EXPECT_TRUE(s.predictor.explain_recently_seen);
+  EXPECT_EQ(s.predictor.recently_seen, crowdsight::predictor::RecentlySeen::Alone);
   EXPECT_DOUBLE_EQ(s.predictor.gate_probability, 0.9);
   EXPECT_FALSE(s.predictor.explain_own_shadow);
   EXPECT_FALSE(s.predictor.retain_until_cleared);
@@ -227,9 +227,9 @@ TEST(Experiment, PredictorIssue11MeasuredSwitches) {
   EXPECT_TRUE(d.predictor.retain_until_cleared);
   EXPECT_TRUE(d.predictor.explain_supporter_overlap);
   EXPECT_EQ(d.predictor.side_estimates, crowdsight::predictor::SideEstimates::Both);
-  EXPECT_FALSE(d.predictor.fresh_occupancy_time);   // measured, off (predictor/README.md)
-  EXPECT_FALSE(d.predictor.gate_mahalanobis);       // measured, off
-  EXPECT_FALSE(d.predictor.explain_recently_seen);  // measured, off
+  EXPECT_FALSE(d.predictor.fresh_occupancy_time);  // measured, off (predictor/README.md)
+  EXPECT_FALSE(d.predictor.gate_mahalanobis);      // measured, off
+  EXPECT_EQ(d.predictor.recently_seen, crowdsight::predictor::RecentlySeen::Fuse);  // measured, off
   // 2026-12-25: the clock tolerance and the moving window start load too, and the paper preset has neither.
   EXPECT_DOUBLE_EQ(d.predictor.clock_tolerance_s, 1e-4);
   EXPECT_TRUE(d.predictor.moving_window_start);

@@ -38,7 +38,7 @@ cp::Scan wall_scan() {
 /// frame 20 (back toward their first heading: a recovery). `extra` tracks move with their velocity.
 struct Totals {
   long triggered = 0, recovery = 0, causes = 0, raw = 0, sector = 0, visible = 0, shadow = 0, kept = 0;
-  long expired = 0, persistent = 0, supporter = 0, recent = 0;
+  long expired = 0, persistent = 0, supporter = 0, recent = 0, alone = 0;
 };
 
 Totals walk(const cp::PredictorDef& def, bool back = false, std::vector<cp::Track> extra = {},
@@ -78,6 +78,7 @@ Totals walk(const cp::PredictorDef& def, bool back = false, std::vector<cp::Trac
     t.visible += d.stages.explained_visible;
     t.shadow += d.stages.own_shadow;
     t.recent += d.stages.recently_seen;
+    t.alone += d.stages.fused_alone;
     t.kept += static_cast<long>(d.kept.size());
     t.expired += d.stages.expired;
     t.persistent += d.stages.persistent_cleared;
@@ -95,7 +96,8 @@ TEST(FrameDiagnostics, EachRuleCountsOnlyWhenOn) {
   ASSERT_GT(p.raw, 0);
   EXPECT_GT(p.kept, 0);
   // The paper's pipeline has none of the v2 rules.
-  EXPECT_EQ(p.recovery + p.causes + p.visible + p.shadow + p.persistent + p.supporter + p.recent, 0);
+  EXPECT_EQ(p.recovery + p.causes + p.visible + p.shadow + p.persistent + p.supporter + p.recent + p.alone,
+            0);
   // Recovery: the turn back toward the first heading is counted, and only with ignore_recovery.
   EXPECT_EQ(walk(paper, true).recovery, 0);
   cp::PredictorDef rec = paper;
@@ -122,10 +124,16 @@ TEST(FrameDiagnostics, EachRuleCountsOnlyWhenOn) {
   // Recently seen: the wall scan of every earlier frame sees what it sees now, so from the second frame on
   // the estimates in its free space go, as with explain_visible's ray test.
   cp::PredictorDef recent = paper;
-  recent.explain_recently_seen = true;
+  recent.recently_seen = cp::RecentlySeen::Drop;
   const Totals rs = walk(recent);
   EXPECT_GT(rs.recent, 0);
   EXPECT_EQ(rs.kept, p.kept - rs.recent);
+  // Alone: the same estimates reach fusion, each as an obstacle of its own, and are counted as such.
+  recent.recently_seen = cp::RecentlySeen::Alone;
+  const Totals ra = walk(recent);
+  EXPECT_EQ(ra.recent, 0);
+  EXPECT_EQ(ra.alone, rs.recent);
+  EXPECT_EQ(ra.kept, p.kept);
 }
 
 TEST(FrameDiagnostics, ARejectedScanClearsEveryEstimate) {

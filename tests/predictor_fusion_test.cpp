@@ -300,3 +300,30 @@ TEST(Fusion, MahalanobisGatePicksTheStatisticallyNearest) {
     EXPECT_EQ(f.predictions()[1].fused_count, 2);  // B
   }
 }
+
+// PredictorDef::recently_seen Alone: add_alone makes each estimate an obstacle of its own, even next to an
+// obstacle (or another alone estimate) within the gate, and touches no other obstacle.
+TEST(Fusion, AddAloneMakesOneObstacleEach) {
+  PredictorDef def;  // gate 1 m, corroboration 2 people / 2 frames
+  Fusion f;
+  std::vector<Estimate> e = {side_estimate({0, 0}, 0.0, 1)};
+  f.correct(e, 0.0, def);
+  e = {side_estimate({0.3, 0}, 0.1, 2)};
+  f.correct(e, 0.1, def);  // within the gate: fused
+  ASSERT_EQ(f.predictions().size(), 1u);
+  const Vector2d before = f.predictions()[0].mean;
+  e = {side_estimate({0.1, 0}, 0.1, 3), side_estimate({0.2, 0}, 0.1, 4)};
+  f.add_alone(e, 0.1, def);
+  ASSERT_EQ(f.predictions().size(), 3u);
+  EXPECT_EQ(f.predictions()[0].fused_count, 2);
+  EXPECT_EQ(f.predictions()[0].mean, before);
+  for (std::size_t i = 1; i < 3; ++i) {
+    EXPECT_EQ(f.predictions()[i].fused_count, 1);
+    EXPECT_EQ(f.predictions()[i].mean, e[i - 1].mean);
+    EXPECT_FALSE(f.predictions()[i].confirmed);  // one person, one frame
+  }
+  // A later frame's estimate may still be gated into one of them, as into any obstacle.
+  e = {side_estimate({0.12, 0}, 0.2, 5)};
+  f.correct(e, 0.2, def);
+  EXPECT_EQ(f.predictions()[1].fused_count, 2);
+}

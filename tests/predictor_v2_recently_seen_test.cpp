@@ -1,6 +1,6 @@
 // v2 (issue 11, measured, off by default): a new estimate whose place one of the scans of the last window_s
-// saw is dropped (PredictorDef::explain_recently_seen, RecentScans): what the LiDAR saw free a moment ago
-// holds no static obstacle.
+// saw is dropped or fused alone (PredictorDef::recently_seen, RecentScans): what the LiDAR saw free a moment
+// ago holds no static obstacle.
 #include <crowdsight/predictor/predictor.hpp>
 #include <crowdsight/predictor/visible_space.hpp>
 
@@ -67,9 +67,10 @@ TEST(V2RecentlySeen, RecentScansSeeWhatAnyKeptScanSawAndForgetAfterTheHorizon) {
 // (rays 30..149 deg) hiding the space behind it. Estimates made behind the wall within one window of the
 // free scans are dropped; a window later the same places are kept again (as without the rule).
 TEST(V2RecentlySeen, EstimatesWhereAScanOfTheLastWindowSawAreDropped) {
-  const auto run = [](bool rule, bool free_first, std::vector<long>& dropped, std::vector<long>& kept) {
+  const auto run = [](bool rule, bool free_first, std::vector<long>& dropped, std::vector<long>& kept,
+                      cp::RecentlySeen mode = cp::RecentlySeen::Drop, std::vector<long>* alone = nullptr) {
     cp::PredictorDef def = cp::PredictorDef::paper();
-    def.explain_recently_seen = rule;
+    def.recently_seen = rule ? mode : cp::RecentlySeen::Fuse;
     cp::Predictor p(def);
     cp::Scan wall = cp::testutil::uniform_scan(360, 3.0);
     cp::testutil::set_rays(wall, 30 * kDeg, 150 * kDeg, 0.8);
@@ -86,6 +87,7 @@ TEST(V2RecentlySeen, EstimatesWhereAScanOfTheLastWindowSawAreDropped) {
                 static_cast<long>(d.kept.size()));
       dropped.push_back(d.stages.recently_seen);
       kept.push_back(static_cast<long>(d.kept.size()));
+      if (alone) alone->push_back(d.stages.fused_alone);
     }
   };
   std::vector<long> off_drop, off_kept, wall_drop, wall_kept, free_drop, free_kept;
@@ -114,4 +116,10 @@ TEST(V2RecentlySeen, EstimatesWhereAScanOfTheLastWindowSawAreDropped) {
   }
   EXPECT_GT(kept_with_wall, 0);                  // behind the wall, unseen for a window: kept
   EXPECT_LE(kept_with_wall, kept_without_rule);  // the rule only removes
+  // Alone: what Drop drops reaches fusion instead, each as an obstacle of its own; nothing is dropped.
+  std::vector<long> alone_drop, alone_kept, alone;
+  run(true, true, alone_drop, alone_kept, cp::RecentlySeen::Alone, &alone);
+  EXPECT_EQ(alone, free_drop);
+  EXPECT_EQ(alone_kept, off_kept);
+  for (long d : alone_drop) EXPECT_EQ(d, 0);
 }

@@ -293,6 +293,11 @@ void Fusion::correct(std::span<const Estimate> kept, double now, const Predictor
   index_.build({});  // the index must not outlive points_' contents
 }
 
+void Fusion::add_alone(std::span<const Estimate> alone, double now, const PredictorDef& def) {
+  fresh_time_ = def.fresh_occupancy_time;
+  for (const Estimate& e : alone) create(e, now, def);
+}
+
 void Fusion::erase_if_flagged(const std::vector<char>& drop) {
   std::size_t w = 0;
   for (std::size_t r = 0; r < predictions_.size(); ++r) {

@@ -19,7 +19,8 @@ struct Predictor::Impl {
   FrameDiagnostics diagnostics;
   SectorThresholds sectors;
   VisibleSpace visible;
-  RecentScans recent;           // the last window's scans (explain_recently_seen)
+  RecentScans recent;           // the last window's scans (recently_seen)
+  std::vector<Estimate> alone;  // this frame's estimates fused alone (recently_seen: alone)
   std::vector<Track> accepted;  // this frame's accepted tracks (v2 visibility)
   std::vector<int> near;
   std::vector<char> drop;
@@ -39,6 +40,7 @@ struct Predictor::Impl {
     pending_rays = 0;
     output.clear();
     recent.clear();
+    alone.clear();
   }
 
   /// The scan's status. With def.scan_rays set, any other size is WrongSize. Learning (scan_rays 0), the
@@ -255,18 +257,28 @@ const std::vector<Prediction>& Predictor::update(double time, const Pose2& robot
     }));
   }
 
-  // v2: an estimate where a scan of the last window saw (free space or a return) is no static obstacle.
-  if (def.explain_recently_seen) {
+  // An estimate where a scan of the last window saw (free space or a return) is no static obstacle: dropped,
+  // or an obstacle of its own (moved to the end of kept after fusion).
+  s.alone.clear();
+  if (def.recently_seen != RecentlySeen::Fuse) {
     s.recent.forget_older(time, def.window_s, def.clock_tolerance_s);
-    diag.stages.recently_seen = static_cast<std::int64_t>(std::erase_if(diag.kept, [&](const Estimate& e) {
-      return s.recent.any_sees(e.mean, def.footprint_radius_m, def.explain_margin_m);
-    }));
+    const auto n = std::erase_if(diag.kept, [&](const Estimate& e) {
+      if (!s.recent.any_sees(e.mean, def.footprint_radius_m, def.explain_margin_m)) return false;
+      if (def.recently_seen == RecentlySeen::Alone) s.alone.push_back(e);
+      return true;
+    });
+    (def.recently_seen == RecentlySeen::Alone ? diag.stages.fused_alone : diag.stages.recently_seen) =
+        static_cast<std::int64_t>(n);
     if (scan_status == ScanStatus::Ok) s.recent.add(time, scan, robot);
   }
 
   // 5. Fusion, 6. decay & cost.
   s.fusion.predict(time, frame_dt, def);
   s.fusion.correct(diag.kept, time, def);
+  if (!s.alone.empty()) {
+    s.fusion.add_alone(s.alone, time, def);
+    diag.kept.insert(diag.kept.end(), s.alone.begin(), s.alone.end());
+  }
   diag.stages.expired = static_cast<std::int64_t>(s.fusion.decay(time, def));
   // Drops the fused obstacles `gone` says are not there and counts them (the two v2 re-checks below).
   const auto drop_where = [&](const auto& gone, std::int64_t& count) {

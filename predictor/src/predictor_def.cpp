@@ -62,6 +62,8 @@ const std::pair<const char*, ShapeOrientation> kShapeOrientation[] = {{"paper", 
 const std::pair<const char*, SideEstimates> kSideEstimates[] = {{"both", SideEstimates::Both},
                                                                 {"turned_away", SideEstimates::TurnedAway},
                                                                 {"turn_centre", SideEstimates::TurnCentre}};
+const std::pair<const char*, RecentlySeen> kRecentlySeen[] = {
+    {"fuse", RecentlySeen::Fuse}, {"alone", RecentlySeen::Alone}, {"drop", RecentlySeen::Drop}};
 
 std::string g(double v) {
   char buf[32];
@@ -89,6 +91,9 @@ EnumNames<ShapeOrientation> shape_orientation_names() {
 EnumNames<SideEstimates> side_estimates_names() {
   return kSideEstimates;
 }
+EnumNames<RecentlySeen> recently_seen_names() {
+  return kRecentlySeen;
+}
 
 std::vector<DefProblem> check(const PredictorDef& d) {
   std::vector<DefProblem> out;
@@ -113,6 +118,7 @@ std::vector<DefProblem> check(const PredictorDef& d) {
   enum_in("front_turn_source", d.front_turn_source, turn_source_names());
   enum_in("shape_orientation", d.shape_orientation, shape_orientation_names());
   enum_in("side_estimates", d.side_estimates, side_estimates_names());
+  enum_in("recently_seen", d.recently_seen, recently_seen_names());
   if (d.trigger_max_turn_rad < d.trigger_mean_turn_rad)
     out.push_back(
         {"trigger_max_turn_rad", "must be >= trigger_mean_turn_rad (" + g(d.trigger_mean_turn_rad) + ")"});

@@ -97,7 +97,7 @@ PredictorDef make_def(FuzzedDataProvider& in) {
   d.explain_supporter_overlap = in.ConsumeBool();
   d.gate_mahalanobis = in.ConsumeBool();
   d.gate_probability = in.ConsumeFloatingPointInRange<double>(1e-6, 1.0 - 1e-9);
-  d.explain_recently_seen = in.ConsumeBool();
+  d.recently_seen = static_cast<RecentlySeen>(in.ConsumeIntegralInRange<int>(0, 2));
   d.cost_horizon_s = in.ConsumeFloatingPointInRange<double>(0.01, 100.0);
   d.cost_min = in.ConsumeFloatingPointInRange<double>(0.0, 1.0);
   return d;
@@ -149,7 +149,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         static_cast<int>(def.velocity_source), def.enable_front, def.enable_side, def.enable_clearing,
         def.sector_count, def.enable_fusion, def.gate_radius_m, def.c1, def.c2, def.process_noise,
         def.enable_decay, def.retention_s, def.retain_until_cleared, def.explain_supporter_overlap,
-        def.gate_mahalanobis, def.gate_probability, def.explain_recently_seen, def.cost_horizon_s,
+        def.gate_mahalanobis, def.gate_probability, static_cast<int>(def.recently_seen), def.cost_horizon_s,
         def.cost_min);
   Predictor predictor(def);
   double t = 0.0;

@@ -95,9 +95,9 @@ void add_predict(CLI::App& app) {
                       : std::string())
               << ", " << sum.stages.explained_visible << " in visible space, " << sum.stages.own_shadow
               << " in their own person's shadow, " << sum.stages.recently_seen
-              << " where a scan of the last window saw, " << sum.estimates_kept
-              << " kept; obstacles: " << sum.stages.expired << " expired, " << sum.stages.persistent_cleared
-              << " cleared by a later scan, " << sum.stages.supporter_overlap
+              << " where a scan of the last window saw (" << sum.stages.fused_alone << " more fused alone), "
+              << sum.estimates_kept << " kept; obstacles: " << sum.stages.expired << " expired, "
+              << sum.stages.persistent_cleared << " cleared by a later scan, " << sum.stages.supporter_overlap
               << " under one of their own supporters, " << sum.stages.unconfirmed
               << " obstacle-frames unconfirmed, " << sum.stages.stale << " held without recent support\n";
     if (sum.prediction_rows == 0) {

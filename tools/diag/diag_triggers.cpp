@@ -56,7 +56,7 @@ struct Funnel {
   long est_unlimited = 0, est_front_unlimited = 0, est_side_unlimited = 0;
   long range_dropped = 0, triggers_all_range_dropped = 0;
   long raw = 0, clearing_dropped = 0, explain_visible_dropped = 0, own_shadow_dropped = 0,
-       recently_seen_dropped = 0, kept = 0;
+       recently_seen_dropped = 0, alone = 0, kept = 0;
   long born = 0, born_front = 0, born_side = 0, confirmed = 0, persistent_dropped = 0, supporter_dropped = 0,
        persistent_dropped_unconfirmed = 0, expired_unconfirmed = 0,
        stale = 0;  // confirmed obstacle-frames not output (output_recent_support)
@@ -189,7 +189,7 @@ int main(int argc, char** argv) {
     cp::TrackHistories hist;
     cp::Fusion fusion;
     cp::VisibleSpace visible;
-    cp::RecentScans recent;  // explain_recently_seen
+    cp::RecentScans recent;  // recently_seen
     cp::SectorThresholds sectors;
     std::vector<cp::Track> accepted;
     std::vector<int> near, skipped;
@@ -376,17 +376,24 @@ int main(int argc, char** argv) {
           return visible.hidden_by(e.mean, w->samples().back().position,
                                    def.footprint_radius_m + def.explain_margin_m, def.explain_margin_m);
         }));
-      if (def.explain_recently_seen) {
+      std::vector<cp::Estimate> alone;
+      if (def.recently_seen != cp::RecentlySeen::Fuse) {
         recent.forget_older(time, def.window_s, def.clock_tolerance_s);
-        F.recently_seen_dropped += static_cast<long>(std::erase_if(kept, [&](const cp::Estimate& e) {
-          return recent.any_sees(e.mean, def.footprint_radius_m, def.explain_margin_m);
+        const long n = static_cast<long>(std::erase_if(kept, [&](const cp::Estimate& e) {
+          if (!recent.any_sees(e.mean, def.footprint_radius_m, def.explain_margin_m)) return false;
+          if (def.recently_seen == cp::RecentlySeen::Alone) alone.push_back(e);
+          return true;
         }));
+        (def.recently_seen == cp::RecentlySeen::Alone ? F.alone : F.recently_seen_dropped) += n;
         if (scan_status == cp::ScanStatus::Ok) recent.add(time, scan, robot);
       }
+      kept.insert(kept.end(), alone.begin(), alone.end());  // they reach fusion, as obstacles of their own
       F.kept += static_cast<long>(kept.size());
       F.good_kept += count_good(kept);
+      kept.resize(kept.size() - alone.size());
       fusion.predict(time, frame_dt, def);
       fusion.correct(kept, time, def);
+      fusion.add_alone(alone, time, def);
       fusion.decay(time, def);
       for (const auto& p : fusion.predictions())
         if (!alive.count(p.id)) {
@@ -458,6 +465,7 @@ int main(int argc, char** argv) {
           F.explain_visible_dropped - before.explain_visible_dropped != dg.stages.explained_visible ||
           F.own_shadow_dropped - before.own_shadow_dropped != dg.stages.own_shadow ||
           F.recently_seen_dropped - before.recently_seen_dropped != dg.stages.recently_seen ||
+          F.alone - before.alone != dg.stages.fused_alone ||
           F.persistent_dropped - before.persistent_dropped != dg.stages.persistent_cleared ||
           F.supporter_dropped - before.supporter_dropped != dg.stages.supporter_overlap ||
           F.stale - before.stale != dg.stages.stale)
@@ -490,8 +498,11 @@ int main(int argc, char** argv) {
               F.explain_visible_dropped);
   std::printf("| own shadow (explain_own_shadow %s) | | %ld |\n", def.explain_own_shadow ? "on" : "off",
               F.own_shadow_dropped);
-  std::printf("| recently seen (explain_recently_seen %s) | | %ld |\n",
-              def.explain_recently_seen ? "on" : "off", F.recently_seen_dropped);
+  const char* recently_seen = "?";
+  for (const auto& [name, value] : cp::recently_seen_names())
+    if (value == def.recently_seen) recently_seen = name;
+  std::printf("| recently seen (recently_seen %s): dropped / fused alone | | %ld / %ld |\n", recently_seen,
+              F.recently_seen_dropped, F.alone);
   std::printf("| estimates into fusion | %ld | |\n", F.kept);
   std::printf("| fused obstacles born (front / side) | %ld (%ld / %ld) | |\n", F.born, F.born_front,
               F.born_side);

@@ -23,7 +23,6 @@ void read_predictor(sim::SectionReader& m, predictor::PredictorDef& d) {
   m.get("explain_own_shadow", d.explain_own_shadow);
   m.get("explain_supporter_overlap", d.explain_supporter_overlap);
   m.get("gate_mahalanobis", d.gate_mahalanobis);
-  m.get("explain_recently_seen", d.explain_recently_seen);
   m.get("single_support_window_retention", d.single_support_window_retention);
   m.get("persistent_clearing_mean_ray", d.persistent_clearing_mean_ray);
   m.get("fresh_occupancy_time", d.fresh_occupancy_time);
@@ -32,6 +31,7 @@ void read_predictor(sim::SectionReader& m, predictor::PredictorDef& d) {
   m.get("ignore_recovery", d.ignore_recovery);
   m.get("persistent_clearing", d.persistent_clearing);
   m.get_choice("side_estimates", d.side_estimates, predictor::side_estimates_names());
+  m.get_choice("recently_seen", d.recently_seen, predictor::recently_seen_names());
   m.get_choice("shape_orientation", d.shape_orientation, predictor::shape_orientation_names());
   m.get("enable_front", d.enable_front);
   m.get("enable_side", d.enable_side);

@@ -73,6 +73,9 @@ class Fusion {
   /// Correction with this frame's kept estimates. With def.enable_fusion = false every estimate becomes
   /// its own new obstacle.
   void correct(std::span<const Estimate> kept, double now, const PredictorDef& def);
+  /// Each estimate becomes an obstacle of its own, gated into nothing (PredictorDef::recently_seen Alone;
+  /// call after correct(), so this frame's other estimates are not gated into them either).
+  void add_alone(std::span<const Estimate> alone, double now, const PredictorDef& def);
   /// Drops obstacles whose last support is older than retention_s (if enable_decay and not
   /// retain_until_cleared; one person's front obstacle window_s with single_support_window_retention), caps
   /// the count at max_predictions (oldest support first), and refreshes every cost.

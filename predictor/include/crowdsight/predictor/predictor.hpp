@@ -25,8 +25,11 @@ struct StageCounts {
   std::int64_t explained_visible = 0;  ///< in space the robot sees (explain_visible)
   std::int64_t own_shadow =
       0;  ///< hidden from the LiDAR by their own source person only (explain_own_shadow)
-  std::int64_t recently_seen = 0;  ///< in a place a scan of the last window saw (explain_recently_seen)
+  std::int64_t recently_seen = 0;  ///< in a place a scan of the last window saw (recently_seen: drop)
   // Fused obstacles:
+  /// Of kept, those in a place a scan of the last window saw, each an obstacle of its own (recently_seen:
+  /// alone; at the end of kept)
+  std::int64_t fused_alone = 0;
   std::int64_t expired = 0;             ///< dropped by retention or the max_predictions cap
   std::int64_t persistent_cleared = 0;  ///< dropped because the current scan sees them (persistent_clearing)
   std::int64_t supporter_overlap =
@@ -44,6 +47,7 @@ struct StageCounts {
     explained_visible += o.explained_visible;
     own_shadow += o.own_shadow;
     recently_seen += o.recently_seen;
+    fused_alone += o.fused_alone;
     expired += o.expired;
     persistent_cleared += o.persistent_cleared;
     supporter_overlap += o.supporter_overlap;

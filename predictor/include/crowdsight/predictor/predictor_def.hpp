@@ -28,6 +28,12 @@ enum class ShapeOrientation { Paper, Motion };
 ///  TurnedAway = only the mirror, on the side the person turned away from;
 ///  TurnCentre = only the centre of curvature, on the side the person turned toward — measurement only.)
 enum class SideEstimates { Both, TurnedAway, TurnCentre };
+/// What becomes of a new estimate whose place one of the scans of the last window_s saw
+/// (PredictorDef::recently_seen).
+/// (Fuse = the paper: like any other estimate;
+///  Alone = it is fused into nothing and nothing of this frame into it: an obstacle of its own;
+///  Drop = it is dropped.)
+enum class RecentlySeen { Fuse, Alone, Drop };
 
 /// Checked when a Predictor is built: check() (below) lists every value outside its range (real_fields(),
 /// int_fields(): e.g. window_s in (0, 60], sector_count in [3, 3600], max_predictions >= 1, c1 > 1), and
@@ -207,12 +213,13 @@ struct PredictorDef {
   /// gate_radius_m (the paper's "nearest-neighbour search within ~1 m").
   bool gate_mahalanobis = false;
   double gate_probability = 0.99;  ///< probability mass inside the gate (0 < p < 1)
-  /// Recently seen (issue 11, measured, off): a new estimate whose place one of the scans of the last
-  /// window_s saw (persistent clearing's test: footprint_radius_m, explain_margin_m) is dropped. What the
-  /// LiDAR saw free a moment ago holds no static obstacle, so such an estimate is a person who has walked
-  /// there since, or nothing. The LiDAR memory's rule (seen free is free) over one window; no new constant.
-  /// It trades the hidden people for the static obstacles (predictor/README.md's choices table).
-  bool explain_recently_seen = false;
+  /// Recently seen (issue 11, measured; Fuse, the paper's, by default): a new estimate whose place one of
+  /// the scans of the last window_s saw (persistent clearing's test: footprint_radius_m, explain_margin_m)
+  /// holds no static obstacle — the LiDAR saw free there a moment ago — so it is a person who has walked
+  /// there since, or nothing. Alone: it starts an obstacle of its own (a person does not stay put, so it must
+  /// not move a mark of something that does); Drop: it is dropped. The LiDAR memory's rule (seen free is
+  /// free) over one window; no new constant (predictor/README.md's choices table).
+  RecentlySeen recently_seen = RecentlySeen::Fuse;
 
   /// Today's reproduction of the paper's pipeline (every v2 rule off, the pre-v2 defaults). Pinned by
   /// tests/predictor_paper_preset_test.cpp. Unlike the defaults (v2), it has no corroboration and no
@@ -265,7 +272,7 @@ struct PredictorDef {
     d.retain_until_cleared = false;
     d.explain_supporter_overlap = false;
     d.gate_mahalanobis = false;
-    d.explain_recently_seen = false;
+    d.recently_seen = RecentlySeen::Fuse;
     return d;
   }
 };
@@ -327,6 +334,7 @@ EnumNames<VelocitySource> velocity_source_names();
 EnumNames<TurnSource> turn_source_names();
 EnumNames<ShapeOrientation> shape_orientation_names();
 EnumNames<SideEstimates> side_estimates_names();
+EnumNames<RecentlySeen> recently_seen_names();
 
 /// One thing wrong with a PredictorDef.
 struct DefProblem {

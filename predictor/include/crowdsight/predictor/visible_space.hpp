@@ -62,8 +62,8 @@ class VisibleSpace {
   PointIndex index_;
 };
 
-/// The scans of the last window (explain_recently_seen): what the LiDAR saw, and from where, a moment ago.
-/// Each scan is copied, so the caller's may change; storage is recycled, so a steady stream allocates
+/// The scans of the last window (PredictorDef::recently_seen): what the LiDAR saw, and from where, a moment
+/// ago. Each scan is copied, so the caller's may change; storage is recycled, so a steady stream allocates
 /// nothing after the first window.
 class RecentScans {
  public:
