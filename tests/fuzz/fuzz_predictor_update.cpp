@@ -96,7 +96,7 @@ PredictorDef make_def(FuzzedDataProvider& in) {
   d.retain_until_cleared = in.ConsumeBool();  // off: retention_s decides (on, v2's default, it is unused)
   d.explain_supporter_overlap = in.ConsumeBool();
   d.gate_mahalanobis = in.ConsumeBool();
-  d.gate_probability = in.ConsumeFloatingPointInRange<double>(1e-6, 1.0 - 1e-9);
+  d.gate_probability = in.ConsumeFloatingPointInRange<double>(1e-6, 0.999999);  // its valid range
   d.recently_seen = static_cast<RecentlySeen>(in.ConsumeIntegralInRange<int>(0, 2));
   d.cost_horizon_s = in.ConsumeFloatingPointInRange<double>(0.01, 100.0);
   d.cost_min = in.ConsumeFloatingPointInRange<double>(0.0, 1.0);
