@@ -133,11 +133,13 @@ bool explains_swerve(const Eigen::Vector2d& pos, const Eigen::Vector2d& heading,
   return std::fabs(side) <= lateral || side * turn < 0.0;
 }
 
+void RecentScans::retire_oldest() {
+  spare_.push_back(std::move(kept_.front()));
+  kept_.pop_front();
+}
+
 void RecentScans::forget_older(double now, double horizon, double tolerance) {
-  while (!kept_.empty() && longer_than(now - kept_.front()->time, horizon, tolerance)) {
-    spare_.push_back(std::move(kept_.front()));
-    kept_.pop_front();
-  }
+  while (!kept_.empty() && longer_than(now - kept_.front()->time, horizon, tolerance)) retire_oldest();
 }
 
 void RecentScans::add(double time, const Scan& scan, const Pose2& robot) {
@@ -161,10 +163,7 @@ bool RecentScans::any_sees(const Eigen::Vector2d& p, double footprint, double ma
 }
 
 void RecentScans::clear() {
-  while (!kept_.empty()) {
-    spare_.push_back(std::move(kept_.front()));
-    kept_.pop_front();
-  }
+  while (!kept_.empty()) retire_oldest();
 }
 
 }  // namespace crowdsight::predictor

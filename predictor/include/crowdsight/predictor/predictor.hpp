@@ -26,10 +26,10 @@ struct StageCounts {
   std::int64_t own_shadow =
       0;  ///< hidden from the LiDAR by their own source person only (explain_own_shadow)
   std::int64_t recently_seen = 0;  ///< in a place a scan of the last window saw (recently_seen: drop)
-  // Fused obstacles:
   /// Of kept, those in a place a scan of the last window saw, each an obstacle of its own (recently_seen:
   /// alone; at the end of kept)
   std::int64_t fused_alone = 0;
+  // Fused obstacles:
   std::int64_t expired = 0;             ///< dropped by retention or the max_predictions cap
   std::int64_t persistent_cleared = 0;  ///< dropped because the current scan sees them (persistent_clearing)
   std::int64_t supporter_overlap =

@@ -82,6 +82,7 @@ class RecentScans {
     Scan scan;
     VisibleSpace visible;
   };
+  void retire_oldest();  ///< the oldest kept scan's storage goes to spare_
   std::deque<std::unique_ptr<Kept>> kept_;
   std::vector<std::unique_ptr<Kept>> spare_;
 };
