@@ -10,6 +10,7 @@
 // their own motion, which v2 drops as they walk onto it (explain_supporter_overlap); to measure a memory of
 // this size the rule is off here (its own cost, a bounding box and a lookup per supporter, is in
 // BM_PredictorFrame).
+// BM_PredictorFrameRecentlySeen/<P>: BM_PredictorFrame with PredictorDef::recently_seen = Alone.
 // BM_Rasterize/<N>: rasterize_into of N fused obstacles (v2 CostmapDef: 0.2 m footprint, 0.1 m error sigma,
 // the witness spread drawn) into a 12 x 12 m window at 5 cm, a robot node's rolling costmap (the library
 // walkthrough measured 181 us for a large spread); each obstacle's drawn box grows with its spread.
@@ -71,12 +72,12 @@ cp::Scan make_scan() {
   return s;
 }
 
-void BM_PredictorFrame(benchmark::State& state) {
+void predictor_frame(benchmark::State& state, const cp::PredictorDef& def) {
   const int people = static_cast<int>(state.range(0));
   Crowd crowd(people);
   const cp::Scan scan = make_scan();
   const cp::Pose2 robot{};
-  cp::Predictor predictor;
+  cp::Predictor predictor(def);
   double t = 0.0;
   for (int warm = 0; warm < 50; ++warm, t += kDt) {  // 5 s: windows full, obstacles fused and expiring
     crowd.at(t);
@@ -95,6 +96,18 @@ void BM_PredictorFrame(benchmark::State& state) {
   state.counters["predictions"] = predictions / frames;
   state.counters["estimates"] = raw / frames;
   state.SetComplexityN(people);
+}
+
+void BM_PredictorFrame(benchmark::State& state) {
+  predictor_frame(state, cp::PredictorDef{});
+}
+
+// The same with recently_seen: alone (measured, not the default): every estimate is checked against the
+// last window's ten scans.
+void BM_PredictorFrameRecentlySeen(benchmark::State& state) {
+  cp::PredictorDef def;
+  def.recently_seen = cp::RecentlySeen::Alone;
+  predictor_frame(state, def);
 }
 
 void BM_PredictorFrameDriving(benchmark::State& state) {
@@ -163,5 +176,7 @@ BENCHMARK(BM_PredictorFrame)
     ->Arg(500)
     ->Unit(benchmark::kMicrosecond)
     ->Complexity(benchmark::oN);
+
+BENCHMARK(BM_PredictorFrameRecentlySeen)->Arg(20)->Arg(500)->Unit(benchmark::kMicrosecond);
 
 BENCHMARK(BM_PredictorFrameDriving)->Arg(300)->Arg(7200)->Iterations(1000)->Unit(benchmark::kMicrosecond);
