@@ -123,3 +123,34 @@ TEST(V2RecentlySeen, EstimatesWhereAScanOfTheLastWindowSawAreDropped) {
   EXPECT_EQ(alone_kept, off_kept);
   for (long d : alone_drop) EXPECT_EQ(d, 0);
 }
+
+// sort_out, the one step the predictor and crowdsight-diag-triggers' replica share: Fuse touches nothing and
+// keeps no scan; Drop and Alone take out what an earlier scan saw (Alone keeps it aside), then keep the scan.
+TEST(V2RecentlySeen, SortOutByHand) {
+  const cp::Pose2 robot{0.0, 0.0, 0.0};
+  cp::Estimate seen, hidden;
+  seen.mean = {2.0, 0.0};    // free in the first scan, behind the person in the second
+  hidden.mean = {0.0, 3.5};  // beyond range_max: never seen
+  for (const auto mode : {cp::RecentlySeen::Fuse, cp::RecentlySeen::Drop, cp::RecentlySeen::Alone}) {
+    cp::PredictorDef def;
+    def.recently_seen = mode;
+    cp::RecentScans recent;
+    std::vector<cp::Estimate> est, alone;
+    EXPECT_EQ(recent.sort_out(est, alone, 0.0, scan(false), robot, true, def), 0u);
+    est = {seen, hidden};
+    const std::size_t n = recent.sort_out(est, alone, 0.1, scan(true), robot, true, def);
+    if (mode == cp::RecentlySeen::Fuse) {
+      EXPECT_EQ(n, 0u);
+      EXPECT_EQ(est.size(), 2u);
+      EXPECT_EQ(recent.size(), 0u);
+      continue;
+    }
+    EXPECT_EQ(n, 1u);
+    ASSERT_EQ(est.size(), 1u);
+    EXPECT_EQ(est[0].mean, hidden.mean);
+    EXPECT_EQ(alone.size(), mode == cp::RecentlySeen::Alone ? 1u : 0u);
+    EXPECT_EQ(recent.size(), 2u);
+    EXPECT_EQ(recent.sort_out(est, alone, 0.2, scan(true), robot, false, def), 0u);  // an unusable scan
+    EXPECT_EQ(recent.size(), 2u);                                                    // is not kept
+  }
+}

@@ -260,17 +260,9 @@ const std::vector<Prediction>& Predictor::update(double time, const Pose2& robot
   // An estimate where a scan of the last window saw (free space or a return) is no static obstacle: dropped,
   // or an obstacle of its own (moved to the end of kept after fusion).
   s.alone.clear();
-  if (def.recently_seen != RecentlySeen::Fuse) {
-    s.recent.forget_older(time, def.window_s, def.clock_tolerance_s);
-    const auto n = std::erase_if(diag.kept, [&](const Estimate& e) {
-      if (!s.recent.any_sees(e.mean, def.footprint_radius_m, def.explain_margin_m)) return false;
-      if (def.recently_seen == RecentlySeen::Alone) s.alone.push_back(e);
-      return true;
-    });
-    (def.recently_seen == RecentlySeen::Alone ? diag.stages.fused_alone : diag.stages.recently_seen) =
-        static_cast<std::int64_t>(n);
-    if (scan_status == ScanStatus::Ok) s.recent.add(time, scan, robot);
-  }
+  const auto taken = static_cast<std::int64_t>(
+      s.recent.sort_out(diag.kept, s.alone, time, scan, robot, scan_status == ScanStatus::Ok, def));
+  (def.recently_seen == RecentlySeen::Alone ? diag.stages.fused_alone : diag.stages.recently_seen) = taken;
 
   // 5. Fusion, 6. decay & cost.
   s.fusion.predict(time, frame_dt, def);

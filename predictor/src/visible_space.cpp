@@ -162,6 +162,20 @@ bool RecentScans::any_sees(const Eigen::Vector2d& p, double footprint, double ma
   return false;
 }
 
+std::size_t RecentScans::sort_out(std::vector<Estimate>& estimates, std::vector<Estimate>& alone, double time,
+                                  const Scan& scan, const Pose2& robot, bool scan_ok,
+                                  const PredictorDef& def) {
+  if (def.recently_seen == RecentlySeen::Fuse) return 0;
+  forget_older(time, def.window_s, def.clock_tolerance_s);
+  const std::size_t n = std::erase_if(estimates, [&](const Estimate& e) {
+    if (!any_sees(e.mean, def.footprint_radius_m, def.explain_margin_m)) return false;
+    if (def.recently_seen == RecentlySeen::Alone) alone.push_back(e);
+    return true;
+  });
+  if (scan_ok) add(time, scan, robot);
+  return n;
+}
+
 void RecentScans::clear() {
   while (!kept_.empty()) retire_oldest();
 }

@@ -376,21 +376,11 @@ int main(int argc, char** argv) {
           return visible.hidden_by(e.mean, w->samples().back().position,
                                    def.footprint_radius_m + def.explain_margin_m, def.explain_margin_m);
         }));
-      std::vector<cp::Estimate> alone;
-      if (def.recently_seen != cp::RecentlySeen::Fuse) {
-        recent.forget_older(time, def.window_s, def.clock_tolerance_s);
-        const long n = static_cast<long>(std::erase_if(kept, [&](const cp::Estimate& e) {
-          if (!recent.any_sees(e.mean, def.footprint_radius_m, def.explain_margin_m)) return false;
-          if (def.recently_seen == cp::RecentlySeen::Alone) alone.push_back(e);
-          return true;
-        }));
-        (def.recently_seen == cp::RecentlySeen::Alone ? F.alone : F.recently_seen_dropped) += n;
-        if (scan_status == cp::ScanStatus::Ok) recent.add(time, scan, robot);
-      }
-      kept.insert(kept.end(), alone.begin(), alone.end());  // they reach fusion, as obstacles of their own
-      F.kept += static_cast<long>(kept.size());
-      F.good_kept += count_good(kept);
-      kept.resize(kept.size() - alone.size());
+      std::vector<cp::Estimate> alone;  // they reach fusion too, as obstacles of their own
+      (def.recently_seen == cp::RecentlySeen::Alone ? F.alone : F.recently_seen_dropped) += static_cast<long>(
+          recent.sort_out(kept, alone, time, scan, robot, scan_status == cp::ScanStatus::Ok, def));
+      F.kept += static_cast<long>(kept.size() + alone.size());
+      F.good_kept += count_good(kept) + count_good(alone);
       fusion.predict(time, frame_dt, def);
       fusion.correct(kept, time, def);
       fusion.add_alone(alone, time, def);

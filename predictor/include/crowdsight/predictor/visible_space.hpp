@@ -75,6 +75,11 @@ class RecentScans {
   bool any_sees(const Eigen::Vector2d& p, double footprint, double margin) const;
   std::size_t size() const { return kept_.size(); }
   void clear();
+  /// PredictorDef::recently_seen over one frame's estimates: forgets the scans older than window_s, takes out
+  /// of `estimates` each one a kept scan sees (appended to `alone` with Alone, dropped with Drop), then keeps
+  /// this frame's scan if it passed check_scan (`scan_ok`). Returns how many it took out; Fuse: none.
+  std::size_t sort_out(std::vector<Estimate>& estimates, std::vector<Estimate>& alone, double time,
+                       const Scan& scan, const Pose2& robot, bool scan_ok, const PredictorDef& def);
 
  private:
   struct Kept {
